@@ -1,0 +1,86 @@
+#include "usv/geometry/obstacle.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace usv::geom {
+
+Obstacle::Obstacle(std::string name, Shape core, double inflation_m)
+    : name_(std::move(name)), core_(std::move(core)), inflation_m_(inflation_m) {
+  if (!(inflation_m_ >= 0.0) || !std::isfinite(inflation_m_)) {
+    throw std::invalid_argument("obstacle '" + name_ + "': inflation must be finite and >= 0");
+  }
+  if (const Circle* c = circle()) {
+    if (!(c->radius_m > 0.0) || !std::isfinite(c->radius_m) || !isFinite(c->centre)) {
+      throw std::invalid_argument("obstacle '" + name_ + "': circle needs a finite centre and radius > 0");
+    }
+  }
+}
+
+Vec2 Obstacle::centre() const {
+  if (const Circle* c = circle()) return c->centre;
+  return polygon()->centroid();
+}
+
+Aabb Obstacle::boundingBox() const {
+  Aabb box;
+  if (const Circle* c = circle()) {
+    box = {c->centre - Vec2{c->radius_m, c->radius_m}, c->centre + Vec2{c->radius_m, c->radius_m}};
+  } else {
+    box = polygon()->boundingBox();
+  }
+  return box.inflated(inflation_m_);
+}
+
+double Obstacle::coreDistance(Vec2 p) const {
+  if (const Circle* c = circle()) return std::max(0.0, distance(c->centre, p) - c->radius_m);
+  return distance(*polygon(), p);
+}
+
+double Obstacle::coreDistance(const Segment& s) const {
+  if (const Circle* c = circle()) return std::max(0.0, distance(s, c->centre) - c->radius_m);
+  return distance(*polygon(), s);
+}
+
+double Obstacle::distanceTo(Vec2 p) const { return std::max(0.0, coreDistance(p) - inflation_m_); }
+
+double Obstacle::distanceTo(const Segment& s) const {
+  return std::max(0.0, coreDistance(s) - inflation_m_);
+}
+
+Obstacle expandForPlanning(const Obstacle& true_obstacle, double expansion_coefficient,
+                           double safety_margin_m) {
+  if (!(expansion_coefficient >= 0.0) || !std::isfinite(expansion_coefficient)) {
+    throw std::invalid_argument("expansion coefficient E must be finite and >= 0");
+  }
+  if (!(safety_margin_m >= 0.0) || !std::isfinite(safety_margin_m)) {
+    throw std::invalid_argument("safety margin must be finite and >= 0");
+  }
+  const double factor = 1.0 + expansion_coefficient;
+  const double inflation = true_obstacle.inflation_m() * factor + safety_margin_m;
+  if (const Circle* c = true_obstacle.circle()) {
+    return Obstacle(true_obstacle.name(), Circle{c->centre, c->radius_m * factor}, inflation);
+  }
+  const Polygon& poly = *true_obstacle.polygon();
+  return Obstacle(true_obstacle.name(), poly.scaledAbout(poly.centroid(), factor), inflation);
+}
+
+std::vector<Obstacle> expandForPlanning(const std::vector<Obstacle>& true_obstacles,
+                                        double expansion_coefficient, double safety_margin_m) {
+  std::vector<Obstacle> expanded;
+  expanded.reserve(true_obstacles.size());
+  for (const Obstacle& o : true_obstacles) {
+    expanded.push_back(expandForPlanning(o, expansion_coefficient, safety_margin_m));
+  }
+  return expanded;
+}
+
+double distanceToNearest(const std::vector<Obstacle>& obstacles, Vec2 p) {
+  double best = std::numeric_limits<double>::infinity();
+  for (const Obstacle& o : obstacles) best = std::min(best, o.distanceTo(p));
+  return best;
+}
+
+}  // namespace usv::geom
