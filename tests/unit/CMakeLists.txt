@@ -2,3 +2,4 @@
 usv_gtest(geometry_test LABEL unit SOURCES geometry_test.cpp LIBS usv::geometry)
 usv_gtest(collision_test LABEL unit SOURCES collision_test.cpp LIBS usv::collision)
 usv_gtest(dynamics_test LABEL unit SOURCES dynamics_test.cpp LIBS usv::dynamics)
+usv_gtest(scenario_test LABEL unit SOURCES scenario_test.cpp LIBS usv::scenario)

@@ -1,0 +1,102 @@
+#pragma once
+// A scenario: the map, the fleet, the target, the simulation and hunt settings.
+// Loaded strictly from YAML (see docs/scenario.md): an unknown key, a missing required key
+// or a value out of range is a ScenarioError naming the file, the key and the allowed range.
+
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "usv/dynamics/vessel_model.hpp"
+#include "usv/geometry/obstacle.hpp"
+#include "usv/planner/planner_config.hpp"
+
+namespace usv::scenario {
+
+class ScenarioError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct MapConfig {
+  geom::Aabb bounds{{-450.0, -450.0}, {450.0, 450.0}};  // m
+  double expansion_coefficient = 1.5;                    // E of Eq. 4
+  double safety_margin_m = 2.0;                          // added around every expanded shape, m
+  std::vector<geom::Obstacle> true_obstacles;            // what a hull really hits
+  std::vector<geom::Obstacle> planning_obstacles;        // Eq. 4 + margin: what plans avoid
+};
+
+struct VesselSpec {
+  std::uint16_t id = 1;
+  geom::Vec2 start_m;
+  double start_heading_rad = 0.0;
+};
+
+enum class TargetBehaviour { kRoute, kEscape };
+
+struct TargetSpec {
+  geom::Vec2 start_m;
+  double start_heading_rad = 0.0;
+  double speed_mps = 10.0;                  // v_goal (Table 1)
+  dynamics::VesselLimits limits;            // max_yaw_rate 0.7 rad/s (Table 1)
+  TargetBehaviour behaviour = TargetBehaviour::kRoute;
+  std::vector<geom::Vec2> route_m;          // waypoints of kRoute, in order
+  bool loop_route = false;                  // start over after the last waypoint
+  double waypoint_radius_m = 10.0;          // a waypoint counts as reached within this, m
+  double detection_range_m = 80.0;          // kEscape: USVs nearer than this are evaded, m
+};
+
+enum class TimeMode { kLockStep, kRealTime };
+
+struct SimulationConfig {
+  TimeMode mode = TimeMode::kLockStep;
+  double step_s = 0.05;                    // integration and lock-step tick, s
+  double time_limit_s = 300.0;             // sim time after which the run ends as timeout, s
+  double state_rate_hz = 20.0;             // real-time mode: state publication rate, Hz
+  /// Lock-step: an agent whose command writer is alive but that answers nothing for this
+  /// long (wall clock) is marked lost. Liveliness loss marks it lost at once.
+  double agent_silence_timeout_s = 20.0;
+  double startup_timeout_s = 60.0;         // wall time allowed for every agent to join, s
+  double boundary_margin_m = 5.0;          // the target escapes within this of the boundary, m
+};
+
+enum class Strategy { kApproaching };
+
+struct HuntConfig {
+  Strategy strategy = Strategy::kApproaching;
+  double encircle_radius_m = 60.0;         // Rv, m
+  double capture_radius_m = 35.0;          // Rc, m
+  double capture_tolerance_m = 15.0;       // a USV within Rc + this counts as on the circle, m
+  double capture_hold_s = 3.0;             // the capture condition must hold this long, s
+  double max_angular_gap_deg = 150.0;      // largest gap between USVs seen from the target, deg
+  double min_vessel_separation_m = 12.0;   // agents keep at least this from other hulls, m
+  double reassign_period_s = 2.0;          // the coordinator re-solves the assignment this often, s
+};
+
+struct Scenario {
+  std::string source_file;
+  std::string name;
+  std::uint64_t seed = 0;
+  MapConfig map;
+  planner::PlannerConfig planner;
+  dynamics::VesselLimits vessel_limits;    // every USV
+  double cruise_speed_mps = 15.0;          // speed the agents hold in transit (u of Table 1)
+  std::vector<VesselSpec> vessels;
+  TargetSpec target;
+  SimulationConfig simulation;
+  HuntConfig hunt;
+
+  const VesselSpec* findVessel(std::uint16_t id) const;
+};
+
+/// Throws ScenarioError.
+Scenario loadScenario(const std::string& path);
+/// `origin` names the text in error messages (a file path, or "<string>").
+Scenario parseScenario(const std::string& yaml_text, const std::string& origin);
+
+const char* toString(TargetBehaviour behaviour);
+const char* toString(TimeMode mode);
+const char* toString(Strategy strategy);
+
+}  // namespace usv::scenario
