@@ -1,0 +1,105 @@
+#pragma once
+// The world: every vessel's and the target's 3-DOF motion at a fixed step, command
+// validation, collision detection on the true shapes, and the run's outcome.
+// Deterministic: the same scenario and the same command sequence give the same run.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "usv/collision/collision_world.hpp"
+#include "usv/dynamics/vessel_model.hpp"
+#include "usv/hunt/capture.hpp"
+#include "usv/scenario/scenario.hpp"
+#include "usv/sim/target_controller.hpp"
+
+namespace usv::sim {
+
+enum class VesselStatus { kActive, kCollided, kLost, kWaiting };
+enum class Outcome { kRunning, kCaptured, kEscaped, kTimeout, kFailed };
+const char* toString(VesselStatus status);
+const char* toString(Outcome outcome);
+
+enum class CommandResult { kAccepted, kUnknownVessel, kInvalid, kVesselNotActive };
+
+struct SimVessel {
+  std::uint16_t id = 0;
+  dynamics::VesselState state;
+  VesselStatus status = VesselStatus::kWaiting;
+  dynamics::VesselCommand command;          // applied until the next one arrives
+  double path_length_m = 0.0;               // distance sailed
+  double min_obstacle_distance_m = 0.0;     // hull to nearest true obstacle, over the run
+  double min_vessel_distance_m = 0.0;       // hull to nearest other USV hull, over the run
+  double min_target_distance_m = 0.0;       // hull to the target hull, over the run
+};
+
+struct CollisionEvent {
+  enum class Kind { kVesselObstacle, kVesselVessel, kVesselTarget, kTargetObstacle };
+  Kind kind = Kind::kVesselObstacle;
+  double sim_time_s = 0.0;
+  std::uint16_t vessel_id = 0;   // 0 for the target
+  std::string other;             // obstacle name, "vessel N" or "target"
+};
+const char* toString(CollisionEvent::Kind kind);
+
+class WorldSimulator {
+ public:
+  explicit WorldSimulator(const scenario::Scenario& scenario);
+
+  std::uint64_t tick() const { return tick_; }
+  double simTime_s() const { return static_cast<double>(tick_) * step_s_; }
+  std::int64_t simTime_ns() const;
+
+  /// Validates and stores the command for the vessel; a refused command is counted and
+  /// `reason` says why. A first valid command turns a waiting vessel active.
+  CommandResult applyCommand(std::uint16_t vessel_id, const dynamics::VesselCommand& command,
+                             std::string* reason = nullptr);
+  /// The vessel's agent is gone: it stops and is no longer part of the hunt.
+  void markLost(std::uint16_t vessel_id);
+
+  /// Advances one tick: vessels, then the target, then collisions, then the outcome.
+  /// Does nothing once the outcome is decided.
+  void step();
+
+  const std::vector<SimVessel>& vessels() const { return vessels_; }
+  const SimVessel* findVessel(std::uint16_t id) const;
+  const dynamics::VesselState& target() const { return target_; }
+  bool targetEvading() const { return target_evading_; }
+  Outcome outcome() const { return outcome_; }
+  std::optional<double> captureTime_s() const { return capture_.captureTime(); }
+  const hunt::Encirclement& encirclement() const { return capture_.last(); }
+  const std::vector<CollisionEvent>& collisions() const { return collisions_; }
+  std::uint32_t rejectedCommands() const { return rejected_commands_; }
+  std::size_t countWithStatus(VesselStatus status) const;
+  /// Smallest USV-target hull distance at the current tick (infinity with no USV).
+  double currentMinTargetDistance_m() const { return current_min_target_distance_m_; }
+  const collision::CollisionWorld& trueObstacles() const { return true_world_; }
+
+ private:
+  void detectCollisions();
+  void updateClearances();
+  void decideOutcome();
+  collision::Pose2 poseOf(const dynamics::VesselState& s) const { return {s.position_m, s.heading_rad}; }
+
+  const scenario::Scenario& scenario_;
+  double step_s_;
+  int substeps_;
+  std::uint64_t tick_ = 0;
+  std::uint64_t time_limit_ticks_;
+  collision::CollisionWorld true_world_;
+  collision::Footprint vessel_hull_;
+  collision::Footprint target_hull_;
+  std::vector<SimVessel> vessels_;
+  dynamics::VesselState target_;
+  TargetController target_controller_;
+  bool target_evading_ = false;
+  bool target_collided_ = false;
+  hunt::CaptureMonitor capture_;
+  Outcome outcome_ = Outcome::kRunning;
+  std::vector<CollisionEvent> collisions_;
+  std::uint32_t rejected_commands_ = 0;
+  double current_min_target_distance_m_ = 0.0;
+};
+
+}  // namespace usv::sim

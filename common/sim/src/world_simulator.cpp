@@ -1,0 +1,232 @@
+#include "usv/sim/world_simulator.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace usv::sim {
+namespace {
+constexpr double kMaxSubstep_s = 0.01;  // integration sub-step inside one tick
+constexpr double kInf = std::numeric_limits<double>::infinity();
+}  // namespace
+
+const char* toString(VesselStatus status) {
+  switch (status) {
+    case VesselStatus::kActive: return "active";
+    case VesselStatus::kCollided: return "collided";
+    case VesselStatus::kLost: return "lost";
+    case VesselStatus::kWaiting: return "waiting";
+  }
+  return "unknown";
+}
+
+const char* toString(Outcome outcome) {
+  switch (outcome) {
+    case Outcome::kRunning: return "running";
+    case Outcome::kCaptured: return "captured";
+    case Outcome::kEscaped: return "escaped";
+    case Outcome::kTimeout: return "timeout";
+    case Outcome::kFailed: return "failed";
+  }
+  return "unknown";
+}
+
+const char* toString(CollisionEvent::Kind kind) {
+  switch (kind) {
+    case CollisionEvent::Kind::kVesselObstacle: return "vessel-obstacle";
+    case CollisionEvent::Kind::kVesselVessel: return "vessel-vessel";
+    case CollisionEvent::Kind::kVesselTarget: return "vessel-target";
+    case CollisionEvent::Kind::kTargetObstacle: return "target-obstacle";
+  }
+  return "unknown";
+}
+
+WorldSimulator::WorldSimulator(const scenario::Scenario& scenario)
+    : scenario_(scenario),
+      step_s_(scenario.simulation.step_s),
+      substeps_(std::max(1, static_cast<int>(std::ceil(scenario.simulation.step_s / kMaxSubstep_s - 1e-9)))),
+      time_limit_ticks_(static_cast<std::uint64_t>(std::llround(scenario.simulation.time_limit_s / scenario.simulation.step_s))),
+      true_world_(scenario.map.true_obstacles),
+      vessel_hull_{scenario.vessel_limits.length_m, scenario.vessel_limits.beam_m},
+      target_hull_{scenario.target.limits.length_m, scenario.target.limits.beam_m},
+      target_controller_(scenario.target, scenario.map),
+      capture_(hunt::CaptureCriterion{scenario.hunt.capture_radius_m, scenario.hunt.capture_tolerance_m,
+                                      scenario.hunt.max_angular_gap_deg * geom::kPi / 180.0,
+                                      scenario.hunt.capture_hold_s}) {
+  for (const scenario::VesselSpec& spec : scenario.vessels) {
+    SimVessel v;
+    v.id = spec.id;
+    v.state.position_m = spec.start_m;
+    v.state.heading_rad = spec.start_heading_rad;
+    v.min_obstacle_distance_m = kInf;
+    v.min_vessel_distance_m = kInf;
+    v.min_target_distance_m = kInf;
+    vessels_.push_back(v);
+  }
+  std::sort(vessels_.begin(), vessels_.end(), [](const SimVessel& a, const SimVessel& b) { return a.id < b.id; });
+  target_.position_m = scenario.target.start_m;
+  target_.heading_rad = scenario.target.start_heading_rad;
+  target_.surge_mps = scenario.target.speed_mps;
+  updateClearances();
+}
+
+std::int64_t WorldSimulator::simTime_ns() const {
+  return static_cast<std::int64_t>(std::llround(static_cast<double>(tick_) * step_s_ * 1e9));
+}
+
+const SimVessel* WorldSimulator::findVessel(std::uint16_t id) const {
+  for (const SimVessel& v : vessels_) {
+    if (v.id == id) return &v;
+  }
+  return nullptr;
+}
+
+std::size_t WorldSimulator::countWithStatus(VesselStatus status) const {
+  return static_cast<std::size_t>(
+      std::count_if(vessels_.begin(), vessels_.end(), [status](const SimVessel& v) { return v.status == status; }));
+}
+
+CommandResult WorldSimulator::applyCommand(std::uint16_t vessel_id, const dynamics::VesselCommand& command,
+                                           std::string* reason) {
+  auto it = std::find_if(vessels_.begin(), vessels_.end(), [vessel_id](const SimVessel& v) { return v.id == vessel_id; });
+  if (it == vessels_.end()) {
+    ++rejected_commands_;
+    if (reason) *reason = "unknown vessel id " + std::to_string(vessel_id);
+    return CommandResult::kUnknownVessel;
+  }
+  const dynamics::CommandCheck check = dynamics::checkCommand(command, scenario_.vessel_limits);
+  if (check != dynamics::CommandCheck::kAccepted) {
+    ++rejected_commands_;
+    if (reason) *reason = std::string("vessel ") + std::to_string(vessel_id) + ": " + dynamics::describe(check);
+    return CommandResult::kInvalid;
+  }
+  if (it->status == VesselStatus::kCollided || it->status == VesselStatus::kLost) {
+    if (reason) *reason = std::string("vessel ") + std::to_string(vessel_id) + " is " + toString(it->status);
+    return CommandResult::kVesselNotActive;
+  }
+  it->command = command;
+  it->status = VesselStatus::kActive;
+  return CommandResult::kAccepted;
+}
+
+void WorldSimulator::markLost(std::uint16_t vessel_id) {
+  for (SimVessel& v : vessels_) {
+    if (v.id == vessel_id && v.status != VesselStatus::kCollided) {
+      v.status = VesselStatus::kLost;
+      v.command = dynamics::VesselCommand{};  // all stop
+    }
+  }
+}
+
+void WorldSimulator::step() {
+  if (outcome_ != Outcome::kRunning) return;
+  const double dt = step_s_ / substeps_;
+
+  std::vector<geom::Vec2> usv_positions;
+  for (const SimVessel& v : vessels_) {
+    if (v.status == VesselStatus::kActive || v.status == VesselStatus::kWaiting) usv_positions.push_back(v.state.position_m);
+  }
+  const dynamics::VesselCommand target_command =
+      target_collided_ ? dynamics::VesselCommand{} : target_controller_.decide(target_, usv_positions, &target_evading_);
+
+  for (SimVessel& v : vessels_) {
+    // Collided and lost vessels drift to a stop under the all-stop command.
+    const dynamics::VesselCommand command = v.status == VesselStatus::kActive ? v.command : dynamics::VesselCommand{};
+    const geom::Vec2 before = v.state.position_m;
+    for (int i = 0; i < substeps_; ++i) v.state = dynamics::step(v.state, command, scenario_.vessel_limits, dt);
+    v.path_length_m += geom::distance(before, v.state.position_m);
+  }
+  for (int i = 0; i < substeps_; ++i) target_ = dynamics::step(target_, target_command, scenario_.target.limits, dt);
+  ++tick_;
+
+  updateClearances();
+  detectCollisions();
+  decideOutcome();
+}
+
+void WorldSimulator::updateClearances() {
+  current_min_target_distance_m_ = kInf;
+  for (std::size_t i = 0; i < vessels_.size(); ++i) {
+    SimVessel& v = vessels_[i];
+    if (const auto nearest = true_world_.nearestToHull(poseOf(v.state), vessel_hull_)) {
+      v.min_obstacle_distance_m = std::min(v.min_obstacle_distance_m, nearest->distance_m);
+    }
+    const double to_target =
+        collision::CollisionWorld::hullDistance(poseOf(v.state), vessel_hull_, poseOf(target_), target_hull_);
+    v.min_target_distance_m = std::min(v.min_target_distance_m, to_target);
+    if (v.status == VesselStatus::kActive || v.status == VesselStatus::kWaiting) {
+      current_min_target_distance_m_ = std::min(current_min_target_distance_m_, to_target);
+    }
+    for (std::size_t j = i + 1; j < vessels_.size(); ++j) {
+      SimVessel& w = vessels_[j];
+      const double d = collision::CollisionWorld::hullDistance(poseOf(v.state), vessel_hull_, poseOf(w.state), vessel_hull_);
+      v.min_vessel_distance_m = std::min(v.min_vessel_distance_m, d);
+      w.min_vessel_distance_m = std::min(w.min_vessel_distance_m, d);
+    }
+  }
+}
+
+void WorldSimulator::detectCollisions() {
+  const double now = simTime_s();
+  auto collide = [&](SimVessel& v, CollisionEvent::Kind kind, std::string other) {
+    collisions_.push_back({kind, now, v.id, std::move(other)});
+    v.status = VesselStatus::kCollided;
+    v.command = dynamics::VesselCommand{};
+    v.state.surge_mps = 0.0;
+    v.state.yaw_rate_radps = 0.0;
+  };
+  for (std::size_t i = 0; i < vessels_.size(); ++i) {
+    SimVessel& v = vessels_[i];
+    if (v.status == VesselStatus::kCollided) continue;
+    if (const auto hit = true_world_.hullCollision(poseOf(v.state), vessel_hull_)) {
+      collide(v, CollisionEvent::Kind::kVesselObstacle, true_world_.obstacle(*hit).name());
+      continue;
+    }
+    if (collision::CollisionWorld::hullDistance(poseOf(v.state), vessel_hull_, poseOf(target_), target_hull_) <= 0.0) {
+      collide(v, CollisionEvent::Kind::kVesselTarget, "target");
+      continue;
+    }
+    for (std::size_t j = i + 1; j < vessels_.size(); ++j) {
+      SimVessel& w = vessels_[j];
+      if (w.status == VesselStatus::kCollided) continue;
+      if (collision::CollisionWorld::hullDistance(poseOf(v.state), vessel_hull_, poseOf(w.state), vessel_hull_) <= 0.0) {
+        collide(v, CollisionEvent::Kind::kVesselVessel, "vessel " + std::to_string(w.id));
+        collide(w, CollisionEvent::Kind::kVesselVessel, "vessel " + std::to_string(v.id));
+        break;
+      }
+    }
+  }
+  if (!target_collided_) {
+    if (const auto hit = true_world_.hullCollision(poseOf(target_), target_hull_)) {
+      collisions_.push_back({CollisionEvent::Kind::kTargetObstacle, now, 0, true_world_.obstacle(*hit).name()});
+      target_collided_ = true;
+      target_.surge_mps = 0.0;
+      target_.yaw_rate_radps = 0.0;
+    }
+  }
+}
+
+void WorldSimulator::decideOutcome() {
+  std::vector<geom::Vec2> hunters;
+  for (const SimVessel& v : vessels_) {
+    if (v.status == VesselStatus::kActive) hunters.push_back(v.state.position_m);
+  }
+  if (capture_.update(simTime_s(), target_.position_m, hunters)) {
+    outcome_ = Outcome::kCaptured;
+    return;
+  }
+  const geom::Aabb& b = scenario_.map.bounds;
+  const geom::Vec2 p = target_.position_m;
+  const double margin = scenario_.simulation.boundary_margin_m;
+  if (p.x <= b.min.x + margin || p.x >= b.max.x - margin || p.y <= b.min.y + margin || p.y >= b.max.y - margin) {
+    outcome_ = Outcome::kEscaped;
+    return;
+  }
+  if (countWithStatus(VesselStatus::kActive) + countWithStatus(VesselStatus::kWaiting) == 0) {
+    outcome_ = Outcome::kFailed;
+    return;
+  }
+  if (tick_ >= time_limit_ticks_) outcome_ = Outcome::kTimeout;
+}
+
+}  // namespace usv::sim
