@@ -8,6 +8,7 @@
 #include "usv/hunt/approach.hpp"
 #include "usv/hunt/assignment.hpp"
 #include "usv/hunt/capture.hpp"
+#include "usv/hunt/coordinator.hpp"
 
 using namespace usv;
 using geom::Vec2;
@@ -86,4 +87,33 @@ TEST(Capture, AllOnOneSideIsNotACapture) {
   EXPECT_TRUE(e.all_within_radius);
   EXPECT_FALSE(e.target_inside_hull);
   EXPECT_FALSE(e.holds());
+}
+
+TEST(ApproachCoordinator, AssignsByLeastDistanceAndReassignsWhenAVesselDrops) {
+  hunt::ApproachCoordinator coordinator({30.0, 2.0, 0.1});
+  const hunt::TargetSnapshot target{{0, 0}, 0.0, {10, 0}};
+  // Three vessels placed right next to the three circle points, in scrambled order.
+  const auto points = hunt::circlePoints(target, 3, 30.0);
+  std::vector<hunt::VesselSnapshot> vessels{{7, points[2].position_m + Vec2{1, 0}},
+                                            {3, points[0].position_m + Vec2{0, 1}},
+                                            {5, points[1].position_m + Vec2{-1, 0}}};
+  auto out = coordinator.update(0.0, target, vessels);
+  ASSERT_EQ(out.assignments.size(), 3u);
+  EXPECT_EQ(out.epoch, 1u);
+  EXPECT_EQ(out.assignments[0].slot, 2);
+  EXPECT_EQ(out.assignments[1].slot, 0);
+  EXPECT_EQ(out.assignments[2].slot, 1);
+  EXPECT_DOUBLE_EQ(out.assignments[0].point.velocity_mps.x, 10.0);
+
+  // Same fleet, same geometry: the epoch stays.
+  out = coordinator.update(0.5, target, vessels);
+  EXPECT_EQ(out.epoch, 1u);
+
+  // Vessel 5 drops out: two slots now, re-solved at once.
+  vessels.pop_back();
+  out = coordinator.update(0.6, target, vessels);
+  EXPECT_EQ(out.epoch, 2u);
+  ASSERT_EQ(out.assignments.size(), 2u);
+  EXPECT_NE(out.assignments[0].slot, out.assignments[1].slot);
+  EXPECT_NEAR(geom::distance(out.assignments[0].point.position_m, out.assignments[1].point.position_m), 60.0, 1e-9);
 }

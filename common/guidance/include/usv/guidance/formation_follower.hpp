@@ -1,0 +1,84 @@
+#pragma once
+// Steers one vessel to the moving virtual structure point it is assigned: far from the
+// point it follows a planned path (line-of-sight guidance on the path's points), near the
+// point it matches the point's velocity and closes the remaining gap; all the while it
+// keeps its distance from the other USVs and the target.
+
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "usv/collision/collision_world.hpp"
+#include "usv/dynamics/vessel_model.hpp"
+#include "usv/guidance/path_source.hpp"
+
+namespace usv::guidance {
+
+struct FollowerConfig {
+  double cruise_speed_mps = 15.0;
+  dynamics::VesselLimits limits;
+  double turning_radius_m = 15.0;      // the planner's arc radius, m
+  double look_ahead_m = 20.0;          // line-of-sight look-ahead on the path, m
+  double station_radius_m = 45.0;      // within this of the point: track it directly, m
+  double position_gain_per_s = 0.25;   // station keeping: closing speed per metre of error, 1/s
+  double heading_gain_per_s = 2.0;     // yaw rate per radian of heading error, 1/s
+  double replan_period_s = 2.0;        // re-plan at least this often while in transit, s
+  double replan_goal_shift_m = 15.0;   // re-plan when the point moved this far from the path's end, m
+  double off_path_limit_m = 12.0;      // re-plan when this far off the path, m
+  double min_separation_m = 12.0;      // from other hulls (USVs and target), m
+  double obstacle_clearance_m = 0.0;   // direct tracking needs a line clear of planning shapes by this
+};
+
+struct Neighbour {
+  geom::Vec2 position_m;
+  geom::Vec2 velocity_mps;
+};
+
+struct FollowerInput {
+  double sim_time_s = 0.0;
+  dynamics::VesselState own;
+  geom::Vec2 point_m;                 // assigned virtual structure point
+  geom::Vec2 point_velocity_mps;
+  std::vector<Neighbour> neighbours;  // the other USVs and the target
+};
+
+enum class FollowerMode { kIdle, kTransit, kStation };
+const char* toString(FollowerMode mode);
+
+struct FollowerOutput {
+  dynamics::VesselCommand command;   // yaw-rate mode, within the limits
+  FollowerMode mode = FollowerMode::kIdle;
+  bool replanned = false;            // a new path was planned on this update
+};
+
+class FormationFollower {
+ public:
+  /// `planning_obstacles` are the expanded shapes; `planner` must outlive the follower.
+  FormationFollower(FollowerConfig config, PathSource& planner, const collision::CollisionWorld& planning_obstacles);
+
+  FollowerOutput update(const FollowerInput& input);
+  /// Stop: no point assigned (e.g. the run is over).
+  FollowerOutput idle();
+
+  const PlannedPath& path() const { return path_; }
+  std::uint32_t plansMade() const { return plans_made_; }
+
+ private:
+  bool needsReplan(const FollowerInput& input, double off_path_m) const;
+  void replan(const FollowerInput& input);
+  /// Index of the path point nearest the vessel, searched forward from the last one.
+  std::size_t progressAlongPath(geom::Vec2 position, double* off_path_m);
+  geom::Vec2 separationVelocity(const FollowerInput& input) const;
+  dynamics::VesselCommand steer(const dynamics::VesselState& own, double heading_rad, double speed_mps) const;
+
+  FollowerConfig config_;
+  PathSource& planner_;
+  const collision::CollisionWorld& planning_obstacles_;
+  PlannedPath path_;
+  std::size_t path_index_ = 0;
+  std::optional<double> last_plan_time_s_;
+  geom::Vec2 planned_goal_;
+  std::uint32_t plans_made_ = 0;
+};
+
+}  // namespace usv::guidance

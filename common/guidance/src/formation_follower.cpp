@@ -1,0 +1,144 @@
+#include "usv/guidance/formation_follower.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace usv::guidance {
+
+const char* toString(PathStatus status) {
+  switch (status) {
+    case PathStatus::kFound: return "found";
+    case PathStatus::kDirect: return "direct";
+    case PathStatus::kStartBlocked: return "start_blocked";
+    case PathStatus::kGoalBlocked: return "goal_blocked";
+    case PathStatus::kUnreachable: return "unreachable";
+    case PathStatus::kBudgetExhausted: return "budget_exhausted";
+  }
+  return "unknown";
+}
+
+const char* toString(FollowerMode mode) {
+  switch (mode) {
+    case FollowerMode::kIdle: return "idle";
+    case FollowerMode::kTransit: return "transit";
+    case FollowerMode::kStation: return "station";
+  }
+  return "unknown";
+}
+
+FormationFollower::FormationFollower(FollowerConfig config, PathSource& planner,
+                                     const collision::CollisionWorld& planning_obstacles)
+    : config_(config), planner_(planner), planning_obstacles_(planning_obstacles) {}
+
+FollowerOutput FormationFollower::idle() {
+  FollowerOutput out;
+  out.mode = FollowerMode::kIdle;
+  out.command.mode = dynamics::VesselCommand::Mode::kYawRate;
+  return out;
+}
+
+std::size_t FormationFollower::progressAlongPath(geom::Vec2 position, double* off_path_m) {
+  // Only look a bounded way ahead so a path that doubles back cannot make us skip a loop.
+  const std::size_t window_end = std::min(path_.points.size(), path_index_ + 400);
+  double best = std::numeric_limits<double>::infinity();
+  std::size_t best_index = path_index_;
+  for (std::size_t i = path_index_; i < window_end; ++i) {
+    const double d = geom::distance(path_.points[i], position);
+    if (d < best) {
+      best = d;
+      best_index = i;
+    }
+  }
+  path_index_ = best_index;
+  *off_path_m = best;
+  return best_index;
+}
+
+bool FormationFollower::needsReplan(const FollowerInput& input, double off_path_m) const {
+  if (!path_.usable() || !last_plan_time_s_) return true;
+  if (geom::distance(planned_goal_, input.point_m) > config_.replan_goal_shift_m) return true;
+  if (off_path_m > config_.off_path_limit_m) return true;
+  return input.sim_time_s - *last_plan_time_s_ >= config_.replan_period_s;
+}
+
+void FormationFollower::replan(const FollowerInput& input) {
+  path_ = planner_.plan(input.own.position_m, input.own.heading_rad, input.point_m);
+  path_index_ = 0;
+  planned_goal_ = input.point_m;
+  last_plan_time_s_ = input.sim_time_s;
+  ++plans_made_;
+}
+
+geom::Vec2 FormationFollower::separationVelocity(const FollowerInput& input) const {
+  // Repulsion grows linearly from 2x the separation distance to the separation distance.
+  geom::Vec2 push;
+  const double reach = 2.0 * config_.min_separation_m;
+  for (const Neighbour& n : input.neighbours) {
+    const geom::Vec2 away = input.own.position_m - n.position_m;
+    const double d = geom::norm(away);
+    if (d >= reach || d < 1e-9) continue;
+    const double strength = std::clamp((reach - d) / config_.min_separation_m, 0.0, 1.0);
+    push += away / d * (strength * config_.limits.max_surge_mps);
+  }
+  return push;
+}
+
+dynamics::VesselCommand FormationFollower::steer(const dynamics::VesselState& own, double heading_rad,
+                                                 double speed_mps) const {
+  dynamics::VesselCommand c;
+  c.mode = dynamics::VesselCommand::Mode::kYawRate;
+  const double error = geom::angleDifference(heading_rad, own.heading_rad);
+  c.yaw_rate_radps = std::clamp(config_.heading_gain_per_s * error, -config_.limits.max_yaw_rate_radps,
+                                config_.limits.max_yaw_rate_radps);
+  // Slow down while facing the wrong way rather than run off along the wrong heading.
+  const double alignment = std::clamp(std::cos(error), 0.25, 1.0);
+  c.surge_mps = std::clamp(speed_mps * alignment, 0.0, config_.limits.max_surge_mps);
+  return c;
+}
+
+FollowerOutput FormationFollower::update(const FollowerInput& input) {
+  FollowerOutput out;
+  const geom::Vec2 to_point = input.point_m - input.own.position_m;
+  const double distance_to_point = geom::norm(to_point);
+  const bool line_of_sight =
+      planning_obstacles_.size() == 0 ||
+      planning_obstacles_.distance(geom::Segment{input.own.position_m, input.point_m}) > config_.obstacle_clearance_m;
+
+  geom::Vec2 desired_velocity;
+  if (distance_to_point <= config_.station_radius_m && line_of_sight) {
+    out.mode = FollowerMode::kStation;
+    const double max_closing = std::max(0.0, config_.limits.max_surge_mps - geom::norm(input.point_velocity_mps));
+    geom::Vec2 closing = to_point * config_.position_gain_per_s;
+    if (geom::norm(closing) > max_closing) closing = geom::normalized(closing) * max_closing;
+    desired_velocity = input.point_velocity_mps + closing;
+  } else {
+    out.mode = FollowerMode::kTransit;
+    double off_path_m = 0.0;
+    if (path_.usable()) progressAlongPath(input.own.position_m, &off_path_m);
+    if (needsReplan(input, off_path_m)) {
+      replan(input);
+      out.replanned = true;
+      if (path_.usable()) progressAlongPath(input.own.position_m, &off_path_m);
+    }
+    geom::Vec2 aim = input.point_m;
+    if (path_.usable()) {
+      double walked = 0.0;
+      std::size_t i = path_index_;
+      while (i + 1 < path_.points.size() && walked < config_.look_ahead_m) {
+        walked += geom::distance(path_.points[i], path_.points[i + 1]);
+        ++i;
+      }
+      aim = path_.points[i];
+    }
+    desired_velocity = geom::normalized(aim - input.own.position_m) * config_.cruise_speed_mps;
+  }
+  desired_velocity += separationVelocity(input);
+
+  const double speed = std::min(geom::norm(desired_velocity), config_.limits.max_surge_mps);
+  const double heading = speed > 0.2 ? geom::headingOf(desired_velocity) : input.own.heading_rad;
+  out.command = steer(input.own, heading, speed);
+  return out;
+}
+
+}  // namespace usv::guidance

@@ -1,0 +1,83 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "usv/dynamics/vessel_model.hpp"
+#include "usv/guidance/formation_follower.hpp"
+
+using namespace usv;
+using geom::Vec2;
+
+namespace {
+// Open water: the straight line is the path.
+class StraightLine : public guidance::PathSource {
+ public:
+  guidance::PlannedPath plan(Vec2 start, double, Vec2 goal) override {
+    ++calls;
+    guidance::PlannedPath p;
+    p.status = guidance::PathStatus::kDirect;
+    const double length = geom::distance(start, goal);
+    const int n = std::max(2, static_cast<int>(std::ceil(length / 0.5)) + 1);
+    for (int i = 0; i < n; ++i) p.points.push_back(start + (goal - start) * (static_cast<double>(i) / (n - 1)));
+    p.length_m = length;
+    return p;
+  }
+  int calls = 0;
+};
+
+struct Loop {
+  guidance::FollowerConfig config;
+  StraightLine planner;
+  collision::CollisionWorld open_water{{}};
+  guidance::FormationFollower follower{config, planner, open_water};
+  dynamics::VesselState own;
+  double t = 0.0;
+
+  guidance::FollowerOutput run(double seconds, Vec2 point, Vec2 point_velocity, std::vector<guidance::Neighbour> others = {}) {
+    guidance::FollowerOutput out;
+    const double dt = 0.05;
+    for (double end = t + seconds; t < end - 1e-9; t += dt) {
+      guidance::FollowerInput in{t, own, point, point_velocity, others};
+      out = follower.update(in);
+      EXPECT_EQ(dynamics::checkCommand(out.command, config.limits), dynamics::CommandCheck::kAccepted);
+      for (int k = 0; k < 5; ++k) own = dynamics::step(own, out.command, config.limits, dt / 5);
+      point += point_velocity * dt;
+    }
+    last_point = point;
+    return out;
+  }
+  Vec2 last_point;
+};
+}  // namespace
+
+TEST(FormationFollower, ReachesAStillPointAndHoldsIt) {
+  Loop loop;
+  loop.own.heading_rad = geom::kPi;  // facing away from the point
+  const auto out = loop.run(60.0, {300, 200}, {0, 0});
+  EXPECT_EQ(out.mode, guidance::FollowerMode::kStation);
+  EXPECT_LT(geom::distance(loop.own.position_m, {300, 200}), 5.0);
+  EXPECT_GE(loop.planner.calls, 1);
+}
+
+TEST(FormationFollower, MatchesAMovingPoint) {
+  Loop loop;
+  loop.run(80.0, {200, -100}, {8, 3});
+  EXPECT_LT(geom::distance(loop.own.position_m, loop.last_point), 8.0);
+  EXPECT_NEAR(loop.own.surge_mps, std::hypot(8.0, 3.0), 1.0);
+}
+
+TEST(FormationFollower, KeepsClearOfANeighbourOnThePoint) {
+  Loop loop;
+  // Another hull sits on the assigned point: the follower must stop short of it.
+  loop.run(60.0, {150, 0}, {0, 0}, {{{150, 0}, {0, 0}}});
+  EXPECT_GT(geom::distance(loop.own.position_m, {150, 0}), loop.config.min_separation_m * 0.8);
+  EXPECT_LT(geom::distance(loop.own.position_m, {150, 0}), 3.0 * loop.config.min_separation_m);
+}
+
+TEST(FormationFollower, ReplansWhenThePointMovesAway) {
+  Loop loop;
+  loop.run(2.0, {500, 0}, {0, 0});
+  const int before = loop.planner.calls;
+  loop.run(0.1, {500, 300}, {0, 0});
+  EXPECT_GT(loop.planner.calls, before);
+}
