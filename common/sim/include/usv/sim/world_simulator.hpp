@@ -55,6 +55,8 @@ class WorldSimulator {
   /// `reason` says why. A first valid command turns a waiting vessel active.
   CommandResult applyCommand(std::uint16_t vessel_id, const dynamics::VesselCommand& command,
                              std::string* reason = nullptr);
+  /// Counts a command refused before it could be applied (malformed, or for a future tick).
+  void countRejectedCommand() { ++rejected_commands_; }
   /// The vessel's agent is gone: it stops and is no longer part of the hunt.
   void markLost(std::uint16_t vessel_id);
 

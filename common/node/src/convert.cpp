@@ -1,0 +1,167 @@
+#include "usv/node/convert.hpp"
+
+namespace usv::node {
+
+namespace {
+msg::VesselStatus toMessage(sim::VesselStatus status) {
+  switch (status) {
+    case sim::VesselStatus::kActive: return msg::VESSEL_ACTIVE;
+    case sim::VesselStatus::kCollided: return msg::VESSEL_COLLIDED;
+    case sim::VesselStatus::kLost: return msg::VESSEL_LOST;
+    case sim::VesselStatus::kWaiting: return msg::VESSEL_WAITING;
+  }
+  return msg::VESSEL_LOST;
+}
+}  // namespace
+
+sim::VesselStatus statusFromMessage(msg::VesselStatus status) {
+  switch (status) {
+    case msg::VESSEL_ACTIVE: return sim::VesselStatus::kActive;
+    case msg::VESSEL_COLLIDED: return sim::VesselStatus::kCollided;
+    case msg::VESSEL_WAITING: return sim::VesselStatus::kWaiting;
+    case msg::VESSEL_LOST: break;
+  }
+  return sim::VesselStatus::kLost;
+}
+
+msg::VesselState toMessage(const sim::SimVessel& vessel, std::uint64_t tick, std::int64_t sim_time_ns) {
+  msg::VesselState m;
+  m.vessel_id(vessel.id);
+  m.sim_time_ns(sim_time_ns);
+  m.tick(tick);
+  m.x_m(vessel.state.position_m.x);
+  m.y_m(vessel.state.position_m.y);
+  m.heading_rad(vessel.state.heading_rad);
+  m.surge_mps(vessel.state.surge_mps);
+  m.sway_mps(vessel.state.sway_mps);
+  m.yaw_rate_radps(vessel.state.yaw_rate_radps);
+  m.status(toMessage(vessel.status));
+  return m;
+}
+
+dynamics::VesselState vesselStateFromMessage(const msg::VesselState& m) {
+  dynamics::VesselState s;
+  s.position_m = {m.x_m(), m.y_m()};
+  s.heading_rad = m.heading_rad();
+  s.surge_mps = m.surge_mps();
+  s.sway_mps = m.sway_mps();
+  s.yaw_rate_radps = m.yaw_rate_radps();
+  return s;
+}
+
+msg::TargetState targetToMessage(const dynamics::VesselState& target, scenario::TargetBehaviour behaviour,
+                                 bool evading, std::uint64_t tick, std::int64_t sim_time_ns) {
+  msg::TargetState m;
+  m.sim_time_ns(sim_time_ns);
+  m.tick(tick);
+  m.x_m(target.position_m.x);
+  m.y_m(target.position_m.y);
+  m.heading_rad(target.heading_rad);
+  m.surge_mps(target.surge_mps);
+  m.sway_mps(target.sway_mps);
+  m.yaw_rate_radps(target.yaw_rate_radps);
+  m.behaviour(behaviour == scenario::TargetBehaviour::kRoute ? msg::TARGET_ROUTE : msg::TARGET_ESCAPE);
+  m.evading(evading);
+  return m;
+}
+
+dynamics::VesselState targetStateFromMessage(const msg::TargetState& m) {
+  dynamics::VesselState s;
+  s.position_m = {m.x_m(), m.y_m()};
+  s.heading_rad = m.heading_rad();
+  s.surge_mps = m.surge_mps();
+  s.sway_mps = m.sway_mps();
+  s.yaw_rate_radps = m.yaw_rate_radps();
+  return s;
+}
+
+msg::VesselCommand toMessage(std::uint16_t vessel_id, std::uint64_t tick, const dynamics::VesselCommand& command) {
+  msg::VesselCommand m;
+  m.vessel_id(vessel_id);
+  m.tick(tick);
+  m.mode(command.mode == dynamics::VesselCommand::Mode::kYawRate ? msg::COMMAND_YAW_RATE : msg::COMMAND_HEADING);
+  m.surge_mps(command.surge_mps);
+  m.yaw_rate_radps(command.yaw_rate_radps);
+  m.heading_rad(command.heading_rad);
+  return m;
+}
+
+std::optional<dynamics::VesselCommand> commandFromMessage(const msg::VesselCommand& m) {
+  dynamics::VesselCommand c;
+  switch (m.mode()) {
+    case msg::COMMAND_YAW_RATE: c.mode = dynamics::VesselCommand::Mode::kYawRate; break;
+    case msg::COMMAND_HEADING: c.mode = dynamics::VesselCommand::Mode::kHeading; break;
+    default: return std::nullopt;
+  }
+  c.surge_mps = m.surge_mps();
+  c.yaw_rate_radps = m.yaw_rate_radps();
+  c.heading_rad = m.heading_rad();
+  return c;
+}
+
+msg::HuntPhase toMessage(hunt::Phase phase) {
+  switch (phase) {
+    case hunt::Phase::kIdle: return msg::PHASE_IDLE;
+    case hunt::Phase::kApproach: return msg::PHASE_APPROACH;
+    case hunt::Phase::kPreForm: return msg::PHASE_PRE_FORM;
+    case hunt::Phase::kEncircle: return msg::PHASE_ENCIRCLE;
+    case hunt::Phase::kCapture: return msg::PHASE_CAPTURE;
+    case hunt::Phase::kBlock: return msg::PHASE_BLOCK;
+    case hunt::Phase::kDone: return msg::PHASE_DONE;
+  }
+  return msg::PHASE_IDLE;
+}
+
+hunt::Phase phaseFromMessage(msg::HuntPhase phase) {
+  switch (phase) {
+    case msg::PHASE_APPROACH: return hunt::Phase::kApproach;
+    case msg::PHASE_PRE_FORM: return hunt::Phase::kPreForm;
+    case msg::PHASE_ENCIRCLE: return hunt::Phase::kEncircle;
+    case msg::PHASE_CAPTURE: return hunt::Phase::kCapture;
+    case msg::PHASE_BLOCK: return hunt::Phase::kBlock;
+    case msg::PHASE_DONE: return hunt::Phase::kDone;
+    case msg::PHASE_IDLE: break;
+  }
+  return hunt::Phase::kIdle;
+}
+
+msg::Assignment toMessage(const hunt::SlotAssignment& a, hunt::Phase phase, std::uint32_t epoch, std::uint64_t tick) {
+  msg::Assignment m;
+  m.vessel_id(a.vessel_id);
+  m.tick(tick);
+  m.epoch(epoch);
+  m.phase(toMessage(phase));
+  m.slot(static_cast<std::uint16_t>(a.slot));
+  msg::Point2 p;
+  p.x_m(a.point.position_m.x);
+  p.y_m(a.point.position_m.y);
+  m.point(p);
+  m.point_vx_mps(a.point.velocity_mps.x);
+  m.point_vy_mps(a.point.velocity_mps.y);
+  m.arrival_speed_mps(geom::norm(a.point.velocity_mps));
+  return m;
+}
+
+msg::RunOutcome toMessage(sim::Outcome outcome) {
+  switch (outcome) {
+    case sim::Outcome::kRunning: return msg::OUTCOME_RUNNING;
+    case sim::Outcome::kCaptured: return msg::OUTCOME_CAPTURED;
+    case sim::Outcome::kEscaped: return msg::OUTCOME_ESCAPED;
+    case sim::Outcome::kTimeout: return msg::OUTCOME_TIMEOUT;
+    case sim::Outcome::kFailed: return msg::OUTCOME_FAILED;
+  }
+  return msg::OUTCOME_FAILED;
+}
+
+const char* outcomeName(msg::RunOutcome outcome) {
+  switch (outcome) {
+    case msg::OUTCOME_RUNNING: return "running";
+    case msg::OUTCOME_CAPTURED: return "captured";
+    case msg::OUTCOME_ESCAPED: return "escaped";
+    case msg::OUTCOME_TIMEOUT: return "timeout";
+    case msg::OUTCOME_FAILED: return "failed";
+  }
+  return "failed";
+}
+
+}  // namespace usv::node

@@ -1,0 +1,51 @@
+// usv_world: the world simulator process.
+#include <filesystem>
+#include <iostream>
+
+#include "usv/dds/options.hpp"
+#include "usv/dds/participant.hpp"
+#include "usv/node/cli.hpp"
+#include "usv/node/shutdown.hpp"
+#include "usv/scenario/scenario.hpp"
+#include "world_node.hpp"
+
+int main(int argc, char** argv) {
+  using namespace usv;
+  node::installStopHandlers();
+  try {
+    std::vector<std::string> args = node::toArgs(argc, argv);
+    const dds::DdsOptions dds_options = dds::takeDdsFlags(args);
+    node::CommandLine cli("usv_world",
+                          "Simulates every vessel and the target (3-DOF, Eq. 3), applies the agents' commands,\n"
+                          "detects collisions on the true obstacle shapes and decides the run's outcome.\n"
+                          "Lock-step mode: tick k+1 is simulated once every live agent has answered tick k.");
+    cli.option("scenario", "FILE", "scenario YAML (see docs/scenario.md)")
+        .option("out", "DIR", "run folder: result.json and trajectory.csv are written here", ".")
+        .option("progress-interval", "SECONDS", "wall time between progress lines", "1")
+        .epilogue("writes:  usv/vessel_state, usv/target_state, usv/run_status, usv/obstacle_map\n"
+                  "reads:   usv/vessel_command, usv/hunt_status (for progress)\n\n" +
+                  dds::ddsFlagsHelp());
+    if (!cli.parse(args)) return 0;
+    const scenario::Scenario scenario = scenario::loadScenario(cli.text("scenario"));
+    world::WorldNodeOptions options;
+    options.out_dir = cli.text("out");
+    options.progress_interval_s = cli.number("progress-interval", 0.0, 3600.0);
+    std::filesystem::create_directories(options.out_dir);
+
+    dds::Participant participant(dds_options, "usv_world");
+    world::WorldNode node(scenario, participant, options);
+    return node.run();
+  } catch (const node::UsageError& e) {
+    std::cerr << e.what() << "\n";
+    return 2;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "usv_world: " << e.what() << "\n";
+    return 2;
+  } catch (const scenario::ScenarioError& e) {
+    std::cerr << "usv_world: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "usv_world: error: " << e.what() << "\n";
+    return 1;
+  }
+}

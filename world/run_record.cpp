@@ -1,0 +1,98 @@
+#include "run_record.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <limits>
+#include <stdexcept>
+
+#include "usv/node/json.hpp"
+
+namespace usv::world {
+
+std::string resultJson(const sim::WorldSimulator& world, const RunSummary& summary) {
+  node::JsonWriter j;
+  j.beginObject();
+  std::string outcome = sim::toString(world.outcome());
+  if (!summary.failure.empty()) outcome = "failed";
+  j.field("outcome", outcome);
+  j.field("capture_time_s", world.captureTime_s());
+  j.field("sim_time_s", world.simTime_s());
+  j.field("ticks", static_cast<unsigned long long>(world.tick()));
+  j.field("wall_time_s", summary.wall_time_s);
+  j.field("collisions", static_cast<unsigned long long>(world.collisions().size()));
+  j.field("seed", static_cast<unsigned long long>(summary.seed));
+  j.field("scenario", summary.scenario_name);
+  j.field("scenario_file", summary.scenario_file);
+  j.field("time_mode", summary.time_mode);
+  j.field("rejected_commands", static_cast<unsigned long long>(world.rejectedCommands()));
+  if (!summary.failure.empty()) j.field("failure", summary.failure);
+
+  double min_target = std::numeric_limits<double>::infinity();
+  double min_between = std::numeric_limits<double>::infinity();
+  for (const sim::SimVessel& v : world.vessels()) {
+    min_target = std::min(min_target, v.min_target_distance_m);
+    min_between = std::min(min_between, v.min_vessel_distance_m);
+  }
+  j.field("min_vessel_target_distance_m", min_target);
+  j.field("min_vessel_vessel_distance_m", min_between);
+
+  j.key("collision_events").beginArray();
+  for (const sim::CollisionEvent& e : world.collisions()) {
+    j.beginObject().field("sim_time_s", e.sim_time_s).field("kind", sim::toString(e.kind));
+    j.field("vessel_id", static_cast<unsigned>(e.vessel_id)).field("other", e.other).endObject();
+  }
+  j.endArray();
+
+  j.key("phase_changes").beginArray();
+  for (const PhaseChange& p : summary.phase_changes) {
+    j.beginObject().field("sim_time_s", p.sim_time_s).field("phase", p.phase).endObject();
+  }
+  j.endArray();
+
+  j.key("lost_vessels").beginArray();
+  for (const LostVessel& l : summary.lost) {
+    j.beginObject().field("id", static_cast<unsigned>(l.id)).field("sim_time_s", l.sim_time_s).field("reason", l.reason).endObject();
+  }
+  j.endArray();
+
+  j.key("vessels").beginArray();
+  for (const sim::SimVessel& v : world.vessels()) {
+    j.beginObject();
+    j.field("id", static_cast<unsigned>(v.id));
+    j.field("status", sim::toString(v.status));
+    j.field("path_length_m", v.path_length_m);
+    j.field("min_obstacle_distance_m", v.min_obstacle_distance_m);
+    j.field("min_vessel_distance_m", v.min_vessel_distance_m);
+    j.field("min_target_distance_m", v.min_target_distance_m);
+    j.field("final_x_m", v.state.position_m.x);
+    j.field("final_y_m", v.state.position_m.y);
+    j.endObject();
+  }
+  j.endArray();
+
+  j.key("target").beginObject();
+  j.field("final_x_m", world.target().position_m.x);
+  j.field("final_y_m", world.target().position_m.y);
+  j.endObject();
+  j.endObject();
+  return j.str();
+}
+
+TrajectoryWriter::TrajectoryWriter(const std::string& path) : out_(path, std::ios::trunc) {
+  if (!out_) throw std::runtime_error("cannot write " + path);
+  out_ << "tick,sim_time_s,id,x_m,y_m,heading_rad,surge_mps,yaw_rate_radps,status\n";
+}
+
+void TrajectoryWriter::append(const sim::WorldSimulator& world) {
+  char line[256];
+  auto row = [&](unsigned id, const dynamics::VesselState& s, const char* status) {
+    std::snprintf(line, sizeof line, "%llu,%.3f,%u,%.4f,%.4f,%.5f,%.4f,%.5f,%s\n",
+                  static_cast<unsigned long long>(world.tick()), world.simTime_s(), id, s.position_m.x,
+                  s.position_m.y, s.heading_rad, s.surge_mps, s.yaw_rate_radps, status);
+    out_ << line;
+  };
+  row(0, world.target(), world.targetEvading() ? "evading" : "target");
+  for (const sim::SimVessel& v : world.vessels()) row(v.id, v.state, sim::toString(v.status));
+}
+
+}  // namespace usv::world
