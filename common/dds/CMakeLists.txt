@@ -1,1 +1,14 @@
-# (module not built yet)
+# usv::dds: participant factory, topic registry, the typed Publisher/Subscriber templates
+# and the obstacle message conversion. QoS lives in deploy/profiles/*.xml.
+usv_library(usv_dds usv::dds
+  src/options.cpp
+  src/participant.cpp
+  src/endpoint_qos.cpp
+  src/publisher.cpp
+  src/subscriber.cpp
+  src/obstacle_convert.cpp
+)
+target_include_directories(usv_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(usv_dds PUBLIC usv::topics usv::geometry fastrtps fastcdr Threads::Threads)
+target_compile_definitions(usv_dds PRIVATE
+  USV_DEFAULT_DDS_PROFILE="${PROJECT_SOURCE_DIR}/deploy/profiles/localhost.xml")

@@ -1,0 +1,56 @@
+#pragma once
+// Where a process finds its DDS configuration: the participant profile file and the
+// domain id. Every process fills DdsOptions the same way, in this order of precedence:
+//   1. command-line flags  --dds-profile FILE  and  --domain N
+//   2. environment         USV_DDS_PROFILE     and  USV_DDS_DOMAIN
+//   3. defaults            deploy/profiles/localhost.xml of the source tree, domain 0
+
+#include <string>
+#include <vector>
+
+namespace usv::dds {
+
+/// Largest domain id Fast DDS can map to UDP ports with the standard port parameters.
+inline constexpr int kMaxDomainId = 232;
+
+struct DdsOptions {
+  /// Participant profile XML (see docs/deploy.md). Relative paths are taken from the
+  /// current directory.
+  std::string profile_file;
+  /// Where profile_file came from, for error messages: "--dds-profile", "USV_DDS_PROFILE"
+  /// or "default".
+  std::string profile_source = "default";
+  /// DDS domain id, 0..kMaxDomainId. Processes only see each other on the same domain;
+  /// parallel runs on one host use different domains.
+  int domain_id = 0;
+  /// Name of the participant profile inside profile_file.
+  std::string participant_profile = "usv.participant";
+  /// Data writer/reader profile file used when profile_file does not define the data
+  /// profiles itself; empty: topics_qos.xml in the directory of profile_file.
+  std::string topics_qos_file;
+};
+
+/// The profile file used when neither --dds-profile nor USV_DDS_PROFILE is given.
+std::string defaultProfileFile();
+
+/// Options from the environment (USV_DDS_PROFILE, USV_DDS_DOMAIN) over the defaults.
+/// Throws std::invalid_argument for a malformed USV_DDS_DOMAIN.
+DdsOptions ddsOptionsFromEnvironment();
+
+/// Removes --dds-profile FILE, --dds-profile=FILE, --domain N and --domain=N from the
+/// arguments (args[0], the program name, is left alone) and returns the options, with
+/// the environment and defaults filling what the flags do not give. The other arguments
+/// keep their order for the process's own parser. Throws std::invalid_argument naming
+/// the flag for a missing or malformed value.
+DdsOptions takeDdsFlags(std::vector<std::string>& args);
+
+/// Same on argc/argv, which are compacted in place (argv[argc] stays nullptr).
+DdsOptions takeDdsFlags(int& argc, char** argv);
+
+/// Lines describing the two flags and their environment fallbacks, for a --help text.
+std::string ddsFlagsHelp();
+
+/// One-line description of the options, e.g. for a start-up log line.
+std::string describe(const DdsOptions& options);
+
+}  // namespace usv::dds

@@ -1,0 +1,99 @@
+#pragma once
+// The participant factory: loads the XML profiles, then creates one DomainParticipant from
+// the named participant profile. Publisher<T> and Subscriber<T> are created on it.
+
+#include <memory>
+#include <mutex>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TopicDataType.hpp>
+
+#include "usv/dds/options.hpp"
+
+namespace usv::dds {
+
+/// Start-up failure of the DDS layer (bad profile file, missing profile, entity creation
+/// refused). The message names the file, profile or topic concerned.
+class DdsError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// What loadProfiles() read.
+struct LoadedProfiles {
+  std::string participant_file;  ///< absolute path of the participant profile file
+  std::string topics_qos_file;   ///< absolute path of the data profile file, empty when the
+                                 ///< participant file defines the data profiles itself
+};
+
+/// Name of the file holding the data writer/reader profiles, looked for in the directory
+/// of the participant profile file when that file does not define them itself.
+inline constexpr const char* kTopicsQosFileName = "topics_qos.xml";
+
+/// Loads options.profile_file into Fast DDS (before any default QoS is read), and, if the
+/// data profiles of the topic registry are not defined there, topics_qos.xml from the same
+/// directory. Checks that the participant profile and every data profile exist.
+/// Throws DdsError naming the file for a missing or unparsable file or missing profiles.
+/// Fast DDS keeps profiles per process: one process can use only one participant profile
+/// file per participant profile name (a second, different file is refused).
+LoadedProfiles loadProfiles(const DdsOptions& options);
+
+namespace detail {
+
+/// The Fast DDS entities of one participant, shared by the participant handle and every
+/// endpoint created on it, so that endpoints may outlive the Participant object.
+class ParticipantCore {
+ public:
+  ParticipantCore(const DdsOptions& options, const std::string& name);
+  ~ParticipantCore();
+  ParticipantCore(const ParticipantCore&) = delete;
+  ParticipantCore& operator=(const ParticipantCore&) = delete;
+
+  eprosima::fastdds::dds::DomainParticipant& participant() { return *participant_; }
+  eprosima::fastdds::dds::Publisher& publisher() { return *publisher_; }
+  eprosima::fastdds::dds::Subscriber& subscriber() { return *subscriber_; }
+  const DdsOptions& options() const { return options_; }
+  const LoadedProfiles& profiles() const { return profiles_; }
+
+  /// The topic of that name, created (and its type registered) on first use. `make_type`
+  /// allocates the generated type support; ownership passes to Fast DDS.
+  eprosima::fastdds::dds::Topic& topic(const std::string& topic_name,
+                                       eprosima::fastdds::dds::TopicDataType* (*make_type)());
+
+ private:
+  DdsOptions options_;
+  LoadedProfiles profiles_;
+  eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
+  eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
+  eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
+  std::mutex topics_mutex_;
+};
+
+}  // namespace detail
+
+/// One DDS participant per process (or per simulated agent in tests).
+class Participant {
+ public:
+  /// Loads the profiles (see loadProfiles) and creates the participant on
+  /// options.domain_id from options.participant_profile; `name` shows up in discovery
+  /// tools. Throws DdsError.
+  explicit Participant(const DdsOptions& options, const std::string& name = "usv");
+
+  const DdsOptions& options() const { return core_->options(); }
+  const LoadedProfiles& profiles() const { return core_->profiles(); }
+  int domainId() const { return options().domain_id; }
+  eprosima::fastdds::dds::DomainParticipant& native() { return core_->participant(); }
+
+  std::shared_ptr<detail::ParticipantCore> core() const { return core_; }
+
+ private:
+  std::shared_ptr<detail::ParticipantCore> core_;
+};
+
+}  // namespace usv::dds

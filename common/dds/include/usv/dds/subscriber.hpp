@@ -1,0 +1,225 @@
+#pragma once
+// Subscriber<Topic>: the one typed data reader of the project, for every topic of
+// topics.hpp. Samples are taken by the listener as they arrive into a queue (takeAll) and
+// a latest-per-key table (latest); waitForData blocks on a condition variable. Status
+// counters and an optional liveliness callback expose what Fast DDS reports.
+
+#include <chrono>
+#include <condition_variable>
+#include <cstdint>
+#include <deque>
+#include <functional>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <set>
+#include <vector>
+
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+
+#include "usv/dds/endpoint_qos.hpp"
+#include "usv/dds/participant.hpp"
+#include "usv/dds/topics.hpp"
+
+namespace usv::dds {
+
+/// A matched writer became alive, or stopped being alive (its liveliness lease expired,
+/// or it was deleted or its participant vanished while alive).
+struct LivelinessEvent {
+  bool alive = false;
+  /// The writer concerned (Fast DDS instance handle of its GUID).
+  eprosima::fastdds::dds::InstanceHandle_t writer;
+  /// Instance keys (vessel ids) this writer has published so far; empty if none yet.
+  std::vector<InstanceKey> keys;
+  std::int32_t alive_writers = 0;      ///< matched writers now alive
+  std::int32_t not_alive_writers = 0;  ///< matched writers now not alive
+};
+
+/// What a reader has been told by Fast DDS since it was created.
+struct ReaderCounters {
+  std::uint64_t samples_received = 0;      ///< valid samples taken
+  std::uint64_t samples_lost = 0;          ///< never received (gaps in reliable delivery)
+  std::uint64_t samples_rejected = 0;      ///< refused for resource limits
+  std::uint32_t last_rejected_reason = 0;  ///< Fast DDS SampleRejectedStatusKind
+  std::uint64_t deadline_missed = 0;       ///< requested deadline missed, all instances
+  std::uint64_t liveliness_lost = 0;       ///< writers that stopped being alive
+  std::uint64_t liveliness_alive = 0;      ///< writers that became alive
+  std::int32_t alive_writers = 0;
+  std::int32_t not_alive_writers = 0;
+  std::uint64_t incompatible_writers = 0;  ///< writers not matched for a QoS conflict
+  std::uint32_t last_incompatible_policy = 0;  ///< Fast DDS QosPolicyId_t
+  std::uint64_t queue_overflow = 0;        ///< samples dropped: takeAll() not called in time
+  std::map<InstanceKey, std::uint64_t> deadline_missed_by_key;
+  std::map<InstanceKey, std::uint64_t> liveliness_lost_by_key;
+};
+
+struct ReaderOptions {
+  /// Called from a Fast DDS thread whenever a writer's liveliness changes. Keep it short;
+  /// it must not delete the Subscriber.
+  std::function<void(const LivelinessEvent&)> on_liveliness_changed;
+  /// Samples kept for takeAll(); beyond it the oldest are dropped (queue_overflow).
+  std::size_t queue_limit = 4096;
+};
+
+namespace detail {
+
+/// Non-typed part of a reader: status callbacks, counters, match tracking, and the
+/// instance/writer -> key tables that attribute deadline and liveliness events to keys.
+class ReaderMonitor : public eprosima::fastdds::dds::DataReaderListener {
+ public:
+  explicit ReaderMonitor(ReaderOptions options) : options_(std::move(options)) {}
+
+  void on_subscription_matched(eprosima::fastdds::dds::DataReader* reader,
+                               const eprosima::fastdds::dds::SubscriptionMatchedStatus& info) override;
+  void on_requested_deadline_missed(
+      eprosima::fastdds::dds::DataReader* reader,
+      const eprosima::fastdds::dds::RequestedDeadlineMissedStatus& status) override;
+  void on_liveliness_changed(eprosima::fastdds::dds::DataReader* reader,
+                             const eprosima::fastdds::dds::LivelinessChangedStatus& status) override;
+  void on_sample_rejected(eprosima::fastdds::dds::DataReader* reader,
+                          const eprosima::fastdds::dds::SampleRejectedStatus& status) override;
+  void on_requested_incompatible_qos(
+      eprosima::fastdds::dds::DataReader* reader,
+      const eprosima::fastdds::dds::RequestedIncompatibleQosStatus& status) override;
+  void on_sample_lost(eprosima::fastdds::dds::DataReader* reader,
+                      const eprosima::fastdds::dds::SampleLostStatus& status) override;
+
+  std::size_t matched() const;
+  bool waitForMatched(std::size_t count, std::chrono::milliseconds timeout);
+  ReaderCounters counters() const;
+
+ protected:
+  /// Book-keeping of one valid sample; call with mutex_ held.
+  void noteSampleLocked(const eprosima::fastdds::dds::SampleInfo& info, InstanceKey key);
+  void noteOverflowLocked() { ++counters_.queue_overflow; }
+  std::size_t queueLimit() const { return options_.queue_limit; }
+
+  mutable std::mutex mutex_;
+  std::condition_variable changed_;
+
+ private:
+  ReaderOptions options_;
+  std::size_t matched_ = 0;
+  ReaderCounters counters_;
+  std::map<eprosima::fastdds::dds::InstanceHandle_t, InstanceKey> key_of_instance_;
+  std::map<eprosima::fastdds::dds::InstanceHandle_t, std::set<InstanceKey>> keys_of_writer_;
+};
+
+eprosima::fastdds::dds::DataReader* createReader(ParticipantCore& core,
+                                                  eprosima::fastdds::dds::Topic& topic,
+                                                  const eprosima::fastdds::dds::DataReaderQos& qos,
+                                                  ReaderMonitor& monitor);
+void deleteReader(ParticipantCore& core, eprosima::fastdds::dds::DataReader* reader);
+
+}  // namespace detail
+
+template <class Topic>
+class Subscriber {
+ public:
+  using Sample = typename Topic::Type;
+
+  /// Creates the reader of Topic::kName on the participant. fleet_size sizes the
+  /// instances of keyed topics (ignored for unkeyed ones). Throws DdsError or
+  /// std::invalid_argument.
+  Subscriber(Participant& participant, std::size_t fleet_size, ReaderOptions options = {})
+      : core_(participant.core()), listener_(std::make_unique<Listener>(std::move(options))) {
+    auto& topic = core_->topic(Topic::kName, &makeType);
+    reader_ = detail::createReader(
+        *core_, topic, readerQos(*core_, Topic::kReaderProfile, Topic::kKeyed, fleet_size),
+        *listener_);
+  }
+
+  ~Subscriber() { detail::deleteReader(*core_, reader_); }
+  Subscriber(const Subscriber&) = delete;
+  Subscriber& operator=(const Subscriber&) = delete;
+
+  /// Every sample received since the previous call, oldest first.
+  std::vector<Sample> takeAll() { return listener_->takeQueued(); }
+
+  /// The newest sample of the instance (vessel id on keyed topics; 0 otherwise), if any
+  /// has been received. Independent of takeAll().
+  std::optional<Sample> latest(InstanceKey key = 0) const { return listener_->latest(key); }
+
+  /// The newest sample of every instance received so far.
+  std::map<InstanceKey, Sample> latestByKey() const { return listener_->latestByKey(); }
+
+  /// Waits until takeAll() has something to return; false on timeout.
+  bool waitForData(std::chrono::milliseconds timeout) { return listener_->waitForQueued(timeout); }
+
+  /// Writers currently matched.
+  std::size_t matchedPublishers() const { return listener_->matched(); }
+  /// Waits until at least `count` writers are matched; false on timeout.
+  bool waitForMatched(std::size_t count, std::chrono::milliseconds timeout) {
+    return listener_->waitForMatched(count, timeout);
+  }
+
+  ReaderCounters counters() const { return listener_->counters(); }
+  eprosima::fastdds::dds::DataReader& native() { return *reader_; }
+
+ private:
+  static eprosima::fastdds::dds::TopicDataType* makeType() { return new typename Topic::PubSubType(); }
+
+  class Listener : public detail::ReaderMonitor {
+   public:
+    using detail::ReaderMonitor::ReaderMonitor;
+
+    // Fast DDS thread: take everything available so no sample waits for the user.
+    void on_data_available(eprosima::fastdds::dds::DataReader* reader) override {
+      Sample sample;
+      eprosima::fastdds::dds::SampleInfo info;
+      bool any = false;
+      while (reader->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
+        if (!info.valid_data) continue;  // instance state change only, no data
+        const InstanceKey key = Topic::keyOf(sample);
+        std::lock_guard<std::mutex> lock(mutex_);
+        noteSampleLocked(info, key);
+        latest_[key] = sample;
+        if (queue_.size() >= queueLimit()) {
+          queue_.pop_front();
+          noteOverflowLocked();
+        }
+        queue_.push_back(std::move(sample));
+        any = true;
+      }
+      if (any) changed_.notify_all();
+    }
+
+    std::vector<Sample> takeQueued() {
+      std::lock_guard<std::mutex> lock(mutex_);
+      std::vector<Sample> taken(std::make_move_iterator(queue_.begin()),
+                                std::make_move_iterator(queue_.end()));
+      queue_.clear();
+      return taken;
+    }
+
+    bool waitForQueued(std::chrono::milliseconds timeout) {
+      std::unique_lock<std::mutex> lock(mutex_);
+      return changed_.wait_for(lock, timeout, [this] { return !queue_.empty(); });
+    }
+
+    std::optional<Sample> latest(InstanceKey key) const {
+      std::lock_guard<std::mutex> lock(mutex_);
+      const auto found = latest_.find(key);
+      if (found == latest_.end()) return std::nullopt;
+      return found->second;
+    }
+
+    std::map<InstanceKey, Sample> latestByKey() const {
+      std::lock_guard<std::mutex> lock(mutex_);
+      return latest_;
+    }
+
+   private:
+    std::deque<Sample> queue_;
+    std::map<InstanceKey, Sample> latest_;
+  };
+
+  std::shared_ptr<detail::ParticipantCore> core_;
+  std::unique_ptr<Listener> listener_;
+  eprosima::fastdds::dds::DataReader* reader_ = nullptr;
+};
+
+}  // namespace usv::dds

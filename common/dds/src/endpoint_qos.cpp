@@ -1,0 +1,70 @@
+#include "usv/dds/endpoint_qos.hpp"
+
+#include <algorithm>
+#include <limits>
+#include <stdexcept>
+
+namespace usv::dds {
+namespace {
+
+namespace fdds = eprosima::fastdds::dds;
+
+int32_t toLimit(std::size_t value) {
+  return static_cast<int32_t>(std::min<std::size_t>(value, std::numeric_limits<int32_t>::max()));
+}
+
+std::size_t fromLimit(int32_t value, std::size_t fallback) {
+  return value > 0 ? static_cast<std::size_t>(value) : fallback;
+}
+
+void apply(const ResourceSizing& sizing, fdds::ResourceLimitsQosPolicy& limits) {
+  limits.max_instances = toLimit(sizing.max_instances);
+  limits.max_samples_per_instance = toLimit(sizing.max_samples_per_instance);
+  limits.max_samples = toLimit(sizing.max_samples);
+  limits.allocated_samples = toLimit(sizing.allocated_samples);
+}
+
+}  // namespace
+
+ResourceSizing sizeResources(bool keyed, std::size_t fleet_size,
+                             const fdds::HistoryQosPolicy& history,
+                             const fdds::ResourceLimitsQosPolicy& from_profile) {
+  if (keyed && (fleet_size == 0 || fleet_size > kMaxFleetSize)) {
+    throw std::invalid_argument("fleet size " + std::to_string(fleet_size) +
+                                " is outside 1.." + std::to_string(kMaxFleetSize));
+  }
+  ResourceSizing sizing;
+  sizing.max_instances = keyed ? fleet_size + kSpareInstances : 1;
+  sizing.max_samples_per_instance =
+      history.kind == fdds::KEEP_LAST_HISTORY_QOS
+          ? fromLimit(history.depth, 1)
+          : fromLimit(from_profile.max_samples_per_instance, 1);
+  sizing.max_samples = sizing.max_instances * sizing.max_samples_per_instance;
+  sizing.allocated_samples =
+      std::min(fromLimit(from_profile.allocated_samples, 1), sizing.max_samples);
+  return sizing;
+}
+
+fdds::DataWriterQos writerQos(detail::ParticipantCore& core, const std::string& profile,
+                              bool keyed, std::size_t fleet_size) {
+  fdds::DataWriterQos qos;
+  if (core.publisher().get_datawriter_qos_from_profile(profile, qos) != ReturnCode_t::RETCODE_OK) {
+    throw DdsError("data writer profile '" + profile + "' is not defined (loaded from '" +
+                   core.profiles().participant_file + "')");
+  }
+  apply(sizeResources(keyed, fleet_size, qos.history(), qos.resource_limits()), qos.resource_limits());
+  return qos;
+}
+
+fdds::DataReaderQos readerQos(detail::ParticipantCore& core, const std::string& profile,
+                              bool keyed, std::size_t fleet_size) {
+  fdds::DataReaderQos qos;
+  if (core.subscriber().get_datareader_qos_from_profile(profile, qos) != ReturnCode_t::RETCODE_OK) {
+    throw DdsError("data reader profile '" + profile + "' is not defined (loaded from '" +
+                   core.profiles().participant_file + "')");
+  }
+  apply(sizeResources(keyed, fleet_size, qos.history(), qos.resource_limits()), qos.resource_limits());
+  return qos;
+}
+
+}  // namespace usv::dds

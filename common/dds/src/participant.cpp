@@ -1,0 +1,191 @@
+#include "usv/dds/participant.hpp"
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <map>
+
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+#include <fastrtps/xmlparser/XMLProfileManager.h>
+
+#include "usv/dds/topics.hpp"
+
+namespace usv::dds {
+namespace {
+
+namespace fdds = eprosima::fastdds::dds;
+using eprosima::fastrtps::xmlparser::XMLP_ret;
+using eprosima::fastrtps::xmlparser::XMLProfileManager;
+
+// Fast DDS keeps every loaded profile in one process-wide table and ignores a second
+// definition of a name; remembering which file defined each participant profile turns
+// that silent mix-up into an error.
+std::mutex g_profiles_mutex;
+std::map<std::string, std::string> g_participant_profile_origin;
+
+std::string sourceText(const DdsOptions& options) {
+  return options.profile_source == "default" ? std::string("the default profile")
+                                              : "from " + options.profile_source;
+}
+
+bool participantProfileExists(const std::string& name) {
+  eprosima::fastrtps::ParticipantAttributes attributes;
+  return XMLProfileManager::fillParticipantAttributes(name, attributes, false) == XMLP_ret::XML_OK;
+}
+
+std::vector<std::string> missingDataProfiles() {
+  std::vector<std::string> missing;
+  auto check = [&missing](auto topic) {
+    using Topic = decltype(topic);
+    eprosima::fastrtps::PublisherAttributes writer;
+    if (XMLProfileManager::fillPublisherAttributes(Topic::kWriterProfile, writer, false) !=
+        XMLP_ret::XML_OK) {
+      missing.push_back(Topic::kWriterProfile);
+    }
+    eprosima::fastrtps::SubscriberAttributes reader;
+    if (XMLProfileManager::fillSubscriberAttributes(Topic::kReaderProfile, reader, false) !=
+        XMLP_ret::XML_OK) {
+      missing.push_back(Topic::kReaderProfile);
+    }
+  };
+  forEachTopic(check);
+  // Several topics share a family profile: report each name once.
+  std::sort(missing.begin(), missing.end());
+  missing.erase(std::unique(missing.begin(), missing.end()), missing.end());
+  return missing;
+}
+
+std::string joined(const std::vector<std::string>& items) {
+  std::string text;
+  for (const std::string& item : items) text += (text.empty() ? "" : ", ") + item;
+  return text;
+}
+
+void loadXmlFile(const std::filesystem::path& file, const std::string& role) {
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(file, error)) {
+    throw DdsError(role + " '" + file.string() + "' does not exist or is not a regular file");
+  }
+  if (fdds::DomainParticipantFactory::get_instance()->load_XML_profiles_file(file.string()) !=
+      ReturnCode_t::RETCODE_OK) {
+    throw DdsError(role + " '" + file.string() +
+                   "' could not be parsed as Fast DDS XML profiles (the XMLPARSER error "
+                   "logged above says where)");
+  }
+}
+
+}  // namespace
+
+LoadedProfiles loadProfiles(const DdsOptions& options) {
+  if (options.profile_file.empty()) {
+    throw DdsError("no DDS profile file given (" + sourceText(options) + ")");
+  }
+  // A DEFAULT_FASTRTPS_PROFILES.xml lying in the working directory would otherwise be
+  // loaded first and silently win over ours (first definition of a name wins).
+  setenv("SKIP_DEFAULT_XML_FILE", "1", 0);
+
+  std::error_code error;
+  const std::filesystem::path participant_file =
+      std::filesystem::absolute(options.profile_file, error).lexically_normal();
+  const std::string role = "DDS profile file (" + sourceText(options) + ")";
+
+  std::lock_guard<std::mutex> lock(g_profiles_mutex);
+  loadXmlFile(participant_file, role);
+
+  LoadedProfiles loaded;
+  loaded.participant_file = participant_file.string();
+  if (!participantProfileExists(options.participant_profile)) {
+    throw DdsError(role + " '" + loaded.participant_file + "' defines no participant profile '" +
+                   options.participant_profile + "'");
+  }
+  const auto origin = g_participant_profile_origin.find(options.participant_profile);
+  if (origin != g_participant_profile_origin.end() && origin->second != loaded.participant_file) {
+    throw DdsError("participant profile '" + options.participant_profile +
+                   "' was already loaded in this process from '" + origin->second +
+                   "'; Fast DDS cannot load it again from '" + loaded.participant_file +
+                   "' (use one profile file per process)");
+  }
+
+  if (!missingDataProfiles().empty()) {
+    const std::filesystem::path qos_file =
+        options.topics_qos_file.empty()
+            ? participant_file.parent_path() / kTopicsQosFileName
+            : std::filesystem::absolute(options.topics_qos_file, error).lexically_normal();
+    if (!std::filesystem::is_regular_file(qos_file, error)) {
+      throw DdsError(role + " '" + loaded.participant_file + "' does not define the data profiles (" +
+                     joined(missingDataProfiles()) + ") and the data profile file '" + qos_file.string() + "' does not exist");
+    }
+    loadXmlFile(qos_file, "DDS data profile file");
+    loaded.topics_qos_file = qos_file.string();
+    const std::vector<std::string> still_missing = missingDataProfiles();
+    if (!still_missing.empty()) {
+      throw DdsError("DDS data profile file '" + qos_file.string() + "' lacks the profiles " +
+                     joined(still_missing));
+    }
+  }
+  g_participant_profile_origin.emplace(options.participant_profile, loaded.participant_file);
+  return loaded;
+}
+
+namespace detail {
+
+ParticipantCore::ParticipantCore(const DdsOptions& options, const std::string& name)
+    : options_(options), profiles_(loadProfiles(options)) {
+  if (options.domain_id < 0 || options.domain_id > kMaxDomainId) {
+    throw DdsError("DDS domain id " + std::to_string(options.domain_id) + " is outside 0.." +
+                   std::to_string(kMaxDomainId));
+  }
+  auto* factory = fdds::DomainParticipantFactory::get_instance();
+  fdds::DomainParticipantQos qos;
+  if (factory->get_participant_qos_from_profile(options.participant_profile, qos) !=
+      ReturnCode_t::RETCODE_OK) {
+    throw DdsError("cannot read participant profile '" + options.participant_profile + "' from '" +
+                   profiles_.participant_file + "'");
+  }
+  if (!name.empty()) qos.name(name);
+  participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(options.domain_id), qos);
+  if (participant_ == nullptr) {
+    throw DdsError("cannot create a DDS participant on domain " + std::to_string(options.domain_id) +
+                   " from profile '" + options.participant_profile + "' of '" +
+                   profiles_.participant_file + "' (Fast DDS logged the reason above)");
+  }
+  publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
+  subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
+  if (publisher_ == nullptr || subscriber_ == nullptr) {
+    participant_->delete_contained_entities();
+    factory->delete_participant(participant_);
+    throw DdsError("cannot create the DDS publisher/subscriber of participant '" + name + "'");
+  }
+}
+
+ParticipantCore::~ParticipantCore() {
+  participant_->delete_contained_entities();
+  fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+}
+
+fdds::Topic& ParticipantCore::topic(const std::string& topic_name,
+                                    fdds::TopicDataType* (*make_type)()) {
+  std::lock_guard<std::mutex> lock(topics_mutex_);
+  if (fdds::TopicDescription* existing = participant_->lookup_topicdescription(topic_name)) {
+    if (auto* topic = dynamic_cast<fdds::Topic*>(existing)) return *topic;
+    throw DdsError("'" + topic_name + "' exists in this participant but is not a topic");
+  }
+  fdds::TypeSupport type(make_type());
+  const std::string type_name = type.get_type_name();
+  if (participant_->find_type(type_name).empty() &&
+      type.register_type(participant_) != ReturnCode_t::RETCODE_OK) {
+    throw DdsError("cannot register DDS type '" + type_name + "' for topic '" + topic_name + "'");
+  }
+  fdds::Topic* topic = participant_->create_topic(topic_name, type_name, fdds::TOPIC_QOS_DEFAULT);
+  if (topic == nullptr) throw DdsError("cannot create DDS topic '" + topic_name + "'");
+  return *topic;
+}
+
+}  // namespace detail
+
+Participant::Participant(const DdsOptions& options, const std::string& name)
+    : core_(std::make_shared<detail::ParticipantCore>(options, name)) {}
+
+}  // namespace usv::dds

@@ -1,0 +1,70 @@
+#include "usv/dds/publisher.hpp"
+
+namespace usv::dds::detail {
+
+namespace fdds = eprosima::fastdds::dds;
+
+void WriterMonitor::on_publication_matched(fdds::DataWriter*,
+                                           const fdds::PublicationMatchedStatus& info) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    matched_ = info.current_count > 0 ? static_cast<std::size_t>(info.current_count) : 0;
+  }
+  matched_changed_.notify_all();
+}
+
+void WriterMonitor::on_offered_deadline_missed(fdds::DataWriter*,
+                                               const fdds::OfferedDeadlineMissedStatus& status) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  counters_.deadline_missed = status.total_count;
+}
+
+void WriterMonitor::on_offered_incompatible_qos(fdds::DataWriter*,
+                                                const fdds::OfferedIncompatibleQosStatus& status) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  counters_.incompatible_readers = status.total_count;
+  counters_.last_incompatible_policy = status.last_policy_id;
+}
+
+void WriterMonitor::on_liveliness_lost(fdds::DataWriter*, const fdds::LivelinessLostStatus& status) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  counters_.liveliness_lost = status.total_count;
+}
+
+void WriterMonitor::noteWriteFailed() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  ++counters_.writes_failed;
+}
+
+std::size_t WriterMonitor::matched() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return matched_;
+}
+
+bool WriterMonitor::waitForMatched(std::size_t count, std::chrono::milliseconds timeout) {
+  std::unique_lock<std::mutex> lock(mutex_);
+  return matched_changed_.wait_for(lock, timeout, [&] { return matched_ >= count; });
+}
+
+WriterCounters WriterMonitor::counters() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return counters_;
+}
+
+fdds::DataWriter* createWriter(ParticipantCore& core, fdds::Topic& topic,
+                               const fdds::DataWriterQos& qos, WriterMonitor& monitor) {
+  fdds::DataWriter* writer =
+      core.publisher().create_datawriter(&topic, qos, &monitor, fdds::StatusMask::all());
+  if (writer == nullptr) {
+    throw DdsError("cannot create the data writer of topic '" + topic.get_name() +
+                   "' (inconsistent QoS? Fast DDS logged the reason above)");
+  }
+  return writer;
+}
+
+void deleteWriter(ParticipantCore& core, fdds::DataWriter* writer) {
+  if (writer == nullptr) return;
+  core.publisher().delete_datawriter(writer);
+}
+
+}  // namespace usv::dds::detail

@@ -1,0 +1,106 @@
+#include "usv/dds/subscriber.hpp"
+
+namespace usv::dds::detail {
+
+namespace fdds = eprosima::fastdds::dds;
+
+void ReaderMonitor::on_subscription_matched(fdds::DataReader*,
+                                            const fdds::SubscriptionMatchedStatus& info) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    matched_ = info.current_count > 0 ? static_cast<std::size_t>(info.current_count) : 0;
+  }
+  changed_.notify_all();
+}
+
+void ReaderMonitor::on_requested_deadline_missed(fdds::DataReader*,
+                                                 const fdds::RequestedDeadlineMissedStatus& status) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  counters_.deadline_missed += status.total_count_change;
+  const auto key = key_of_instance_.find(status.last_instance_handle);
+  if (key != key_of_instance_.end()) counters_.deadline_missed_by_key[key->second] += status.total_count_change;
+}
+
+void ReaderMonitor::on_liveliness_changed(fdds::DataReader*,
+                                          const fdds::LivelinessChangedStatus& status) {
+  LivelinessEvent event;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    counters_.alive_writers = status.alive_count;
+    counters_.not_alive_writers = status.not_alive_count;
+    event.writer = status.last_publication_handle;
+    event.alive_writers = status.alive_count;
+    event.not_alive_writers = status.not_alive_count;
+    const auto keys = keys_of_writer_.find(status.last_publication_handle);
+    if (keys != keys_of_writer_.end()) event.keys.assign(keys->second.begin(), keys->second.end());
+    if (status.alive_count_change > 0) {
+      event.alive = true;
+      counters_.liveliness_alive += static_cast<std::uint64_t>(status.alive_count_change);
+    } else if (status.alive_count_change < 0) {
+      // Lease expired (not_alive_count grows) or the writer went away while alive.
+      event.alive = false;
+      counters_.liveliness_lost += static_cast<std::uint64_t>(-status.alive_count_change);
+      for (InstanceKey key : event.keys) ++counters_.liveliness_lost_by_key[key];
+    } else {
+      return;  // a not-alive writer was removed: nothing became alive or died
+    }
+  }
+  if (options_.on_liveliness_changed) options_.on_liveliness_changed(event);
+}
+
+void ReaderMonitor::on_sample_rejected(fdds::DataReader*, const fdds::SampleRejectedStatus& status) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  counters_.samples_rejected = status.total_count;
+  counters_.last_rejected_reason = static_cast<std::uint32_t>(status.last_reason);
+}
+
+void ReaderMonitor::on_requested_incompatible_qos(fdds::DataReader*,
+                                                  const fdds::RequestedIncompatibleQosStatus& status) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  counters_.incompatible_writers = status.total_count;
+  counters_.last_incompatible_policy = status.last_policy_id;
+}
+
+void ReaderMonitor::on_sample_lost(fdds::DataReader*, const fdds::SampleLostStatus& status) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  counters_.samples_lost = static_cast<std::uint64_t>(status.total_count);
+}
+
+std::size_t ReaderMonitor::matched() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return matched_;
+}
+
+bool ReaderMonitor::waitForMatched(std::size_t count, std::chrono::milliseconds timeout) {
+  std::unique_lock<std::mutex> lock(mutex_);
+  return changed_.wait_for(lock, timeout, [&] { return matched_ >= count; });
+}
+
+ReaderCounters ReaderMonitor::counters() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return counters_;
+}
+
+void ReaderMonitor::noteSampleLocked(const fdds::SampleInfo& info, InstanceKey key) {
+  ++counters_.samples_received;
+  key_of_instance_[info.instance_handle] = key;
+  keys_of_writer_[info.publication_handle].insert(key);
+}
+
+fdds::DataReader* createReader(ParticipantCore& core, fdds::Topic& topic,
+                               const fdds::DataReaderQos& qos, ReaderMonitor& monitor) {
+  fdds::DataReader* reader =
+      core.subscriber().create_datareader(&topic, qos, &monitor, fdds::StatusMask::all());
+  if (reader == nullptr) {
+    throw DdsError("cannot create the data reader of topic '" + topic.get_name() +
+                   "' (inconsistent QoS? Fast DDS logged the reason above)");
+  }
+  return reader;
+}
+
+void deleteReader(ParticipantCore& core, fdds::DataReader* reader) {
+  if (reader == nullptr) return;
+  core.subscriber().delete_datareader(reader);
+}
+
+}  // namespace usv::dds::detail

@@ -1,0 +1,178 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!--
+  Data writer / data reader QoS of every USV topic, shared by all participant profiles
+  (localhost.xml, multihost.xml, discovery_server.xml). usv::dds loads this file from the
+  directory of the chosen participant profile when that file does not define these
+  profiles itself; see docs/deploy.md.
+
+  Three topic families:
+    usv.state.*    usv/vessel_state, usv/target_state, usv/run_status, usv/planned_path,
+                   usv/assignment, usv/hunt_status: reliable, keep last 1, transient local
+                   (a late joiner gets the last sample of every instance).
+    usv.command.*  usv/vessel_command: reliable, keep last 1, volatile; deadline 200 ms and
+                   MANUAL_BY_TOPIC liveliness with a 500 ms lease so that a dead agent is
+                   noticed in well under a second. A command writer must write or assert
+                   its liveliness at least every 500 ms, even while it waits.
+    usv.map.*      usv/obstacle_map: reliable, transient local, one large sample (up to
+                   4.3 MB by the IDL bounds) sent as fragments.
+
+  Resource limits: the values below suit up to 64 vessels for tools that use these
+  profiles directly; usv::dds overrides them in code from the fleet size (Fast DDS's own
+  default of 10 instances silently drops the 11th vessel).
+
+  Data sharing is OFF everywhere: delivery on one host goes through the SHM transport, the
+  same path for every topic; it keeps /dev/shm use predictable.
+-->
+<dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
+  <profiles>
+
+    <!-- ===== state family ============================================================ -->
+    <data_writer profile_name="usv.state.writer">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos>
+          <max_samples>64</max_samples>
+          <max_instances>64</max_instances>
+          <max_samples_per_instance>1</max_samples_per_instance>
+          <allocated_samples>8</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability>
+          <kind>RELIABLE_RELIABILITY_QOS</kind>
+          <max_blocking_time><sec>0</sec><nanosec>100000000</nanosec></max_blocking_time>
+        </reliability>
+        <durability><kind>TRANSIENT_LOCAL_DURABILITY_QOS</kind></durability>
+        <publishMode><kind>SYNCHRONOUS</kind></publishMode>
+        <data_sharing><kind>OFF</kind></data_sharing>
+      </qos>
+      <times>
+        <!-- Default is 3 s: a lost fragment would stall lock-step for seconds. -->
+        <heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod>
+      </times>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+    </data_writer>
+
+    <data_reader profile_name="usv.state.reader">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos>
+          <max_samples>64</max_samples>
+          <max_instances>64</max_instances>
+          <max_samples_per_instance>1</max_samples_per_instance>
+          <allocated_samples>8</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL_DURABILITY_QOS</kind></durability>
+        <data_sharing><kind>OFF</kind></data_sharing>
+      </qos>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+    </data_reader>
+
+    <!-- ===== command family ========================================================== -->
+    <data_writer profile_name="usv.command.writer">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos>
+          <max_samples>64</max_samples>
+          <max_instances>64</max_instances>
+          <max_samples_per_instance>1</max_samples_per_instance>
+          <allocated_samples>8</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability>
+          <kind>RELIABLE_RELIABILITY_QOS</kind>
+          <max_blocking_time><sec>0</sec><nanosec>100000000</nanosec></max_blocking_time>
+        </reliability>
+        <durability><kind>VOLATILE_DURABILITY_QOS</kind></durability>
+        <!-- Offered deadline: a writer promises a sample per instance at least this often. -->
+        <deadline><period><sec>0</sec><nanosec>200000000</nanosec></period></deadline>
+        <!-- MANUAL_BY_TOPIC: only a write() or assert_liveliness() of this writer proves it
+             alive, so a hung or killed agent is noticed after the lease. -->
+        <liveliness>
+          <kind>MANUAL_BY_TOPIC_LIVELINESS_QOS</kind>
+          <lease_duration><sec>0</sec><nanosec>500000000</nanosec></lease_duration>
+        </liveliness>
+        <publishMode><kind>SYNCHRONOUS</kind></publishMode>
+        <data_sharing><kind>OFF</kind></data_sharing>
+      </qos>
+      <times>
+        <heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod>
+      </times>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+    </data_writer>
+
+    <data_reader profile_name="usv.command.reader">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos>
+          <max_samples>64</max_samples>
+          <max_instances>64</max_instances>
+          <max_samples_per_instance>1</max_samples_per_instance>
+          <allocated_samples>8</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability>
+        <durability><kind>VOLATILE_DURABILITY_QOS</kind></durability>
+        <!-- Requested values must be no stricter than what writers offer, or they do not
+             match: deadline >= 200 ms, MANUAL_BY_TOPIC, lease >= 500 ms. -->
+        <deadline><period><sec>0</sec><nanosec>200000000</nanosec></period></deadline>
+        <liveliness>
+          <kind>MANUAL_BY_TOPIC_LIVELINESS_QOS</kind>
+          <lease_duration><sec>0</sec><nanosec>500000000</nanosec></lease_duration>
+        </liveliness>
+        <data_sharing><kind>OFF</kind></data_sharing>
+      </qos>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+    </data_reader>
+
+    <!-- ===== obstacle map ============================================================ -->
+    <data_writer profile_name="usv.map.writer">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos>
+          <max_samples>1</max_samples>
+          <max_instances>1</max_instances>
+          <max_samples_per_instance>1</max_samples_per_instance>
+          <allocated_samples>1</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability>
+          <kind>RELIABLE_RELIABILITY_QOS</kind>
+          <max_blocking_time><sec>1</sec><nanosec>0</nanosec></max_blocking_time>
+        </reliability>
+        <durability><kind>TRANSIENT_LOCAL_DURABILITY_QOS</kind></durability>
+        <publishMode><kind>MAP_PUBLISH_MODE</kind></publishMode>
+        <data_sharing><kind>OFF</kind></data_sharing>
+      </qos>
+      <times>
+        <heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod>
+      </times>
+      <historyMemoryPolicy>MAP_MEMORY_POLICY</historyMemoryPolicy>
+    </data_writer>
+
+    <data_reader profile_name="usv.map.reader">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos>
+          <max_samples>1</max_samples>
+          <max_instances>1</max_instances>
+          <max_samples_per_instance>1</max_samples_per_instance>
+          <allocated_samples>1</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL_DURABILITY_QOS</kind></durability>
+        <data_sharing><kind>OFF</kind></data_sharing>
+      </qos>
+      <historyMemoryPolicy>MAP_MEMORY_POLICY</historyMemoryPolicy>
+    </data_reader>
+
+  </profiles>
+</dds>
