@@ -1,1 +1,2 @@
-# (module not built yet)
+usv_executable(usv_coordinator main.cpp)
+target_link_libraries(usv_coordinator PRIVATE usv::node usv::hunt usv::dds usv::scenario)

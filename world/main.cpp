@@ -9,8 +9,10 @@
 #include "usv/scenario/scenario.hpp"
 #include "world_node.hpp"
 
-int main(int argc, char** argv) {
-  using namespace usv;
+namespace usv {
+namespace {
+// Inside namespace usv, `dds::` is ours; Fast DDS declares a global ::dds too.
+int runWorld(int argc, char** argv) {
   node::installStopHandlers();
   try {
     std::vector<std::string> args = node::toArgs(argc, argv);
@@ -49,3 +51,7 @@ int main(int argc, char** argv) {
     return 1;
   }
 }
+}  // namespace
+}  // namespace usv
+
+int main(int argc, char** argv) { return usv::runWorld(argc, argv); }
