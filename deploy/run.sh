@@ -1,0 +1,170 @@
+#!/usr/bin/env bash
+# run.sh SCENARIO [flags]: plays one hunt with real processes (world, coordinator, one agent
+# per USV), prints the world's progress, stops everything at the end, writes a run folder.
+set -euo pipefail
+
+usage() {
+  cat <<USAGE
+usage: deploy/run.sh SCENARIO [--out DIR] [--domain N] [--timeout SECONDS] [--host-network]
+
+Starts usv_world, usv_coordinator and one usv_agent per vessel of SCENARIO, prints the
+world's progress (sim time, phase, distances), and stops every process when the hunt ends
+(captured, escaped, time limit) or on Ctrl-C, with SIGTERM then SIGKILL after a grace time.
+
+  --out DIR          run folder (default: runs/<scenario>-<date>-<time>)
+  --domain N         DDS domain id, 0..232 (default: \$USV_DDS_DOMAIN or 0)
+  --timeout SECONDS  wall-clock limit for the whole run (default: 900)
+  --host-network     run on this host's loopback instead of a private network namespace
+                     (lets a bridge on this host join; DDS still stays on 127.0.0.1)
+  --help             this text
+
+The run folder holds result.json, trajectory.csv, processes.json and each process's log.
+Environment: BUILD_DIR (default build/), USV_DDS_PROFILE (default deploy/profiles/localhost.xml).
+USAGE
+}
+
+deploy_dir=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+source_dir=$(dirname "$deploy_dir")
+bin_dir=${BUILD_DIR:-$source_dir/build}/bin
+
+scenario=""
+out_dir=""
+domain=${USV_DDS_DOMAIN:-0}
+wall_timeout=900
+host_network=0
+original_args=("$@")
+while (($#)); do
+  case "$1" in
+    --help|-h) usage; exit 0 ;;
+    --out) out_dir=${2:?--out needs a folder}; shift 2 ;;
+    --out=*) out_dir=${1#*=}; shift ;;
+    --domain) domain=${2:?--domain needs a number}; shift 2 ;;
+    --domain=*) domain=${1#*=}; shift ;;
+    --timeout) wall_timeout=${2:?--timeout needs seconds}; shift 2 ;;
+    --timeout=*) wall_timeout=${1#*=}; shift ;;
+    --host-network) host_network=1; shift ;;
+    --*) echo "run.sh: unknown flag $1 (see --help)" >&2; exit 2 ;;
+    *) [[ -z "$scenario" ]] || { echo "run.sh: one scenario only (got '$scenario' and '$1')" >&2; exit 2; }
+       scenario=$1; shift ;;
+  esac
+done
+[[ -n "$scenario" ]] || { usage >&2; exit 2; }
+[[ -f "$scenario" ]] || { echo "run.sh: scenario file '$scenario' not found" >&2; exit 2; }
+[[ "$domain" =~ ^[0-9]+$ && "$domain" -le 232 ]] || { echo "run.sh: --domain must be 0..232, got '$domain'" >&2; exit 2; }
+[[ "$wall_timeout" =~ ^[0-9]+$ && "$wall_timeout" -ge 1 ]] || { echo "run.sh: --timeout must be whole seconds >= 1" >&2; exit 2; }
+for b in usv_world usv_coordinator usv_agent usv_scenario; do
+  [[ -x "$bin_dir/$b" ]] || { echo "run.sh: $bin_dir/$b not found; run deploy/setup.sh first" >&2; exit 2; }
+done
+
+# Unless asked otherwise, run in a private network namespace (loopback only). Inside one
+# already (only lo exists), there is nothing to do.
+only_loopback() { [[ "$(ip -o link show | awk -F': ' '{ sub(/@.*/, "", $2); print $2 }')" == "lo" ]]; }
+if ((host_network == 0)) && ! only_loopback; then
+  exec "$deploy_dir/isolated.sh" "$deploy_dir/run.sh" "${original_args[@]}"
+fi
+
+# Reject a bad scenario before anything starts: the message names the key.
+vessel_ids=$("$bin_dir/usv_scenario" --scenario "$scenario" --vessel-ids) || exit 2
+name=$(basename "$scenario" .yaml)
+out_dir=${out_dir:-$source_dir/runs/$name-$(date +%Y%m%d-%H%M%S)}
+mkdir -p "$out_dir"
+out_dir=$(cd "$out_dir" && pwd)
+rm -f "$out_dir/result.json" "$out_dir/processes.json"
+
+export USV_DDS_DOMAIN=$domain
+declare -A pid_of=()
+declare -A exit_of=()
+names=()
+
+start() {  # start NAME BINARY ARGS...
+  local label=$1; shift
+  "$@" >"$out_dir/$label.log" 2>&1 &
+  pid_of[$label]=$!
+  names+=("$label")
+  echo "$label ${pid_of[$label]}" >>"$out_dir/pids.txt"
+}
+
+alive() { kill -0 "$1" 2>/dev/null; }
+
+reap() {  # reap NAME: records the exit code of a finished process
+  local label=$1 status=0
+  [[ -n "${exit_of[$label]:-}" ]] && return 0
+  wait "${pid_of[$label]}" 2>/dev/null || status=$?
+  exit_of[$label]=$status
+}
+
+stop_all() {  # SIGTERM, a grace period, then SIGKILL for what is left
+  local grace=${1:-5} label deadline
+  for label in "${names[@]}"; do alive "${pid_of[$label]}" && kill -TERM "${pid_of[$label]}" 2>/dev/null || true; done
+  deadline=$((SECONDS + grace))
+  for label in "${names[@]}"; do
+    while alive "${pid_of[$label]}" && ((SECONDS < deadline)); do sleep 0.1; done
+    if alive "${pid_of[$label]}"; then
+      echo "run.sh: $label did not stop in ${grace} s; killing it" >&2
+      kill -KILL "${pid_of[$label]}" 2>/dev/null || true
+    fi
+    reap "$label"
+  done
+}
+
+interrupted=0
+on_signal() { interrupted=1; }
+trap on_signal INT TERM
+
+: >"$out_dir/pids.txt"
+echo "run: scenario $scenario, vessels [$vessel_ids], domain $domain, folder $out_dir"
+start world "$bin_dir/usv_world" --scenario "$scenario" --out "$out_dir"
+# A small stagger: many participants created at the same instant contend for SHM locks.
+sleep 0.05
+start coordinator "$bin_dir/usv_coordinator" --scenario "$scenario"
+for id in $vessel_ids; do
+  sleep 0.05
+  start "agent_$id" "$bin_dir/usv_agent" --scenario "$scenario" --id "$id"
+done
+
+tail -n +1 -F "$out_dir/world.log" --pid="${pid_of[world]}" 2>/dev/null | sed -u 's/^/  /' &
+tail_pid=$!
+
+deadline=$((SECONDS + wall_timeout))
+while alive "${pid_of[world]}" && ((interrupted == 0)) && ((SECONDS < deadline)); do sleep 0.2; done
+reason="finished"
+if ((interrupted)); then reason="interrupted"; elif alive "${pid_of[world]}"; then reason="wall-clock timeout"; fi
+if [[ $reason != finished ]]; then
+  echo "run.sh: $reason; stopping the run" >&2
+  kill -TERM "${pid_of[world]}" 2>/dev/null || true
+fi
+# The world has written its result (or been told to); the others see RunStatus.finished
+# and exit on their own within the grace time.
+for label in "${names[@]}"; do
+  grace_end=$((SECONDS + 10))
+  while alive "${pid_of[$label]}" && ((SECONDS < grace_end)); do sleep 0.1; done
+done
+stop_all 5
+kill "$tail_pid" 2>/dev/null || true
+wait "$tail_pid" 2>/dev/null || true
+
+# Without isolation, SHM segments of a killed process would stay in /dev/shm.
+if ((host_network)) && command -v fastdds >/dev/null; then fastdds shm clean >/dev/null 2>&1 || true; fi
+
+{
+  echo "{"
+  sep=""
+  for label in "${names[@]}"; do
+    printf '%s  "%s": {"pid": %s, "exit_code": %s}' "$sep" "$label" "${pid_of[$label]}" "${exit_of[$label]}"
+    sep=$',\n'
+  done
+  printf '\n}\n'
+} >"$out_dir/processes.json"
+
+if [[ ! -f "$out_dir/result.json" ]]; then
+  printf '{\n  "outcome": "failed",\n  "failure": "the world wrote no result (%s, exit code %s)"\n}\n' \
+    "$reason" "${exit_of[world]}" >"$out_dir/result.json"
+fi
+
+failed=()
+for label in "${names[@]}"; do [[ "${exit_of[$label]}" == 0 ]] || failed+=("$label=${exit_of[$label]}"); done
+echo "run: $reason; result $out_dir/result.json"
+if ((${#failed[@]})); then echo "run: processes that did not exit 0: ${failed[*]}" >&2; fi
+((interrupted)) && exit 130
+[[ "${exit_of[world]}" == 0 && $reason == finished ]] || exit 1
+exit 0

@@ -1,0 +1,48 @@
+// usv_scenario: checks a scenario file and prints what it holds (launchers use --vessel-ids).
+#include <iostream>
+
+#include "usv/node/cli.hpp"
+#include "usv/scenario/scenario.hpp"
+
+int main(int argc, char** argv) {
+  using namespace usv;
+  try {
+    node::CommandLine cli("usv_scenario",
+                          "Loads a scenario strictly (as every process does) and prints a summary, or the\n"
+                          "vessel ids only. Exit status 2 and a message naming the key when it is invalid.");
+    cli.option("scenario", "FILE", "scenario YAML (see docs/scenario.md)")
+        .flag("vessel-ids", "print only the vessel ids, space-separated")
+        .flag("time-limit", "print only simulation.time_limit_s");
+    if (!cli.parse(node::toArgs(argc, argv))) return 0;
+    const scenario::Scenario s = scenario::loadScenario(cli.text("scenario"));
+    if (cli.has("vessel-ids")) {
+      for (std::size_t i = 0; i < s.vessels.size(); ++i) std::cout << (i ? " " : "") << s.vessels[i].id;
+      std::cout << "\n";
+      return 0;
+    }
+    if (cli.has("time-limit")) {
+      std::cout << s.simulation.time_limit_s << "\n";
+      return 0;
+    }
+    std::cout << "scenario " << s.name << " (seed " << s.seed << ")\n"
+              << "  map: " << s.map.true_obstacles.size() << " obstacle(s), bounds [" << s.map.bounds.min.x << ", "
+              << s.map.bounds.max.x << "] x [" << s.map.bounds.min.y << ", " << s.map.bounds.max.y << "] m, E = "
+              << s.map.expansion_coefficient << ", margin " << s.map.safety_margin_m << " m\n"
+              << "  vessels: " << s.vessels.size() << ", max " << s.vessel_limits.max_surge_mps << " m/s, "
+              << s.vessel_limits.max_yaw_rate_radps << " rad/s, R = " << s.planner.turning_radius_m << " m\n"
+              << "  target: " << scenario::toString(s.target.behaviour) << " at " << s.target.speed_mps << " m/s\n"
+              << "  simulation: " << scenario::toString(s.simulation.mode) << ", step " << s.simulation.step_s
+              << " s, limit " << s.simulation.time_limit_s << " s\n"
+              << "  hunt: " << scenario::toString(s.hunt.strategy) << ", Rc = " << s.hunt.capture_radius_m << " m\n";
+    return 0;
+  } catch (const node::UsageError& e) {
+    std::cerr << e.what() << "\n";
+    return 2;
+  } catch (const scenario::ScenarioError& e) {
+    std::cerr << "usv_scenario: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "usv_scenario: error: " << e.what() << "\n";
+    return 1;
+  }
+}
