@@ -39,10 +39,10 @@
       </topic>
       <qos>
         <reliability>
-          <kind>RELIABLE_RELIABILITY_QOS</kind>
+          <kind>RELIABLE</kind>
           <max_blocking_time><sec>0</sec><nanosec>100000000</nanosec></max_blocking_time>
         </reliability>
-        <durability><kind>TRANSIENT_LOCAL_DURABILITY_QOS</kind></durability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
         <publishMode><kind>SYNCHRONOUS</kind></publishMode>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
@@ -64,8 +64,8 @@
         </resourceLimitsQos>
       </topic>
       <qos>
-        <reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability>
-        <durability><kind>TRANSIENT_LOCAL_DURABILITY_QOS</kind></durability>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
@@ -84,16 +84,16 @@
       </topic>
       <qos>
         <reliability>
-          <kind>RELIABLE_RELIABILITY_QOS</kind>
+          <kind>RELIABLE</kind>
           <max_blocking_time><sec>0</sec><nanosec>100000000</nanosec></max_blocking_time>
         </reliability>
-        <durability><kind>VOLATILE_DURABILITY_QOS</kind></durability>
+        <durability><kind>VOLATILE</kind></durability>
         <!-- Offered deadline: a writer promises a sample per instance at least this often. -->
         <deadline><period><sec>0</sec><nanosec>200000000</nanosec></period></deadline>
         <!-- MANUAL_BY_TOPIC: only a write() or assert_liveliness() of this writer proves it
              alive, so a hung or killed agent is noticed after the lease. -->
         <liveliness>
-          <kind>MANUAL_BY_TOPIC_LIVELINESS_QOS</kind>
+          <kind>MANUAL_BY_TOPIC</kind>
           <lease_duration><sec>0</sec><nanosec>500000000</nanosec></lease_duration>
         </liveliness>
         <publishMode><kind>SYNCHRONOUS</kind></publishMode>
@@ -116,13 +116,13 @@
         </resourceLimitsQos>
       </topic>
       <qos>
-        <reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability>
-        <durability><kind>VOLATILE_DURABILITY_QOS</kind></durability>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
         <!-- Requested values must be no stricter than what writers offer, or they do not
              match: deadline >= 200 ms, MANUAL_BY_TOPIC, lease >= 500 ms. -->
         <deadline><period><sec>0</sec><nanosec>200000000</nanosec></period></deadline>
         <liveliness>
-          <kind>MANUAL_BY_TOPIC_LIVELINESS_QOS</kind>
+          <kind>MANUAL_BY_TOPIC</kind>
           <lease_duration><sec>0</sec><nanosec>500000000</nanosec></lease_duration>
         </liveliness>
         <data_sharing><kind>OFF</kind></data_sharing>
@@ -143,17 +143,17 @@
       </topic>
       <qos>
         <reliability>
-          <kind>RELIABLE_RELIABILITY_QOS</kind>
+          <kind>RELIABLE</kind>
           <max_blocking_time><sec>1</sec><nanosec>0</nanosec></max_blocking_time>
         </reliability>
-        <durability><kind>TRANSIENT_LOCAL_DURABILITY_QOS</kind></durability>
-        <publishMode><kind>MAP_PUBLISH_MODE</kind></publishMode>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
+        <publishMode><kind>SYNCHRONOUS</kind></publishMode>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
       <times>
         <heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod>
       </times>
-      <historyMemoryPolicy>MAP_MEMORY_POLICY</historyMemoryPolicy>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_writer>
 
     <data_reader profile_name="usv.map.reader">
@@ -167,11 +167,11 @@
         </resourceLimitsQos>
       </topic>
       <qos>
-        <reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability>
-        <durability><kind>TRANSIENT_LOCAL_DURABILITY_QOS</kind></durability>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
-      <historyMemoryPolicy>MAP_MEMORY_POLICY</historyMemoryPolicy>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_reader>
 
   </profiles>

@@ -1,0 +1,522 @@
+// Component tests of usv::dds: real Fast DDS participants inside this process, run by
+// deploy/isolated.sh (loopback-only network, private /dev/shm). Timeouts are generous: they
+// bound a failing run, they do not measure anything.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <memory>
+#include <mutex>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <fastrtps/attributes/LibrarySettingsAttributes.h>
+#include <fastrtps/xmlparser/XMLProfileManager.h>
+
+#include "usv/dds/obstacle_convert.hpp"
+#include "usv/dds/participant.hpp"
+#include "usv/dds/publisher.hpp"
+#include "usv/dds/subscriber.hpp"
+#include "usv/dds/topics.hpp"
+
+using namespace std::chrono_literals;
+
+// Inside namespace usv, "dds::" means usv::dds: Fast DDS 2.9 declares a global ::dds too.
+namespace usv {
+namespace {
+
+constexpr auto kMatchTimeout = 15s;
+constexpr auto kDataTimeout = 20s;
+
+// Writer and reader share this process; without this Fast DDS would hand samples over in
+// memory and the transports, fragmentation and resource limits would go untested.
+class NoIntraprocessDelivery : public ::testing::Environment {
+ public:
+  void SetUp() override {
+    eprosima::fastrtps::LibrarySettingsAttributes settings;
+    settings.intraprocess_delivery = eprosima::fastrtps::INTRAPROCESS_OFF;
+    eprosima::fastrtps::xmlparser::XMLProfileManager::library_settings(settings);
+  }
+};
+const auto* const kEnvironment = ::testing::AddGlobalTestEnvironment(new NoIntraprocessDelivery);
+
+std::string sourcePath(const std::string& relative) { return std::string(USV_SOURCE_DIR) + "/" + relative; }
+
+dds::DdsOptions localhostOptions() {
+  dds::DdsOptions options;
+  options.profile_file = sourcePath("deploy/profiles/localhost.xml");
+  options.profile_source = "test";
+  return options;
+}
+
+dds::DdsOptions udpOnlyOptions() {
+  dds::DdsOptions options;
+  options.profile_file = sourcePath("tests/component/profiles/udp_only.xml");
+  options.profile_source = "test";
+  options.participant_profile = "usv.test.udp_only";
+  options.topics_qos_file = sourcePath("deploy/profiles/topics_qos.xml");
+  return options;
+}
+
+template <class Predicate>
+bool eventually(Predicate predicate, std::chrono::milliseconds timeout) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  while (std::chrono::steady_clock::now() < deadline) {
+    if (predicate()) return true;
+    std::this_thread::sleep_for(20ms);
+  }
+  return predicate();
+}
+
+msg::Point2 point(double x, double y) {
+  msg::Point2 p;
+  p.x_m(x);
+  p.y_m(y);
+  return p;
+}
+
+// ---- one filled sample per topic type --------------------------------------------------
+
+void fill(msg::VesselState& s) {
+  s.vessel_id(7); s.sim_time_ns(1'500'000'000); s.tick(15); s.x_m(12.5); s.y_m(-3.25);
+  s.heading_rad(0.75); s.surge_mps(2.5); s.sway_mps(-0.1); s.yaw_rate_radps(0.05);
+  s.status(msg::VESSEL_ACTIVE);
+}
+void fill(msg::TargetState& s) {
+  s.sim_time_ns(2'000'000'000); s.tick(20); s.x_m(100.0); s.y_m(50.0); s.heading_rad(-1.0);
+  s.surge_mps(3.0); s.sway_mps(0.2); s.yaw_rate_radps(-0.02); s.behaviour(msg::TARGET_ESCAPE);
+  s.evading(true);
+}
+void fill(msg::ObstacleMap& s) {
+  s.scenario_name("harbour"); s.bounds_min(point(-100, -100)); s.bounds_max(point(100, 100));
+  s.expansion_coefficient(0.2); s.safety_margin_m(3.0);
+  msg::ObstacleShape shape;
+  shape.name("pier"); shape.is_circle(false);
+  shape.vertices({point(0, 0), point(4, 0), point(0, 3)});
+  shape.centre(point(4.0 / 3.0, 1.0));
+  s.true_obstacles({shape});
+  shape.inflation_m(2.0);
+  s.planning_obstacles({shape});
+}
+void fill(msg::RunStatus& s) {
+  s.sim_time_ns(3'000'000'000); s.tick(30); s.outcome(msg::OUTCOME_CAPTURED); s.capture_time_s(2.9);
+  s.collisions(1); s.active_vessels(5); s.lost_vessels(1); s.rejected_commands(4);
+  s.min_vessel_target_distance_m(8.5); s.finished(true);
+}
+void fill(msg::VesselCommand& s) {
+  s.vessel_id(3); s.tick(30); s.mode(msg::COMMAND_HEADING); s.surge_mps(1.5);
+  s.yaw_rate_radps(0.1); s.heading_rad(1.2);
+}
+void fill(msg::PlannedPath& s) {
+  s.vessel_id(4); s.tick(10); s.assignment_epoch(2); s.status(msg::PLAN_FOUND); s.length_m(42.0);
+  std::vector<msg::Point2> waypoints;
+  for (int i = 0; i < 2048; ++i) waypoints.push_back(point(0.5 * i, std::sin(0.01 * i)));
+  s.waypoints(waypoints);
+}
+void fill(msg::Assignment& s) {
+  s.vessel_id(2); s.tick(11); s.epoch(3); s.phase(msg::PHASE_ENCIRCLE); s.slot(1);
+  s.point(point(10, 20)); s.point_vx_mps(0.5); s.point_vy_mps(-0.5); s.arrival_speed_mps(1.0);
+}
+void fill(msg::HuntStatus& s) {
+  s.tick(12); s.phase(msg::PHASE_CAPTURE); s.epoch(4); s.strategy("paper");
+  s.formation_radius_m(25.0); s.formation_centre(point(1, 2)); s.assigned_vessels(6);
+}
+
+// ---- typed round trip over every topic ---------------------------------------------------
+
+template <class Topic>
+class EveryTopic : public ::testing::Test {};
+
+using TopicTypes = ::testing::Types<dds::VesselStateTopic, dds::TargetStateTopic, dds::ObstacleMapTopic,
+                                    dds::RunStatusTopic, dds::VesselCommandTopic, dds::PlannedPathTopic,
+                                    dds::AssignmentTopic, dds::HuntStatusTopic>;
+
+class TopicName {
+ public:
+  template <class Topic>
+  static std::string GetName(int) {
+    std::string name = Topic::kName;
+    for (char& c : name) if (c == '/') c = '_';
+    return name;
+  }
+};
+
+TYPED_TEST_SUITE(EveryTopic, TopicTypes, TopicName);
+
+TYPED_TEST(EveryTopic, RoundTripsThroughThePublisherAndSubscriberTemplates) {
+  using Topic = TypeParam;
+  dds::Participant writer_side(localhostOptions(), "writer");
+  dds::Participant reader_side(localhostOptions(), "reader");
+  dds::Publisher<Topic> publisher(writer_side, 8);
+  dds::Subscriber<Topic> subscriber(reader_side, 8);
+  ASSERT_TRUE(publisher.waitForMatched(1, kMatchTimeout));
+  ASSERT_TRUE(subscriber.waitForMatched(1, kMatchTimeout));
+
+  typename Topic::Type sent;
+  fill(sent);
+  ASSERT_TRUE(publisher.write(sent));
+  ASSERT_TRUE(subscriber.waitForData(kDataTimeout));
+  const auto received = subscriber.takeAll();
+  ASSERT_EQ(received.size(), 1u);
+  EXPECT_TRUE(received.front() == sent);
+  const auto latest = subscriber.latest(Topic::keyOf(sent));
+  ASSERT_TRUE(latest.has_value());
+  EXPECT_TRUE(*latest == sent);
+  EXPECT_TRUE(subscriber.takeAll().empty());
+  EXPECT_EQ(subscriber.counters().samples_received, 1u);
+  EXPECT_EQ(publisher.counters().writes_failed, 0u);
+}
+
+// ---- resource limits -----------------------------------------------------------------------
+
+msg::VesselState vesselState(std::uint16_t id) {
+  msg::VesselState state;
+  state.vessel_id(id);
+  state.tick(1);
+  state.x_m(10.0 * id);
+  state.status(msg::VESSEL_ACTIVE);
+  return state;
+}
+
+TEST(InstanceLimits, TwelveVesselsOnAKeyedTopicAreAllDelivered) {
+  constexpr std::size_t kFleet = 12;
+  dds::Participant world(localhostOptions(), "world");
+  dds::Participant agent(localhostOptions(), "agent");
+  dds::Publisher<dds::VesselStateTopic> publisher(world, kFleet);
+  dds::Subscriber<dds::VesselStateTopic> subscriber(agent, kFleet);
+  ASSERT_TRUE(publisher.waitForMatched(1, kMatchTimeout));
+
+  for (std::uint16_t id = 1; id <= kFleet; ++id) ASSERT_TRUE(publisher.write(vesselState(id))) << id;
+  ASSERT_TRUE(eventually([&] { return subscriber.latestByKey().size() == kFleet; }, kDataTimeout))
+      << "received " << subscriber.latestByKey().size() << " of " << kFleet << " vessels";
+  for (std::uint16_t id = 1; id <= kFleet; ++id) {
+    const auto state = subscriber.latest(id);
+    ASSERT_TRUE(state.has_value()) << id;
+    EXPECT_DOUBLE_EQ(state->x_m(), 10.0 * id);
+  }
+  EXPECT_EQ(subscriber.counters().samples_rejected, 0u);
+}
+
+// The trap the sizing avoids: the same reader with Fast DDS's default resource limits.
+TEST(InstanceLimits, FastDdsDefaultLimitsWouldDropTheEleventhVessel) {
+  namespace fdds = eprosima::fastdds::dds;
+  constexpr std::size_t kFleet = 12;
+  dds::Participant world(localhostOptions(), "world");
+  dds::Participant agent(localhostOptions(), "agent");
+  dds::Publisher<dds::VesselStateTopic> publisher(world, kFleet);
+
+  auto core = agent.core();
+  fdds::DataReaderQos qos;
+  ASSERT_EQ(core->subscriber().get_datareader_qos_from_profile(dds::VesselStateTopic::kReaderProfile, qos),
+            ReturnCode_t::RETCODE_OK);
+  qos.resource_limits() = fdds::ResourceLimitsQosPolicy();  // Fast DDS defaults
+  fdds::Topic& topic = core->topic(dds::VesselStateTopic::kName,
+                                   [] { return static_cast<fdds::TopicDataType*>(new msg::VesselStatePubSubType()); });
+  fdds::DataReader* reader = core->subscriber().create_datareader(&topic, qos);
+  ASSERT_NE(reader, nullptr);
+  ASSERT_TRUE(publisher.waitForMatched(1, kMatchTimeout));
+  for (std::uint16_t id = 1; id <= kFleet; ++id) ASSERT_TRUE(publisher.write(vesselState(id)));
+
+  std::set<std::uint16_t> ids;
+  auto drain = [&] {
+    msg::VesselState state;
+    fdds::SampleInfo info;
+    while (reader->take_next_sample(&state, &info) == ReturnCode_t::RETCODE_OK) {
+      if (info.valid_data) ids.insert(state.vessel_id());
+    }
+    return ids.size() >= 10;
+  };
+  ASSERT_TRUE(eventually(drain, kDataTimeout));
+  std::this_thread::sleep_for(2s);  // give the missing ones every chance to arrive
+  drain();
+  EXPECT_LT(ids.size(), kFleet) << "Fast DDS defaults no longer limit instances: the sizing may be moot";
+  core->subscriber().delete_datareader(reader);
+}
+
+// ---- the large obstacle map --------------------------------------------------------------
+
+dds::ObstacleMapData largeMap(std::size_t polygons, std::size_t vertices_per_polygon) {
+  dds::ObstacleMapData map;
+  map.scenario_name = "archipelago";
+  map.bounds_min = {-2000, -2000};
+  map.bounds_max = {2000, 2000};
+  map.expansion_coefficient = 0.15;
+  map.safety_margin_m = 4.0;
+  for (std::size_t i = 0; i < polygons; ++i) {
+    const geom::Vec2 centre{-1900.0 + 120.0 * static_cast<double>(i % 32),
+                            -1900.0 + 120.0 * static_cast<double>(i / 32)};
+    std::vector<geom::Vec2> ring;
+    for (std::size_t k = 0; k < vertices_per_polygon; ++k) {
+      const double angle = 2.0 * geom::kPi * static_cast<double>(k) / static_cast<double>(vertices_per_polygon);
+      const double radius = 20.0 + 5.0 * std::sin(3.0 * angle + static_cast<double>(i));
+      ring.push_back(centre + radius * geom::unitVector(angle));
+    }
+    map.true_obstacles.emplace_back("island-" + std::to_string(i), geom::Polygon(std::move(ring)));
+  }
+  map.planning_obstacles =
+      geom::expandForPlanning(map.true_obstacles, map.expansion_coefficient, map.safety_margin_m);
+  return map;
+}
+
+void expectLateJoinerGetsLargeMap(const dds::DdsOptions& options) {
+  constexpr std::size_t kPolygons = 250;
+  const dds::ObstacleMapData map = largeMap(kPolygons, 24);
+  const msg::ObstacleMap message = dds::toMessage(map);
+  msg::ObstacleMapPubSubType type_support;
+  std::cout << "obstacle map sample: " << type_support.getSerializedSizeProvider(
+                                               const_cast<msg::ObstacleMap*>(&message))() << " bytes\n";
+
+  dds::Participant world(options, "world");
+  dds::Publisher<dds::ObstacleMapTopic> publisher(world, 1);
+  ASSERT_TRUE(publisher.write(message));
+
+  // Joins after the map was published: transient local must replay it.
+  std::this_thread::sleep_for(500ms);
+  dds::Participant late(options, "late-agent");
+  dds::Subscriber<dds::ObstacleMapTopic> subscriber(late, 1);
+  ASSERT_TRUE(subscriber.waitForData(kDataTimeout)) << "the late joiner never received the map";
+  const auto received = subscriber.takeAll();
+  ASSERT_EQ(received.size(), 1u);
+  EXPECT_TRUE(received.front() == message);
+  const dds::ObstacleMapData back = dds::fromMessage(received.front());
+  ASSERT_EQ(back.true_obstacles.size(), kPolygons);
+  ASSERT_EQ(back.planning_obstacles.size(), kPolygons);
+  EXPECT_EQ(back.true_obstacles[kPolygons - 1].polygon()->vertices(),
+            map.true_obstacles[kPolygons - 1].polygon()->vertices());
+}
+
+TEST(ObstacleMap, LargeMapReachesALateJoinerOverSharedMemory) {
+  expectLateJoinerGetsLargeMap(localhostOptions());
+}
+
+TEST(ObstacleMap, LargeMapReachesALateJoinerAsUdpFragments) {
+  expectLateJoinerGetsLargeMap(udpOnlyOptions());
+}
+
+// ---- liveliness of command writers ---------------------------------------------------------
+
+class LivelinessRecorder {
+ public:
+  dds::ReaderOptions options() {
+    dds::ReaderOptions options;
+    options.on_liveliness_changed = [this](const dds::LivelinessEvent& event) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      events_.push_back(event);
+    };
+    return options;
+  }
+  bool sawLost(dds::InstanceKey key) const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (const auto& event : events_) {
+      if (!event.alive && std::find(event.keys.begin(), event.keys.end(), key) != event.keys.end()) return true;
+    }
+    return false;
+  }
+  std::size_t aliveEvents() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return static_cast<std::size_t>(std::count_if(events_.begin(), events_.end(),
+                                                  [](const auto& event) { return event.alive; }));
+  }
+
+ private:
+  mutable std::mutex mutex_;
+  std::vector<dds::LivelinessEvent> events_;
+};
+
+msg::VesselCommand command(std::uint16_t id, std::uint64_t tick) {
+  msg::VesselCommand c;
+  c.vessel_id(id);
+  c.tick(tick);
+  c.mode(msg::COMMAND_YAW_RATE);
+  c.surge_mps(1.0);
+  return c;
+}
+
+TEST(Liveliness, DeletingACommandWriterIsNoticedAsLivelinessLost) {
+  dds::Participant world(localhostOptions(), "world");
+  dds::Participant agent(localhostOptions(), "agent-5");
+  LivelinessRecorder recorder;
+  dds::Subscriber<dds::VesselCommandTopic> commands(world, 8, recorder.options());
+  auto publisher = std::make_unique<dds::Publisher<dds::VesselCommandTopic>>(agent, 8);
+  ASSERT_TRUE(publisher->waitForMatched(1, kMatchTimeout));
+  ASSERT_TRUE(publisher->write(command(5, 1)));
+  ASSERT_TRUE(commands.waitForData(kDataTimeout));
+  ASSERT_TRUE(eventually([&] { return commands.counters().alive_writers == 1; }, kDataTimeout));
+
+  publisher.reset();
+  ASSERT_TRUE(eventually([&] { return recorder.sawLost(5); }, kDataTimeout));
+  const dds::ReaderCounters counters = commands.counters();
+  EXPECT_GE(counters.liveliness_lost, 1u);
+  EXPECT_EQ(counters.liveliness_lost_by_key.count(5), 1u);
+  EXPECT_EQ(counters.alive_writers, 0);
+}
+
+TEST(Liveliness, ASilentCommandWriterLosesLivelinessAndRegainsItByWriting) {
+  dds::Participant world(localhostOptions(), "world");
+  dds::Participant agent(localhostOptions(), "agent-9");
+  LivelinessRecorder recorder;
+  dds::Subscriber<dds::VesselCommandTopic> commands(world, 16, recorder.options());
+  dds::Publisher<dds::VesselCommandTopic> publisher(agent, 16);
+  ASSERT_TRUE(publisher.waitForMatched(1, kMatchTimeout));
+  ASSERT_TRUE(publisher.write(command(9, 1)));
+  ASSERT_TRUE(commands.waitForData(kDataTimeout));
+
+  // No write and no assert_liveliness: the 500 ms lease runs out.
+  ASSERT_TRUE(eventually([&] { return recorder.sawLost(9); }, kDataTimeout));
+  EXPECT_GE(commands.counters().deadline_missed, 1u);
+  EXPECT_GE(commands.counters().deadline_missed_by_key[9], 1u);
+
+  const std::size_t alive_before = recorder.aliveEvents();
+  ASSERT_TRUE(publisher.write(command(9, 2)));
+  EXPECT_TRUE(eventually([&] { return recorder.aliveEvents() > alive_before; }, kDataTimeout));
+  EXPECT_TRUE(eventually([&] { return commands.counters().alive_writers == 1; }, kDataTimeout));
+}
+
+TEST(Liveliness, AssertingKeepsAWaitingCommandWriterAlive) {
+  dds::Participant world(localhostOptions(), "world");
+  dds::Participant agent(localhostOptions(), "agent-2");
+  LivelinessRecorder recorder;
+  dds::Subscriber<dds::VesselCommandTopic> commands(world, 4, recorder.options());
+  dds::Publisher<dds::VesselCommandTopic> publisher(agent, 4);
+  ASSERT_TRUE(publisher.waitForMatched(1, kMatchTimeout));
+  ASSERT_TRUE(publisher.write(command(2, 1)));
+  ASSERT_TRUE(commands.waitForData(kDataTimeout));
+  // An agent waiting for the next state asserts at 10 Hz instead of writing.
+  for (int i = 0; i < 20; ++i) {
+    ASSERT_TRUE(publisher.assertLiveliness());
+    std::this_thread::sleep_for(100ms);
+  }
+  EXPECT_FALSE(recorder.sawLost(2));
+  EXPECT_EQ(commands.counters().liveliness_lost, 0u);
+}
+
+// ---- sockets of the localhost profile ----------------------------------------------------
+
+struct UdpSocket {
+  std::string local_address;  // hex, as in /proc/net/udp
+  unsigned port = 0;
+};
+
+std::vector<UdpSocket> udpSockets(const std::string& table) {
+  std::ifstream file(table);
+  std::vector<UdpSocket> sockets;
+  std::string line;
+  std::getline(file, line);  // header
+  while (std::getline(file, line)) {
+    std::istringstream fields(line);
+    std::string slot, local;
+    fields >> slot >> local;
+    const auto colon = local.find(':');
+    if (colon == std::string::npos) continue;
+    sockets.push_back({local.substr(0, colon), static_cast<unsigned>(std::stoul(local.substr(colon + 1), nullptr, 16))});
+  }
+  return sockets;
+}
+
+std::vector<std::string> multicastGroups() {
+  std::ifstream file("/proc/net/igmp");
+  std::vector<std::string> groups;
+  std::string line;
+  while (std::getline(file, line)) {
+    if (line.empty() || (line[0] != ' ' && line[0] != '\t')) continue;  // device lines
+    std::istringstream fields(line);
+    std::string group;
+    fields >> group;
+    groups.push_back(group);
+  }
+  return groups;
+}
+
+TEST(LocalhostProfile, BindsOnlyLoopbackAndJoinsNoMulticastGroup) {
+  dds::Participant participant(localhostOptions(), "binding-check");
+  dds::Publisher<dds::VesselStateTopic> publisher(participant, 4);
+  dds::Subscriber<dds::VesselCommandTopic> subscriber(participant, 4);
+  std::this_thread::sleep_for(500ms);
+
+  const auto sockets = udpSockets("/proc/net/udp");
+  ASSERT_FALSE(sockets.empty()) << "no UDP socket at all: is this running in the namespace?";
+  for (const UdpSocket& socket : sockets) {
+    EXPECT_EQ(socket.local_address, "0100007F") << "UDP socket on port " << socket.port
+                                                << " is not bound to 127.0.0.1";
+  }
+  EXPECT_TRUE(udpSockets("/proc/net/udp6").empty()) << "an IPv6 UDP socket is open";
+  for (const std::string& group : multicastGroups()) {
+    // 224.0.0.1 (all hosts) is joined by the kernel itself on every multicast interface.
+    EXPECT_EQ(group, "010000E0") << "multicast group " << group << " joined";
+  }
+
+  eprosima::fastdds::rtps::LocatorList locators;
+  ASSERT_EQ(subscriber.native().get_listening_locators(locators), ReturnCode_t::RETCODE_OK);
+  bool shared_memory = false;
+  for (const auto& locator : locators) {
+    if (locator.kind == LOCATOR_KIND_SHM) {
+      shared_memory = true;
+    } else {
+      EXPECT_EQ(locator.kind, LOCATOR_KIND_UDPv4);
+      EXPECT_EQ(eprosima::fastrtps::rtps::IPLocator::toIPv4string(locator), "127.0.0.1");
+    }
+  }
+  EXPECT_TRUE(shared_memory) << "the reader does not listen on shared memory";
+}
+
+// ---- profile errors --------------------------------------------------------------------------
+
+std::string errorOf(const dds::DdsOptions& options) {
+  try {
+    dds::Participant participant(options, "should-fail");
+  } catch (const dds::DdsError& error) {
+    return error.what();
+  }
+  return "";
+}
+
+std::string writeFile(const std::string& name, const std::string& text) {
+  // /dev/shm is the private tmpfs of isolated.sh: nothing is left behind.
+  const std::string path = "/dev/shm/" + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+TEST(ProfileErrors, MissingFileIsAClearErrorNamingIt) {
+  dds::DdsOptions options = localhostOptions();
+  options.profile_file = "/nonexistent/usv/profile.xml";
+  options.profile_source = "--dds-profile";
+  const std::string error = errorOf(options);
+  EXPECT_NE(error.find("/nonexistent/usv/profile.xml"), std::string::npos) << error;
+  EXPECT_NE(error.find("does not exist"), std::string::npos) << error;
+  EXPECT_NE(error.find("--dds-profile"), std::string::npos) << error;
+}
+
+TEST(ProfileErrors, UnparsableFileIsAClearErrorNamingIt) {
+  dds::DdsOptions options = localhostOptions();
+  options.profile_file = writeFile("broken.xml", "<dds><profiles><participant profile_name=");
+  const std::string error = errorOf(options);
+  EXPECT_NE(error.find(options.profile_file), std::string::npos) << error;
+  EXPECT_NE(error.find("could not be parsed"), std::string::npos) << error;
+}
+
+TEST(ProfileErrors, MissingParticipantProfileIsNamed) {
+  dds::DdsOptions options = localhostOptions();
+  options.participant_profile = "usv.no_such_participant";
+  const std::string error = errorOf(options);
+  EXPECT_NE(error.find("usv.no_such_participant"), std::string::npos) << error;
+}
+
+TEST(ProfileErrors, MissingDataProfilesAreNamed) {
+  dds::DdsOptions options = localhostOptions();
+  options.participant_profile = "usv.test.lonely";
+  options.profile_file = writeFile(
+      "lonely.xml",
+      "<dds xmlns=\"http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles\"><profiles>"
+      "<participant profile_name=\"usv.test.lonely\"><rtps/></participant></profiles></dds>");
+  const std::string error = errorOf(options);
+  EXPECT_NE(error.find("usv.state.writer"), std::string::npos) << error;
+  EXPECT_NE(error.find("/dev/shm/topics_qos.xml"), std::string::npos) << error;
+}
+
+}  // namespace
+}  // namespace usv
