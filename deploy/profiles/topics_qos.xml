@@ -14,7 +14,15 @@
                    noticed in well under a second. A command writer must write or assert
                    its liveliness at least every 500 ms, even while it waits.
     usv.map.*      usv/obstacle_map: reliable, transient local, one large sample (up to
-                   4.3 MB by the IDL bounds) sent as fragments.
+                   4.3 MB by the IDL bounds) sent as fragments. Measured with Fast DDS 2.9.1:
+                   SYNCHRONOUS publish mode fragments fine (the 1.x rule "large data needs
+                   ASYNCHRONOUS" no longer holds): a 220 kB map of 2 x 250 polygons and a
+                   4.3 MB map at the IDL bounds (2 x 512 polygons of 256 vertices) both
+                   reached a reader that was already there and a late joiner, over SHM and
+                   over UDP only, in < 0.5 s; ASYNCHRONOUS behaved the same. Memory policy
+                   PREALLOCATED_WITH_REALLOC: for these bounded types Fast DDS preallocates
+                   the full bound (4.3 MB) per allocated sample, hence allocated_samples 1;
+                   the REALLOC part matters only if a type ever becomes unbounded.
 
   Resource limits: the values below suit up to 64 vessels for tools that use these
   profiles directly; usv::dds overrides them in code from the fleet size (Fast DDS's own

@@ -7,10 +7,11 @@
 
 #include "usv/dds/obstacle_convert.hpp"
 
-using namespace usv;
-using usv::dds::ObstacleConversionError;
-
+// Inside namespace usv, "dds::" means usv::dds (Fast DDS 2.9 declares a global ::dds).
+namespace usv {
 namespace {
+
+using dds::ObstacleConversionError;
 
 geom::Obstacle square(const std::string& name, geom::Vec2 centre, double half, double inflation = 0.0) {
   return geom::Obstacle(name,
@@ -227,3 +228,5 @@ TEST(ObstacleConvert, MalformedMapNamesTheListAndIndex) {
   message.true_obstacles().assign(dds::kMaxObstaclesPerList + 1, triangleShape());
   EXPECT_THROW(dds::fromMessage(message), ObstacleConversionError);
 }
+
+}  // namespace usv
