@@ -14,7 +14,15 @@
                    noticed in well under a second. A command writer must write or assert
                    its liveliness at least every 500 ms, even while it waits.
     usv.map.*      usv/obstacle_map: reliable, transient local, one large sample (up to
-                   4.3 MB by the IDL bounds) sent as fragments.
+                   4.3 MB by the IDL bounds) sent as fragments. Measured with Fast DDS 2.9.1:
+                   SYNCHRONOUS publish mode fragments fine (the 1.x rule "large data needs
+                   ASYNCHRONOUS" no longer holds): a 220 kB map of 2 x 250 polygons and a
+                   4.3 MB map at the IDL bounds (2 x 512 polygons of 256 vertices) both
+                   reached a reader that was already there and a late joiner, over SHM and
+                   over UDP only, in < 0.5 s; ASYNCHRONOUS behaved the same. Memory policy
+                   PREALLOCATED_WITH_REALLOC: for these bounded types Fast DDS preallocates
+                   the full bound (4.3 MB) per allocated sample, hence allocated_samples 1;
+                   the REALLOC part matters only if a type ever becomes unbounded.
 
   Resource limits: the values below suit up to 64 vessels for tools that use these
   profiles directly; usv::dds overrides them in code from the fleet size (Fast DDS's own
@@ -39,10 +47,10 @@
       </topic>
       <qos>
         <reliability>
-          <kind>RELIABLE_RELIABILITY_QOS</kind>
+          <kind>RELIABLE</kind>
           <max_blocking_time><sec>0</sec><nanosec>100000000</nanosec></max_blocking_time>
         </reliability>
-        <durability><kind>TRANSIENT_LOCAL_DURABILITY_QOS</kind></durability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
         <publishMode><kind>SYNCHRONOUS</kind></publishMode>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
@@ -64,8 +72,8 @@
         </resourceLimitsQos>
       </topic>
       <qos>
-        <reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability>
-        <durability><kind>TRANSIENT_LOCAL_DURABILITY_QOS</kind></durability>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
@@ -84,16 +92,16 @@
       </topic>
       <qos>
         <reliability>
-          <kind>RELIABLE_RELIABILITY_QOS</kind>
+          <kind>RELIABLE</kind>
           <max_blocking_time><sec>0</sec><nanosec>100000000</nanosec></max_blocking_time>
         </reliability>
-        <durability><kind>VOLATILE_DURABILITY_QOS</kind></durability>
+        <durability><kind>VOLATILE</kind></durability>
         <!-- Offered deadline: a writer promises a sample per instance at least this often. -->
         <deadline><period><sec>0</sec><nanosec>200000000</nanosec></period></deadline>
         <!-- MANUAL_BY_TOPIC: only a write() or assert_liveliness() of this writer proves it
              alive, so a hung or killed agent is noticed after the lease. -->
         <liveliness>
-          <kind>MANUAL_BY_TOPIC_LIVELINESS_QOS</kind>
+          <kind>MANUAL_BY_TOPIC</kind>
           <lease_duration><sec>0</sec><nanosec>500000000</nanosec></lease_duration>
         </liveliness>
         <publishMode><kind>SYNCHRONOUS</kind></publishMode>
@@ -116,13 +124,13 @@
         </resourceLimitsQos>
       </topic>
       <qos>
-        <reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability>
-        <durability><kind>VOLATILE_DURABILITY_QOS</kind></durability>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
         <!-- Requested values must be no stricter than what writers offer, or they do not
              match: deadline >= 200 ms, MANUAL_BY_TOPIC, lease >= 500 ms. -->
         <deadline><period><sec>0</sec><nanosec>200000000</nanosec></period></deadline>
         <liveliness>
-          <kind>MANUAL_BY_TOPIC_LIVELINESS_QOS</kind>
+          <kind>MANUAL_BY_TOPIC</kind>
           <lease_duration><sec>0</sec><nanosec>500000000</nanosec></lease_duration>
         </liveliness>
         <data_sharing><kind>OFF</kind></data_sharing>
@@ -143,17 +151,17 @@
       </topic>
       <qos>
         <reliability>
-          <kind>RELIABLE_RELIABILITY_QOS</kind>
+          <kind>RELIABLE</kind>
           <max_blocking_time><sec>1</sec><nanosec>0</nanosec></max_blocking_time>
         </reliability>
-        <durability><kind>TRANSIENT_LOCAL_DURABILITY_QOS</kind></durability>
-        <publishMode><kind>MAP_PUBLISH_MODE</kind></publishMode>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
+        <publishMode><kind>SYNCHRONOUS</kind></publishMode>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
       <times>
         <heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod>
       </times>
-      <historyMemoryPolicy>MAP_MEMORY_POLICY</historyMemoryPolicy>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_writer>
 
     <data_reader profile_name="usv.map.reader">
@@ -167,11 +175,11 @@
         </resourceLimitsQos>
       </topic>
       <qos>
-        <reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability>
-        <durability><kind>TRANSIENT_LOCAL_DURABILITY_QOS</kind></durability>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
-      <historyMemoryPolicy>MAP_MEMORY_POLICY</historyMemoryPolicy>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_reader>
 
   </profiles>
