@@ -14,7 +14,7 @@ packages=(
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
   libeigen3-dev libfcl-dev libccd-dev libyaml-cpp-dev
   libgtest-dev
-  iproute2 util-linux procps python3
+  iproute2 util-linux procps python3 python3-yaml
 )
 
 missing=()

@@ -1,1 +1,16 @@
-# (no tests in this tier yet)
+# System tests: the real processes, launched through deploy/run.sh the way a user does,
+# each inside its own loopback-only network namespace (deploy/isolated.sh).
+set(USV_ISOLATED ${PROJECT_SOURCE_DIR}/deploy/isolated.sh)
+
+function(usv_system_test name timeout_s)
+  add_test(NAME system.${name} COMMAND ${USV_ISOLATED} bash ${CMAKE_CURRENT_SOURCE_DIR}/${name}.sh)
+  set_tests_properties(system.${name} PROPERTIES LABELS system TIMEOUT ${timeout_s}
+                       ENVIRONMENT "BUILD_DIR=${CMAKE_BINARY_DIR}")
+endfunction()
+
+usv_system_test(help 120)
+usv_system_test(malformed_scenario 120)
+usv_system_test(default_scenario 900)
+usv_system_test(lockstep_reproducible 900)
+usv_system_test(agent_killed 900)
+usv_system_test(twelve_vessels 900)

@@ -1,0 +1,43 @@
+# Shared by the system tests: paths, a scratch folder, and checks that read the run folder.
+# Each test runs inside deploy/isolated.sh (its own loopback-only network and /dev/shm).
+set -euo pipefail
+
+source_dir=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
+bin_dir=${BUILD_DIR:-$source_dir/build}/bin
+run_sh=$source_dir/deploy/run.sh
+scratch=$(mktemp -d "${TMPDIR:-/tmp}/usv-system-XXXXXX")
+# Keep the run folders of a failed test for inspection; the path is printed.
+trap 'status=$?; if ((status == 0)); then rm -rf "$scratch"; else echo "kept run folders in $scratch"; fi' EXIT
+
+fail() { echo "FAIL: $*" >&2; exit 1; }
+pass() { echo "ok: $*"; }
+
+# json FILE EXPRESSION: evaluates a Python expression on the parsed file, bound to `r`.
+json() { python3 -c 'import json,sys; r=json.load(open(sys.argv[1])); print(eval(sys.argv[2]))' "$1" "$2"; }
+
+expect_json() {  # expect_json FILE EXPRESSION EXPECTED
+  local got
+  got=$(json "$1" "$2") || fail "cannot read $2 from $1"
+  [[ "$got" == "$3" ]] || fail "$1: $2 is '$got', expected '$3'"
+}
+
+all_exited_zero() {  # all_exited_zero RUN_DIR [EXCEPT_LABEL]
+  local bad
+  bad=$(python3 - "$1/processes.json" "${2:-}" <<'PY'
+import json, sys
+procs = json.load(open(sys.argv[1]))
+print(" ".join(f"{k}={v['exit_code']}" for k, v in procs.items() if k != sys.argv[2] and v["exit_code"] != 0))
+PY
+)
+  [[ -z "$bad" ]] || fail "processes that did not exit 0: $bad (logs in $1)"
+}
+
+# A copy of a shipped scenario with some top-level sections replaced, for short runs.
+scenario_variant() {  # scenario_variant SOURCE DEST PYTHON_EDIT (edits the dict `s`)
+  python3 - "$1" "$2" "$3" <<'PY'
+import sys, yaml
+s = yaml.safe_load(open(sys.argv[1]))
+exec(sys.argv[3])
+yaml.safe_dump(s, open(sys.argv[2], "w"), sort_keys=False)
+PY
+}
