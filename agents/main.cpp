@@ -134,6 +134,8 @@ class AgentNode {
         }
         const dynamics::VesselState target = node::targetStateFromMessage(*view_.target());
         input.neighbours.push_back({target.position_m, target.velocity_mps()});
+        // Every formation of the approaching method is centred on the target.
+        input.formation_centre = guidance::Neighbour{target.position_m, target.velocity_mps()};
         out = follower_->update(input);
         if (out.replanned) publishPath(tick, assignment->epoch());
       }

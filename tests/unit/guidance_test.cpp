@@ -37,7 +37,7 @@ struct Loop {
     guidance::FollowerOutput out;
     const double dt = 0.05;
     for (double end = t + seconds; t < end - 1e-9; t += dt) {
-      guidance::FollowerInput in{t, own, point, point_velocity, others};
+      guidance::FollowerInput in{t, own, point, point_velocity, others, std::nullopt};
       out = follower.update(in);
       EXPECT_EQ(dynamics::checkCommand(out.command, config.limits), dynamics::CommandCheck::kAccepted);
       for (int k = 0; k < 5; ++k) own = dynamics::step(own, out.command, config.limits, dt / 5);
@@ -80,4 +80,30 @@ TEST(FormationFollower, ReplansWhenThePointMovesAway) {
   const int before = loop.planner.calls;
   loop.run(0.1, {500, 300}, {0, 0});
   EXPECT_GT(loop.planner.calls, before);
+}
+
+TEST(FormationFollower, GoesRoundTheTargetToASlotAheadOfIt) {
+  Loop loop;
+  // The target runs east at 10 m/s; the slot is 35 m ahead of it; the vessel starts behind.
+  Vec2 target{0, 0};
+  const Vec2 target_velocity{10, 0};
+  loop.own.position_m = {-40, 5};
+  loop.own.surge_mps = 10;
+  double closest = 1e9;
+  const double dt = 0.05;
+  for (int i = 0; i < 1600; ++i) {
+    guidance::FollowerInput in;
+    in.sim_time_s = i * dt;
+    in.own = loop.own;
+    in.point_m = target + Vec2{35, 0};
+    in.point_velocity_mps = target_velocity;
+    in.neighbours = {{target, target_velocity}};
+    in.formation_centre = guidance::Neighbour{target, target_velocity};
+    const auto out = loop.follower.update(in);
+    for (int k = 0; k < 5; ++k) loop.own = dynamics::step(loop.own, out.command, loop.config.limits, dt / 5);
+    target += target_velocity * dt;
+    closest = std::min(closest, geom::distance(loop.own.position_m, target));
+  }
+  EXPECT_LT(geom::distance(loop.own.position_m, target + Vec2{35, 0}), 6.0);
+  EXPECT_GT(closest, loop.config.min_separation_m);  // it went round, not through
 }

@@ -84,6 +84,38 @@ geom::Vec2 FormationFollower::separationVelocity(const FollowerInput& input) con
   return push;
 }
 
+geom::Vec2 FormationFollower::withinSpeedLimit(geom::Vec2 base, geom::Vec2 v) const {
+  const double max = config_.limits.max_surge_mps;
+  if (geom::norm(base + v) <= max) return v;
+  if (geom::norm(base) >= max) return {};
+  // Largest s in [0, 1] with |base + s v| = max: a quadratic in s.
+  const double a = geom::squaredNorm(v);
+  const double b = 2.0 * geom::dot(base, v);
+  const double c = geom::squaredNorm(base) - max * max;
+  const double s = (-b + std::sqrt(std::max(0.0, b * b - 4.0 * a * c))) / (2.0 * a);
+  return v * std::clamp(s, 0.0, 1.0);
+}
+
+geom::Vec2 FormationFollower::orbitVelocity(const FollowerInput& input) const {
+  const Neighbour& centre = *input.formation_centre;
+  const geom::Vec2 rel = input.own.position_m - centre.position_m;
+  const geom::Vec2 slot = input.point_m - centre.position_m;
+  const double r = std::max(geom::norm(rel), 1e-6);
+  const double ring = geom::norm(slot);
+  const geom::Vec2 radial = rel / r;
+  const geom::Vec2 tangential = geom::perpendicularLeft(radial);
+  const double arc_to_slot = ring * geom::angleDifference(geom::headingOf(slot), geom::headingOf(rel));
+  const geom::Vec2 relative = radial * (config_.orbit_radial_gain_per_s * (ring - r)) +
+                              tangential * (config_.orbit_tangential_gain_per_s * arc_to_slot);
+  return centre.velocity_mps + withinSpeedLimit(centre.velocity_mps, relative);
+}
+
+bool FormationFollower::courseClear(geom::Vec2 from, geom::Vec2 velocity) const {
+  if (planning_obstacles_.size() == 0) return true;
+  const geom::Vec2 ahead = from + velocity * config_.obstacle_look_ahead_s;
+  return planning_obstacles_.distance(geom::Segment{from, ahead}) > config_.obstacle_clearance_m;
+}
+
 dynamics::VesselCommand FormationFollower::steer(const dynamics::VesselState& own, double heading_rad,
                                                  double speed_mps) const {
   dynamics::VesselCommand c;
@@ -106,12 +138,19 @@ FollowerOutput FormationFollower::update(const FollowerInput& input) {
       planning_obstacles_.distance(geom::Segment{input.own.position_m, input.point_m}) > config_.obstacle_clearance_m;
 
   geom::Vec2 desired_velocity;
-  if (distance_to_point <= config_.station_radius_m && line_of_sight) {
-    out.mode = FollowerMode::kStation;
-    const double max_closing = std::max(0.0, config_.limits.max_surge_mps - geom::norm(input.point_velocity_mps));
-    geom::Vec2 closing = to_point * config_.position_gain_per_s;
-    if (geom::norm(closing) > max_closing) closing = geom::normalized(closing) * max_closing;
+  bool direct = false;
+  if (input.formation_centre &&
+      geom::distance(input.own.position_m, input.formation_centre->position_m) <=
+          geom::distance(input.point_m, input.formation_centre->position_m) + config_.station_radius_m) {
+    desired_velocity = orbitVelocity(input);
+    direct = line_of_sight && courseClear(input.own.position_m, desired_velocity);
+  } else if (distance_to_point <= config_.station_radius_m && line_of_sight) {
+    const geom::Vec2 closing = withinSpeedLimit(input.point_velocity_mps, to_point * config_.position_gain_per_s);
     desired_velocity = input.point_velocity_mps + closing;
+    direct = courseClear(input.own.position_m, desired_velocity);
+  }
+  if (direct) {
+    out.mode = FollowerMode::kStation;
   } else {
     out.mode = FollowerMode::kTransit;
     double off_path_m = 0.0;

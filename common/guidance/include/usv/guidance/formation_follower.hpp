@@ -26,6 +26,9 @@ struct FollowerConfig {
   double replan_goal_shift_m = 15.0;   // re-plan when the point moved this far from the path's end, m
   double off_path_limit_m = 12.0;      // re-plan when this far off the path, m
   double min_separation_m = 12.0;      // from other hulls (USVs and target), m
+  double orbit_radial_gain_per_s = 0.4;      // near the formation: radial speed per metre off the ring, 1/s
+  double orbit_tangential_gain_per_s = 0.4;  // tangential speed per metre of arc to the slot, 1/s
+  double obstacle_look_ahead_s = 3.0;  // direct tracking must keep this much of its course clear, s
   double obstacle_clearance_m = 0.0;   // direct tracking needs a line clear of planning shapes by this
 };
 
@@ -40,6 +43,9 @@ struct FollowerInput {
   geom::Vec2 point_m;                 // assigned virtual structure point
   geom::Vec2 point_velocity_mps;
   std::vector<Neighbour> neighbours;  // the other USVs and the target
+  /// Centre of the formation the point belongs to (the target), when there is one: near
+  /// it the vessel moves round the centre to its slot instead of cutting across.
+  std::optional<Neighbour> formation_centre;
 };
 
 enum class FollowerMode { kIdle, kTransit, kStation };
@@ -69,6 +75,11 @@ class FormationFollower {
   /// Index of the path point nearest the vessel, searched forward from the last one.
   std::size_t progressAlongPath(geom::Vec2 position, double* off_path_m);
   geom::Vec2 separationVelocity(const FollowerInput& input) const;
+  /// Velocity that brings the vessel round the formation centre onto its slot.
+  geom::Vec2 orbitVelocity(const FollowerInput& input) const;
+  /// v scaled down (keeping `base`) so that |base + v| <= max_surge.
+  geom::Vec2 withinSpeedLimit(geom::Vec2 base, geom::Vec2 v) const;
+  bool courseClear(geom::Vec2 from, geom::Vec2 velocity) const;
   dynamics::VesselCommand steer(const dynamics::VesselState& own, double heading_rad, double speed_mps) const;
 
   FollowerConfig config_;
