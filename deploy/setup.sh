@@ -4,6 +4,11 @@
 #   BUILD_DIR   build folder (default: build/ in the source tree)
 #   JOBS        parallel build jobs (default: number of cores)
 set -euo pipefail
+case "${1:-}" in
+  -h|--help) sed -n '2,5p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
+  "") ;;
+  *) echo "setup.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
+esac
 
 source_dir=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build_dir=${BUILD_DIR:-$source_dir/build}

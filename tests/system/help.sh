@@ -11,8 +11,9 @@ for b in "$bin_dir"/*; do
   [[ $status -eq 2 ]] || fail "$(basename "$b") --no-such-flag exited $status, expected 2"
   count=$((count + 1))
 done
-for s in run.sh setup.sh isolated.sh; do
-  "$source_dir/deploy/$s" --help >/dev/null 2>&1 || [[ $s == setup.sh ]] || fail "deploy/$s --help failed"
+for s in run.sh setup.sh isolated.sh test.sh; do
+  out=$("$source_dir/deploy/$s" --help 2>&1) || fail "deploy/$s --help exited $?"
+  grep -qi "usage\|$s" <<<"$out" || fail "deploy/$s --help says nothing useful: $out"
 done
 ((count >= 4)) || fail "only $count binaries found in $bin_dir"
 pass "$count binaries answer --help"
