@@ -3,3 +3,9 @@ usv_gtest(geometry_test LABEL unit SOURCES geometry_test.cpp LIBS usv::geometry)
 usv_gtest(collision_test LABEL unit SOURCES collision_test.cpp LIBS usv::collision)
 usv_gtest(dynamics_test LABEL unit SOURCES dynamics_test.cpp LIBS usv::dynamics)
 usv_gtest(scenario_test LABEL unit SOURCES scenario_test.cpp LIBS usv::scenario)
+
+# Planner (common/planner).
+usv_gtest(grid_search_test LABEL unit SOURCES grid_search_test.cpp LIBS usv::planner)
+set(USV_MOVINGAI_DIR "/work/shared/benchdata/movingai" CACHE PATH "Moving AI benchmark maps and scenarios")
+usv_gtest(movingai_test LABEL unit SOURCES movingai_test.cpp LIBS usv::planner)
+target_compile_definitions(movingai_test PRIVATE USV_MOVINGAI_DIR="${USV_MOVINGAI_DIR}")

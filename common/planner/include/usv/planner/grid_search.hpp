@@ -1,0 +1,113 @@
+#pragma once
+// Optimal 8-connected grid search (Eq. 1-2 of the paper: f = g + h).
+//
+// Moves cost 1 straight and sqrt(2) diagonally (in cells); a diagonal move needs both
+// orthogonally adjacent cells free (no corner cutting). Two algorithms return paths of the
+// same, optimal, length:
+//   kAStar     - textbook A* with a binary-heap open list (decrease-key);
+//   kJumpPoint - A* over jump points (Harabor and Grastien's pruning rules for the
+//                no-corner-cutting move set): same optimal cost, far fewer heap operations.
+// The searcher keeps its node arrays between queries, stamped with a generation counter,
+// so a query allocates nothing proportional to the map after the first one. Not
+// thread-safe: one GridSearch per thread.
+
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "usv/planner/grid.hpp"
+#include "usv/planner/planner_config.hpp"
+
+namespace usv::planner {
+
+enum class SearchAlgorithm { kAStar, kJumpPoint };
+
+enum class SearchStatus { kFound, kStartBlocked, kGoalBlocked, kUnreachable, kBudgetExhausted };
+const char* toString(SearchStatus status);
+
+/// The caller's termination condition. The search stops with kBudgetExhausted when it has
+/// expanded max_expansions nodes, or when should_stop() returns true (polled every
+/// `poll_every` expansions and once before the first).
+struct SearchLimits {
+  std::size_t max_expansions = static_cast<std::size_t>(-1);
+  std::function<bool()> should_stop;
+  std::size_t poll_every = 256;
+};
+
+struct SearchOptions {
+  SearchAlgorithm algorithm = SearchAlgorithm::kJumpPoint;
+  Heuristic heuristic = Heuristic::kEuclidean;
+  SearchLimits limits;
+};
+
+struct SearchResult {
+  SearchStatus status = SearchStatus::kUnreachable;
+  std::vector<Cell> cells;       // start to goal, every cell on the way (kFound only)
+  double cost_cells = 0.0;       // path length in cell sides (multiply by resolution for m)
+  std::size_t expanded = 0;      // nodes taken off the open list
+  std::size_t generated = 0;     // nodes pushed or improved on the open list
+};
+
+class GridSearch {
+ public:
+  /// The grid must outlive the searcher and not change size.
+  explicit GridSearch(const OccupancyGrid& grid);
+
+  /// Finds a shortest path from start to goal. `result` is overwritten; its vector keeps
+  /// its capacity, so reusing one SearchResult avoids allocation on repeated queries.
+  void search(Cell start, Cell goal, const SearchOptions& options, SearchResult& result);
+  SearchResult search(Cell start, Cell goal, const SearchOptions& options);
+
+  const OccupancyGrid& grid() const { return *grid_; }
+
+ private:
+  struct Node {
+    double g = 0.0;
+    std::uint32_t stamp = 0;   // generation in which g / parent / state are valid
+    std::int32_t parent = -1;  // padded index
+    std::int32_t heap = -1;    // position in heap_, -1 when closed, -2 when never opened
+  };
+  struct HeapEntry {
+    double f;
+    double g;
+    std::int32_t node;
+  };
+
+  void beginQuery();
+  Node& node(std::size_t i);
+  double heuristic(std::size_t i) const;
+  void push(std::size_t i, double g, std::size_t parent);  // open or improve
+  std::size_t pop();
+  void siftUp(std::size_t pos);
+  void siftDown(std::size_t pos);
+  bool heapLess(const HeapEntry& a, const HeapEntry& b) const;
+
+  bool runAStar(const SearchLimits& limits, SearchResult& result);
+  bool runJumpPoint(const SearchLimits& limits, SearchResult& result);
+  void buildJumpTables();
+  // Jump from cell (x, y) in direction (dx, dy); returns the padded index of the jump
+  // point (or of the goal) and its cell, or -1.
+  std::int64_t jumpStraight(int x, int y, int dx, int dy, int& jx, int& jy) const;
+  std::int64_t jumpDiagonal(int x, int y, int dx, int dy, int& jx, int& jy) const;
+  void reconstruct(std::size_t goal, SearchResult& result) const;
+
+  const OccupancyGrid* grid_;
+  const std::uint8_t* blocked_;
+  std::int64_t stride_;
+  std::vector<Node> nodes_;
+  std::vector<HeapEntry> heap_;
+  std::uint32_t generation_ = 0;
+  // Straight-jump tables (one per direction E, W, N, S), indexed by padded index: n > 0
+  // means the n-th cell along the ray is a jump point; n <= 0 means -n free cells follow,
+  // then a blocked one. Goal-independent, so built once per grid.
+  std::vector<std::int32_t> jump_[4];
+  std::size_t goal_ = 0;
+  int goal_cx_ = 0;
+  int goal_cy_ = 0;
+  double goal_x_ = 0.0;
+  double goal_y_ = 0.0;
+  Heuristic heuristic_kind_ = Heuristic::kEuclidean;
+};
+
+}  // namespace usv::planner
