@@ -21,8 +21,6 @@
 
 namespace usv::planner {
 
-enum class SearchAlgorithm { kAStar, kJumpPoint };
-
 enum class SearchStatus { kFound, kStartBlocked, kGoalBlocked, kUnreachable, kBudgetExhausted };
 const char* toString(SearchStatus status);
 
@@ -58,6 +56,10 @@ class GridSearch {
   /// its capacity, so reusing one SearchResult avoids allocation on repeated queries.
   void search(Cell start, Cell goal, const SearchOptions& options, SearchResult& result);
   SearchResult search(Cell start, Cell goal, const SearchOptions& options);
+
+  /// Builds the goal-independent jump tables of kJumpPoint now (else the first
+  /// jump-point query does). Call again after changing the grid.
+  void prepareJumpPoint() { buildJumpTables(); }
 
   const OccupancyGrid& grid() const { return *grid_; }
 

@@ -1,11 +1,16 @@
 #pragma once
 // Parameters of the path planner, as read from a scenario's `planner:` section.
-// Plain data with defaults; the scenario loader checks every range once, at load time.
+// Plain data with defaults; the scenario loader checks every range once, at load time,
+// and usv::planner::Planner checks them again at construction (throwing).
+
+#include <cstddef>
 
 namespace usv::planner {
 
 enum class Method { kProposed, kBSpline, kAStar };
 enum class Heuristic { kEuclidean, kOctile };
+/// Grid search: plain A*, or A* with jump-point pruning (same optimal paths, faster).
+enum class SearchAlgorithm { kAStar, kJumpPoint };
 
 struct PlannerConfig {
   Method method = Method::kProposed;
@@ -17,6 +22,15 @@ struct PlannerConfig {
   double smoothing_square_half_side_m = 6.0;    // Rs of Algorithm 1, m
   double budget_ms = 250.0;                     // wall-clock budget of one query, ms
   double sample_spacing_m = 0.5;                // spacing of the sampled output path, m
+
+  // Not read from YAML (defaults are the intended values; tools may override them).
+  SearchAlgorithm search = SearchAlgorithm::kJumpPoint;
+  /// r_max, rad/s: a request with a speed u gets a turning radius >= u / r_max.
+  double max_yaw_rate_radps = 1.0;
+  /// Distance the final path keeps from the planning shapes beyond not touching them, m.
+  double clearance_m = 0.0;
+  /// Expansion budget of the grid search (in addition to the time budget).
+  std::size_t max_expansions = static_cast<std::size_t>(-1);
 };
 
 }  // namespace usv::planner

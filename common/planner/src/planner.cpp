@@ -1,0 +1,407 @@
+#include "usv/planner/planner.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+#include "usv/planner/bspline.hpp"
+#include "usv/planner/simplify.hpp"
+
+namespace usv::planner {
+
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kRadToDeg = 180.0 / geom::kPi;
+
+double steadyNowMs() {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+std::string formatPoint(geom::Vec2 p) {
+  std::ostringstream out;
+  out << "(" << p.x << ", " << p.y << ")";
+  return out.str();
+}
+
+bool insideBounds(const geom::Aabb& b, geom::Vec2 p) {
+  return geom::isFinite(p) && p.x >= b.min.x && p.x <= b.max.x && p.y >= b.min.y && p.y <= b.max.y;
+}
+
+// Clearance of a polyline's segments from the oracle's shapes.
+double polylineClearance(const std::vector<geom::Vec2>& pts, const ClearanceOracle& oracle) {
+  if (pts.size() == 1) return oracle.distance(pts.front());
+  double best = kInf;
+  for (std::size_t i = 1; i < pts.size(); ++i) best = std::min(best, oracle.distance(geom::Segment{pts[i - 1], pts[i]}));
+  return best;
+}
+
+double pathClearance(const Path& path, const ClearanceOracle& oracle) {
+  double best = kInf;
+  for (const PathPiece& p : path.pieces()) {
+    if (p.isArc()) {
+      const double r = 1.0 / std::abs(p.curvature);
+      const geom::Vec2 centre = p.start + geom::unitVector(p.start_heading_rad + (p.curvature > 0 ? 0.5 : -0.5) * geom::kPi) * r;
+      const Arc arc{centre, r, geom::headingOf(p.start - centre), p.curvature * p.length_m};
+      best = std::min(best, arcDistance(oracle, arc));
+    } else {
+      best = std::min(best, oracle.distance(geom::Segment{p.start, p.end()}));
+    }
+  }
+  return best;
+}
+
+double polylineTurning(const std::vector<geom::Vec2>& pts) {
+  double total = 0.0;
+  for (std::size_t i = 1; i + 1 < pts.size(); ++i) {
+    const geom::Vec2 a = pts[i] - pts[i - 1];
+    const geom::Vec2 b = pts[i + 1] - pts[i];
+    if (geom::norm(a) <= 0.0 || geom::norm(b) <= 0.0) continue;
+    total += std::abs(geom::angleDifference(geom::headingOf(b), geom::headingOf(a)));
+  }
+  return total;
+}
+
+double polylineLength(const std::vector<geom::Vec2>& pts) {
+  double total = 0.0;
+  for (std::size_t i = 1; i < pts.size(); ++i) total += geom::distance(pts[i - 1], pts[i]);
+  return total;
+}
+
+}  // namespace
+
+const char* toString(PlanStatus status) {
+  switch (status) {
+    case PlanStatus::kFound: return "found";
+    case PlanStatus::kStartBlocked: return "start_blocked";
+    case PlanStatus::kGoalBlocked: return "goal_blocked";
+    case PlanStatus::kUnreachable: return "unreachable";
+    case PlanStatus::kBudgetExhausted: return "budget_exhausted";
+    case PlanStatus::kSmoothingFailed: return "smoothing_failed";
+  }
+  return "unknown";
+}
+
+const char* toString(Method method) {
+  switch (method) {
+    case Method::kProposed: return "proposed";
+    case Method::kBSpline: return "bspline";
+    case Method::kAStar: return "astar";
+  }
+  return "unknown";
+}
+
+std::string validatePath(const Path& path, const ClearanceOracle& oracle, double min_radius_m, double clearance_m) {
+  if (path.empty()) return "empty path";
+  std::ostringstream out;
+  if (path.maxPositionGap() > 1e-6) {
+    out << "position gap " << path.maxPositionGap() << " m between pieces";
+    return out.str();
+  }
+  if (path.maxHeadingGap() > 1e-6) {
+    out << "heading gap " << path.maxHeadingGap() << " rad between pieces (not G1)";
+    return out.str();
+  }
+  if (path.maxCurvature() > 1.0 / min_radius_m + 1e-9) {
+    out << "curvature " << path.maxCurvature() << " 1/m above 1/R = " << 1.0 / min_radius_m;
+    return out.str();
+  }
+  for (std::size_t i = 0; i < path.pieces().size(); ++i) {
+    const PathPiece& p = path.pieces()[i];
+    bool clear = true;
+    if (p.isArc()) {
+      const double r = 1.0 / std::abs(p.curvature);
+      const geom::Vec2 centre = p.start + geom::unitVector(p.start_heading_rad + (p.curvature > 0 ? 0.5 : -0.5) * geom::kPi) * r;
+      clear = arcClear(oracle, Arc{centre, r, geom::headingOf(p.start - centre), p.curvature * p.length_m}, clearance_m);
+    } else if (p.length_m > 0.0) {
+      clear = oracle.segmentClear({p.start, p.end()}, clearance_m);
+    }
+    if (!clear) {
+      out << "piece " << i << " (" << (p.isArc() ? "arc" : "line") << " from " << formatPoint(p.start)
+          << ") is within " << clearance_m << " m of an obstacle";
+      return out.str();
+    }
+  }
+  return {};
+}
+
+Planner::Planner(const geom::Aabb& bounds, std::vector<geom::Obstacle> true_obstacles,
+                 std::vector<geom::Obstacle> planning_obstacles, const PlannerConfig& config, PlannerOptions options)
+    : bounds_(bounds),
+      true_obstacles_(std::move(true_obstacles)),
+      planning_obstacles_(std::move(planning_obstacles)),
+      config_(config),
+      options_(std::move(options)) {
+  auto positive = [](double v) { return v > 0.0 && std::isfinite(v); };
+  if (!positive(config_.resolution_m)) throw std::invalid_argument("planner: resolution_m must be > 0");
+  if (!positive(config_.turning_radius_m)) throw std::invalid_argument("planner: turning_radius_m must be > 0");
+  if (!positive(config_.smoothing_square_half_side_m)) {
+    throw std::invalid_argument("planner: smoothing_square_half_side_m must be > 0");
+  }
+  if (!(config_.budget_ms >= 0.0)) throw std::invalid_argument("planner: budget_ms must be >= 0");
+  if (!positive(config_.sample_spacing_m)) throw std::invalid_argument("planner: sample_spacing_m must be > 0");
+  if (!positive(config_.max_yaw_rate_radps)) throw std::invalid_argument("planner: max_yaw_rate_radps must be > 0");
+  if (!(config_.clearance_m >= 0.0)) throw std::invalid_argument("planner: clearance_m must be >= 0");
+  if (!options_.now_ms) options_.now_ms = steadyNowMs;
+  const double t0 = now();
+  grid_ = OccupancyGrid::rasterise(bounds_, planning_obstacles_, config_.resolution_m);
+  rasterise_ms_ = now() - t0;
+  search_ = std::make_unique<GridSearch>(grid_);
+  planning_exact_ = std::make_unique<ExactClearance>(planning_obstacles_);
+  true_exact_ = std::make_unique<ExactClearance>(true_obstacles_);
+  if (options_.validate_with_fcl) planning_fcl_ = std::make_unique<FclClearance>(planning_obstacles_);
+  // Build the jump tables now rather than in the first query.
+  if (config_.search == SearchAlgorithm::kJumpPoint) search_->prepareJumpPoint();
+}
+
+Planner::~Planner() = default;
+
+double Planner::now() const { return options_.now_ms(); }
+
+double Planner::turningRadius(std::optional<double> speed_mps) const {
+  double r = config_.turning_radius_m;
+  if (speed_mps && *speed_mps > 0.0) r = std::max(r, *speed_mps / config_.max_yaw_rate_radps);
+  return r;
+}
+
+bool Planner::snapToFreeCell(geom::Vec2 p, Cell& cell) const {
+  const std::optional<Cell> c = grid_.cellOf(p);
+  if (!c) return false;
+  if (grid_.isFree(*c)) {
+    cell = *c;
+    return true;
+  }
+  // The point is clear of the shapes but its cell touches one: take the nearest free cell
+  // within three cells whose centre the point sees.
+  double best = kInf;
+  for (int r = 1; r <= 3; ++r) {
+    for (int dy = -r; dy <= r; ++dy) {
+      for (int dx = -r; dx <= r; ++dx) {
+        if (std::max(std::abs(dx), std::abs(dy)) != r) continue;
+        const Cell q{c->x + dx, c->y + dy};
+        if (grid_.blocked(q)) continue;
+        const double d = geom::distance(grid_.centre(q), p);
+        if (d < best && planning_exact_->segmentClear({p, grid_.centre(q)}, config_.clearance_m)) {
+          best = d;
+          cell = q;
+        }
+      }
+    }
+    if (best < kInf) return true;
+  }
+  return false;
+}
+
+PlanResult Planner::plan(const PlanRequest& request) {
+  PlanResult result;
+  plan(request, result);
+  return result;
+}
+
+void Planner::plan(const PlanRequest& request, PlanResult& result) {
+  const double t0 = now();
+  result.status = PlanStatus::kUnreachable;
+  result.method = request.method.value_or(config_.method);
+  result.message.clear();
+  result.path.clear();
+  result.curve = Path();
+  result.grid_path.clear();
+  result.polyline.clear();
+  result.corners.clear();
+  result.used_fallback = false;
+  result.metrics = PathMetrics();
+  const double budget = request.budget_ms.value_or(config_.budget_ms);
+  const double deadline = t0 + budget;
+  const double radius = turningRadius(request.speed_mps);
+  result.metrics.turning_radius_m = radius;
+  auto finish = [&](PlanStatus status, std::string message) {
+    result.status = status;
+    result.message = std::move(message);
+    result.metrics.time.total_ms = now() - t0;
+  };
+
+  auto checkEnd = [&](geom::Vec2 p, const char* what, PlanStatus blocked, Cell& cell) -> bool {
+    std::ostringstream out;
+    if (!insideBounds(bounds_, p)) {
+      out << what << " " << formatPoint(p) << " is outside the map [" << bounds_.min.x << ", " << bounds_.max.x
+          << "] x [" << bounds_.min.y << ", " << bounds_.max.y << "]";
+      finish(blocked, out.str());
+      return false;
+    }
+    if (planning_exact_->distance(p) <= config_.clearance_m) {
+      out << what << " " << formatPoint(p) << " is inside a planning (expanded) obstacle";
+      finish(blocked, out.str());
+      return false;
+    }
+    if (!snapToFreeCell(p, cell)) {
+      out << what << " " << formatPoint(p) << " has no free grid cell within 3 cells that it can see";
+      finish(blocked, out.str());
+      return false;
+    }
+    return true;
+  };
+  Cell start_cell;
+  Cell goal_cell;
+  if (!checkEnd(request.start, "start", PlanStatus::kStartBlocked, start_cell)) return;
+  if (!checkEnd(request.goal, "goal", PlanStatus::kGoalBlocked, goal_cell)) return;
+  if (!(budget > 0.0)) {
+    finish(PlanStatus::kBudgetExhausted, "zero time budget");
+    return;
+  }
+
+  // 1. Grid search.
+  SearchOptions so;
+  so.algorithm = config_.search;
+  so.heuristic = config_.heuristic;
+  so.limits.max_expansions = config_.max_expansions;
+  so.limits.should_stop = [this, deadline] { return now() >= deadline; };
+  double t = now();
+  search_->search(start_cell, goal_cell, so, search_result_);
+  result.metrics.time.search_ms = now() - t;
+  result.metrics.nodes_expanded = search_result_.expanded;
+  switch (search_result_.status) {
+    case SearchStatus::kFound: break;
+    case SearchStatus::kStartBlocked: finish(PlanStatus::kStartBlocked, "start cell blocked"); return;
+    case SearchStatus::kGoalBlocked: finish(PlanStatus::kGoalBlocked, "goal cell blocked"); return;
+    case SearchStatus::kUnreachable: finish(PlanStatus::kUnreachable, "no grid path from start to goal"); return;
+    case SearchStatus::kBudgetExhausted:
+      finish(PlanStatus::kBudgetExhausted, "grid search ran out of budget");
+      return;
+  }
+  result.metrics.grid_path_cells = search_result_.cells.size();
+  result.grid_path.reserve(search_result_.cells.size() + 2);
+  result.grid_path.push_back(request.start);
+  for (const Cell& c : search_result_.cells) result.grid_path.push_back(grid_.centre(c));
+  result.grid_path.push_back(request.goal);
+
+  const ClearanceOracle& validator =
+      planning_fcl_ ? static_cast<const ClearanceOracle&>(*planning_fcl_) : *planning_exact_;
+
+  if (result.method == Method::kAStar) {
+    t = now();
+    const std::vector<geom::Vec2> nodes = removeCollinear(result.grid_path);
+    result.path = SampledPath::fromPolyline(nodes, config_.sample_spacing_m);
+    result.metrics.time.sample_ms = now() - t;
+    result.polyline = nodes;
+    finish(PlanStatus::kFound, "");
+    computeMetrics(result, radius);
+    return;
+  }
+  if (result.method == Method::kBSpline) {
+    t = now();
+    const std::vector<geom::Vec2> control = removeCollinear(result.grid_path);
+    BSplineCurve spline = bsplineThrough(control, config_.sample_spacing_m);
+    result.metrics.time.smooth_ms = now() - t;
+    result.polyline = control;
+    result.path = std::move(spline.samples);
+    result.metrics.max_curvature = spline.max_curvature;
+    result.metrics.total_turning_deg = spline.total_turning_rad * kRadToDeg;
+    t = now();
+    const double clearance = polylineClearance(spline.dense, validator);
+    result.metrics.time.validate_ms = now() - t;
+    std::string note;
+    if (!(clearance > config_.clearance_m)) note = "B-spline touches or enters a planning shape";
+    if (spline.max_curvature > 1.0 / radius + 1e-9) {
+      note += (note.empty() ? "" : "; ") + std::string("B-spline curvature above 1/R");
+    }
+    finish(PlanStatus::kFound, note);
+    computeMetrics(result, radius);
+    return;
+  }
+
+  // 2. Simplification to the real turning points.
+  t = now();
+  SimplifyStats stats;
+  result.polyline = simplifyPath(result.grid_path, *planning_exact_, config_.clearance_m, &stats);
+  result.metrics.time.simplify_ms = now() - t;
+  result.metrics.line_of_sight_checks = stats.line_of_sight_checks;
+
+  // 3. Smoothing, with fallbacks: denser polylines (smaller turning steps).
+  t = now();
+  SmootherConfig sc;
+  sc.turning_radius_m = radius;
+  sc.square_half_side_m = config_.smoothing_square_half_side_m;
+  sc.clearance_m = config_.clearance_m;
+  auto stop = [this, deadline] { return now() >= deadline; };
+  SmoothResult smooth = smoothPath(result.polyline, request.start_heading_rad, *planning_exact_, sc, stop);
+  std::string fallback_note;
+  const double legs[] = {2.0 * radius, 0.5 * radius};
+  for (double max_leg : legs) {
+    if (smooth.ok || smooth.failure == "budget") break;
+    const std::string first_failure = smooth.failure;
+    std::vector<geom::Vec2> dense = simplifyPath(result.grid_path, *planning_exact_, config_.clearance_m, &stats, max_leg);
+    SmoothResult retry = smoothPath(dense, request.start_heading_rad, *planning_exact_, sc, stop);
+    std::ostringstream out;
+    out << "fallback: " << first_failure << "; re-planned with legs <= " << max_leg << " m";
+    fallback_note = out.str();
+    result.used_fallback = true;
+    if (retry.ok || retry.failure == "budget") {
+      smooth = std::move(retry);
+      result.polyline = std::move(dense);
+    } else {
+      smooth.failure = retry.failure;
+    }
+  }
+  result.metrics.time.smooth_ms = now() - t;
+  if (!smooth.ok) {
+    std::ostringstream out;
+    if (smooth.failure == "budget") {
+      finish(PlanStatus::kBudgetExhausted, "smoothing ran out of budget");
+      return;
+    }
+    out << "no feasible smooth path: " << smooth.failure << " [reproduce: start " << formatPoint(request.start)
+        << (request.start_heading_rad ? " heading_rad " + std::to_string(*request.start_heading_rad) : "")
+        << " goal " << formatPoint(request.goal) << " R " << radius << " Rs " << sc.square_half_side_m
+        << " resolution " << config_.resolution_m << "]";
+    finish(PlanStatus::kSmoothingFailed, out.str());
+    return;
+  }
+  result.curve = std::move(smooth.path);
+  result.corners = std::move(smooth.corners);
+  if (!smooth.polyline.empty()) result.polyline = std::move(smooth.polyline);
+  for (const CornerReport& c : result.corners) result.used_fallback = result.used_fallback || c.fallback;
+
+  // 4. Validation of the whole path (FCL): G1, curvature, clearance.
+  t = now();
+  const std::string invalid = validatePath(result.curve, validator, radius, config_.clearance_m);
+  result.metrics.time.validate_ms = now() - t;
+  if (!invalid.empty()) {
+    finish(PlanStatus::kSmoothingFailed, "smoothed path failed validation: " + invalid);
+    result.curve = Path();
+    return;
+  }
+
+  // 5. Samples.
+  t = now();
+  result.path = SampledPath::fromPath(result.curve, config_.sample_spacing_m);
+  result.metrics.time.sample_ms = now() - t;
+  finish(PlanStatus::kFound, fallback_note);
+  computeMetrics(result, radius);
+}
+
+void Planner::computeMetrics(PlanResult& result, double radius) const {
+  PathMetrics& m = result.metrics;
+  m.polyline_vertices = result.polyline.size();
+  if (result.method == Method::kProposed) {
+    m.length_m = result.curve.length();
+    m.total_turning_deg = result.curve.totalTurning() * kRadToDeg;
+    m.max_curvature = result.curve.maxCurvature();
+    m.min_clearance_m = pathClearance(result.curve, *planning_exact_);
+    m.min_clearance_true_m = pathClearance(result.curve, *true_exact_);
+  } else if (result.method == Method::kAStar) {
+    m.length_m = polylineLength(result.polyline);
+    m.total_turning_deg = polylineTurning(result.polyline) * kRadToDeg;
+    m.max_curvature = result.polyline.size() > 2 ? kInf : 0.0;
+    m.min_clearance_m = polylineClearance(result.polyline, *planning_exact_);
+    m.min_clearance_true_m = polylineClearance(result.polyline, *true_exact_);
+  } else {
+    m.length_m = result.path.length();
+    m.min_clearance_m = polylineClearance(result.path.points(), *planning_exact_);
+    m.min_clearance_true_m = polylineClearance(result.path.points(), *true_exact_);
+  }
+  m.collision_free = m.min_clearance_m > config_.clearance_m;
+  m.curvature_ok = m.max_curvature <= 1.0 / radius + 1e-9;
+}
+
+}  // namespace usv::planner

@@ -1,0 +1,91 @@
+#include "usv/planner/simplify.hpp"
+
+#include <cmath>
+
+namespace usv::planner {
+
+namespace {
+
+class Simplifier {
+ public:
+  Simplifier(const std::vector<geom::Vec2>& nodes, const ClearanceOracle& oracle, double clearance_m,
+             SimplifyStats& stats, double max_leg_m)
+      : nodes_(nodes), oracle_(oracle), clearance_(clearance_m), stats_(stats), max_leg_(max_leg_m) {}
+
+  bool visible(std::size_t i, std::size_t j) {
+    if (j == i + 1) return true;
+    if (max_leg_ > 0.0 && geom::distance(nodes_[i], nodes_[j]) > max_leg_) return false;
+    ++stats_.line_of_sight_checks;
+    return oracle_.segmentClear({nodes_[i], nodes_[j]}, clearance_);
+  }
+
+  // Post-order solution of [i, j]: indices of kept nodes, i first and j last.
+  std::vector<std::size_t> solve(std::size_t i, std::size_t j) {
+    ++stats_.recursion_calls;
+    if (visible(i, j)) return {i, j};
+    const std::size_t m = i + (j - i) / 2;
+    std::vector<std::size_t> left = solve(i, m);
+    std::vector<std::size_t> right = solve(m, j);
+    // Join: left then right, sharing m; then drop junction nodes while the neighbours on
+    // either side of the junction see each other.
+    std::size_t k = left.size() - 1;  // position of m
+    left.insert(left.end(), right.begin() + 1, right.end());
+    bool changed = true;
+    while (changed) {
+      changed = false;
+      if (k >= 1 && k + 1 < left.size() && visible(left[k - 1], left[k + 1])) {
+        left.erase(left.begin() + static_cast<std::ptrdiff_t>(k));
+        changed = true;
+      } else if (k >= 2 && k < left.size() && visible(left[k - 2], left[k])) {
+        left.erase(left.begin() + static_cast<std::ptrdiff_t>(k - 1));
+        --k;
+        changed = true;
+      } else if (k + 2 < left.size() && visible(left[k], left[k + 2])) {
+        left.erase(left.begin() + static_cast<std::ptrdiff_t>(k + 1));
+        changed = true;
+      }
+    }
+    return left;
+  }
+
+ private:
+  const std::vector<geom::Vec2>& nodes_;
+  const ClearanceOracle& oracle_;
+  double clearance_;
+  SimplifyStats& stats_;
+  double max_leg_;
+};
+
+}  // namespace
+
+std::vector<geom::Vec2> simplifyPath(const std::vector<geom::Vec2>& nodes, const ClearanceOracle& oracle,
+                                     double clearance_m, SimplifyStats* stats, double max_leg_m) {
+  if (nodes.size() <= 2) return nodes;
+  SimplifyStats local;
+  Simplifier s(nodes, oracle, clearance_m, stats ? *stats : local, max_leg_m);
+  const std::vector<std::size_t> kept = s.solve(0, nodes.size() - 1);
+  std::vector<geom::Vec2> out;
+  out.reserve(kept.size());
+  for (std::size_t i : kept) out.push_back(nodes[i]);
+  return removeCollinear(out);
+}
+
+std::vector<geom::Vec2> removeCollinear(const std::vector<geom::Vec2>& nodes, double tolerance_m) {
+  if (nodes.size() <= 2) return nodes;
+  std::vector<geom::Vec2> out;
+  out.reserve(nodes.size());
+  out.push_back(nodes.front());
+  for (std::size_t i = 1; i + 1 < nodes.size(); ++i) {
+    const geom::Vec2 a = out.back();
+    const geom::Vec2 b = nodes[i];
+    const geom::Vec2 c = nodes[i + 1];
+    const double len = geom::distance(a, c);
+    const bool on_line = len > 0.0 && std::abs(geom::cross(b - a, c - a)) / len <= tolerance_m &&
+                         geom::dot(b - a, c - b) >= 0.0;
+    if (!on_line && b != a) out.push_back(b);
+  }
+  out.push_back(nodes.back());
+  return out;
+}
+
+}  // namespace usv::planner

@@ -1,0 +1,259 @@
+// usv_plan: plans one path on a scenario's map and prints it (text or JSON), optionally
+// drawing it as SVG. Reads and writes no DDS topics.
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <limits>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "usv/planner/planner.hpp"
+#include "usv/planner/svg.hpp"
+#include "usv/scenario/scenario.hpp"
+
+namespace {
+
+using usv::geom::Vec2;
+namespace planner = usv::planner;
+
+constexpr const char* kUsage = R"(usage: usv_plan --scenario FILE --start X,Y[,HEADING_DEG] --goal X,Y
+                [--method proposed|bspline|astar] [--json] [--svg FILE]
+
+Plans a path on the scenario's map (the planning shapes: Eq. 4 expansion plus the safety
+margin) with the planner of Sec. 4.1 of Chen et al. (Sensors 2023) or a baseline.
+
+  --scenario FILE   scenario YAML (map, planner section, vessel limits)
+  --start X,Y[,H]   start position in metres (x east, y north), optional heading in
+                    degrees counter-clockwise from east, in [-360, 360]
+  --goal X,Y        goal position in metres
+  --method M        proposed (A* + simplification + Algorithm 1 smoothing, default: the
+                    scenario's), bspline (A* + cubic B-spline), astar (the grid path)
+  --json            print status, metrics and the path (every <= sample_spacing_m) as JSON
+  --svg FILE        draw obstacles (true and expanded), grid path, simplified polyline
+                    and final path, with axes in metres and a legend
+  --help            this text
+
+Reads and writes no DDS topics. Exit status: 0 path found, 1 no path (status printed),
+2 bad arguments or scenario.)";
+
+[[noreturn]] void usageError(const std::string& message) {
+  std::cerr << "usv_plan: error: " << message << "\n(run usv_plan --help for usage)\n";
+  std::exit(2);
+}
+
+// Parses "a,b" or "a,b,c" of finite numbers; nullopt when malformed.
+std::optional<std::vector<double>> parseNumbers(const std::string& text) {
+  std::vector<double> values;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    if (item.empty()) return std::nullopt;
+    char* end = nullptr;
+    const double v = std::strtod(item.c_str(), &end);
+    if (end == item.c_str() || *end != '\0' || !std::isfinite(v)) return std::nullopt;
+    values.push_back(v);
+  }
+  if (!text.empty() && text.back() == ',') return std::nullopt;
+  return values;
+}
+
+std::string json(double v) {
+  if (!std::isfinite(v)) return "null";
+  std::ostringstream out;
+  out << std::setprecision(10) << v;
+  return out.str();
+}
+
+std::string jsonString(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += c;
+    } else if (static_cast<unsigned char>(c) < 0x20) {
+      out += ' ';
+    } else {
+      out += c;
+    }
+  }
+  return out + "\"";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string scenario_file;
+  std::optional<std::string> start_text;
+  std::optional<std::string> goal_text;
+  std::optional<std::string> method_text;
+  std::optional<std::string> svg_file;
+  bool as_json = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    auto value = [&](const char* flag) -> std::string {
+      if (i + 1 >= argc) usageError(std::string(flag) + " needs a value");
+      return argv[++i];
+    };
+    if (arg == "--help" || arg == "-h") {
+      std::cout << kUsage << "\n";
+      return 0;
+    } else if (arg == "--scenario") {
+      scenario_file = value("--scenario");
+    } else if (arg == "--start") {
+      start_text = value("--start");
+    } else if (arg == "--goal") {
+      goal_text = value("--goal");
+    } else if (arg == "--method") {
+      method_text = value("--method");
+    } else if (arg == "--svg") {
+      svg_file = value("--svg");
+    } else if (arg == "--json") {
+      as_json = true;
+    } else {
+      usageError("unknown argument '" + arg + "'");
+    }
+  }
+  if (scenario_file.empty()) usageError("--scenario FILE is required");
+  if (!start_text) usageError("--start X,Y[,HEADING_DEG] is required");
+  if (!goal_text) usageError("--goal X,Y is required");
+
+  usv::scenario::Scenario scenario;
+  try {
+    scenario = usv::scenario::loadScenario(scenario_file);
+  } catch (const std::exception& e) {
+    std::cerr << "usv_plan: error: " << e.what() << "\n";
+    return 2;
+  }
+  const usv::geom::Aabb& b = scenario.map.bounds;
+  std::ostringstream range;
+  range << "x in [" << b.min.x << ", " << b.max.x << "] m, y in [" << b.min.y << ", " << b.max.y << "] m";
+
+  planner::PlanRequest request;
+  const auto start = parseNumbers(*start_text);
+  if (!start || (start->size() != 2 && start->size() != 3)) {
+    usageError("--start expects X,Y or X,Y,HEADING_DEG (finite numbers), got '" + *start_text + "'");
+  }
+  request.start = {(*start)[0], (*start)[1]};
+  if (start->size() == 3) {
+    const double heading_deg = (*start)[2];
+    if (heading_deg < -360.0 || heading_deg > 360.0) {
+      usageError("--start heading must be in [-360, 360] degrees, got " + json(heading_deg));
+    }
+    request.start_heading_rad = heading_deg * usv::geom::kPi / 180.0;
+  }
+  const auto goal = parseNumbers(*goal_text);
+  if (!goal || goal->size() != 2) usageError("--goal expects X,Y (finite numbers), got '" + *goal_text + "'");
+  request.goal = {(*goal)[0], (*goal)[1]};
+  auto inside = [&b](Vec2 p) { return p.x >= b.min.x && p.x <= b.max.x && p.y >= b.min.y && p.y <= b.max.y; };
+  if (!inside(request.start)) usageError("--start " + *start_text + " is outside the map: allowed " + range.str());
+  if (!inside(request.goal)) usageError("--goal " + *goal_text + " is outside the map: allowed " + range.str());
+  if (method_text) {
+    if (*method_text == "proposed") {
+      request.method = planner::Method::kProposed;
+    } else if (*method_text == "bspline") {
+      request.method = planner::Method::kBSpline;
+    } else if (*method_text == "astar") {
+      request.method = planner::Method::kAStar;
+    } else {
+      usageError("--method must be one of proposed, bspline, astar; got '" + *method_text + "'");
+    }
+  }
+
+  planner::PlannerConfig config = scenario.planner;
+  config.max_yaw_rate_radps = scenario.vessel_limits.max_yaw_rate_radps;
+  std::optional<planner::Planner> p;
+  try {
+    p.emplace(scenario.map.bounds, scenario.map.true_obstacles, scenario.map.planning_obstacles, config);
+  } catch (const std::exception& e) {
+    std::cerr << "usv_plan: error: " << e.what() << "\n";
+    return 2;
+  }
+  request.speed_mps = scenario.cruise_speed_mps;
+  const planner::PlanResult result = p->plan(request);
+  const planner::PathMetrics& m = result.metrics;
+
+  if (svg_file) {
+    std::ofstream out(*svg_file);
+    if (!out) {
+      std::cerr << "usv_plan: error: cannot write --svg file '" << *svg_file << "'\n";
+      return 2;
+    }
+    planner::SvgScene svg;
+    svg.title = scenario.name + ": " + planner::toString(result.method) + " (" + planner::toString(result.status) + ")";
+    svg.bounds = scenario.map.bounds;
+    svg.true_obstacles = &p->trueObstacles();
+    svg.planning_obstacles = &p->planningObstacles();
+    svg.layers.push_back({"grid path (A*)", "#9e9e9e", 0.8, false, result.grid_path});
+    if (result.method != planner::Method::kAStar) {
+      svg.layers.push_back({result.method == planner::Method::kBSpline ? "B-spline control points" : "simplified turning points",
+                            "#ef6c00", 1.2, true, result.polyline});
+    }
+    svg.layers.push_back({std::string("final path (") + planner::toString(result.method) + ")", "#1565c0", 2.0, false,
+                          result.path.points()});
+    svg.markers.push_back({"start", request.start, "#2e7d32"});
+    svg.markers.push_back({"goal", request.goal, "#c62828"});
+    planner::writeSvg(out, svg);
+  }
+
+  if (as_json) {
+    std::ostringstream o;
+    o << "{\n  \"status\": " << jsonString(planner::toString(result.status)) << ",\n";
+    o << "  \"method\": " << jsonString(planner::toString(result.method)) << ",\n";
+    o << "  \"message\": " << jsonString(result.message) << ",\n";
+    o << "  \"length_m\": " << json(m.length_m) << ",\n";
+    o << "  \"total_turning_deg\": " << json(m.total_turning_deg) << ",\n";
+    o << "  \"max_curvature\": " << json(m.max_curvature) << ",\n";
+    o << "  \"min_clearance_m\": " << json(m.min_clearance_m) << ",\n";
+    o << "  \"min_clearance_true_m\": " << json(m.min_clearance_true_m) << ",\n";
+    o << "  \"time_ms\": " << json(m.time.total_ms) << ",\n";
+    o << "  \"stage_times_ms\": {\"search\": " << json(m.time.search_ms) << ", \"simplify\": " << json(m.time.simplify_ms)
+      << ", \"smooth\": " << json(m.time.smooth_ms) << ", \"validate\": " << json(m.time.validate_ms)
+      << ", \"sample\": " << json(m.time.sample_ms) << "},\n";
+    o << "  \"turning_radius_m\": " << json(m.turning_radius_m) << ",\n";
+    o << "  \"collision_free\": " << (m.collision_free ? "true" : "false") << ",\n";
+    o << "  \"curvature_ok\": " << (m.curvature_ok ? "true" : "false") << ",\n";
+    o << "  \"nodes_expanded\": " << m.nodes_expanded << ",\n";
+    o << "  \"polyline\": [";
+    for (std::size_t i = 0; i < result.polyline.size(); ++i) {
+      o << (i ? ", " : "") << "[" << json(result.polyline[i].x) << ", " << json(result.polyline[i].y) << "]";
+    }
+    o << "],\n  \"corners\": [";
+    for (std::size_t i = 0; i < result.corners.size(); ++i) {
+      const planner::CornerReport& c = result.corners[i];
+      o << (i ? ", " : "") << "{\"x\": " << json(c.turning_point.x) << ", \"y\": " << json(c.turning_point.y)
+        << ", \"turn_deg\": " << json(c.turn_rad * 180.0 / usv::geom::kPi) << ", \"case\": "
+        << jsonString(planner::toString(c.corner_case)) << ", \"construction\": " << jsonString(planner::toString(c.used))
+        << ", \"standoff_m\": " << json(c.standoff_m) << ", \"fallback\": " << (c.fallback ? "true" : "false") << "}";
+    }
+    o << "],\n  \"path\": [";
+    const auto& pts = result.path.points();
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      o << (i ? ", " : "") << "[" << std::fixed << std::setprecision(3) << pts[i].x << ", " << pts[i].y << "]";
+    }
+    o << "]\n}\n";
+    std::cout << o.str();
+  } else {
+    std::cout << "status: " << planner::toString(result.status) << "\n";
+    if (!result.message.empty()) std::cout << "message: " << result.message << "\n";
+    if (result.ok()) {
+      std::cout << std::fixed << std::setprecision(2) << "method: " << planner::toString(result.method) << "\n"
+                << "length_m: " << m.length_m << "\n"
+                << "total_turning_deg: " << m.total_turning_deg << "\n"
+                << "max_curvature: " << (std::isfinite(m.max_curvature) ? json(m.max_curvature) : "inf")
+                << " (1/R = " << json(1.0 / m.turning_radius_m) << ")\n"
+                << "min_clearance_m: " << m.min_clearance_m << " (expanded), " << m.min_clearance_true_m
+                << " (true)\n"
+                << std::setprecision(3) << "time_ms: " << m.time.total_ms << " (search " << m.time.search_ms
+                << ", simplify " << m.time.simplify_ms << ", smooth " << m.time.smooth_ms << ", validate "
+                << m.time.validate_ms << ")\n"
+                << "nodes_expanded: " << m.nodes_expanded << "\n"
+                << "samples: " << result.path.size() << "\n";
+    }
+  }
+  return result.ok() ? 0 : 1;
+}
