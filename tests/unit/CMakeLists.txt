@@ -8,3 +8,9 @@ usv_gtest(sim_test LABEL unit SOURCES sim_test.cpp LIBS usv::sim)
 usv_gtest(guidance_test LABEL unit SOURCES guidance_test.cpp LIBS usv::guidance)
 usv_gtest(obstacle_convert_test LABEL unit SOURCES obstacle_convert_test.cpp LIBS usv::dds)
 usv_gtest(dds_options_test LABEL unit SOURCES dds_options_test.cpp LIBS usv::dds)
+
+# Planner (common/planner).
+usv_gtest(grid_search_test LABEL unit SOURCES grid_search_test.cpp LIBS usv::planner)
+set(USV_MOVINGAI_DIR "/work/shared/benchdata/movingai" CACHE PATH "Moving AI benchmark maps and scenarios")
+usv_gtest(movingai_test LABEL unit SOURCES movingai_test.cpp LIBS usv::planner)
+target_compile_definitions(movingai_test PRIVATE USV_MOVINGAI_DIR="${USV_MOVINGAI_DIR}")
