@@ -11,6 +11,6 @@ usv_gtest(dds_options_test LABEL unit SOURCES dds_options_test.cpp LIBS usv::dds
 
 # Planner (common/planner).
 usv_gtest(grid_search_test LABEL unit SOURCES grid_search_test.cpp LIBS usv::planner)
-set(USV_MOVINGAI_DIR "/work/shared/benchdata/movingai" CACHE PATH "Moving AI benchmark maps and scenarios")
+set(USV_MOVINGAI_DIR "${PROJECT_SOURCE_DIR}/../shared/benchdata/movingai" CACHE PATH "Moving AI benchmark maps and scenarios")
 usv_gtest(movingai_test LABEL unit SOURCES movingai_test.cpp LIBS usv::planner)
 target_compile_definitions(movingai_test PRIVATE USV_MOVINGAI_DIR="${USV_MOVINGAI_DIR}")
