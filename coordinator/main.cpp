@@ -1,11 +1,17 @@
 // usv_coordinator: assigns every active vessel its virtual structure point.
 #include <chrono>
+#include <cmath>
+#include <fstream>
 #include <iostream>
+#include <memory>
 
 #include "usv/dds/options.hpp"
 #include "usv/dds/participant.hpp"
 #include "usv/dds/publisher.hpp"
 #include "usv/hunt/coordinator.hpp"
+#include "usv/hunt/paper_coordinator.hpp"
+#include "usv/node/json.hpp"
+#include "usv/planner/planner.hpp"
 #include "usv/node/cli.hpp"
 #include "usv/node/convert.hpp"
 #include "usv/node/shutdown.hpp"
@@ -19,13 +25,18 @@ using std::chrono::milliseconds;
 
 class CoordinatorNode {
  public:
-  CoordinatorNode(const scenario::Scenario& scenario, dds::Participant& participant)
+  CoordinatorNode(const scenario::Scenario& scenario, dds::Participant& participant, const std::string& out_dir)
       : scenario_(scenario),
         view_(participant, scenario.vessels.size()),
         assignments_(participant, scenario.vessels.size()),
         hunt_status_(participant, scenario.vessels.size()),
-        coordinator_(hunt::ApproachSettings{scenario.hunt.capture_radius_m, scenario.hunt.reassign_period_s, 0.1}) {
+        strategy_(makeStrategy()) {
     for (const auto& v : scenario.vessels) ids_.push_back(v.id);
+    if (!out_dir.empty()) {
+      assignment_log_.open(out_dir + "/assignments.csv", std::ios::trunc);
+      if (!assignment_log_) throw std::runtime_error("cannot write " + out_dir + "/assignments.csv");
+      assignment_log_ << "tick,sim_time_s,epoch,phase,vessel_id,slot,point_x_m,point_y_m\n";
+    }
   }
 
   int run() {
@@ -54,6 +65,51 @@ class CoordinatorNode {
   }
 
  private:
+  std::unique_ptr<hunt::HuntStrategy> makeStrategy() {
+    const scenario::HuntConfig& h = scenario_.hunt;
+    if (h.strategy != scenario::Strategy::kPaper) {
+      // The baselines share the approaching method's points; apf differs in how agents steer.
+      return std::make_unique<hunt::ApproachCoordinator>(hunt::ApproachSettings{h.capture_radius_m, h.reassign_period_s, 0.1});
+    }
+    hunt::PaperSettings p;
+    p.u_array = {h.u_array.a_m, h.u_array.b_m, h.u_array.eta, h.u_array.lambda_m};
+    p.v_ship_mps = scenario_.cruise_speed_mps;
+    p.encircle_radius_m = h.encircle_radius_m;
+    p.capture_radius_m = h.capture_radius_m;
+    p.slot_tolerance_m = h.slot_tolerance_m;
+    p.ring_tolerance_m = h.ring_tolerance_m;
+    p.settle_s = h.settle_s;
+    p.pre_form_limit_s = h.pre_form_limit_s;
+    p.prediction_horizon_s = h.prediction_horizon_s;
+    p.reassign_period_s = h.reassign_period_s;
+    p.block_gap_rad = h.block_gap_deg * geom::kPi / 180.0;
+    p.block_step_rad = h.block_step_deg * geom::kPi / 180.0;
+    p.block_min_s = h.block_min_s;
+    p.block_max_s = h.block_max_s;
+    // Time to a slot along the planner's path; the same planner as the agents', planning
+    // to completion so that lock-step runs repeat exactly.
+    planner::PlannerOptions options;
+    options.now_ms = [] { return 0.0; };
+    options.validate_with_fcl = false;
+    planner_ = std::make_unique<planner::Planner>(scenario_.map.bounds, scenario_.map.true_obstacles,
+                                                  scenario_.map.planning_obstacles, scenario_.planner, options);
+    return std::make_unique<hunt::PaperCoordinator>(p, [this](std::uint16_t, geom::Vec2 from, geom::Vec2 to) {
+      return travelTime(from, to);
+    });
+  }
+
+  double travelTime(geom::Vec2 from, geom::Vec2 to) {
+    const double v = scenario_.cruise_speed_mps;
+    const double straight = geom::distance(from, to);
+    planner::PlanRequest request;
+    request.start = from;
+    request.goal = to;
+    request.method = planner::Method::kAStar;  // the length is what counts here
+    planner_->plan(request, plan_);
+    // Unplannable slots (inside an island, out of the map) cost as a long detour.
+    return plan_.ok() ? plan_.path.length() / v : 3.0 * straight / v + 60.0;
+  }
+
   void publishFor(std::uint64_t tick) {
     const msg::TargetState& t = *view_.target();
     hunt::TargetSnapshot target;
@@ -69,16 +125,25 @@ class CoordinatorNode {
       }
     }
     const double sim_time_s = static_cast<double>(t.sim_time_ns()) * 1e-9;
-    const hunt::CoordinatorOutput out = coordinator_.update(sim_time_s, target, active);
+    const hunt::CoordinatorOutput out = strategy_->update(sim_time_s, target, active);
     for (const hunt::SlotAssignment& a : out.assignments) {
       assignments_.write(node::toMessage(a, out.phase, out.epoch, tick));
     }
-    if (out.epoch != last_epoch_) {
-      std::cout << "coordinator: t=" << sim_time_s << " s epoch " << out.epoch << " (" << active.size()
-                << " vessel(s)):";
+    if (out.epoch != last_epoch_ || out.phase != last_phase_) {
+      std::cout << "coordinator: t=" << sim_time_s << " s phase " << hunt::toString(out.phase) << " epoch "
+                << out.epoch << " (" << active.size() << " vessel(s)):";
       for (const auto& a : out.assignments) std::cout << " " << a.vessel_id << "->slot " << a.slot;
       std::cout << std::endl;
+      if (assignment_log_) {
+        for (const auto& a : out.assignments) {
+          assignment_log_ << tick << "," << sim_time_s << "," << out.epoch << "," << hunt::toString(out.phase) << ","
+                          << a.vessel_id << "," << a.slot << "," << a.point.position_m.x << "," << a.point.position_m.y
+                          << "\n";
+        }
+        assignment_log_.flush();
+      }
       last_epoch_ = out.epoch;
+      last_phase_ = out.phase;
     }
     msg::HuntStatus status;
     status.tick(tick);
@@ -98,9 +163,13 @@ class CoordinatorNode {
   node::WorldView view_;
   dds::Publisher<dds::AssignmentTopic> assignments_;
   dds::Publisher<dds::HuntStatusTopic> hunt_status_;
-  hunt::ApproachCoordinator coordinator_;
+  std::unique_ptr<planner::Planner> planner_;
+  planner::PlanResult plan_;
+  std::unique_ptr<hunt::HuntStrategy> strategy_;
   std::vector<std::uint16_t> ids_;
   std::uint32_t last_epoch_ = 0;
+  hunt::Phase last_phase_ = hunt::Phase::kIdle;
+  std::ofstream assignment_log_;
 };
 
 int runCoordinator(int argc, char** argv) {
@@ -109,16 +178,18 @@ int runCoordinator(int argc, char** argv) {
     std::vector<std::string> args = node::toArgs(argc, argv);
     const dds::DdsOptions dds_options = dds::takeDdsFlags(args);
     node::CommandLine cli("usv_coordinator",
-                          "Assigns each active USV a virtual structure point about the target and publishes\n"
-                          "it every tick; re-solves the assignment when the fleet changes.");
+                          "Assigns each active USV its virtual structure point every tick: the paper's hunt\n"
+                          "(U-shaped ambush, encircling and capture circles, blocking fan) or a baseline's\n"
+                          "ring; re-solves the assignment (Hungarian) when the fleet or the phase changes.");
     cli.option("scenario", "FILE", "scenario YAML (see docs/scenario.md)")
+        .option("out", "DIR", "run folder for assignments.csv (none when empty)", "")
         .epilogue("reads:   usv/vessel_state, usv/target_state, usv/run_status\n"
                   "writes:  usv/assignment, usv/hunt_status\n\n" +
                   dds::ddsFlagsHelp());
     if (!cli.parse(args)) return 0;
     const scenario::Scenario scenario = scenario::loadScenario(cli.text("scenario"));
     dds::Participant participant(dds_options, "usv_coordinator");
-    CoordinatorNode coordinator(scenario, participant);
+    CoordinatorNode coordinator(scenario, participant, cli.text("out"));
     return coordinator.run();
   } catch (const node::UsageError& e) {
     std::cerr << e.what() << "\n";

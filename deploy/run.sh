@@ -116,7 +116,7 @@ echo "run: scenario $scenario, vessels [$vessel_ids], domain $domain, folder $ou
 start world "$bin_dir/usv_world" --scenario "$scenario" --out "$out_dir"
 # A small stagger: many participants created at the same instant contend for SHM locks.
 sleep 0.05
-start coordinator "$bin_dir/usv_coordinator" --scenario "$scenario"
+start coordinator "$bin_dir/usv_coordinator" --scenario "$scenario" --out "$out_dir"
 for id in $vessel_ids; do
   sleep 0.05
   start "agent_$id" "$bin_dir/usv_agent" --scenario "$scenario" --id "$id"

@@ -1,6 +1,7 @@
 #include "run_record.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <limits>
 #include <stdexcept>
@@ -93,6 +94,26 @@ void TrajectoryWriter::append(const sim::WorldSimulator& world) {
   };
   row(0, world.target(), world.targetEvading() ? "evading" : "target");
   for (const sim::SimVessel& v : world.vessels()) row(v.id, v.state, sim::toString(v.status));
+}
+
+DistanceWriter::DistanceWriter(const std::string& path, double period_s)
+    : out_(path, std::ios::trunc), period_s_(period_s) {
+  if (!out_) throw std::runtime_error("cannot write " + path);
+  out_ << "tick,sim_time_s,id,manhattan_m,euclidean_m,status\n";
+}
+
+void DistanceWriter::append(const sim::WorldSimulator& world) {
+  if (world.simTime_s() + 1e-9 < next_s_) return;
+  next_s_ = world.simTime_s() + period_s_;
+  const geom::Vec2 t = world.target().position_m;
+  char line[160];
+  for (const sim::SimVessel& v : world.vessels()) {
+    const geom::Vec2 d = v.state.position_m - t;
+    std::snprintf(line, sizeof line, "%llu,%.3f,%u,%.3f,%.3f,%s\n", static_cast<unsigned long long>(world.tick()),
+                  world.simTime_s(), static_cast<unsigned>(v.id), std::abs(d.x) + std::abs(d.y), geom::norm(d),
+                  sim::toString(v.status));
+    out_ << line;
+  }
 }
 
 }  // namespace usv::world

@@ -44,4 +44,17 @@ class TrajectoryWriter {
   std::ofstream out_;
 };
 
+/// distances.csv: each USV's distance to the target over time, as Eq. 25 (Manhattan, as
+/// the paper plots it) and Euclidean, every `period_s` of sim time.
+class DistanceWriter {
+ public:
+  DistanceWriter(const std::string& path, double period_s);
+  void append(const sim::WorldSimulator& world);
+
+ private:
+  std::ofstream out_;
+  double period_s_;
+  double next_s_ = 0.0;
+};
+
 }  // namespace usv::world

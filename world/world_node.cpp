@@ -41,7 +41,8 @@ WorldNode::WorldNode(const scenario::Scenario& scenario, dds::Participant& parti
                                      for (dds::InstanceKey key : event.keys) liveliness_lost_.push_back(key);
                                    },
                                    4096}),
-      trajectory_(options_.out_dir + "/trajectory.csv") {
+      trajectory_(options_.out_dir + "/trajectory.csv"),
+      distances_(options_.out_dir + "/distances.csv", 0.5) {
   summary_.scenario_name = scenario.name;
   summary_.scenario_file = scenario.source_file;
   summary_.seed = scenario.seed;
@@ -204,6 +205,7 @@ void WorldNode::runLockStep() {
     }
     world_.step();
     trajectory_.append(world_);
+    distances_.append(world_);
     noteHuntPhase();
     if (world_.outcome() == sim::Outcome::kRunning) publishTick(false);
     printProgress(false);
@@ -223,6 +225,7 @@ void WorldNode::runRealTime() {
     if (now >= next_step) {
       world_.step();
       trajectory_.append(world_);
+      distances_.append(world_);
       next_step += step;
       if (now >= next_publish) {
         publishTick(false);
@@ -239,6 +242,7 @@ int WorldNode::run() {
   start_wall_s_ = steadySeconds();
   publishMap();
   trajectory_.append(world_);
+  distances_.append(world_);
   publishTick(false);
   std::cout << "world: scenario '" << scenario_.name << "', " << scenario_.vessels.size() << " vessel(s), "
             << scenario::toString(scenario_.simulation.mode) << " mode, step " << scenario_.simulation.step_s

@@ -54,6 +54,7 @@ class WorldNode {
   std::deque<std::uint16_t> liveliness_lost_;  // filled by the DDS listener thread
   dds::Subscriber<dds::VesselCommandTopic> commands_;
   TrajectoryWriter trajectory_;
+  DistanceWriter distances_;
   RunSummary summary_;
   std::string last_phase_;
   double start_wall_s_ = 0.0;

@@ -5,6 +5,7 @@
 #include <set>
 #include <sstream>
 
+#include "usv/hunt/formation.hpp"
 #include "yaml_reader.hpp"
 
 namespace usv::scenario {
@@ -120,20 +121,68 @@ SimulationConfig parseSimulation(const MapReader& r) {
   return s;
 }
 
-HuntConfig parseHunt(const MapReader& r) {
+HuntConfig parseHunt(const MapReader& r, const Scenario& s) {
   HuntConfig h;
-  r.choice("strategy", {"approaching"}, "approaching");
-  h.strategy = Strategy::kApproaching;
-  h.encircle_radius_m = r.number("encircle_radius_m", Range::above(0.0), h.encircle_radius_m);
-  h.capture_radius_m = r.number("capture_radius_m", Range::above(0.0), h.capture_radius_m);
+  const std::string strategy = r.choice("strategy", {"paper", "approaching", "apf"}, "paper");
+  h.strategy = strategy == "paper" ? Strategy::kPaper : strategy == "approaching" ? Strategy::kApproaching : Strategy::kApf;
+
+  const MapReader u = r.optionalMap("u_array");
+  h.u_array.a_m = u.number("a_m", Range::above(0.0), h.u_array.a_m);
+  h.u_array.b_m = u.number("b_m", Range::above(0.0), h.u_array.b_m);
+  h.u_array.eta = u.number("eta", Range::above(0.0), h.u_array.eta);
+  h.u_array.lambda_m = u.number("lambda_m", Range::above(0.0), h.u_array.lambda_m);
+  u.rejectUnknownKeys();
+  // Eq. 15's condition, read for y = x^2 / a - b: the U keeps lambda from the target.
+  const double a = h.u_array.a_m, lambda = h.u_array.lambda_m;
+  double smallest_b = lambda * lambda / a + a / 4.0;
+  if (smallest_b < a / 2.0) smallest_b = lambda;
+  if (h.u_array.b_m < smallest_b - 1e-9) {
+    std::ostringstream out;
+    out << h.u_array.b_m << " violates the lambda condition of Eq. 15 (the U must keep lambda_m = " << lambda
+        << " m from the target): allowed [" << smallest_b << ", +inf) for a_m = " << a;
+    u.fail("b_m", out.str());
+  }
+
+  // Eq. 18 gives a number without unit; radius_scale_m turns it into Rv.
+  h.radius_scale_m = r.number("radius_scale_m", Range::above(0.0), s.planner.turning_radius_m);
+  const std::vector<double> ship_speeds(s.vessels.size(), s.cruise_speed_mps);
+  const std::vector<double> ship_yaw_rates(s.vessels.size(), s.vessel_limits.max_yaw_rate_radps);
+  const double eq18 = hunt::eq18Factor(s.target.speed_mps, s.target.limits.max_yaw_rate_radps, ship_speeds, ship_yaw_rates);
+  h.encircle_radius_m = r.number("encircle_radius_m", Range::above(0.0), eq18 * h.radius_scale_m);
+  h.capture_radius_m = r.number("capture_radius_m", Range::above(0.0), 0.6 * h.encircle_radius_m);
   h.capture_tolerance_m = r.number("capture_tolerance_m", Range::atLeast(0.0), h.capture_tolerance_m);
   h.capture_hold_s = r.number("capture_hold_s", Range::atLeast(0.0), h.capture_hold_s);
   h.max_angular_gap_deg = r.number("max_angular_gap_deg", Range::closed(1.0, 359.0), h.max_angular_gap_deg);
   h.min_vessel_separation_m = r.number("min_vessel_separation_m", Range::atLeast(0.0), h.min_vessel_separation_m);
   h.reassign_period_s = r.number("reassign_period_s", Range::above(0.0), h.reassign_period_s);
+  h.slot_tolerance_m = r.number("slot_tolerance_m", Range::above(0.0), h.slot_tolerance_m);
+  h.ring_tolerance_m = r.number("ring_tolerance_m", Range::above(0.0), h.ring_tolerance_m);
+  h.settle_s = r.number("settle_s", Range::atLeast(0.0), h.settle_s);
+  h.pre_form_limit_s = r.number("pre_form_limit_s", Range::above(0.0), h.pre_form_limit_s);
+  h.prediction_horizon_s = r.number("prediction_horizon_s", Range::closed(1.0, 3600.0), h.prediction_horizon_s);
+  h.block_gap_deg = r.number("block_gap_deg", Range::closed(1.0, 359.0), h.block_gap_deg);
+  h.block_step_deg = r.number("block_step_deg", Range::closed(0.1, 90.0), h.block_step_deg);
+  h.block_min_s = r.number("block_min_s", Range::atLeast(0.0), h.block_min_s);
+  h.block_max_s = r.number("block_max_s", Range::atLeast(0.0), h.block_max_s);
+  const MapReader apf = r.optionalMap("apf");
+  h.apf.attraction_gain_per_s = apf.number("attraction_gain_per_s", Range::above(0.0), h.apf.attraction_gain_per_s);
+  h.apf.obstacle_influence_m = apf.number("obstacle_influence_m", Range::above(0.0), h.apf.obstacle_influence_m);
+  h.apf.obstacle_gain_mps = apf.number("obstacle_gain_mps", Range::atLeast(0.0), h.apf.obstacle_gain_mps);
+  h.apf.vessel_gain_mps = apf.number("vessel_gain_mps", Range::atLeast(0.0), h.apf.vessel_gain_mps);
+  apf.rejectUnknownKeys();
+
   if (h.capture_radius_m >= h.encircle_radius_m) {
     r.fail("capture_radius_m", "must be smaller than hunt.encircle_radius_m (the circle narrows)");
   }
+  // The capture circle must leave room between hull and target.
+  const double safe = h.min_vessel_separation_m + 0.5 * (s.vessel_limits.length_m + s.target.limits.length_m);
+  if (h.capture_radius_m <= safe) {
+    std::ostringstream out;
+    out << h.capture_radius_m << " m is not above the collision-safe distance min_vessel_separation_m + half hull lengths = "
+        << safe << " m; allowed (" << safe << ", encircle_radius_m)";
+    r.fail("capture_radius_m", out.str());
+  }
+  if (h.block_max_s < h.block_min_s) r.fail("block_max_s", "must be >= hunt.block_min_s");
   return h;
 }
 
@@ -213,7 +262,7 @@ Scenario parseDocument(const YAML::Node& root, const std::string& origin) {
   sim.rejectUnknownKeys();
 
   const MapReader hunt = top.optionalMap("hunt");
-  s.hunt = parseHunt(hunt);
+  s.hunt = parseHunt(hunt, s);
   hunt.rejectUnknownKeys();
 
   top.rejectUnknownKeys();
@@ -252,6 +301,13 @@ const char* toString(TargetBehaviour behaviour) {
   return behaviour == TargetBehaviour::kRoute ? "route" : "escape";
 }
 const char* toString(TimeMode mode) { return mode == TimeMode::kLockStep ? "lockstep" : "realtime"; }
-const char* toString(Strategy) { return "approaching"; }
+const char* toString(Strategy strategy) {
+  switch (strategy) {
+    case Strategy::kPaper: return "paper";
+    case Strategy::kApproaching: return "approaching";
+    case Strategy::kApf: return "apf";
+  }
+  return "paper";
+}
 
 }  // namespace usv::scenario

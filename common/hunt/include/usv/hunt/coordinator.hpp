@@ -41,12 +41,21 @@ struct ApproachSettings {
   double reassign_gain = 0.1;
 };
 
-class ApproachCoordinator {
+/// A coordination strategy: from the target and the active vessels, every vessel's point.
+class HuntStrategy {
+ public:
+  virtual ~HuntStrategy() = default;
+  /// `vessels` are the active ones; a vessel missing from the list has dropped out.
+  virtual CoordinatorOutput update(double sim_time_s, const TargetSnapshot& target,
+                                   const std::vector<VesselSnapshot>& vessels) = 0;
+};
+
+class ApproachCoordinator final : public HuntStrategy {
  public:
   explicit ApproachCoordinator(ApproachSettings settings) : settings_(settings) {}
 
-  /// `vessels` are the active ones; a vessel missing from the list has dropped out.
-  CoordinatorOutput update(double sim_time_s, const TargetSnapshot& target, const std::vector<VesselSnapshot>& vessels);
+  CoordinatorOutput update(double sim_time_s, const TargetSnapshot& target,
+                           const std::vector<VesselSnapshot>& vessels) override;
 
  private:
   ApproachSettings settings_;

@@ -61,12 +61,39 @@ struct SimulationConfig {
   double boundary_margin_m = 5.0;          // the target escapes within this of the boundary, m
 };
 
-enum class Strategy { kApproaching };
+enum class Strategy { kPaper, kApproaching, kApf };
+
+struct UArrayConfig {
+  double a_m = 20.0;        // width factor a (Table 1), m
+  double b_m = 190.0;       // distance factor b (Table 1), m
+  double eta = 8.0;         // compaction factor of Eq. 16
+  double lambda_m = 50.0;   // least distance from the U to the target, m
+};
+
+struct ApfConfig {
+  double attraction_gain_per_s = 0.3;   // speed towards the ring point per metre of error, 1/s
+  double obstacle_influence_m = 40.0;   // obstacles repel within this distance, m
+  double obstacle_gain_mps = 15.0;      // repulsion speed at contact, m/s
+  double vessel_gain_mps = 10.0;        // repulsion from other hulls at contact, m/s
+};
 
 struct HuntConfig {
-  Strategy strategy = Strategy::kApproaching;
-  double encircle_radius_m = 60.0;         // Rv, m
-  double capture_radius_m = 35.0;          // Rc, m
+  Strategy strategy = Strategy::kPaper;
+  UArrayConfig u_array;
+  /// Length that scales Eq. 18's number into Rv (docs/paper-mapping.md), m.
+  double radius_scale_m = 15.0;
+  double encircle_radius_m = 60.0;         // Rv, m (default: Eq. 18 x radius_scale_m)
+  double capture_radius_m = 35.0;          // Rc, m (default: 0.6 Rv)
+  double slot_tolerance_m = 20.0;          // a USV holds its U slot within this, m
+  double ring_tolerance_m = 15.0;          // a USV holds its ring slot within this, m
+  double settle_s = 1.0;                   // a formation must hold this long, s
+  double pre_form_limit_s = 120.0;         // PRE_FORM gives up after this, s
+  double prediction_horizon_s = 90.0;      // target path prediction horizon, s
+  double block_gap_deg = 150.0;            // a gap this wide ahead of the target triggers BLOCK, deg
+  double block_step_deg = 15.0;            // fan spacing of Eq. 26, deg
+  double block_min_s = 2.0;
+  double block_max_s = 8.0;
+  ApfConfig apf;
   double capture_tolerance_m = 15.0;       // a USV within Rc + this counts as on the circle, m
   double capture_hold_s = 3.0;             // the capture condition must hold this long, s
   double max_angular_gap_deg = 150.0;      // largest gap between USVs seen from the target, deg

@@ -1,0 +1,81 @@
+#pragma once
+// The paper's hunt (Sec. 4.2) as a state machine:
+//   PRE_FORM  the U-shaped ambush array on the target's predicted path (Eq. 13-17);
+//   ENCIRCLE  once every USV holds its slot: the circle of radius Rv (Eq. 18-21), the
+//             first point straight ahead of the target (the intercepting vessel);
+//   CAPTURE   once the circle is formed: the circle narrows to Rc (Eq. 22-24);
+//   BLOCK     while the target heads for a gap in the ring: the fan of Eq. 26 about its
+//             escape heading; back to the ring once it has turned away.
+// Slots go to vessels by optimal assignment (Hungarian); in PRE_FORM the cost is the
+// time to reach the slot along the planner's path (supplied by the caller).
+
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <vector>
+
+#include "usv/hunt/coordinator.hpp"
+#include "usv/hunt/formation.hpp"
+#include "usv/hunt/prediction.hpp"
+
+namespace usv::hunt {
+
+struct PaperSettings {
+  UArrayParams u_array;
+  double v_ship_mps = 15.0;              // the USVs' speed in Eq. 13 and 16
+  double encircle_radius_m = 60.0;       // Rv
+  double capture_radius_m = 36.0;        // Rc
+  double slot_tolerance_m = 20.0;        // "holds its slot": within this of the U slot, m
+  double ring_tolerance_m = 15.0;        // "circle formed": within this of the ring slot, m
+  double settle_s = 1.0;                 // a formation must hold this long before the next phase
+  double pre_form_limit_s = 120.0;       // give up waiting for the U after this, s
+  double prediction_horizon_s = 90.0;
+  double prediction_step_s = 0.5;
+  double reassign_period_s = 2.0;
+  double reassign_gain = 0.1;            // a new assignment must cut the cost by this share
+  double block_gap_rad = 150.0 * geom::kPi / 180.0;  // a gap this wide on the target's heading triggers BLOCK
+  double block_step_rad = geom::kPi / 12.0;           // 15 degrees between fan points (Eq. 26)
+  double block_min_s = 2.0;
+  double block_max_s = 8.0;
+};
+
+/// Seconds for `vessel_id`, now at `from`, to reach `to` (e.g. along the planner's path).
+using TravelTime = std::function<double(std::uint16_t vessel_id, geom::Vec2 from, geom::Vec2 to)>;
+
+class PaperCoordinator final : public HuntStrategy {
+ public:
+  PaperCoordinator(PaperSettings settings, TravelTime travel_time);
+
+  CoordinatorOutput update(double sim_time_s, const TargetSnapshot& target,
+                           const std::vector<VesselSnapshot>& vessels) override;
+
+  Phase phase() const { return phase_; }
+  /// The interception points and their mean from the last PRE_FORM update (for viewers).
+  const std::vector<geom::Vec2>& interceptionPoints() const { return interception_points_; }
+  geom::Vec2 pMid() const { return p_mid_; }
+
+ private:
+  void enter(Phase phase, double now_s);
+  std::vector<VirtualPoint> slotsFor(double now_s, const TargetSnapshot& target, const std::vector<VesselSnapshot>& vessels);
+  void assign(double now_s, const std::vector<VesselSnapshot>& vessels, const std::vector<VirtualPoint>& slots,
+              bool use_travel_time, bool force);
+  bool everyoneWithin(const std::vector<VesselSnapshot>& vessels, const std::vector<VirtualPoint>& slots,
+                      double tolerance_m) const;
+  /// Width of the gap between USVs (seen from the target) that the target's heading points into.
+  double gapAhead(const TargetSnapshot& target, const std::vector<VesselSnapshot>& vessels) const;
+
+  PaperSettings settings_;
+  TravelTime travel_time_;
+  TargetPredictor predictor_;
+  Phase phase_ = Phase::kIdle;
+  double phase_since_s_ = 0.0;
+  double settled_since_s_ = -1.0;
+  double block_heading_rad_ = 0.0;
+  std::map<std::uint16_t, int> slot_of_vessel_;
+  std::uint32_t epoch_ = 0;
+  double last_solve_s_ = -1e300;
+  std::vector<geom::Vec2> interception_points_;
+  geom::Vec2 p_mid_;
+};
+
+}  // namespace usv::hunt

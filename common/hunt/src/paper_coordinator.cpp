@@ -1,0 +1,187 @@
+#include "usv/hunt/paper_coordinator.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include "usv/hunt/assignment.hpp"
+
+namespace usv::hunt {
+
+PaperCoordinator::PaperCoordinator(PaperSettings settings, TravelTime travel_time)
+    : settings_(settings), travel_time_(std::move(travel_time)) {}
+
+void PaperCoordinator::enter(Phase phase, double now_s) {
+  phase_ = phase;
+  phase_since_s_ = now_s;
+  settled_since_s_ = -1.0;
+}
+
+std::vector<VirtualPoint> PaperCoordinator::slotsFor(double now_s, const TargetSnapshot& target,
+                                                     const std::vector<VesselSnapshot>& vessels) {
+  (void)now_s;
+  const int n = static_cast<int>(vessels.size());
+  switch (phase_) {
+    case Phase::kPreForm: {
+      const auto path = predictor_.predict(settings_.prediction_horizon_s, settings_.prediction_step_s);
+      interception_points_.clear();
+      geom::Vec2 sum;
+      for (const VesselSnapshot& v : vessels) {
+        interception_points_.push_back(interceptionPoint(v.position_m, settings_.v_ship_mps, path).position_m);
+        sum += interception_points_.back();
+      }
+      p_mid_ = sum / static_cast<double>(vessels.size());
+      const TargetFrame frame = targetFrame(target.position_m, p_mid_, target.heading_rad);
+      const double v_goal = std::max(geom::norm(target.velocity_mps), 0.1);
+      const double spacing = eq16Spacing(settings_.v_ship_mps, v_goal, settings_.u_array.eta, p_mid_, target.position_m);
+      // Slots further out than the U's half-width at the target's level would trail it.
+      const double half_width = std::sqrt(settings_.u_array.a_m * settings_.u_array.b_m);
+      const double max_spacing = n > 1 ? half_width / (n / 2) : half_width;
+      return uArraySlots(frame, n, settings_.u_array, std::min(spacing, max_spacing), target.velocity_mps);
+    }
+    case Phase::kEncircle: return circlePoints(target, n, settings_.encircle_radius_m);
+    case Phase::kBlock: return blockSlots(target, n, settings_.capture_radius_m, block_heading_rad_, settings_.block_step_rad);
+    case Phase::kCapture:
+    default: return circlePoints(target, n, settings_.capture_radius_m);
+  }
+}
+
+void PaperCoordinator::assign(double now_s, const std::vector<VesselSnapshot>& vessels,
+                              const std::vector<VirtualPoint>& slots, bool use_travel_time, bool force) {
+  std::vector<std::vector<double>> cost(vessels.size(), std::vector<double>(slots.size()));
+  for (std::size_t i = 0; i < vessels.size(); ++i) {
+    for (std::size_t j = 0; j < slots.size(); ++j) {
+      cost[i][j] = use_travel_time && travel_time_
+                       ? travel_time_(vessels[i].id, vessels[i].position_m, slots[j].position_m)
+                       : geom::distance(vessels[i].position_m, slots[j].position_m) / settings_.v_ship_mps;
+    }
+  }
+  std::vector<int> current;
+  for (const VesselSnapshot& v : vessels) {
+    const auto it = slot_of_vessel_.find(v.id);
+    if (it == slot_of_vessel_.end() || it->second >= static_cast<int>(slots.size())) {
+      force = true;
+      break;
+    }
+    current.push_back(it->second);
+  }
+  if (!force && now_s - last_solve_s_ < settings_.reassign_period_s) return;
+  last_solve_s_ = now_s;
+  const std::vector<int> best = solveAssignment(cost);
+  if (!force && !(assignmentCost(cost, best) < (1.0 - settings_.reassign_gain) * assignmentCost(cost, current))) return;
+  if (!force && best == current) return;
+  slot_of_vessel_.clear();
+  for (std::size_t i = 0; i < vessels.size(); ++i) slot_of_vessel_[vessels[i].id] = best[i];
+  ++epoch_;
+}
+
+bool PaperCoordinator::everyoneWithin(const std::vector<VesselSnapshot>& vessels, const std::vector<VirtualPoint>& slots,
+                                      double tolerance_m) const {
+  for (const VesselSnapshot& v : vessels) {
+    const auto& slot = slots[static_cast<std::size_t>(slot_of_vessel_.at(v.id))];
+    if (geom::distance(v.position_m, slot.position_m) > tolerance_m) return false;
+  }
+  return true;
+}
+
+double PaperCoordinator::gapAhead(const TargetSnapshot& target, const std::vector<VesselSnapshot>& vessels) const {
+  if (vessels.size() < 2) return 2.0 * geom::kPi;
+  // Bearings relative to the heading in [0, 2 pi): the gap the heading points into runs
+  // from the largest bearing round to the smallest one.
+  std::vector<double> bearings;
+  for (const VesselSnapshot& v : vessels) {
+    double b = geom::headingOf(v.position_m - target.position_m) - target.heading_rad;
+    b = std::fmod(b, 2.0 * geom::kPi);
+    bearings.push_back(b < 0.0 ? b + 2.0 * geom::kPi : b);
+  }
+  const auto [smallest, largest] = std::minmax_element(bearings.begin(), bearings.end());
+  return *smallest + 2.0 * geom::kPi - *largest;
+}
+
+CoordinatorOutput PaperCoordinator::update(double now_s, const TargetSnapshot& target,
+                                           const std::vector<VesselSnapshot>& vessels) {
+  predictor_.observe({now_s, target.position_m, target.heading_rad, geom::norm(target.velocity_mps)});
+  CoordinatorOutput out;
+  if (vessels.empty()) {
+    out.phase = phase_;
+    out.epoch = epoch_;
+    return out;
+  }
+  if (phase_ == Phase::kIdle) enter(Phase::kPreForm, now_s);
+
+  std::set<std::uint16_t> ids;
+  for (const VesselSnapshot& v : vessels) ids.insert(v.id);
+  bool fleet_changed = ids.size() != slot_of_vessel_.size();
+  for (const auto& entry : slot_of_vessel_) fleet_changed = fleet_changed || ids.count(entry.first) == 0;
+
+  std::vector<VirtualPoint> slots = slotsFor(now_s, target, vessels);
+  assign(now_s, vessels, slots, phase_ == Phase::kPreForm, fleet_changed);
+
+  auto switchTo = [&](Phase next) {
+    enter(next, now_s);
+    slots = slotsFor(now_s, target, vessels);
+    assign(now_s, vessels, slots, false, true);
+  };
+  auto settled = [&](bool holds) {
+    if (!holds) {
+      settled_since_s_ = -1.0;
+      return false;
+    }
+    if (settled_since_s_ < 0.0) settled_since_s_ = now_s;
+    return now_s - settled_since_s_ >= settings_.settle_s;
+  };
+
+  const double gap = gapAhead(target, vessels);
+  switch (phase_) {
+    case Phase::kPreForm: {
+      double nearest = 1e300;
+      for (const VesselSnapshot& v : vessels) nearest = std::min(nearest, geom::distance(v.position_m, target.position_m));
+      // The U is formed, or the target has run into it, or waiting longer is pointless.
+      if (settled(everyoneWithin(vessels, slots, settings_.slot_tolerance_m)) ||
+          nearest <= settings_.encircle_radius_m || now_s - phase_since_s_ >= settings_.pre_form_limit_s) {
+        switchTo(Phase::kEncircle);
+      }
+      break;
+    }
+    case Phase::kEncircle:
+      if (settled(everyoneWithin(vessels, slots, settings_.ring_tolerance_m))) {
+        // Same slot angles on the smaller circle: the assignment carries over.
+        enter(Phase::kCapture, now_s);
+        slots = slotsFor(now_s, target, vessels);
+      } else if (vessels.size() > 1 && gap > settings_.block_gap_rad && now_s - phase_since_s_ >= settings_.block_min_s) {
+        block_heading_rad_ = target.heading_rad;
+        switchTo(Phase::kBlock);
+      }
+      break;
+    case Phase::kCapture:
+      if (vessels.size() > 1 && gap > settings_.block_gap_rad && now_s - phase_since_s_ >= settings_.block_min_s) {
+        block_heading_rad_ = target.heading_rad;
+        switchTo(Phase::kBlock);
+      }
+      break;
+    case Phase::kBlock: {
+      block_heading_rad_ = target.heading_rad;  // the fan turns with the escape attempt
+      slots = slotsFor(now_s, target, vessels);
+      const double in_block = now_s - phase_since_s_;
+      if ((in_block >= settings_.block_min_s && gap <= settings_.block_gap_rad) || in_block >= settings_.block_max_s) {
+        switchTo(Phase::kCapture);
+      }
+      break;
+    }
+    default: break;
+  }
+
+  out.phase = phase_;
+  out.epoch = epoch_;
+  out.formation_centre_m = phase_ == Phase::kPreForm ? p_mid_ : target.position_m;
+  out.formation_radius_m = phase_ == Phase::kEncircle ? settings_.encircle_radius_m
+                           : phase_ == Phase::kPreForm ? 0.0
+                                                       : settings_.capture_radius_m;
+  for (const VesselSnapshot& v : vessels) {
+    const int slot = slot_of_vessel_.at(v.id);
+    out.assignments.push_back({v.id, slot, slots[static_cast<std::size_t>(slot)]});
+  }
+  return out;
+}
+
+}  // namespace usv::hunt
