@@ -143,17 +143,20 @@ HuntConfig parseHunt(const MapReader& r, const Scenario& s) {
     u.fail("b_m", out.str());
   }
 
+  h.min_vessel_separation_m = r.number("min_vessel_separation_m", Range::atLeast(0.0), h.min_vessel_separation_m);
   // Eq. 18 gives a number without unit; radius_scale_m turns it into Rv.
   h.radius_scale_m = r.number("radius_scale_m", Range::above(0.0), s.planner.turning_radius_m);
   const std::vector<double> ship_speeds(s.vessels.size(), s.cruise_speed_mps);
   const std::vector<double> ship_yaw_rates(s.vessels.size(), s.vessel_limits.max_yaw_rate_radps);
   const double eq18 = hunt::eq18Factor(s.target.speed_mps, s.target.limits.max_yaw_rate_radps, ship_speeds, ship_yaw_rates);
-  h.encircle_radius_m = r.number("encircle_radius_m", Range::above(0.0), eq18 * h.radius_scale_m);
-  h.capture_radius_m = r.number("capture_radius_m", Range::above(0.0), 0.6 * h.encircle_radius_m);
+  // The capture circle must leave room between hull and target; the defaults never go
+  // below it (Eq. 18 gives small rings for one or two vessels).
+  const double safe = h.min_vessel_separation_m + 0.5 * (s.vessel_limits.length_m + s.target.limits.length_m);
+  h.encircle_radius_m = r.number("encircle_radius_m", Range::above(0.0), std::max(eq18 * h.radius_scale_m, 2.5 * safe));
+  h.capture_radius_m = r.number("capture_radius_m", Range::above(0.0), std::max(0.6 * h.encircle_radius_m, 1.5 * safe));
   h.capture_tolerance_m = r.number("capture_tolerance_m", Range::atLeast(0.0), h.capture_tolerance_m);
   h.capture_hold_s = r.number("capture_hold_s", Range::atLeast(0.0), h.capture_hold_s);
   h.max_angular_gap_deg = r.number("max_angular_gap_deg", Range::closed(1.0, 359.0), h.max_angular_gap_deg);
-  h.min_vessel_separation_m = r.number("min_vessel_separation_m", Range::atLeast(0.0), h.min_vessel_separation_m);
   h.reassign_period_s = r.number("reassign_period_s", Range::above(0.0), h.reassign_period_s);
   h.slot_tolerance_m = r.number("slot_tolerance_m", Range::above(0.0), h.slot_tolerance_m);
   h.ring_tolerance_m = r.number("ring_tolerance_m", Range::above(0.0), h.ring_tolerance_m);
@@ -174,8 +177,6 @@ HuntConfig parseHunt(const MapReader& r, const Scenario& s) {
   if (h.capture_radius_m >= h.encircle_radius_m) {
     r.fail("capture_radius_m", "must be smaller than hunt.encircle_radius_m (the circle narrows)");
   }
-  // The capture circle must leave room between hull and target.
-  const double safe = h.min_vessel_separation_m + 0.5 * (s.vessel_limits.length_m + s.target.limits.length_m);
   if (h.capture_radius_m <= safe) {
     std::ostringstream out;
     out << h.capture_radius_m << " m is not above the collision-safe distance min_vessel_separation_m + half hull lengths = "
