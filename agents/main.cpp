@@ -8,6 +8,7 @@
 #include "usv/dds/options.hpp"
 #include "usv/dds/participant.hpp"
 #include "usv/dds/publisher.hpp"
+#include "usv/guidance/apf_follower.hpp"
 #include "usv/guidance/formation_follower.hpp"
 #include "usv/node/cli.hpp"
 #include "usv/node/convert.hpp"
@@ -83,6 +84,12 @@ class AgentNode {
         planning_world_ = std::make_unique<collision::CollisionWorld>(map.planning_obstacles);
         planner_ = makePathSource(scenario_, map);
         follower_ = std::make_unique<guidance::FormationFollower>(followerConfig(scenario_), *planner_, *planning_world_);
+        if (scenario_.hunt.strategy == scenario::Strategy::kApf) {
+          const scenario::ApfConfig& a = scenario_.hunt.apf;
+          apf_ = std::make_unique<guidance::ApfFollower>(
+              guidance::ApfParams{a.attraction_gain_per_s, a.obstacle_influence_m, a.obstacle_gain_mps, a.vessel_gain_mps},
+              followerConfig(scenario_), *planning_world_);
+        }
         std::cout << "agent " << id_ << ": map '" << map.scenario_name << "' with " << map.planning_obstacles.size()
                   << " planning obstacle(s)" << std::endl;
         return true;
@@ -136,7 +143,7 @@ class AgentNode {
         input.neighbours.push_back({target.position_m, target.velocity_mps()});
         // Every formation of the approaching method is centred on the target.
         input.formation_centre = guidance::Neighbour{target.position_m, target.velocity_mps()};
-        out = follower_->update(input);
+        out = apf_ ? apf_->update(input) : follower_->update(input);
         if (out.replanned) publishPath(tick, assignment->epoch());
       }
     } catch (const std::exception& e) {
@@ -196,6 +203,7 @@ class AgentNode {
   std::unique_ptr<collision::CollisionWorld> planning_world_;
   std::unique_ptr<guidance::PathSource> planner_;
   std::unique_ptr<guidance::FormationFollower> follower_;
+  std::unique_ptr<guidance::ApfFollower> apf_;  // the apf baseline steers by the field alone
   std::uint64_t commands_sent_ = 0;
 };
 

@@ -86,6 +86,7 @@ class CoordinatorNode {
     p.block_step_rad = h.block_step_deg * geom::kPi / 180.0;
     p.block_min_s = h.block_min_s;
     p.block_max_s = h.block_max_s;
+    p.bounds = scenario_.map.bounds;
     // Time to a slot along the planner's path; the same planner as the agents', planning
     // to completion so that lock-step runs repeat exactly.
     planner::PlannerOptions options;

@@ -55,17 +55,23 @@ std::size_t FormationFollower::progressAlongPath(geom::Vec2 position, double* of
   return best_index;
 }
 
+geom::Vec2 FormationFollower::leadPoint(const FollowerInput& input) const {
+  // Aim where the point will be when we get there, not where it is now (lead pursuit).
+  const double time_to_go = geom::distance(input.own.position_m, input.point_m) / config_.cruise_speed_mps;
+  return input.point_m + input.point_velocity_mps * std::min(time_to_go, config_.max_lead_s);
+}
+
 bool FormationFollower::needsReplan(const FollowerInput& input, double off_path_m) const {
   if (!path_.usable() || !last_plan_time_s_) return true;
-  if (geom::distance(planned_goal_, input.point_m) > config_.replan_goal_shift_m) return true;
+  if (geom::distance(planned_goal_, leadPoint(input)) > config_.replan_goal_shift_m) return true;
   if (off_path_m > config_.off_path_limit_m) return true;
   return input.sim_time_s - *last_plan_time_s_ >= config_.replan_period_s;
 }
 
 void FormationFollower::replan(const FollowerInput& input) {
-  path_ = planner_.plan(input.own.position_m, input.own.heading_rad, input.point_m);
+  planned_goal_ = leadPoint(input);
+  path_ = planner_.plan(input.own.position_m, input.own.heading_rad, planned_goal_);
   path_index_ = 0;
-  planned_goal_ = input.point_m;
   last_plan_time_s_ = input.sim_time_s;
   ++plans_made_;
 }
@@ -160,7 +166,7 @@ FollowerOutput FormationFollower::update(const FollowerInput& input) {
       out.replanned = true;
       if (path_.usable()) progressAlongPath(input.own.position_m, &off_path_m);
     }
-    geom::Vec2 aim = input.point_m;
+    geom::Vec2 aim = leadPoint(input);
     if (path_.usable()) {
       double walked = 0.0;
       std::size_t i = path_index_;

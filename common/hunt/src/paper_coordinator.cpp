@@ -5,6 +5,7 @@
 #include <set>
 
 #include "usv/hunt/assignment.hpp"
+#include "usv/hunt/capture.hpp"
 
 namespace usv::hunt {
 
@@ -12,6 +13,7 @@ PaperCoordinator::PaperCoordinator(PaperSettings settings, TravelTime travel_tim
     : settings_(settings), travel_time_(std::move(travel_time)) {}
 
 void PaperCoordinator::enter(Phase phase, double now_s) {
+  if (phase == Phase::kPreForm) u_slots_.clear();
   phase_ = phase;
   phase_since_s_ = now_s;
   settled_since_s_ = -1.0;
@@ -23,26 +25,30 @@ std::vector<VirtualPoint> PaperCoordinator::slotsFor(double now_s, const TargetS
   const int n = static_cast<int>(vessels.size());
   switch (phase_) {
     case Phase::kPreForm: {
-      const auto path = predictor_.predict(settings_.prediction_horizon_s, settings_.prediction_step_s);
-      interception_points_.clear();
-      geom::Vec2 sum;
-      for (const VesselSnapshot& v : vessels) {
-        interception_points_.push_back(interceptionPoint(v.position_m, settings_.v_ship_mps, path).position_m);
-        sum += interception_points_.back();
+      auto path = predictor_.predict(settings_.prediction_horizon_s, settings_.prediction_step_s);
+      // The U stays where it was laid while the target's predicted path still runs into
+      // its vertex; it is laid anew when the fleet changes or the target changes course.
+      if (u_slots_.size() == vessels.size() && now_s - u_planned_s_ < settings_.reassign_period_s) return u_slots_;
+      if (u_slots_.size() == vessels.size()) {
+        double miss = 1e300;
+        for (const PredictedPoint& p : path) miss = std::min(miss, geom::distance(p.position_m, u_vertex_));
+        u_planned_s_ = now_s;
+        if (miss <= settings_.relay_tolerance_m) return u_slots_;
       }
-      p_mid_ = sum / static_cast<double>(vessels.size());
-      const TargetFrame frame = targetFrame(target.position_m, p_mid_, target.heading_rad);
-      const double v_goal = std::max(geom::norm(target.velocity_mps), 0.1);
-      const double spacing = eq16Spacing(settings_.v_ship_mps, v_goal, settings_.u_array.eta, p_mid_, target.position_m);
-      // Slots further out than the U's half-width at the target's level would trail it.
-      const double half_width = std::sqrt(settings_.u_array.a_m * settings_.u_array.b_m);
-      const double max_spacing = n > 1 ? half_width / (n / 2) : half_width;
-      return uArraySlots(frame, n, settings_.u_array, std::min(spacing, max_spacing), target.velocity_mps);
+      u_planned_s_ = now_s;
+      // Past the boundary the target has escaped: no ambush can be laid there.
+      const geom::Aabb& b = settings_.bounds;
+      const auto outside = std::find_if(path.begin(), path.end(), [&b](const PredictedPoint& p) {
+        return p.position_m.x < b.min.x || p.position_m.x > b.max.x || p.position_m.y < b.min.y || p.position_m.y > b.max.y;
+      });
+      if (outside != path.begin()) path.erase(outside, path.end());
+      layAmbush(target, vessels, path);
+      return u_slots_;
     }
-    case Phase::kEncircle: return circlePoints(target, n, settings_.encircle_radius_m);
+    case Phase::kEncircle: return circlePoints(steadied(target), n, settings_.encircle_radius_m);
     case Phase::kBlock: return blockSlots(target, n, settings_.capture_radius_m, block_heading_rad_, settings_.block_step_rad);
     case Phase::kCapture:
-    default: return circlePoints(target, n, settings_.capture_radius_m);
+    default: return circlePoints(steadied(target), n, settings_.capture_radius_m);
   }
 }
 
@@ -75,6 +81,27 @@ void PaperCoordinator::assign(double now_s, const std::vector<VesselSnapshot>& v
   ++epoch_;
 }
 
+TargetSnapshot PaperCoordinator::steadied(const TargetSnapshot& target) const {
+  // The ring's first point is ahead along the target's course, not its weaving heading.
+  TargetSnapshot steady = target;
+  steady.heading_rad = predictor_.course_rad();
+  return steady;
+}
+
+bool PaperCoordinator::everyoneOnCircle(const TargetSnapshot& target, const std::vector<VesselSnapshot>& vessels,
+                                        double radius_m) const {
+  for (const VesselSnapshot& v : vessels) {
+    if (std::abs(geom::distance(v.position_m, target.position_m) - radius_m) > settings_.ring_tolerance_m) return false;
+  }
+  return true;
+}
+
+std::vector<geom::Vec2> PaperCoordinator::positionsOf(const std::vector<VesselSnapshot>& vessels) {
+  std::vector<geom::Vec2> p;
+  for (const VesselSnapshot& v : vessels) p.push_back(v.position_m);
+  return p;
+}
+
 bool PaperCoordinator::everyoneWithin(const std::vector<VesselSnapshot>& vessels, const std::vector<VirtualPoint>& slots,
                                       double tolerance_m) const {
   for (const VesselSnapshot& v : vessels) {
@@ -96,6 +123,55 @@ double PaperCoordinator::gapAhead(const TargetSnapshot& target, const std::vecto
   }
   const auto [smallest, largest] = std::minmax_element(bearings.begin(), bearings.end());
   return *smallest + 2.0 * geom::kPi - *largest;
+}
+
+void PaperCoordinator::layAmbush(const TargetSnapshot& target, const std::vector<VesselSnapshot>& vessels,
+                                 const std::vector<PredictedPoint>& path) {
+  const int n = static_cast<int>(vessels.size());
+  interception_points_.clear();
+  geom::Vec2 sum;
+  for (const VesselSnapshot& v : vessels) {
+    interception_points_.push_back(interceptionPoint(v.position_m, settings_.v_ship_mps, path).position_m);
+    sum += interception_points_.back();
+  }
+  p_mid_ = sum / static_cast<double>(n);
+  const double v_goal = std::max(geom::norm(target.velocity_mps), 0.1);
+  const double spacing = eq16Spacing(settings_.v_ship_mps, v_goal, settings_.u_array.eta, p_mid_, target.position_m);
+
+  // The vertex goes on the predicted path, at least b and |P_mid| ahead, and further out
+  // until every USV can be in its slot before the target draws level with it.
+  ambush_feasible_ = false;
+  const double first = std::max(settings_.u_array.b_m, geom::distance(p_mid_, target.position_m));
+  for (const PredictedPoint& p : path) {
+    const double distance = geom::distance(p.position_m, target.position_m);
+    if (distance < first) continue;
+    const TargetFrame frame = targetFrame(target.position_m, p.position_m, target.heading_rad);
+    UArrayParams u = settings_.u_array;
+    u.b_m = distance;
+    // Slots beyond the U's half-width at the target's level would be behind it.
+    const double half_width = std::sqrt(u.a_m * u.b_m);
+    const double max_spacing = n > 1 ? half_width / (n / 2) : half_width;
+    const std::vector<VirtualPoint> slots = uArraySlots(frame, n, u, std::min(spacing, max_spacing), geom::Vec2{});
+    std::vector<std::vector<double>> lateness(vessels.size(), std::vector<double>(slots.size()));
+    for (std::size_t i = 0; i < vessels.size(); ++i) {
+      for (std::size_t j = 0; j < slots.size(); ++j) {
+        // Time to the slot against the time the target needs to come level with it.
+        const double usv_s = geom::distance(vessels[i].position_m, slots[j].position_m) / settings_.v_ship_mps;
+        const double target_s = -frame.toLocal(slots[j].position_m).y / v_goal;
+        lateness[i][j] = std::max(0.0, usv_s + settings_.ambush_margin_s - target_s);
+      }
+    }
+    if (assignmentCost(lateness, solveAssignment(lateness)) > 0.0) continue;
+    ambush_feasible_ = true;
+    u_vertex_ = p.position_m;
+    u_frame_ = frame;
+    u_slots_ = slots;
+    u_entry_y_ = -1e300;
+    for (const VirtualPoint& slot : slots) u_entry_y_ = std::max(u_entry_y_, frame.toLocal(slot.position_m).y);
+    return;
+  }
+  u_slots_ = uArraySlots(targetFrame(target.position_m, path.back().position_m, target.heading_rad), n,
+                         settings_.u_array, spacing, geom::Vec2{});
 }
 
 CoordinatorOutput PaperCoordinator::update(double now_s, const TargetSnapshot& target,
@@ -136,15 +212,20 @@ CoordinatorOutput PaperCoordinator::update(double now_s, const TargetSnapshot& t
     case Phase::kPreForm: {
       double nearest = 1e300;
       for (const VesselSnapshot& v : vessels) nearest = std::min(nearest, geom::distance(v.position_m, target.position_m));
-      // The U is formed, or the target has run into it, or waiting longer is pointless.
-      if (settled(everyoneWithin(vessels, slots, settings_.slot_tolerance_m)) ||
-          nearest <= settings_.encircle_radius_m || now_s - phase_since_s_ >= settings_.pre_form_limit_s) {
+      // The U is formed, or the target has run into it, or it cannot be formed in time (a
+      // USV cannot reach the target's path before the target): close in on the target.
+      // The target is in the U once it has come level with its outermost slots.
+      const bool target_in_u = ambush_feasible_ && u_frame_.toLocal(target.position_m).y <= u_entry_y_;
+      if (!ambush_feasible_ || target_in_u || settled(everyoneWithin(vessels, slots, settings_.slot_tolerance_m)) ||
+          nearest <= settings_.encircle_trigger_m || now_s - phase_since_s_ >= settings_.pre_form_limit_s) {
         switchTo(Phase::kEncircle);
       }
       break;
     }
     case Phase::kEncircle:
-      if (settled(everyoneWithin(vessels, slots, settings_.ring_tolerance_m))) {
+      // Formed: everyone on the circle, no gap the target could slip through.
+      if (settled(everyoneOnCircle(target, vessels, settings_.encircle_radius_m) &&
+                  largestAngularGap(target.position_m, positionsOf(vessels)) <= settings_.block_gap_rad)) {
         // Same slot angles on the smaller circle: the assignment carries over.
         enter(Phase::kCapture, now_s);
         slots = slotsFor(now_s, target, vessels);

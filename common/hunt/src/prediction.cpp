@@ -26,6 +26,12 @@ double TargetPredictor::turnRate_radps() const {
   return geom::angleDifference(b.heading_rad, a.heading_rad) / (b.time_s - a.time_s);
 }
 
+double TargetPredictor::course_rad() const {
+  if (history_.empty()) return 0.0;
+  const geom::Vec2 d = history_.back().position_m - history_.front().position_m;
+  return geom::norm(d) > 1e-3 ? geom::headingOf(d) : history_.back().heading_rad;
+}
+
 std::vector<PredictedPoint> TargetPredictor::predict(double horizon_s, double step_s) const {
   if (history_.empty()) throw std::logic_error("TargetPredictor::predict before any observation");
   if (!(step_s > 0.0)) throw std::invalid_argument("TargetPredictor::predict: step must be > 0");

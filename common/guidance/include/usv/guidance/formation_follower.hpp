@@ -24,6 +24,7 @@ struct FollowerConfig {
   double heading_gain_per_s = 2.0;     // yaw rate per radian of heading error, 1/s
   double replan_period_s = 2.0;        // re-plan at least this often while in transit, s
   double replan_goal_shift_m = 15.0;   // re-plan when the point moved this far from the path's end, m
+  double max_lead_s = 30.0;            // transit aims where the point will be, at most this far ahead, s
   double off_path_limit_m = 12.0;      // re-plan when this far off the path, m
   double min_separation_m = 12.0;      // from other hulls (USVs and target), m
   double orbit_radial_gain_per_s = 0.4;      // near the formation: radial speed per metre off the ring, 1/s
@@ -71,6 +72,7 @@ class FormationFollower {
 
  private:
   bool needsReplan(const FollowerInput& input, double off_path_m) const;
+  geom::Vec2 leadPoint(const FollowerInput& input) const;
   void replan(const FollowerInput& input);
   /// Index of the path point nearest the vessel, searched forward from the last one.
   std::size_t progressAlongPath(geom::Vec2 position, double* off_path_m);

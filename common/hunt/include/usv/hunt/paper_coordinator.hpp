@@ -1,6 +1,8 @@
 #pragma once
 // The paper's hunt (Sec. 4.2) as a state machine:
-//   PRE_FORM  the U-shaped ambush array on the target's predicted path (Eq. 13-17);
+//   PRE_FORM  the U-shaped ambush array on the target's predicted path (Eq. 13-17), its
+//             vertex where the USVs can be before the target (at least b ahead of it),
+//             laid still on the water and re-laid every re-assignment period;
 //   ENCIRCLE  once every USV holds its slot: the circle of radius Rv (Eq. 18-21), the
 //             first point straight ahead of the target (the intercepting vessel);
 //   CAPTURE   once the circle is formed: the circle narrows to Rc (Eq. 22-24);
@@ -16,6 +18,7 @@
 
 #include "usv/hunt/coordinator.hpp"
 #include "usv/hunt/formation.hpp"
+#include "usv/geometry/polygon.hpp"
 #include "usv/hunt/prediction.hpp"
 
 namespace usv::hunt {
@@ -37,6 +40,14 @@ struct PaperSettings {
   double block_step_rad = geom::kPi / 12.0;           // 15 degrees between fan points (Eq. 26)
   double block_min_s = 2.0;
   double block_max_s = 8.0;
+  /// ENCIRCLE starts once the target comes this near a USV (it has run into the ambush), m.
+  double encircle_trigger_m = 120.0;
+  /// The U is laid anew when the target's predicted path misses its vertex by more, m.
+  double relay_tolerance_m = 30.0;
+  /// A slot counts as reachable in time if the USV can be there this much before the target, s.
+  double ambush_margin_s = 5.0;
+  /// The target escapes at the boundary: its predicted path ends there.
+  geom::Aabb bounds{{-1e9, -1e9}, {1e9, 1e9}};
 };
 
 /// Seconds for `vessel_id`, now at `from`, to reach `to` (e.g. along the planner's path).
@@ -56,9 +67,15 @@ class PaperCoordinator final : public HuntStrategy {
 
  private:
   void enter(Phase phase, double now_s);
+  /// Lays the U on the predicted path where every USV can be in its slot in time.
+  void layAmbush(const TargetSnapshot& target, const std::vector<VesselSnapshot>& vessels,
+                 const std::vector<PredictedPoint>& path);
   std::vector<VirtualPoint> slotsFor(double now_s, const TargetSnapshot& target, const std::vector<VesselSnapshot>& vessels);
   void assign(double now_s, const std::vector<VesselSnapshot>& vessels, const std::vector<VirtualPoint>& slots,
               bool use_travel_time, bool force);
+  TargetSnapshot steadied(const TargetSnapshot& target) const;
+  bool everyoneOnCircle(const TargetSnapshot& target, const std::vector<VesselSnapshot>& vessels, double radius_m) const;
+  static std::vector<geom::Vec2> positionsOf(const std::vector<VesselSnapshot>& vessels);
   bool everyoneWithin(const std::vector<VesselSnapshot>& vessels, const std::vector<VirtualPoint>& slots,
                       double tolerance_m) const;
   /// Width of the gap between USVs (seen from the target) that the target's heading points into.
@@ -76,6 +93,14 @@ class PaperCoordinator final : public HuntStrategy {
   double last_solve_s_ = -1e300;
   std::vector<geom::Vec2> interception_points_;
   geom::Vec2 p_mid_;
+  // The ambush is laid on the water, not dragged along with the target: the U computed at
+  // the last re-plan stays where it is until the next.
+  std::vector<VirtualPoint> u_slots_;
+  double u_planned_s_ = -1e300;
+  geom::Vec2 u_vertex_;
+  TargetFrame u_frame_;          // the frame the U was laid in
+  double u_entry_y_ = 0.0;       // local y of the U's outermost slots
+  bool ambush_feasible_ = true;  // every USV can be on the predicted path before the target
 };
 
 }  // namespace usv::hunt

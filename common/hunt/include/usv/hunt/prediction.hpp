@@ -32,6 +32,9 @@ class TargetPredictor {
   /// Estimated speed (m/s) and turn rate (rad/s) from the history.
   double speed_mps() const;
   double turnRate_radps() const;
+  /// Direction of the displacement over the history (steadier than the heading of a
+  /// target that weaves); the current heading with less than two observations.
+  double course_rad() const;
   /// Points from now to horizon_s, every step_s (the first is the current position).
   std::vector<PredictedPoint> predict(double horizon_s, double step_s) const;
 
