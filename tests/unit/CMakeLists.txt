@@ -14,3 +14,4 @@ usv_gtest(grid_search_test LABEL unit SOURCES grid_search_test.cpp LIBS usv::pla
 set(USV_MOVINGAI_DIR "${PROJECT_SOURCE_DIR}/../shared/benchdata/movingai" CACHE PATH "Moving AI benchmark maps and scenarios")
 usv_gtest(movingai_test LABEL unit SOURCES movingai_test.cpp LIBS usv::planner)
 target_compile_definitions(movingai_test PRIVATE USV_MOVINGAI_DIR="${USV_MOVINGAI_DIR}")
+usv_gtest(formation_test LABEL unit SOURCES formation_test.cpp LIBS usv::hunt)

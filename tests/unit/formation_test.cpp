@@ -1,0 +1,124 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "usv/hunt/capture.hpp"
+#include "usv/hunt/formation.hpp"
+#include "usv/hunt/paper_coordinator.hpp"
+#include "usv/hunt/prediction.hpp"
+
+using namespace usv;
+using geom::Vec2;
+
+TEST(UArray, LambdaConditionIsTheParabolasDistanceFromTheTarget) {
+  // y = x^2/20 - 190: least distance sqrt(a b - a^2/4) = sqrt(3700) = 60.8 m.
+  EXPECT_NEAR(hunt::uArrayClearance(20.0, 190.0), std::sqrt(3700.0), 1e-9);
+  // Brute force over the parabola agrees.
+  double least = 1e9;
+  for (double x = -200; x <= 200; x += 0.01) least = std::min(least, std::hypot(x, x * x / 20.0 - 190.0));
+  EXPECT_NEAR(least, hunt::uArrayClearance(20.0, 190.0), 1e-3);
+  EXPECT_TRUE(hunt::lambdaConditionHolds({20.0, 190.0, 8.0, 60.0}));
+  EXPECT_FALSE(hunt::lambdaConditionHolds({20.0, 190.0, 8.0, 61.0}));
+  EXPECT_NEAR(hunt::smallestAllowedB(20.0, 60.0), 3600.0 / 20.0 + 5.0, 1e-9);
+  // Narrow U (b < a/2): the vertex is the nearest point.
+  EXPECT_DOUBLE_EQ(hunt::uArrayClearance(20.0, 4.0), 4.0);
+}
+
+TEST(UArray, SlotsAreSymmetricAboutTheAxisAndOnTheParabola) {
+  const auto frame = hunt::targetFrame({100, 50}, {100, 250}, 0.0);  // P_mid due north
+  // y axis from P_mid to the target (south), x axis 90 degrees clockwise of it (west).
+  EXPECT_NEAR(frame.y_axis.y, -1.0, 1e-12);
+  EXPECT_NEAR(frame.x_axis.x, -1.0, 1e-12);
+  const hunt::UArrayParams u{20.0, 190.0, 8.0, 50.0};
+  const auto slots = hunt::uArraySlots(frame, 5, u, 30.0, {});
+  ASSERT_EQ(slots.size(), 5u);
+  // Slot 0 at the vertex, 190 m north of the target.
+  EXPECT_NEAR(slots[0].position_m.x, 100.0, 1e-9);
+  EXPECT_NEAR(slots[0].position_m.y, 240.0, 1e-9);
+  for (int pair = 1; pair <= 3; pair += 2) {
+    const Vec2 a = frame.toLocal(slots[pair].position_m);
+    const Vec2 b = frame.toLocal(slots[pair + 1].position_m);
+    EXPECT_NEAR(a.x, -b.x, 1e-9);
+    EXPECT_NEAR(a.y, b.y, 1e-9);
+    EXPECT_NEAR(a.y, a.x * a.x / 20.0 - 190.0, 1e-9);
+    EXPECT_GE(std::hypot(a.x, a.y), 50.0);
+  }
+  EXPECT_NEAR(std::abs(frame.toLocal(slots[3].position_m).x), 60.0, 1e-9);
+}
+
+TEST(UArray, Eq16SpacingUsesTheManhattanDistance) {
+  EXPECT_NEAR(hunt::eq16Spacing(15.0, 10.0, 5.0, {30, 40}, {0, 0}), 15.0 * 70.0 / 50.0, 1e-12);
+}
+
+TEST(Circles, Eq18FactorAndTheBlockingFanOfEq26) {
+  // Table 1: v_goal 10, w_goal 0.7, three USVs at 15 m/s and 1 rad/s.
+  EXPECT_NEAR(hunt::eq18Factor(10.0, 0.7, {15, 15, 15}, {1, 1, 1}), 3.0 * (30.0 + 31.5) / 45.0, 1e-12);
+  const hunt::TargetSnapshot target{{0, 0}, 0.0, {10, 0}};
+  const auto fan = hunt::blockSlots(target, 5, 30.0, geom::kPi / 2, geom::kPi / 12);
+  const double expected_deg[] = {90, 75, 105, 60, 120};  // theta_run + (-1)^i floor((i+1)/2) 15 deg
+  for (int i = 0; i < 5; ++i) {
+    EXPECT_NEAR(geom::headingOf(fan[i].position_m) * 180.0 / geom::kPi, expected_deg[i], 1e-9) << i;
+    EXPECT_NEAR(geom::norm(fan[i].position_m), 30.0, 1e-9);
+  }
+}
+
+TEST(Interception, ApolloniusPointOnAStraightPath) {
+  // Target from the origin east at 10 m/s; a USV at (300, 300) at 15 m/s.
+  hunt::TargetPredictor predictor;
+  predictor.observe({0.0, {-10, 0}, 0.0, 10.0});
+  predictor.observe({1.0, {0, 0}, 0.0, 10.0});
+  const auto path = predictor.predict(120.0, 0.01);
+  const auto p = hunt::interceptionPoint({300, 300}, 15.0, path);
+  // Earliest x with |(x,0)-(300,300)| = 1.5 x: 1.25 x^2 + 600 x - 180000 = 0.
+  const double x = (-600.0 + std::sqrt(600.0 * 600.0 + 4 * 1.25 * 180000.0)) / 2.5;
+  EXPECT_NEAR(p.position_m.x, x, 0.2);
+  EXPECT_NEAR(p.position_m.y, 0.0, 1e-9);
+  EXPECT_NEAR(geom::distance(p.position_m, {300, 300}) / geom::distance(p.position_m, {0, 0}), 1.5, 0.01);
+}
+
+TEST(Interception, TurningTargetIsPredictedOnItsArc) {
+  hunt::TargetPredictor predictor(5.0);
+  for (int i = 0; i <= 20; ++i) {  // a 0.1 rad/s turn at 10 m/s: radius 100 m about (0, 100)
+    const double t = i * 0.1, h = 0.1 * t;
+    predictor.observe({t, {100 * std::sin(h), 100 - 100 * std::cos(h)}, h, 10.0});
+  }
+  EXPECT_NEAR(predictor.turnRate_radps(), 0.1, 1e-9);
+  for (const auto& p : predictor.predict(20.0, 1.0)) EXPECT_NEAR(geom::distance(p.position_m, {0, 100}), 100.0, 0.5);
+}
+
+TEST(PaperCoordinator, AmbushThenCirclesThenBlock) {
+  hunt::PaperSettings settings;
+  settings.bounds = {{-2000, -2000}, {2000, 2000}};
+  hunt::PaperCoordinator coordinator(settings, nullptr);
+  // The target runs east; three USVs wait far ahead of it, off its path.
+  std::vector<hunt::VesselSnapshot> vessels{{1, {500, 150}}, {2, {500, -150}}, {3, {650, 0}}};
+  Vec2 target{0, 0};
+  hunt::CoordinatorOutput out;
+  for (int i = 0; i < 3; ++i) {
+    out = coordinator.update(i * 0.05, {target, 0.0, {10, 0}}, vessels);
+    target += Vec2{0.5, 0};
+  }
+  EXPECT_EQ(out.phase, hunt::Phase::kPreForm);
+  ASSERT_EQ(out.assignments.size(), 3u);
+  for (const auto& a : out.assignments) {
+    EXPECT_GT(a.point.position_m.x, 100.0) << "U slots lie ahead of the target";
+    EXPECT_DOUBLE_EQ(geom::norm(a.point.velocity_mps), 0.0) << "the ambush is laid still";
+  }
+  // The target comes within the trigger distance of a USV: ENCIRCLE.
+  vessels[0].position_m = target + Vec2{60, 60};
+  out = coordinator.update(0.2, {target, 0.0, {10, 0}}, vessels);
+  EXPECT_EQ(out.phase, hunt::Phase::kEncircle);
+  // Everyone on the Rv circle, evenly spaced: after settle_s, CAPTURE on the Rc circle.
+  const auto ring = hunt::circlePoints({target, 0.0, {10, 0}}, 3, settings.encircle_radius_m);
+  for (std::size_t i = 0; i < 3; ++i) vessels[i].position_m = ring[i].position_m;
+  for (int i = 0; i <= 25; ++i) out = coordinator.update(0.25 + i * 0.05, {target, 0.0, {10, 0}}, vessels);
+  EXPECT_EQ(out.phase, hunt::Phase::kCapture);
+  for (const auto& a : out.assignments) {
+    EXPECT_NEAR(geom::distance(a.point.position_m, target), settings.capture_radius_m, 1e-6);
+  }
+  // All three USVs bunch up on one side, the target heading into the open side: BLOCK.
+  vessels = {{1, target + Vec2{-30, 10}}, {2, target + Vec2{-30, -10}}, {3, target + Vec2{-35, 0}}};
+  for (int i = 0; i <= 60; ++i) out = coordinator.update(2.0 + i * 0.05, {target, 0.0, {10, 0}}, vessels);
+  EXPECT_EQ(out.phase, hunt::Phase::kBlock);
+  for (const auto& a : out.assignments) EXPECT_GT(a.point.position_m.x - target.x, 30.0) << "the fan is ahead";
+}
