@@ -1,4 +1,5 @@
-# The default hunt: 3 USVs and a target that follows its route among islands.
+# The default hunt: 3 USVs hunt, with the paper's method, a target that follows its route
+# among islands.
 # Values from Table 1 of the paper, made consistent (docs/paper-mapping.md):
 #   u = 15 m/s and r = 1 rad/s give a minimum turning radius u / r = 15 m (not 3 m),
 #   so the planner's arcs use 15 m and the smoothing square Rs is 2 R = 30 m.
@@ -50,8 +51,8 @@ simulation:
   time_limit_s: 240
 
 hunt:
-  strategy: approaching
-  encircle_radius_m: 60
-  capture_radius_m: 35
+  strategy: paper                  # U-shaped ambush, encircling and capture circles, blocking
+  u_array: {a_m: 20, b_m: 190, eta: 8, lambda_m: 50}   # a, b of Table 1
+  # Rv and Rc default from Eq. 18 (docs/paper-mapping.md): 61.5 m and 36.9 m here.
   capture_tolerance_m: 15
   capture_hold_s: 3

@@ -208,6 +208,12 @@ CoordinatorOutput PaperCoordinator::update(double now_s, const TargetSnapshot& t
   };
 
   const double gap = gapAhead(target, vessels);
+  // Breaking out presumes a ring to break out of: every USV near the encircling circle.
+  bool ring_closed = vessels.size() > 1;
+  for (const VesselSnapshot& v : vessels) {
+    ring_closed = ring_closed && geom::distance(v.position_m, target.position_m) <= settings_.encircle_radius_m + settings_.ring_tolerance_m;
+  }
+  const bool breaking_out = ring_closed && gap > settings_.block_gap_rad && now_s - phase_since_s_ >= settings_.block_min_s;
   switch (phase_) {
     case Phase::kPreForm: {
       double nearest = 1e300;
@@ -229,13 +235,13 @@ CoordinatorOutput PaperCoordinator::update(double now_s, const TargetSnapshot& t
         // Same slot angles on the smaller circle: the assignment carries over.
         enter(Phase::kCapture, now_s);
         slots = slotsFor(now_s, target, vessels);
-      } else if (vessels.size() > 1 && gap > settings_.block_gap_rad && now_s - phase_since_s_ >= settings_.block_min_s) {
+      } else if (breaking_out) {
         block_heading_rad_ = target.heading_rad;
         switchTo(Phase::kBlock);
       }
       break;
     case Phase::kCapture:
-      if (vessels.size() > 1 && gap > settings_.block_gap_rad && now_s - phase_since_s_ >= settings_.block_min_s) {
+      if (breaking_out) {
         block_heading_rad_ = target.heading_rad;
         switchTo(Phase::kBlock);
       }
