@@ -5,6 +5,9 @@
 #include <limits>
 
 namespace usv::guidance {
+namespace {
+constexpr double kSameVelocity_mps = 0.5;
+}  // namespace
 
 const char* toString(PathStatus status) {
   switch (status) {
@@ -145,7 +148,12 @@ FollowerOutput FormationFollower::update(const FollowerInput& input) {
 
   geom::Vec2 desired_velocity;
   bool direct = false;
-  if (input.formation_centre &&
+  // Going round the centre only makes sense for a point that moves with it (a ring slot),
+  // not for a point laid still on the water (an ambush slot).
+  const bool point_moves_with_centre =
+      input.formation_centre &&
+      geom::distance(input.point_velocity_mps, input.formation_centre->velocity_mps) < kSameVelocity_mps;
+  if (point_moves_with_centre &&
       geom::distance(input.own.position_m, input.formation_centre->position_m) <=
           geom::distance(input.point_m, input.formation_centre->position_m) + config_.station_radius_m) {
     desired_velocity = orbitVelocity(input);
