@@ -9,6 +9,7 @@ usv_library(usv_planner usv::planner
   src/bspline.cpp
   src/planner.cpp
   src/svg.cpp
+  src/visibility_graph.cpp
 )
 target_include_directories(usv_planner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(usv_planner PUBLIC usv::geometry PRIVATE usv::collision)

@@ -1,1 +1,27 @@
-# (no tests in this tier yet)
+# Benchmarks: built by CMake, not registered with ctest.
+
+# OMPL is a benchmark-only dependency, and optional: without it the benchmark still
+# builds and skips the OMPL baselines.
+find_package(ompl QUIET)
+
+usv_executable(planner_bench planner_bench.cpp)
+target_link_libraries(planner_bench PRIVATE usv::planner usv::scenario)
+target_compile_definitions(planner_bench PRIVATE USV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+if(OMPL_FOUND)
+  target_sources(planner_bench PRIVATE ompl_baseline.cpp dubins.cpp)
+  target_compile_definitions(planner_bench PRIVATE USV_HAVE_OMPL)
+  target_include_directories(planner_bench SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
+  # Debian's omplConfig.cmake lists boost -dev libraries (filesystem, serialization) and
+  # ODE that need not be installed; libompl.so already links what it needs at run time,
+  # so only OMPL itself is linked here.
+  set(USV_OMPL_LIBS "")
+  foreach(lib ${OMPL_LIBRARIES})
+    if(lib MATCHES "ompl")
+      list(APPEND USV_OMPL_LIBS ${lib})
+    endif()
+  endforeach()
+  target_link_libraries(planner_bench PRIVATE ${USV_OMPL_LIBS})
+  message(STATUS "planner_bench: OMPL ${OMPL_VERSION} found, OMPL baselines enabled")
+else()
+  message(STATUS "planner_bench: OMPL not found, OMPL baselines disabled")
+endif()

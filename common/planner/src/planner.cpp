@@ -291,14 +291,14 @@ void Planner::plan(const PlanRequest& request, PlanResult& result) {
   if (result.method == Method::kBSpline) {
     t = now();
     const std::vector<geom::Vec2> control = removeCollinear(result.grid_path);
-    BSplineCurve spline = bsplineThrough(control, config_.sample_spacing_m);
+    BSplineCurve spline = bsplineThrough(control, config_.sample_spacing_m, 8);
     result.metrics.time.smooth_ms = now() - t;
     result.polyline = control;
     result.path = std::move(spline.samples);
     result.metrics.max_curvature = spline.max_curvature;
     result.metrics.total_turning_deg = spline.total_turning_rad * kRadToDeg;
     t = now();
-    const double clearance = polylineClearance(spline.dense, validator);
+    const double clearance = polylineClearance(spline.samples.points(), validator);
     result.metrics.time.validate_ms = now() - t;
     std::string note;
     if (!(clearance > config_.clearance_m)) note = "B-spline touches or enters a planning shape";
@@ -314,6 +314,7 @@ void Planner::plan(const PlanRequest& request, PlanResult& result) {
   t = now();
   SimplifyStats stats;
   result.polyline = simplifyPath(result.grid_path, *planning_exact_, config_.clearance_m, &stats);
+  tautenPath(result.polyline, *planning_exact_, config_.clearance_m, config_.taut_passes, &stats);
   result.metrics.time.simplify_ms = now() - t;
   result.metrics.line_of_sight_checks = stats.line_of_sight_checks;
 
@@ -331,6 +332,7 @@ void Planner::plan(const PlanRequest& request, PlanResult& result) {
     if (smooth.ok || smooth.failure == "budget") break;
     const std::string first_failure = smooth.failure;
     std::vector<geom::Vec2> dense = simplifyPath(result.grid_path, *planning_exact_, config_.clearance_m, &stats, max_leg);
+    tautenPath(dense, *planning_exact_, config_.clearance_m, config_.taut_passes, &stats);
     SmoothResult retry = smoothPath(dense, request.start_heading_rad, *planning_exact_, sc, stop);
     std::ostringstream out;
     out << "fallback: " << first_failure << "; re-planned with legs <= " << max_leg << " m";

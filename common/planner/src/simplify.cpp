@@ -70,6 +70,71 @@ std::vector<geom::Vec2> simplifyPath(const std::vector<geom::Vec2>& nodes, const
   return removeCollinear(out);
 }
 
+void tautenPath(std::vector<geom::Vec2>& pts, const ClearanceOracle& oracle, double clearance_m, int passes,
+                SimplifyStats* stats) {
+  SimplifyStats local;
+  SimplifyStats& st = stats ? *stats : local;
+  auto clear = [&](geom::Vec2 a, geom::Vec2 b) {
+    ++st.line_of_sight_checks;
+    return oracle.segmentClear({a, b}, clearance_m);
+  };
+  constexpr double kTolerance = 0.02;  // m: how close a node is pulled to its limit
+  // One relaxation sweep: pull every interior node towards the chord of its neighbours
+  // (nodes are only dropped at the end, so that split nodes can move first).
+  auto sweep = [&]() {
+    double moved = 0.0;
+    for (std::size_t i = 1; i + 1 < pts.size(); ++i) {
+      const geom::Vec2 a = pts[i - 1];
+      const geom::Vec2 b = pts[i + 1];
+      const geom::Vec2 v = pts[i];
+      const geom::Vec2 target = geom::closestPointOnSegment({a, b}, v);
+      const double span = geom::distance(v, target);
+      if (span < kTolerance) continue;
+      // Largest t in [0, 1] with both legs through v + t (target - v) clear.
+      double lo = 0.0;
+      double hi = 1.0;
+      while ((hi - lo) * span > kTolerance) {
+        const double mid = 0.5 * (lo + hi);
+        const geom::Vec2 p = v + (target - v) * mid;
+        if (clear(a, p) && clear(p, b)) {
+          lo = mid;
+        } else {
+          hi = mid;
+        }
+      }
+      if (lo > 0.0) {
+        pts[i] = v + (target - v) * lo;
+        moved += lo * span;
+      }
+    }
+    return moved;
+  };
+  // Rounds: split long legs at their midpoints (new nodes that can find the contact
+  // points the grid path missed), then relax until nodes stop moving.
+  for (int round = 0; round < passes && pts.size() > 2; ++round) {
+    if (round > 0) {
+      std::vector<geom::Vec2> split;
+      split.reserve(2 * pts.size());
+      for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
+        split.push_back(pts[i]);
+        if (geom::distance(pts[i], pts[i + 1]) > 20.0) split.push_back((pts[i] + pts[i + 1]) * 0.5);
+      }
+      split.push_back(pts.back());
+      pts.swap(split);
+    }
+    for (int k = 0; k < 8 && pts.size() > 2; ++k) {
+      if (sweep() < 0.05) break;
+    }
+  }
+  // A last sweep drops every node whose neighbours see each other.
+  for (std::size_t i = 1; i + 1 < pts.size(); ++i) {
+    if (clear(pts[i - 1], pts[i + 1])) {
+      pts.erase(pts.begin() + static_cast<std::ptrdiff_t>(i));
+      --i;
+    }
+  }
+}
+
 std::vector<geom::Vec2> removeCollinear(const std::vector<geom::Vec2>& nodes, double tolerance_m) {
   if (nodes.size() <= 2) return nodes;
   std::vector<geom::Vec2> out;

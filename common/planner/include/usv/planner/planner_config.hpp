@@ -29,6 +29,8 @@ struct PlannerConfig {
   double max_yaw_rate_radps = 1.0;
   /// Distance the final path keeps from the planning shapes beyond not touching them, m.
   double clearance_m = 0.0;
+  /// Passes of the any-angle refinement after the line-of-sight simplification (0: off).
+  int taut_passes = 4;
   /// Expansion budget of the grid search (in addition to the time budget).
   std::size_t max_expansions = static_cast<std::size_t>(-1);
 };

@@ -27,6 +27,14 @@ struct SimplifyStats {
 std::vector<geom::Vec2> simplifyPath(const std::vector<geom::Vec2>& nodes, const ClearanceOracle& oracle,
                                      double clearance_m, SimplifyStats* stats = nullptr, double max_leg_m = 0.0);
 
+/// Any-angle refinement after the simplification (an addition to the paper): the kept
+/// nodes are grid cell centres, so a leg pair a-v-b can bend at a cell that is not where the
+/// shortest path touches the obstacle. Each pass moves every interior node v towards the
+/// nearest point of the chord a-b as far as both legs stay clear (bisection), and drops v
+/// when a sees b. The path never gets longer and every leg stays clear.
+void tautenPath(std::vector<geom::Vec2>& points, const ClearanceOracle& oracle, double clearance_m, int passes,
+                SimplifyStats* stats = nullptr);
+
 /// Drops interior nodes that lie on the straight line through their neighbours.
 std::vector<geom::Vec2> removeCollinear(const std::vector<geom::Vec2>& nodes, double tolerance_m = 1e-9);
 
