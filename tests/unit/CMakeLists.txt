@@ -9,3 +9,6 @@ usv_gtest(grid_search_test LABEL unit SOURCES grid_search_test.cpp LIBS usv::pla
 set(USV_MOVINGAI_DIR "/work/shared/benchdata/movingai" CACHE PATH "Moving AI benchmark maps and scenarios")
 usv_gtest(movingai_test LABEL unit SOURCES movingai_test.cpp LIBS usv::planner)
 target_compile_definitions(movingai_test PRIVATE USV_MOVINGAI_DIR="${USV_MOVINGAI_DIR}")
+usv_gtest(smoother_test LABEL unit SOURCES smoother_test.cpp LIBS usv::planner)
+usv_gtest(planner_test LABEL unit SOURCES planner_test.cpp LIBS usv::planner usv::scenario)
+target_compile_definitions(planner_test PRIVATE USV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

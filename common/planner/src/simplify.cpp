@@ -111,13 +111,15 @@ void tautenPath(std::vector<geom::Vec2>& pts, const ClearanceOracle& oracle, dou
   };
   // Rounds: split long legs at their midpoints (new nodes that can find the contact
   // points the grid path missed), then relax until nodes stop moving.
+  double split_above_m = 40.0;
   for (int round = 0; round < passes && pts.size() > 2; ++round) {
     if (round > 0) {
+      split_above_m *= 0.5;  // 20, 10, 5 m ...
       std::vector<geom::Vec2> split;
       split.reserve(2 * pts.size());
       for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
         split.push_back(pts[i]);
-        if (geom::distance(pts[i], pts[i + 1]) > 20.0) split.push_back((pts[i] + pts[i + 1]) * 0.5);
+        if (geom::distance(pts[i], pts[i + 1]) > split_above_m) split.push_back((pts[i] + pts[i + 1]) * 0.5);
       }
       split.push_back(pts.back());
       pts.swap(split);

@@ -162,7 +162,7 @@ std::size_t mergeTightCorners(std::vector<geom::Vec2>& poly, const ClearanceOrac
       if (std::abs(denom) < 1e-12) continue;
       const double s = geom::cross(poly[i + 1] - poly[i], w) / denom;
       const geom::Vec2 v = poly[i] + u * s;
-      if (s < 0.0 || geom::dot(poly[i + 1] - v, w) > 0.0) continue;
+      if (s < 0.0 || geom::dot(poly[i + 1] - v, w) < 0.0) continue;
       ++checks;
       if (!oracle.segmentClear({poly[i - 1], v}, cfg.clearance_m)) continue;
       ++checks;
