@@ -107,10 +107,26 @@ OmplRun runOmpl(const OmplProblem& problem, OmplPlanner which, double budget_s) 
     run.time_ms = msSince(t0);
     return run;
   }
-  if (which == OmplPlanner::kRRTConnectSimplified) ss.simplifySolution();
+  og::PathGeometric path = ss.getSolutionPath();
+  if (which == OmplPlanner::kRRTConnectSimplified) {
+    // Vertex reduction and short-cutting until they stop helping (at most 1 s). Not
+    // SimpleSetup::simplifySolution: its B-spline smoothing moves states without fixing
+    // their headings, which in a Dubins space turns every short segment into a loop.
+    const og::PathSimplifierPtr simplifier = ss.getPathSimplifier();
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(1);
+    for (int k = 0; k < 20 && std::chrono::steady_clock::now() < deadline; ++k) {
+      const double before = path.length();
+      simplifier->reduceVertices(path, 0, 0, 1.0);
+      simplifier->shortcutPath(path);
+      if (path.length() > before - 1e-3) break;
+    }
+  }
   run.time_ms = msSince(t0);
   run.solved = true;
-  og::PathGeometric path = ss.getSolutionPath();
+  // OMPL's own verdict on the returned path, motion by motion (for the report).
+  for (unsigned i = 0; i + 1 < static_cast<unsigned>(path.getStateCount()); ++i) {
+    if (!si->checkMotion(path.getState(i), path.getState(i + 1))) ++run.invalid_motions;
+  }
   run.length_m = path.length();
   path.interpolate(static_cast<unsigned>(std::ceil(run.length_m / 0.5)) + 1);
   double turning = 0.0;

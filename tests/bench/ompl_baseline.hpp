@@ -32,6 +32,7 @@ struct OmplRun {
   double min_clearance_m = 0.0;
   double min_clearance_true_m = 0.0;
   bool collision_free = false;  // checked on samples <= 0.5 m apart against the planning shapes
+  int invalid_motions = 0;      // motions of the returned path that OMPL's own checker rejects
   std::vector<geom::Vec2> samples;
 };
 

@@ -323,6 +323,10 @@ int main(int argc, char** argv) {
                                                                            : std::min(row.min_clearance_true_m, run.min_clearance_true_m);
           row.collision_free = row.collision_free && run.collision_free;
           if (run.collision_free) ++row.successes;
+          if (!run.collision_free) {
+            row.note = "a returned path crosses an obstacle (" + std::to_string(run.invalid_motions) +
+                       " motions fail OMPL's own check)";
+          }
           last = run.samples;
         }
         row.time_ms = median(t);

@@ -6,7 +6,7 @@ usv_gtest(scenario_test LABEL unit SOURCES scenario_test.cpp LIBS usv::scenario)
 
 # Planner (common/planner).
 usv_gtest(grid_search_test LABEL unit SOURCES grid_search_test.cpp LIBS usv::planner)
-set(USV_MOVINGAI_DIR "/work/shared/benchdata/movingai" CACHE PATH "Moving AI benchmark maps and scenarios")
+set(USV_MOVINGAI_DIR "${PROJECT_SOURCE_DIR}/../shared/benchdata/movingai" CACHE PATH "Moving AI benchmark maps and scenarios")
 usv_gtest(movingai_test LABEL unit SOURCES movingai_test.cpp LIBS usv::planner)
 target_compile_definitions(movingai_test PRIVATE USV_MOVINGAI_DIR="${USV_MOVINGAI_DIR}")
 usv_gtest(smoother_test LABEL unit SOURCES smoother_test.cpp LIBS usv::planner)
