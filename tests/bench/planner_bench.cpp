@@ -78,6 +78,7 @@ double median(std::vector<double> v) {
 
 std::string num(double v, int precision = 2) {
   if (!std::isfinite(v)) return std::isinf(v) ? "inf" : "-";
+  if (v < 0.0) return "-";  // the paper's "not given"
   std::ostringstream out;
   out << std::fixed << std::setprecision(precision) << v;
   return out.str();
@@ -383,7 +384,7 @@ int main(int argc, char** argv) {
     for (const Row& row : qr.rows) {
       md << "| | | | " << row.method << " | " << num(row.time_ms, row.time_ms < 100 ? 3 : 1) << " | " << num(row.length_m)
          << " | " << num(row.ratio, 4) << " | " << num(row.turning_deg, 1) << " | " << num(row.max_curvature, 4)
-         << " | " << num(row.min_clearance_m) << " / " << num(row.min_clearance_true_m) << " | " << row.successes << "/"
+         << " | " << num(row.min_clearance_m, 3) << " / " << num(row.min_clearance_true_m) << " | " << row.successes << "/"
          << row.runs << (row.note.empty() ? "" : " (" + row.note + ")") << " |\n";
     }
     if (qr.query.paper_proposed_m > 0) {

@@ -345,6 +345,53 @@ void Planner::plan(const PlanRequest& request, PlanResult& result) {
       smooth.failure = retry.failure;
     }
   }
+  if (!smooth.ok && smooth.failure != "budget" && request.start_heading_rad) {
+    // Local re-plan from the turn: follow one of the two start circles for 30, 60, ...
+    // 240 degrees, then plan again from the end of that arc, with its heading.
+    const double h0 = *request.start_heading_rad;
+    bool blocked_side[2] = {false, false};
+    bool done = false;
+    for (int k = 1; k <= 8 && !done; ++k) {
+      for (int side = 0; side < 2 && !done; ++side) {
+        if (blocked_side[side] || now() >= deadline) continue;
+        const double sigma = side == 0 ? 1.0 : -1.0;
+        const double phi = k * geom::kPi / 6.0;
+        const geom::Vec2 centre = request.start + geom::perpendicularLeft(geom::unitVector(h0)) * (sigma * radius);
+        const Arc arc{centre, radius, geom::headingOf(request.start - centre), sigma * phi};
+        if (!arcClear(*planning_exact_, arc, config_.clearance_m)) {
+          blocked_side[side] = true;  // a longer turn on this side would hit the same obstacle
+          continue;
+        }
+        const geom::Vec2 p = arc.pointAt(1.0);
+        Cell from;
+        if (!insideBounds(bounds_, p) || !snapToFreeCell(p, from)) continue;
+        search_->search(from, goal_cell, so, search_result_);
+        result.metrics.nodes_expanded += search_result_.expanded;
+        if (search_result_.status != SearchStatus::kFound) continue;
+        std::vector<geom::Vec2> nodes{p};
+        for (const Cell& c : search_result_.cells) nodes.push_back(grid_.centre(c));
+        nodes.push_back(request.goal);
+        std::vector<geom::Vec2> poly = simplifyPath(nodes, *planning_exact_, config_.clearance_m, &stats);
+        tautenPath(poly, *planning_exact_, config_.clearance_m, config_.taut_passes, &stats);
+        SmoothResult retry = smoothPath(poly, h0 + sigma * phi, *planning_exact_, sc, stop);
+        if (!retry.ok) continue;
+        Path joined;
+        joined.append(PathPiece{request.start, h0, radius * phi, sigma / radius});
+        for (const PathPiece& piece : retry.path.pieces()) joined.append(piece);
+        retry.path = std::move(joined);
+        retry.polyline.insert(retry.polyline.begin(), request.start);
+        for (CornerReport& c : retry.corners) ++c.vertex;
+        std::ostringstream out;
+        out << "fallback: " << smooth.failure << "; turned " << (sigma > 0 ? "left" : "right") << " by "
+            << k * 30 << " deg first and re-planned from there";
+        fallback_note = out.str();
+        result.used_fallback = true;
+        smooth = std::move(retry);
+        result.polyline = smooth.polyline;
+        done = true;
+      }
+    }
+  }
   result.metrics.time.smooth_ms = now() - t;
   if (!smooth.ok) {
     std::ostringstream out;

@@ -53,7 +53,7 @@ struct SmootherConfig {
   /// Corners whose fillets cannot both fit on the leg between them (same turn direction)
   /// are first merged into one turn at the intersection of their outer legs.
   bool merge_tight_corners = true;
-  std::size_t max_checks = 20000;       // clearance checks before giving up
+  std::size_t max_checks = 3000;        // clearance checks before giving up
 };
 
 struct CornerReport {
