@@ -14,6 +14,7 @@ namespace usv::planner {
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kRadToDeg = 180.0 / geom::kPi;
+constexpr double kBuildMargin_m = 0.01;
 
 double steadyNowMs() {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now().time_since_epoch()).count();
@@ -310,11 +311,14 @@ void Planner::plan(const PlanRequest& request, PlanResult& result) {
     return;
   }
 
-  // 2. Simplification to the real turning points.
+  // 2. Simplification to the real turning points. Everything is built with 1 cm more
+  // clearance than is validated, so that FCL and the exact geometry never disagree about a
+  // path that grazes a shape.
+  const double build_clearance = config_.clearance_m + kBuildMargin_m;
   t = now();
   SimplifyStats stats;
-  result.polyline = simplifyPath(result.grid_path, *planning_exact_, config_.clearance_m, &stats);
-  tautenPath(result.polyline, *planning_exact_, config_.clearance_m, config_.taut_passes, &stats);
+  result.polyline = simplifyPath(result.grid_path, *planning_exact_, build_clearance, &stats);
+  tautenPath(result.polyline, *planning_exact_, build_clearance, config_.taut_passes, &stats);
   result.metrics.time.simplify_ms = now() - t;
   result.metrics.line_of_sight_checks = stats.line_of_sight_checks;
 
@@ -323,7 +327,7 @@ void Planner::plan(const PlanRequest& request, PlanResult& result) {
   SmootherConfig sc;
   sc.turning_radius_m = radius;
   sc.square_half_side_m = config_.smoothing_square_half_side_m;
-  sc.clearance_m = config_.clearance_m;
+  sc.clearance_m = build_clearance;
   auto stop = [this, deadline] { return now() >= deadline; };
   SmoothResult smooth = smoothPath(result.polyline, request.start_heading_rad, *planning_exact_, sc, stop);
   std::string fallback_note;
@@ -331,8 +335,8 @@ void Planner::plan(const PlanRequest& request, PlanResult& result) {
   for (double max_leg : legs) {
     if (smooth.ok || smooth.failure == "budget") break;
     const std::string first_failure = smooth.failure;
-    std::vector<geom::Vec2> dense = simplifyPath(result.grid_path, *planning_exact_, config_.clearance_m, &stats, max_leg);
-    tautenPath(dense, *planning_exact_, config_.clearance_m, config_.taut_passes, &stats);
+    std::vector<geom::Vec2> dense = simplifyPath(result.grid_path, *planning_exact_, build_clearance, &stats, max_leg);
+    tautenPath(dense, *planning_exact_, build_clearance, config_.taut_passes, &stats);
     SmoothResult retry = smoothPath(dense, request.start_heading_rad, *planning_exact_, sc, stop);
     std::ostringstream out;
     out << "fallback: " << first_failure << "; re-planned with legs <= " << max_leg << " m";
@@ -358,7 +362,7 @@ void Planner::plan(const PlanRequest& request, PlanResult& result) {
         const double phi = k * geom::kPi / 6.0;
         const geom::Vec2 centre = request.start + geom::perpendicularLeft(geom::unitVector(h0)) * (sigma * radius);
         const Arc arc{centre, radius, geom::headingOf(request.start - centre), sigma * phi};
-        if (!arcClear(*planning_exact_, arc, config_.clearance_m)) {
+        if (!arcClear(*planning_exact_, arc, build_clearance)) {
           blocked_side[side] = true;  // a longer turn on this side would hit the same obstacle
           continue;
         }
@@ -371,8 +375,8 @@ void Planner::plan(const PlanRequest& request, PlanResult& result) {
         std::vector<geom::Vec2> nodes{p};
         for (const Cell& c : search_result_.cells) nodes.push_back(grid_.centre(c));
         nodes.push_back(request.goal);
-        std::vector<geom::Vec2> poly = simplifyPath(nodes, *planning_exact_, config_.clearance_m, &stats);
-        tautenPath(poly, *planning_exact_, config_.clearance_m, config_.taut_passes, &stats);
+        std::vector<geom::Vec2> poly = simplifyPath(nodes, *planning_exact_, build_clearance, &stats);
+        tautenPath(poly, *planning_exact_, build_clearance, config_.taut_passes, &stats);
         SmoothResult retry = smoothPath(poly, h0 + sigma * phi, *planning_exact_, sc, stop);
         if (!retry.ok) continue;
         Path joined;

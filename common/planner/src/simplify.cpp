@@ -78,7 +78,7 @@ void tautenPath(std::vector<geom::Vec2>& pts, const ClearanceOracle& oracle, dou
     ++st.line_of_sight_checks;
     return oracle.segmentClear({a, b}, clearance_m);
   };
-  constexpr double kTolerance = 0.02;  // m: how close a node is pulled to its limit
+  constexpr double kTolerance = 0.05;  // m: how close a node is pulled to its limit
   // One relaxation sweep: pull every interior node towards the chord of its neighbours
   // (nodes are only dropped at the end, so that split nodes can move first).
   auto sweep = [&]() {
@@ -90,7 +90,13 @@ void tautenPath(std::vector<geom::Vec2>& pts, const ClearanceOracle& oracle, dou
       const geom::Vec2 target = geom::closestPointOnSegment({a, b}, v);
       const double span = geom::distance(v, target);
       if (span < kTolerance) continue;
-      // Largest t in [0, 1] with both legs through v + t (target - v) clear.
+      // Largest t in [0, 1] with both legs through v + t (target - v) clear: the whole
+      // pull first (it often succeeds), else bisection.
+      if (clear(a, target) && clear(target, b)) {
+        pts[i] = target;
+        moved += span;
+        continue;
+      }
       double lo = 0.0;
       double hi = 1.0;
       while ((hi - lo) * span > kTolerance) {

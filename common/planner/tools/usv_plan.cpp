@@ -218,6 +218,7 @@ int main(int argc, char** argv) {
     o << "  \"collision_free\": " << (m.collision_free ? "true" : "false") << ",\n";
     o << "  \"curvature_ok\": " << (m.curvature_ok ? "true" : "false") << ",\n";
     o << "  \"nodes_expanded\": " << m.nodes_expanded << ",\n";
+    o << "  \"line_of_sight_checks\": " << m.line_of_sight_checks << ",\n";
     o << "  \"polyline\": [";
     for (std::size_t i = 0; i < result.polyline.size(); ++i) {
       o << (i ? ", " : "") << "[" << json(result.polyline[i].x) << ", " << json(result.polyline[i].y) << "]";
