@@ -122,3 +122,14 @@ TEST(PaperCoordinator, AmbushThenCirclesThenBlock) {
   EXPECT_EQ(out.phase, hunt::Phase::kBlock);
   for (const auto& a : out.assignments) EXPECT_GT(a.point.position_m.x - target.x, 30.0) << "the fan is ahead";
 }
+
+TEST(Interception, TimeToMeetAMovingSlot) {
+  // A slot 100 m ahead running away at 10 m/s from a 15 m/s vessel: 100 / 5 = 20 s.
+  EXPECT_NEAR(hunt::interceptTime({0, 0}, 15.0, {{100, 0}, {10, 0}}), 20.0, 1e-9);
+  // Coming towards the vessel: 100 / 25 = 4 s.
+  EXPECT_NEAR(hunt::interceptTime({0, 0}, 15.0, {{100, 0}, {-10, 0}}), 4.0, 1e-9);
+  // A still slot: distance / speed.
+  EXPECT_NEAR(hunt::interceptTime({0, 0}, 15.0, {{30, 40}, {0, 0}}), 50.0 / 15.0, 1e-9);
+  // Faster than the vessel and running away: never.
+  EXPECT_GT(hunt::interceptTime({0, 0}, 5.0, {{100, 0}, {10, 0}}), 1e5);
+}

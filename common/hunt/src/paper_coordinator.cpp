@@ -8,6 +8,29 @@
 #include "usv/hunt/capture.hpp"
 
 namespace usv::hunt {
+namespace {
+constexpr double kUnreachable_s = 1e6;  // a slot that outruns the vessel
+}  // namespace
+
+double interceptTime(geom::Vec2 from, double speed_mps, const VirtualPoint& slot) {
+  // Earliest t with |slot + v t - from| = speed t: a slot running away from a vessel
+  // behind it costs far more than its distance says.
+  const geom::Vec2 d = slot.position_m - from;
+  const geom::Vec2 v = slot.velocity_mps;
+  const double a = geom::dot(v, v) - speed_mps * speed_mps;
+  const double b = 2.0 * geom::dot(d, v);
+  const double c = geom::dot(d, d);
+  if (c < 1e-12) return 0.0;
+  if (std::abs(a) < 1e-9) return b < 0.0 ? c / -b : kUnreachable_s;
+  const double discriminant = b * b - 4.0 * a * c;
+  if (discriminant < 0.0) return kUnreachable_s;
+  const double root = std::sqrt(discriminant);
+  double best = kUnreachable_s;
+  for (const double t : {(-b - root) / (2.0 * a), (-b + root) / (2.0 * a)}) {
+    if (t > 0.0) best = std::min(best, t);
+  }
+  return best;
+}
 
 PaperCoordinator::PaperCoordinator(PaperSettings settings, TravelTime travel_time)
     : settings_(settings), travel_time_(std::move(travel_time)) {}
@@ -59,7 +82,7 @@ void PaperCoordinator::assign(double now_s, const std::vector<VesselSnapshot>& v
     for (std::size_t j = 0; j < slots.size(); ++j) {
       cost[i][j] = use_travel_time && travel_time_
                        ? travel_time_(vessels[i].id, vessels[i].position_m, slots[j].position_m)
-                       : geom::distance(vessels[i].position_m, slots[j].position_m) / settings_.v_ship_mps;
+                       : interceptTime(vessels[i].position_m, settings_.v_ship_mps, slots[j]);
     }
   }
   std::vector<int> current;

@@ -50,6 +50,10 @@ struct PaperSettings {
   geom::Aabb bounds{{-1e9, -1e9}, {1e9, 1e9}};
 };
 
+/// Time for a vessel at `from` sailing at speed_mps to meet the (moving) slot, s; a very
+/// large number when the slot outruns it.
+double interceptTime(geom::Vec2 from, double speed_mps, const VirtualPoint& slot);
+
 /// Seconds for `vessel_id`, now at `from`, to reach `to` (e.g. along the planner's path).
 using TravelTime = std::function<double(std::uint16_t vessel_id, geom::Vec2 from, geom::Vec2 to)>;
 
