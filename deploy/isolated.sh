@@ -1,14 +1,18 @@
 #!/usr/bin/env bash
-# isolated.sh CMD [ARGS...]
+# isolated.sh [--] CMD [ARGS...]
 #
-# Runs CMD in a private network namespace that has only the loopback interface (up,
-# multicast on, 224.0.0.0/4 routed to it) and a private mount namespace with its own
-# tmpfs on /dev/shm. DDS traffic of CMD and of everything it starts therefore cannot
-# leave the host, Fast DDS shared-memory segments of parallel runs cannot collide, and
-# nothing is left in the host's /dev/shm afterwards. Every process started by CMD shares
-# the namespace, so a launcher and all its children talk to each other normally.
+# Runs CMD in private namespaces so that its DDS traffic cannot leave the host and nothing
+# it creates outlives it:
+#   network  only the loopback interface, up, multicast on, 224.0.0.0/4 routed to it;
+#   mount    a private tmpfs on /dev/shm: Fast DDS shared-memory segments of parallel runs
+#            cannot collide and vanish with the run;
+#   pid      every process CMD starts is killed when CMD exits (no stray server or agent
+#            keeps running, invisible, in a forgotten namespace).
+# All processes started by CMD share these namespaces and talk to each other normally.
 #
-# Exit status: CMD's own status; 125 when the namespace could not be set up.
+# Exit status: CMD's own (128+N if a signal N killed it); 125 when the namespaces could not
+# be set up. SIGTERM, SIGINT or SIGHUP to isolated.sh is passed to CMD as SIGTERM; if
+# isolated.sh itself is killed, everything inside is killed too.
 set -euo pipefail
 
 readonly self_name="isolated.sh"
@@ -18,9 +22,10 @@ usage() {
   cat <<USAGE
 usage: $self_name [--] CMD [ARGS...]
 
-Runs CMD with loopback-only networking and a private /dev/shm (network and mount
-namespaces). Propagates CMD's exit status; exits $setup_failed if the isolation cannot
-be set up. Needs root, or unprivileged user namespaces.
+Runs CMD with loopback-only networking, a private /dev/shm and its own process namespace
+(network, mount and pid namespaces). Processes CMD leaves behind are killed when it exits.
+Propagates CMD's exit status; exits $setup_failed if the isolation cannot be set up.
+Needs root, or unprivileged user namespaces.
 USAGE
 }
 
@@ -29,35 +34,55 @@ die() {
   exit "$setup_failed"
 }
 
-# Second stage, already inside the new namespaces (see the unshare call at the bottom).
-inner_setup() {
-  # Check first: if this stage was somehow started outside a fresh namespace, refuse
-  # before touching any mount or route of the host.
+list_interfaces() {
+  ip -o link show | awk -F': ' '{ sub(/@.*/, "", $2); print $2 }'
+}
+
+# Stage 2: PID 1 of the new namespaces (see the unshare call at the bottom).
+inner_stage() {
+  # Check first: if this stage was somehow started outside fresh namespaces, refuse before
+  # touching any mount or route of the host.
   local interfaces
-  interfaces=$(ip -o link show | awk -F': ' '{ sub(/@.*/, "", $2); print $2 }')
+  interfaces=$(list_interfaces)
   if [[ "$interfaces" != "lo" ]]; then
     die "refusing to run: interfaces other than lo exist here: $(echo "$interfaces" | tr '\n' ' ')"
   fi
+  [[ $$ -eq 1 ]] || die "refusing to run: not the first process of a new pid namespace"
+
   ip link set lo up || die "cannot bring lo up"
   ip link set lo multicast on || die "cannot enable multicast on lo"
   ip route add 224.0.0.0/4 dev lo || die "cannot route 224.0.0.0/4 to lo"
   mount -t tmpfs -o mode=1777,nosuid,nodev tmpfs /dev/shm || die "cannot mount a private tmpfs on /dev/shm"
 
   # Re-check after set-up: only lo may exist, and it must be up.
-  interfaces=$(ip -o link show | awk -F': ' '{ sub(/@.*/, "", $2); print $2 }')
+  interfaces=$(list_interfaces)
   if [[ "$interfaces" != "lo" ]]; then
     die "refusing to run: interfaces other than lo appeared: $(echo "$interfaces" | tr '\n' ' ')"
   fi
-  if ! ip -o link show lo | grep -q 'UP'; then
-    die "refusing to run: lo is not up"
-  fi
+  ip -o link show lo | grep -q '[<,]UP[,>]' || die "refusing to run: lo is not up"
 
-  exec "$@"
+  # CMD runs as a child, not as PID 1: PID 1 ignores signals it has no handler for, which
+  # would make CMD deaf to SIGTERM. This shell forwards them and reaps orphans.
+  run_and_forward "$@"
+}
+
+# Runs "$@" in the background, forwards SIGTERM/SIGINT/SIGHUP to it as SIGTERM, and exits
+# with its status.
+run_and_forward() {
+  set +e
+  "$@" 0<&0 &
+  local child=$!
+  trap 'kill -TERM "$child" 2>/dev/null' TERM INT HUP
+  while kill -0 "$child" 2>/dev/null; do
+    wait "$child"
+  done
+  wait "$child"
+  exit $?
 }
 
 if [[ $# -ge 1 && "$1" == "--isolated-inner-stage" ]]; then
   shift
-  inner_setup "$@"
+  inner_stage "$@"
 fi
 
 if [[ $# -eq 0 ]]; then
@@ -69,10 +94,11 @@ case "$1" in
   --) shift; [[ $# -ge 1 ]] || { usage >&2; exit 2; } ;;
 esac
 
-command -v unshare >/dev/null || die "unshare (util-linux) not found"
-command -v ip >/dev/null || die "ip (iproute2) not found"
+for tool in unshare setpriv ip mount; do
+  command -v "$tool" >/dev/null || die "$tool not found (util-linux / iproute2)"
+done
 
-unshare_flags=(--net --mount --propagation private)
+unshare_flags=(--net --mount --propagation private --pid --fork --kill-child --mount-proc)
 if [[ $EUID -ne 0 ]]; then
   # Without root, an unprivileged user namespace can still own the new namespaces.
   unshare_flags=(--user --map-root-user "${unshare_flags[@]}")
@@ -80,8 +106,27 @@ fi
 
 # Probe first so that a refusal is reported clearly rather than as CMD's failure.
 if ! probe_error=$(unshare "${unshare_flags[@]}" true 2>&1); then
-  die "cannot create private network/mount namespaces (unshare ${unshare_flags[*]}: ${probe_error}); run as root or enable unprivileged user namespaces"
+  die "cannot create private namespaces (unshare ${unshare_flags[*]}: ${probe_error}); run as root or enable unprivileged user namespaces"
 fi
 
 self_path=$(readlink -f "${BASH_SOURCE[0]}")
-exec unshare "${unshare_flags[@]}" -- bash "$self_path" --isolated-inner-stage "$@"
+# unshare 2.38 blocks SIGTERM/SIGINT in its parent process instead of forwarding them, so
+# this shell stays in front and forwards them to the namespace's PID 1 (our inner stage).
+# --pdeathsig: if this shell is killed, unshare is killed, and --kill-child takes the
+# namespace down with it.
+set +e
+setpriv --pdeathsig KILL unshare "${unshare_flags[@]}" -- bash "$self_path" --isolated-inner-stage "$@" 0<&0 &
+namespace_launcher=$!
+
+forward_to_namespace() {
+  local inner
+  inner=$(cat "/proc/$namespace_launcher/task/$namespace_launcher/children" 2>/dev/null) || true
+  for pid in $inner; do kill -TERM "$pid" 2>/dev/null; done
+}
+trap forward_to_namespace TERM INT HUP
+
+while kill -0 "$namespace_launcher" 2>/dev/null; do
+  wait "$namespace_launcher"
+done
+wait "$namespace_launcher"
+exit $?
