@@ -21,3 +21,28 @@ function(usv_component_gtest name)
 endfunction()
 
 usv_component_gtest(dds_component_test SOURCES dds_component_test.cpp LIBS usv::dds)
+
+# The shipped participant profiles, each in its own isolated run, given as a user gives it.
+add_executable(dds_profile_test dds_profile_test.cpp)
+target_compile_options(dds_profile_test PRIVATE ${USV_WARNINGS})
+target_link_libraries(dds_profile_test PRIVATE usv::dds GTest::gtest)
+set_target_properties(dds_profile_test PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+set(USV_PROFILES ${PROJECT_SOURCE_DIR}/deploy/profiles)
+add_test(NAME component.profile.localhost
+  COMMAND ${USV_ISOLATED} $<TARGET_FILE:dds_profile_test>
+          --dds-profile ${USV_PROFILES}/localhost.xml --domain 3 --expect-loopback-only)
+add_test(NAME component.profile.multihost
+  COMMAND ${USV_ISOLATED} $<TARGET_FILE:dds_profile_test>
+          --dds-profile ${USV_PROFILES}/multihost.xml --domain 4)
+add_test(NAME component.profile.discovery_server
+  COMMAND ${USV_ISOLATED} ${CMAKE_CURRENT_SOURCE_DIR}/with_discovery_server.sh
+          ${USV_PROFILES}/discovery_server.xml
+          $<TARGET_FILE:dds_profile_test>
+          --dds-profile ${USV_PROFILES}/discovery_server.xml --expect-loopback-only)
+# The flags' environment fallbacks, as a process reads them.
+add_test(NAME component.profile.environment
+  COMMAND ${CMAKE_COMMAND} -E env USV_DDS_PROFILE=${USV_PROFILES}/localhost.xml USV_DDS_DOMAIN=9
+          ${USV_ISOLATED} $<TARGET_FILE:dds_profile_test> --expect-loopback-only)
+set_tests_properties(component.profile.localhost component.profile.multihost
+  component.profile.discovery_server component.profile.environment
+  PROPERTIES LABELS component TIMEOUT 120)
