@@ -46,3 +46,8 @@ add_test(NAME component.profile.environment
 set_tests_properties(component.profile.localhost component.profile.multihost
   component.profile.discovery_server component.profile.environment
   PROPERTIES LABELS component TIMEOUT 120)
+
+# isolated.sh itself (runs on the host; starts no DDS program outside the namespace).
+add_test(NAME component.isolated_sh
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/isolated_test.sh ${USV_ISOLATED})
+set_tests_properties(component.isolated_sh PROPERTIES LABELS component TIMEOUT 60)

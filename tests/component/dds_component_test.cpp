@@ -171,6 +171,72 @@ TYPED_TEST(EveryTopic, RoundTripsThroughThePublisherAndSubscriberTemplates) {
   EXPECT_EQ(publisher.counters().writes_failed, 0u);
 }
 
+// ---- the QoS contract of docs/topics.md, as Fast DDS actually applied it ----------------
+
+namespace fdds = eprosima::fastdds::dds;
+
+std::int64_t nanoseconds(const eprosima::fastrtps::Duration_t& d) {
+  return static_cast<std::int64_t>(d.seconds) * 1'000'000'000 + d.nanosec;
+}
+
+template <class Topic>
+void expectContract(dds::Participant& participant, std::size_t fleet) {
+  SCOPED_TRACE(Topic::kName);
+  dds::Publisher<Topic> publisher(participant, fleet);
+  dds::Subscriber<Topic> subscriber(participant, fleet);
+  const fdds::DataWriterQos& w = publisher.native().get_qos();
+  const fdds::DataReaderQos& r = subscriber.native().get_qos();
+  const bool command = std::string(Topic::kName) == "usv/vessel_command";
+
+  EXPECT_EQ(w.reliability().kind, fdds::RELIABLE_RELIABILITY_QOS);
+  EXPECT_EQ(r.reliability().kind, fdds::RELIABLE_RELIABILITY_QOS);
+  EXPECT_EQ(w.history().kind, fdds::KEEP_LAST_HISTORY_QOS);
+  EXPECT_EQ(w.history().depth, 1);
+  EXPECT_EQ(r.history().kind, fdds::KEEP_LAST_HISTORY_QOS);
+  EXPECT_EQ(r.history().depth, 1);
+  const auto durability = command ? fdds::VOLATILE_DURABILITY_QOS : fdds::TRANSIENT_LOCAL_DURABILITY_QOS;
+  EXPECT_EQ(w.durability().kind, durability);
+  EXPECT_EQ(r.durability().kind, durability);
+  EXPECT_EQ(w.data_sharing().kind(), fdds::OFF);
+
+  const std::int32_t instances = Topic::kKeyed ? static_cast<std::int32_t>(fleet + dds::kSpareInstances) : 1;
+  EXPECT_EQ(w.resource_limits().max_instances, instances);
+  EXPECT_EQ(r.resource_limits().max_instances, instances);
+  EXPECT_EQ(r.resource_limits().max_samples_per_instance, 1);
+  EXPECT_EQ(r.resource_limits().max_samples, instances);
+
+  if (command) {
+    EXPECT_EQ(w.liveliness().kind, fdds::MANUAL_BY_TOPIC_LIVELINESS_QOS);
+    EXPECT_EQ(r.liveliness().kind, fdds::MANUAL_BY_TOPIC_LIVELINESS_QOS);
+    EXPECT_EQ(nanoseconds(w.liveliness().lease_duration), 500'000'000);
+    EXPECT_EQ(nanoseconds(r.liveliness().lease_duration), 500'000'000);
+    EXPECT_EQ(nanoseconds(w.deadline().period), 200'000'000);
+    EXPECT_EQ(nanoseconds(r.deadline().period), 200'000'000);
+  } else {
+    EXPECT_EQ(w.liveliness().kind, fdds::AUTOMATIC_LIVELINESS_QOS);
+    EXPECT_EQ(w.deadline().period, eprosima::fastrtps::c_TimeInfinite);
+  }
+}
+
+TEST(QosContract, EveryTopicGetsTheDocumentedQosAndFleetSizedLimits) {
+  dds::Participant participant(localhostOptions(), "qos-check");
+  const fdds::DomainParticipantQos& qos = participant.native().get_qos();
+  EXPECT_EQ(nanoseconds(qos.wire_protocol().builtin.discovery_config.leaseDuration), 1'000'000'000);
+  EXPECT_EQ(nanoseconds(qos.wire_protocol().builtin.discovery_config.leaseDuration_announcementperiod),
+            250'000'000);
+  EXPECT_FALSE(qos.transport().use_builtin_transports);
+  EXPECT_EQ(qos.transport().user_transports.size(), 2u);
+  constexpr std::size_t kFleet = 30;
+  dds::forEachTopic([&](auto topic) { expectContract<decltype(topic)>(participant, kFleet); });
+}
+
+TEST(QosContract, KeyedTopicsRefuseAFleetOfZero) {
+  dds::Participant participant(localhostOptions(), "qos-check");
+  EXPECT_THROW(dds::Publisher<dds::VesselStateTopic>(participant, 0), std::invalid_argument);
+  EXPECT_THROW(dds::Subscriber<dds::VesselCommandTopic>(participant, 0), std::invalid_argument);
+  EXPECT_NO_THROW(dds::Publisher<dds::RunStatusTopic>(participant, 0));  // unkeyed: no fleet
+}
+
 // ---- resource limits -----------------------------------------------------------------------
 
 msg::VesselState vesselState(std::uint16_t id) {
