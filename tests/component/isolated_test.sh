@@ -13,8 +13,10 @@ check() {  # check DESCRIPTION COMMAND...
 
 only_loopback() { [[ "$("$isolated" ip -o link show | awk -F': ' '{print $2}')" == "lo" ]]; }
 loopback_up_with_multicast() {
-  "$isolated" ip -o link show lo | grep -q 'MULTICAST.*UP\|UP.*MULTICAST' &&
-    "$isolated" ip route show table all | grep -q '^224.0.0.0/4 dev lo'
+  # Capture first: with pipefail, grep -q closing the pipe early would fail the pipeline.
+  local link routes
+  link=$("$isolated" ip -o link show lo) && routes=$("$isolated" ip route show table all) || return 1
+  [[ "$link" == *MULTICAST* && "$link" == *UP* && "$routes" == *"224.0.0.0/4 dev lo"* ]]
 }
 private_shm() {
   local marker="isolated-test-$$"
