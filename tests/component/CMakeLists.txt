@@ -51,3 +51,13 @@ set_tests_properties(component.profile.localhost component.profile.multihost
 add_test(NAME component.isolated_sh
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/isolated_test.sh ${USV_ISOLATED})
 set_tests_properties(component.isolated_sh PROPERTIES LABELS component TIMEOUT 60)
+
+# usv_topic echo against a writer in another process.
+add_executable(sample_writer sample_writer.cpp)
+target_compile_options(sample_writer PRIVATE ${USV_WARNINGS})
+target_link_libraries(sample_writer PRIVATE usv::dds)
+set_target_properties(sample_writer PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+add_test(NAME component.usv_topic_echo
+  COMMAND ${USV_ISOLATED} ${CMAKE_CURRENT_SOURCE_DIR}/topic_echo_test.sh
+          $<TARGET_FILE:usv_topic> $<TARGET_FILE:sample_writer>)
+set_tests_properties(component.usv_topic_echo PROPERTIES LABELS component TIMEOUT 120)

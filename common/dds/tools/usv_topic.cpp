@@ -1,0 +1,181 @@
+// usv_topic: look at the USV topics from the command line (handy for bridge writers).
+//   usv_topic [DDS options] list
+//   usv_topic [DDS options] echo TOPIC [--count N] [--timeout S] [--fleet N]
+// Reads only; writes nothing.
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdlib>
+#include <iostream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "usv/dds/json.hpp"
+#include "usv/dds/participant.hpp"
+#include "usv/dds/subscriber.hpp"
+#include "usv/dds/topics.hpp"
+
+namespace usv {
+namespace {
+
+std::atomic<bool> g_stop{false};
+void requestStop(int) { g_stop = true; }
+
+std::string usage() {
+  std::string text =
+      "usage: usv_topic [DDS options] list\n"
+      "       usv_topic [DDS options] echo TOPIC [--count N] [--timeout S] [--fleet N]\n"
+      "\n"
+      "list   prints every topic: name, type, key and QoS profiles.\n"
+      "echo   subscribes to TOPIC and prints each sample as one JSON line on stdout.\n"
+      "       A late joiner gets the current samples of transient-local topics (states,\n"
+      "       status, assignments, paths, the obstacle map); commands are volatile.\n"
+      "  --count N    exit after N samples (default: run until interrupted)\n"
+      "  --timeout S  give up after S seconds (default: no limit)\n"
+      "  --fleet N    instances to accept on keyed topics (default 64)\n"
+      "Exit status: 0 when --count samples arrived, or on SIGINT/SIGTERM without --count;\n"
+      "1 on timeout before --count samples; 2 on bad arguments or DDS set-up errors.\n"
+      "\n"
+      "Reads: the topic given to echo. Writes: nothing.\n\n";
+  text += dds::ddsFlagsHelp();
+  text += "\nTopics:\n";
+  dds::forEachTopic([&text](auto topic) {
+    text += "  " + std::string(decltype(topic)::kName) + "\n";
+  });
+  return text;
+}
+
+struct EchoOptions {
+  std::string topic;
+  long count = -1;         // -1: unlimited
+  double timeout_s = -1.0; // < 0: unlimited
+  std::size_t fleet = 64;
+};
+
+long parseCount(const std::string& flag, const std::string& text, long minimum) {
+  char* end = nullptr;
+  const long value = std::strtol(text.c_str(), &end, 10);
+  if (text.empty() || *end != '\0' || value < minimum) {
+    throw std::invalid_argument(flag + ": '" + text + "' is not an integer >= " + std::to_string(minimum));
+  }
+  return value;
+}
+
+EchoOptions parseEcho(const std::vector<std::string>& args) {
+  EchoOptions options;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& arg = args[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= args.size()) throw std::invalid_argument(arg + ": missing value");
+      return args[++i];
+    };
+    if (arg == "--count") {
+      options.count = parseCount(arg, value(), 1);
+    } else if (arg == "--timeout") {
+      const std::string text = value();
+      char* end = nullptr;
+      options.timeout_s = std::strtod(text.c_str(), &end);
+      if (text.empty() || *end != '\0' || !(options.timeout_s > 0.0)) {
+        throw std::invalid_argument("--timeout: '" + text + "' is not a number of seconds > 0");
+      }
+    } else if (arg == "--fleet") {
+      options.fleet = static_cast<std::size_t>(parseCount(arg, value(), 1));
+    } else if (options.topic.empty() && arg.rfind("--", 0) != 0) {
+      options.topic = arg;
+    } else {
+      throw std::invalid_argument("unexpected argument '" + arg + "'");
+    }
+  }
+  if (options.topic.empty()) throw std::invalid_argument("echo: which TOPIC?");
+  return options;
+}
+
+template <class Topic>
+int echo(dds::Participant& participant, const EchoOptions& options) {
+  dds::Subscriber<Topic> subscriber(participant, options.fleet);
+  const auto start = std::chrono::steady_clock::now();
+  long printed = 0;
+  while (!g_stop) {
+    if (options.timeout_s > 0.0 &&
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() > options.timeout_s) {
+      std::cerr << "usv_topic: timeout after " << printed << " samples of " << Topic::kName << "\n";
+      return 1;
+    }
+    subscriber.waitForData(std::chrono::milliseconds(100));
+    for (const auto& sample : subscriber.takeAll()) {
+      std::cout << dds::toJson(sample) << "\n" << std::flush;
+      if (options.count > 0 && ++printed >= options.count) return 0;
+    }
+  }
+  return options.count > 0 ? 1 : 0;
+}
+
+int run(int argc, char** argv) {
+  dds::DdsOptions dds_options;
+  try {
+    dds_options = dds::takeDdsFlags(argc, argv);
+  } catch (const std::invalid_argument& error) {
+    std::cerr << "usv_topic: " << error.what() << "\n\n" << usage();
+    return 2;
+  }
+  std::vector<std::string> args(argv + 1, argv + argc);
+  for (const std::string& arg : args) {
+    if (arg == "-h" || arg == "--help") {
+      std::cout << usage();
+      return 0;
+    }
+  }
+  if (args.empty()) {
+    std::cerr << usage();
+    return 2;
+  }
+  const std::string command = args.front();
+  args.erase(args.begin());
+
+  if (command == "list") {
+    dds::forEachTopic([](auto topic) {
+      using Topic = decltype(topic);
+      typename Topic::PubSubType type;
+      std::cout << Topic::kName << "  type " << type.getName() << "  key "
+                << (Topic::kKeyed ? "vessel_id" : "none") << "  writer " << Topic::kWriterProfile
+                << "  reader " << Topic::kReaderProfile << "\n";
+    });
+    return 0;
+  }
+  if (command != "echo") {
+    std::cerr << "usv_topic: unknown command '" << command << "'\n\n" << usage();
+    return 2;
+  }
+
+  EchoOptions options;
+  try {
+    options = parseEcho(args);
+  } catch (const std::invalid_argument& error) {
+    std::cerr << "usv_topic: " << error.what() << "\n\n" << usage();
+    return 2;
+  }
+  std::signal(SIGINT, requestStop);
+  std::signal(SIGTERM, requestStop);
+  try {
+    dds::Participant participant(dds_options, "usv_topic");
+    int status = -1;
+    dds::forEachTopic([&](auto topic) {
+      using Topic = decltype(topic);
+      if (status < 0 && options.topic == Topic::kName) status = echo<Topic>(participant, options);
+    });
+    if (status < 0) {
+      std::cerr << "usv_topic: unknown topic '" << options.topic << "' (see usv_topic list)\n";
+      return 2;
+    }
+    return status;
+  } catch (const std::exception& error) {
+    std::cerr << "usv_topic: " << error.what() << "\n";
+    return 2;
+  }
+}
+
+}  // namespace
+}  // namespace usv
+
+int main(int argc, char** argv) { return usv::run(argc, argv); }

@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# usv_topic echo against a real writer process; run inside deploy/isolated.sh.
+#   topic_echo_test.sh USV_TOPIC SAMPLE_WRITER
+set -uo pipefail
+usv_topic=$1
+writer=$2
+out=/dev/shm/echo.jsonl   # private tmpfs of isolated.sh
+failures=0
+fail() { echo "FAIL $*"; failures=$((failures + 1)); }
+
+"$usv_topic" echo usv/vessel_state --count 3 --timeout 30 > "$out" &
+echo_pid=$!
+"$writer" usv/vessel_state 3 || fail "sample_writer exited with $?"
+wait "$echo_pid" || fail "usv_topic echo exited with $?"
+[[ $(wc -l < "$out") -eq 3 ]] || fail "expected 3 JSON lines, got: $(cat "$out")"
+for id in 1 2 3; do
+  grep -q "^{\"vessel_id\":$id,\"sim_time_ns\":1500000000,\"tick\":15,\"x_m\":12.5,.*\"status\":\"VESSEL_ACTIVE\"}$" "$out" ||
+    fail "no line for vessel $id in: $(cat "$out")"
+done
+
+# A late joiner gets transient-local samples (the writer runs first here).
+"$writer" usv/hunt_status &
+writer_pid=$!
+sleep 1
+"$usv_topic" echo usv/hunt_status --count 1 --timeout 30 > "$out" || fail "late echo exited with $?"
+wait "$writer_pid" || fail "sample_writer (hunt_status) exited with $?"
+grep -q '"strategy":"paper"' "$out" || fail "hunt_status line: $(cat "$out")"
+
+# Timeout without samples: status 1; unknown topic: status 2.
+"$usv_topic" echo usv/run_status --count 1 --timeout 1 >/dev/null 2>&1
+[[ $? -eq 1 ]] || fail "timeout did not exit 1"
+"$usv_topic" echo usv/nope --timeout 1 >/dev/null 2>&1
+[[ $? -eq 2 ]] || fail "unknown topic did not exit 2"
+
+[[ $failures -eq 0 ]] && echo "usv_topic echo: all checks passed"
+exit $((failures > 0))
