@@ -78,26 +78,7 @@ bool eventually(Predicate predicate, std::chrono::milliseconds timeout) {
 // ---- typed round trip over every topic ---------------------------------------------------
 
 template <class Topic>
-class EveryTopic : public ::testing::Test {};
-
-using TopicTypes = ::testing::Types<dds::VesselStateTopic, dds::TargetStateTopic, dds::ObstacleMapTopic,
-                                    dds::RunStatusTopic, dds::VesselCommandTopic, dds::PlannedPathTopic,
-                                    dds::AssignmentTopic, dds::HuntStatusTopic>;
-
-class TopicName {
- public:
-  template <class Topic>
-  static std::string GetName(int) {
-    std::string name = Topic::kName;
-    for (char& c : name) if (c == '/') c = '_';
-    return name;
-  }
-};
-
-TYPED_TEST_SUITE(EveryTopic, TopicTypes, TopicName);
-
-TYPED_TEST(EveryTopic, RoundTripsThroughThePublisherAndSubscriberTemplates) {
-  using Topic = TypeParam;
+void expectRoundTrip() {
   dds::Participant writer_side(localhostOptions(), "writer");
   dds::Participant reader_side(localhostOptions(), "reader");
   dds::Publisher<Topic> publisher(writer_side, 8);
@@ -119,6 +100,17 @@ TYPED_TEST(EveryTopic, RoundTripsThroughThePublisherAndSubscriberTemplates) {
   EXPECT_EQ(subscriber.counters().samples_received, 1u);
   EXPECT_EQ(publisher.counters().writes_failed, 0u);
 }
+
+// One case per topic, so that ctest names say which topic failed.
+TEST(RoundTrip, VesselState) { expectRoundTrip<dds::VesselStateTopic>(); }
+TEST(RoundTrip, TargetState) { expectRoundTrip<dds::TargetStateTopic>(); }
+TEST(RoundTrip, ObstacleMap) { expectRoundTrip<dds::ObstacleMapTopic>(); }
+TEST(RoundTrip, RunStatus) { expectRoundTrip<dds::RunStatusTopic>(); }
+TEST(RoundTrip, VesselCommand) { expectRoundTrip<dds::VesselCommandTopic>(); }
+TEST(RoundTrip, PlannedPath) { expectRoundTrip<dds::PlannedPathTopic>(); }
+TEST(RoundTrip, Assignment) { expectRoundTrip<dds::AssignmentTopic>(); }
+TEST(RoundTrip, HuntStatus) { expectRoundTrip<dds::HuntStatusTopic>(); }
+static_assert(std::tuple_size_v<dds::AllTopics> == 8, "a topic was added: add its RoundTrip case");
 
 // ---- the QoS contract of docs/topics.md, as Fast DDS actually applied it ----------------
 
