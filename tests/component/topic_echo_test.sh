@@ -26,6 +26,22 @@ sleep 1
 wait "$writer_pid" || fail "sample_writer (hunt_status) exited with $?"
 grep -q '"strategy":"paper"' "$out" || fail "hunt_status line: $(cat "$out")"
 
+# A command writer killed with SIGKILL is reported lost within about its 500 ms lease.
+"$usv_topic" echo usv/vessel_command --liveliness --timeout 20 > "$out" &
+echo_pid=$!
+"$writer" usv/vessel_command 1 --hold &
+agent=$!
+for _ in $(seq 100); do grep -q '"liveliness":"alive"' "$out" && break; sleep 0.1; done
+grep -q '"liveliness":"alive"' "$out" || fail "command writer never reported alive: $(cat "$out")"
+kill -KILL "$agent"
+killed_at=$(date +%s%N)
+for _ in $(seq 100); do grep -q '"liveliness":"lost"' "$out" && break; sleep 0.05; done
+lost_after_ms=$(( ($(date +%s%N) - killed_at) / 1000000 ))
+grep -q '"liveliness":"lost","writer":"[0-9a-f]*","keys":\[1\]' "$out" ||
+  fail "killed command writer not reported lost with its key: $(cat "$out")"
+echo "killed command writer reported lost after ~${lost_after_ms} ms"
+kill -TERM "$echo_pid"; wait "$echo_pid"
+
 # Timeout without samples: status 1; unknown topic: status 2.
 "$usv_topic" echo usv/run_status --count 1 --timeout 1 >/dev/null 2>&1
 [[ $? -eq 1 ]] || fail "timeout did not exit 1"

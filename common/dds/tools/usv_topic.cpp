@@ -5,8 +5,10 @@
 #include <atomic>
 #include <chrono>
 #include <csignal>
+#include <cstdio>
 #include <cstdlib>
 #include <iostream>
+#include <mutex>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -34,6 +36,9 @@ std::string usage() {
       "  --count N    exit after N samples (default: run until interrupted)\n"
       "  --timeout S  give up after S seconds (default: no limit)\n"
       "  --fleet N    instances to accept on keyed topics (default 64)\n"
+      "  --liveliness also print a line {\"liveliness\":\"alive\"|\"lost\",...} whenever a\n"
+      "               writer of TOPIC becomes alive or stops being alive (usv/vessel_command:\n"
+      "               a writer that neither writes nor asserts for 500 ms is lost)\n"
       "Exit status: 0 when --count samples arrived, or on SIGINT/SIGTERM without --count;\n"
       "1 on timeout before --count samples; 2 on bad arguments or DDS set-up errors.\n"
       "\n"
@@ -51,6 +56,7 @@ struct EchoOptions {
   long count = -1;         // -1: unlimited
   double timeout_s = -1.0; // < 0: unlimited
   std::size_t fleet = 64;
+  bool liveliness = false;
 };
 
 long parseCount(const std::string& flag, const std::string& text, long minimum) {
@@ -79,6 +85,8 @@ EchoOptions parseEcho(const std::vector<std::string>& args) {
       if (text.empty() || *end != '\0' || !(options.timeout_s > 0.0)) {
         throw std::invalid_argument("--timeout: '" + text + "' is not a number of seconds > 0");
       }
+    } else if (arg == "--liveliness") {
+      options.liveliness = true;
     } else if (arg == "--fleet") {
       options.fleet = static_cast<std::size_t>(parseCount(arg, value(), 1));
     } else if (options.topic.empty() && arg.rfind("--", 0) != 0) {
@@ -91,9 +99,29 @@ EchoOptions parseEcho(const std::vector<std::string>& args) {
   return options;
 }
 
+std::string livelinessJson(const dds::LivelinessEvent& event) {
+  std::string keys;
+  for (const dds::InstanceKey key : event.keys) keys += (keys.empty() ? "" : ",") + std::to_string(key);
+  char writer[40] = {};
+  for (std::size_t i = 0; i < 16; ++i) {
+    std::snprintf(writer + 2 * i, 3, "%02x", static_cast<unsigned>(event.writer.value[i]));
+  }
+  return std::string("{\"liveliness\":\"") + (event.alive ? "alive" : "lost") + "\",\"writer\":\"" +
+         writer + "\",\"keys\":[" + keys + "],\"alive_writers\":" + std::to_string(event.alive_writers) +
+         ",\"not_alive_writers\":" + std::to_string(event.not_alive_writers) + "}";
+}
+
 template <class Topic>
 int echo(dds::Participant& participant, const EchoOptions& options) {
-  dds::Subscriber<Topic> subscriber(participant, options.fleet);
+  dds::ReaderOptions reader_options;
+  std::mutex output_mutex;  // liveliness lines come from a Fast DDS thread
+  if (options.liveliness) {
+    reader_options.on_liveliness_changed = [&output_mutex](const dds::LivelinessEvent& event) {
+      std::lock_guard<std::mutex> lock(output_mutex);
+      std::cout << livelinessJson(event) << "\n" << std::flush;
+    };
+  }
+  dds::Subscriber<Topic> subscriber(participant, options.fleet, reader_options);
   const auto start = std::chrono::steady_clock::now();
   long printed = 0;
   while (!g_stop) {
@@ -104,6 +132,7 @@ int echo(dds::Participant& participant, const EchoOptions& options) {
     }
     subscriber.waitForData(std::chrono::milliseconds(100));
     for (const auto& sample : subscriber.takeAll()) {
+      std::lock_guard<std::mutex> lock(output_mutex);
       std::cout << dds::toJson(sample) << "\n" << std::flush;
       if (options.count > 0 && ++printed >= options.count) return 0;
     }
