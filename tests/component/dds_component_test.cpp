@@ -208,6 +208,26 @@ TEST(InstanceLimits, TwelveVesselsOnAKeyedTopicAreAllDelivered) {
   EXPECT_EQ(subscriber.counters().samples_rejected, 0u);
 }
 
+TEST(Subscriber, ALatestOnlyReaderQueuesNothingButStillWakesUp) {
+  dds::Participant world(localhostOptions(), "world");
+  dds::Participant viewer(localhostOptions(), "viewer");
+  dds::Publisher<dds::VesselStateTopic> publisher(world, 4);
+  dds::ReaderOptions latest_only;
+  latest_only.queue_limit = 0;
+  dds::Subscriber<dds::VesselStateTopic> subscriber(viewer, 4, latest_only);
+  ASSERT_TRUE(publisher.waitForMatched(1, kMatchTimeout));
+  ASSERT_TRUE(publisher.write(vesselState(2)));
+  ASSERT_TRUE(subscriber.waitForData(kDataTimeout));
+  EXPECT_TRUE(subscriber.takeAll().empty());
+  ASSERT_TRUE(subscriber.latest(2).has_value());
+  EXPECT_FALSE(subscriber.waitForData(100ms));  // nothing new since
+  msg::VesselState moved = vesselState(2);
+  moved.tick(2);
+  ASSERT_TRUE(publisher.write(moved));
+  ASSERT_TRUE(eventually([&] { return subscriber.latest(2)->tick() == 2; }, kDataTimeout));
+  EXPECT_EQ(subscriber.counters().queue_overflow, 0u);
+}
+
 // The trap the sizing avoids: the same reader with Fast DDS's default resource limits.
 TEST(InstanceLimits, FastDdsDefaultLimitsWouldDropTheEleventhVessel) {
   namespace fdds = eprosima::fastdds::dds;

@@ -60,8 +60,9 @@ struct ReaderOptions {
   /// Called from a Fast DDS thread whenever a writer's liveliness changes. Keep it short;
   /// it must not delete the Subscriber.
   std::function<void(const LivelinessEvent&)> on_liveliness_changed;
-  /// Samples kept for takeAll(); beyond it the oldest are dropped (queue_overflow).
-  std::size_t queue_limit = 4096;
+  /// Samples kept for takeAll(); beyond it the oldest are dropped (queue_overflow). A
+  /// reader that only uses latest() sets 0: nothing is queued.
+  std::size_t queue_limit = 1024;
 };
 
 namespace detail {
@@ -146,7 +147,8 @@ class Subscriber {
   /// The newest sample of every instance received so far.
   std::map<InstanceKey, Sample> latestByKey() const { return listener_->latestByKey(); }
 
-  /// Waits until takeAll() has something to return; false on timeout.
+  /// Waits until takeAll() has something to return (with queue_limit 0: until a sample
+  /// newer than the previous call arrived); false on timeout.
   bool waitForData(std::chrono::milliseconds timeout) { return listener_->waitForQueued(timeout); }
 
   /// Writers currently matched.
@@ -176,13 +178,18 @@ class Subscriber {
         const InstanceKey key = Topic::keyOf(sample);
         std::lock_guard<std::mutex> lock(mutex_);
         noteSampleLocked(info, key);
+        any = true;
+        unseen_ = true;
+        if (queueLimit() == 0) {
+          latest_[key] = std::move(sample);
+          continue;
+        }
         latest_[key] = sample;
         if (queue_.size() >= queueLimit()) {
           queue_.pop_front();
           noteOverflowLocked();
         }
         queue_.push_back(std::move(sample));
-        any = true;
       }
       if (any) changed_.notify_all();
     }
@@ -197,7 +204,10 @@ class Subscriber {
 
     bool waitForQueued(std::chrono::milliseconds timeout) {
       std::unique_lock<std::mutex> lock(mutex_);
-      return changed_.wait_for(lock, timeout, [this] { return !queue_.empty(); });
+      if (queueLimit() > 0) return changed_.wait_for(lock, timeout, [this] { return !queue_.empty(); });
+      const bool arrived = changed_.wait_for(lock, timeout, [this] { return unseen_; });
+      unseen_ = false;
+      return arrived;
     }
 
     std::optional<Sample> latest(InstanceKey key) const {
@@ -213,6 +223,7 @@ class Subscriber {
     }
 
    private:
+    bool unseen_ = false;  // queue_limit 0: a sample arrived since the last waitForData
     std::deque<Sample> queue_;
     std::map<InstanceKey, Sample> latest_;
   };
