@@ -61,3 +61,9 @@ add_test(NAME component.usv_topic_echo
   COMMAND ${USV_ISOLATED} ${CMAKE_CURRENT_SOURCE_DIR}/topic_echo_test.sh
           $<TARGET_FILE:usv_topic> $<TARGET_FILE:sample_writer>)
 set_tests_properties(component.usv_topic_echo PROPERTIES LABELS component TIMEOUT 120)
+
+# 22 processes on the localhost profile all discover each other (maxInitialPeersRange).
+add_test(NAME component.profile.localhost_22_processes
+  COMMAND ${USV_ISOLATED} ${CMAKE_CURRENT_SOURCE_DIR}/many_processes_test.sh
+          $<TARGET_FILE:usv_topic> $<TARGET_FILE:sample_writer> ${USV_PROFILES}/localhost.xml)
+set_tests_properties(component.profile.localhost_22_processes PROPERTIES LABELS component TIMEOUT 120)
