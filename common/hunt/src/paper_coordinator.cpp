@@ -231,12 +231,25 @@ CoordinatorOutput PaperCoordinator::update(double now_s, const TargetSnapshot& t
   };
 
   const double gap = gapAhead(target, vessels);
-  // Breaking out presumes a ring to break out of: every USV near the encircling circle.
+  // Breaking out: through a wide gap of a closed ring, or, with at least two USVs at hand,
+  // for the nearby map boundary (where the target would escape).
   bool ring_closed = vessels.size() > 1;
+  std::size_t at_hand = 0;
   for (const VesselSnapshot& v : vessels) {
-    ring_closed = ring_closed && geom::distance(v.position_m, target.position_m) <= settings_.encircle_radius_m + settings_.ring_tolerance_m;
+    const bool near = geom::distance(v.position_m, target.position_m) <= settings_.encircle_radius_m + settings_.ring_tolerance_m;
+    ring_closed = ring_closed && near;
+    at_hand += near ? 1 : 0;
   }
-  const bool breaking_out = ring_closed && gap > settings_.block_gap_rad && now_s - phase_since_s_ >= settings_.block_min_s;
+  const geom::Vec2 ahead = geom::unitVector(target.heading_rad);
+  const geom::Aabb& b = settings_.bounds;
+  const geom::Vec2 p = target.position_m;
+  const double to_boundary_ahead = std::min({ahead.x > 0.1 ? (b.max.x - p.x) / ahead.x : 1e300,
+                                             ahead.x < -0.1 ? (b.min.x - p.x) / ahead.x : 1e300,
+                                             ahead.y > 0.1 ? (b.max.y - p.y) / ahead.y : 1e300,
+                                             ahead.y < -0.1 ? (b.min.y - p.y) / ahead.y : 1e300});
+  const bool for_the_boundary = at_hand >= 2 && to_boundary_ahead <= settings_.boundary_alert_m;
+  const bool breaking_out = ((ring_closed && gap > settings_.block_gap_rad) || for_the_boundary) &&
+                            now_s - phase_since_s_ >= settings_.block_min_s;
   switch (phase_) {
     case Phase::kPreForm: {
       double nearest = 1e300;
@@ -273,7 +286,7 @@ CoordinatorOutput PaperCoordinator::update(double now_s, const TargetSnapshot& t
       block_heading_rad_ = target.heading_rad;  // the fan turns with the escape attempt
       slots = slotsFor(now_s, target, vessels);
       const double in_block = now_s - phase_since_s_;
-      if ((in_block >= settings_.block_min_s && gap <= settings_.block_gap_rad) || in_block >= settings_.block_max_s) {
+      if ((in_block >= settings_.block_min_s && !breaking_out) || in_block >= settings_.block_max_s) {
         switchTo(Phase::kCapture);
       }
       break;

@@ -46,6 +46,9 @@ struct PaperSettings {
   double relay_tolerance_m = 30.0;
   /// A slot counts as reachable in time if the USV can be there this much before the target, s.
   double ambush_margin_s = 5.0;
+  /// BLOCK also when the target, with two USVs or more at hand, heads for the boundary
+  /// this near (along its heading), m.
+  double boundary_alert_m = 150.0;
   /// The target escapes at the boundary: its predicted path ends there.
   geom::Aabb bounds{{-1e9, -1e9}, {1e9, 1e9}};
 };
