@@ -265,13 +265,14 @@ CoordinatorOutput PaperCoordinator::update(double now_s, const TargetSnapshot& t
       break;
     }
     case Phase::kEncircle:
-      // Formed: everyone on the circle, no gap the target could slip through.
-      if (settled(everyoneOnCircle(target, vessels, settings_.encircle_radius_m) &&
-                  largestAngularGap(target.position_m, positionsOf(vessels)) <= settings_.block_gap_rad)) {
+      // Formed: everyone on the circle (the capture circle then closes the gaps).
+      // Or the target is about to reach the boundary: narrow the circle at once, a USV
+      // close by turns it away better than one on the wide circle.
+      if (settled(everyoneOnCircle(target, vessels, settings_.encircle_radius_m)) || for_the_boundary) {
         // Same slot angles on the smaller circle: the assignment carries over.
         enter(Phase::kCapture, now_s);
         slots = slotsFor(now_s, target, vessels);
-      } else if (breaking_out) {
+      } else if (ring_closed && gap > settings_.block_gap_rad && now_s - phase_since_s_ >= settings_.block_min_s) {
         block_heading_rad_ = target.heading_rad;
         switchTo(Phase::kBlock);
       }
