@@ -12,6 +12,7 @@
 #include "usv/guidance/formation_follower.hpp"
 #include "usv/node/cli.hpp"
 #include "usv/node/convert.hpp"
+#include "usv/node/process.hpp"
 #include "usv/node/shutdown.hpp"
 #include "usv/node/world_view.hpp"
 #include "usv/scenario/scenario.hpp"
@@ -209,7 +210,7 @@ class AgentNode {
 
 int runAgent(int argc, char** argv) {
   node::installStopHandlers();
-  try {
+  return node::runProcess("usv_agent", [&] {
     std::vector<std::string> args = node::toArgs(argc, argv);
     const dds::DdsOptions dds_options = dds::takeDdsFlags(args);
     node::CommandLine cli("usv_agent",
@@ -230,19 +231,7 @@ int runAgent(int argc, char** argv) {
     dds::Participant participant(dds_options, "usv_agent_" + std::to_string(id));
     AgentNode agent(scenario, id, participant);
     return agent.run();
-  } catch (const node::UsageError& e) {
-    std::cerr << e.what() << "\n";
-    return 2;
-  } catch (const std::invalid_argument& e) {
-    std::cerr << "usv_agent: " << e.what() << "\n";
-    return 2;
-  } catch (const scenario::ScenarioError& e) {
-    std::cerr << "usv_agent: " << e.what() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "usv_agent: error: " << e.what() << "\n";
-    return 1;
-  }
+  });
 }
 
 }  // namespace

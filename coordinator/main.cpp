@@ -14,6 +14,7 @@
 #include "usv/planner/planner.hpp"
 #include "usv/node/cli.hpp"
 #include "usv/node/convert.hpp"
+#include "usv/node/process.hpp"
 #include "usv/node/shutdown.hpp"
 #include "usv/node/world_view.hpp"
 #include "usv/scenario/scenario.hpp"
@@ -175,7 +176,7 @@ class CoordinatorNode {
 
 int runCoordinator(int argc, char** argv) {
   node::installStopHandlers();
-  try {
+  return node::runProcess("usv_coordinator", [&] {
     std::vector<std::string> args = node::toArgs(argc, argv);
     const dds::DdsOptions dds_options = dds::takeDdsFlags(args);
     node::CommandLine cli("usv_coordinator",
@@ -192,19 +193,7 @@ int runCoordinator(int argc, char** argv) {
     dds::Participant participant(dds_options, "usv_coordinator");
     CoordinatorNode coordinator(scenario, participant, cli.text("out"));
     return coordinator.run();
-  } catch (const node::UsageError& e) {
-    std::cerr << e.what() << "\n";
-    return 2;
-  } catch (const std::invalid_argument& e) {
-    std::cerr << "usv_coordinator: " << e.what() << "\n";
-    return 2;
-  } catch (const scenario::ScenarioError& e) {
-    std::cerr << "usv_coordinator: " << e.what() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "usv_coordinator: error: " << e.what() << "\n";
-    return 1;
-  }
+  });
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include "usv/dds/options.hpp"
 #include "usv/dds/participant.hpp"
 #include "usv/node/cli.hpp"
+#include "usv/node/process.hpp"
 #include "usv/node/shutdown.hpp"
 #include "usv/scenario/scenario.hpp"
 #include "world_node.hpp"
@@ -14,7 +15,7 @@ namespace {
 // Inside namespace usv, `dds::` is ours; Fast DDS declares a global ::dds too.
 int runWorld(int argc, char** argv) {
   node::installStopHandlers();
-  try {
+  return node::runProcess("usv_world", [&] {
     std::vector<std::string> args = node::toArgs(argc, argv);
     const dds::DdsOptions dds_options = dds::takeDdsFlags(args);
     node::CommandLine cli("usv_world",
@@ -37,19 +38,7 @@ int runWorld(int argc, char** argv) {
     dds::Participant participant(dds_options, "usv_world");
     world::WorldNode node(scenario, participant, options);
     return node.run();
-  } catch (const node::UsageError& e) {
-    std::cerr << e.what() << "\n";
-    return 2;
-  } catch (const std::invalid_argument& e) {
-    std::cerr << "usv_world: " << e.what() << "\n";
-    return 2;
-  } catch (const scenario::ScenarioError& e) {
-    std::cerr << "usv_world: " << e.what() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "usv_world: error: " << e.what() << "\n";
-    return 1;
-  }
+  });
 }
 }  // namespace
 }  // namespace usv

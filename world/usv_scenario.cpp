@@ -2,11 +2,12 @@
 #include <iostream>
 
 #include "usv/node/cli.hpp"
+#include "usv/node/process.hpp"
 #include "usv/scenario/scenario.hpp"
 
 int main(int argc, char** argv) {
   using namespace usv;
-  try {
+  return node::runProcess("usv_scenario", [&] {
     node::CommandLine cli("usv_scenario",
                           "Loads a scenario strictly (as every process does) and prints a summary, or the\n"
                           "vessel ids only. Exit status 2 and a message naming the key when it is invalid.");
@@ -35,14 +36,5 @@ int main(int argc, char** argv) {
               << " s, limit " << s.simulation.time_limit_s << " s\n"
               << "  hunt: " << scenario::toString(s.hunt.strategy) << ", Rc = " << s.hunt.capture_radius_m << " m\n";
     return 0;
-  } catch (const node::UsageError& e) {
-    std::cerr << e.what() << "\n";
-    return 2;
-  } catch (const scenario::ScenarioError& e) {
-    std::cerr << "usv_scenario: " << e.what() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "usv_scenario: error: " << e.what() << "\n";
-    return 1;
-  }
+  });
 }

@@ -5,16 +5,16 @@
 #include <vector>
 
 namespace usv::dds {
-namespace {
 
-std::string quoted(const std::string& text) {
-  std::string out = "\"";
+std::string jsonEscape(const std::string& text) {
+  std::string out;
   for (const char c : text) {
     switch (c) {
       case '"': out += "\\\""; break;
       case '\\': out += "\\\\"; break;
       case '\n': out += "\\n"; break;
       case '\t': out += "\\t"; break;
+      case '\r': out += "\\r"; break;
       default:
         if (static_cast<unsigned char>(c) < 0x20) {
           char escaped[8];
@@ -25,8 +25,12 @@ std::string quoted(const std::string& text) {
         }
     }
   }
-  return out + "\"";
+  return out;
 }
+
+namespace {
+
+std::string quoted(const std::string& text) { return "\"" + jsonEscape(text) + "\""; }
 
 std::string number(double value) {
   if (std::isnan(value)) return "\"NaN\"";

@@ -1,33 +1,13 @@
 #include "usv/node/json.hpp"
 
+#include "usv/dds/json.hpp"
+
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <stdexcept>
 
 namespace usv::node {
-
-std::string jsonEscape(const std::string& text) {
-  std::string out;
-  for (const char c : text) {
-    switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\t': out += "\\t"; break;
-      case '\r': out += "\\r"; break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20) {
-          char buf[8];
-          std::snprintf(buf, sizeof buf, "\\u%04x", c);
-          out += buf;
-        } else {
-          out += c;
-        }
-    }
-  }
-  return out;
-}
 
 void JsonWriter::newline() {
   out_ << "\n" << std::string(2 * first_in_scope_.size(), ' ');
@@ -77,14 +57,14 @@ JsonWriter& JsonWriter::endArray() {
 
 JsonWriter& JsonWriter::key(const std::string& name) {
   separate();
-  out_ << "\"" << jsonEscape(name) << "\": ";
+  out_ << "\"" << dds::jsonEscape(name) << "\": ";
   after_key_ = true;
   return *this;
 }
 
 JsonWriter& JsonWriter::value(const std::string& text) {
   separate();
-  out_ << "\"" << jsonEscape(text) << "\"";
+  out_ << "\"" << dds::jsonEscape(text) << "\"";
   return *this;
 }
 

@@ -9,6 +9,9 @@
 
 namespace usv::dds {
 
+/// The text with JSON string escapes (quotes, backslashes, control characters), unquoted.
+std::string jsonEscape(const std::string& text);
+
 std::string toJson(const msg::Point2& point);
 std::string toJson(const msg::VesselState& state);
 std::string toJson(const msg::TargetState& state);

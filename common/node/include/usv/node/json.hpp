@@ -40,7 +40,6 @@ class JsonWriter {
   bool after_key_ = false;
 };
 
-std::string jsonEscape(const std::string& text);
 /// Writes the text to path atomically (temporary file, then rename). Throws on failure.
 void writeFileAtomically(const std::string& path, const std::string& text);
 
