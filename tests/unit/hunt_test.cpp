@@ -117,30 +117,3 @@ TEST(ApproachCoordinator, AssignsByLeastDistanceAndReassignsWhenAVesselDrops) {
   EXPECT_NE(out.assignments[0].slot, out.assignments[1].slot);
   EXPECT_NEAR(geom::distance(out.assignments[0].point.position_m, out.assignments[1].point.position_m), 60.0, 1e-9);
 }
-
-TEST(Assignment, BottleneckMinimisesTheLatestArrivalThenTheTotal) {
-  // Min-sum picks {0->0, 1->1} (1 + 10 = 11) but its worst is 10; the bottleneck answer
-  // {0->1, 1->0} has worst 6 (6 + 6 = 12).
-  const std::vector<std::vector<double>> cost{{1.0, 6.0}, {6.0, 10.0}};
-  EXPECT_EQ(hunt::solveAssignment(cost), (std::vector<int>{0, 1}));
-  EXPECT_EQ(hunt::solveBottleneckAssignment(cost), (std::vector<int>{1, 0}));
-  std::mt19937 rng(7);
-  std::uniform_real_distribution<double> cost_of(0.0, 100.0);
-  for (int trial = 0; trial < 100; ++trial) {
-    const int n = 1 + trial % 5;
-    std::vector<std::vector<double>> c(n, std::vector<double>(n));
-    for (auto& row : c) for (double& x : row) x = cost_of(rng);
-    const auto got = hunt::solveBottleneckAssignment(c);
-    double worst = 0.0;
-    for (int i = 0; i < n; ++i) worst = std::max(worst, c[i][got[i]]);
-    std::vector<int> perm(n);
-    std::iota(perm.begin(), perm.end(), 0);
-    double best = 1e300;
-    do {
-      double w = 0.0;
-      for (int i = 0; i < n; ++i) w = std::max(w, c[i][perm[i]]);
-      best = std::min(best, w);
-    } while (std::next_permutation(perm.begin(), perm.end()));
-    EXPECT_DOUBLE_EQ(worst, best) << "trial " << trial;
-  }
-}

@@ -1,6 +1,5 @@
 #include "usv/hunt/assignment.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -66,61 +65,6 @@ std::vector<int> solveAssignment(const std::vector<std::vector<double>>& cost) {
     if (row_of_col[j] != 0) slot_of_vessel[row_of_col[j] - 1] = static_cast<int>(j - 1);
   }
   return slot_of_vessel;
-}
-
-namespace {
-// Kuhn's augmenting paths: can every row get a distinct column among the allowed ones?
-bool augment(std::size_t row, const std::vector<std::vector<bool>>& allowed, std::vector<bool>& seen,
-             std::vector<int>& row_of_col) {
-  for (std::size_t col = 0; col < allowed[row].size(); ++col) {
-    if (!allowed[row][col] || seen[col]) continue;
-    seen[col] = true;
-    if (row_of_col[col] < 0 || augment(static_cast<std::size_t>(row_of_col[col]), allowed, seen, row_of_col)) {
-      row_of_col[col] = static_cast<int>(row);
-      return true;
-    }
-  }
-  return false;
-}
-
-bool perfectMatchingWithin(const std::vector<std::vector<double>>& cost, double threshold) {
-  std::vector<std::vector<bool>> allowed(cost.size(), std::vector<bool>(cost.front().size()));
-  for (std::size_t i = 0; i < cost.size(); ++i) {
-    for (std::size_t j = 0; j < cost[i].size(); ++j) allowed[i][j] = cost[i][j] <= threshold;
-  }
-  std::vector<int> row_of_col(cost.front().size(), -1);
-  for (std::size_t row = 0; row < cost.size(); ++row) {
-    std::vector<bool> seen(cost.front().size(), false);
-    if (!augment(row, allowed, seen, row_of_col)) return false;
-  }
-  return true;
-}
-}  // namespace
-
-std::vector<int> solveBottleneckAssignment(const std::vector<std::vector<double>>& cost) {
-  if (cost.empty()) return {};
-  solveAssignment(cost);  // validates the matrix with the same errors
-  std::vector<double> levels;
-  for (const auto& row : cost) levels.insert(levels.end(), row.begin(), row.end());
-  std::sort(levels.begin(), levels.end());
-  levels.erase(std::unique(levels.begin(), levels.end()), levels.end());
-  std::size_t lo = 0, hi = levels.size() - 1;
-  while (lo < hi) {
-    const std::size_t mid = (lo + hi) / 2;
-    if (perfectMatchingWithin(cost, levels[mid])) hi = mid;
-    else lo = mid + 1;
-  }
-  // Least total among the assignments that keep under the bottleneck: forbid the rest.
-  const double bottleneck = levels[lo];
-  double total = 0.0;
-  for (const auto& row : cost) for (double c : row) total += std::abs(c);
-  std::vector<std::vector<double>> capped = cost;
-  for (auto& row : capped) {
-    for (double& c : row) {
-      if (c > bottleneck) c += 1.0 + total;
-    }
-  }
-  return solveAssignment(capped);
 }
 
 double assignmentCost(const std::vector<std::vector<double>>& cost, const std::vector<int>& assignment) {

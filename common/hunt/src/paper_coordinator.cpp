@@ -96,16 +96,8 @@ void PaperCoordinator::assign(double now_s, const std::vector<VesselSnapshot>& v
   }
   if (!force && now_s - last_solve_s_ < settings_.reassign_period_s) return;
   last_solve_s_ = now_s;
-  // The ring is complete when its last vessel arrives: on the circles minimise the latest
-  // arrival; the U's slots are reached in turn, so there the total time counts.
-  const std::vector<int> best = use_travel_time ? solveAssignment(cost) : solveBottleneckAssignment(cost);
-  auto score = [&](const std::vector<int>& a) {
-    if (use_travel_time) return assignmentCost(cost, a);
-    double worst = 0.0;
-    for (std::size_t i = 0; i < a.size(); ++i) worst = std::max(worst, cost[i][static_cast<std::size_t>(a[i])]);
-    return worst;
-  };
-  if (!force && !(score(best) < (1.0 - settings_.reassign_gain) * score(current))) return;
+  const std::vector<int> best = solveAssignment(cost);
+  if (!force && !(assignmentCost(cost, best) < (1.0 - settings_.reassign_gain) * assignmentCost(cost, current))) return;
   if (!force && best == current) return;
   slot_of_vessel_.clear();
   for (std::size_t i = 0; i < vessels.size(); ++i) slot_of_vessel_[vessels[i].id] = best[i];

@@ -11,10 +11,6 @@ namespace usv::hunt {
 /// and so is a non-finite cost. Returns slot_of_vessel[i].
 std::vector<int> solveAssignment(const std::vector<std::vector<double>>& cost);
 
-/// The assignment whose largest cost is least (the formation is complete only when its
-/// last vessel arrives), and of those the one of least total cost. Same rules as above.
-std::vector<int> solveBottleneckAssignment(const std::vector<std::vector<double>>& cost);
-
 /// Sum of cost[i][assignment[i]].
 double assignmentCost(const std::vector<std::vector<double>>& cost, const std::vector<int>& assignment);
 
