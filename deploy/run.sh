@@ -6,6 +6,7 @@ set -euo pipefail
 usage() {
   cat <<USAGE
 usage: deploy/run.sh SCENARIO [--out DIR] [--domain N] [--timeout SECONDS] [--host-network]
+                     [--external ID[,ID...]]
 
 Starts usv_world, usv_coordinator and one usv_agent per vessel of SCENARIO, prints the
 world's progress (sim time, phase, distances), and stops every process when the hunt ends
@@ -16,6 +17,10 @@ world's progress (sim time, phase, distances), and stops every process when the 
   --timeout SECONDS  wall-clock limit for the whole run (default: 900)
   --host-network     run on this host's loopback instead of a private network namespace
                      (lets a bridge on this host join; DDS still stays on 127.0.0.1)
+  --external IDS     start no agent for these vessel ids (comma-separated): a bridge (a
+                     real boat, a test program) answers for them over DDS on the same
+                     domain and profile; in lock-step the world waits for its commands
+                     (docs/topics.md, section 6)
   --help             this text
 
 The run folder holds result.json, trajectory.csv, processes.json and each process's log.
@@ -32,6 +37,7 @@ out_dir=""
 domain=${USV_DDS_DOMAIN:-0}
 wall_timeout=900
 host_network=0
+external=""
 original_args=("$@")
 while (($#)); do
   case "$1" in
@@ -43,6 +49,8 @@ while (($#)); do
     --timeout) wall_timeout=${2:?--timeout needs seconds}; shift 2 ;;
     --timeout=*) wall_timeout=${1#*=}; shift ;;
     --host-network) host_network=1; shift ;;
+    --external) external=${2:?--external needs vessel ids}; shift 2 ;;
+    --external=*) external=${1#*=}; shift ;;
     --*) echo "run.sh: unknown flag $1 (see --help)" >&2; exit 2 ;;
     *) [[ -z "$scenario" ]] || { echo "run.sh: one scenario only (got '$scenario' and '$1')" >&2; exit 2; }
        scenario=$1; shift ;;
@@ -51,6 +59,7 @@ done
 [[ -n "$scenario" ]] || { usage >&2; exit 2; }
 [[ -f "$scenario" ]] || { echo "run.sh: scenario file '$scenario' not found" >&2; exit 2; }
 [[ "$domain" =~ ^[0-9]+$ && "$domain" -le 232 ]] || { echo "run.sh: --domain must be 0..232, got '$domain'" >&2; exit 2; }
+[[ -z "$external" || "$external" =~ ^[0-9]+(,[0-9]+)*$ ]] || { echo "run.sh: --external takes vessel ids separated by commas, got '$external'" >&2; exit 2; }
 [[ "$wall_timeout" =~ ^[0-9]+$ && "$wall_timeout" -ge 1 ]] || { echo "run.sh: --timeout must be whole seconds >= 1" >&2; exit 2; }
 for b in usv_world usv_coordinator usv_agent usv_scenario; do
   [[ -x "$bin_dir/$b" ]] || { echo "run.sh: $bin_dir/$b not found; run deploy/setup.sh first" >&2; exit 2; }
@@ -65,6 +74,11 @@ fi
 
 # Reject a bad scenario before anything starts: the message names the key.
 vessel_ids=$("$bin_dir/usv_scenario" --scenario "$scenario" --vessel-ids) || exit 2
+declare -A is_external=()
+for id in ${external//,/ }; do
+  [[ " $vessel_ids " == *" $id "* ]] || { echo "run.sh: --external $id is not a vessel of $scenario (vessels: $vessel_ids)" >&2; exit 2; }
+  is_external[$id]=1
+done
 name=$(basename "$scenario" .yaml)
 out_dir=${out_dir:-$source_dir/runs/$name-$(date +%Y%m%d-%H%M%S)}
 mkdir -p "$out_dir"
@@ -113,11 +127,15 @@ trap on_signal INT TERM
 
 : >"$out_dir/pids.txt"
 echo "run: scenario $scenario, vessels [$vessel_ids], domain $domain, folder $out_dir"
+if ((${#is_external[@]})); then
+  echo "run: no agent for vessel(s) ${external//,/ }: a bridge must answer for them on domain $domain"
+fi
 start world "$bin_dir/usv_world" --scenario "$scenario" --out "$out_dir"
 # A small stagger: many participants created at the same instant contend for SHM locks.
 sleep 0.05
 start coordinator "$bin_dir/usv_coordinator" --scenario "$scenario" --out "$out_dir"
 for id in $vessel_ids; do
+  [[ -z "${is_external[$id]:-}" ]] || continue
   sleep 0.05
   start "agent_$id" "$bin_dir/usv_agent" --scenario "$scenario" --id "$id"
 done
