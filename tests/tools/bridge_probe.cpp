@@ -219,8 +219,12 @@ class BridgeProbe {
   void summary(bool finished) const {
     std::cout << "{\"summary\":true,\"vessel_id\":" << config_.id << ",\"finished\":" << (finished ? "true" : "false")
               << ",\"valid_sent\":" << valid_sent_ << ",\"bad_sent\":" << bad_sent_
-              << ",\"bad_planned\":" << config_.bad.size() << ",\"failed_writes\":" << failed_writes_ << "}"
-              << std::endl;
+              << ",\"bad_planned\":" << config_.bad.size() << ",\"failed_writes\":" << failed_writes_;
+    // What the world said last: its count of rejected commands and the outcome.
+    if (const auto& status = view_.runStatus()) {
+      std::cout << ",\"last_status\":" << dds::toJson(*status);
+    }
+    std::cout << "}" << std::endl;
   }
 
   ProbeConfig config_;
