@@ -69,6 +69,9 @@ done
 # already (only lo exists), there is nothing to do.
 only_loopback() { [[ "$(ip -o link show | awk -F': ' '{ sub(/@.*/, "", $2); print $2 }')" == "lo" ]]; }
 if ((host_network == 0)) && ! only_loopback; then
+  if [[ -n "$external" ]]; then
+    echo "run.sh: --external without --host-network: the run is isolated, only a bridge started inside it can join" >&2
+  fi
   exec "$deploy_dir/isolated.sh" "$deploy_dir/run.sh" "${original_args[@]}"
 fi
 
