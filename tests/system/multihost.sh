@@ -51,9 +51,8 @@ ip -n "$ns_b" addr add "$addr_b/24" dev vethB
 for ns in "$ns_a" "$ns_b"; do ip -n "$ns" link set lo up; done
 ip -n "$ns_a" link set vethA up
 ip -n "$ns_b" link set vethB up
-# Multicast discovery leaves by the veth, as it would by a LAN card with the default route.
-ip -n "$ns_a" route add 224.0.0.0/4 dev vethA
-ip -n "$ns_b" route add 224.0.0.0/4 dev vethB
+# No route is needed for multicast discovery: Fast DDS sends it out of each interface it
+# uses (measured: with or without a 224.0.0.0/4 route on the veth, the same run).
 [[ -z "$(ip -o link show | awk -F': ' '{ sub(/@.*/, "", $2); print $2 }' | grep -v '^lo$')" ]] ||
   fail "an interface was left in the outer namespace"
 
