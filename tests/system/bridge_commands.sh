@@ -14,11 +14,11 @@ probe_out=$scratch/probe.jsonl
 bad="nan-surge@20,inf-yaw-rate@40,surge-above-max@60,negative-surge@80,heading-out-of-range@100"
 bad+=",unknown-mode@120,unknown-vessel@140,future-tick@160"
 
-"$run_sh" "$scenario" --out "$run_dir" --domain "$domain" --external 2 --timeout 240 >"$scratch/run.out" 2>&1 &
+"$run_sh" "$scenario" --out "$run_dir" --domain "$domain" --external 2 --timeout 150 >"$scratch/run.out" 2>&1 &
 launcher=$!
 probe_status=0
-timeout -k 5 260 "$bin_dir/usv_bridge_probe" --id 2 --scenario "$scenario" --domain "$domain" --bad "$bad" \
-  --max-wall-s 250 >"$probe_out" 2>"$scratch/probe.err" || probe_status=$?
+timeout -k 5 180 "$bin_dir/usv_bridge_probe" --id 2 --scenario "$scenario" --domain "$domain" --bad "$bad" \
+  --max-wall-s 170 >"$probe_out" 2>"$scratch/probe.err" || probe_status=$?
 launcher_status=0
 wait "$launcher" || launcher_status=$?
 ((launcher_status == 0)) || fail "run.sh exited $launcher_status: $(tail -5 "$scratch/run.out")"

@@ -26,7 +26,7 @@ interfaces=$(ip -o link show | awk -F': ' '{ sub(/@.*/, "", $2); print $2 }')
 ns_a=usvA ns_b=usvB
 addr_a=10.213.0.1 addr_b=10.213.0.2
 domain=61
-wall_limit=200  # s, for the run; every process below is bounded by it or by timeout(1)
+wall_limit=120  # s, for the run; every process below is bounded by it or by timeout(1)
 
 cleanup_namespaces() {
   local pid
