@@ -2,10 +2,14 @@
 # each inside its own loopback-only network namespace (deploy/isolated.sh).
 set(USV_ISOLATED ${PROJECT_SOURCE_DIR}/deploy/isolated.sh)
 
+# Scratch folders live in the build tree, where nothing else cleans up behind a test.
+set(USV_SYSTEM_TMP ${CMAKE_BINARY_DIR}/test-tmp)
+file(MAKE_DIRECTORY ${USV_SYSTEM_TMP})
+
 function(usv_system_test name timeout_s)
   add_test(NAME system.${name} COMMAND ${USV_ISOLATED} bash ${CMAKE_CURRENT_SOURCE_DIR}/${name}.sh)
   set_tests_properties(system.${name} PROPERTIES LABELS system TIMEOUT ${timeout_s}
-                       ENVIRONMENT "BUILD_DIR=${CMAKE_BINARY_DIR}")
+                       ENVIRONMENT "BUILD_DIR=${CMAKE_BINARY_DIR};TMPDIR=${USV_SYSTEM_TMP}")
 endfunction()
 
 usv_system_test(help 120)
@@ -18,3 +22,6 @@ usv_system_test(hunt_straight 900)
 usv_system_test(hunt_escape 900)
 usv_system_test(hunt_agent_killed 900)
 usv_system_test(experiment_runner 900)
+usv_system_test(bridge_commands 300)
+usv_system_test(multihost 300)
+usv_system_test(multihost_discovery_server 300)
