@@ -25,6 +25,7 @@ find_package(yaml-cpp 0.7 REQUIRED)
 find_package(fastcdr REQUIRED)
 find_package(fastrtps 2.9 REQUIRED)
 find_package(GTest REQUIRED)
+find_package(SQLite3 REQUIRED)
 find_program(FASTDDSGEN fastddsgen REQUIRED)
 
 function(usv_library name alias)

@@ -15,3 +15,4 @@ set(USV_MOVINGAI_DIR "${PROJECT_SOURCE_DIR}/../shared/benchdata/movingai" CACHE 
 usv_gtest(movingai_test LABEL unit SOURCES movingai_test.cpp LIBS usv::planner)
 target_compile_definitions(movingai_test PRIVATE USV_MOVINGAI_DIR="${USV_MOVINGAI_DIR}")
 usv_gtest(formation_test LABEL unit SOURCES formation_test.cpp LIBS usv::hunt)
+usv_gtest(record_test LABEL unit SOURCES record_test.cpp LIBS usv::record)

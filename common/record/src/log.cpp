@@ -1,0 +1,325 @@
+#include "usv/record/log.hpp"
+
+#include <chrono>
+
+namespace usv::record {
+namespace {
+
+// Columns every topic table starts with. seq is shared by all tables (order of receipt).
+constexpr const char* kStampColumns =
+    "seq INTEGER PRIMARY KEY, recv_wall_ns INTEGER NOT NULL, sim_time_ns INTEGER, tick INTEGER NOT NULL";
+
+constexpr const char* kSchema = R"sql(
+CREATE TABLE meta (key TEXT PRIMARY KEY, value TEXT NOT NULL);
+CREATE TABLE topics (topic TEXT PRIMARY KEY, table_name TEXT NOT NULL, idl_type TEXT NOT NULL,
+                     samples INTEGER NOT NULL DEFAULT 0);
+CREATE TABLE enum_names (enum TEXT NOT NULL, value INTEGER NOT NULL, name TEXT NOT NULL,
+                         PRIMARY KEY (enum, value));
+CREATE TABLE vessel_state (@STAMP, vessel_id INTEGER NOT NULL, x_m REAL, y_m REAL, heading_rad REAL,
+                           surge_mps REAL, sway_mps REAL, yaw_rate_radps REAL, status INTEGER NOT NULL);
+CREATE INDEX vessel_state_sim_time ON vessel_state (sim_time_ns);
+CREATE INDEX vessel_state_vessel ON vessel_state (vessel_id, tick);
+CREATE TABLE target_state (@STAMP, x_m REAL, y_m REAL, heading_rad REAL, surge_mps REAL, sway_mps REAL,
+                           yaw_rate_radps REAL, behaviour INTEGER NOT NULL, evading INTEGER NOT NULL);
+CREATE INDEX target_state_sim_time ON target_state (sim_time_ns);
+CREATE TABLE run_status (@STAMP, outcome INTEGER NOT NULL, capture_time_s REAL, collisions INTEGER NOT NULL,
+                         active_vessels INTEGER NOT NULL, lost_vessels INTEGER NOT NULL,
+                         rejected_commands INTEGER NOT NULL, min_vessel_target_distance_m REAL,
+                         finished INTEGER NOT NULL);
+CREATE INDEX run_status_sim_time ON run_status (sim_time_ns);
+CREATE TABLE vessel_command (@STAMP, vessel_id INTEGER NOT NULL, mode INTEGER NOT NULL, surge_mps REAL,
+                             yaw_rate_radps REAL, heading_rad REAL);
+CREATE INDEX vessel_command_sim_time ON vessel_command (sim_time_ns);
+CREATE TABLE planned_path (@STAMP, vessel_id INTEGER NOT NULL, assignment_epoch INTEGER NOT NULL,
+                           status INTEGER NOT NULL, length_m REAL, waypoint_count INTEGER NOT NULL);
+CREATE INDEX planned_path_sim_time ON planned_path (sim_time_ns);
+CREATE TABLE planned_path_point (path_seq INTEGER NOT NULL REFERENCES planned_path (seq),
+                                 point_index INTEGER NOT NULL, x_m REAL, y_m REAL,
+                                 PRIMARY KEY (path_seq, point_index)) WITHOUT ROWID;
+CREATE TABLE assignment (@STAMP, vessel_id INTEGER NOT NULL, epoch INTEGER NOT NULL, phase INTEGER NOT NULL,
+                         slot INTEGER NOT NULL, point_x_m REAL, point_y_m REAL, point_vx_mps REAL,
+                         point_vy_mps REAL, arrival_speed_mps REAL);
+CREATE INDEX assignment_sim_time ON assignment (sim_time_ns);
+CREATE TABLE hunt_status (@STAMP, phase INTEGER NOT NULL, epoch INTEGER NOT NULL, strategy TEXT NOT NULL,
+                          formation_radius_m REAL, formation_centre_x_m REAL, formation_centre_y_m REAL,
+                          assigned_vessels INTEGER NOT NULL);
+CREATE INDEX hunt_status_sim_time ON hunt_status (sim_time_ns);
+CREATE TABLE obstacle_map (seq INTEGER PRIMARY KEY, recv_wall_ns INTEGER NOT NULL, sim_time_ns INTEGER,
+                           scenario_name TEXT NOT NULL, bounds_min_x_m REAL, bounds_min_y_m REAL,
+                           bounds_max_x_m REAL, bounds_max_y_m REAL, expansion_coefficient REAL,
+                           safety_margin_m REAL);
+CREATE TABLE obstacle (map_seq INTEGER NOT NULL REFERENCES obstacle_map (seq), list TEXT NOT NULL,
+                       obstacle_index INTEGER NOT NULL, name TEXT NOT NULL, is_circle INTEGER NOT NULL,
+                       centre_x_m REAL, centre_y_m REAL, radius_m REAL, inflation_m REAL,
+                       PRIMARY KEY (map_seq, list, obstacle_index)) WITHOUT ROWID;
+CREATE TABLE obstacle_vertex (map_seq INTEGER NOT NULL, list TEXT NOT NULL, obstacle_index INTEGER NOT NULL,
+                              vertex_index INTEGER NOT NULL, x_m REAL, y_m REAL,
+                              PRIMARY KEY (map_seq, list, obstacle_index, vertex_index)) WITHOUT ROWID;
+)sql";
+
+struct TopicEntry {
+  const char* topic;
+  const char* table;
+  const char* idl_type;
+};
+
+constexpr TopicEntry kTopics[] = {
+    {"usv/vessel_state", "vessel_state", "usv::msg::VesselState"},
+    {"usv/target_state", "target_state", "usv::msg::TargetState"},
+    {"usv/obstacle_map", "obstacle_map", "usv::msg::ObstacleMap"},
+    {"usv/run_status", "run_status", "usv::msg::RunStatus"},
+    {"usv/vessel_command", "vessel_command", "usv::msg::VesselCommand"},
+    {"usv/planned_path", "planned_path", "usv::msg::PlannedPath"},
+    {"usv/assignment", "assignment", "usv::msg::Assignment"},
+    {"usv/hunt_status", "hunt_status", "usv::msg::HuntStatus"},
+};
+
+struct EnumEntry {
+  const char* name;
+  std::vector<const char*> values;
+};
+
+// The IDL enumerations, by ordinal (idl/usv.idl).
+const EnumEntry kEnums[] = {
+    {"VesselStatus", {"VESSEL_ACTIVE", "VESSEL_COLLIDED", "VESSEL_LOST", "VESSEL_WAITING"}},
+    {"HuntPhase",
+     {"PHASE_IDLE", "PHASE_APPROACH", "PHASE_PRE_FORM", "PHASE_ENCIRCLE", "PHASE_CAPTURE", "PHASE_BLOCK", "PHASE_DONE"}},
+    {"RunOutcome", {"OUTCOME_RUNNING", "OUTCOME_CAPTURED", "OUTCOME_ESCAPED", "OUTCOME_TIMEOUT", "OUTCOME_FAILED"}},
+    {"TargetBehaviour", {"TARGET_ROUTE", "TARGET_ESCAPE"}},
+    {"CommandMode", {"COMMAND_YAW_RATE", "COMMAND_HEADING"}},
+    {"PlanStatus",
+     {"PLAN_NONE", "PLAN_FOUND", "PLAN_START_BLOCKED", "PLAN_GOAL_BLOCKED", "PLAN_UNREACHABLE",
+      "PLAN_BUDGET_EXHAUSTED", "PLAN_DIRECT"}},
+};
+
+std::string schemaSql() {
+  std::string sql = kSchema;
+  const std::string marker = "@STAMP";
+  for (std::size_t at = sql.find(marker); at != std::string::npos; at = sql.find(marker, at)) {
+    sql.replace(at, marker.size(), kStampColumns);
+  }
+  return sql;
+}
+
+std::int64_t wallNowNs() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
+
+std::int64_t asInt(std::uint64_t v) { return static_cast<std::int64_t>(v); }
+
+}  // namespace
+
+std::vector<std::string> topicTables() {
+  std::vector<std::string> tables;
+  for (const TopicEntry& t : kTopics) tables.emplace_back(t.table);
+  return tables;
+}
+
+std::vector<std::string> allTables() {
+  return {"meta",          "topics",     "enum_names",         "vessel_state", "target_state",
+          "run_status",    "vessel_command", "planned_path",   "planned_path_point", "assignment",
+          "hunt_status",   "obstacle_map",   "obstacle",       "obstacle_vertex"};
+}
+
+// ---- writer ---------------------------------------------------------------------------
+
+struct LogWriter::Statements {
+  explicit Statements(Database& db)
+      : meta(db, "INSERT OR REPLACE INTO meta (key, value) VALUES (?, ?)"),
+        vessel_state(db, "INSERT INTO vessel_state VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"),
+        target_state(db, "INSERT INTO target_state VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"),
+        run_status(db, "INSERT INTO run_status VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"),
+        vessel_command(db, "INSERT INTO vessel_command VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)"),
+        planned_path(db, "INSERT INTO planned_path VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)"),
+        planned_path_point(db, "INSERT INTO planned_path_point VALUES (?, ?, ?, ?)"),
+        assignment(db, "INSERT INTO assignment VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"),
+        hunt_status(db, "INSERT INTO hunt_status VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"),
+        obstacle_map(db, "INSERT INTO obstacle_map VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"),
+        obstacle(db, "INSERT INTO obstacle VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)"),
+        obstacle_vertex(db, "INSERT INTO obstacle_vertex VALUES (?, ?, ?, ?, ?, ?)") {}
+  Statement meta, vessel_state, target_state, run_status, vessel_command, planned_path, planned_path_point,
+      assignment, hunt_status, obstacle_map, obstacle, obstacle_vertex;
+};
+
+LogWriter::LogWriter(const std::string& path) : db_(path, Database::Mode::kCreate) {
+  // WAL: a viewer may read while the recorder writes; NORMAL sync: a crash of the machine
+  // may lose the last batches, never corrupt the file.
+  db_.execute("PRAGMA journal_mode = WAL; PRAGMA synchronous = NORMAL;");
+  {
+    Transaction t(db_);
+    db_.execute(schemaSql());
+    Statement topic(db_, "INSERT INTO topics (topic, table_name, idl_type) VALUES (?, ?, ?)");
+    for (const TopicEntry& e : kTopics) topic.bind(1, std::string(e.topic)).bind(2, std::string(e.table)).bind(3, std::string(e.idl_type)).run();
+    Statement name(db_, "INSERT INTO enum_names VALUES (?, ?, ?)");
+    for (const EnumEntry& e : kEnums) {
+      for (std::size_t i = 0; i < e.values.size(); ++i) {
+        name.bind(1, std::string(e.name)).bind(2, static_cast<std::int64_t>(i)).bind(3, std::string(e.values[i])).run();
+      }
+    }
+    t.commit();
+  }
+  statements_ = std::make_unique<Statements>(db_);
+  setMeta("schema_version", std::to_string(kSchemaVersion));
+  setMeta("created_wall_ns", std::to_string(wallNowNs()));
+}
+
+LogWriter::~LogWriter() {
+  try {
+    if (!finished_) commit();
+  } catch (const RecordError&) {
+    // The destructor must not throw; what was committed before stays readable.
+  }
+}
+
+void LogWriter::begin() {
+  if (in_transaction_) return;
+  db_.execute("BEGIN");
+  in_transaction_ = true;
+}
+
+void LogWriter::commit() {
+  if (!in_transaction_) return;
+  db_.execute("COMMIT");
+  in_transaction_ = false;
+  rows_written_ += pending_;
+  pending_ = 0;
+}
+
+void LogWriter::setMeta(const std::string& key, const std::string& value) {
+  begin();
+  statements_->meta.bind(1, key).bind(2, value).run();
+}
+
+void LogWriter::counted(const char* table) {
+  ++samples_[table];
+  ++pending_;
+}
+
+void LogWriter::learnStep(std::int64_t sim_time_ns, std::uint64_t tick) {
+  if (step_ns_ || tick == 0 || sim_time_ns <= 0) return;
+  step_ns_ = sim_time_ns / static_cast<std::int64_t>(tick);
+  setMeta("step_ns", std::to_string(*step_ns_));
+}
+
+std::optional<std::int64_t> LogWriter::simTimeOf(std::uint64_t tick) const {
+  if (tick == 0) return 0;
+  if (!step_ns_) return std::nullopt;
+  return asInt(tick) * *step_ns_;
+}
+
+void LogWriter::add(const VesselStateRow& r, std::int64_t recv_wall_ns) {
+  begin();
+  learnStep(r.sim_time_ns, r.tick);
+  statements_->vessel_state.bind(1, nextSeq()).bind(2, recv_wall_ns).bind(3, r.sim_time_ns).bind(4, asInt(r.tick))
+      .bind(5, static_cast<std::int64_t>(r.vessel_id)).bind(6, r.x_m).bind(7, r.y_m).bind(8, r.heading_rad)
+      .bind(9, r.surge_mps).bind(10, r.sway_mps).bind(11, r.yaw_rate_radps).bind(12, static_cast<std::int64_t>(r.status))
+      .run();
+  counted("vessel_state");
+}
+
+void LogWriter::add(const TargetStateRow& r, std::int64_t recv_wall_ns) {
+  begin();
+  learnStep(r.sim_time_ns, r.tick);
+  statements_->target_state.bind(1, nextSeq()).bind(2, recv_wall_ns).bind(3, r.sim_time_ns).bind(4, asInt(r.tick))
+      .bind(5, r.x_m).bind(6, r.y_m).bind(7, r.heading_rad).bind(8, r.surge_mps).bind(9, r.sway_mps)
+      .bind(10, r.yaw_rate_radps).bind(11, static_cast<std::int64_t>(r.behaviour))
+      .bind(12, static_cast<std::int64_t>(r.evading)).run();
+  counted("target_state");
+}
+
+void LogWriter::add(const RunStatusRow& r, std::int64_t recv_wall_ns) {
+  begin();
+  learnStep(r.sim_time_ns, r.tick);
+  statements_->run_status.bind(1, nextSeq()).bind(2, recv_wall_ns).bind(3, r.sim_time_ns).bind(4, asInt(r.tick))
+      .bind(5, static_cast<std::int64_t>(r.outcome)).bind(6, r.capture_time_s)
+      .bind(7, static_cast<std::int64_t>(r.collisions)).bind(8, static_cast<std::int64_t>(r.active_vessels))
+      .bind(9, static_cast<std::int64_t>(r.lost_vessels)).bind(10, static_cast<std::int64_t>(r.rejected_commands))
+      .bind(11, r.min_vessel_target_distance_m).bind(12, static_cast<std::int64_t>(r.finished)).run();
+  counted("run_status");
+}
+
+void LogWriter::add(const VesselCommandRow& r, std::int64_t recv_wall_ns) {
+  begin();
+  statements_->vessel_command.bind(1, nextSeq()).bind(2, recv_wall_ns).bind(3, simTimeOf(r.tick)).bind(4, asInt(r.tick))
+      .bind(5, static_cast<std::int64_t>(r.vessel_id)).bind(6, static_cast<std::int64_t>(r.mode)).bind(7, r.surge_mps)
+      .bind(8, r.yaw_rate_radps).bind(9, r.heading_rad).run();
+  counted("vessel_command");
+}
+
+void LogWriter::add(const PlannedPathRow& r, std::int64_t recv_wall_ns) {
+  begin();
+  const std::int64_t seq = nextSeq();
+  statements_->planned_path.bind(1, seq).bind(2, recv_wall_ns).bind(3, simTimeOf(r.tick)).bind(4, asInt(r.tick))
+      .bind(5, static_cast<std::int64_t>(r.vessel_id)).bind(6, static_cast<std::int64_t>(r.assignment_epoch))
+      .bind(7, static_cast<std::int64_t>(r.status)).bind(8, r.length_m)
+      .bind(9, static_cast<std::int64_t>(r.waypoints.size())).run();
+  for (std::size_t i = 0; i < r.waypoints.size(); ++i) {
+    statements_->planned_path_point.bind(1, seq).bind(2, static_cast<std::int64_t>(i)).bind(3, r.waypoints[i].x_m)
+        .bind(4, r.waypoints[i].y_m).run();
+  }
+  counted("planned_path");
+}
+
+void LogWriter::add(const AssignmentRow& r, std::int64_t recv_wall_ns) {
+  begin();
+  statements_->assignment.bind(1, nextSeq()).bind(2, recv_wall_ns).bind(3, simTimeOf(r.tick)).bind(4, asInt(r.tick))
+      .bind(5, static_cast<std::int64_t>(r.vessel_id)).bind(6, static_cast<std::int64_t>(r.epoch))
+      .bind(7, static_cast<std::int64_t>(r.phase)).bind(8, static_cast<std::int64_t>(r.slot)).bind(9, r.point_x_m)
+      .bind(10, r.point_y_m).bind(11, r.point_vx_mps).bind(12, r.point_vy_mps).bind(13, r.arrival_speed_mps).run();
+  counted("assignment");
+}
+
+void LogWriter::add(const HuntStatusRow& r, std::int64_t recv_wall_ns) {
+  begin();
+  statements_->hunt_status.bind(1, nextSeq()).bind(2, recv_wall_ns).bind(3, simTimeOf(r.tick)).bind(4, asInt(r.tick))
+      .bind(5, static_cast<std::int64_t>(r.phase)).bind(6, static_cast<std::int64_t>(r.epoch)).bind(7, r.strategy)
+      .bind(8, r.formation_radius_m).bind(9, r.formation_centre_x_m).bind(10, r.formation_centre_y_m)
+      .bind(11, static_cast<std::int64_t>(r.assigned_vessels)).run();
+  counted("hunt_status");
+}
+
+void LogWriter::add(const ObstacleMapRow& r, std::int64_t recv_wall_ns) {
+  begin();
+  const std::int64_t seq = nextSeq();
+  statements_->obstacle_map.bind(1, seq).bind(2, recv_wall_ns).bind(3, std::int64_t{0}).bind(4, r.scenario_name)
+      .bind(5, r.bounds_min.x_m).bind(6, r.bounds_min.y_m).bind(7, r.bounds_max.x_m).bind(8, r.bounds_max.y_m)
+      .bind(9, r.expansion_coefficient).bind(10, r.safety_margin_m).run();
+  auto shapes = [&](const std::vector<ShapeRow>& list, const std::string& list_name) {
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const ShapeRow& s = list[i];
+      const auto index = static_cast<std::int64_t>(i);
+      statements_->obstacle.bind(1, seq).bind(2, list_name).bind(3, index).bind(4, s.name)
+          .bind(5, static_cast<std::int64_t>(s.is_circle)).bind(6, s.centre.x_m).bind(7, s.centre.y_m)
+          .bind(8, s.radius_m).bind(9, s.inflation_m).run();
+      for (std::size_t v = 0; v < s.vertices.size(); ++v) {
+        statements_->obstacle_vertex.bind(1, seq).bind(2, list_name).bind(3, index)
+            .bind(4, static_cast<std::int64_t>(v)).bind(5, s.vertices[v].x_m).bind(6, s.vertices[v].y_m).run();
+      }
+    }
+  };
+  shapes(r.true_obstacles, "true");
+  shapes(r.planning_obstacles, "planning");
+  counted("obstacle_map");
+}
+
+void LogWriter::finish() {
+  if (finished_) return;
+  begin();
+  if (step_ns_) {
+    for (const char* table : {"vessel_command", "planned_path", "assignment", "hunt_status"}) {
+      db_.execute(std::string("UPDATE ") + table + " SET sim_time_ns = tick * " + std::to_string(*step_ns_) +
+                  " WHERE sim_time_ns IS NULL");
+    }
+  }
+  Statement count(db_, "UPDATE topics SET samples = ? WHERE table_name = ?");
+  for (const auto& [table, samples] : samples_) count.bind(1, static_cast<std::int64_t>(samples)).bind(2, table).run();
+  setMeta("finished_wall_ns", std::to_string(wallNowNs()));
+  commit();
+  statements_.reset();
+  // A finished log is one self-contained file that any SQLite reader opens, even read-only.
+  db_.execute("PRAGMA wal_checkpoint(TRUNCATE); PRAGMA journal_mode = DELETE;");
+  finished_ = true;
+}
+
+}  // namespace usv::record

@@ -1,0 +1,219 @@
+// usv_recorder: subscribes to every topic of the contract and writes the run log (SQLite,
+// one table per topic, docs/recording.md) into the run folder. Exits 0 once the world's
+// last RunStatus (finished = true) has been recorded, or on SIGINT/SIGTERM, after
+// committing everything it has.
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <thread>
+#include <tuple>
+
+#include "message_rows.hpp"
+#include "usv/dds/options.hpp"
+#include "usv/dds/participant.hpp"
+#include "usv/dds/subscriber.hpp"
+#include "usv/dds/topics.hpp"
+#include "usv/node/cli.hpp"
+#include "usv/node/shutdown.hpp"
+#include "usv/record/log.hpp"
+#include "usv/scenario/scenario.hpp"
+
+namespace usv {
+namespace {
+
+using std::chrono::milliseconds;
+using Clock = std::chrono::steady_clock;
+
+std::int64_t wallNowNs() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
+
+// One reader per topic of dds::AllTopics, held in a tuple so that no topic can be missed.
+template <class Topic>
+struct Channel {
+  std::unique_ptr<dds::Subscriber<Topic>> reader;
+};
+template <class Tuple>
+struct ChannelsFor;
+template <class... Topics>
+struct ChannelsFor<std::tuple<Topics...>> {
+  using type = std::tuple<Channel<Topics>...>;
+};
+using Channels = ChannelsFor<dds::AllTopics>::type;
+
+struct RecorderOptions {
+  std::string log_path;
+  std::size_t fleet_size = 64;
+  milliseconds commit_interval{100};
+  milliseconds linger{300};  // after the final status: late samples of the other processes
+};
+
+class Recorder {
+ public:
+  Recorder(dds::Participant& participant, record::LogWriter& log, const RecorderOptions& options)
+      : log_(log), options_(options) {
+    dds::ReaderOptions reader_options;
+    reader_options.queue_limit = 1 << 16;  // drained every few ms; generous against bursts
+    std::apply([&](auto&... channel) { (open(channel, participant, reader_options), ...); }, channels_);
+  }
+
+  int run() {
+    auto last_commit = Clock::now();
+    std::optional<Clock::time_point> finished_at;
+    while (!node::stopRequested()) {
+      // The world publishes a run status every tick: a good pulse to wait on.
+      std::get<Channel<dds::RunStatusTopic>>(channels_).reader->waitForData(milliseconds(20));
+      drainAll();
+      const auto now = Clock::now();
+      if (now - last_commit >= options_.commit_interval || log_.pending() >= 20000) {
+        log_.commit();
+        last_commit = now;
+      }
+      if (finished_ && !finished_at) {
+        finished_at = now;
+        std::cout << "recorder: final run status recorded at tick " << final_tick_ << std::endl;
+      }
+      if (finished_at && now - *finished_at >= options_.linger) break;
+    }
+    drainAll();
+    writeReaderCounters();
+    log_.finish();
+    std::cout << "recorder: " << log_.rowsWritten() << " row(s) in " << options_.log_path
+              << (finished_ ? "" : " (stopped before the run finished)") << std::endl;
+    return 0;
+  }
+
+ private:
+  template <class Topic>
+  void open(Channel<Topic>& channel, dds::Participant& participant, const dds::ReaderOptions& reader_options) {
+    channel.reader = std::make_unique<dds::Subscriber<Topic>>(participant, options_.fleet_size, reader_options);
+  }
+
+  template <class Topic>
+  void drain(Channel<Topic>& channel) {
+    const auto samples = channel.reader->takeAll();
+    if (samples.empty()) return;
+    const std::int64_t now = wallNowNs();
+    for (const auto& sample : samples) {
+      log_.add(recorder::toRow(sample), now);
+      if constexpr (std::is_same_v<Topic, dds::RunStatusTopic>) {
+        if (sample.finished()) {
+          finished_ = true;
+          final_tick_ = sample.tick();
+        }
+      }
+    }
+  }
+
+  // State topics come first in AllTopics, so the log learns the step before the rows
+  // stamped by tick only.
+  void drainAll() {
+    std::apply([&](auto&... channel) { (drain(channel), ...); }, channels_);
+  }
+
+  // What the readers missed, if anything, so that a short log says why.
+  void writeReaderCounters() {
+    std::ostringstream lost;
+    std::apply(
+        [&](auto&... channel) {
+          ((lost << counterText(channel)), ...);
+        },
+        channels_);
+    log_.setMeta("reader_losses", lost.str().empty() ? "none" : lost.str());
+    if (!lost.str().empty()) std::cerr << "recorder: samples missed: " << lost.str() << std::endl;
+  }
+
+  template <class Topic>
+  static std::string counterText(const Channel<Topic>& channel) {
+    const dds::ReaderCounters c = channel.reader->counters();
+    if (c.samples_lost == 0 && c.samples_rejected == 0 && c.queue_overflow == 0) return "";
+    return std::string(Topic::kName) + ": lost " + std::to_string(c.samples_lost) + ", rejected " +
+           std::to_string(c.samples_rejected) + ", overflow " + std::to_string(c.queue_overflow) + "; ";
+  }
+
+  record::LogWriter& log_;
+  RecorderOptions options_;
+  Channels channels_;
+  bool finished_ = false;
+  std::uint64_t final_tick_ = 0;
+};
+
+std::string readFile(const std::string& path) {
+  std::ifstream in(path);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+int runRecorder(int argc, char** argv) {
+  node::installStopHandlers();
+  try {
+    std::vector<std::string> args = node::toArgs(argc, argv);
+    const dds::DdsOptions dds_options = dds::takeDdsFlags(args);
+    node::CommandLine cli("usv_recorder",
+                          "Records every topic of the run into an SQLite log (one table per topic, indexed by\n"
+                          "sim time; docs/recording.md). Exits 0 after the world's final run status, or on\n"
+                          "SIGINT/SIGTERM, with everything received committed.");
+    cli.option("out", "DIR", "run folder: the log is DIR/run.db", ".")
+        .option("db", "FILE", "log file instead of DIR/run.db (must not exist)")
+        .option("scenario", "FILE", "scenario YAML: sizes the readers for its fleet; its text is kept in the log")
+        .option("max-vessels", "N", "fleet size to prepare for without --scenario", "64")
+        .option("commit-interval", "MS", "longest time rows wait before they are committed", "100")
+        .epilogue("reads:   every topic: usv/vessel_state, usv/target_state, usv/obstacle_map, usv/run_status,\n"
+                  "         usv/vessel_command, usv/planned_path, usv/assignment, usv/hunt_status\n"
+                  "writes:  no topic\n"
+                  "export:  usv_record_csv --db RUN/run.db --out DIR\n\n" +
+                  dds::ddsFlagsHelp());
+    if (!cli.parse(args)) return 0;
+    RecorderOptions options;
+    const std::string out_dir = cli.text("out");
+    options.log_path = cli.maybeText("db").value_or((std::filesystem::path(out_dir) / record::kLogFileName).string());
+    options.fleet_size = static_cast<std::size_t>(cli.integer("max-vessels", 1, 65535));
+    options.commit_interval = milliseconds(cli.integer("commit-interval", 1, 10000));
+    std::optional<scenario::Scenario> scenario;
+    if (const auto file = cli.maybeText("scenario")) {
+      scenario = scenario::loadScenario(*file);
+      options.fleet_size = scenario->vessels.size();
+    }
+    if (const auto parent = std::filesystem::path(options.log_path).parent_path(); !parent.empty()) {
+      std::filesystem::create_directories(parent);
+    }
+
+    record::LogWriter log(options.log_path);
+    log.setMeta("recorder", "usv_recorder");
+    log.setMeta("dds", dds::describe(dds_options));
+    log.setMeta("fleet_size", std::to_string(options.fleet_size));
+    if (scenario) {
+      log.setMeta("scenario_name", scenario->name);
+      log.setMeta("scenario_file", scenario->source_file);
+      log.setMeta("scenario_yaml", readFile(scenario->source_file));
+    }
+    log.commit();
+
+    dds::Participant participant(dds_options, "usv_recorder");
+    Recorder recorder(participant, log, options);
+    std::cout << "recorder: recording every topic into " << options.log_path << std::endl;
+    return recorder.run();
+  } catch (const node::UsageError& e) {
+    std::cerr << e.what() << "\n";
+    return 2;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "usv_recorder: " << e.what() << "\n";
+    return 2;
+  } catch (const scenario::ScenarioError& e) {
+    std::cerr << "usv_recorder: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "usv_recorder: error: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+}  // namespace
+}  // namespace usv
+
+int main(int argc, char** argv) { return usv::runRecorder(argc, argv); }
