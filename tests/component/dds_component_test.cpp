@@ -22,12 +22,15 @@
 #include "usv/dds/publisher.hpp"
 #include "usv/dds/subscriber.hpp"
 #include "usv/dds/topics.hpp"
+#include "sample_fill.hpp"
 
 using namespace std::chrono_literals;
 
 // Inside namespace usv, "dds::" means usv::dds: Fast DDS 2.9 declares a global ::dds too.
 namespace usv {
 namespace {
+
+using test::fill;
 
 constexpr auto kMatchTimeout = 15s;
 constexpr auto kDataTimeout = 20s;
@@ -72,83 +75,10 @@ bool eventually(Predicate predicate, std::chrono::milliseconds timeout) {
   return predicate();
 }
 
-msg::Point2 point(double x, double y) {
-  msg::Point2 p;
-  p.x_m(x);
-  p.y_m(y);
-  return p;
-}
-
-// ---- one filled sample per topic type --------------------------------------------------
-
-void fill(msg::VesselState& s) {
-  s.vessel_id(7); s.sim_time_ns(1'500'000'000); s.tick(15); s.x_m(12.5); s.y_m(-3.25);
-  s.heading_rad(0.75); s.surge_mps(2.5); s.sway_mps(-0.1); s.yaw_rate_radps(0.05);
-  s.status(msg::VESSEL_ACTIVE);
-}
-void fill(msg::TargetState& s) {
-  s.sim_time_ns(2'000'000'000); s.tick(20); s.x_m(100.0); s.y_m(50.0); s.heading_rad(-1.0);
-  s.surge_mps(3.0); s.sway_mps(0.2); s.yaw_rate_radps(-0.02); s.behaviour(msg::TARGET_ESCAPE);
-  s.evading(true);
-}
-void fill(msg::ObstacleMap& s) {
-  s.scenario_name("harbour"); s.bounds_min(point(-100, -100)); s.bounds_max(point(100, 100));
-  s.expansion_coefficient(0.2); s.safety_margin_m(3.0);
-  msg::ObstacleShape shape;
-  shape.name("pier"); shape.is_circle(false);
-  shape.vertices({point(0, 0), point(4, 0), point(0, 3)});
-  shape.centre(point(4.0 / 3.0, 1.0));
-  s.true_obstacles({shape});
-  shape.inflation_m(2.0);
-  s.planning_obstacles({shape});
-}
-void fill(msg::RunStatus& s) {
-  s.sim_time_ns(3'000'000'000); s.tick(30); s.outcome(msg::OUTCOME_CAPTURED); s.capture_time_s(2.9);
-  s.collisions(1); s.active_vessels(5); s.lost_vessels(1); s.rejected_commands(4);
-  s.min_vessel_target_distance_m(8.5); s.finished(true);
-}
-void fill(msg::VesselCommand& s) {
-  s.vessel_id(3); s.tick(30); s.mode(msg::COMMAND_HEADING); s.surge_mps(1.5);
-  s.yaw_rate_radps(0.1); s.heading_rad(1.2);
-}
-void fill(msg::PlannedPath& s) {
-  s.vessel_id(4); s.tick(10); s.assignment_epoch(2); s.status(msg::PLAN_FOUND); s.length_m(42.0);
-  std::vector<msg::Point2> waypoints;
-  for (int i = 0; i < 2048; ++i) waypoints.push_back(point(0.5 * i, std::sin(0.01 * i)));
-  s.waypoints(waypoints);
-}
-void fill(msg::Assignment& s) {
-  s.vessel_id(2); s.tick(11); s.epoch(3); s.phase(msg::PHASE_ENCIRCLE); s.slot(1);
-  s.point(point(10, 20)); s.point_vx_mps(0.5); s.point_vy_mps(-0.5); s.arrival_speed_mps(1.0);
-}
-void fill(msg::HuntStatus& s) {
-  s.tick(12); s.phase(msg::PHASE_CAPTURE); s.epoch(4); s.strategy("paper");
-  s.formation_radius_m(25.0); s.formation_centre(point(1, 2)); s.assigned_vessels(6);
-}
-
 // ---- typed round trip over every topic ---------------------------------------------------
 
 template <class Topic>
-class EveryTopic : public ::testing::Test {};
-
-using TopicTypes = ::testing::Types<dds::VesselStateTopic, dds::TargetStateTopic, dds::ObstacleMapTopic,
-                                    dds::RunStatusTopic, dds::VesselCommandTopic, dds::PlannedPathTopic,
-                                    dds::AssignmentTopic, dds::HuntStatusTopic>;
-
-class TopicName {
- public:
-  template <class Topic>
-  static std::string GetName(int) {
-    std::string name = Topic::kName;
-    for (char& c : name) if (c == '/') c = '_';
-    return name;
-  }
-};
-
-TYPED_TEST_SUITE(EveryTopic, TopicTypes, TopicName);
-
-TYPED_TEST(EveryTopic, RoundTripsThroughThePublisherAndSubscriberTemplates) {
-  using Topic = TypeParam;
+void expectRoundTrip() {
   dds::Participant writer_side(localhostOptions(), "writer");
   dds::Participant reader_side(localhostOptions(), "reader");
   dds::Publisher<Topic> publisher(writer_side, 8);
@@ -169,6 +99,83 @@ TYPED_TEST(EveryTopic, RoundTripsThroughThePublisherAndSubscriberTemplates) {
   EXPECT_TRUE(subscriber.takeAll().empty());
   EXPECT_EQ(subscriber.counters().samples_received, 1u);
   EXPECT_EQ(publisher.counters().writes_failed, 0u);
+}
+
+// One case per topic, so that ctest names say which topic failed.
+TEST(RoundTrip, VesselState) { expectRoundTrip<dds::VesselStateTopic>(); }
+TEST(RoundTrip, TargetState) { expectRoundTrip<dds::TargetStateTopic>(); }
+TEST(RoundTrip, ObstacleMap) { expectRoundTrip<dds::ObstacleMapTopic>(); }
+TEST(RoundTrip, RunStatus) { expectRoundTrip<dds::RunStatusTopic>(); }
+TEST(RoundTrip, VesselCommand) { expectRoundTrip<dds::VesselCommandTopic>(); }
+TEST(RoundTrip, PlannedPath) { expectRoundTrip<dds::PlannedPathTopic>(); }
+TEST(RoundTrip, Assignment) { expectRoundTrip<dds::AssignmentTopic>(); }
+TEST(RoundTrip, HuntStatus) { expectRoundTrip<dds::HuntStatusTopic>(); }
+static_assert(std::tuple_size_v<dds::AllTopics> == 8, "a topic was added: add its RoundTrip case");
+
+// ---- the QoS contract of docs/topics.md, as Fast DDS actually applied it ----------------
+
+namespace fdds = eprosima::fastdds::dds;
+
+std::int64_t nanoseconds(const eprosima::fastrtps::Duration_t& d) {
+  return static_cast<std::int64_t>(d.seconds) * 1'000'000'000 + d.nanosec;
+}
+
+template <class Topic>
+void expectContract(dds::Participant& participant, std::size_t fleet) {
+  SCOPED_TRACE(Topic::kName);
+  dds::Publisher<Topic> publisher(participant, fleet);
+  dds::Subscriber<Topic> subscriber(participant, fleet);
+  const fdds::DataWriterQos& w = publisher.native().get_qos();
+  const fdds::DataReaderQos& r = subscriber.native().get_qos();
+  const bool command = std::string(Topic::kName) == "usv/vessel_command";
+
+  EXPECT_EQ(w.reliability().kind, fdds::RELIABLE_RELIABILITY_QOS);
+  EXPECT_EQ(r.reliability().kind, fdds::RELIABLE_RELIABILITY_QOS);
+  EXPECT_EQ(w.history().kind, fdds::KEEP_LAST_HISTORY_QOS);
+  EXPECT_EQ(w.history().depth, 1);
+  EXPECT_EQ(r.history().kind, fdds::KEEP_LAST_HISTORY_QOS);
+  EXPECT_EQ(r.history().depth, 1);
+  const auto durability = command ? fdds::VOLATILE_DURABILITY_QOS : fdds::TRANSIENT_LOCAL_DURABILITY_QOS;
+  EXPECT_EQ(w.durability().kind, durability);
+  EXPECT_EQ(r.durability().kind, durability);
+  EXPECT_EQ(w.data_sharing().kind(), fdds::OFF);
+
+  const std::int32_t instances = Topic::kKeyed ? static_cast<std::int32_t>(fleet + dds::kSpareInstances) : 1;
+  EXPECT_EQ(w.resource_limits().max_instances, instances);
+  EXPECT_EQ(r.resource_limits().max_instances, instances);
+  EXPECT_EQ(r.resource_limits().max_samples_per_instance, 1);
+  EXPECT_EQ(r.resource_limits().max_samples, instances);
+
+  if (command) {
+    EXPECT_EQ(w.liveliness().kind, fdds::MANUAL_BY_TOPIC_LIVELINESS_QOS);
+    EXPECT_EQ(r.liveliness().kind, fdds::MANUAL_BY_TOPIC_LIVELINESS_QOS);
+    EXPECT_EQ(nanoseconds(w.liveliness().lease_duration), 500'000'000);
+    EXPECT_EQ(nanoseconds(r.liveliness().lease_duration), 500'000'000);
+    EXPECT_EQ(nanoseconds(w.deadline().period), 200'000'000);
+    EXPECT_EQ(nanoseconds(r.deadline().period), 200'000'000);
+  } else {
+    EXPECT_EQ(w.liveliness().kind, fdds::AUTOMATIC_LIVELINESS_QOS);
+    EXPECT_EQ(w.deadline().period, eprosima::fastrtps::c_TimeInfinite);
+  }
+}
+
+TEST(QosContract, EveryTopicGetsTheDocumentedQosAndFleetSizedLimits) {
+  dds::Participant participant(localhostOptions(), "qos-check");
+  const fdds::DomainParticipantQos& qos = participant.native().get_qos();
+  EXPECT_EQ(nanoseconds(qos.wire_protocol().builtin.discovery_config.leaseDuration), 1'000'000'000);
+  EXPECT_EQ(nanoseconds(qos.wire_protocol().builtin.discovery_config.leaseDuration_announcementperiod),
+            250'000'000);
+  EXPECT_FALSE(qos.transport().use_builtin_transports);
+  EXPECT_EQ(qos.transport().user_transports.size(), 2u);
+  constexpr std::size_t kFleet = 30;
+  dds::forEachTopic([&](auto topic) { expectContract<decltype(topic)>(participant, kFleet); });
+}
+
+TEST(QosContract, KeyedTopicsRefuseAFleetOfZero) {
+  dds::Participant participant(localhostOptions(), "qos-check");
+  EXPECT_THROW(dds::Publisher<dds::VesselStateTopic>(participant, 0), std::invalid_argument);
+  EXPECT_THROW(dds::Subscriber<dds::VesselCommandTopic>(participant, 0), std::invalid_argument);
+  EXPECT_NO_THROW(dds::Publisher<dds::RunStatusTopic>(participant, 0));  // unkeyed: no fleet
 }
 
 // ---- resource limits -----------------------------------------------------------------------
@@ -199,6 +206,26 @@ TEST(InstanceLimits, TwelveVesselsOnAKeyedTopicAreAllDelivered) {
     EXPECT_DOUBLE_EQ(state->x_m(), 10.0 * id);
   }
   EXPECT_EQ(subscriber.counters().samples_rejected, 0u);
+}
+
+TEST(Subscriber, ALatestOnlyReaderQueuesNothingButStillWakesUp) {
+  dds::Participant world(localhostOptions(), "world");
+  dds::Participant viewer(localhostOptions(), "viewer");
+  dds::Publisher<dds::VesselStateTopic> publisher(world, 4);
+  dds::ReaderOptions latest_only;
+  latest_only.queue_limit = 0;
+  dds::Subscriber<dds::VesselStateTopic> subscriber(viewer, 4, latest_only);
+  ASSERT_TRUE(publisher.waitForMatched(1, kMatchTimeout));
+  ASSERT_TRUE(publisher.write(vesselState(2)));
+  ASSERT_TRUE(subscriber.waitForData(kDataTimeout));
+  EXPECT_TRUE(subscriber.takeAll().empty());
+  ASSERT_TRUE(subscriber.latest(2).has_value());
+  EXPECT_FALSE(subscriber.waitForData(100ms));  // nothing new since
+  msg::VesselState moved = vesselState(2);
+  moved.tick(2);
+  ASSERT_TRUE(publisher.write(moved));
+  ASSERT_TRUE(eventually([&] { return subscriber.latest(2)->tick() == 2; }, kDataTimeout));
+  EXPECT_EQ(subscriber.counters().queue_overflow, 0u);
 }
 
 // The trap the sizing avoids: the same reader with Fast DDS's default resource limits.

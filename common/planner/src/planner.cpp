@@ -14,6 +14,7 @@ namespace usv::planner {
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kRadToDeg = 180.0 / geom::kPi;
+constexpr double kBuildMargin_m = 0.01;
 
 double steadyNowMs() {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now().time_since_epoch()).count();
@@ -291,14 +292,14 @@ void Planner::plan(const PlanRequest& request, PlanResult& result) {
   if (result.method == Method::kBSpline) {
     t = now();
     const std::vector<geom::Vec2> control = removeCollinear(result.grid_path);
-    BSplineCurve spline = bsplineThrough(control, config_.sample_spacing_m);
+    BSplineCurve spline = bsplineThrough(control, config_.sample_spacing_m, 8);
     result.metrics.time.smooth_ms = now() - t;
     result.polyline = control;
     result.path = std::move(spline.samples);
     result.metrics.max_curvature = spline.max_curvature;
     result.metrics.total_turning_deg = spline.total_turning_rad * kRadToDeg;
     t = now();
-    const double clearance = polylineClearance(spline.dense, validator);
+    const double clearance = polylineClearance(spline.samples.points(), validator);
     result.metrics.time.validate_ms = now() - t;
     std::string note;
     if (!(clearance > config_.clearance_m)) note = "B-spline touches or enters a planning shape";
@@ -310,10 +311,14 @@ void Planner::plan(const PlanRequest& request, PlanResult& result) {
     return;
   }
 
-  // 2. Simplification to the real turning points.
+  // 2. Simplification to the real turning points. Everything is built with 1 cm more
+  // clearance than is validated, so that FCL and the exact geometry never disagree about a
+  // path that grazes a shape.
+  const double build_clearance = config_.clearance_m + kBuildMargin_m;
   t = now();
   SimplifyStats stats;
-  result.polyline = simplifyPath(result.grid_path, *planning_exact_, config_.clearance_m, &stats);
+  result.polyline = simplifyPath(result.grid_path, *planning_exact_, build_clearance, &stats);
+  tautenPath(result.polyline, *planning_exact_, build_clearance, config_.taut_passes, &stats);
   result.metrics.time.simplify_ms = now() - t;
   result.metrics.line_of_sight_checks = stats.line_of_sight_checks;
 
@@ -322,7 +327,7 @@ void Planner::plan(const PlanRequest& request, PlanResult& result) {
   SmootherConfig sc;
   sc.turning_radius_m = radius;
   sc.square_half_side_m = config_.smoothing_square_half_side_m;
-  sc.clearance_m = config_.clearance_m;
+  sc.clearance_m = build_clearance;
   auto stop = [this, deadline] { return now() >= deadline; };
   SmoothResult smooth = smoothPath(result.polyline, request.start_heading_rad, *planning_exact_, sc, stop);
   std::string fallback_note;
@@ -330,7 +335,8 @@ void Planner::plan(const PlanRequest& request, PlanResult& result) {
   for (double max_leg : legs) {
     if (smooth.ok || smooth.failure == "budget") break;
     const std::string first_failure = smooth.failure;
-    std::vector<geom::Vec2> dense = simplifyPath(result.grid_path, *planning_exact_, config_.clearance_m, &stats, max_leg);
+    std::vector<geom::Vec2> dense = simplifyPath(result.grid_path, *planning_exact_, build_clearance, &stats, max_leg);
+    tautenPath(dense, *planning_exact_, build_clearance, config_.taut_passes, &stats);
     SmoothResult retry = smoothPath(dense, request.start_heading_rad, *planning_exact_, sc, stop);
     std::ostringstream out;
     out << "fallback: " << first_failure << "; re-planned with legs <= " << max_leg << " m";
@@ -341,6 +347,53 @@ void Planner::plan(const PlanRequest& request, PlanResult& result) {
       result.polyline = std::move(dense);
     } else {
       smooth.failure = retry.failure;
+    }
+  }
+  if (!smooth.ok && smooth.failure != "budget" && request.start_heading_rad) {
+    // Local re-plan from the turn: follow one of the two start circles for 30, 60, ...
+    // 240 degrees, then plan again from the end of that arc, with its heading.
+    const double h0 = *request.start_heading_rad;
+    bool blocked_side[2] = {false, false};
+    bool done = false;
+    for (int k = 1; k <= 8 && !done; ++k) {
+      for (int side = 0; side < 2 && !done; ++side) {
+        if (blocked_side[side] || now() >= deadline) continue;
+        const double sigma = side == 0 ? 1.0 : -1.0;
+        const double phi = k * geom::kPi / 6.0;
+        const geom::Vec2 centre = request.start + geom::perpendicularLeft(geom::unitVector(h0)) * (sigma * radius);
+        const Arc arc{centre, radius, geom::headingOf(request.start - centre), sigma * phi};
+        if (!arcClear(*planning_exact_, arc, build_clearance)) {
+          blocked_side[side] = true;  // a longer turn on this side would hit the same obstacle
+          continue;
+        }
+        const geom::Vec2 p = arc.pointAt(1.0);
+        Cell from;
+        if (!insideBounds(bounds_, p) || !snapToFreeCell(p, from)) continue;
+        search_->search(from, goal_cell, so, search_result_);
+        result.metrics.nodes_expanded += search_result_.expanded;
+        if (search_result_.status != SearchStatus::kFound) continue;
+        std::vector<geom::Vec2> nodes{p};
+        for (const Cell& c : search_result_.cells) nodes.push_back(grid_.centre(c));
+        nodes.push_back(request.goal);
+        std::vector<geom::Vec2> poly = simplifyPath(nodes, *planning_exact_, build_clearance, &stats);
+        tautenPath(poly, *planning_exact_, build_clearance, config_.taut_passes, &stats);
+        SmoothResult retry = smoothPath(poly, h0 + sigma * phi, *planning_exact_, sc, stop);
+        if (!retry.ok) continue;
+        Path joined;
+        joined.append(PathPiece{request.start, h0, radius * phi, sigma / radius});
+        for (const PathPiece& piece : retry.path.pieces()) joined.append(piece);
+        retry.path = std::move(joined);
+        retry.polyline.insert(retry.polyline.begin(), request.start);
+        for (CornerReport& c : retry.corners) ++c.vertex;
+        std::ostringstream out;
+        out << "fallback: " << smooth.failure << "; turned " << (sigma > 0 ? "left" : "right") << " by "
+            << k * 30 << " deg first and re-planned from there";
+        fallback_note = out.str();
+        result.used_fallback = true;
+        smooth = std::move(retry);
+        result.polyline = smooth.polyline;
+        done = true;
+      }
     }
   }
   result.metrics.time.smooth_ms = now() - t;
