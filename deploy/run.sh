@@ -6,8 +6,9 @@ set -euo pipefail
 usage() {
   cat <<USAGE
 usage: deploy/run.sh SCENARIO [--out DIR] [--domain N] [--timeout SECONDS] [--host-network]
+                              [--no-record]
 
-Starts usv_world, usv_coordinator and one usv_agent per vessel of SCENARIO, prints the
+Starts usv_recorder, usv_world, usv_coordinator and one usv_agent per vessel of SCENARIO, prints the
 world's progress (sim time, phase, distances), and stops every process when the hunt ends
 (captured, escaped, time limit) or on Ctrl-C, with SIGTERM then SIGKILL after a grace time.
 
@@ -16,9 +17,11 @@ world's progress (sim time, phase, distances), and stops every process when the 
   --timeout SECONDS  wall-clock limit for the whole run (default: 900)
   --host-network     run on this host's loopback instead of a private network namespace
                      (lets a bridge on this host join; DDS still stays on 127.0.0.1)
+  --no-record        do not start usv_recorder (no run.db)
   --help             this text
 
-The run folder holds result.json, trajectory.csv, processes.json and each process's log.
+The run folder holds result.json, trajectory.csv, distances.csv, assignments.csv, run.db
+(every topic, docs/recording.md), processes.json and each process's log.
 Environment: BUILD_DIR (default build/), USV_DDS_PROFILE (default deploy/profiles/localhost.xml).
 USAGE
 }
@@ -32,6 +35,7 @@ out_dir=""
 domain=${USV_DDS_DOMAIN:-0}
 wall_timeout=900
 host_network=0
+record=1
 original_args=("$@")
 while (($#)); do
   case "$1" in
@@ -43,6 +47,7 @@ while (($#)); do
     --timeout) wall_timeout=${2:?--timeout needs seconds}; shift 2 ;;
     --timeout=*) wall_timeout=${1#*=}; shift ;;
     --host-network) host_network=1; shift ;;
+    --no-record) record=0; shift ;;
     --*) echo "run.sh: unknown flag $1 (see --help)" >&2; exit 2 ;;
     *) [[ -z "$scenario" ]] || { echo "run.sh: one scenario only (got '$scenario' and '$1')" >&2; exit 2; }
        scenario=$1; shift ;;
@@ -52,7 +57,7 @@ done
 [[ -f "$scenario" ]] || { echo "run.sh: scenario file '$scenario' not found" >&2; exit 2; }
 [[ "$domain" =~ ^[0-9]+$ && "$domain" -le 232 ]] || { echo "run.sh: --domain must be 0..232, got '$domain'" >&2; exit 2; }
 [[ "$wall_timeout" =~ ^[0-9]+$ && "$wall_timeout" -ge 1 ]] || { echo "run.sh: --timeout must be whole seconds >= 1" >&2; exit 2; }
-for b in usv_world usv_coordinator usv_agent usv_scenario; do
+for b in usv_world usv_coordinator usv_agent usv_scenario usv_recorder; do
   [[ -x "$bin_dir/$b" ]] || { echo "run.sh: $bin_dir/$b not found; run deploy/setup.sh first" >&2; exit 2; }
 done
 
@@ -69,7 +74,7 @@ name=$(basename "$scenario" .yaml)
 out_dir=${out_dir:-$source_dir/runs/$name-$(date +%Y%m%d-%H%M%S)}
 mkdir -p "$out_dir"
 out_dir=$(cd "$out_dir" && pwd)
-rm -f "$out_dir/result.json" "$out_dir/processes.json"
+rm -f "$out_dir/result.json" "$out_dir/processes.json" "$out_dir/run.db" "$out_dir/run.db-wal" "$out_dir/run.db-shm"
 
 export USV_DDS_DOMAIN=$domain
 declare -A pid_of=()
@@ -113,6 +118,11 @@ trap on_signal INT TERM
 
 : >"$out_dir/pids.txt"
 echo "run: scenario $scenario, vessels [$vessel_ids], domain $domain, folder $out_dir"
+if ((record)); then
+  # First, so that it hears every topic from the first sample on.
+  start recorder "$bin_dir/usv_recorder" --scenario "$scenario" --out "$out_dir"
+  sleep 0.05
+fi
 start world "$bin_dir/usv_world" --scenario "$scenario" --out "$out_dir"
 # A small stagger: many participants created at the same instant contend for SHM locks.
 sleep 0.05
