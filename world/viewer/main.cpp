@@ -1,0 +1,89 @@
+// usv_viewer: a web page on 127.0.0.1 that shows a hunt: live, following the run log while
+// usv_recorder writes it, or as a replay of a finished run (play, pause, speed, slider).
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+#include <thread>
+
+#include "run_feed.hpp"
+#include "usv/node/cli.hpp"
+#include "usv/node/shutdown.hpp"
+#include "usv/record/log.hpp"
+#include "viewer_server.hpp"
+
+namespace usv {
+namespace {
+
+using std::chrono::milliseconds;
+
+int runViewer(int argc, char** argv) {
+  node::installStopHandlers();
+  try {
+    node::CommandLine cli("usv_viewer",
+                          "Serves a page on 127.0.0.1 that shows a hunt: the map with true and expanded\n"
+                          "obstacles, vessels and target with headings and trails, planned paths, virtual\n"
+                          "points, the U-array and circles, the phase, sim time and speed-up, and each USV's\n"
+                          "distance to the target. Live while usv_recorder writes the run log, a replay\n"
+                          "(play, pause, speed, time slider) once the run has finished.");
+    cli.option("run", "DIR", "run folder: shows DIR/run.db")
+        .option("db", "FILE", "run log to show instead of --run DIR")
+        .option("port", "N", "TCP port on 127.0.0.1 (0: any free port, printed)", "8765")
+        .option("frame-period", "SECONDS", "sim time between the frames sent to the page", "0.1")
+        .option("wait", "SECONDS", "how long to wait for the log to appear", "60")
+        .option("exit-after-end", "SECONDS", "exit this long after the run has ended (default: serve until stopped)")
+        .epilogue("Open http://127.0.0.1:PORT/ in a browser. The page is plain HTML/JS served by this process.\n"
+                  "Reads the run log only (docs/recording.md); no DDS. docs/viewer.md has the HTTP API.\n");
+    if (!cli.parse(node::toArgs(argc, argv))) return 0;
+    viewer::FeedOptions options;
+    if (const auto db = cli.maybeText("db")) {
+      options.log_path = *db;
+    } else if (const auto run = cli.maybeText("run")) {
+      options.log_path = (std::filesystem::path(*run) / record::kLogFileName).string();
+    } else {
+      throw node::UsageError("usv_viewer: give --run DIR or --db FILE (see --help)");
+    }
+    const int port = static_cast<int>(cli.integer("port", 0, 65535));
+    options.frame_period_ns = static_cast<std::int64_t>(cli.number("frame-period", 0.0, 60.0) * 1e9);
+    options.wait_for_log = milliseconds(static_cast<long>(cli.number("wait", 0.0, 86400.0) * 1000.0));
+    std::optional<milliseconds> exit_after_end;
+    if (cli.maybeText("exit-after-end")) {
+      exit_after_end = milliseconds(static_cast<long>(cli.number("exit-after-end", 0.0, 86400.0) * 1000.0));
+    }
+
+    viewer::RunFeed feed(options);
+    viewer::ViewerServer server(feed);
+    const int bound = server.bind(port);
+    if (bound < 0) {
+      std::cerr << "usv_viewer: cannot listen on " << viewer::ViewerServer::kHost << ":" << port
+                << " (in use? choose another with --port)\n";
+      return 1;
+    }
+    feed.start();
+    std::thread serving([&server] { server.serve(); });
+    std::cout << "viewer: " << options.log_path << " on http://" << viewer::ViewerServer::kHost << ":" << bound << "/"
+              << std::endl;
+
+    std::optional<std::chrono::steady_clock::time_point> ended_at;
+    while (!node::stopRequested()) {
+      std::this_thread::sleep_for(milliseconds(100));
+      if (!exit_after_end) continue;
+      if (feed.ended() && !ended_at) ended_at = std::chrono::steady_clock::now();
+      if (ended_at && std::chrono::steady_clock::now() - *ended_at >= *exit_after_end) break;
+    }
+    server.stop();
+    serving.join();
+    std::cout << "viewer: stopped; " << feed.frameCount() << " frame(s) of " << options.log_path << std::endl;
+    return 0;
+  } catch (const node::UsageError& e) {
+    std::cerr << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "usv_viewer: error: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+}  // namespace
+}  // namespace usv
+
+int main(int argc, char** argv) { return usv::runViewer(argc, argv); }

@@ -1,0 +1,598 @@
+// The hunt viewer page: receives the run from usv_viewer as server-sent events (the map,
+// frames of vessel/target states with the hunt's formation, planned-path changes) and
+// draws the frame of the time shown: the newest one while following a live run, or the
+// playhead's while replaying. Plain JS, no libraries (docs/viewer.md).
+'use strict';
+
+const PHASES = ['idle', 'approach', 'pre-form (U-array)', 'encircle', 'capture', 'block', 'done'];
+const PHASE_COLOURS = ['#bdc3c7', '#f5cba7', '#d7bde2', '#a9cce3', '#a3e4d7', '#f9e79f', '#d5dbdb'];
+const VESSEL_STATUS = ['active', 'collided', 'lost', 'waiting'];
+const OUTCOMES = ['running', 'captured', 'escaped', 'timeout', 'failed'];
+const USV_COLOURS = ['#1f77b4', '#2ca02c', '#9467bd', '#ff7f0e', '#17becf', '#8c564b', '#e377c2', '#7f7f7f', '#bcbd22'];
+const TARGET_COLOUR = '#d62728';
+
+const run = { info: null, map: null, frames: [], pathsByVessel: new Map(), ended: false, vesselIds: [] };
+const view = { following: true, playing: false, speed: 10, t: 0, lastNow: null, shown: null };
+const $ = (id) => document.getElementById(id);
+
+function colourOf(id) {
+  const index = run.vesselIds.indexOf(id);
+  return USV_COLOURS[(index < 0 ? id : index) % USV_COLOURS.length];
+}
+
+// ---- receiving the run ---------------------------------------------------------------
+
+function connect() {
+  const source = new EventSource('/api/stream');
+  source.addEventListener('hello', (e) => onInfo(JSON.parse(e.data)));
+  source.addEventListener('run', (e) => onInfo(JSON.parse(e.data)));
+  source.addEventListener('map', (e) => { run.map = JSON.parse(e.data); staticLayer.dirty = true; });
+  source.addEventListener('frames', (e) => addFrames(JSON.parse(e.data)));
+  source.addEventListener('paths', (e) => addPaths(JSON.parse(e.data)));
+  source.addEventListener('end', (e) => {
+    onInfo(JSON.parse(e.data));
+    run.ended = true;
+    source.close();  // a finished run does not change; no reconnecting
+    updateModeBadge();
+  });
+  source.onerror = () => {
+    if (!run.ended) showError(run.frames.length ? 'connection to the viewer lost; showing what arrived' : 'cannot reach the viewer');
+  };
+}
+
+function onInfo(info) {
+  const first = run.info === null;
+  run.info = info;
+  if (first && info.mode === 'replay') {
+    view.following = false;
+    view.playing = true;
+    view.t = 0;
+  }
+  showError(info.error || '');
+  $('title').textContent = 'USV hunt' + (info.scenario ? ': ' + info.scenario : '');
+  updateModeBadge();
+}
+
+function addFrames(frames) {
+  for (const f of frames) {
+    run.frames.push(f);
+    for (const v of f.vessels) {
+      if (!run.vesselIds.includes(v.id)) {
+        run.vesselIds.push(v.id);
+        run.vesselIds.sort((a, b) => a - b);
+        buildLegend();
+      }
+    }
+  }
+  chart.dirty = true;
+  if (frames.length) showError(run.info && run.info.error ? run.info.error : '');
+}
+
+function addPaths(paths) {
+  for (const p of paths) {
+    if (!run.pathsByVessel.has(p.id)) run.pathsByVessel.set(p.id, []);
+    run.pathsByVessel.get(p.id).push(p);
+  }
+}
+
+function showError(text) {
+  const box = $('error');
+  box.textContent = text;
+  box.hidden = !text;
+}
+
+function updateModeBadge() {
+  const badge = $('mode');
+  let mode = 'connecting';
+  if (run.info) mode = run.info.mode === 'replay' ? 'replay' : (run.ended ? 'finished' : 'live');
+  badge.textContent = mode === 'live' ? 'LIVE' : mode === 'replay' ? 'REPLAY' : mode === 'finished' ? 'FINISHED' : mode;
+  badge.className = 'badge ' + mode;
+}
+
+// ---- time --------------------------------------------------------------------------------
+
+function lastTime() { return run.frames.length ? run.frames[run.frames.length - 1].t : 0; }
+
+// Index of the last frame at or before t.
+function frameIndexAt(t) {
+  const frames = run.frames;
+  let lo = 0, hi = frames.length - 1;
+  if (hi < 0) return -1;
+  if (t >= frames[hi].t) return hi;
+  while (lo < hi) {
+    const mid = (lo + hi + 1) >> 1;
+    if (frames[mid].t <= t) lo = mid; else hi = mid - 1;
+  }
+  return lo;
+}
+
+function pathAt(id, t) {
+  const list = run.pathsByVessel.get(id);
+  if (!list) return null;
+  let found = null;
+  for (const p of list) { if (p.t <= t) found = p; else break; }
+  return found;
+}
+
+function advance(now) {
+  const dt = view.lastNow === null ? 0 : (now - view.lastNow) / 1000;
+  view.lastNow = now;
+  if (view.following) {
+    view.t = lastTime();
+    return;
+  }
+  if (view.playing) {
+    view.t += dt * view.speed;
+    if (view.t >= lastTime()) {
+      view.t = lastTime();
+      // At the live edge a live run is followed again; a finished one stops.
+      if (run.info && run.info.mode !== 'replay' && !run.ended) view.following = true;
+      else view.playing = false;
+    }
+  }
+}
+
+// Sim seconds per wall second over the last ~2 s of wall time before frame i.
+function speedUpAt(i) {
+  const frames = run.frames;
+  if (i <= 0) return null;
+  const now = frames[i];
+  let j = i;
+  while (j > 0 && now.wall - frames[j].wall < 2.0) --j;
+  const dw = now.wall - frames[j].wall;
+  return dw > 0.05 ? (now.t - frames[j].t) / dw : null;
+}
+
+function distance(v, target, kind) {
+  const dx = v.x - target.x, dy = v.y - target.y;
+  return kind === 'euclidean' ? Math.hypot(dx, dy) : Math.abs(dx) + Math.abs(dy);
+}
+
+// ---- the map -------------------------------------------------------------------------------
+
+const mapCanvas = $('map');
+const staticLayer = { canvas: document.createElement('canvas'), dirty: true };
+let transform = null;
+
+function fitTransform(width, height) {
+  const [x0, y0, x1, y1] = run.map ? run.map.bounds : [-500, -500, 500, 500];
+  const margin = 34;
+  const scale = Math.min((width - 2 * margin) / (x1 - x0), (height - 2 * margin) / (y1 - y0));
+  const ox = (width - (x1 - x0) * scale) / 2, oy = (height - (y1 - y0) * scale) / 2;
+  return {
+    scale,
+    x: (wx) => ox + (wx - x0) * scale,
+    y: (wy) => oy + (y1 - wy) * scale,  // north up
+    bounds: [x0, y0, x1, y1],
+  };
+}
+
+function resizeCanvas(canvas) {
+  const ratio = window.devicePixelRatio || 1;
+  const w = Math.max(1, Math.round(canvas.clientWidth * ratio)), h = Math.max(1, Math.round(canvas.clientHeight * ratio));
+  if (canvas.width !== w || canvas.height !== h) {
+    canvas.width = w;
+    canvas.height = h;
+    return true;
+  }
+  return false;
+}
+
+function shapePath(ctx, tf, s) {
+  ctx.beginPath();
+  if (s.circle) {
+    ctx.arc(tf.x(s.c[0]), tf.y(s.c[1]), (s.r + s.infl) * tf.scale, 0, 2 * Math.PI);
+  } else {
+    s.v.forEach((p, i) => (i ? ctx.lineTo(tf.x(p[0]), tf.y(p[1])) : ctx.moveTo(tf.x(p[0]), tf.y(p[1]))));
+    ctx.closePath();
+  }
+}
+
+// An inflated polygon (core + disc) is its core filled and stroked 2 r wide with round
+// joins: exactly the Minkowski sum.
+function drawShape(ctx, tf, s, fill, stroke, dashed) {
+  shapePath(ctx, tf, s);
+  ctx.fillStyle = fill;
+  ctx.fill();
+  if (!s.circle && s.infl > 0) {
+    ctx.lineJoin = 'round';
+    ctx.lineWidth = 2 * s.infl * tf.scale;
+    ctx.strokeStyle = fill;
+    ctx.stroke();
+  }
+  ctx.setLineDash(dashed ? [5, 4] : []);
+  ctx.lineWidth = 1;
+  ctx.strokeStyle = stroke;
+  if (s.circle || s.infl === 0) ctx.stroke();
+  ctx.setLineDash([]);
+}
+
+function niceStep(span, count) {
+  const raw = span / count, power = Math.pow(10, Math.floor(Math.log10(raw)));
+  for (const m of [1, 2, 5, 10]) if (m * power >= raw) return m * power;
+  return 10 * power;
+}
+
+function drawStatic(tf, width, height) {
+  const canvas = staticLayer.canvas;
+  canvas.width = width;
+  canvas.height = height;
+  const ctx = canvas.getContext('2d');
+  const ratio = window.devicePixelRatio || 1;
+  ctx.fillStyle = '#f4f6f7';
+  ctx.fillRect(0, 0, width, height);
+  const [x0, y0, x1, y1] = tf.bounds;
+  ctx.fillStyle = '#d6eaf8';
+  ctx.fillRect(tf.x(x0), tf.y(y1), (x1 - x0) * tf.scale, (y1 - y0) * tf.scale);
+  // Grid every "nice" number of metres, labelled on the left and bottom edges.
+  const step = niceStep(Math.max(x1 - x0, y1 - y0), 8);
+  ctx.font = `${11 * ratio}px system-ui, sans-serif`;
+  ctx.fillStyle = '#34495e';
+  ctx.strokeStyle = 'rgba(52, 73, 94, 0.18)';
+  ctx.lineWidth = 1;
+  ctx.textAlign = 'center';
+  ctx.textBaseline = 'top';
+  for (let gx = Math.ceil(x0 / step) * step; gx <= x1; gx += step) {
+    ctx.beginPath(); ctx.moveTo(tf.x(gx), tf.y(y0)); ctx.lineTo(tf.x(gx), tf.y(y1)); ctx.stroke();
+    ctx.fillText(String(gx), tf.x(gx), tf.y(y0) + 3 * ratio);
+  }
+  ctx.textAlign = 'right';
+  ctx.textBaseline = 'middle';
+  for (let gy = Math.ceil(y0 / step) * step; gy <= y1; gy += step) {
+    ctx.beginPath(); ctx.moveTo(tf.x(x0), tf.y(gy)); ctx.lineTo(tf.x(x1), tf.y(gy)); ctx.stroke();
+    ctx.fillText(String(gy), tf.x(x0) - 3 * ratio, tf.y(gy));
+  }
+  ctx.textAlign = 'left';
+  ctx.textBaseline = 'bottom';
+  ctx.fillText('x east, y north, m', tf.x(x0), tf.y(y1) - 2 * ratio);
+  ctx.strokeStyle = '#34495e';
+  ctx.strokeRect(tf.x(x0), tf.y(y1), (x1 - x0) * tf.scale, (y1 - y0) * tf.scale);
+  if (!run.map) return;
+  if ($('showExpanded').checked) {
+    for (const s of run.map.planning) drawShape(ctx, tf, s, 'rgba(245, 176, 65, 0.45)', '#ca6f1e', true);
+  }
+  for (const s of run.map.true) drawShape(ctx, tf, s, '#6e4b3a', '#3e2723', false);
+}
+
+function drawBoat(ctx, x, y, heading, length, fill) {
+  ctx.save();
+  ctx.translate(x, y);
+  ctx.rotate(-heading);  // heading counter-clockwise from east; canvas y points down
+  ctx.beginPath();
+  ctx.moveTo(length * 0.6, 0);
+  ctx.lineTo(-length * 0.4, length * 0.32);
+  ctx.lineTo(-length * 0.25, 0);
+  ctx.lineTo(-length * 0.4, -length * 0.32);
+  ctx.closePath();
+  ctx.fillStyle = fill;
+  ctx.fill();
+  ctx.lineWidth = 1.2;
+  ctx.strokeStyle = '#17202a';
+  ctx.stroke();
+  ctx.restore();
+}
+
+function drawMap(index) {
+  const ctx = mapCanvas.getContext('2d');
+  const resized = resizeCanvas(mapCanvas);
+  const width = mapCanvas.width, height = mapCanvas.height;
+  if (resized || staticLayer.dirty || !transform) {
+    transform = fitTransform(width, height);
+    drawStatic(transform, width, height);
+    staticLayer.dirty = false;
+  }
+  const tf = transform;
+  const ratio = window.devicePixelRatio || 1;
+  ctx.drawImage(staticLayer.canvas, 0, 0);
+  if (index < 0) {
+    ctx.fillStyle = '#34495e';
+    ctx.font = `${15 * ratio}px system-ui, sans-serif`;
+    ctx.textAlign = 'center';
+    ctx.fillText('waiting for the run to start…', width / 2, height / 2);
+    return;
+  }
+  const frame = run.frames[index];
+  const t = frame.t;
+
+  if ($('showTrails').checked) {
+    // At most ~1500 points per trail, whatever the run's length.
+    const stride = Math.max(1, Math.floor(index / 1500));
+    const trail = (pick, colour, widthPx) => {
+      ctx.beginPath();
+      let started = false;
+      for (let i = 0; i <= index; i += (i + stride > index && i !== index ? index - i : stride)) {
+        const p = pick(run.frames[i]);
+        if (!p) continue;
+        if (started) ctx.lineTo(tf.x(p.x), tf.y(p.y)); else { ctx.moveTo(tf.x(p.x), tf.y(p.y)); started = true; }
+      }
+      ctx.strokeStyle = colour;
+      ctx.lineWidth = widthPx * ratio;
+      ctx.stroke();
+    };
+    trail((f) => f.target, TARGET_COLOUR, 1.6);
+    for (const id of run.vesselIds) trail((f) => f.vessels.find((v) => v.id === id), colourOf(id), 1.6);
+  }
+
+  if ($('showPaths').checked) {
+    ctx.setLineDash([6 * ratio, 4 * ratio]);
+    for (const id of run.vesselIds) {
+      const path = pathAt(id, t);
+      if (!path || path.pts.length < 2) continue;
+      ctx.beginPath();
+      path.pts.forEach((p, i) => (i ? ctx.lineTo(tf.x(p[0]), tf.y(p[1])) : ctx.moveTo(tf.x(p[0]), tf.y(p[1]))));
+      ctx.strokeStyle = colourOf(id);
+      ctx.globalAlpha = 0.8;
+      ctx.lineWidth = 1.3 * ratio;
+      ctx.stroke();
+      ctx.globalAlpha = 1;
+    }
+    ctx.setLineDash([]);
+  }
+
+  const hunt = frame.hunt;
+  if ($('showFormation').checked && hunt) {
+    ctx.strokeStyle = '#7d3c98';
+    ctx.lineWidth = 1.5 * ratio;
+    ctx.setLineDash([4 * ratio, 3 * ratio]);
+    if (hunt.r > 0) {
+      ctx.beginPath();
+      ctx.arc(tf.x(hunt.cx), tf.y(hunt.cy), hunt.r * tf.scale, 0, 2 * Math.PI);
+      ctx.stroke();
+      ctx.fillStyle = '#7d3c98';
+      ctx.font = `${11 * ratio}px system-ui, sans-serif`;
+      ctx.textAlign = 'left';
+      ctx.fillText(`R = ${hunt.r.toFixed(1)} m`, tf.x(hunt.cx + hunt.r) + 4 * ratio, tf.y(hunt.cy));
+    }
+    if (hunt.phase === 2 && frame.points.length > 1) {
+      // The U-shaped array: the virtual points in slot order.
+      const pts = [...frame.points].sort((a, b) => a.slot - b.slot);
+      ctx.beginPath();
+      pts.forEach((p, i) => (i ? ctx.lineTo(tf.x(p.x), tf.y(p.y)) : ctx.moveTo(tf.x(p.x), tf.y(p.y))));
+      ctx.stroke();
+    }
+    ctx.setLineDash([]);
+  }
+
+  if ($('showPoints').checked) {
+    for (const p of frame.points) {
+      const v = frame.vessels.find((w) => w.id === p.id);
+      const px = tf.x(p.x), py = tf.y(p.y), r = 5 * ratio;
+      if (v) {
+        ctx.beginPath();
+        ctx.moveTo(tf.x(v.x), tf.y(v.y));
+        ctx.lineTo(px, py);
+        ctx.strokeStyle = colourOf(p.id);
+        ctx.globalAlpha = 0.5;
+        ctx.lineWidth = 1 * ratio;
+        ctx.stroke();
+        ctx.globalAlpha = 1;
+      }
+      ctx.beginPath();
+      ctx.moveTo(px, py - r); ctx.lineTo(px + r, py); ctx.lineTo(px, py + r); ctx.lineTo(px - r, py); ctx.closePath();
+      ctx.fillStyle = 'white';
+      ctx.fill();
+      ctx.lineWidth = 2 * ratio;
+      ctx.strokeStyle = colourOf(p.id);
+      ctx.stroke();
+    }
+  }
+
+  const boat = 16 * ratio;
+  if (frame.target) {
+    const tg = frame.target;
+    if (tg.ev) {
+      ctx.beginPath();
+      ctx.arc(tf.x(tg.x), tf.y(tg.y), boat * 0.9, 0, 2 * Math.PI);
+      ctx.strokeStyle = TARGET_COLOUR;
+      ctx.lineWidth = 1.5 * ratio;
+      ctx.stroke();
+    }
+    drawBoat(ctx, tf.x(tg.x), tf.y(tg.y), tg.h, boat * 1.1, TARGET_COLOUR);
+    label(ctx, 'target', tf.x(tg.x), tf.y(tg.y), ratio);
+  }
+  for (const v of frame.vessels) {
+    const fill = v.s === 0 || v.s === 3 ? colourOf(v.id) : '#95a5a6';  // collided / lost: grey
+    drawBoat(ctx, tf.x(v.x), tf.y(v.y), v.h, boat, fill);
+    label(ctx, `USV ${v.id}` + (v.s === 1 ? ' (collided)' : v.s === 2 ? ' (lost)' : ''), tf.x(v.x), tf.y(v.y), ratio);
+  }
+}
+
+function label(ctx, text, x, y, ratio) {
+  ctx.font = `600 ${11 * ratio}px system-ui, sans-serif`;
+  ctx.textAlign = 'left';
+  ctx.textBaseline = 'bottom';
+  ctx.lineWidth = 3 * ratio;
+  ctx.strokeStyle = 'rgba(255, 255, 255, 0.85)';
+  ctx.strokeText(text, x + 9 * ratio, y - 7 * ratio);
+  ctx.fillStyle = '#17202a';
+  ctx.fillText(text, x + 9 * ratio, y - 7 * ratio);
+}
+
+// ---- the distance chart ---------------------------------------------------------------------
+
+const chartCanvas = $('chart');
+const chart = { dirty: true };
+
+function drawChart(index) {
+  resizeCanvas(chartCanvas);
+  const ctx = chartCanvas.getContext('2d');
+  const ratio = window.devicePixelRatio || 1;
+  const W = chartCanvas.width, H = chartCanvas.height;
+  const left = 46 * ratio, right = 10 * ratio, top = 18 * ratio, bottom = 30 * ratio;
+  ctx.fillStyle = 'white';
+  ctx.fillRect(0, 0, W, H);
+  const frames = run.frames;
+  const kind = $('distanceKind').value;
+  const tMax = Math.max(1, lastTime());
+  let dMax = 1;
+  for (const f of frames) {
+    if (!f.target) continue;
+    for (const v of f.vessels) dMax = Math.max(dMax, distance(v, f.target, kind));
+  }
+  const yStep = niceStep(dMax, 5);
+  dMax = Math.ceil(dMax / yStep) * yStep;
+  const xStep = niceStep(tMax, 6);
+  const X = (t) => left + (t / tMax) * (W - left - right);
+  const Y = (d) => H - bottom - (d / dMax) * (H - top - bottom);
+
+  // Phase bands along the top, so that distances read against the hunt's phases.
+  let start = 0;
+  for (let i = 1; i <= frames.length; ++i) {
+    const phase = (f) => (f && f.hunt ? f.hunt.phase : 0);
+    if (i === frames.length || phase(frames[i]) !== phase(frames[start])) {
+      ctx.fillStyle = PHASE_COLOURS[phase(frames[start])] || '#eee';
+      ctx.globalAlpha = 0.35;
+      ctx.fillRect(X(frames[start].t), top, X(frames[i - 1].t) - X(frames[start].t) + 1, H - top - bottom);
+      ctx.globalAlpha = 1;
+      start = i;
+    }
+  }
+  ctx.strokeStyle = '#d5d8dc';
+  ctx.fillStyle = '#34495e';
+  ctx.font = `${10 * ratio}px system-ui, sans-serif`;
+  ctx.lineWidth = 1;
+  ctx.textAlign = 'right';
+  ctx.textBaseline = 'middle';
+  for (let d = 0; d <= dMax + 1e-9; d += yStep) {
+    ctx.beginPath(); ctx.moveTo(left, Y(d)); ctx.lineTo(W - right, Y(d)); ctx.stroke();
+    ctx.fillText(String(Math.round(d)), left - 4 * ratio, Y(d));
+  }
+  ctx.textAlign = 'center';
+  ctx.textBaseline = 'top';
+  for (let t = 0; t <= tMax + 1e-9; t += xStep) ctx.fillText(String(Math.round(t)), X(t), H - bottom + 3 * ratio);
+  ctx.fillText('sim time, s', (left + W - right) / 2, H - bottom + 15 * ratio);
+  ctx.save();
+  ctx.translate(11 * ratio, (top + H - bottom) / 2);
+  ctx.rotate(-Math.PI / 2);
+  ctx.fillText(kind === 'euclidean' ? 'distance, m' : 'd (Eq. 25), m', 0, -6 * ratio);
+  ctx.restore();
+
+  const stride = Math.max(1, Math.floor(frames.length / (W - left - right)));
+  for (const id of run.vesselIds) {
+    ctx.beginPath();
+    let started = false;
+    for (let i = 0; i < frames.length; i += stride) {
+      const f = frames[i], v = f.vessels.find((w) => w.id === id);
+      if (!v || !f.target) continue;
+      const x = X(f.t), y = Y(distance(v, f.target, kind));
+      if (started) ctx.lineTo(x, y); else { ctx.moveTo(x, y); started = true; }
+    }
+    ctx.strokeStyle = colourOf(id);
+    ctx.lineWidth = 1.5 * ratio;
+    ctx.stroke();
+  }
+  if (index >= 0) {
+    ctx.strokeStyle = '#17202a';
+    ctx.setLineDash([3 * ratio, 3 * ratio]);
+    ctx.beginPath(); ctx.moveTo(X(frames[index].t), top); ctx.lineTo(X(frames[index].t), H - bottom); ctx.stroke();
+    ctx.setLineDash([]);
+  }
+  ctx.strokeStyle = '#34495e';
+  ctx.strokeRect(left, top, W - left - right, H - top - bottom);
+}
+
+// ---- panels and controls ----------------------------------------------------------------------
+
+function buildLegend() {
+  const items = run.vesselIds.map((id) => `<div><span class="swatch" style="background:${colourOf(id)}"></span> USV ${id} (trail, dashed: planned path, ◇ virtual point)</div>`);
+  items.push(`<div><span class="swatch" style="background:${TARGET_COLOUR}"></span> target (ring: evading)</div>`);
+  items.push('<div><span class="swatch" style="background:#6e4b3a"></span> true obstacle</div>');
+  items.push('<div><span class="swatch" style="background:rgba(245,176,65,0.6);outline:1px dashed #ca6f1e"></span> expanded obstacle (Eq. 4 + margin)</div>');
+  items.push('<div><span class="swatch" style="border:2px dashed #7d3c98"></span> U-array / encircling or capture circle</div>');
+  $('legend').innerHTML = items.join('');
+}
+
+function updatePanels(index) {
+  const frame = index >= 0 ? run.frames[index] : null;
+  $('simTime').textContent = frame ? `${frame.t.toFixed(1)} s` : '-';
+  const speedUp = index >= 0 ? speedUpAt(index) : null;
+  let speedText = speedUp === null ? '-' : `x${speedUp.toFixed(1)}`;
+  if (!view.following && run.frames.length) speedText += ` (playback ${view.playing ? 'x' + view.speed : 'paused'})`;
+  $('speedUp').textContent = speedText;
+  $('phase').textContent = frame && frame.hunt ? PHASES[frame.hunt.phase] || String(frame.hunt.phase) : '-';
+  if (frame && frame.status) {
+    const s = frame.status;
+    let outcome = OUTCOMES[s.outcome] || String(s.outcome);
+    if (s.capture !== null && s.capture >= 0) outcome += ` at ${s.capture.toFixed(1)} s`;
+    if (s.collisions) outcome += `, ${s.collisions} collision(s)`;
+    $('outcome').textContent = outcome;
+    $('nearest').textContent = s.dmin === null ? '-' : `${s.dmin.toFixed(1)} m`;
+  }
+  const kind = $('distanceKind').value;
+  const rows = frame ? frame.vessels.map((v) => {
+    const d = frame.target ? distance(v, frame.target, kind).toFixed(1) + ' m' : '-';
+    return `<tr><td><span class="swatch" style="background:${colourOf(v.id)}"></span></td><td>USV ${v.id}</td>` +
+      `<td>${VESSEL_STATUS[v.s] || v.s}</td><td>${v.u.toFixed(1)} m/s</td><td>${d}</td></tr>`;
+  }) : [];
+  const body = rows.join('');
+  const tbody = $('vessels').tBodies[0];
+  if (tbody.innerHTML !== body) tbody.innerHTML = body;
+
+  const slider = $('slider');
+  slider.max = lastTime().toFixed(1);
+  if (document.activeElement !== slider || view.following) slider.value = (frame ? frame.t : 0).toFixed(1);
+  $('sliderTime').textContent = `${(frame ? frame.t : 0).toFixed(1)} / ${lastTime().toFixed(1)} s`;
+  $('playPause').textContent = view.playing && !view.following ? 'Pause' : 'Play';
+  const live = $('live');
+  live.classList.toggle('following', view.following);
+  live.disabled = run.info !== null && run.info.mode === 'replay';
+}
+
+function play() {
+  if (view.following) view.t = lastTime();
+  if (view.t >= lastTime()) view.t = 0;  // replay from the start
+  view.following = false;
+  view.playing = true;
+}
+
+function pause() {
+  if (view.following) view.t = lastTime();
+  view.following = false;
+  view.playing = false;
+}
+
+function seek(t) {
+  view.following = false;
+  view.t = Math.max(0, Math.min(lastTime(), t));
+}
+
+$('playPause').addEventListener('click', () => (view.playing && !view.following ? pause() : play()));
+$('live').addEventListener('click', () => { view.following = true; view.playing = false; });
+$('speed').addEventListener('change', (e) => { view.speed = Number(e.target.value); });
+$('slider').addEventListener('input', (e) => seek(Number(e.target.value)));
+$('distanceKind').addEventListener('change', () => { chart.dirty = true; });
+for (const id of ['showExpanded']) $(id).addEventListener('change', () => { staticLayer.dirty = true; });
+document.addEventListener('keydown', (e) => {
+  if (e.code === 'Space' && e.target.tagName !== 'SELECT') { e.preventDefault(); $('playPause').click(); }
+});
+window.addEventListener('resize', () => { staticLayer.dirty = true; });
+view.speed = Number($('speed').value);
+
+function render(now) {
+  advance(now);
+  const index = view.following ? run.frames.length - 1 : frameIndexAt(view.t);
+  view.shown = index >= 0 ? run.frames[index] : null;
+  drawMap(index);
+  drawChart(index);
+  updatePanels(index);
+  requestAnimationFrame(render);
+}
+
+// For tests and the console: what is shown, and the controls.
+window.usvViewer = {
+  info: () => run.info,
+  mapLoaded: () => run.map !== null,
+  frameCount: () => run.frames.length,
+  latest: () => (run.frames.length ? run.frames[run.frames.length - 1] : null),
+  shown: () => view.shown,
+  ended: () => run.ended,
+  following: () => view.following,
+  playing: () => view.playing,
+  pathCount: () => [...run.pathsByVessel.values()].reduce((n, list) => n + list.length, 0),
+  play, pause, seek,
+  setSpeed: (s) => { view.speed = s; },
+};
+
+buildLegend();
+connect();
+requestAnimationFrame(render);
