@@ -6,7 +6,7 @@ set -euo pipefail
 usage() {
   cat <<USAGE
 usage: deploy/run.sh SCENARIO [--out DIR] [--domain N] [--timeout SECONDS] [--host-network]
-                              [--no-record]
+                              [--no-record] [--view] [--view-port N]
 
 Starts usv_recorder, usv_world, usv_coordinator and one usv_agent per vessel of SCENARIO, prints the
 world's progress (sim time, phase, distances), and stops every process when the hunt ends
@@ -18,6 +18,10 @@ world's progress (sim time, phase, distances), and stops every process when the 
   --host-network     run on this host's loopback instead of a private network namespace
                      (lets a bridge on this host join; DDS still stays on 127.0.0.1)
   --no-record        do not start usv_recorder (no run.db)
+  --view             start usv_viewer: the hunt live in a browser, at the printed address
+                     on 127.0.0.1 (it reads run.db, so it runs on this host even when the
+                     run is isolated); docs/viewer.md
+  --view-port N      the viewer's port (default: 8765)
   --help             this text
 
 The run folder holds result.json, trajectory.csv, distances.csv, assignments.csv, run.db
@@ -36,6 +40,8 @@ domain=${USV_DDS_DOMAIN:-0}
 wall_timeout=900
 host_network=0
 record=1
+view=0
+view_port=8765
 original_args=("$@")
 while (($#)); do
   case "$1" in
@@ -48,6 +54,9 @@ while (($#)); do
     --timeout=*) wall_timeout=${1#*=}; shift ;;
     --host-network) host_network=1; shift ;;
     --no-record) record=0; shift ;;
+    --view) view=1; shift ;;
+    --view-port) view_port=${2:?--view-port needs a number}; shift 2 ;;
+    --view-port=*) view_port=${1#*=}; shift ;;
     --*) echo "run.sh: unknown flag $1 (see --help)" >&2; exit 2 ;;
     *) [[ -z "$scenario" ]] || { echo "run.sh: one scenario only (got '$scenario' and '$1')" >&2; exit 2; }
        scenario=$1; shift ;;
@@ -57,15 +66,19 @@ done
 [[ -f "$scenario" ]] || { echo "run.sh: scenario file '$scenario' not found" >&2; exit 2; }
 [[ "$domain" =~ ^[0-9]+$ && "$domain" -le 232 ]] || { echo "run.sh: --domain must be 0..232, got '$domain'" >&2; exit 2; }
 [[ "$wall_timeout" =~ ^[0-9]+$ && "$wall_timeout" -ge 1 ]] || { echo "run.sh: --timeout must be whole seconds >= 1" >&2; exit 2; }
-for b in usv_world usv_coordinator usv_agent usv_scenario usv_recorder; do
+[[ "$view_port" =~ ^[0-9]+$ && "$view_port" -ge 1 && "$view_port" -le 65535 ]] || { echo "run.sh: --view-port must be 1..65535, got '$view_port'" >&2; exit 2; }
+((view == 0 || record)) || { echo "run.sh: --view shows the run log: it cannot go with --no-record" >&2; exit 2; }
+for b in usv_world usv_coordinator usv_agent usv_scenario usv_recorder usv_viewer; do
   [[ -x "$bin_dir/$b" ]] || { echo "run.sh: $bin_dir/$b not found; run deploy/setup.sh first" >&2; exit 2; }
 done
 
 # Unless asked otherwise, run in a private network namespace (loopback only). Inside one
 # already (only lo exists), there is nothing to do.
 only_loopback() { [[ "$(ip -o link show | awk -F': ' '{ sub(/@.*/, "", $2); print $2 }')" == "lo" ]]; }
+isolate=0
 if ((host_network == 0)) && ! only_loopback; then
-  exec "$deploy_dir/isolated.sh" "$deploy_dir/run.sh" "${original_args[@]}"
+  ((view)) || exec "$deploy_dir/isolated.sh" "$deploy_dir/run.sh" "${original_args[@]}"
+  isolate=1
 fi
 
 # Reject a bad scenario before anything starts: the message names the key.
@@ -74,7 +87,32 @@ name=$(basename "$scenario" .yaml)
 out_dir=${out_dir:-$source_dir/runs/$name-$(date +%Y%m%d-%H%M%S)}
 mkdir -p "$out_dir"
 out_dir=$(cd "$out_dir" && pwd)
+# An older run's log would show in the viewer until the recorder replaces it.
 rm -f "$out_dir/result.json" "$out_dir/processes.json" "$out_dir/run.db" "$out_dir/run.db-wal" "$out_dir/run.db-shm"
+
+start_viewer() {  # the viewer, in the background; its pid in viewer_pid; fails if it cannot listen
+  "$bin_dir/usv_viewer" --run "$out_dir" --port "$view_port" --exit-after-end 2 >"$out_dir/viewer.log" 2>&1 &
+  viewer_pid=$!
+  sleep 0.3
+  if ! kill -0 "$viewer_pid" 2>/dev/null; then
+    echo "run.sh: the viewer did not start: $(tail -n 1 "$out_dir/viewer.log")" >&2
+    exit 1
+  fi
+  echo "view: http://127.0.0.1:$view_port/ (replay later: $bin_dir/usv_viewer --run $out_dir --port $view_port)"
+}
+
+if ((isolate)); then
+  # The viewer reads only the run log, so it stays here, on this host's 127.0.0.1 where a
+  # browser reaches it, while the run goes into the namespace.
+  start_viewer
+  trap : INT  # Ctrl-C reaches the run inside, which stops; then the viewer is stopped
+  status=0
+  USV_VIEWER_OUTSIDE=1 "$deploy_dir/isolated.sh" "$deploy_dir/run.sh" "${original_args[@]}" --out "$out_dir" || status=$?
+  for _ in $(seq 50); do kill -0 "$viewer_pid" 2>/dev/null || break; sleep 0.1; done
+  kill -TERM "$viewer_pid" 2>/dev/null || true
+  wait "$viewer_pid" 2>/dev/null || true
+  exit "$status"
+fi
 
 export USV_DDS_DOMAIN=$domain
 declare -A pid_of=()
@@ -118,6 +156,12 @@ trap on_signal INT TERM
 
 : >"$out_dir/pids.txt"
 echo "run: scenario $scenario, vessels [$vessel_ids], domain $domain, folder $out_dir"
+if ((view)) && [[ -z "${USV_VIEWER_OUTSIDE:-}" ]]; then
+  start_viewer
+  pid_of[viewer]=$viewer_pid
+  names+=(viewer)
+  echo "viewer $viewer_pid" >>"$out_dir/pids.txt"
+fi
 if ((record)); then
   # First, so that it hears every topic from the first sample on.
   start recorder "$bin_dir/usv_recorder" --scenario "$scenario" --out "$out_dir"

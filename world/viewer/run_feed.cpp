@@ -228,7 +228,7 @@ bool RunFeed::openLog() {
 }
 
 void RunFeed::pollOnce() {
-  if (!openLog()) return;
+  if (ended() || !openLog()) return;
   try {
     // Read the meta first: rows committed before "finished" are then surely in the poll.
     const bool closed = log_->meta().count("finished_wall_ns") > 0;
@@ -265,6 +265,11 @@ void RunFeed::pollOnce() {
       if (all) ended_ = true;
       finished_meta_ = closed;
       error_.clear();
+    }
+    if (all) {
+      // Everything is in memory: let go of the file so the recorder can close it cleanly.
+      follower_.reset();
+      log_.reset();
     }
     if (!frame_texts.empty() || !paths.empty() || !map.empty() || all) news_.notify_all();
   } catch (const record::RecordError& e) {

@@ -1,6 +1,7 @@
 #include "usv/record/log.hpp"
 
 #include <chrono>
+#include <thread>
 
 namespace usv::record {
 namespace {
@@ -317,9 +318,20 @@ void LogWriter::finish() {
   setMeta("finished_wall_ns", std::to_string(wallNowNs()));
   commit();
   statements_.reset();
-  // A finished log is one self-contained file that any SQLite reader opens, even read-only.
-  db_.execute("PRAGMA wal_checkpoint(TRUNCATE); PRAGMA journal_mode = DELETE;");
   finished_ = true;
+  // A finished log is best one self-contained file that any SQLite reader opens, even
+  // read-only. That needs every reader gone (a viewer closes the log once it has seen
+  // finished_wall_ns); if one stays, the log stays in WAL mode, which is just as valid.
+  for (int attempt = 0; attempt < 20; ++attempt) {
+    try {
+      Statement mode(db_, "PRAGMA journal_mode = DELETE");
+      if (mode.step() && mode.text(0) == "delete") return;
+    } catch (const RecordError&) {
+      // Locked by a reader: try again shortly.
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  db_.execute("PRAGMA wal_checkpoint(TRUNCATE)");
 }
 
 }  // namespace usv::record
