@@ -6,8 +6,12 @@ source_dir=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 bin_dir=${BUILD_DIR:-$source_dir/build}/bin
 run_sh=$source_dir/deploy/run.sh
 scratch=$(mktemp -d "${TMPDIR:-/tmp}/usv-system-XXXXXX")
+# Background processes a test starts (kill_at_exit PID) are stopped when it ends, pass or fail.
+background_pids=()
+kill_at_exit() { background_pids+=("$@"); }
 # Keep the run folders of a failed test for inspection; the path is printed.
-trap 'status=$?; if ((status == 0)); then rm -rf "$scratch"; else echo "kept run folders in $scratch"; fi' EXIT
+trap 'status=$?; for p in "${background_pids[@]}"; do kill "$p" 2>/dev/null || true; done
+      if ((status == 0)); then rm -rf "$scratch"; else echo "kept run folders in $scratch"; fi' EXIT
 
 fail() { echo "FAIL: $*" >&2; exit 1; }
 pass() { echo "ok: $*"; }
