@@ -20,6 +20,8 @@ packages=(
   libeigen3-dev libfcl-dev libccd-dev libyaml-cpp-dev
   libgtest-dev
   iproute2 util-linux procps python3 python3-yaml
+  libsqlite3-dev libcpp-httplib-dev librsvg2-bin
+  chromium nodejs
 )
 
 missing=()
@@ -27,6 +29,8 @@ for p in "${packages[@]}"; do
   status=$(dpkg-query -W -f='${Status}' "$p" 2>/dev/null || true)
   [[ "$status" == "install ok installed" ]] || missing+=("$p")
 done
+# npm comes with some builds of nodejs and as Debian's own package with others.
+command -v npm >/dev/null || missing+=(npm)
 if ((${#missing[@]})); then
   echo "setup: installing ${missing[*]}"
   if [[ $EUID -ne 0 ]]; then

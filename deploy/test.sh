@@ -12,6 +12,9 @@ case "${1:-}" in
 esac
 
 "$deploy_dir/setup.sh"
+# The browser test's npm packages (playwright-core), before the tests go offline into
+# their namespaces.
+"$source_dir/tests/browser/setup.sh"
 cd "$build_dir"
 status=0
 ctest -L 'unit|component' -j "$(nproc)" --output-on-failure ${CTEST_ARGS:-} || status=$?

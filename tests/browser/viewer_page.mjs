@@ -1,0 +1,150 @@
+// End-to-end check of the viewer page in Debian's chromium, driven by playwright-core.
+//   node viewer_page.mjs --mode live|replay --url http://127.0.0.1:PORT/ --out DIR [--ready FILE]
+// live:   waits for the page (the viewer may not be up yet), then watches the hunt as it
+//         happens: the vessels' positions must change while the run is live; screenshots
+//         DIR/live.png (mid-run) and DIR/live-finished.png.
+// replay: the finished run plays: pause, slider, speed; screenshot DIR/replay.png.
+// Only pages of 127.0.0.1 are loaded; any other request is refused.
+import { chromium } from 'playwright-core';
+import fs from 'node:fs';
+import os from 'node:os';
+import path from 'node:path';
+
+const args = Object.fromEntries(
+  process.argv.slice(2).reduce((pairs, a, i, all) => (a.startsWith('--') ? [...pairs, [a.slice(2), all[i + 1]]] : pairs), []));
+const mode = args.mode;
+const url = args.url;
+const outDir = args.out;
+if (!['live', 'replay'].includes(mode) || !url || !outDir) {
+  console.error('usage: node viewer_page.mjs --mode live|replay --url http://127.0.0.1:PORT/ --out DIR [--ready FILE]');
+  process.exit(2);
+}
+if (new URL(url).hostname !== '127.0.0.1') {
+  console.error(`refusing ${url}: the viewer is only ever loaded from 127.0.0.1`);
+  process.exit(2);
+}
+fs.mkdirSync(outDir, { recursive: true });
+
+const executablePath = process.env.CHROMIUM || '/usr/lib/chromium/chromium';
+const sleep = (ms) => new Promise((resolve) => setTimeout(resolve, ms));
+let failures = 0;
+let checks = 0;
+function check(ok, what) {
+  ++checks;
+  if (ok) console.log(`ok: ${what}`);
+  else { ++failures; console.error(`FAIL: ${what}`); }
+}
+
+const profile = fs.mkdtempSync(path.join(os.tmpdir(), 'usv-chromium-'));
+const context = await chromium.launchPersistentContext(profile, {
+  executablePath,
+  headless: true,
+  viewport: { width: 1400, height: 860 },
+  args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
+    '--disable-background-networking', '--disable-component-update', '--disable-sync'],
+});
+try {
+  await context.route('**/*', (route) => {
+    const host = new URL(route.request().url()).hostname;
+    return host === '127.0.0.1' ? route.continue() : route.abort();
+  });
+  const page = context.pages()[0] || await context.newPage();
+  const errors = [];
+  page.on('pageerror', (e) => errors.push(String(e)));
+  if (args.ready) fs.writeFileSync(args.ready, 'browser up\n');
+
+  // The viewer may still be starting: retry until the page loads.
+  const deadline = Date.now() + 60000;
+  for (;;) {
+    try {
+      await page.goto(url, { timeout: 5000 });
+      break;
+    } catch (e) {
+      if (Date.now() > deadline) throw new Error(`the page at ${url} did not load: ${e.message}`);
+      await sleep(200);
+    }
+  }
+  await page.waitForFunction(() => window.usvViewer && window.usvViewer.info() !== null, null, { timeout: 30000 });
+  const state = () => page.evaluate(() => {
+    const v = window.usvViewer, f = v.latest(), s = v.shown();
+    return {
+      info: v.info(), map: v.mapLoaded(), frames: v.frameCount(), ended: v.ended(), following: v.following(),
+      playing: v.playing(), paths: v.pathCount(),
+      latest: f && { t: f.t, vessels: f.vessels.map((x) => [x.id, x.x, x.y]), target: f.target && [f.target.x, f.target.y] },
+      shown: s && { t: s.t, vessels: s.vessels.map((x) => [x.id, x.x, x.y]) },
+      phase: document.getElementById('phase').textContent, simTime: document.getElementById('simTime').textContent,
+      mode: document.getElementById('mode').textContent,
+    };
+  });
+
+  if (mode === 'live') {
+    // Watch while the run is live: distinct positions of every vessel.
+    const seen = new Map();
+    let liveShot = false;
+    let liveSamples = 0;
+    let s = await state();
+    check(s.info.mode === 'live', `the page opened in live mode (${s.info.mode})`);
+    const watchUntil = Date.now() + 120000;
+    while (!s.ended && Date.now() < watchUntil) {
+      if (s.latest) {
+        ++liveSamples;
+        for (const [id, x, y] of s.latest.vessels) {
+          if (!seen.has(id)) seen.set(id, new Set());
+          seen.get(id).add(`${x},${y}`);
+        }
+        if (!liveShot && s.frames > 150 && s.paths > 0) {
+          await page.screenshot({ path: path.join(outDir, 'live.png') });
+          liveShot = true;
+          console.log(`live screenshot at sim time ${s.latest.t} s: ${path.join(outDir, 'live.png')}`);
+        }
+      }
+      await sleep(150);
+      s = await state();
+    }
+    check(s.ended, 'the live run ended and the page saw its end');
+    check(liveSamples >= 3, `sampled the page ${liveSamples} times while the run was live`);
+    check(seen.size >= 3, `saw ${seen.size} vessels`);
+    for (const [id, positions] of seen) check(positions.size >= 3, `vessel ${id} moved while live: ${positions.size} distinct positions`);
+    check(liveShot, 'took a screenshot mid-run');
+    check(s.map, 'the map (obstacles) arrived');
+    check(s.following && s.shown && s.shown.t === s.latest.t, 'following: the newest frame is drawn');
+    check(s.phase !== '-' && s.simTime !== '-', `phase '${s.phase}' and sim time '${s.simTime}' shown`);
+    check(s.mode === 'FINISHED', `badge says ${s.mode}`);
+    await page.screenshot({ path: path.join(outDir, 'live-finished.png') });
+  } else {
+    await page.waitForFunction(() => window.usvViewer.ended(), null, { timeout: 30000 });
+    let s = await state();
+    check(s.info.mode === 'replay' && s.mode === 'REPLAY', `replay mode (${s.info.mode}, badge ${s.mode})`);
+    check(s.playing && !s.following, 'a replay starts playing');
+    // Pause, then move the slider as a user would.
+    await page.click('#playPause');
+    s = await state();
+    check(!s.playing, 'Pause pauses');
+    await page.locator('#slider').fill('30');
+    await sleep(200);
+    s = await state();
+    const wanted = await page.evaluate(async () => {
+      const frames = await (await fetch('/api/frames')).json();
+      let best = frames[0];
+      for (const f of frames) if (f.t <= 30) best = f;
+      return { t: best.t, vessels: best.vessels.map((x) => [x.id, x.x, x.y]) };
+    });
+    check(s.shown && Math.abs(s.shown.t - 30) <= 0.11, `the slider moved the replay to t=${s.shown && s.shown.t}`);
+    check(JSON.stringify(s.shown.vessels) === JSON.stringify(wanted.vessels), 'the frame shown at t=30 is the recorded one');
+    const t0 = s.shown.t;
+    await page.selectOption('#speed', '20');
+    await page.click('#playPause');
+    await sleep(1000);
+    s = await state();
+    const advanced = s.shown.t - t0;
+    check(s.playing && advanced > 8 && advanced < 40, `at 20x it played ${advanced.toFixed(1)} s of sim time in 1 s`);
+    await page.click('#playPause');
+    await page.screenshot({ path: path.join(outDir, 'replay.png') });
+  }
+  check(errors.length === 0, `no script errors on the page${errors.length ? ': ' + errors.join('; ') : ''}`);
+} finally {
+  await context.close();
+  fs.rmSync(profile, { recursive: true, force: true });
+}
+console.log(`${checks - failures} passed, ${failures} failed`);
+process.exit(failures ? 1 : 0);
