@@ -1,0 +1,206 @@
+// usv_plot RUN_DIR: the paper's figures of a run: the trajectory map (Fig. 21 / 24) and the
+// distance of each USV to the target over time (Fig. 20 / 22 / 25), as Eq. 25 distance and
+// as Euclidean distance; SVG, plus PNG when rsvg-convert is installed.
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+
+#include "run_data.hpp"
+#include "usv/node/cli.hpp"
+#include "usv/plot/figures.hpp"
+
+namespace usv {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Phase colours of the viewer's chart, faint enough to read curves over.
+const char* const kPhaseColours[] = {"#eceff1", "#fdebd0", "#ebdef0", "#d6eaf8", "#d1f2eb", "#fcf3cf", "#e5e8e8"};
+
+std::vector<double> parseTimes(const std::string& text) {
+  std::vector<double> times;
+  std::istringstream in(text);
+  for (std::string item; std::getline(in, item, ',');) {
+    char* end = nullptr;
+    const double t = std::strtod(item.c_str(), &end);
+    if (item.empty() || *end != '\0' || !std::isfinite(t) || t < 0) {
+      throw node::UsageError("usv_plot: --at takes sim times in seconds, e.g. 20,40,60; got '" + item + "'");
+    }
+    times.push_back(t);
+  }
+  return times;
+}
+
+const plot_tool::TrackPoint* at(const std::vector<plot_tool::TrackPoint>& track, double t) {
+  const plot_tool::TrackPoint* found = nullptr;
+  for (const auto& p : track) {
+    if (p.t_s > t + 1e-9) break;
+    found = &p;
+  }
+  return found;
+}
+
+std::string outcomeText(const plot_tool::RunData& run) {
+  if (run.outcome.empty()) return "";
+  std::ostringstream text;
+  text << run.outcome;
+  if (run.capture_time_s) text << " at " << std::lround(*run.capture_time_s) << " s";
+  return text.str();
+}
+
+std::string trajectoryMap(const plot_tool::RunData& run, const std::vector<double>& snapshots, double width_mm) {
+  plot::MapFigure map;
+  const std::string outcome = outcomeText(run);
+  map.title = run.scenario_name + ": trajectories" + (outcome.empty() ? "" : " (" + outcome + ")");
+  map.bounds = run.bounds;
+  map.true_obstacles = run.true_obstacles;
+  map.planning_obstacles = run.planning_obstacles;
+  map.width_mm = width_mm;
+  auto track = [](const std::vector<plot_tool::TrackPoint>& points) {
+    std::vector<geom::Vec2> out;
+    for (const auto& p : points) out.push_back(p.position);
+    return out;
+  };
+  std::size_t index = 0;
+  for (const auto& [id, points] : run.vessels) {
+    const std::string colour = plot::seriesColour(index++);
+    map.tracks.push_back({"track-usv-" + std::to_string(id), "USV " + std::to_string(id), colour, 1.0, "", false, track(points)});
+  }
+  if (!run.target.empty()) map.tracks.push_back({"track-target", "target", plot::kTargetColour, 1.0, "3 1.5", false, track(run.target)});
+  // Starts as circles, ends as boats at their final heading, and the moments asked for.
+  index = 0;
+  bool first = true;
+  for (const auto& [id, points] : run.vessels) {
+    const std::string colour = plot::seriesColour(index++);
+    map.markers.push_back({"", first ? "start" : "", points.front().position, colour, std::nan(""), 2.2});
+    map.markers.push_back({"", first ? "end (heading)" : "", points.back().position, colour, points.back().heading_rad, 2.6});
+    first = false;
+  }
+  if (!run.target.empty()) {
+    map.markers.push_back({"", "", run.target.front().position, plot::kTargetColour, std::nan(""), 2.2});
+    map.markers.push_back({"", "", run.target.back().position, plot::kTargetColour, run.target.back().heading_rad, 2.8});
+  }
+  for (double t : snapshots) {
+    index = 0;
+    for (const auto& [id, points] : run.vessels) {
+      if (const auto* p = at(points, t)) map.markers.push_back({"", "", p->position, plot::seriesColour(index), p->heading_rad, 2.0});
+      ++index;
+    }
+    if (const auto* p = at(run.target, t)) {
+      std::ostringstream label;
+      label << t << " s";
+      map.markers.push_back({label.str(), "", p->position, plot::kTargetColour, p->heading_rad, 2.2});
+    }
+  }
+  if (run.final_circle_centre) {
+    std::ostringstream legend;
+    legend << "final circle, R = " << std::round(run.final_circle_radius_m * 10) / 10 << " m";
+    map.circles.push_back({*run.final_circle_centre, run.final_circle_radius_m, "#7d3c98", legend.str()});
+  }
+  return plot::drawMap(map);
+}
+
+std::string distanceChart(const plot_tool::RunData& run, bool euclidean, bool phases, double width_mm) {
+  plot::LineChart chart;
+  chart.title = run.scenario_name + ": distance to the target" + (euclidean ? " (Euclidean)" : " (Eq. 25)");
+  chart.x_title = "time, s";
+  chart.y_title = euclidean ? "distance, m" : "d = |dx| + |dy|, m";
+  chart.width_mm = width_mm;
+  chart.plot_height_mm = width_mm * 0.55;
+  std::size_t index = 0;
+  for (const auto& [id, points] : run.vessels) {
+    plot::Series s{"distance-usv-" + std::to_string(id), "USV " + std::to_string(id), plot::seriesColour(index++), 1.0,
+                   "", false, {}};
+    std::size_t j = 0;
+    for (const auto& p : points) {
+      // The target's state of the same time (both tracks are sampled alike).
+      while (j + 1 < run.target.size() && run.target[j + 1].t_s <= p.t_s + 1e-9) ++j;
+      if (run.target.empty()) break;
+      const geom::Vec2 d = p.position - run.target[j].position;
+      s.points.push_back({p.t_s, euclidean ? std::hypot(d.x, d.y) : std::abs(d.x) + std::abs(d.y)});
+    }
+    chart.series.push_back(std::move(s));
+  }
+  if (phases) {
+    for (const auto& span : run.phases) {
+      if (span.phase <= 0) continue;  // idle: nothing to shade
+      chart.bands.push_back({span.from_s, span.to_s, plot_tool::phaseName(span.phase), kPhaseColours[span.phase % 7]});
+    }
+  }
+  if (!run.vessels.empty() && !run.vessels.begin()->second.empty()) {
+    chart.x_min = 0.0;
+    chart.x_max = run.vessels.begin()->second.back().t_s;
+  }
+  return plot::drawChart(chart);
+}
+
+int runPlot(int argc, char** argv) {
+  try {
+    std::vector<std::string> args = node::toArgs(argc, argv);
+    // RUN_DIR may come first, as in `usv_plot runs/default-...`.
+    std::optional<std::string> run_dir;
+    if (args.size() > 1 && args[1].rfind("--", 0) != 0) {
+      run_dir = args[1];
+      args.erase(args.begin() + 1);
+    }
+    node::CommandLine cli("usv_plot",
+                          "usv_plot RUN_DIR [flags]: the paper's figures of a run, at paper column width:\n"
+                          "  trajectory.svg          map with true and expanded obstacles and every track (Fig. 21 / 24)\n"
+                          "  distance.svg            each USV's distance to the target, Eq. 25 (Fig. 20 / 22 / 25)\n"
+                          "  distance_euclidean.svg  the same as Euclidean distance\n"
+                          "and a PNG of each when rsvg-convert (librsvg2-bin) is installed. Reads RUN_DIR/run.db, or\n"
+                          "without it RUN_DIR/trajectory.csv and the run's scenario file (no phases then).");
+    cli.option("run", "DIR", "the run folder (instead of the first argument)")
+        .option("out", "DIR", "folder for the figures (default: the run folder)")
+        .option("scenario", "FILE", "scenario for the map when the run has no run.db (default: result.json's)")
+        .option("width-mm", "MM", "figure width: 88 one column, 180 two columns", "88")
+        .option("dpi", "N", "resolution of the PNG files", "300")
+        .option("at", "T1,T2,...", "also mark every vessel at these sim times, s (like Fig. 24 a-d)")
+        .option("sample", "SECONDS", "sim time between plotted points", "0.1")
+        .flag("no-png", "write SVG only")
+        .flag("no-phases", "no phase bands behind the distance curves");
+    if (!cli.parse(args)) return 0;
+    if (const auto flag_dir = cli.maybeText("run")) run_dir = flag_dir;
+    if (!run_dir) throw node::UsageError("usv_plot: give the run folder: usv_plot RUN_DIR (see --help)");
+    const std::string out_dir = cli.maybeText("out").value_or(*run_dir);
+    const double width_mm = cli.number("width-mm", 40.0, 500.0);
+    const double dpi = cli.number("dpi", 30.0, 2400.0);
+    const std::vector<double> snapshots = cli.maybeText("at") ? parseTimes(cli.text("at")) : std::vector<double>{};
+
+    const plot_tool::RunData run = plot_tool::loadRun(*run_dir, cli.maybeText("scenario"), cli.number("sample", 0.0, 60.0));
+    fs::create_directories(out_dir);
+    const std::vector<std::pair<std::string, std::string>> figures = {
+        {"trajectory", trajectoryMap(run, snapshots, width_mm)},
+        {"distance", distanceChart(run, false, !cli.has("no-phases"), width_mm)},
+        {"distance_euclidean", distanceChart(run, true, !cli.has("no-phases"), width_mm)},
+    };
+    bool png_warned = false;
+    for (const auto& [name, svg] : figures) {
+      const std::string svg_path = (fs::path(out_dir) / (name + ".svg")).string();
+      plot::writeText(svg_path, svg);
+      std::cout << svg_path << "\n";
+      if (cli.has("no-png") || png_warned) continue;
+      const std::string png_path = (fs::path(out_dir) / (name + ".png")).string();
+      std::string why;
+      if (plot::convertToPng(svg_path, png_path, dpi, &why)) {
+        std::cout << png_path << "\n";
+      } else {
+        std::cerr << "usv_plot: no PNG: " << why << "\n";
+        png_warned = true;
+      }
+    }
+    return 0;
+  } catch (const node::UsageError& e) {
+    std::cerr << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "usv_plot: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+}  // namespace
+}  // namespace usv
+
+int main(int argc, char** argv) { return usv::runPlot(argc, argv); }
