@@ -20,3 +20,4 @@ usv_gtest(planner_test LABEL unit SOURCES planner_test.cpp LIBS usv::planner usv
 target_compile_definitions(planner_test PRIVATE USV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 usv_gtest(dds_json_test LABEL unit SOURCES dds_json_test.cpp LIBS usv::dds)
 usv_gtest(record_test LABEL unit SOURCES record_test.cpp LIBS usv::record)
+usv_gtest(plot_test LABEL unit SOURCES plot_test.cpp LIBS usv::plot)

@@ -181,7 +181,10 @@ std::vector<double> niceTicks(double min, double max, int count) {
   for (double m : {2.0, 5.0, 10.0}) {
     if (std::abs(m * power - raw) < std::abs(step - raw)) step = m * power;
   }
-  for (double v = std::ceil(min / step - 1e-9) * step; v <= max + step * 1e-9; v += step) ticks.push_back(v);
+  // Integer multiples of the step: no drift from repeated addition, no -0.
+  for (auto k = static_cast<long long>(std::ceil(min / step - 1e-9)); static_cast<double>(k) * step <= max + step * 1e-9; ++k) {
+    ticks.push_back(static_cast<double>(k) * step + 0.0);
+  }
   return ticks;
 }
 
