@@ -73,8 +73,10 @@ std::string trajectoryMap(const plot_tool::RunData& run, const std::vector<doubl
   bool first = true;
   for (const auto& [id, points] : run.vessels) {
     const std::string colour = plot::seriesColour(index++);
-    map.markers.push_back({"", first ? "start" : "", points.front().position, colour, std::nan(""), 2.2});
-    map.markers.push_back({"", first ? "end (heading)" : "", points.back().position, colour, points.back().heading_rad, 2.6});
+    // One legend entry each for starts and ends, in a neutral colour.
+    map.markers.push_back({"", first ? "start" : "", points.front().position, colour, std::nan(""), 2.2, "#aab7b8"});
+    map.markers.push_back({"", first ? "end (heading)" : "", points.back().position, colour, points.back().heading_rad,
+                           2.6, "#aab7b8"});
     first = false;
   }
   if (!run.target.empty()) {

@@ -206,7 +206,7 @@ std::string drawMap(const MapFigure& m) {
   }
   for (const Marker& k : m.markers) {
     if (k.legend.empty()) continue;
-    legend.push_back({std::isnan(k.heading_rad) ? Swatch::kDot : Swatch::kBoat, k.legend, areaStyle("#aab7b8", "#17202a", 0.4)});
+    legend.push_back({std::isnan(k.heading_rad) ? Swatch::kDot : Swatch::kBoat, k.legend, areaStyle(k.legend_colour.empty() ? k.colour : k.legend_colour, "#17202a", 0.4)});
   }
   for (const MapCircle& c : m.circles) {
     if (!c.legend.empty()) legend.push_back({Swatch::kLine, c.legend, lineStyle(c.colour, 0.8, "3 2")});

@@ -43,6 +43,7 @@ struct Marker {
   std::string colour = "#000";
   double heading_rad = std::numeric_limits<double>::quiet_NaN();  ///< NaN: a circle
   double size_pt = 3.0;
+  std::string legend_colour;       ///< colour of its legend entry; empty: `colour`
 };
 
 /// A circle on the map in metres (encircling / capture circle).
