@@ -43,7 +43,7 @@ TEST(PlotTest, MapHoldsTracksObstaclesAxesAndLegend) {
   m.planning_obstacles.emplace_back("isle", geom::Polygon({{20, 20}, {40, 20}, {30, 40}}), 5.0);
   m.tracks.push_back({"track-usv-1", "USV 1", seriesColour(0), 1.0, "", false, {{-90, -90}, {0, -50}, {50, 0}}});
   m.tracks.push_back({"track-target", "target", kTargetColour, 1.0, "3 1.5", false, {{90, 90}, {60, 50}}});
-  m.markers.push_back({"20 s", "", {60, 50}, kTargetColour, 0.5, 2.0});
+  m.markers.push_back({"20 s", "", {60, 50}, kTargetColour, 0.5, 2.0, ""});
   const std::string svg = drawMap(m);
   EXPECT_NE(svg.find("width=\"249.45pt\""), std::string::npos) << "88 mm wide";
   EXPECT_EQ(count(svg, "class=\"track\""), 2);

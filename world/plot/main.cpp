@@ -80,19 +80,19 @@ std::string trajectoryMap(const plot_tool::RunData& run, const std::vector<doubl
     first = false;
   }
   if (!run.target.empty()) {
-    map.markers.push_back({"", "", run.target.front().position, plot::kTargetColour, std::nan(""), 2.2});
-    map.markers.push_back({"", "", run.target.back().position, plot::kTargetColour, run.target.back().heading_rad, 2.8});
+    map.markers.push_back({"", "", run.target.front().position, plot::kTargetColour, std::nan(""), 2.2, ""});
+    map.markers.push_back({"", "", run.target.back().position, plot::kTargetColour, run.target.back().heading_rad, 2.8, ""});
   }
   for (double t : snapshots) {
     index = 0;
     for (const auto& [id, points] : run.vessels) {
-      if (const auto* p = at(points, t)) map.markers.push_back({"", "", p->position, plot::seriesColour(index), p->heading_rad, 2.0});
+      if (const auto* p = at(points, t)) map.markers.push_back({"", "", p->position, plot::seriesColour(index), p->heading_rad, 2.0, ""});
       ++index;
     }
     if (const auto* p = at(run.target, t)) {
       std::ostringstream label;
       label << t << " s";
-      map.markers.push_back({label.str(), "", p->position, plot::kTargetColour, p->heading_rad, 2.2});
+      map.markers.push_back({label.str(), "", p->position, plot::kTargetColour, p->heading_rad, 2.2, ""});
     }
   }
   if (run.final_circle_centre) {

@@ -25,7 +25,7 @@ void writeSvg(std::ostream& out, const SvgScene& scene) {
   for (const SvgMarker& m : scene.markers) {
     std::ostringstream label;
     label << m.label << " (" << std::lround(m.at.x) << ", " << std::lround(m.at.y) << ")";
-    figure.markers.push_back({label.str(), m.label, m.at, m.colour, std::nan(""), 3.0});
+    figure.markers.push_back({label.str(), m.label, m.at, m.colour, std::nan(""), 3.0, ""});
   }
   out << plot::drawMap(figure);
 }
