@@ -8,6 +8,7 @@
 
 #include "run_data.hpp"
 #include "usv/node/cli.hpp"
+#include "usv/node/process.hpp"
 #include "usv/plot/figures.hpp"
 
 namespace usv {
@@ -138,7 +139,7 @@ std::string distanceChart(const plot_tool::RunData& run, bool euclidean, bool ph
 }
 
 int runPlot(int argc, char** argv) {
-  try {
+  return node::runProcess("usv_plot", [&] {
     std::vector<std::string> args = node::toArgs(argc, argv);
     // RUN_DIR may come first, as in `usv_plot runs/default-...`.
     std::optional<std::string> run_dir;
@@ -193,13 +194,7 @@ int runPlot(int argc, char** argv) {
       }
     }
     return 0;
-  } catch (const node::UsageError& e) {
-    std::cerr << e.what() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "usv_plot: " << e.what() << "\n";
-    return 1;
-  }
+  });
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "usv/node/cli.hpp"
+#include "usv/node/process.hpp"
 #include "usv/record/csv_export.hpp"
 
 namespace usv {
@@ -18,7 +19,7 @@ std::vector<std::string> splitList(const std::string& text) {
 }
 
 int runExport(int argc, char** argv) {
-  try {
+  return node::runProcess("usv_record_csv", [&] {
     node::CommandLine cli("usv_record_csv",
                           "Exports a run log written by usv_recorder to CSV: <out>/<table>.csv for every table\n"
                           "(header of column names; schema in docs/recording.md).");
@@ -35,13 +36,7 @@ int runExport(int argc, char** argv) {
     const std::vector<std::string> tables = splitList(cli.maybeText("tables").value_or(""));
     for (const std::string& file : record::exportCsv(log, cli.text("out"), tables)) std::cout << file << "\n";
     return 0;
-  } catch (const node::UsageError& e) {
-    std::cerr << e.what() << "\n";
-    return 2;
-  } catch (const record::RecordError& e) {
-    std::cerr << "usv_record_csv: " << e.what() << "\n";
-    return 1;
-  }
+  });
 }
 
 }  // namespace

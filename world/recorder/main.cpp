@@ -17,6 +17,7 @@
 #include "usv/dds/subscriber.hpp"
 #include "usv/dds/topics.hpp"
 #include "usv/node/cli.hpp"
+#include "usv/node/process.hpp"
 #include "usv/node/shutdown.hpp"
 #include "usv/record/log.hpp"
 #include "usv/scenario/scenario.hpp"
@@ -151,7 +152,7 @@ std::string readFile(const std::string& path) {
 
 int runRecorder(int argc, char** argv) {
   node::installStopHandlers();
-  try {
+  return node::runProcess("usv_recorder", [&] {
     std::vector<std::string> args = node::toArgs(argc, argv);
     const dds::DdsOptions dds_options = dds::takeDdsFlags(args);
     node::CommandLine cli("usv_recorder",
@@ -198,19 +199,7 @@ int runRecorder(int argc, char** argv) {
     Recorder recorder(participant, log, options);
     std::cout << "recorder: recording every topic into " << options.log_path << std::endl;
     return recorder.run();
-  } catch (const node::UsageError& e) {
-    std::cerr << e.what() << "\n";
-    return 2;
-  } catch (const std::invalid_argument& e) {
-    std::cerr << "usv_recorder: " << e.what() << "\n";
-    return 2;
-  } catch (const scenario::ScenarioError& e) {
-    std::cerr << "usv_recorder: " << e.what() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "usv_recorder: error: " << e.what() << "\n";
-    return 1;
-  }
+  });
 }
 
 }  // namespace

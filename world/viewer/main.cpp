@@ -7,6 +7,7 @@
 
 #include "run_feed.hpp"
 #include "usv/node/cli.hpp"
+#include "usv/node/process.hpp"
 #include "usv/node/shutdown.hpp"
 #include "usv/record/log.hpp"
 #include "viewer_server.hpp"
@@ -18,7 +19,7 @@ using std::chrono::milliseconds;
 
 int runViewer(int argc, char** argv) {
   node::installStopHandlers();
-  try {
+  return node::runProcess("usv_viewer", [&] {
     node::CommandLine cli("usv_viewer",
                           "Serves a page on 127.0.0.1 that shows a hunt: the map with true and expanded\n"
                           "obstacles, vessels and target with headings and trails, planned paths, virtual\n"
@@ -74,13 +75,7 @@ int runViewer(int argc, char** argv) {
     serving.join();
     std::cout << "viewer: stopped; " << feed.frameCount() << " frame(s) of " << options.log_path << std::endl;
     return 0;
-  } catch (const node::UsageError& e) {
-    std::cerr << e.what() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "usv_viewer: error: " << e.what() << "\n";
-    return 1;
-  }
+  });
 }
 
 }  // namespace
