@@ -8,6 +8,7 @@
 
 #include "usv/record/csv_export.hpp"
 #include "usv/record/log.hpp"
+#include "usv/record/replay.hpp"
 
 namespace usv::record {
 namespace {
@@ -212,6 +213,85 @@ TEST_F(RecordTest, BadFilesAreRefusedWithTheirName) {
   } catch (const RecordError& e) {
     EXPECT_NE(std::string(e.what()).find("version 99"), std::string::npos) << e.what();
   }
+}
+
+// Rows of one tick reach the recorder from several topics in any order, and a viewer
+// polls the log while it grows: the replay still holds every tick once, with the states
+// written for it and the newest assignment at or before it.
+TEST_F(RecordTest, ReplayOfAGrowingLogHoldsEveryTickOnceInOrder) {
+  LogWriter w(path("run.db"));
+  LogReader r(path("run.db"));
+  TimelineBuilder builder;  // every tick
+  LogFollower follower(r);
+  std::vector<Frame> frames;
+  constexpr std::uint64_t kTicks = 40;
+  for (std::uint64_t tick = 0; tick < kTicks; ++tick) {
+    TargetStateRow t;
+    t.tick = tick;
+    t.sim_time_ns = static_cast<std::int64_t>(tick) * 50'000'000;
+    t.x_m = 100.0 + static_cast<double>(tick);
+    RunStatusRow s;
+    s.tick = tick;
+    s.sim_time_ns = t.sim_time_ns;
+    s.finished = tick + 1 == kTicks;
+    // Vessel 2's state comes late, after the next tick's target state.
+    w.add(vessel(1, tick), 1);
+    if (tick > 0) w.add(vessel(2, tick - 1), 1);
+    w.add(t, 1);
+    w.add(s, 1);
+    if (tick % 10 == 3) w.add(AssignmentRow{tick, 1, 1, 2, 0, static_cast<double>(tick), 0, 0, 0, 0}, 1);
+    if (tick % 7 == 0) {
+      w.commit();
+      follower.poll(builder);
+      for (Frame& f : builder.takeFrames(false)) frames.push_back(std::move(f));
+    }
+  }
+  w.add(vessel(2, kTicks - 1), 1);
+  w.finish();
+  follower.poll(builder);
+  for (Frame& f : builder.takeFrames(true)) frames.push_back(std::move(f));
+
+  ASSERT_EQ(frames.size(), kTicks);
+  for (std::uint64_t tick = 0; tick < kTicks; ++tick) {
+    const Frame& f = frames[tick];
+    ASSERT_EQ(f.tick, tick);
+    ASSERT_TRUE(f.target);
+    EXPECT_EQ(f.target->x_m, 100.0 + static_cast<double>(tick));
+    ASSERT_EQ(f.vessels.size(), 2u) << "tick " << tick;
+    for (const VesselStateRow& v : f.vessels) {
+      EXPECT_EQ(v.tick, tick) << "vessel " << v.vessel_id << " at tick " << tick << " shows another tick's state";
+      EXPECT_EQ(v.x_m, vessel(v.vessel_id, tick).x_m);
+    }
+    if (tick >= 3) {
+      ASSERT_EQ(f.assignments.size(), 1u);
+      EXPECT_EQ(f.assignments[0].tick, tick - (tick - 3) % 10) << "the newest assignment at or before the tick";
+    }
+  }
+  EXPECT_TRUE(frames.back().status && frames.back().status->finished);
+  EXPECT_TRUE(builder.finished());
+}
+
+TEST_F(RecordTest, ReplayKeepsOneFramePerPeriod) {
+  {
+    LogWriter w(path("run.db"));
+    for (std::uint64_t tick = 0; tick <= 19; ++tick) {
+      w.add(vessel(1, tick), 1);
+      TargetStateRow t;
+      t.tick = tick;
+      t.sim_time_ns = static_cast<std::int64_t>(tick) * 50'000'000;
+      w.add(t, 1);
+      RunStatusRow s;
+      s.tick = tick;
+      s.sim_time_ns = t.sim_time_ns;
+      s.finished = tick == 19;  // the final status need not fall on the period
+      w.add(s, 1);
+    }
+    w.finish();
+  }
+  const Timeline timeline = readTimeline(path("run.db"), 200'000'000);  // every 4th tick
+  std::vector<std::uint64_t> ticks;
+  for (const Frame& f : timeline.frames) ticks.push_back(f.tick);
+  EXPECT_EQ(ticks, (std::vector<std::uint64_t>{0, 4, 8, 12, 16, 19}));
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 
 namespace usv::viewer {
 namespace {
@@ -205,19 +206,22 @@ void RunFeed::setError(const std::string& message) {
 
 bool RunFeed::openLog() {
   if (log_) return true;
-  if (!std::filesystem::exists(options_.log_path)) {
+  std::error_code error;
+  if (!std::filesystem::exists(options_.log_path, error)) {
     setError(options_.log_path + ": waiting for the recorder to create it");
     return false;
   }
+  std::map<std::string, std::string> meta;
   try {
     log_ = std::make_unique<record::LogReader>(options_.log_path);
-  } catch (const record::RecordError& e) {
+    meta = log_->meta();
+  } catch (const std::exception& e) {
     // The recorder may be between creating the file and writing its schema.
+    log_.reset();
     setError(e.what());
     return false;
   }
   follower_ = std::make_unique<record::LogFollower>(*log_);
-  const auto meta = log_->meta();
   finished_meta_ = meta.count("finished_wall_ns") > 0;
   const std::lock_guard<std::mutex> lock(mutex_);
   live_ = !finished_meta_;
@@ -272,7 +276,8 @@ void RunFeed::pollOnce() {
       log_.reset();
     }
     if (!frame_texts.empty() || !paths.empty() || !map.empty() || all) news_.notify_all();
-  } catch (const record::RecordError& e) {
+  } catch (const std::exception& e) {
+    // Reported on the page; the next poll tries again (the log may be mid-write).
     setError(e.what());
   }
 }

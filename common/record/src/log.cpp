@@ -163,6 +163,7 @@ LogWriter::LogWriter(const std::string& path) : db_(path, Database::Mode::kCreat
   statements_ = std::make_unique<Statements>(db_);
   setMeta("schema_version", std::to_string(kSchemaVersion));
   setMeta("created_wall_ns", std::to_string(wallNowNs()));
+  commit();  // a reader opening the log from now on finds it a run log
 }
 
 LogWriter::~LogWriter() {

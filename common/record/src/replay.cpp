@@ -1,6 +1,7 @@
 #include "usv/record/replay.hpp"
 
 #include <algorithm>
+#include <cstdlib>
 
 namespace usv::record {
 namespace {
@@ -120,7 +121,10 @@ std::size_t LogFollower::poll(TimelineBuilder& builder) {
     if (!step_known_) {
       const auto meta = log.meta();
       if (const auto step = meta.find("step_ns"); step != meta.end()) {
-        builder.setStep(std::stoll(step->second));
+        // A malformed value is ignored: the step is then learned from the states.
+        char* end = nullptr;
+        const long long step_ns = std::strtoll(step->second.c_str(), &end, 10);
+        if (end != step->second.c_str() && *end == '\0' && step_ns > 0) builder.setStep(step_ns);
         step_known_ = true;
       }
     }
