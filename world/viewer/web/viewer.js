@@ -44,9 +44,11 @@ function onInfo(info) {
   const first = run.info === null;
   run.info = info;
   if (first && info.mode === 'replay') {
+    // ?t=SECONDS opens the replay paused at that sim time (a link to a moment).
+    const at = Number(new URLSearchParams(location.search).get('t'));
     view.following = false;
-    view.playing = true;
-    view.t = 0;
+    view.playing = !(at > 0);
+    view.t = at > 0 ? at : 0;
   }
   showError(info.error || '');
   $('title').textContent = 'USV hunt' + (info.scenario ? ': ' + info.scenario : '');
