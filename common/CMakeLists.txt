@@ -1,5 +1,6 @@
 # DDS-free libraries: the algorithms live here; processes are thin shells around them.
 add_subdirectory(geometry)
+add_subdirectory(plot)
 add_subdirectory(scenario)
 add_subdirectory(dynamics)
 add_subdirectory(collision)
@@ -9,3 +10,4 @@ add_subdirectory(sim)
 add_subdirectory(guidance)
 add_subdirectory(dds)
 add_subdirectory(node)
+add_subdirectory(record)
