@@ -1,5 +1,6 @@
 #include "planner_path_source.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "usv/planner/planner.hpp"
@@ -23,6 +24,10 @@ guidance::PathStatus toGuidance(planner::PlanStatus status) {
 // vessel pushed by the separation law can end up inside one: such ends are moved to the
 // nearest free cell centre (searched ring by ring) rather than given up.
 std::optional<geom::Vec2> nearestFreePoint(const planner::OccupancyGrid& grid, geom::Vec2 p, double max_distance_m) {
+  // A lead point or slot beyond the map edge is planned to from inside it.
+  const double half = 0.5 * grid.resolution_m();
+  p = {std::clamp(p.x, grid.origin_m().x + half, grid.origin_m().x + grid.width() * grid.resolution_m() - half),
+       std::clamp(p.y, grid.origin_m().y + half, grid.origin_m().y + grid.height() * grid.resolution_m() - half)};
   const auto cell = grid.cellOf(p);
   if (cell && grid.isFree(*cell)) return p;
   const int max_ring = static_cast<int>(std::ceil(max_distance_m / grid.resolution_m()));
