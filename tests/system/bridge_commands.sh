@@ -27,7 +27,7 @@ grep -q "no agent for vessel(s) 2" "$scratch/run.out" || fail "run.sh did not re
 
 result=$run_dir/result.json
 all_exited_zero "$run_dir"
-expect_json "$run_dir/processes.json" 'sorted(r.keys())' "['agent_1', 'agent_3', 'coordinator', 'world']"
+expect_json "$run_dir/processes.json" 'sorted(r.keys())' "['agent_1', 'agent_3', 'coordinator', 'recorder', 'world']"
 expect_json "$result" 'r["outcome"] in ("timeout", "captured")' True
 expect_json "$result" 'r["collisions"]' 0
 expect_json "$result" 'len(r["lost_vessels"])' 0

@@ -185,7 +185,7 @@ wait "$host_b" || status_b=$?
 # --- every process exited 0, no vessel lost ---------------------------------------------
 result=$run_dir/result.json
 all_exited_zero "$run_dir"
-expect_json "$run_dir/processes.json" 'sorted(r.keys())' "['coordinator', 'world']"
+expect_json "$run_dir/processes.json" 'sorted(r.keys())' "['coordinator', 'recorder', 'world']"
 bad_agents=$(awk '$2 != 0' "$agents_dir/exit_codes.txt")
 [[ -z "$bad_agents" && $(wc -l <"$agents_dir/exit_codes.txt") -eq 3 ]] ||
   fail "agents on host B: $(tr '\n' ' ' <"$agents_dir/exit_codes.txt") (logs in $agents_dir)"
