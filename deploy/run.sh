@@ -7,6 +7,7 @@ usage() {
   cat <<USAGE
 usage: deploy/run.sh SCENARIO [--out DIR] [--domain N] [--timeout SECONDS] [--host-network]
                      [--external ID[,ID...]] [--no-record] [--view] [--view-port N]
+                     [--progress-interval SECONDS]
 
 Starts usv_recorder, usv_world, usv_coordinator and one usv_agent per vessel of SCENARIO, prints the
 world's progress (sim time, phase, distances), and stops every process when the hunt ends
@@ -26,6 +27,8 @@ world's progress (sim time, phase, distances), and stops every process when the 
                      on 127.0.0.1 (it reads run.db, so it runs on this host even when the
                      run is isolated); docs/viewer.md
   --view-port N      the viewer's port (default: 8765)
+  --progress-interval SECONDS
+                     wall time between the world's progress lines (default: 1)
   --help             this text
 
 The run folder holds result.json, trajectory.csv, distances.csv, assignments.csv, run.db
@@ -45,6 +48,7 @@ wall_timeout=900
 host_network=0
 external=""
 record=1
+progress_interval=1
 view=0
 view_port=8765
 original_args=("$@")
@@ -61,6 +65,8 @@ while (($#)); do
     --external) external=${2:?--external needs vessel ids}; shift 2 ;;
     --external=*) external=${1#*=}; shift ;;
     --no-record) record=0; shift ;;
+    --progress-interval) progress_interval=${2:?--progress-interval needs seconds}; shift 2 ;;
+    --progress-interval=*) progress_interval=${1#*=}; shift ;;
     --view) view=1; shift ;;
     --view-port) view_port=${2:?--view-port needs a number}; shift 2 ;;
     --view-port=*) view_port=${1#*=}; shift ;;
@@ -74,6 +80,7 @@ done
 [[ "$domain" =~ ^[0-9]+$ && "$domain" -le 232 ]] || { echo "run.sh: --domain must be 0..232, got '$domain'" >&2; exit 2; }
 [[ -z "$external" || "$external" =~ ^[0-9]+(,[0-9]+)*$ ]] || { echo "run.sh: --external takes vessel ids separated by commas, got '$external'" >&2; exit 2; }
 [[ "$wall_timeout" =~ ^[0-9]+$ && "$wall_timeout" -ge 1 ]] || { echo "run.sh: --timeout must be whole seconds >= 1" >&2; exit 2; }
+[[ "$progress_interval" =~ ^[0-9]+(\.[0-9]+)?$ ]] || { echo "run.sh: --progress-interval must be seconds >= 0, got '$progress_interval'" >&2; exit 2; }
 [[ "$view_port" =~ ^[0-9]+$ && "$view_port" -ge 1 && "$view_port" -le 65535 ]] || { echo "run.sh: --view-port must be 1..65535, got '$view_port'" >&2; exit 2; }
 ((view == 0 || record)) || { echo "run.sh: --view shows the run log: it cannot go with --no-record" >&2; exit 2; }
 for b in usv_world usv_coordinator usv_agent usv_scenario usv_recorder usv_viewer; do
@@ -186,7 +193,7 @@ if ((record)); then
   start recorder "$bin_dir/usv_recorder" --scenario "$scenario" --out "$out_dir"
   sleep 0.05
 fi
-start world "$bin_dir/usv_world" --scenario "$scenario" --out "$out_dir"
+start world "$bin_dir/usv_world" --scenario "$scenario" --out "$out_dir" --progress-interval "$progress_interval"
 # A small stagger: many participants created at the same instant contend for SHM locks.
 sleep 0.05
 start coordinator "$bin_dir/usv_coordinator" --scenario "$scenario" --out "$out_dir"

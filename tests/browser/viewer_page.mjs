@@ -113,6 +113,9 @@ try {
     await page.screenshot({ path: path.join(outDir, 'live-finished.png') });
   } else {
     await page.waitForFunction(() => window.usvViewer.ended(), null, { timeout: 30000 });
+    // Playback starts once the log is loaded; on a loaded machine that can come a little
+    // after the end of the log is known.
+    await page.waitForFunction(() => window.usvViewer.playing(), null, { timeout: 10000 }).catch(() => {});
     let s = await state();
     check(s.info.mode === 'replay' && s.mode === 'REPLAY', `replay mode (${s.info.mode}, badge ${s.mode})`);
     check(s.playing && !s.following, 'a replay starts playing');

@@ -4,7 +4,7 @@
 source "$(dirname "$0")/lib.sh"
 
 run_dir=$scratch/killed
-"$run_sh" "$source_dir/deploy/scenarios/default.yaml" --out "$run_dir" --domain 31 >"$scratch/run.out" 2>&1 &
+"$run_sh" "$source_dir/deploy/scenarios/default.yaml" --out "$run_dir" --progress-interval 0.1 --domain 31 >"$scratch/run.out" 2>&1 &
 launcher=$!
 
 # Wait for 10 s of sim time, then kill agent 2 without warning.

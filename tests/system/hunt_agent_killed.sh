@@ -7,10 +7,10 @@ scenario=$scratch/four.yaml
 scenario_variant "$source_dir/deploy/scenarios/paper_hunt_escape.yaml" "$scenario" '
 s["vessels"].append({"id": 4, "start": [250, 120], "heading_deg": 180})'
 run_dir=$scratch/run
-"$run_sh" "$scenario" --out "$run_dir" >"$scratch/run.out" 2>&1 &
+"$run_sh" "$scenario" --out "$run_dir" --progress-interval 0.1 >"$scratch/run.out" 2>&1 &
 launcher=$!
 for _ in $(seq 1 1200); do
-  grep -qE '^t= *([2-9][0-9]|[1-9][0-9][0-9])\.[0-9] s' "$run_dir/world.log" 2>/dev/null && break
+  grep -qE '^t= *(1[2-9]|[2-9][0-9]|[1-9][0-9][0-9])\.[0-9] s' "$run_dir/world.log" 2>/dev/null && break
   kill -0 "$launcher" 2>/dev/null || fail "the run ended before the kill: $(tail -5 "$scratch/run.out")"
   sleep 0.1
 done
@@ -30,4 +30,4 @@ last_epoch = max(int(r["epoch"]) for r in rows)
 ids = sorted({int(r["vessel_id"]) for r in rows if int(r["epoch"]) == last_epoch})
 sys.exit(0 if ids == [1, 2, 4] else 1)
 PY
-pass "USV 3 of 4 killed at ~20 s; lost at $(json "$result" 'r["lost_vessels"][0]["sim_time_s"]') s; captured at $(json "$result" 'r["capture_time_s"]') s"
+pass "USV 3 of 4 killed at ~12 s; lost at $(json "$result" 'r["lost_vessels"][0]["sim_time_s"]') s; captured at $(json "$result" 'r["capture_time_s"]') s"
