@@ -60,7 +60,7 @@ class AgentNode {
                                    : view_.waitForNews(milliseconds(200));
       if (view_.finished()) break;
       if (!ready) {
-        commands_.assertLiveliness();
+        keepCommandAlive();
         continue;
       }
       const std::uint64_t tick = view_.target()->tick();
@@ -74,7 +74,15 @@ class AgentNode {
 
  private:
   std::function<void()> keepAlive() {
-    return [this] { commands_.assertLiveliness(); };
+    return [this] { keepCommandAlive(); };
+  }
+
+  /// While waiting for the next tick: repeat the last answer (a command written before the
+  /// world's reader had matched ours is lost for good, being volatile; the world ignores a
+  /// repeat of an answered tick), which also keeps the writer's liveliness.
+  void keepCommandAlive() {
+    if (last_command_) commands_.write(*last_command_);
+    else commands_.assertLiveliness();
   }
 
   bool receiveMap() {
@@ -113,7 +121,7 @@ class AgentNode {
       if (latest && (!lock_step || latest->tick() >= tick)) return latest;
       if (node::stopRequested() || Clock::now() >= deadline) return latest;
       if (Clock::now() >= next_keep_alive) {
-        commands_.assertLiveliness();
+        keepCommandAlive();
         next_keep_alive = Clock::now() + milliseconds(100);
         view_.poll();
         if (view_.finished()) return latest;
@@ -152,7 +160,8 @@ class AgentNode {
       out = follower_->idle();
     }
     }
-    commands_.write(node::toMessage(id_, tick, out.command));
+    last_command_ = node::toMessage(id_, tick, out.command);
+    commands_.write(*last_command_);
     ++commands_sent_;
   }
 
@@ -206,6 +215,7 @@ class AgentNode {
   std::unique_ptr<guidance::FormationFollower> follower_;
   std::unique_ptr<guidance::ApfFollower> apf_;  // the apf baseline steers by the field alone
   std::uint64_t commands_sent_ = 0;
+  std::optional<msg::VesselCommand> last_command_;
 };
 
 int runAgent(int argc, char** argv) {

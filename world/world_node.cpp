@@ -196,6 +196,7 @@ void WorldNode::runLockStep() {
     return;
   }
   std::cout << "world: " << gate.liveCount() << " agent(s) joined; lock-step run starts" << std::endl;
+  gate.tickPublished(steadySeconds());  // the wait for stragglers at start-up is not silence
   while (world_.outcome() == sim::Outcome::kRunning && !node::stopRequested()) {
     takeCommands(&gate);
     handleLostAgents(&gate, steadySeconds());
@@ -208,6 +209,7 @@ void WorldNode::runLockStep() {
     distances_.append(world_);
     noteHuntPhase();
     if (world_.outcome() == sim::Outcome::kRunning) publishTick(false);
+    gate.tickPublished(steadySeconds());
     printProgress(false);
   }
 }

@@ -138,12 +138,11 @@ class BridgeProbe {
         summary(false);
         return 1;
       }
-      const bool ready = view_.waitForTick(next_tick, {config_.id}, milliseconds(200),
-                                           [this] { commands_.assertLiveliness(); });
+      const bool ready = view_.waitForTick(next_tick, {config_.id}, milliseconds(200), [this] { keepAlive(); });
       if (view_.finished()) break;
       // A command written before the world's reader matched would be lost (volatile).
       if (!ready || commands_.matchedSubscribers() == 0) {
-        commands_.assertLiveliness();
+        keepAlive();
         continue;
       }
       const std::uint64_t tick = view_.vessel(config_.id)->tick();
@@ -155,6 +154,14 @@ class BridgeProbe {
   }
 
  private:
+  /// Repeats the last valid answer while waiting (the world ignores a repeat; a first
+  /// command can be lost if written before the world's reader matched), never a bad one,
+  /// which would be counted twice.
+  void keepAlive() {
+    if (last_valid_) commands_.write(*last_valid_);
+    else commands_.assertLiveliness();
+  }
+
   /// Hold the cruise speed and head for the target; stop within the stand-off distance.
   msg::VesselCommand validCommand(std::uint64_t tick) const {
     const msg::VesselState& own = *view_.vessel(config_.id);
@@ -192,6 +199,7 @@ class BridgeProbe {
   }
 
   void send(const msg::VesselCommand& c, const char* kind) {
+    if (std::string(kind) == "valid") last_valid_ = c;
     const bool written = commands_.write(c);
     std::cout << "{\"kind\":\"" << kind << "\",\"written\":" << (written ? "true" : "false")
               << ",\"command\":" << dds::toJson(c) << "}" << std::endl;
@@ -233,6 +241,7 @@ class BridgeProbe {
   std::uint64_t valid_sent_ = 0;
   std::uint64_t bad_sent_ = 0;
   std::uint64_t failed_writes_ = 0;
+  std::optional<msg::VesselCommand> last_valid_;
 };
 
 int runProbe(int argc, char** argv) {

@@ -142,3 +142,15 @@ TEST(LockStepGate, WaitsForEveryLiveVessel) {
   EXPECT_FALSE(gate.recordAnswer(7, 0, 0.2));
   EXPECT_EQ(gate.liveCount(), 2u);
 }
+
+TEST(LockStepGate, SilenceCountsFromThePublicationOfTheOwedTick) {
+  sim::LockStepGate gate({1, 2}, 0.0);
+  gate.recordAnswer(1, 0, 1.0);
+  gate.recordAnswer(2, 0, 1.0);
+  // A long wait (e.g. for a straggler at start-up) before tick 1 is published is not silence.
+  gate.tickPublished(50.0);
+  EXPECT_TRUE(gate.silentFor(20.0, 60.0).empty());
+  EXPECT_EQ(gate.silentFor(20.0, 71.0), (std::vector<std::uint16_t>{1, 2}));
+  gate.recordAnswer(1, 1, 65.0);
+  EXPECT_EQ(gate.silentFor(20.0, 71.0), (std::vector<std::uint16_t>{2}));
+}

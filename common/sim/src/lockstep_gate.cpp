@@ -1,5 +1,7 @@
 #include "usv/sim/lockstep_gate.hpp"
 
+#include <algorithm>
+
 namespace usv::sim {
 
 LockStepGate::LockStepGate(const std::vector<std::uint16_t>& vessel_ids, double now_s) {
@@ -38,7 +40,7 @@ std::vector<std::uint16_t> LockStepGate::waitingFor(std::uint64_t tick) const {
 std::vector<std::uint16_t> LockStepGate::silentFor(double timeout_s, double now_s) const {
   std::vector<std::uint16_t> silent;
   for (const auto& [id, peer] : peers_) {
-    if (!peer.lost && now_s - peer.last_heard_s > timeout_s) silent.push_back(id);
+    if (!peer.lost && now_s - std::max(peer.last_heard_s, tick_published_s_) > timeout_s) silent.push_back(id);
   }
   return silent;
 }

@@ -127,9 +127,13 @@ function advance(now) {
     view.t += dt * view.speed;
     if (view.t >= lastTime()) {
       view.t = lastTime();
-      // At the live edge a live run is followed again; a finished one stops.
-      if (run.info && run.info.mode !== 'replay' && !run.ended) view.following = true;
-      else view.playing = false;
+      // At the edge of what has arrived: a live run is followed again; a replay whose log
+      // is still loading waits there for the rest; a finished one stops.
+      if (!run.ended) {
+        if (run.info && run.info.mode !== 'replay') view.following = true;
+      } else {
+        view.playing = false;
+      }
     }
   }
 }

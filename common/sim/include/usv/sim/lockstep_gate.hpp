@@ -23,7 +23,10 @@ class LockStepGate {
   bool complete(std::uint64_t tick) const;
   /// Live vessels that have not answered `tick` yet.
   std::vector<std::uint16_t> waitingFor(std::uint64_t tick) const;
-  /// Live vessels not heard from for longer than timeout_s.
+  /// A new tick has been published: nobody can be silent about it before now.
+  void tickPublished(double now_s) { tick_published_s_ = now_s; }
+  /// Live vessels not heard from for longer than timeout_s (counted from the later of their
+  /// last answer and the publication of the tick they owe).
   std::vector<std::uint16_t> silentFor(double timeout_s, double now_s) const;
   std::size_t liveCount() const;
 
@@ -34,6 +37,7 @@ class LockStepGate {
     bool lost = false;
   };
   std::map<std::uint16_t, Peer> peers_;
+  double tick_published_s_ = -1e300;
 };
 
 }  // namespace usv::sim
