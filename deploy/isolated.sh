@@ -40,6 +40,9 @@ list_interfaces() {
 
 # Stage 2: PID 1 of the new namespaces (see the unshare call at the bottom).
 inner_stage() {
+  # A stop request may come before CMD runs: remember it (PID 1 would ignore it otherwise).
+  stop_requested=0
+  trap 'stop_requested=1' TERM INT HUP
   # Check first: if this stage was somehow started outside fresh namespaces, refuse before
   # touching any mount or route of the host.
   local interfaces
@@ -66,13 +69,21 @@ inner_stage() {
   run_and_forward "$@"
 }
 
-# Runs "$@" in the background, forwards SIGTERM/SIGINT/SIGHUP to it as SIGTERM, and exits
-# with its status.
+# Runs "$@" in the background, passes the first SIGTERM/SIGINT/SIGHUP on to it as one
+# SIGTERM (the outer stage may repeat its request), and exits with its status.
 run_and_forward() {
   set +e
   "$@" 0<&0 &
-  local child=$!
-  trap 'kill -TERM "$child" 2>/dev/null' TERM INT HUP
+  child=$!
+  forwarded=0
+  forward_once() {
+    if [[ $forwarded -eq 0 ]]; then
+      forwarded=1
+      kill -TERM "$child" 2>/dev/null
+    fi
+  }
+  trap forward_once TERM INT HUP
+  [[ $stop_requested -eq 0 ]] || forward_once
   while kill -0 "$child" 2>/dev/null; do
     wait "$child"
   done
@@ -112,21 +123,35 @@ fi
 self_path=$(readlink -f "${BASH_SOURCE[0]}")
 # unshare 2.38 blocks SIGTERM/SIGINT in its parent process instead of forwarding them, so
 # this shell stays in front and forwards them to the namespace's PID 1 (our inner stage).
-# --pdeathsig: if this shell is killed, unshare is killed, and --kill-child takes the
-# namespace down with it.
-set +e
-setpriv --pdeathsig KILL unshare "${unshare_flags[@]}" -- bash "$self_path" --isolated-inner-stage "$@" 0<&0 &
-namespace_launcher=$!
-
+# A request that arrives before that PID 1 has its handler would be ignored by it, so the
+# request is repeated until the namespace is gone; the inner stage passes only the first on.
+namespace_launcher=""
+stop_pending=0
 forward_to_namespace() {
+  [[ -n "$namespace_launcher" ]] || return 0
   local inner
   inner=$(cat "/proc/$namespace_launcher/task/$namespace_launcher/children" 2>/dev/null) || true
   for pid in $inner; do kill -TERM "$pid" 2>/dev/null; done
 }
-trap forward_to_namespace TERM INT HUP
+request_stop() {
+  stop_pending=1
+  forward_to_namespace
+}
+trap request_stop TERM INT HUP
+
+set +e
+# --pdeathsig: if this shell is killed, unshare is killed, and --kill-child takes the
+# namespace down with it.
+setpriv --pdeathsig KILL unshare "${unshare_flags[@]}" -- bash "$self_path" --isolated-inner-stage "$@" 0<&0 &
+namespace_launcher=$!
 
 while kill -0 "$namespace_launcher" 2>/dev/null; do
-  wait "$namespace_launcher"
+  if [[ $stop_pending -eq 1 ]]; then
+    sleep 0.2
+    forward_to_namespace
+  else
+    wait "$namespace_launcher"
+  fi
 done
 wait "$namespace_launcher"
 exit $?

@@ -66,4 +66,5 @@ set_tests_properties(component.usv_topic_echo PROPERTIES LABELS component TIMEOU
 add_test(NAME component.profile.localhost_22_processes
   COMMAND ${USV_ISOLATED} ${CMAKE_CURRENT_SOURCE_DIR}/many_processes_test.sh
           $<TARGET_FILE:usv_topic> $<TARGET_FILE:sample_writer> ${USV_PROFILES}/localhost.xml)
-set_tests_properties(component.profile.localhost_22_processes PROPERTIES LABELS component TIMEOUT 120)
+# RUN_SERIAL: 22 processes starve parallel tests of CPU on a 2-core machine.
+set_tests_properties(component.profile.localhost_22_processes PROPERTIES LABELS component TIMEOUT 120 RUN_SERIAL TRUE)

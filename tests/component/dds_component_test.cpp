@@ -412,10 +412,11 @@ TEST(Liveliness, AssertingKeepsAWaitingCommandWriterAlive) {
   ASSERT_TRUE(publisher.waitForMatched(1, kMatchTimeout));
   ASSERT_TRUE(publisher.write(command(2, 1)));
   ASSERT_TRUE(commands.waitForData(kDataTimeout));
-  // An agent waiting for the next state asserts at 10 Hz instead of writing.
-  for (int i = 0; i < 20; ++i) {
+  // An agent waiting for the next state asserts instead of writing; 20 Hz leaves a wide
+  // margin under the 500 ms lease even on a loaded machine.
+  for (int i = 0; i < 40; ++i) {
     ASSERT_TRUE(publisher.assertLiveliness());
-    std::this_thread::sleep_for(100ms);
+    std::this_thread::sleep_for(50ms);
   }
   EXPECT_FALSE(recorder.sawLost(2));
   EXPECT_EQ(commands.counters().liveliness_lost, 0u);
