@@ -3,6 +3,7 @@
 // last RunStatus (finished = true) has been recorded, or on SIGINT/SIGTERM, after
 // committing everything it has.
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -50,7 +51,9 @@ struct RecorderOptions {
   std::string log_path;
   std::size_t fleet_size = 64;
   milliseconds commit_interval{100};
-  milliseconds linger{300};  // after the final status: late samples of the other processes
+  // After the final status: late samples of the other processes. Short, since those
+  // processes are leaving then, and Fast DDS 2.9.1 can abort while participants leave.
+  milliseconds linger{50};
 };
 
 class Recorder {
@@ -198,7 +201,13 @@ int runRecorder(int argc, char** argv) {
     dds::Participant participant(dds_options, "usv_recorder");
     Recorder recorder(participant, log, options);
     std::cout << "recorder: recording every topic into " << options.log_path << std::endl;
-    return recorder.run();
+    const int status = recorder.run();
+    // Everything is committed and closed. Fast DDS 2.9.1 can abort on an internal assertion
+    // (PDP::check_remote_participant_liveliness) while the other participants of a finished
+    // run leave at the same moment, as seen once in ~50 runs here: leave now, without
+    // tearing the participant down, so the run's last process cannot fail on its way out.
+    std::cout.flush();
+    std::_Exit(status);
   });
 }
 
