@@ -19,6 +19,7 @@
 #include "usv/dds/participant.hpp"
 #include "usv/dds/publisher.hpp"
 #include "usv/node/cli.hpp"
+#include "usv/node/process.hpp"
 #include "usv/node/shutdown.hpp"
 #include "usv/node/world_view.hpp"
 #include "usv/scenario/scenario.hpp"
@@ -246,7 +247,7 @@ class BridgeProbe {
 
 int runProbe(int argc, char** argv) {
   node::installStopHandlers();
-  try {
+  return node::runProcess("usv_bridge_probe", [&] {
     std::vector<std::string> args = node::toArgs(argc, argv);
     const dds::DdsOptions dds_options = dds::takeDdsFlags(args);
     node::CommandLine cli("usv_bridge_probe",
@@ -297,19 +298,7 @@ int runProbe(int argc, char** argv) {
     dds::Participant participant(dds_options, "usv_bridge_probe_" + std::to_string(config.id));
     BridgeProbe probe(config, participant);
     return probe.run();
-  } catch (const node::UsageError& e) {
-    std::cerr << e.what() << "\n";
-    return 2;
-  } catch (const std::invalid_argument& e) {
-    std::cerr << "usv_bridge_probe: " << e.what() << "\n";
-    return 2;
-  } catch (const scenario::ScenarioError& e) {
-    std::cerr << "usv_bridge_probe: " << e.what() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "usv_bridge_probe: error: " << e.what() << "\n";
-    return 1;
-  }
+  });
 }
 
 }  // namespace

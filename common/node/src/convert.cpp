@@ -3,6 +3,18 @@
 namespace usv::node {
 
 namespace {
+// VesselState and TargetState carry the same motion fields.
+template <class Message>
+dynamics::VesselState motionOf(const Message& m) {
+  dynamics::VesselState s;
+  s.position_m = {m.x_m(), m.y_m()};
+  s.heading_rad = m.heading_rad();
+  s.surge_mps = m.surge_mps();
+  s.sway_mps = m.sway_mps();
+  s.yaw_rate_radps = m.yaw_rate_radps();
+  return s;
+}
+
 msg::VesselStatus toMessage(sim::VesselStatus status) {
   switch (status) {
     case sim::VesselStatus::kActive: return msg::VESSEL_ACTIVE;
@@ -39,15 +51,7 @@ msg::VesselState toMessage(const sim::SimVessel& vessel, std::uint64_t tick, std
   return m;
 }
 
-dynamics::VesselState vesselStateFromMessage(const msg::VesselState& m) {
-  dynamics::VesselState s;
-  s.position_m = {m.x_m(), m.y_m()};
-  s.heading_rad = m.heading_rad();
-  s.surge_mps = m.surge_mps();
-  s.sway_mps = m.sway_mps();
-  s.yaw_rate_radps = m.yaw_rate_radps();
-  return s;
-}
+dynamics::VesselState vesselStateFromMessage(const msg::VesselState& m) { return motionOf(m); }
 
 msg::TargetState targetToMessage(const dynamics::VesselState& target, scenario::TargetBehaviour behaviour,
                                  bool evading, std::uint64_t tick, std::int64_t sim_time_ns) {
@@ -65,15 +69,7 @@ msg::TargetState targetToMessage(const dynamics::VesselState& target, scenario::
   return m;
 }
 
-dynamics::VesselState targetStateFromMessage(const msg::TargetState& m) {
-  dynamics::VesselState s;
-  s.position_m = {m.x_m(), m.y_m()};
-  s.heading_rad = m.heading_rad();
-  s.surge_mps = m.surge_mps();
-  s.sway_mps = m.sway_mps();
-  s.yaw_rate_radps = m.yaw_rate_radps();
-  return s;
-}
+dynamics::VesselState targetStateFromMessage(const msg::TargetState& m) { return motionOf(m); }
 
 msg::VesselCommand toMessage(std::uint16_t vessel_id, std::uint64_t tick, const dynamics::VesselCommand& command) {
   msg::VesselCommand m;
