@@ -80,6 +80,10 @@ class CoordinatorNode {
     p.slot_tolerance_m = h.slot_tolerance_m;
     p.ring_tolerance_m = h.ring_tolerance_m;
     p.settle_s = h.settle_s;
+    p.encircle_trigger_m = h.encircle_trigger_m;
+    p.ambush_margin_s = h.ambush_margin_s;
+    p.ring_margin_s = h.ring_margin_s;
+    p.boundary_alert_m = h.boundary_alert_m;
     p.pre_form_limit_s = h.pre_form_limit_s;
     p.prediction_horizon_s = h.prediction_horizon_s;
     p.reassign_period_s = h.reassign_period_s;

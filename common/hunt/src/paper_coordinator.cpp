@@ -134,6 +134,17 @@ bool PaperCoordinator::everyoneWithin(const std::vector<VesselSnapshot>& vessels
   return true;
 }
 
+bool PaperCoordinator::timeToFormRing(const TargetSnapshot& target, const std::vector<VesselSnapshot>& vessels,
+                                      const std::vector<VirtualPoint>& slots, double to_boundary_m) const {
+  double slowest_s = 0.0;
+  for (const VesselSnapshot& v : vessels) {
+    const auto& slot = slots[static_cast<std::size_t>(slot_of_vessel_.at(v.id))];
+    slowest_s = std::max(slowest_s, interceptTime(v.position_m, settings_.v_ship_mps, slot));
+  }
+  const double target_speed = std::max(geom::norm(target.velocity_mps), 0.1);
+  return slowest_s + settings_.ring_margin_s < to_boundary_m / target_speed;
+}
+
 double PaperCoordinator::gapAhead(const TargetSnapshot& target, const std::vector<VesselSnapshot>& vessels) const {
   if (vessels.size() < 2) return 2.0 * geom::kPi;
   // Bearings relative to the heading in [0, 2 pi): the gap the heading points into runs
@@ -268,7 +279,8 @@ CoordinatorOutput PaperCoordinator::update(double now_s, const TargetSnapshot& t
       // Formed: everyone on the circle (the capture circle then closes the gaps).
       // Or the target is about to reach the boundary: narrow the circle at once, a USV
       // close by turns it away better than one on the wide circle.
-      if (settled(everyoneOnCircle(target, vessels, settings_.encircle_radius_m)) || for_the_boundary) {
+      if (settled(everyoneOnCircle(target, vessels, settings_.encircle_radius_m)) || for_the_boundary ||
+          !timeToFormRing(target, vessels, slots, to_boundary_ahead)) {
         // Same slot angles on the smaller circle: the assignment carries over.
         enter(Phase::kCapture, now_s);
         slots = slotsFor(now_s, target, vessels);

@@ -161,6 +161,10 @@ HuntConfig parseHunt(const MapReader& r, const Scenario& s) {
   h.slot_tolerance_m = r.number("slot_tolerance_m", Range::above(0.0), h.slot_tolerance_m);
   h.ring_tolerance_m = r.number("ring_tolerance_m", Range::above(0.0), h.ring_tolerance_m);
   h.settle_s = r.number("settle_s", Range::atLeast(0.0), h.settle_s);
+  h.encircle_trigger_m = r.number("encircle_trigger_m", Range::atLeast(0.0), h.encircle_trigger_m);
+  h.ambush_margin_s = r.number("ambush_margin_s", Range::closed(0.0, 600.0), h.ambush_margin_s);
+  h.ring_margin_s = r.number("ring_margin_s", Range::closed(0.0, 600.0), h.ring_margin_s);
+  h.boundary_alert_m = r.number("boundary_alert_m", Range::atLeast(0.0), h.boundary_alert_m);
   h.pre_form_limit_s = r.number("pre_form_limit_s", Range::above(0.0), h.pre_form_limit_s);
   h.prediction_horizon_s = r.number("prediction_horizon_s", Range::closed(1.0, 3600.0), h.prediction_horizon_s);
   h.block_gap_deg = r.number("block_gap_deg", Range::closed(1.0, 359.0), h.block_gap_deg);

@@ -30,7 +30,7 @@ struct PaperSettings {
   double capture_radius_m = 36.0;        // Rc
   double slot_tolerance_m = 20.0;        // "holds its slot": within this of the U slot, m
   double ring_tolerance_m = 15.0;        // "circle formed": within this of the ring slot, m
-  double settle_s = 1.0;                 // a formation must hold this long before the next phase
+  double settle_s = 0.5;                 // a formation must hold this long before the next phase
   double pre_form_limit_s = 120.0;       // give up waiting for the U after this, s
   double prediction_horizon_s = 90.0;
   double prediction_step_s = 0.5;
@@ -44,8 +44,13 @@ struct PaperSettings {
   double encircle_trigger_m = 120.0;
   /// The U is laid anew when the target's predicted path misses its vertex by more, m.
   double relay_tolerance_m = 30.0;
-  /// A slot counts as reachable in time if the USV can be there this much before the target, s.
-  double ambush_margin_s = 5.0;
+  /// A slot counts as reachable in time if the USV can be there this much before the target
+  /// (straight line at v_ship), s. Measured: 0 s captures as often as 5 s, and sooner.
+  double ambush_margin_s = 0.0;
+  /// The wide circle is only worth forming if every USV can be on it this long before the
+  /// target, holding its course, reaches the boundary; otherwise the circle narrows to Rc
+  /// at once (a fleeing target is only turned by a USV close ahead of it), s.
+  double ring_margin_s = 10.0;
   /// BLOCK also when the target, with two USVs or more at hand, heads for the boundary
   /// this near (along its heading), m.
   double boundary_alert_m = 150.0;
@@ -85,6 +90,10 @@ class PaperCoordinator final : public HuntStrategy {
   static std::vector<geom::Vec2> positionsOf(const std::vector<VesselSnapshot>& vessels);
   bool everyoneWithin(const std::vector<VesselSnapshot>& vessels, const std::vector<VirtualPoint>& slots,
                       double tolerance_m) const;
+  /// Every vessel can be on its slot of the wide circle before the target, holding its
+  /// course, reaches the boundary `to_boundary_m` ahead (with the ambush margin to spare).
+  bool timeToFormRing(const TargetSnapshot& target, const std::vector<VesselSnapshot>& vessels,
+                      const std::vector<VirtualPoint>& slots, double to_boundary_m) const;
   /// Width of the gap between USVs (seen from the target) that the target's heading points into.
   double gapAhead(const TargetSnapshot& target, const std::vector<VesselSnapshot>& vessels) const;
 
