@@ -138,6 +138,12 @@ def progress(done, total, started, current):
 
 
 def summarise(rows, strategies):
+    # Each strategy's own median is taken over the trials it captured, so a strategy that
+    # also captures the hard trials is penalised for it; the paired median compares the
+    # strategies on the trials that every one of them captured.
+    captured_by = {s: {r["trial"] for r in rows if r["strategy"] == s and r["outcome"] == "captured"}
+                   for s in strategies}
+    common = set.intersection(*captured_by.values()) if captured_by else set()
     summary = {}
     for s in strategies:
         mine = [r for r in rows if r["strategy"] == s]
@@ -150,6 +156,10 @@ def summarise(rows, strategies):
             "capture_rate": round(len(captured) / len(mine), 4) if mine else None,
             "median_capture_time_s": round(statistics.median(times), 2) if times else None,
             "mean_capture_time_s": round(statistics.mean(times), 2) if times else None,
+            "trials_all_captured": len(common),
+            "median_capture_time_all_captured_s": (
+                round(statistics.median(r["capture_time_s"] for r in captured if r["trial"] in common), 2)
+                if common else None),
             "escapes": sum(r["outcome"] == "escaped" for r in mine),
             "timeouts": sum(r["outcome"] == "timeout" for r in mine),
             "failed": sum(r["outcome"] == "failed" for r in mine),
@@ -163,9 +173,10 @@ def summarise(rows, strategies):
 
 def markdown(summary, args, wall_s):
     head = ["strategy", "trials", "captured", "capture rate", "median capture time (s)", "mean capture time (s)",
-            "escapes", "timeouts", "failed", "collisions", "min USV-target (m)", "min USV-USV (m)",
+            "median on trials all captured (s)", "escapes", "timeouts", "failed", "collisions", "min USV-target (m)", "min USV-USV (m)",
             "mean total path (m)"]
-    keys = ["trials", "captured", "capture_rate", "median_capture_time_s", "mean_capture_time_s", "escapes",
+    keys = ["trials", "captured", "capture_rate", "median_capture_time_s", "mean_capture_time_s",
+            "median_capture_time_all_captured_s", "escapes",
             "timeouts", "failed", "collisions", "min_usv_target_m", "min_usv_usv_m", "mean_total_path_length_m"]
     def fmt(key, v):
         if v is None:
@@ -178,6 +189,9 @@ def markdown(summary, args, wall_s):
              "| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     for s, row in summary.items():
         lines.append("| " + " | ".join([s] + [fmt(k, row[k]) for k in keys]) + " |")
+    common = next(iter(summary.values()))["trials_all_captured"] if summary else 0
+    lines += ["", f"Median capture time is over each strategy's own captures; the column beside it is over "
+              f"the {common} trials that every strategy captured."]
     return "\n".join(lines) + "\n"
 
 

@@ -12,6 +12,7 @@ grep -q "ETA" "$scratch/experiment.err" || fail "no progress bar with an ETA"
 expect_json "$out/summary.json" 'sorted(r["strategies"])' "['apf', 'paper']"
 expect_json "$out/summary.json" 'all(s["trials"] == 2 for s in r["strategies"].values())' True
 expect_json "$out/summary.json" 'all(s["failed"] == 0 for s in r["strategies"].values())' True
+expect_json "$out/summary.json" 'len({s["trials_all_captured"] for s in r["strategies"].values()})' 1
 grep -q "| paper | 2 |" "$out/summary.md" || fail "summary.md lacks the paper row"
 # The same trial gives every strategy the same start positions.
 python3 - "$out" <<'PY' || fail "strategies of one trial did not share their start positions"

@@ -123,6 +123,24 @@ TEST(PaperCoordinator, AmbushThenCirclesThenBlock) {
   for (const auto& a : out.assignments) EXPECT_GT(a.point.position_m.x - target.x, 30.0) << "the fan is ahead";
 }
 
+// Three USVs 200-250 m behind a target fleeing east. With the boundary far ahead they can
+// still get ahead of it and lay the ambush; with the boundary 60 s ahead they cannot, and
+// the wide circle (about a minute to form) is skipped for the capture circle.
+hunt::Phase phaseOfAChaseWithBoundaryAt(double boundary_x_m) {
+  hunt::PaperSettings settings;
+  settings.bounds = {{-2000, -2000}, {boundary_x_m, 2000}};
+  hunt::PaperCoordinator coordinator(settings, nullptr);
+  const std::vector<hunt::VesselSnapshot> vessels{{1, {-200, 60}}, {2, {-200, -60}}, {3, {-250, 0}}};
+  hunt::CoordinatorOutput out;
+  for (int i = 0; i < 10; ++i) out = coordinator.update(i * 0.05, {{0.5 * i, 0}, 0.0, {10, 0}}, vessels);
+  return out.phase;
+}
+
+TEST(PaperCoordinator, ChaseNarrowsAtOnceWhenTheBoundaryIsTooNearForTheWideCircle) {
+  EXPECT_EQ(phaseOfAChaseWithBoundaryAt(1900.0), hunt::Phase::kPreForm) << "190 s to the boundary: ambush ahead";
+  EXPECT_EQ(phaseOfAChaseWithBoundaryAt(600.0), hunt::Phase::kCapture) << "60 s to the boundary: no time";
+}
+
 TEST(Interception, TimeToMeetAMovingSlot) {
   // A slot 100 m ahead running away at 10 m/s from a 15 m/s vessel: 100 / 5 = 20 s.
   EXPECT_NEAR(hunt::interceptTime({0, 0}, 15.0, {{100, 0}, {10, 0}}), 20.0, 1e-9);
