@@ -49,8 +49,9 @@ struct PaperSettings {
   double ambush_margin_s = 0.0;
   /// The wide circle is only worth forming if every USV can be on it this long before the
   /// target, holding its course, reaches the boundary; otherwise the circle narrows to Rc
-  /// at once (a fleeing target is only turned by a USV close ahead of it), s.
-  double ring_margin_s = 10.0;
+  /// at once (a fleeing target is only turned by a USV close ahead of it). Large, because
+  /// the straight-line intercept time is optimistic for a slot on the far side of the target, s.
+  double ring_margin_s = 30.0;
   /// BLOCK also when the target, with two USVs or more at hand, heads for the boundary
   /// this near (along its heading), m.
   double boundary_alert_m = 150.0;

@@ -89,7 +89,7 @@ struct HuntConfig {
   double settle_s = 0.5;                   // a formation must hold this long, s
   double encircle_trigger_m = 120.0;       // PRE_FORM ends once the target comes this near a USV, m
   double ambush_margin_s = 0.0;            // a U slot must be reachable this long before the target, s
-  double ring_margin_s = 10.0;             // the wide circle is formed only with this much time to spare, s
+  double ring_margin_s = 30.0;             // the wide circle is formed only with this much time to spare, s
   double boundary_alert_m = 150.0;         // BLOCK when the target heads for the boundary this near, m
   double pre_form_limit_s = 120.0;         // PRE_FORM gives up after this, s
   double prediction_horizon_s = 90.0;      // target path prediction horizon, s
