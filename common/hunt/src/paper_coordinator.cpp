@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <set>
 
 #include "usv/hunt/assignment.hpp"
@@ -134,15 +135,23 @@ bool PaperCoordinator::everyoneWithin(const std::vector<VesselSnapshot>& vessels
   return true;
 }
 
-bool PaperCoordinator::timeToFormRing(const TargetSnapshot& target, const std::vector<VesselSnapshot>& vessels,
-                                      const std::vector<VirtualPoint>& slots, double to_boundary_m) const {
+double PaperCoordinator::predictedTimeToBoundary() const {
+  const geom::Aabb& b = settings_.bounds;
+  for (const PredictedPoint& p : predictor_.predict(settings_.prediction_horizon_s, settings_.prediction_step_s)) {
+    const geom::Vec2 q = p.position_m;
+    if (q.x < b.min.x || q.x > b.max.x || q.y < b.min.y || q.y > b.max.y) return p.time_s;
+  }
+  return std::numeric_limits<double>::infinity();
+}
+
+bool PaperCoordinator::timeToFormRing(const std::vector<VesselSnapshot>& vessels, const std::vector<VirtualPoint>& slots,
+                                      double target_at_boundary_s) const {
   double slowest_s = 0.0;
   for (const VesselSnapshot& v : vessels) {
     const auto& slot = slots[static_cast<std::size_t>(slot_of_vessel_.at(v.id))];
     slowest_s = std::max(slowest_s, interceptTime(v.position_m, settings_.v_ship_mps, slot));
   }
-  const double target_speed = std::max(geom::norm(target.velocity_mps), 0.1);
-  return slowest_s + settings_.ring_margin_s < to_boundary_m / target_speed;
+  return slowest_s + settings_.ring_margin_s < target_at_boundary_s;
 }
 
 double PaperCoordinator::gapAhead(const TargetSnapshot& target, const std::vector<VesselSnapshot>& vessels) const {
@@ -280,7 +289,7 @@ CoordinatorOutput PaperCoordinator::update(double now_s, const TargetSnapshot& t
       // Or the target is about to reach the boundary: narrow the circle at once, a USV
       // close by turns it away better than one on the wide circle.
       if (settled(everyoneOnCircle(target, vessels, settings_.encircle_radius_m)) || for_the_boundary ||
-          !timeToFormRing(target, vessels, slots, to_boundary_ahead)) {
+          !timeToFormRing(vessels, slots, predictedTimeToBoundary())) {
         // Same slot angles on the smaller circle: the assignment carries over.
         enter(Phase::kCapture, now_s);
         slots = slotsFor(now_s, target, vessels);

@@ -48,7 +48,7 @@ struct PaperSettings {
   /// (straight line at v_ship), s. Measured: 0 s captures as often as 5 s, and sooner.
   double ambush_margin_s = 0.0;
   /// The wide circle is only worth forming if every USV can be on it this long before the
-  /// target, holding its course, reaches the boundary; otherwise the circle narrows to Rc
+  /// target, on its predicted path, reaches the boundary; otherwise the circle narrows to Rc
   /// at once (a fleeing target is only turned by a USV close ahead of it). Large, because
   /// the straight-line intercept time is optimistic for a slot on the far side of the target, s.
   double ring_margin_s = 30.0;
@@ -91,10 +91,12 @@ class PaperCoordinator final : public HuntStrategy {
   static std::vector<geom::Vec2> positionsOf(const std::vector<VesselSnapshot>& vessels);
   bool everyoneWithin(const std::vector<VesselSnapshot>& vessels, const std::vector<VirtualPoint>& slots,
                       double tolerance_m) const;
-  /// Every vessel can be on its slot of the wide circle before the target, holding its
-  /// course, reaches the boundary `to_boundary_m` ahead (with the ambush margin to spare).
-  bool timeToFormRing(const TargetSnapshot& target, const std::vector<VesselSnapshot>& vessels,
-                      const std::vector<VirtualPoint>& slots, double to_boundary_m) const;
+  /// Every vessel can be on its slot of the wide circle ring_margin_s before the target
+  /// reaches the boundary.
+  bool timeToFormRing(const std::vector<VesselSnapshot>& vessels, const std::vector<VirtualPoint>& slots,
+                      double target_at_boundary_s) const;
+  /// When the target's predicted path leaves the map, s from now; infinity within the horizon.
+  double predictedTimeToBoundary() const;
   /// Width of the gap between USVs (seen from the target) that the target's heading points into.
   double gapAhead(const TargetSnapshot& target, const std::vector<VesselSnapshot>& vessels) const;
 
