@@ -61,9 +61,8 @@ std::vector<VirtualPoint> PaperCoordinator::slotsFor(double now_s, const TargetS
       }
       u_planned_s_ = now_s;
       // Past the boundary the target has escaped: no ambush can be laid there.
-      const geom::Aabb& b = settings_.bounds;
-      const auto outside = std::find_if(path.begin(), path.end(), [&b](const PredictedPoint& p) {
-        return p.position_m.x < b.min.x || p.position_m.x > b.max.x || p.position_m.y < b.min.y || p.position_m.y > b.max.y;
+      const auto outside = std::find_if(path.begin(), path.end(), [this](const PredictedPoint& p) {
+        return !settings_.bounds.contains(p.position_m);
       });
       if (outside != path.begin()) path.erase(outside, path.end());
       layAmbush(target, vessels, path);
@@ -136,10 +135,8 @@ bool PaperCoordinator::everyoneWithin(const std::vector<VesselSnapshot>& vessels
 }
 
 double PaperCoordinator::predictedTimeToBoundary() const {
-  const geom::Aabb& b = settings_.bounds;
   for (const PredictedPoint& p : predictor_.predict(settings_.prediction_horizon_s, settings_.prediction_step_s)) {
-    const geom::Vec2 q = p.position_m;
-    if (q.x < b.min.x || q.x > b.max.x || q.y < b.min.y || q.y > b.max.y) return p.time_s;
+    if (!settings_.bounds.contains(p.position_m)) return p.time_s;
   }
   return std::numeric_limits<double>::infinity();
 }

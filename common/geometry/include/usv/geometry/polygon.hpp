@@ -14,6 +14,7 @@ struct Aabb {
   bool overlaps(const Aabb& o) const {
     return min.x <= o.max.x && o.min.x <= max.x && min.y <= o.max.y && o.min.y <= max.y;
   }
+  bool contains(Vec2 p) const { return p.x >= min.x && p.x <= max.x && p.y >= min.y && p.y <= max.y; }
   Aabb inflated(double margin) const { return {min - Vec2{margin, margin}, max + Vec2{margin, margin}}; }
 };
 
