@@ -141,6 +141,23 @@ TEST(PaperCoordinator, ChaseNarrowsAtOnceWhenTheBoundaryIsTooNearForTheWideCircl
   EXPECT_EQ(phaseOfAChaseWithBoundaryAt(600.0), hunt::Phase::kCapture) << "60 s to the boundary: no time";
 }
 
+TEST(PaperCoordinator, ATargetTurningWithinTheMapIsNotHurriedByTheBoundaryAheadOfIt) {
+  // The target circles (radius 100 m) with the boundary 300 m ahead of its heading: its
+  // predicted path never leaves the map, so the wide circle has all the time it needs.
+  hunt::PaperSettings settings;
+  settings.bounds = {{-600, -600}, {300, 600}};
+  hunt::PaperCoordinator coordinator(settings, nullptr);
+  const std::vector<hunt::VesselSnapshot> vessels{{1, {-400, 160}}, {2, {-400, 40}}, {3, {-450, 100}}};
+  const double turn_rate = 0.1, speed = 10.0;
+  hunt::CoordinatorOutput out;
+  for (int i = 0; i < 40; ++i) {
+    const double t = i * 0.05, heading = turn_rate * t;
+    const Vec2 position{100.0 * std::sin(heading), 100.0 - 100.0 * std::cos(heading)};
+    out = coordinator.update(t, {position, heading, geom::unitVector(heading) * speed}, vessels);
+  }
+  EXPECT_NE(out.phase, hunt::Phase::kCapture);
+}
+
 TEST(Interception, TimeToMeetAMovingSlot) {
   // A slot 100 m ahead running away at 10 m/s from a 15 m/s vessel: 100 / 5 = 20 s.
   EXPECT_NEAR(hunt::interceptTime({0, 0}, 15.0, {{100, 0}, {10, 0}}), 20.0, 1e-9);
