@@ -102,6 +102,13 @@ try {
       s = await state();
     }
     check(s.ended, 'the live run ended and the page saw its end');
+    // The last frames can arrive together with the end; the page draws them on its next
+    // animation frame, so give it a moment before comparing what is shown with the newest.
+    const settleUntil = Date.now() + 10000;
+    while (!(s.following && s.shown && s.latest && s.shown.t === s.latest.t) && Date.now() < settleUntil) {
+      await sleep(100);
+      s = await state();
+    }
     check(liveSamples >= 3, `sampled the page ${liveSamples} times while the run was live`);
     check(seen.size >= 3, `saw ${seen.size} vessels`);
     for (const [id, positions] of seen) check(positions.size >= 3, `vessel ${id} moved while live: ${positions.size} distinct positions`);
