@@ -283,8 +283,9 @@ CoordinatorOutput PaperCoordinator::update(double now_s, const TargetSnapshot& t
     }
     case Phase::kEncircle:
       // Formed: everyone on the circle (the capture circle then closes the gaps).
-      // Or the target is about to reach the boundary: narrow the circle at once, a USV
-      // close by turns it away better than one on the wide circle.
+      // Or the target is about to reach the boundary, or would reach it before the wide
+      // circle could form: narrow at once, a USV close by turns it away better than one
+      // on the wide circle.
       if (settled(everyoneOnCircle(target, vessels, settings_.encircle_radius_m)) || for_the_boundary ||
           !timeToFormRing(vessels, slots, predictedTimeToBoundary())) {
         // Same slot angles on the smaller circle: the assignment carries over.
