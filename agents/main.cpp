@@ -240,7 +240,9 @@ int runAgent(int argc, char** argv) {
     }
     dds::Participant participant(dds_options, "usv_agent_" + std::to_string(id));
     AgentNode agent(scenario, id, participant);
-    return agent.run();
+    const int status = agent.run();
+    node::exitIfTeardownHangs(status);
+    return status;
   });
 }
 

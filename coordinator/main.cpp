@@ -196,7 +196,9 @@ int runCoordinator(int argc, char** argv) {
     const scenario::Scenario scenario = scenario::loadScenario(cli.text("scenario"));
     dds::Participant participant(dds_options, "usv_coordinator");
     CoordinatorNode coordinator(scenario, participant, cli.text("out"));
-    return coordinator.run();
+    const int status = coordinator.run();
+    node::exitIfTeardownHangs(status);
+    return status;
   });
 }
 

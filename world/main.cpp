@@ -37,7 +37,9 @@ int runWorld(int argc, char** argv) {
 
     dds::Participant participant(dds_options, "usv_world");
     world::WorldNode node(scenario, participant, options);
-    return node.run();
+    const int status = node.run();
+    node::exitIfTeardownHangs(status);
+    return status;
   });
 }
 }  // namespace

@@ -21,3 +21,4 @@ target_compile_definitions(planner_test PRIVATE USV_SOURCE_DIR="${PROJECT_SOURCE
 usv_gtest(dds_json_test LABEL unit SOURCES dds_json_test.cpp LIBS usv::dds)
 usv_gtest(record_test LABEL unit SOURCES record_test.cpp LIBS usv::record)
 usv_gtest(plot_test LABEL unit SOURCES plot_test.cpp LIBS usv::plot)
+usv_gtest(shutdown_test LABEL unit SOURCES shutdown_test.cpp LIBS usv::node)

@@ -2,6 +2,9 @@
 
 #include <atomic>
 #include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <thread>
 
 namespace usv::node {
 namespace {
@@ -18,5 +21,14 @@ void installStopHandlers() {
 }
 
 bool stopRequested() { return g_stop.load(); }
+
+void exitIfTeardownHangs(int status, std::chrono::seconds limit) {
+  std::thread([status, limit] {
+    std::this_thread::sleep_for(limit);
+    std::fprintf(stderr, "DDS teardown did not finish in %lld s; exiting with status %d\n",
+                 static_cast<long long>(limit.count()), status);
+    std::_Exit(status);
+  }).detach();
+}
 
 }  // namespace usv::node
