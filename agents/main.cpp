@@ -14,14 +14,12 @@
 #include "usv/node/convert.hpp"
 #include "usv/node/process.hpp"
 #include "usv/node/shutdown.hpp"
-#include "usv/node/world_view.hpp"
+#include "usv/node/tick_client.hpp"
 #include "usv/scenario/scenario.hpp"
 
 namespace usv {
 namespace {
 
-using std::chrono::milliseconds;
-using Clock = std::chrono::steady_clock;
 
 constexpr std::size_t kMaxPublishedWaypoints = 2048;  // PlannedPath.waypoints bound
 
@@ -42,113 +40,81 @@ class AgentNode {
   AgentNode(const scenario::Scenario& scenario, std::uint16_t id, dds::Participant& participant)
       : scenario_(scenario),
         id_(id),
-        view_(participant, scenario.vessels.size()),
-        assignments_(participant, scenario.vessels.size()),
-        obstacle_map_(participant, scenario.vessels.size()),
-        commands_(participant, scenario.vessels.size()),
-        paths_(participant, scenario.vessels.size()) {
-    for (const auto& v : scenario.vessels) ids_.push_back(v.id);
-  }
+        client_(participant, clientOptions(scenario, id)),
+        paths_(participant, scenario.vessels.size()) {}
 
+  /// Exit code: 0 when the run finished or a stop was asked for, 3 when the world
+  /// vanished, 1 when no map came.
   int run() {
-    commands_.assertLiveliness();
-    if (!receiveMap()) return node::stopRequested() ? 0 : 1;
-    const bool lock_step = scenario_.simulation.mode == scenario::TimeMode::kLockStep;
-    std::uint64_t next_tick = 0;
-    while (!node::stopRequested()) {
-      const bool ready = lock_step ? view_.waitForTick(next_tick, ids_, milliseconds(200), keepAlive())
-                                   : view_.waitForNews(milliseconds(200));
-      if (view_.finished()) break;
-      if (!ready) {
-        keepCommandAlive();
-        continue;
+    node::TickWait wait = client_.waitForMap();
+    if (wait == node::TickWait::kReady) {
+      buildPlanner(dds::fromMessage(*client_.map()));
+      std::uint64_t next_tick = 0;
+      // Lock-step: tick k is complete once the own state and the assignment of tick k are
+      // here; real time: the newest state.
+      while ((wait = client_.waitForTick(next_tick)) == node::TickWait::kReady) {
+        answer(client_.tick());
+        next_tick = client_.tick() + 1;
       }
-      const std::uint64_t tick = view_.target()->tick();
-      answer(tick, lock_step);
-      next_tick = tick + 1;
     }
-    std::cout << "agent " << id_ << ": done; " << follower_->plansMade() << " plan(s), " << commands_sent_
-              << " command(s)" << std::endl;
+    std::cout << "agent " << id_ << ": " << node::toString(wait) << "; " << (follower_ ? follower_->plansMade() : 0)
+              << " plan(s), " << commands_sent_ << " command(s)" << std::endl;
+    std::cout << "usv-stats: samples_received=" << client_.samplesReceived() << std::endl;
+    if (wait == node::TickWait::kWorldGone) {
+      std::cerr << "agent " << id_ << ": the world left without a final status; stopping\n";
+      return 3;
+    }
+    if (!follower_ && wait != node::TickWait::kStopped) {
+      std::cerr << "agent " << id_ << ": the run ended before the obstacle map arrived\n";
+      return 1;
+    }
     return 0;
   }
 
  private:
-  std::function<void()> keepAlive() {
-    return [this] { keepCommandAlive(); };
+  static node::TickClientOptions clientOptions(const scenario::Scenario& s, std::uint16_t id) {
+    node::TickClientOptions o;
+    for (const auto& v : s.vessels) o.vessel_ids.push_back(v.id);
+    o.lock_step = s.simulation.mode == scenario::TimeMode::kLockStep;
+    o.own_vessel = id;
+    o.wait_for_assignment = true;
+    o.want_map = true;
+    return o;
   }
 
-  /// While waiting for the next tick: repeat the last answer (a command written before the
-  /// world's reader had matched ours is lost for good, being volatile; the world ignores a
-  /// repeat of an answered tick), which also keeps the writer's liveliness.
-  void keepCommandAlive() {
-    if (last_command_) commands_.write(*last_command_);
-    else commands_.assertLiveliness();
-  }
-
-  bool receiveMap() {
-    const auto deadline = Clock::now() + std::chrono::duration<double>(scenario_.simulation.startup_timeout_s);
-    while (!node::stopRequested() && Clock::now() < deadline) {
-      for (const msg::ObstacleMap& m : obstacle_map_.takeAll()) {
-        const dds::ObstacleMapData map = dds::fromMessage(m);
-        planning_world_ = std::make_unique<collision::CollisionWorld>(map.planning_obstacles);
-        planner_ = makePathSource(scenario_, map);
-        follower_ = std::make_unique<guidance::FormationFollower>(followerConfig(scenario_), *planner_, *planning_world_);
-        if (scenario_.hunt.strategy == scenario::Strategy::kApf) {
-          const scenario::ApfConfig& a = scenario_.hunt.apf;
-          apf_ = std::make_unique<guidance::ApfFollower>(
-              guidance::ApfParams{a.attraction_gain_per_s, a.obstacle_influence_m, a.obstacle_gain_mps, a.vessel_gain_mps},
-              followerConfig(scenario_), *planning_world_);
-        }
-        std::cout << "agent " << id_ << ": map '" << map.scenario_name << "' with " << map.planning_obstacles.size()
-                  << " planning obstacle(s)" << std::endl;
-        return true;
-      }
-      commands_.assertLiveliness();
-      obstacle_map_.waitForData(milliseconds(100));
+  void buildPlanner(const dds::ObstacleMapData& map) {
+    planning_world_ = std::make_unique<collision::CollisionWorld>(map.planning_obstacles);
+    planner_ = makePathSource(scenario_, map);
+    follower_ = std::make_unique<guidance::FormationFollower>(followerConfig(scenario_), *planner_, *planning_world_);
+    if (scenario_.hunt.strategy == scenario::Strategy::kApf) {
+      const scenario::ApfConfig& a = scenario_.hunt.apf;
+      apf_ = std::make_unique<guidance::ApfFollower>(
+          guidance::ApfParams{a.attraction_gain_per_s, a.obstacle_influence_m, a.obstacle_gain_mps, a.vessel_gain_mps},
+          followerConfig(scenario_), *planning_world_);
     }
-    if (!node::stopRequested()) std::cerr << "agent " << id_ << ": no obstacle map within the start-up timeout\n";
-    return false;
+    std::cout << "agent " << id_ << ": map '" << map.scenario_name << "' with " << map.planning_obstacles.size()
+              << " planning obstacle(s)" << std::endl;
   }
 
-  /// The assignment computed from `tick`; in real time (or when the coordinator is
-  /// late beyond reason) the newest one.
-  std::optional<msg::Assignment> assignmentFor(std::uint64_t tick, bool lock_step) {
-    const auto deadline = Clock::now() + std::chrono::duration<double>(0.5 * scenario_.simulation.agent_silence_timeout_s);
-    auto next_keep_alive = Clock::now() + milliseconds(100);
-    for (;;) {
-      assignments_.takeAll();  // the latest-per-vessel table is what we read; keep the queue empty
-      const auto latest = assignments_.latest(id_);
-      if (latest && (!lock_step || latest->tick() >= tick)) return latest;
-      if (node::stopRequested() || Clock::now() >= deadline) return latest;
-      if (Clock::now() >= next_keep_alive) {
-        keepCommandAlive();
-        next_keep_alive = Clock::now() + milliseconds(100);
-        view_.poll();
-        if (view_.finished()) return latest;
-      }
-      assignments_.waitForData(milliseconds(2));
-    }
-  }
-
-  void answer(std::uint64_t tick, bool lock_step) {
-    const msg::VesselState* own = view_.vessel(id_);
+  void answer(std::uint64_t tick) {
+    const msg::VesselState* own = client_.vessel(id_);
     guidance::FollowerOutput out = follower_->idle();
     const bool in_hunt = own != nullptr && (own->status() == msg::VESSEL_ACTIVE || own->status() == msg::VESSEL_WAITING);
     // Nothing may escape a control tick: a planning failure stops the vessel, logged.
     if (in_hunt) {
       try {
-      if (const auto assignment = assignmentFor(tick, lock_step)) {
+      if (const auto& assignment = client_.assignment()) {
         guidance::FollowerInput input;
         input.sim_time_s = static_cast<double>(own->sim_time_ns()) * 1e-9;
         input.own = node::vesselStateFromMessage(*own);
         input.point_m = {assignment->point().x_m(), assignment->point().y_m()};
         input.point_velocity_mps = {assignment->point_vx_mps(), assignment->point_vy_mps()};
-        for (const auto& [other_id, state] : view_.vessels()) {
-          if (other_id == id_) continue;
+        for (const msg::VesselState& state : client_.fleet().vessels()) {
+          if (state.vessel_id() == id_) continue;
           const dynamics::VesselState s = node::vesselStateFromMessage(state);
           input.neighbours.push_back({s.position_m, s.velocity_mps()});
         }
-        const dynamics::VesselState target = node::targetStateFromMessage(*view_.target());
+        const dynamics::VesselState target = node::targetStateFromMessage(client_.fleet().target());
         input.neighbours.push_back({target.position_m, target.velocity_mps()});
         // Every formation of the approaching method is centred on the target.
         input.formation_centre = guidance::Neighbour{target.position_m, target.velocity_mps()};
@@ -160,8 +126,7 @@ class AgentNode {
       out = follower_->idle();
     }
     }
-    last_command_ = node::toMessage(id_, tick, out.command);
-    commands_.write(*last_command_);
+    client_.answer(node::toMessage(id_, tick, out.command));
     ++commands_sent_;
   }
 
@@ -204,18 +169,13 @@ class AgentNode {
 
   const scenario::Scenario& scenario_;
   std::uint16_t id_;
-  std::vector<std::uint16_t> ids_;
-  node::WorldView view_;
-  dds::Subscriber<dds::AssignmentTopic> assignments_;
-  dds::Subscriber<dds::ObstacleMapTopic> obstacle_map_;
-  dds::Publisher<dds::VesselCommandTopic> commands_;
+  node::TickClient client_;
   dds::Publisher<dds::PlannedPathTopic> paths_;
   std::unique_ptr<collision::CollisionWorld> planning_world_;
   std::unique_ptr<guidance::PathSource> planner_;
   std::unique_ptr<guidance::FormationFollower> follower_;
   std::unique_ptr<guidance::ApfFollower> apf_;  // the apf baseline steers by the field alone
   std::uint64_t commands_sent_ = 0;
-  std::optional<msg::VesselCommand> last_command_;
 };
 
 int runAgent(int argc, char** argv) {
@@ -229,7 +189,7 @@ int runAgent(int argc, char** argv) {
                           "vessel's limits, keeping clear of the other USVs and the target.");
     cli.option("id", "N", "vessel id, as listed in the scenario")
         .option("scenario", "FILE", "scenario YAML (see docs/scenario.md)")
-        .epilogue("reads:   usv/vessel_state, usv/target_state, usv/run_status, usv/assignment, usv/obstacle_map\n"
+        .epilogue("reads:   usv/fleet_state, usv/assignment (its own), usv/obstacle_map\n"
                   "writes:  usv/vessel_command, usv/planned_path\n\n" +
                   dds::ddsFlagsHelp());
     if (!cli.parse(args)) return 0;
@@ -238,7 +198,8 @@ int runAgent(int argc, char** argv) {
     if (scenario.findVessel(id) == nullptr) {
       throw node::UsageError("usv_agent: --id " + std::to_string(id) + " is not a vessel of " + scenario.source_file);
     }
-    dds::Participant participant(dds_options, "usv_agent_" + std::to_string(id));
+    dds::Participant participant(node::forTimeMode(dds_options, scenario.simulation.mode),
+                                 "usv_agent_" + std::to_string(id));
     AgentNode agent(scenario, id, participant);
     const int status = agent.run();
     node::exitIfTeardownHangs(status);

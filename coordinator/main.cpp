@@ -16,7 +16,7 @@
 #include "usv/node/convert.hpp"
 #include "usv/node/process.hpp"
 #include "usv/node/shutdown.hpp"
-#include "usv/node/world_view.hpp"
+#include "usv/node/tick_client.hpp"
 #include "usv/scenario/scenario.hpp"
 
 namespace usv {
@@ -28,44 +28,51 @@ class CoordinatorNode {
  public:
   CoordinatorNode(const scenario::Scenario& scenario, dds::Participant& participant, const std::string& out_dir)
       : scenario_(scenario),
-        view_(participant, scenario.vessels.size()),
+        client_(participant, clientOptions(scenario)),
         assignments_(participant, scenario.vessels.size()),
         hunt_status_(participant, scenario.vessels.size()),
         strategy_(makeStrategy()) {
     for (const auto& v : scenario.vessels) ids_.push_back(v.id);
     if (!out_dir.empty()) {
-      assignment_log_.open(out_dir + "/assignments.csv", std::ios::trunc);
-      if (!assignment_log_) throw std::runtime_error("cannot write " + out_dir + "/assignments.csv");
-      assignment_log_ << "tick,sim_time_s,epoch,phase,vessel_id,slot,point_x_m,point_y_m\n";
+      // A coordinator restarted mid-run carries the log on.
+      const std::string path = out_dir + "/assignments.csv";
+      const bool resumed = std::ifstream(path).peek() != std::ifstream::traits_type::eof();
+      assignment_log_.open(path, std::ios::app);
+      if (!assignment_log_) throw std::runtime_error("cannot write " + path);
+      if (!resumed) assignment_log_ << "tick,sim_time_s,epoch,phase,vessel_id,slot,point_x_m,point_y_m\n";
     }
   }
 
+  /// Exit code: 0 when the run finished or a stop was asked for, 3 when the world vanished.
   int run() {
-    const bool lock_step = scenario_.simulation.mode == scenario::TimeMode::kLockStep;
     std::uint64_t next_tick = 0;
-    while (!node::stopRequested()) {
-      if (lock_step) {
-        // Vessel states of tick k come in one by one: wait for all of them, so that the
-        // assignment of tick k depends on tick k alone.
-        if (!view_.waitForTick(next_tick, ids_, milliseconds(200), nullptr)) {
-          if (view_.finished()) break;
-          continue;
-        }
-      } else if (!view_.waitForNews(milliseconds(200))) {
-        if (view_.finished()) break;
-        continue;
-      }
-      if (view_.finished()) break;
-      const std::uint64_t tick = view_.target()->tick();
-      publishFor(tick);
-      next_tick = tick + 1;
+    std::uint64_t ticks = 0;
+    node::TickWait wait;
+    // In lock-step each assignment is computed from the states of one tick alone; a
+    // coordinator started mid-run picks the hunt up at the newest tick.
+    while ((wait = client_.waitForTick(next_tick)) == node::TickWait::kReady) {
+      publishFor(client_.tick());
+      next_tick = client_.tick() + 1;
+      ++ticks;
     }
-    std::cout << "coordinator: done after tick " << (next_tick == 0 ? 0 : next_tick - 1) << ", epoch "
-              << last_epoch_ << std::endl;
+    std::cout << "coordinator: " << node::toString(wait) << " after tick " << (next_tick == 0 ? 0 : next_tick - 1)
+              << " (" << ticks << " tick(s) processed), epoch " << last_epoch_ << std::endl;
+    std::cout << "usv-stats: samples_received=" << client_.samplesReceived() << std::endl;
+    if (wait == node::TickWait::kWorldGone) {
+      std::cerr << "coordinator: the world left without a final status; stopping\n";
+      return 3;
+    }
     return 0;
   }
 
  private:
+  static node::TickClientOptions clientOptions(const scenario::Scenario& s) {
+    node::TickClientOptions o;
+    for (const auto& v : s.vessels) o.vessel_ids.push_back(v.id);
+    o.lock_step = s.simulation.mode == scenario::TimeMode::kLockStep;
+    return o;
+  }
+
   std::unique_ptr<hunt::HuntStrategy> makeStrategy() {
     const scenario::HuntConfig& h = scenario_.hunt;
     if (h.strategy != scenario::Strategy::kPaper) {
@@ -117,14 +124,14 @@ class CoordinatorNode {
   }
 
   void publishFor(std::uint64_t tick) {
-    const msg::TargetState& t = *view_.target();
+    const msg::TargetState& t = client_.fleet().target();
     hunt::TargetSnapshot target;
     target.position_m = {t.x_m(), t.y_m()};
     target.heading_rad = t.heading_rad();
     target.velocity_mps = node::targetStateFromMessage(t).velocity_mps();
     std::vector<hunt::VesselSnapshot> active;
     for (std::uint16_t id : ids_) {
-      const msg::VesselState* s = view_.vessel(id);
+      const msg::VesselState* s = client_.vessel(id);
       if (s == nullptr) continue;
       if (s->status() == msg::VESSEL_ACTIVE || s->status() == msg::VESSEL_WAITING) {
         active.push_back({id, {s->x_m(), s->y_m()}});
@@ -166,7 +173,7 @@ class CoordinatorNode {
   }
 
   const scenario::Scenario& scenario_;
-  node::WorldView view_;
+  node::TickClient client_;
   dds::Publisher<dds::AssignmentTopic> assignments_;
   dds::Publisher<dds::HuntStatusTopic> hunt_status_;
   std::unique_ptr<planner::Planner> planner_;
@@ -189,12 +196,12 @@ int runCoordinator(int argc, char** argv) {
                           "ring; re-solves the assignment (Hungarian) when the fleet or the phase changes.");
     cli.option("scenario", "FILE", "scenario YAML (see docs/scenario.md)")
         .option("out", "DIR", "run folder for assignments.csv (none when empty)", "")
-        .epilogue("reads:   usv/vessel_state, usv/target_state, usv/run_status\n"
+        .epilogue("reads:   usv/fleet_state\n"
                   "writes:  usv/assignment, usv/hunt_status\n\n" +
                   dds::ddsFlagsHelp());
     if (!cli.parse(args)) return 0;
     const scenario::Scenario scenario = scenario::loadScenario(cli.text("scenario"));
-    dds::Participant participant(dds_options, "usv_coordinator");
+    dds::Participant participant(node::forTimeMode(dds_options, scenario.simulation.mode), "usv_coordinator");
     CoordinatorNode coordinator(scenario, participant, cli.text("out"));
     const int status = coordinator.run();
     node::exitIfTeardownHangs(status);

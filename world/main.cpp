@@ -7,6 +7,7 @@
 #include "usv/node/cli.hpp"
 #include "usv/node/process.hpp"
 #include "usv/node/shutdown.hpp"
+#include "usv/node/tick_client.hpp"
 #include "usv/scenario/scenario.hpp"
 #include "world_node.hpp"
 
@@ -25,7 +26,10 @@ int runWorld(int argc, char** argv) {
     cli.option("scenario", "FILE", "scenario YAML (see docs/scenario.md)")
         .option("out", "DIR", "run folder: result.json and trajectory.csv are written here", ".")
         .option("progress-interval", "SECONDS", "wall time between progress lines", "1")
-        .epilogue("writes:  usv/vessel_state, usv/target_state, usv/run_status, usv/obstacle_map\n"
+        .epilogue("writes:  usv/vessel_state, usv/target_state, usv/run_status, usv/fleet_state, usv/obstacle_map,\n"
+                  "         tick_timing.csv, trajectory.csv, distances.csv, result.json in --out\n"
+                  "exit:    0 the run completed (captured, escaped, timeout); 3 it failed (see result.json);\n"
+                  "         2 bad input; 1 other errors\n"
                   "reads:   usv/vessel_command, usv/hunt_status (for progress)\n\n" +
                   dds::ddsFlagsHelp());
     if (!cli.parse(args)) return 0;
@@ -35,7 +39,7 @@ int runWorld(int argc, char** argv) {
     options.progress_interval_s = cli.number("progress-interval", 0.0, 3600.0);
     std::filesystem::create_directories(options.out_dir);
 
-    dds::Participant participant(dds_options, "usv_world");
+    dds::Participant participant(node::forTimeMode(dds_options, scenario.simulation.mode), "usv_world");
     world::WorldNode node(scenario, participant, options);
     const int status = node.run();
     node::exitIfTeardownHangs(status);

@@ -56,6 +56,28 @@ std::string resultJson(const sim::WorldSimulator& world, const RunSummary& summa
   }
   j.endArray();
 
+  j.key("readmitted_vessels").beginArray();
+  for (const auto& r : summary.readmitted) {
+    j.beginObject().field("id", static_cast<unsigned>(r.id)).field("sim_time_s", r.sim_time_s).endObject();
+  }
+  j.endArray();
+  j.key("foreign_commands").beginArray();
+  for (const auto& f : summary.foreign_commands) {
+    j.beginObject().field("vessel_id", static_cast<unsigned>(f.vessel_id)).field("writer", f.writer);
+    j.field("count", static_cast<unsigned long long>(f.count)).endObject();
+  }
+  j.endArray();
+  j.field("unknown_vessel_commands", static_cast<unsigned long long>(summary.unknown_vessel_commands));
+  j.field("late_commands", static_cast<unsigned long long>(summary.late_commands));
+  auto timing = [&j](const char* name, const TimingSummary& t) {
+    j.key(name).beginObject().field("count", static_cast<unsigned long long>(t.count));
+    j.field("median", t.median_s).field("p99", t.p99_s).field("max", t.max_s).endObject();
+  };
+  timing("tick_wall_s", summary.tick_wall);
+  if (summary.time_mode == "realtime") {
+    timing("tick_lateness_s", summary.tick_lateness);
+    j.field("late_ticks", static_cast<unsigned long long>(summary.late_ticks));
+  }
   j.key("vessels").beginArray();
   for (const sim::SimVessel& v : world.vessels()) {
     j.beginObject();
@@ -77,6 +99,18 @@ std::string resultJson(const sim::WorldSimulator& world, const RunSummary& summa
   j.endObject();
   j.endObject();
   return j.str();
+}
+
+TimingSummary summarise(std::vector<double> values_s) {
+  TimingSummary t;
+  t.count = values_s.size();
+  if (values_s.empty()) return t;
+  std::sort(values_s.begin(), values_s.end());
+  auto at = [&](double q) { return values_s[static_cast<std::size_t>(q * static_cast<double>(values_s.size() - 1))]; };
+  t.median_s = at(0.5);
+  t.p99_s = at(0.99);
+  t.max_s = values_s.back();
+  return t;
 }
 
 TrajectoryWriter::TrajectoryWriter(const std::string& path) : out_(path, std::ios::trunc) {

@@ -19,8 +19,29 @@ struct PhaseChange {
 struct LostVessel {
   std::uint16_t id = 0;
   double sim_time_s = 0.0;
-  std::string reason;  // "liveliness", "silent", "never joined"
+  std::string reason;  // "process gone", "liveliness", "silent", "never joined"
 };
+
+struct Readmission {
+  std::uint16_t id = 0;
+  double sim_time_s = 0.0;
+};
+
+/// Commands refused because another writer than the vessel's owner sent them.
+struct ForeignCommands {
+  std::uint16_t vessel_id = 0;
+  std::string writer;  // GUID of the writer
+  std::uint64_t count = 0;
+};
+
+/// Median, 99th percentile and largest of a series of wall-clock durations, seconds.
+struct TimingSummary {
+  std::size_t count = 0;
+  double median_s = 0.0;
+  double p99_s = 0.0;
+  double max_s = 0.0;
+};
+TimingSummary summarise(std::vector<double> values_s);
 
 struct RunSummary {
   std::string scenario_name;
@@ -30,6 +51,13 @@ struct RunSummary {
   double wall_time_s = 0.0;
   std::vector<PhaseChange> phase_changes;
   std::vector<LostVessel> lost;
+  std::vector<Readmission> readmitted;
+  std::vector<ForeignCommands> foreign_commands;
+  std::uint64_t unknown_vessel_commands = 0;  // commands for ids outside the scenario
+  std::uint64_t late_commands = 0;            // lock-step: repeats of answered ticks
+  TimingSummary tick_wall;                    // wall time between two published ticks
+  TimingSummary tick_lateness;                // real time: how late each step ran
+  std::uint64_t late_ticks = 0;               // real time: steps later than one step
   std::string failure;  // why the run failed, when it did
 };
 
@@ -39,6 +67,8 @@ class TrajectoryWriter {
  public:
   explicit TrajectoryWriter(const std::string& path);
   void append(const sim::WorldSimulator& world);
+  /// Hands the rows to the system, so a killed world leaves every tick it ran on disk.
+  void flush() { out_.flush(); }
 
  private:
   std::ofstream out_;
@@ -50,6 +80,7 @@ class DistanceWriter {
  public:
   DistanceWriter(const std::string& path, double period_s);
   void append(const sim::WorldSimulator& world);
+  void flush() { out_.flush(); }
 
  private:
   std::ofstream out_;

@@ -1,9 +1,10 @@
 #include "world_node.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstring>
 #include <iostream>
-#include <thread>
 
 #include "usv/dds/obstacle_convert.hpp"
 #include "usv/node/convert.hpp"
@@ -13,9 +14,14 @@
 namespace usv::world {
 namespace {
 using std::chrono::milliseconds;
+using Clock = dds::WakeSignal::Clock;
 
 double steadySeconds() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+  return std::chrono::duration<double>(Clock::now().time_since_epoch()).count();
+}
+
+Clock::time_point steadyTimePoint(double seconds) {
+  return Clock::time_point(std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds)));
 }
 
 std::vector<std::uint16_t> vesselIds(const scenario::Scenario& s) {
@@ -23,26 +29,60 @@ std::vector<std::uint16_t> vesselIds(const scenario::Scenario& s) {
   for (const auto& v : s.vessels) ids.push_back(v.id);
   return ids;
 }
+
+sim::WriterKey keyOf(const dds::WriterId& writer) {
+  sim::WriterKey key{};
+  std::memcpy(key.data(), writer.value, key.size());
+  return key;
+}
+
+// Longest a wait lasts without news, so that silence (a wall-clock rule by design) is
+// judged about once a second even when nothing arrives.
+constexpr double kSilenceCheckPeriod_s = 1.0;
 }  // namespace
 
 WorldNode::WorldNode(const scenario::Scenario& scenario, dds::Participant& participant, WorldNodeOptions options)
     : scenario_(scenario),
       options_(std::move(options)),
+      lock_step_(scenario.simulation.mode == scenario::TimeMode::kLockStep),
       world_(scenario),
+      liveness_(vesselIds(scenario), lock_step_, scenario.simulation.agent_silence_timeout_s),
+      wake_(std::make_shared<dds::WakeSignal>()),
+      writer_events_(std::make_shared<WriterEvents>()),
       vessel_states_(participant, scenario.vessels.size()),
       target_states_(participant, scenario.vessels.size()),
       run_statuses_(participant, scenario.vessels.size()),
+      fleet_states_(participant, scenario.vessels.size()),
       obstacle_map_(participant, scenario.vessels.size()),
-      hunt_statuses_(participant, scenario.vessels.size()),
+      hunt_statuses_(participant, scenario.vessels.size(), dds::ReaderOptions{nullptr, 64, wake_}),
       commands_(participant, scenario.vessels.size(),
-                dds::ReaderOptions{[this](const dds::LivelinessEvent& event) {
-                                     if (event.alive) return;
-                                     const std::lock_guard<std::mutex> lock(lost_mutex_);
-                                     for (dds::InstanceKey key : event.keys) liveliness_lost_.push_back(key);
-                                   },
-                                   4096}),
+                [&] {
+                  dds::ReaderOptions o;
+                  o.queue_limit = 4096;
+                  o.wake = wake_;
+                  auto events = writer_events_;
+                  o.on_writer_matched = [events](const dds::WriterId& writer, bool matched) {
+                    if (matched) return;
+                    const std::lock_guard<std::mutex> lock(events->mutex);
+                    events->gone.push_back(writer);
+                  };
+                  o.on_liveliness_changed = [events](const dds::LivelinessEvent& event) {
+                    if (event.alive) return;
+                    const std::lock_guard<std::mutex> lock(events->mutex);
+                    events->liveliness_lost.push_back(event.writer);
+                  };
+                  std::vector<std::uint16_t> ids = vesselIds(scenario);
+                  o.accept_key = [ids](dds::InstanceKey key) {
+                    return std::find(ids.begin(), ids.end(), key) != ids.end();
+                  };
+                  return o;
+                }()),
       trajectory_(options_.out_dir + "/trajectory.csv"),
-      distances_(options_.out_dir + "/distances.csv", 0.5) {
+      distances_(options_.out_dir + "/distances.csv", 0.5),
+      tick_timing_(options_.out_dir + "/tick_timing.csv", std::ios::trunc) {
+  node::wakeOnStop(wake_);
+  if (!tick_timing_) throw std::runtime_error("cannot write " + options_.out_dir + "/tick_timing.csv");
+  tick_timing_ << "tick,wall_s,tick_wall_s\n";
   summary_.scenario_name = scenario.name;
   summary_.scenario_file = scenario.source_file;
   summary_.seed = scenario.seed;
@@ -66,10 +106,16 @@ void WorldNode::publishMap() {
 void WorldNode::publishTick(bool finished) {
   const std::uint64_t tick = world_.tick();
   const std::int64_t time_ns = world_.simTime_ns();
-  for (const sim::SimVessel& v : world_.vessels()) vessel_states_.write(node::toMessage(v, tick, time_ns));
-  target_states_.write(node::targetToMessage(world_.target(), scenario_.target.behaviour, world_.targetEvading(),
-                                             tick, time_ns));
-  msg::RunStatus status;
+  std::vector<msg::VesselState>& vessels = fleet_message_.vessels();
+  vessels.clear();
+  for (const sim::SimVessel& v : world_.vessels()) {
+    vessels.push_back(node::toMessage(v, tick, time_ns));
+    vessel_states_.write(vessels.back());
+  }
+  fleet_message_.target(node::targetToMessage(world_.target(), scenario_.target.behaviour, world_.targetEvading(),
+                                              tick, time_ns));
+  target_states_.write(fleet_message_.target());
+  msg::RunStatus& status = fleet_message_.status();
   status.sim_time_ns(time_ns);
   status.tick(tick);
   status.outcome(node::toMessage(world_.outcome()));
@@ -81,60 +127,86 @@ void WorldNode::publishTick(bool finished) {
   status.min_vessel_target_distance_m(world_.currentMinTargetDistance_m());
   status.finished(finished);
   run_statuses_.write(status);
+  fleet_message_.tick(tick);
+  fleet_message_.sim_time_ns(time_ns);
+  fleet_states_.write(fleet_message_);
 }
 
-void WorldNode::takeCommands(sim::LockStepGate* gate) {
+void WorldNode::takeCommands() {
   const double now = steadySeconds();
-  for (const msg::VesselCommand& m : commands_.takeAll()) {
-    // In lock-step a command answers one tick; in real time the newest one applies.
-    if (gate != nullptr && m.tick() != world_.tick()) {
-      if (m.tick() > world_.tick()) {
+  for (const auto& received : commands_.takeAllWithWriters()) {
+    const msg::VesselCommand& m = received.sample;
+    const sim::CommandVerdict verdict =
+        liveness_.onCommand(m.vessel_id(), m.tick(), keyOf(received.writer), world_.tick(), now);
+    for (std::uint16_t id : liveness_.takeReadmitted()) {
+      world_.readmit(id);
+      summary_.readmitted.push_back({id, world_.simTime_s()});
+      std::cout << "world: vessel " << id << " re-admitted at t=" << world_.simTime_s() << " s" << std::endl;
+    }
+    switch (verdict) {
+      case sim::CommandVerdict::kRepeat:
+        ++summary_.late_commands;
+        continue;
+      case sim::CommandVerdict::kUnknownVessel:
+        ++summary_.unknown_vessel_commands;
+        world_.countRejectedCommand();
+        continue;
+      case sim::CommandVerdict::kFuture:
         world_.countRejectedCommand();
         std::cerr << "world: refused command for tick " << m.tick() << " from vessel " << m.vessel_id()
                   << ": that tick has not been published\n";
-      } else {
-        ++stale_commands_;
+        continue;
+      case sim::CommandVerdict::kForeignWriter: {
+        world_.countRejectedCommand();
+        const std::string writer = dds::describeWriter(received.writer);
+        if (foreign_commands_[{m.vessel_id(), writer}]++ == 0) {
+          std::cerr << "world: refused command for vessel " << m.vessel_id() << " from writer " << writer
+                    << ": the vessel is answered for by another writer\n";
+        }
+        continue;
       }
-      continue;
+      case sim::CommandVerdict::kAnswer:
+        break;
     }
     std::string why;
     const auto command = node::commandFromMessage(m);
     sim::CommandResult result = sim::CommandResult::kInvalid;
     if (!command) {
-      why = "vessel " + std::to_string(m.vessel_id()) + ": unknown command mode " + std::to_string(static_cast<unsigned>(m.mode()));
+      why = "vessel " + std::to_string(m.vessel_id()) + ": unknown command mode " +
+            std::to_string(static_cast<unsigned>(m.mode()));
       world_.countRejectedCommand();
     } else {
       result = world_.applyCommand(m.vessel_id(), *command, &why);
     }
-    if (result == sim::CommandResult::kInvalid || result == sim::CommandResult::kUnknownVessel) {
+    // A refused answer is still an answer: the vessel keeps its last valid command.
+    if (result == sim::CommandResult::kInvalid) {
       std::cerr << "world: rejected command at tick " << world_.tick() << ": " << why << "\n";
     }
-    // A refused answer is still an answer: the vessel keeps its last valid command.
-    if (gate != nullptr && result != sim::CommandResult::kUnknownVessel) gate->recordAnswer(m.vessel_id(), m.tick(), now);
   }
 }
 
-void WorldNode::markLost(std::uint16_t id, const std::string& reason, sim::LockStepGate* gate) {
+void WorldNode::markLost(std::uint16_t id, const std::string& reason) {
   const sim::SimVessel* v = world_.findVessel(id);
-  if (v == nullptr || v->status == sim::VesselStatus::kLost) return;
+  liveness_.markLost(id);
+  if (v == nullptr || v->status == sim::VesselStatus::kLost || v->status == sim::VesselStatus::kCollided) return;
   world_.markLost(id);
-  if (gate != nullptr) gate->markLost(id);
   summary_.lost.push_back({id, world_.simTime_s(), reason});
   std::cout << "world: vessel " << id << " lost (" << reason << ") at t=" << world_.simTime_s() << " s" << std::endl;
 }
 
-void WorldNode::handleLostAgents(sim::LockStepGate* gate, double now_s) {
-  std::deque<std::uint16_t> lost;
+void WorldNode::updateLiveness(bool judge_silence) {
+  std::vector<dds::WriterId> gone;
+  std::vector<dds::WriterId> dead;
   {
-    const std::lock_guard<std::mutex> lock(lost_mutex_);
-    lost.swap(liveliness_lost_);
+    const std::lock_guard<std::mutex> lock(writer_events_->mutex);
+    gone.swap(writer_events_->gone);
+    dead.swap(writer_events_->liveliness_lost);
   }
-  for (std::uint16_t id : lost) markLost(id, "liveliness", gate);
-  if (gate != nullptr) {
-    for (std::uint16_t id : gate->silentFor(scenario_.simulation.agent_silence_timeout_s, now_s)) {
-      markLost(id, "silent", gate);
-    }
-  }
+  for (const dds::WriterId& w : gone) liveness_.onWriterGone(keyOf(w));
+  for (const dds::WriterId& w : dead) liveness_.onWriterLivelinessLost(keyOf(w));
+  // Before the run starts nobody owes an answer yet: only a gone process counts.
+  const double now = judge_silence ? steadySeconds() : -1e300;
+  for (const sim::LostVessel& lost : liveness_.takeNewlyLost(now, world_.tick())) markLost(lost.id, lost.reason);
 }
 
 void WorldNode::noteHuntPhase() {
@@ -164,53 +236,70 @@ void WorldNode::printProgress(bool force) {
   std::cout << line << std::endl;
 }
 
-bool WorldNode::startUp(sim::LockStepGate& gate) {
+void WorldNode::stepAndRecord() {
+  world_.step();
+  trajectory_.append(world_);
+  trajectory_.flush();
+  distances_.append(world_);
+  distances_.flush();
+  for (const sim::SimVessel& v : world_.vessels()) {
+    if (v.status == sim::VesselStatus::kCollided) liveness_.markRetired(v.id);
+  }
+  noteHuntPhase();
+  if (world_.outcome() == sim::Outcome::kRunning) publishTick(false);
+  const double now = steadySeconds();
+  liveness_.onTickPublished(now);
+  const double tick_wall = now - last_tick_wall_s_;
+  last_tick_wall_s_ = now;
+  tick_wall_s_.push_back(tick_wall);
+  char line[96];
+  std::snprintf(line, sizeof line, "%llu,%.6f,%.6f\n", static_cast<unsigned long long>(world_.tick()),
+                now - start_wall_s_, tick_wall);
+  tick_timing_ << line;
+  printProgress(false);
+}
+
+bool WorldNode::startUp() {
   // Every agent answers tick 0 once it has the map, the states and its assignment.
   const double deadline = steadySeconds() + scenario_.simulation.startup_timeout_s;
   double next_report = steadySeconds() + 5.0;
-  while (!gate.complete(0)) {
+  liveness_.onTickPublished(steadySeconds());
+  while (!liveness_.complete(0)) {
+    const std::uint64_t seen = wake_->generation();
     if (node::stopRequested()) return false;
-    takeCommands(&gate);
-    handleLostAgents(nullptr, steadySeconds());  // liveliness only: silence is judged after start-up
-    {
-      const std::lock_guard<std::mutex> lock(lost_mutex_);
-      liveliness_lost_.clear();
-    }
+    takeCommands();
+    updateLiveness(false);
     noteHuntPhase();
+    if (liveness_.complete(0)) break;
     const double now = steadySeconds();
     if (now >= deadline) break;
     if (now >= next_report) {
-      std::cout << "world: waiting for " << gate.waitingFor(0).size() << " agent(s) to join" << std::endl;
+      std::cout << "world: waiting for " << liveness_.waitingFor(0).size() << " agent(s) to join" << std::endl;
       next_report = now + 5.0;
     }
-    commands_.waitForData(milliseconds(20));
+    wake_->waitChange(seen, steadyTimePoint(std::min(deadline, next_report)));
   }
-  for (std::uint16_t id : gate.waitingFor(0)) markLost(id, "never joined", &gate);
-  return gate.liveCount() > 0;
+  for (std::uint16_t id : liveness_.waitingFor(0)) markLost(id, "never joined");
+  return liveness_.liveCount() > 0;
 }
 
 void WorldNode::runLockStep() {
-  sim::LockStepGate gate(vesselIds(scenario_), steadySeconds());
-  if (!startUp(gate)) {
+  if (!startUp()) {
     summary_.failure = node::stopRequested() ? "stopped before start" : "no agent joined within simulation.startup_timeout_s";
     return;
   }
-  std::cout << "world: " << gate.liveCount() << " agent(s) joined; lock-step run starts" << std::endl;
-  gate.tickPublished(steadySeconds());  // the wait for stragglers at start-up is not silence
+  std::cout << "world: " << liveness_.liveCount() << " agent(s) joined; lock-step run starts" << std::endl;
+  liveness_.onTickPublished(steadySeconds());  // the wait for stragglers at start-up is not silence
+  last_tick_wall_s_ = steadySeconds();
   while (world_.outcome() == sim::Outcome::kRunning && !node::stopRequested()) {
-    takeCommands(&gate);
-    handleLostAgents(&gate, steadySeconds());
-    if (!gate.complete(world_.tick())) {
-      commands_.waitForData(milliseconds(5));
+    const std::uint64_t seen = wake_->generation();
+    takeCommands();
+    updateLiveness(true);
+    if (liveness_.complete(world_.tick())) {
+      stepAndRecord();
       continue;
     }
-    world_.step();
-    trajectory_.append(world_);
-    distances_.append(world_);
-    noteHuntPhase();
-    if (world_.outcome() == sim::Outcome::kRunning) publishTick(false);
-    gate.tickPublished(steadySeconds());
-    printProgress(false);
+    wake_->waitChange(seen, steadyTimePoint(steadySeconds() + kSilenceCheckPeriod_s));
   }
 }
 
@@ -219,24 +308,34 @@ void WorldNode::runRealTime() {
   const double publish_period = 1.0 / scenario_.simulation.state_rate_hz;
   double next_step = steadySeconds();
   double next_publish = next_step;
+  last_tick_wall_s_ = next_step;
   while (world_.outcome() == sim::Outcome::kRunning && !node::stopRequested()) {
-    takeCommands(nullptr);
-    handleLostAgents(nullptr, steadySeconds());
+    const std::uint64_t seen = wake_->generation();
+    takeCommands();
+    updateLiveness(true);
     noteHuntPhase();
     const double now = steadySeconds();
     if (now >= next_step) {
+      // Every tick is simulated, late or not; lateness is measured and reported.
+      const double lateness = now - next_step;
+      tick_lateness_s_.push_back(lateness);
+      if (lateness > step) ++summary_.late_ticks;
       world_.step();
       trajectory_.append(world_);
+      trajectory_.flush();
       distances_.append(world_);
       next_step += step;
-      if (now >= next_publish) {
+      if (now >= next_publish && world_.outcome() == sim::Outcome::kRunning) {
         publishTick(false);
+        liveness_.onTickPublished(now);
         next_publish += publish_period;
       }
+      tick_wall_s_.push_back(now - last_tick_wall_s_);
+      last_tick_wall_s_ = now;
       printProgress(false);
       continue;
     }
-    std::this_thread::sleep_for(std::chrono::duration<double>(std::min(next_step - now, 0.005)));
+    wake_->waitChange(seen, steadyTimePoint(next_step));
   }
 }
 
@@ -250,25 +349,38 @@ int WorldNode::run() {
             << scenario::toString(scenario_.simulation.mode) << " mode, step " << scenario_.simulation.step_s
             << " s, limit " << scenario_.simulation.time_limit_s << " s" << std::endl;
 
-  if (scenario_.simulation.mode == scenario::TimeMode::kLockStep) runLockStep();
+  if (lock_step_) runLockStep();
   else runRealTime();
 
   noteHuntPhase();
   if (node::stopRequested() && world_.outcome() == sim::Outcome::kRunning && summary_.failure.empty()) {
     summary_.failure = "stopped by a signal";
   }
+  if (world_.outcome() == sim::Outcome::kFailed && summary_.failure.empty()) {
+    summary_.failure = "every vessel is lost or collided";
+  }
   publishTick(true);
   printProgress(true);
+  trajectory_.flush();
+  distances_.flush();
+  tick_timing_.flush();
   summary_.wall_time_s = wallSeconds();
+  for (const auto& [key, count] : foreign_commands_) summary_.foreign_commands.push_back({key.first, key.second, count});
+  summary_.unknown_vessel_commands += commands_.counters().foreign_key_samples;
+  summary_.tick_wall = summarise(tick_wall_s_);
+  summary_.tick_lateness = summarise(tick_lateness_s_);
   node::writeFileAtomically(options_.out_dir + "/result.json", resultJson(world_, summary_));
   std::cout << "world: outcome " << (summary_.failure.empty() ? sim::toString(world_.outcome()) : "failed");
   if (world_.captureTime_s()) std::cout << " at t=" << *world_.captureTime_s() << " s";
   if (!summary_.failure.empty()) std::cout << " (" << summary_.failure << ")";
-  std::cout << "; " << world_.collisions().size() << " collision(s); " << stale_commands_
-            << " late command(s); result in " << options_.out_dir << "/result.json" << std::endl;
+  std::cout << "; " << world_.collisions().size() << " collision(s); " << summary_.late_commands
+            << " repeated command(s); result in " << options_.out_dir << "/result.json" << std::endl;
+  std::cout << "usv-stats: samples_received="
+            << commands_.counters().samples_received + hunt_statuses_.counters().samples_received << std::endl;
   // Let every reader get the final status before the participant goes away.
+  fleet_states_.waitForAcknowledgments(milliseconds(2000));
   run_statuses_.waitForAcknowledgments(milliseconds(2000));
-  return 0;
+  return summary_.failure.empty() ? kExitRunCompleted : kExitRunFailed;
 }
 
 }  // namespace usv::world

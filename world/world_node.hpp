@@ -2,15 +2,19 @@
 // The world simulator process: the WorldSimulator driven over DDS, in lock-step or real time.
 
 #include <deque>
+#include <map>
+#include <memory>
 #include <mutex>
 #include <string>
+#include <vector>
 
 #include "run_record.hpp"
 #include "usv/dds/publisher.hpp"
 #include "usv/dds/subscriber.hpp"
 #include "usv/dds/topics.hpp"
+#include "usv/dds/wake_signal.hpp"
 #include "usv/scenario/scenario.hpp"
-#include "usv/sim/lockstep_gate.hpp"
+#include "usv/sim/vessel_liveness.hpp"
 #include "usv/sim/world_simulator.hpp"
 
 namespace usv::world {
@@ -20,6 +24,10 @@ struct WorldNodeOptions {
   double progress_interval_s = 1.0;  // wall seconds between progress lines
 };
 
+/// Exit codes of usv_world (run.sh reads them; docs/deploy.md lists them).
+inline constexpr int kExitRunCompleted = 0;  // captured, escaped or timeout
+inline constexpr int kExitRunFailed = 3;     // result.json holds a failure
+
 class WorldNode {
  public:
   WorldNode(const scenario::Scenario& scenario, dds::Participant& participant, WorldNodeOptions options);
@@ -28,38 +36,54 @@ class WorldNode {
   int run();
 
  private:
+  // What the DDS listener threads report about command writers.
+  struct WriterEvents {
+    std::mutex mutex;
+    std::vector<dds::WriterId> gone;
+    std::vector<dds::WriterId> liveliness_lost;
+  };
+
   void publishMap();
   void publishTick(bool finished);
-  /// Applies the commands that answer the current tick; records answers in the gate.
-  void takeCommands(sim::LockStepGate* gate);
-  /// Marks lost the vessels whose command writer lost liveliness, or that stayed silent.
-  void handleLostAgents(sim::LockStepGate* gate, double now_s);
-  void markLost(std::uint16_t id, const std::string& reason, sim::LockStepGate* gate);
-  bool startUp(sim::LockStepGate& gate);
+  /// Judges every command received (owner, tick) and applies the answers.
+  void takeCommands();
+  /// Hands writer events to the liveness rule, then marks lost and re-admits vessels.
+  void updateLiveness(bool judge_silence);
+  void markLost(std::uint16_t id, const std::string& reason);
+  bool startUp();
   void runLockStep();
   void runRealTime();
+  void stepAndRecord();
   void noteHuntPhase();
   void printProgress(bool force);
   double wallSeconds() const;
 
   const scenario::Scenario& scenario_;
   WorldNodeOptions options_;
+  bool lock_step_;
   sim::WorldSimulator world_;
+  sim::VesselLiveness liveness_;
+  std::shared_ptr<dds::WakeSignal> wake_;
+  std::shared_ptr<WriterEvents> writer_events_;
   dds::Publisher<dds::VesselStateTopic> vessel_states_;
   dds::Publisher<dds::TargetStateTopic> target_states_;
   dds::Publisher<dds::RunStatusTopic> run_statuses_;
+  dds::Publisher<dds::FleetStateTopic> fleet_states_;
   dds::Publisher<dds::ObstacleMapTopic> obstacle_map_;
   dds::Subscriber<dds::HuntStatusTopic> hunt_statuses_;
-  std::mutex lost_mutex_;
-  std::deque<std::uint16_t> liveliness_lost_;  // filled by the DDS listener thread
   dds::Subscriber<dds::VesselCommandTopic> commands_;
   TrajectoryWriter trajectory_;
   DistanceWriter distances_;
+  std::ofstream tick_timing_;
   RunSummary summary_;
+  msg::FleetState fleet_message_;
+  std::map<std::pair<std::uint16_t, std::string>, std::uint64_t> foreign_commands_;
+  std::vector<double> tick_wall_s_;
+  std::vector<double> tick_lateness_s_;
   std::string last_phase_;
   double start_wall_s_ = 0.0;
+  double last_tick_wall_s_ = 0.0;
   double last_progress_wall_s_ = -1e9;
-  std::uint64_t stale_commands_ = 0;
 };
 
 }  // namespace usv::world

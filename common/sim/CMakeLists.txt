@@ -1,3 +1,3 @@
-usv_library(usv_sim usv::sim src/world_simulator.cpp src/target_controller.cpp src/lockstep_gate.cpp)
+usv_library(usv_sim usv::sim src/world_simulator.cpp src/target_controller.cpp src/vessel_liveness.cpp)
 target_include_directories(usv_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(usv_sim PUBLIC usv::scenario usv::collision usv::dynamics usv::hunt)

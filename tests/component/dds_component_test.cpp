@@ -110,7 +110,8 @@ TEST(RoundTrip, VesselCommand) { expectRoundTrip<dds::VesselCommandTopic>(); }
 TEST(RoundTrip, PlannedPath) { expectRoundTrip<dds::PlannedPathTopic>(); }
 TEST(RoundTrip, Assignment) { expectRoundTrip<dds::AssignmentTopic>(); }
 TEST(RoundTrip, HuntStatus) { expectRoundTrip<dds::HuntStatusTopic>(); }
-static_assert(std::tuple_size_v<dds::AllTopics> == 8, "a topic was added: add its RoundTrip case");
+TEST(RoundTrip, FleetState) { expectRoundTrip<dds::FleetStateTopic>(); }
+static_assert(std::tuple_size_v<dds::AllTopics> == 9, "a topic was added: add its RoundTrip case");
 
 // ---- the QoS contract of docs/topics.md, as Fast DDS actually applied it ----------------
 

@@ -60,4 +60,16 @@ inline void fill(msg::HuntStatus& s) {
   s.formation_radius_m(25.0); s.formation_centre(point(1, 2)); s.assigned_vessels(6);
 }
 
+inline void fill(msg::FleetState& s) {
+  s.tick(15); s.sim_time_ns(1'500'000'000);
+  std::vector<msg::VesselState> vessels(3);
+  for (std::size_t i = 0; i < vessels.size(); ++i) {
+    fill(vessels[i]);
+    vessels[i].vessel_id(static_cast<std::uint16_t>(i + 1));
+  }
+  s.vessels(vessels);
+  fill(s.target());
+  fill(s.status());
+}
+
 }  // namespace usv::test

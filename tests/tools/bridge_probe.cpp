@@ -21,7 +21,7 @@
 #include "usv/node/cli.hpp"
 #include "usv/node/process.hpp"
 #include "usv/node/shutdown.hpp"
-#include "usv/node/world_view.hpp"
+#include "usv/node/tick_client.hpp"
 #include "usv/scenario/scenario.hpp"
 
 namespace usv {
@@ -117,6 +117,7 @@ std::map<std::uint64_t, BadKind> parseBadList(const std::string& text) {
 struct ProbeConfig {
   std::uint16_t id = 0;
   std::size_t fleet_size = kDefaultFleetSize;
+  std::vector<std::uint16_t> vessel_ids;  // from the scenario, when given
   std::optional<double> max_surge_mps;  // from the scenario, when given
   double speed_mps = 5.0;
   double stand_off_m = 30.0;
@@ -127,46 +128,47 @@ struct ProbeConfig {
 class BridgeProbe {
  public:
   BridgeProbe(const ProbeConfig& config, dds::Participant& participant)
-      : config_(config), view_(participant, config.fleet_size), commands_(participant, config.fleet_size) {}
+      : config_(config), client_(participant, clientOptions(config)) {}
 
   int run() {
     const auto give_up = Clock::now() + std::chrono::duration<double>(config_.max_wall_s);
-    commands_.assertLiveliness();
     std::uint64_t next_tick = 0;
-    while (!node::stopRequested()) {
+    node::TickWait wait;
+    // waitForTick blocks until the state of tick k is here, repeating the last valid answer
+    // meanwhile (the world ignores repeats; it keeps the writer alive).
+    while ((wait = client_.waitForTick(next_tick)) == node::TickWait::kReady) {
       if (Clock::now() >= give_up) {
         std::cerr << "usv_bridge_probe: the run did not finish within --max-wall-s " << config_.max_wall_s << " s\n";
         summary(false);
         return 1;
       }
-      const bool ready = view_.waitForTick(next_tick, {config_.id}, milliseconds(200), [this] { keepAlive(); });
-      if (view_.finished()) break;
-      // A command written before the world's reader matched would be lost (volatile).
-      if (!ready || commands_.matchedSubscribers() == 0) {
-        keepAlive();
-        continue;
+      if (client_.vessel(config_.id) == nullptr) {
+        std::cerr << "usv_bridge_probe: the world has no vessel " << config_.id << "\n";
+        summary(false);
+        return 1;
       }
-      const std::uint64_t tick = view_.vessel(config_.id)->tick();
-      answer(tick);
-      next_tick = tick + 1;
+      answer(client_.tick());
+      next_tick = client_.tick() + 1;
     }
-    summary(view_.finished());
-    return 0;
+    summary(wait == node::TickWait::kFinished);
+    return wait == node::TickWait::kWorldGone ? 3 : 0;
   }
 
  private:
-  /// Repeats the last valid answer while waiting (the world ignores a repeat; a first
-  /// command can be lost if written before the world's reader matched), never a bad one,
-  /// which would be counted twice.
-  void keepAlive() {
-    if (last_valid_) commands_.write(*last_valid_);
-    else commands_.assertLiveliness();
+  static node::TickClientOptions clientOptions(const ProbeConfig& config) {
+    node::TickClientOptions o;
+    o.vessel_ids = config.vessel_ids;
+    o.fleet_size_without_ids = config.fleet_size;
+    o.lock_step = true;
+    o.own_vessel = config.id;
+    o.wait_for_assignment = false;  // the probe steers by itself
+    return o;
   }
 
   /// Hold the cruise speed and head for the target; stop within the stand-off distance.
   msg::VesselCommand validCommand(std::uint64_t tick) const {
-    const msg::VesselState& own = *view_.vessel(config_.id);
-    const msg::TargetState& target = *view_.target();
+    const msg::VesselState& own = *client_.vessel(config_.id);
+    const msg::TargetState& target = client_.fleet().target();
     const double dx = target.x_m() - own.x_m();
     const double dy = target.y_m() - own.y_m();
     msg::VesselCommand c;
@@ -200,8 +202,10 @@ class BridgeProbe {
   }
 
   void send(const msg::VesselCommand& c, const char* kind) {
-    if (std::string(kind) == "valid") last_valid_ = c;
-    const bool written = commands_.write(c);
+    bool written = true;
+    // Only a valid answer is repeated while waiting; a bad one would be counted twice.
+    if (std::string(kind) == "valid") client_.answer(c);
+    else written = client_.sendOnce(c);
     std::cout << "{\"kind\":\"" << kind << "\",\"written\":" << (written ? "true" : "false")
               << ",\"command\":" << dds::toJson(c) << "}" << std::endl;
     if (!written) ++failed_writes_;
@@ -219,7 +223,7 @@ class BridgeProbe {
     if (needsValidAnswerToo(bad->second)) {
       // Let the bad sample reach the world before the answer that would replace it in the
       // KEEP_LAST 1 history of the same instance.
-      commands_.waitForAcknowledgments(milliseconds(1000));
+      client_.waitForAcknowledgments(milliseconds(1000));
       send(validCommand(tick), "valid");
       ++valid_sent_;
     }
@@ -230,19 +234,15 @@ class BridgeProbe {
               << ",\"valid_sent\":" << valid_sent_ << ",\"bad_sent\":" << bad_sent_
               << ",\"bad_planned\":" << config_.bad.size() << ",\"failed_writes\":" << failed_writes_;
     // What the world said last: its count of rejected commands and the outcome.
-    if (const auto& status = view_.runStatus()) {
-      std::cout << ",\"last_status\":" << dds::toJson(*status);
-    }
+    if (client_.haveFleet()) std::cout << ",\"last_status\":" << dds::toJson(client_.fleet().status());
     std::cout << "}" << std::endl;
   }
 
   ProbeConfig config_;
-  node::WorldView view_;
-  dds::Publisher<dds::VesselCommandTopic> commands_;
+  node::TickClient client_;
   std::uint64_t valid_sent_ = 0;
   std::uint64_t bad_sent_ = 0;
   std::uint64_t failed_writes_ = 0;
-  std::optional<msg::VesselCommand> last_valid_;
 };
 
 int runProbe(int argc, char** argv) {
@@ -267,7 +267,7 @@ int runProbe(int argc, char** argv) {
                   "heading-out-of-range (mode 1, 4 rad), unknown-mode (mode 7), unknown-vessel (id 999,\n"
                   "followed by the valid answer), future-tick (tick k+5, followed by the valid answer).\n"
                   "Each is rejected by the world and counted in RunStatus.rejected_commands.\n\n"
-                  "reads:   usv/vessel_state, usv/target_state, usv/run_status\n"
+                  "reads:   usv/fleet_state\n"
                   "writes:  usv/vessel_command\n\n" +
                   dds::ddsFlagsHelp());
     if (!cli.parse(args)) return 0;
@@ -290,12 +290,14 @@ int runProbe(int argc, char** argv) {
         throw node::UsageError("usv_bridge_probe: " + *file + " is not a lock-step scenario");
       }
       config.fleet_size = scenario.vessels.size();
+      for (const auto& v : scenario.vessels) config.vessel_ids.push_back(v.id);
       config.max_surge_mps = scenario.vessel_limits.max_surge_mps;
       if (config.speed_mps > *config.max_surge_mps) {
         throw node::UsageError("usv_bridge_probe: --speed is above the scenario's max_surge_mps");
       }
     }
-    dds::Participant participant(dds_options, "usv_bridge_probe_" + std::to_string(config.id));
+    dds::Participant participant(node::forTimeMode(dds_options, scenario::TimeMode::kLockStep),
+                                 "usv_bridge_probe_" + std::to_string(config.id));
     BridgeProbe probe(config, participant);
     return probe.run();
   });

@@ -2,7 +2,6 @@
 
 #include <cmath>
 
-#include "usv/sim/lockstep_gate.hpp"
 #include "usv/sim/world_simulator.hpp"
 
 using namespace usv;
@@ -127,30 +126,4 @@ TEST(WorldSimulator, SameCommandsGiveTheSameRun) {
   }
   EXPECT_EQ(a.findVessel(1)->state.position_m, b.findVessel(1)->state.position_m);
   EXPECT_EQ(a.target().position_m, b.target().position_m);
-}
-
-TEST(LockStepGate, WaitsForEveryLiveVessel) {
-  sim::LockStepGate gate({1, 2, 3}, 0.0);
-  EXPECT_FALSE(gate.complete(0));
-  gate.recordAnswer(1, 0, 0.1);
-  gate.recordAnswer(2, 0, 0.1);
-  EXPECT_EQ(gate.waitingFor(0), (std::vector<std::uint16_t>{3}));
-  EXPECT_EQ(gate.silentFor(1.0, 2.0), (std::vector<std::uint16_t>{1, 2, 3}));
-  gate.markLost(3);
-  EXPECT_TRUE(gate.complete(0));
-  EXPECT_FALSE(gate.complete(1));
-  EXPECT_FALSE(gate.recordAnswer(7, 0, 0.2));
-  EXPECT_EQ(gate.liveCount(), 2u);
-}
-
-TEST(LockStepGate, SilenceCountsFromThePublicationOfTheOwedTick) {
-  sim::LockStepGate gate({1, 2}, 0.0);
-  gate.recordAnswer(1, 0, 1.0);
-  gate.recordAnswer(2, 0, 1.0);
-  // A long wait (e.g. for a straggler at start-up) before tick 1 is published is not silence.
-  gate.tickPublished(50.0);
-  EXPECT_TRUE(gate.silentFor(20.0, 60.0).empty());
-  EXPECT_EQ(gate.silentFor(20.0, 71.0), (std::vector<std::uint16_t>{1, 2}));
-  gate.recordAnswer(1, 1, 65.0);
-  EXPECT_EQ(gate.silentFor(20.0, 71.0), (std::vector<std::uint16_t>{2}));
 }

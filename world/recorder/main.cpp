@@ -1,7 +1,8 @@
 // usv_recorder: subscribes to every topic of the contract and writes the run log (SQLite,
-// one table per topic, docs/recording.md) into the run folder. Exits 0 once the world's
-// last RunStatus (finished = true) has been recorded, or on SIGINT/SIGTERM, after
-// committing everything it has.
+// one table per topic, docs/recording.md) into the run folder. Exits once the world's
+// last RunStatus (finished = true) has been recorded, the world has gone, or on
+// SIGINT/SIGTERM, after committing everything it has: 0 when nothing was missed, 3 when
+// a sample was lost (a reader's counters, or a tick missing in lock-step).
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
@@ -20,6 +21,7 @@
 #include "usv/node/cli.hpp"
 #include "usv/node/process.hpp"
 #include "usv/node/shutdown.hpp"
+#include "usv/node/tick_client.hpp"
 #include "usv/record/log.hpp"
 #include "usv/scenario/scenario.hpp"
 
@@ -45,7 +47,7 @@ template <class... Topics>
 struct ChannelsFor<std::tuple<Topics...>> {
   using type = std::tuple<Channel<Topics>...>;
 };
-using Channels = ChannelsFor<dds::AllTopics>::type;
+using Channels = ChannelsFor<dds::RecordedTopics>::type;
 
 struct RecorderOptions {
   std::string log_path;
@@ -54,23 +56,34 @@ struct RecorderOptions {
   // After the final status: late samples of the other processes. Short, since those
   // processes are leaving then, and Fast DDS 2.9.1 can abort while participants leave.
   milliseconds linger{50};
+  // Lock-step: every tick is published, so a missing run status tick is a lost sample.
+  bool every_tick_published = false;
 };
+
+constexpr int kExitDataLost = 3;
 
 class Recorder {
  public:
   Recorder(dds::Participant& participant, record::LogWriter& log, const RecorderOptions& options)
-      : log_(log), options_(options) {
+      : log_(log), options_(options), wake_(std::make_shared<dds::WakeSignal>()) {
+    node::wakeOnStop(wake_);
     dds::ReaderOptions reader_options;
-    reader_options.queue_limit = 1 << 16;  // drained every few ms; generous against bursts
+    // Every sample stays in the reader until the listener has queued it, and the queue is
+    // bounded only by memory: with the world's lossless writers a slow disk slows the run.
+    reader_options.keep_every_sample = true;
+    reader_options.queue_limit = std::size_t{1} << 24;
+    reader_options.wake = wake_;
     std::apply([&](auto&... channel) { (open(channel, participant, reader_options), ...); }, channels_);
   }
 
   int run() {
     auto last_commit = Clock::now();
     std::optional<Clock::time_point> finished_at;
+    bool world_seen = false;
+    bool world_gone = false;
+    auto& status_reader = *std::get<Channel<dds::RunStatusTopic>>(channels_).reader;
     while (!node::stopRequested()) {
-      // The world publishes a run status every tick: a good pulse to wait on.
-      std::get<Channel<dds::RunStatusTopic>>(channels_).reader->waitForData(milliseconds(20));
+      const std::uint64_t seen = wake_->generation();
       drainAll();
       const auto now = Clock::now();
       if (now - last_commit >= options_.commit_interval || log_.pending() >= 20000) {
@@ -82,13 +95,26 @@ class Recorder {
         std::cout << "recorder: final run status recorded at tick " << final_tick_ << std::endl;
       }
       if (finished_at && now - *finished_at >= options_.linger) break;
+      if (status_reader.matchedPublishers() > 0) world_seen = true;
+      if (world_seen && !finished_ && status_reader.matchedPublishers() == 0) {
+        world_gone = true;
+        std::cerr << "recorder: the world left without a final status" << std::endl;
+        break;
+      }
+      auto deadline = now + std::chrono::hours(1);
+      if (log_.pending() > 0) deadline = last_commit + options_.commit_interval;
+      if (finished_at) deadline = std::min(deadline, *finished_at + options_.linger);
+      wake_->waitChange(seen, deadline);
     }
     drainAll();
-    writeReaderCounters();
+    const bool complete = writeReaderCounters();
     log_.finish();
     std::cout << "recorder: " << log_.rowsWritten() << " row(s) in " << options_.log_path
-              << (finished_ ? "" : " (stopped before the run finished)") << std::endl;
-    return 0;
+              << (finished_ ? "" : world_gone ? " (the world left before the run finished)"
+                                              : " (stopped before the run finished)")
+              << std::endl;
+    std::cout << "usv-stats: samples_received=" << samples_received_ << std::endl;
+    return complete ? 0 : kExitDataLost;
   }
 
  private:
@@ -102,9 +128,11 @@ class Recorder {
     const auto samples = channel.reader->takeAll();
     if (samples.empty()) return;
     const std::int64_t now = wallNowNs();
+    samples_received_ += samples.size();
     for (const auto& sample : samples) {
       log_.add(recorder::toRow(sample), now);
       if constexpr (std::is_same_v<Topic, dds::RunStatusTopic>) {
+        noteStatusTick(sample.tick());
         if (sample.finished()) {
           finished_ = true;
           final_tick_ = sample.tick();
@@ -119,16 +147,25 @@ class Recorder {
     std::apply([&](auto&... channel) { (drain(channel), ...); }, channels_);
   }
 
-  // What the readers missed, if anything, so that a short log says why.
-  void writeReaderCounters() {
+  void noteStatusTick(std::uint64_t tick) {
+    if (last_status_tick_ && options_.every_tick_published && tick > *last_status_tick_ + 1) {
+      missing_ticks_ += tick - *last_status_tick_ - 1;
+    }
+    if (!last_status_tick_ || tick > *last_status_tick_) last_status_tick_ = tick;
+  }
+
+  // What the readers missed, if anything, so that a short log says why. True when nothing.
+  bool writeReaderCounters() {
     std::ostringstream lost;
     std::apply(
         [&](auto&... channel) {
           ((lost << counterText(channel)), ...);
         },
         channels_);
+    if (missing_ticks_ > 0) lost << "usv/run_status: " << missing_ticks_ << " tick(s) missing; ";
     log_.setMeta("reader_losses", lost.str().empty() ? "none" : lost.str());
     if (!lost.str().empty()) std::cerr << "recorder: samples missed: " << lost.str() << std::endl;
+    return lost.str().empty();
   }
 
   template <class Topic>
@@ -141,9 +178,13 @@ class Recorder {
 
   record::LogWriter& log_;
   RecorderOptions options_;
+  std::shared_ptr<dds::WakeSignal> wake_;
   Channels channels_;
   bool finished_ = false;
   std::uint64_t final_tick_ = 0;
+  std::optional<std::uint64_t> last_status_tick_;
+  std::uint64_t missing_ticks_ = 0;
+  std::uint64_t samples_received_ = 0;
 };
 
 std::string readFile(const std::string& path) {
@@ -160,8 +201,9 @@ int runRecorder(int argc, char** argv) {
     const dds::DdsOptions dds_options = dds::takeDdsFlags(args);
     node::CommandLine cli("usv_recorder",
                           "Records every topic of the run into an SQLite log (one table per topic, indexed by\n"
-                          "sim time; docs/recording.md). Exits 0 after the world's final run status, or on\n"
-                          "SIGINT/SIGTERM, with everything received committed.");
+                          "sim time; docs/recording.md). Exits after the world's final run status, when the\n"
+                          "world has gone, or on SIGINT/SIGTERM, with everything received committed: 0 when\n"
+                          "no sample was missed, 3 when one was (reader counters; a missing lock-step tick).");
     cli.option("out", "DIR", "run folder: the log is DIR/run.db", ".")
         .option("db", "FILE", "log file instead of DIR/run.db (must not exist)")
         .option("scenario", "FILE", "scenario YAML: sizes the readers for its fleet; its text is kept in the log")
@@ -182,6 +224,7 @@ int runRecorder(int argc, char** argv) {
     if (const auto file = cli.maybeText("scenario")) {
       scenario = scenario::loadScenario(*file);
       options.fleet_size = scenario->vessels.size();
+      options.every_tick_published = scenario->simulation.mode == scenario::TimeMode::kLockStep;
     }
     if (const auto parent = std::filesystem::path(options.log_path).parent_path(); !parent.empty()) {
       std::filesystem::create_directories(parent);
@@ -198,7 +241,8 @@ int runRecorder(int argc, char** argv) {
     }
     log.commit();
 
-    dds::Participant participant(dds_options, "usv_recorder");
+    dds::Participant participant(
+        scenario ? node::forTimeMode(dds_options, scenario->simulation.mode) : dds_options, "usv_recorder");
     Recorder recorder(participant, log, options);
     std::cout << "recorder: recording every topic into " << options.log_path << std::endl;
     const int status = recorder.run();

@@ -4,6 +4,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "usv/dds/topics.hpp"
+
 namespace usv::dds {
 namespace {
 
@@ -52,16 +54,25 @@ fdds::DataWriterQos writerQos(detail::ParticipantCore& core, const std::string& 
     throw DdsError("data writer profile '" + profile + "' is not defined (loaded from '" +
                    core.profiles().participant_file + "')");
   }
+  const bool carries_ticks = profile != profiles::kMapWriter;
+  if (core.options().lossless_writers && carries_ticks) {
+    qos.history().kind = fdds::KEEP_ALL_HISTORY_QOS;
+    qos.resource_limits().max_samples_per_instance = kLosslessDepth;
+  }
   apply(sizeResources(keyed, fleet_size, qos.history(), qos.resource_limits()), qos.resource_limits());
   return qos;
 }
 
 fdds::DataReaderQos readerQos(detail::ParticipantCore& core, const std::string& profile,
-                              bool keyed, std::size_t fleet_size) {
+                              bool keyed, std::size_t fleet_size, bool keep_every_sample) {
   fdds::DataReaderQos qos;
   if (core.subscriber().get_datareader_qos_from_profile(profile, qos) != ReturnCode_t::RETCODE_OK) {
     throw DdsError("data reader profile '" + profile + "' is not defined (loaded from '" +
                    core.profiles().participant_file + "')");
+  }
+  if (keep_every_sample) {
+    qos.history().kind = fdds::KEEP_ALL_HISTORY_QOS;
+    qos.resource_limits().max_samples_per_instance = kLosslessDepth;
   }
   apply(sizeResources(keyed, fleet_size, qos.history(), qos.resource_limits()), qos.resource_limits());
   return qos;

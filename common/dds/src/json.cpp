@@ -161,6 +161,16 @@ std::string toJson(const msg::RunStatus& s) {
       .str();
 }
 
+std::string toJson(const msg::FleetState& f) {
+  return Object()
+      .field("tick", number(static_cast<unsigned long long>(f.tick())))
+      .field("sim_time_ns", number(static_cast<long long>(f.sim_time_ns())))
+      .field("vessels", array(f.vessels()))
+      .field("target", toJson(f.target()))
+      .field("status", toJson(f.status()))
+      .str();
+}
+
 std::string toJson(const msg::VesselCommand& c) {
   return Object()
       .field("vessel_id", number(static_cast<unsigned long long>(c.vessel_id())))

@@ -76,6 +76,11 @@ void loadXmlFile(const std::filesystem::path& file, const std::string& role) {
   }
 }
 
+eprosima::fastrtps::Duration_t toDuration(double seconds) {
+  const auto whole = static_cast<std::int32_t>(seconds);
+  return eprosima::fastrtps::Duration_t(whole, static_cast<std::uint32_t>((seconds - whole) * 1e9));
+}
+
 }  // namespace
 
 LoadedProfiles loadProfiles(const DdsOptions& options) {
@@ -145,6 +150,11 @@ ParticipantCore::ParticipantCore(const DdsOptions& options, const std::string& n
                    profiles_.participant_file + "'");
   }
   if (!name.empty()) qos.name(name);
+  auto& discovery = qos.wire_protocol().builtin.discovery_config;
+  if (options.participant_lease_s > 0) discovery.leaseDuration = toDuration(options.participant_lease_s);
+  if (options.lease_announcement_s > 0) {
+    discovery.leaseDuration_announcementperiod = toDuration(options.lease_announcement_s);
+  }
   participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(options.domain_id), qos);
   if (participant_ == nullptr) {
     throw DdsError("cannot create a DDS participant on domain " + std::to_string(options.domain_id) +

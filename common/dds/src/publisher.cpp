@@ -11,6 +11,7 @@ void WriterMonitor::on_publication_matched(fdds::DataWriter*,
     matched_ = info.current_count > 0 ? static_cast<std::size_t>(info.current_count) : 0;
   }
   matched_changed_.notify_all();
+  if (wake_) wake_->notify();
 }
 
 void WriterMonitor::on_offered_deadline_missed(fdds::DataWriter*,
@@ -34,6 +35,30 @@ void WriterMonitor::on_liveliness_lost(fdds::DataWriter*, const fdds::Liveliness
 void WriterMonitor::noteWriteFailed() {
   std::lock_guard<std::mutex> lock(mutex_);
   ++counters_.writes_failed;
+}
+
+void WriterMonitor::noteWriteDelayed() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  ++counters_.writes_delayed;
+}
+
+bool writeSample(fdds::DataWriter& writer, void* sample, WriterMonitor& monitor) {
+  const auto give_up = std::chrono::steady_clock::now() + kLosslessWriteLimit;
+  bool delayed = false;
+  for (;;) {
+    // Each attempt blocks in Fast DDS for the profile's max_blocking_time.
+    const ReturnCode_t result = writer.write(sample, fdds::HANDLE_NIL);
+    if (result == ReturnCode_t::RETCODE_OK) return true;
+    const bool history_full = result == ReturnCode_t::RETCODE_TIMEOUT &&
+                              writer.get_qos().history().kind == fdds::KEEP_ALL_HISTORY_QOS;
+    if (!history_full || std::chrono::steady_clock::now() >= give_up) break;
+    if (!delayed) {
+      delayed = true;
+      monitor.noteWriteDelayed();
+    }
+  }
+  monitor.noteWriteFailed();
+  return false;
 }
 
 std::size_t WriterMonitor::matched() const {

@@ -1,5 +1,22 @@
 #include "usv/dds/subscriber.hpp"
 
+#include <cstdio>
+
+namespace usv::dds {
+
+std::string describeWriter(const WriterId& writer) {
+  std::string text;
+  char byte[3];
+  for (std::size_t i = 0; i < 16; ++i) {
+    std::snprintf(byte, sizeof byte, "%02x", writer.value[i]);
+    text += byte;
+    if (i == 11) text += '.';
+  }
+  return text;
+}
+
+}  // namespace usv::dds
+
 namespace usv::dds::detail {
 
 namespace fdds = eprosima::fastdds::dds;
@@ -10,7 +27,16 @@ void ReaderMonitor::on_subscription_matched(fdds::DataReader*,
     std::lock_guard<std::mutex> lock(mutex_);
     matched_ = info.current_count > 0 ? static_cast<std::size_t>(info.current_count) : 0;
   }
-  changed_.notify_all();
+  if (options_.on_writer_matched && info.current_count_change != 0) {
+    options_.on_writer_matched(info.last_publication_handle, info.current_count_change > 0);
+  }
+  wake();
+}
+
+bool ReaderMonitor::acceptKeyLocked(InstanceKey key) {
+  if (!options_.accept_key || options_.accept_key(key)) return true;
+  ++counters_.foreign_key_samples;
+  return false;
 }
 
 void ReaderMonitor::on_requested_deadline_missed(fdds::DataReader*,
@@ -46,6 +72,7 @@ void ReaderMonitor::on_liveliness_changed(fdds::DataReader*,
     }
   }
   if (options_.on_liveliness_changed) options_.on_liveliness_changed(event);
+  wake();
 }
 
 void ReaderMonitor::on_sample_rejected(fdds::DataReader*, const fdds::SampleRejectedStatus& status) {

@@ -118,6 +118,12 @@ void WorldSimulator::markLost(std::uint16_t vessel_id) {
   }
 }
 
+void WorldSimulator::readmit(std::uint16_t vessel_id) {
+  for (SimVessel& v : vessels_) {
+    if (v.id == vessel_id && v.status == VesselStatus::kLost) v.status = VesselStatus::kActive;
+  }
+}
+
 void WorldSimulator::step() {
   if (outcome_ != Outcome::kRunning) return;
   const double dt = step_s_ / substeps_;

@@ -35,15 +35,19 @@ ResourceSizing sizeResources(bool keyed, std::size_t fleet_size,
                              const eprosima::fastdds::dds::HistoryQosPolicy& history,
                              const eprosima::fastdds::dds::ResourceLimitsQosPolicy& from_profile);
 
-/// Writer QoS of the named profile with resource limits sized for the fleet.
+/// Writer QoS of the named profile with resource limits sized for the fleet; with the
+/// participant's lossless_writers, KEEP_ALL of depth kLosslessDepth for every topic that
+/// carries ticks (all but the obstacle map).
 /// Throws DdsError when the profile does not exist.
 eprosima::fastdds::dds::DataWriterQos writerQos(detail::ParticipantCore& core,
                                                 const std::string& profile, bool keyed,
                                                 std::size_t fleet_size);
 
-/// Reader QoS of the named profile with resource limits sized for the fleet.
+/// Reader QoS of the named profile with resource limits sized for the fleet; with
+/// keep_every_sample, KEEP_ALL of depth kLosslessDepth instead of the profile's history.
 eprosima::fastdds::dds::DataReaderQos readerQos(detail::ParticipantCore& core,
                                                 const std::string& profile, bool keyed,
-                                                std::size_t fleet_size);
+                                                std::size_t fleet_size,
+                                                bool keep_every_sample = false);
 
 }  // namespace usv::dds

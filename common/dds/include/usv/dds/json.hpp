@@ -22,5 +22,6 @@ std::string toJson(const msg::VesselCommand& command);
 std::string toJson(const msg::PlannedPath& path);
 std::string toJson(const msg::Assignment& assignment);
 std::string toJson(const msg::HuntStatus& status);
+std::string toJson(const msg::FleetState& fleet);
 
 }  // namespace usv::dds

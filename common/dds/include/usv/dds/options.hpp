@@ -28,7 +28,18 @@ struct DdsOptions {
   /// Data writer/reader profile file used when profile_file does not define the data
   /// profiles itself; empty: topics_qos.xml in the directory of profile_file.
   std::string topics_qos_file;
+  /// Participant lease and its announcement period, seconds, overriding the profile's
+  /// when > 0 (see forTimeMode in usv/node/time_mode.hpp).
+  double participant_lease_s = 0.0;
+  double lease_announcement_s = 0.0;
+  /// State and command writers keep every sample until each reliable reader has it
+  /// (KEEP_ALL with flow control, depth kLosslessDepth) instead of the profile's KEEP_LAST:
+  /// lock-step runs, where a slow recorder must slow the run down, never miss a tick.
+  bool lossless_writers = false;
 };
+
+/// Samples per instance a lossless writer holds before write() waits for acknowledgments.
+inline constexpr int kLosslessDepth = 1000;
 
 /// The profile file used when neither --dds-profile nor USV_DDS_PROFILE is given.
 std::string defaultProfileFile();

@@ -13,12 +13,19 @@
 
 #include "usv/dds/endpoint_qos.hpp"
 #include "usv/dds/participant.hpp"
+#include "usv/dds/wake_signal.hpp"
 
 namespace usv::dds {
+
+/// Longest a write() of a lossless writer waits for a slow reader to acknowledge before it
+/// gives up (counted in writes_failed). A dead reader is unmatched after its participant's
+/// lease, which must be shorter.
+inline constexpr std::chrono::seconds kLosslessWriteLimit{120};
 
 /// What a writer has been told by Fast DDS since it was created.
 struct WriterCounters {
   std::uint64_t writes_failed = 0;           ///< write() calls Fast DDS refused
+  std::uint64_t writes_delayed = 0;          ///< lossless writes that waited for a slow reader
   std::uint64_t deadline_missed = 0;         ///< offered deadline missed (any instance)
   std::uint64_t liveliness_lost = 0;         ///< lease expired before write/assert
   std::uint64_t incompatible_readers = 0;    ///< readers that did not match for a QoS conflict
@@ -30,6 +37,7 @@ namespace detail {
 /// Non-typed part of a writer: match tracking and status counters.
 class WriterMonitor : public eprosima::fastdds::dds::DataWriterListener {
  public:
+  explicit WriterMonitor(std::shared_ptr<WakeSignal> wake = nullptr) : wake_(std::move(wake)) {}
   void on_publication_matched(eprosima::fastdds::dds::DataWriter* writer,
                               const eprosima::fastdds::dds::PublicationMatchedStatus& info) override;
   void on_offered_deadline_missed(
@@ -42,6 +50,7 @@ class WriterMonitor : public eprosima::fastdds::dds::DataWriterListener {
                           const eprosima::fastdds::dds::LivelinessLostStatus& status) override;
 
   void noteWriteFailed();
+  void noteWriteDelayed();
   std::size_t matched() const;
   bool waitForMatched(std::size_t count, std::chrono::milliseconds timeout);
   WriterCounters counters() const;
@@ -51,7 +60,12 @@ class WriterMonitor : public eprosima::fastdds::dds::DataWriterListener {
   std::condition_variable matched_changed_;
   std::size_t matched_ = 0;
   WriterCounters counters_;
+  std::shared_ptr<WakeSignal> wake_;
 };
+
+/// Writes through Fast DDS; a lossless (KEEP_ALL) writer whose history is full waits,
+/// retrying, until the slowest reader has acknowledged (up to kLosslessWriteLimit).
+bool writeSample(eprosima::fastdds::dds::DataWriter& writer, void* sample, WriterMonitor& monitor);
 
 /// Creates the writer of `topic_name` with `qos` and the monitor as listener.
 eprosima::fastdds::dds::DataWriter* createWriter(ParticipantCore& core,
@@ -70,9 +84,10 @@ class Publisher {
   /// Creates the writer of Topic::kName on the participant. fleet_size sizes the
   /// instances of keyed topics (ignored for unkeyed ones). Throws DdsError or
   /// std::invalid_argument.
-  Publisher(Participant& participant, std::size_t fleet_size)
+  /// `wake`, if given, is notified whenever a reader matches or goes away.
+  Publisher(Participant& participant, std::size_t fleet_size, std::shared_ptr<WakeSignal> wake = nullptr)
       : core_(participant.core()),
-        monitor_(std::make_unique<detail::WriterMonitor>()) {
+        monitor_(std::make_unique<detail::WriterMonitor>(std::move(wake))) {
     auto& topic = core_->topic(Topic::kName, &makeType);
     writer_ = detail::createWriter(
         *core_, topic, writerQos(*core_, Topic::kWriterProfile, Topic::kKeyed, fleet_size),
@@ -87,9 +102,7 @@ class Publisher {
   /// alive). Returns false, and counts it, when Fast DDS refuses it.
   bool write(const Sample& sample) {
     // Fast DDS takes a non-const pointer but does not modify the sample.
-    if (writer_->write(const_cast<Sample*>(&sample))) return true;
-    monitor_->noteWriteFailed();
-    return false;
+    return detail::writeSample(*writer_, const_cast<Sample*>(&sample), *monitor_);
   }
 
   /// Proves the writer alive without writing (MANUAL_BY_TOPIC liveliness). A command

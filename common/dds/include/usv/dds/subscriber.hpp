@@ -23,8 +23,21 @@
 #include "usv/dds/endpoint_qos.hpp"
 #include "usv/dds/participant.hpp"
 #include "usv/dds/topics.hpp"
+#include "usv/dds/wake_signal.hpp"
 
 namespace usv::dds {
+
+/// A remote writer as a reader sees it (Fast DDS instance handle of its GUID).
+using WriterId = eprosima::fastdds::dds::InstanceHandle_t;
+/// The writer's GUID as text (prefix.entity, hex), to name it in logs and results.
+std::string describeWriter(const WriterId& writer);
+
+/// A sample with the writer that sent it.
+template <class Sample>
+struct Received {
+  Sample sample;
+  WriterId writer;
+};
 
 /// A matched writer became alive, or stopped being alive (its liveliness lease expired,
 /// or it was deleted or its participant vanished while alive).
@@ -52,6 +65,7 @@ struct ReaderCounters {
   std::uint64_t incompatible_writers = 0;  ///< writers not matched for a QoS conflict
   std::uint32_t last_incompatible_policy = 0;  ///< Fast DDS QosPolicyId_t
   std::uint64_t queue_overflow = 0;        ///< samples dropped: takeAll() not called in time
+  std::uint64_t foreign_key_samples = 0;   ///< samples dropped by ReaderOptions::accept_key
   std::map<InstanceKey, std::uint64_t> deadline_missed_by_key;
   std::map<InstanceKey, std::uint64_t> liveliness_lost_by_key;
 };
@@ -63,6 +77,19 @@ struct ReaderOptions {
   /// Samples kept for takeAll(); beyond it the oldest are dropped (queue_overflow). A
   /// reader that only uses latest() sets 0: nothing is queued.
   std::size_t queue_limit = 1024;
+  /// Notified on every sample, match change and liveliness change: a thread waiting on
+  /// several readers blocks on one signal.
+  std::shared_ptr<WakeSignal> wake;
+  /// Called from a Fast DDS thread when a writer matches (true) or goes away (false: it was
+  /// deleted, or its participant left or lost its lease).
+  std::function<void(const WriterId&, bool matched)> on_writer_matched;
+  /// Keep every sample in the reader's history (KEEP_ALL, depth kLosslessDepth) until the
+  /// listener has taken it, instead of the profile's KEEP_LAST: a recorder that must miss
+  /// nothing. With the writers' lossless mode, a slow reader then slows the writer.
+  bool keep_every_sample = false;
+  /// When set, samples whose key it refuses are dropped before they are stored (and
+  /// counted as foreign_key_samples): a stray id cannot take a slot of the tables.
+  std::function<bool(InstanceKey)> accept_key;
 };
 
 namespace detail {
@@ -72,6 +99,7 @@ namespace detail {
 class ReaderMonitor : public eprosima::fastdds::dds::DataReaderListener {
  public:
   explicit ReaderMonitor(ReaderOptions options) : options_(std::move(options)) {}
+  bool keepsEverySample() const { return options_.keep_every_sample; }
 
   void on_subscription_matched(eprosima::fastdds::dds::DataReader* reader,
                                const eprosima::fastdds::dds::SubscriptionMatchedStatus& info) override;
@@ -96,7 +124,13 @@ class ReaderMonitor : public eprosima::fastdds::dds::DataReaderListener {
   /// Book-keeping of one valid sample; call with mutex_ held.
   void noteSampleLocked(const eprosima::fastdds::dds::SampleInfo& info, InstanceKey key);
   void noteOverflowLocked() { ++counters_.queue_overflow; }
+  /// False (and counted) when ReaderOptions::accept_key refuses the key.
+  bool acceptKeyLocked(InstanceKey key);
   std::size_t queueLimit() const { return options_.queue_limit; }
+  void wake() {
+    changed_.notify_all();
+    if (options_.wake) options_.wake->notify();
+  }
 
   mutable std::mutex mutex_;
   std::condition_variable changed_;
@@ -128,8 +162,10 @@ class Subscriber {
   Subscriber(Participant& participant, std::size_t fleet_size, ReaderOptions options = {})
       : core_(participant.core()), listener_(std::make_unique<Listener>(std::move(options))) {
     auto& topic = core_->topic(Topic::kName, &makeType);
+    const bool keep_every_sample = listener_->keepsEverySample();
     reader_ = detail::createReader(
-        *core_, topic, readerQos(*core_, Topic::kReaderProfile, Topic::kKeyed, fleet_size),
+        *core_, topic,
+        readerQos(*core_, Topic::kReaderProfile, Topic::kKeyed, fleet_size, keep_every_sample),
         *listener_);
   }
 
@@ -138,7 +174,13 @@ class Subscriber {
   Subscriber& operator=(const Subscriber&) = delete;
 
   /// Every sample received since the previous call, oldest first.
-  std::vector<Sample> takeAll() { return listener_->takeQueued(); }
+  std::vector<Sample> takeAll() {
+    std::vector<Sample> samples;
+    for (auto& received : listener_->takeQueued()) samples.push_back(std::move(received.sample));
+    return samples;
+  }
+  /// Same, with the writer of each sample.
+  std::vector<Received<Sample>> takeAllWithWriters() { return listener_->takeQueued(); }
 
   /// The newest sample of the instance (vessel id on keyed topics; 0 otherwise), if any
   /// has been received. Independent of takeAll().
@@ -177,6 +219,7 @@ class Subscriber {
         if (!info.valid_data) continue;  // instance state change only, no data
         const InstanceKey key = Topic::keyOf(sample);
         std::lock_guard<std::mutex> lock(mutex_);
+        if (!acceptKeyLocked(key)) continue;
         noteSampleLocked(info, key);
         any = true;
         unseen_ = true;
@@ -189,15 +232,15 @@ class Subscriber {
           queue_.pop_front();
           noteOverflowLocked();
         }
-        queue_.push_back(std::move(sample));
+        queue_.push_back(Received<Sample>{std::move(sample), info.publication_handle});
       }
-      if (any) changed_.notify_all();
+      if (any) wake();
     }
 
-    std::vector<Sample> takeQueued() {
+    std::vector<Received<Sample>> takeQueued() {
       std::lock_guard<std::mutex> lock(mutex_);
-      std::vector<Sample> taken(std::make_move_iterator(queue_.begin()),
-                                std::make_move_iterator(queue_.end()));
+      std::vector<Received<Sample>> taken(std::make_move_iterator(queue_.begin()),
+                                          std::make_move_iterator(queue_.end()));
       queue_.clear();
       return taken;
     }
@@ -224,7 +267,7 @@ class Subscriber {
 
    private:
     bool unseen_ = false;  // queue_limit 0: a sample arrived since the last waitForData
-    std::deque<Sample> queue_;
+    std::deque<Received<Sample>> queue_;
     std::map<InstanceKey, Sample> latest_;
   };
 

@@ -99,10 +99,25 @@ struct HuntStatusTopic : detail::TopicBase<msg::HuntStatus, msg::HuntStatusPubSu
   static InstanceKey keyOf(const Type&) { return 0; }
 };
 
+/// usv/fleet_state: world -> all, single instance, every tick: the tick's vessel states,
+/// target state and run status in one sample (what lock-step participants wait on).
+struct FleetStateTopic : detail::TopicBase<msg::FleetState, msg::FleetStatePubSubType, false> {
+  static constexpr const char* kName = "usv/fleet_state";
+  static constexpr const char* kWriterProfile = profiles::kStateWriter;
+  static constexpr const char* kReaderProfile = profiles::kStateReader;
+  static InstanceKey keyOf(const Type&) { return 0; }
+};
+
 /// Every topic, for code that must visit them all (profile checks, tools, tests).
 using AllTopics = std::tuple<VesselStateTopic, TargetStateTopic, ObstacleMapTopic, RunStatusTopic,
                              VesselCommandTopic, PlannedPathTopic, AssignmentTopic,
-                             HuntStatusTopic>;
+                             HuntStatusTopic, FleetStateTopic>;
+
+/// The topics the run log records: every topic but usv/fleet_state, whose content is the
+/// per-vessel states, the target state and the run status recorded already.
+using RecordedTopics = std::tuple<VesselStateTopic, TargetStateTopic, ObstacleMapTopic, RunStatusTopic,
+                                  VesselCommandTopic, PlannedPathTopic, AssignmentTopic,
+                                  HuntStatusTopic>;
 
 /// Calls fn(Traits{}) for every topic of AllTopics.
 template <class Fn>

@@ -1,12 +1,20 @@
 #pragma once
-// SIGINT / SIGTERM ask the process to stop; loops poll stopRequested() and end cleanly.
+// SIGINT / SIGTERM ask the process to stop: stopRequested() turns true and every wake
+// signal registered with wakeOnStop is notified, so a thread blocked on one wakes and ends
+// cleanly.
 
 #include <chrono>
+#include <memory>
+
+#include "usv/dds/wake_signal.hpp"
 
 namespace usv::node {
 
 void installStopHandlers();
 bool stopRequested();
+/// Notifies `signal` when a stop is requested (at once if it already was). Kept until
+/// the signal is destroyed.
+void wakeOnStop(const std::shared_ptr<dds::WakeSignal>& signal);
 
 /// Call once a process's work is done and its results are written, before its DDS
 /// entities are destroyed: if tearing them down takes longer than `limit` (Fast DDS 2.9.1

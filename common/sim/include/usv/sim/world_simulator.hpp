@@ -59,6 +59,9 @@ class WorldSimulator {
   void countRejectedCommand() { ++rejected_commands_; }
   /// The vessel's agent is gone: it stops and is no longer part of the hunt.
   void markLost(std::uint16_t vessel_id);
+  /// A lost vessel's agent is back: the vessel is active again (still stopped until its
+  /// next valid command).
+  void readmit(std::uint16_t vessel_id);
 
   /// Advances one tick: vessels, then the target, then collisions, then the outcome.
   /// Does nothing once the outcome is decided.

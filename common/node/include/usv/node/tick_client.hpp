@@ -1,0 +1,122 @@
+#pragma once
+// TickClient: the lock-step protocol (docs/topics.md section 6) as seen by everyone but the
+// world: the coordinator, the agents and any bridge. "Give me tick k complete", "answer
+// tick k", and a keep-alive timer that repeats the last answer while waiting. Every wait
+// blocks on the data itself (one WakeSignal that every reader notifies) and wakes exactly
+// when what it waits for has arrived, the run finished, the world vanished or a stop was
+// requested; nothing is polled.
+
+#include <chrono>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "usv/dds/publisher.hpp"
+#include "usv/dds/subscriber.hpp"
+#include "usv/dds/topics.hpp"
+#include "usv/dds/wake_signal.hpp"
+#include "usv/scenario/scenario.hpp"
+
+namespace usv::node {
+
+/// Lease of a lock-step process's participant: the time after which a process that
+/// vanished without a word (kill -9, a crash) is taken as gone. In lock-step the sim clock
+/// stands still meanwhile, so the length changes no result; it only has to outlast any
+/// stall a starved machine or a SIGSTOP can cause.
+inline constexpr double kLockStepParticipantLease_s = 10.0;
+inline constexpr double kLockStepLeaseAnnouncement_s = 1.0;
+
+/// The DDS options a process of this scenario uses: in lock-step the long participant
+/// lease above and lossless writers; in real time the profile's quick lease.
+dds::DdsOptions forTimeMode(dds::DdsOptions options, scenario::TimeMode mode);
+
+struct TickClientOptions {
+  /// Vessels of the scenario, in scenario order (sizes the keyed readers).
+  std::vector<std::uint16_t> vessel_ids;
+  /// Instances to size keyed readers for when vessel_ids is empty (a bridge without the
+  /// scenario).
+  std::size_t fleet_size_without_ids = 64;
+  bool lock_step = true;
+  /// The vessel this process answers for (an agent, a bridge); none for the coordinator.
+  std::optional<std::uint16_t> own_vessel;
+  /// Lock-step: a tick is complete only once the own vessel's assignment of that tick is
+  /// here too (agents); bridges that steer by themselves set false.
+  bool wait_for_assignment = false;
+  /// Subscribe to the obstacle map (waitForMap).
+  bool want_map = false;
+  /// How often the last answer is repeated while waiting (docs/topics.md section 6.3).
+  std::chrono::milliseconds keep_alive_period{250};
+};
+
+enum class TickWait {
+  kReady,      ///< fleet() holds the requested tick (and assignment(), if waited for)
+  kFinished,   ///< the world published its final status
+  kWorldGone,  ///< the world's writer went away without a final status
+  kStopped,    ///< SIGINT/SIGTERM
+};
+const char* toString(TickWait wait);
+
+class TickClient {
+ public:
+  TickClient(dds::Participant& participant, TickClientOptions options);
+
+  /// Blocks until the fleet state of a tick >= min_tick has arrived (in lock-step with
+  /// wait_for_assignment: and the own vessel's assignment of that tick). Real time: the
+  /// newest fleet state newer than the previous one returned.
+  TickWait waitForTick(std::uint64_t min_tick);
+  /// Blocks until the world's obstacle map arrives (want_map).
+  TickWait waitForMap();
+
+  const msg::FleetState& fleet() const { return fleet_; }
+  std::uint64_t tick() const { return fleet_.tick(); }
+  const msg::VesselState* vessel(std::uint16_t id) const;
+  /// The newest assignment of the own vessel, if any.
+  const std::optional<msg::Assignment>& assignment() const { return assignment_; }
+  const std::optional<msg::ObstacleMap>& map() const { return map_; }
+  bool finished() const { return fleet_.status().finished(); }
+
+  /// Sends the answer of the current tick; the keep-alive timer repeats it while waiting.
+  void answer(const msg::VesselCommand& command);
+  /// Sends a command once, never repeated (a test bridge's deliberately bad command).
+  bool sendOnce(const msg::VesselCommand& command);
+  /// Waits until every reader has acknowledged the commands sent so far.
+  bool waitForAcknowledgments(std::chrono::milliseconds timeout);
+  bool haveFleet() const { return have_fleet_; }
+
+  /// The signal every reader of this client notifies (a process may hang more readers
+  /// or writers on it).
+  const std::shared_ptr<dds::WakeSignal>& wake() const { return wake_; }
+  /// Valid samples received by the client's readers so far.
+  std::uint64_t samplesReceived() const;
+  /// Fleet states dropped because they came from another writer than the world's.
+  std::uint64_t foreignFleetSamples() const { return foreign_fleet_samples_; }
+
+ private:
+  bool takeFleet();
+  void takeAssignments();
+  bool complete(std::uint64_t min_tick) const;
+  void keepAlive();
+  std::optional<TickWait> endOfRun() const;
+
+  TickClientOptions options_;
+  std::shared_ptr<dds::WakeSignal> wake_;
+  std::unique_ptr<dds::Subscriber<dds::FleetStateTopic>> fleet_reader_;
+  std::unique_ptr<dds::Subscriber<dds::AssignmentTopic>> assignment_reader_;
+  std::unique_ptr<dds::Subscriber<dds::ObstacleMapTopic>> map_reader_;
+  std::unique_ptr<dds::Publisher<dds::VesselCommandTopic>> command_writer_;
+
+  msg::FleetState fleet_;
+  bool have_fleet_ = false;
+  bool fresh_fleet_ = false;  // real time: a fleet state not yet returned by waitForTick
+  std::optional<dds::WriterId> world_writer_;
+  bool world_seen_ = false;
+  std::uint64_t foreign_fleet_samples_ = 0;
+  std::optional<msg::Assignment> assignment_;
+  std::optional<msg::ObstacleMap> map_;
+  std::optional<msg::VesselCommand> last_answer_;
+  dds::WakeSignal::Clock::time_point next_keep_alive_;
+};
+
+}  // namespace usv::node
