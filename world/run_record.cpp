@@ -68,7 +68,9 @@ std::string resultJson(const sim::WorldSimulator& world, const RunSummary& summa
   }
   j.endArray();
   j.field("unknown_vessel_commands", static_cast<unsigned long long>(summary.unknown_vessel_commands));
-  j.field("late_commands", static_cast<unsigned long long>(summary.late_commands));
+  // Wall-clock figures: they differ between runs of the same seed, everything else may not.
+  j.key("timing").beginObject();
+  j.field("repeated_commands", static_cast<unsigned long long>(summary.late_commands));
   auto timing = [&j](const char* name, const TimingSummary& t) {
     j.key(name).beginObject().field("count", static_cast<unsigned long long>(t.count));
     j.field("median", t.median_s).field("p99", t.p99_s).field("max", t.max_s).endObject();
@@ -78,6 +80,7 @@ std::string resultJson(const sim::WorldSimulator& world, const RunSummary& summa
     timing("tick_lateness_s", summary.tick_lateness);
     j.field("late_ticks", static_cast<unsigned long long>(summary.late_ticks));
   }
+  j.endObject();
   j.key("vessels").beginArray();
   for (const sim::SimVessel& v : world.vessels()) {
     j.beginObject();

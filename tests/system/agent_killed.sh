@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# kill -9 of one agent mid-run: the world notices (liveliness), marks the vessel lost, the
+# kill -9 of one agent mid-run: the world notices (its participant is gone), marks the vessel lost, the
 # hunt goes on with the others and the run still ends cleanly.
 source "$(dirname "$0")/lib.sh"
 
@@ -20,7 +20,7 @@ wait "$launcher" || fail "run.sh exited $? after the kill (see $scratch/run.out)
 
 result=$run_dir/result.json
 expect_json "$result" '[l["id"] for l in r["lost_vessels"]]' '[2]'
-expect_json "$result" 'r["lost_vessels"][0]["reason"]' liveliness
+expect_json "$result" 'r["lost_vessels"][0]["reason"]' 'process gone'
 expect_json "$result" '[v["status"] for v in r["vessels"] if v["id"] == 2]' "['lost']"
 expect_json "$result" 'r["outcome"] in ("captured", "timeout", "escaped")' True
 expect_json "$result" 'r["collisions"]' 0

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # kill -9 of one of four USVs mid-hunt: the world marks it lost within a second of the
-# kill (liveliness), the coordinator re-assigns the slots to the three left, and the hunt
+# kill (its process is gone), the coordinator re-assigns the slots to the three left, and the hunt
 # still ends captured.
 source "$(dirname "$0")/lib.sh"
 scenario=$scratch/four.yaml

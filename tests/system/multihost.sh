@@ -13,12 +13,19 @@
 # discovery server (fast-discovery-server in usvA) with discovery_server.xml adapted to
 # the veth addresses.
 #
+# MULTIHOST_LOSS_PERCENT=P (multihost_loss10.sh, multihost_loss30.sh) drops P % of the UDP
+# datagrams arriving on each veth, at random (nftables in both namespaces; tc netem is not
+# available here), and checks that the lock-step run is byte-identical to one on this
+# machine's loopback without loss: only slower.
+#
 # Runs inside deploy/isolated.sh (ctest does it): the namespaces are created inside its
 # private network namespace, so nothing can reach the host's network, and its private
 # mount namespace takes the tmpfs on /run that `ip netns` needs. It refuses to run elsewhere.
 source "$(dirname "$0")/lib.sh"
 
 discovery=${MULTIHOST_DISCOVERY:-multicast}
+loss_percent=${MULTIHOST_LOSS_PERCENT:-0}
+[[ $loss_percent =~ ^[0-9]+$ && $loss_percent -lt 100 ]] || fail "MULTIHOST_LOSS_PERCENT must be 0..99"
 [[ $discovery == multicast || $discovery == server ]] || fail "MULTIHOST_DISCOVERY must be multicast or server"
 interfaces=$(ip -o link show | awk -F': ' '{ sub(/@.*/, "", $2); print $2 }')
 [[ "$interfaces" == lo ]] || fail "run inside deploy/isolated.sh: interfaces other than lo exist here ($(echo $interfaces))"
@@ -26,7 +33,7 @@ interfaces=$(ip -o link show | awk -F': ' '{ sub(/@.*/, "", $2); print $2 }')
 ns_a=usvA ns_b=usvB
 addr_a=10.213.0.1 addr_b=10.213.0.2
 domain=61
-wall_limit=120  # s, for the run; every process below is bounded by it or by timeout(1)
+wall_limit=$((120 + 10 * loss_percent))  # s, for the run; every process below is bounded by it or by timeout(1)
 
 cleanup_namespaces() {
   local pid
@@ -55,6 +62,19 @@ ip -n "$ns_b" link set vethB up
 # uses (measured: with or without a 224.0.0.0/4 route on the veth, the same run).
 [[ -z "$(ip -o link show | awk -F': ' '{ sub(/@.*/, "", $2); print $2 }' | grep -v '^lo$')" ]] ||
   fail "an interface was left in the outer namespace"
+if ((loss_percent > 0)); then
+  for side in A B; do
+    ns=usv$side
+    ip netns exec "$ns" nft -f - <<NFT || fail "cannot add the loss rule in $ns (nftables installed?)"
+table inet usvloss {
+  chain incoming {
+    type filter hook input priority 0; policy accept;
+    iifname "veth$side" meta l4proto udp numgen random mod 100 < $loss_percent counter drop
+  }
+}
+NFT
+  done
+fi
 
 # ns_exec NS CMD...: runs CMD in network namespace NS with a private /dev/shm.
 ns_exec() {
@@ -65,7 +85,7 @@ ns_exec() {
 
 # --- profiles --------------------------------------------------------------------------
 scenario=$scratch/short.yaml
-scenario_variant "$source_dir/deploy/scenarios/default.yaml" "$scenario" 's["simulation"]["time_limit_s"] = 20'
+scenario_variant "$source_dir/deploy/scenarios/default.yaml" "$scenario" "s['simulation']['time_limit_s'] = ${MULTIHOST_TIME_LIMIT_S:-20}"
 # make_profile SIDE FILE: a copy of deploy/profiles/FILE (with topics_qos.xml next to it) in
 # $scratch/profiles_SIDE, edited by the sed script on stdin; prints its path.
 make_profile() {
@@ -248,4 +268,19 @@ read -r tx_packets rx_packets < <(ip -n "$ns_a" -s -j link show vethA |
 ticks=$(json "$result" 'r["ticks"]')
 ((tx_packets > 2 * ticks && rx_packets > 2 * ticks)) ||
   fail "only $tx_packets packets sent and $rx_packets received on host A's veth over $ticks ticks"
+if ((loss_percent > 0)); then
+  dropped=0
+  for ns in "$ns_a" "$ns_b"; do
+    n=$(ip netns exec "$ns" nft list table inet usvloss | awk '/counter/ { for (i = 1; i < NF; i++) if ($i == "packets") print $(i + 1) }')
+    dropped=$((dropped + n))
+  done
+  ((dropped > 0)) || fail "the loss rules dropped nothing"
+  # The same scenario on this namespace's loopback, no loss: the reference.
+  "$run_sh" "$scenario" --out "$scratch/reference" --domain $((domain + 1)) --timeout 300 >"$scratch/reference.out" 2>&1 ||
+    fail "reference run failed: $(tail -5 "$scratch/reference.out")"
+  cmp -s "$scratch/reference/trajectory.csv" "$run_dir/trajectory.csv" ||
+    fail "with $loss_percent % loss the trajectory differs from the run without loss"
+  pass "$loss_percent % UDP loss between two namespaces ($dropped datagrams dropped): trajectory identical to the lossless run over $ticks ticks, no vessel lost, $(json "$result" 'r["wall_time_s"]') s wall (lossless $(json "$scratch/reference/result.json" 'r["wall_time_s"]') s)"
+  exit 0
+fi
 pass "$discovery discovery across two namespaces: outcome $(json "$result" 'r["outcome"]') after $ticks ticks, no vessel lost; vethA tx $tx_packets / rx $rx_packets packets"

@@ -123,6 +123,8 @@ struct ProbeConfig {
   double stand_off_m = 30.0;
   double max_wall_s = 600.0;
   std::map<std::uint64_t, BadKind> bad;
+  /// Stranger mode: write one command for the vessel at this tick, then leave.
+  std::optional<std::uint64_t> stray_at_tick;
 };
 
 class BridgeProbe {
@@ -146,6 +148,20 @@ class BridgeProbe {
         std::cerr << "usv_bridge_probe: the world has no vessel " << config_.id << "\n";
         summary(false);
         return 1;
+      }
+      if (config_.stray_at_tick) {
+        if (client_.tick() < *config_.stray_at_tick) {
+          next_tick = *config_.stray_at_tick;
+          continue;
+        }
+        // Full ahead: if the world took it, the run would differ from an undisturbed one.
+        msg::VesselCommand c = validCommand(client_.tick());
+        c.surge_mps(config_.max_surge_mps.value_or(config_.speed_mps));
+        c.heading_rad(0.0);
+        send(c, "stray");
+        client_.waitForAcknowledgments(milliseconds(5000));
+        summary(false);
+        return 0;
       }
       answer(client_.tick());
       next_tick = client_.tick() + 1;
@@ -202,10 +218,8 @@ class BridgeProbe {
   }
 
   void send(const msg::VesselCommand& c, const char* kind) {
-    bool written = true;
     // Only a valid answer is repeated while waiting; a bad one would be counted twice.
-    if (std::string(kind) == "valid") client_.answer(c);
-    else written = client_.sendOnce(c);
+    const bool written = std::string(kind) == "valid" ? client_.answer(c) : client_.sendOnce(c);
     std::cout << "{\"kind\":\"" << kind << "\",\"written\":" << (written ? "true" : "false")
               << ",\"command\":" << dds::toJson(c) << "}" << std::endl;
     if (!written) ++failed_writes_;
@@ -262,6 +276,8 @@ int runProbe(int argc, char** argv) {
         .option("speed", "MPS", "surge of the valid commands", "5")
         .option("stand-off", "M", "stop when the target is this close", "30")
         .option("max-wall-s", "S", "give up (exit 1) if the run has not finished after this wall time", "600")
+        .option("stray-at", "TICK", "be a stranger: write one command for --id once tick TICK is published, "
+                                    "then exit (the world must refuse it: the vessel has its own writer)")
         .epilogue("bad commands: nan-surge (surge NaN), inf-yaw-rate (mode 0, yaw rate +inf), surge-above-max\n"
                   "(max_surge_mps + 1, or 1000 m/s without --scenario), negative-surge (-1 m/s),\n"
                   "heading-out-of-range (mode 1, 4 rad), unknown-mode (mode 7), unknown-vessel (id 999,\n"
@@ -277,6 +293,7 @@ int runProbe(int argc, char** argv) {
     config.stand_off_m = cli.number("stand-off", 0.0, 1e6);
     config.max_wall_s = cli.number("max-wall-s", 1.0, 86400.0);
     if (const auto bad = cli.maybeText("bad")) config.bad = parseBadList(*bad);
+    if (cli.has("stray-at")) config.stray_at_tick = static_cast<std::uint64_t>(cli.integer("stray-at", 0, 1L << 40));
     if (const auto file = cli.maybeText("scenario")) {
       const scenario::Scenario scenario = scenario::loadScenario(*file);
       if (scenario.findVessel(config.id) == nullptr) {

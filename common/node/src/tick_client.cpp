@@ -143,11 +143,11 @@ TickWait TickClient::waitForMap() {
   }
 }
 
-void TickClient::answer(const msg::VesselCommand& command) {
-  if (!command_writer_) return;
+bool TickClient::answer(const msg::VesselCommand& command) {
+  if (!command_writer_) return false;
   last_answer_ = command;
-  command_writer_->write(command);
   next_keep_alive_ = dds::WakeSignal::Clock::now() + options_.keep_alive_period;
+  return command_writer_->write(command);
 }
 
 bool TickClient::sendOnce(const msg::VesselCommand& command) {

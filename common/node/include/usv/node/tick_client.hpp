@@ -78,7 +78,8 @@ class TickClient {
   bool finished() const { return fleet_.status().finished(); }
 
   /// Sends the answer of the current tick; the keep-alive timer repeats it while waiting.
-  void answer(const msg::VesselCommand& command);
+  /// False when the write failed.
+  bool answer(const msg::VesselCommand& command);
   /// Sends a command once, never repeated (a test bridge's deliberately bad command).
   bool sendOnce(const msg::VesselCommand& command);
   /// Waits until every reader has acknowledged the commands sent so far.
