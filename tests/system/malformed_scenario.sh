@@ -14,7 +14,7 @@ check_refused() {  # check_refused EDIT EXPECTED_TEXT...
   done
   [[ ! -e "$scratch/bad-run/world.log" ]] || fail "a process was started for a bad scenario"
 }
-check_refused 's["target"]["speed_mps"] = -3' "'target.speed_mps'" "allowed (0, +inf)"
+check_refused 's["target"]["speed_mps"] = -3' "'target.speed_mps'" "allowed (0, 100]"
 check_refused 's["simulation"]["step_secs"] = 0.1' "'simulation.step_secs'" "not a known setting"
 check_refused 'del s["vessels"]' "'vessels'" "required"
 check_refused 's["vessels"][1]["start"] = [0, 190]' "'vessels[1].start'" "north_island"

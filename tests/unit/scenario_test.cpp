@@ -72,7 +72,7 @@ TEST(Scenario, MissingRequiredKeyIsNamed) {
 TEST(Scenario, OutOfRangeValueGivesTheAllowedRange) {
   const std::string e = errorOf(withLine("radius_m: 5", "radius_m: -5"));
   EXPECT_NE(e.find("'map.obstacles[0].circle.radius_m'"), std::string::npos) << e;
-  EXPECT_NE(e.find("allowed (0, +inf)"), std::string::npos) << e;
+  EXPECT_NE(e.find("allowed (0, 1000000]"), std::string::npos) << e;
   EXPECT_NE(e.find("test.yaml:6"), std::string::npos) << e;  // the line of the bad value
 }
 

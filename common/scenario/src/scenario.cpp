@@ -1,11 +1,13 @@
 #include "usv/scenario/scenario.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <set>
 #include <sstream>
 
 #include "usv/hunt/formation.hpp"
+#include "usv/scenario/limits.hpp"
 #include "yaml_reader.hpp"
 
 namespace usv::scenario {
@@ -15,7 +17,18 @@ using detail::MapReader;
 using detail::Range;
 
 constexpr double kDegToRad = geom::kPi / 180.0;
-constexpr std::size_t kMaxFleet = 64;  // DDS resource limits and discovery are sized for this
+
+// Upper ends of the physical quantities: far beyond any real vessel or hunt, low enough that
+// a typo such as 1e300 is refused instead of overflowing the geometry or the simulation.
+constexpr double kMaxSpeed_mps = 100.0;          // ~194 knots
+constexpr double kMaxYawRate_radps = 10.0;       // a full turn in 0.6 s
+constexpr double kMaxTimeConstant_s = 600.0;
+constexpr double kMaxHeadingGain_per_s = 100.0;
+constexpr double kMaxHullLength_m = 500.0;       // the largest ships are ~460 m
+constexpr double kMaxHullBeam_m = 100.0;
+constexpr double kMaxHuntLength_m = 1.0e5;       // radii, ranges, trigger distances: 100 km
+constexpr double kMaxTolerance_m = 1.0e4;
+constexpr double kMaxHuntDuration_s = 3600.0;
 
 MapConfig parseMap(const MapReader& r) {
   MapConfig map;
@@ -29,18 +42,28 @@ MapConfig parseMap(const MapReader& r) {
   map.expansion_coefficient = r.number("expansion_coefficient", Range::closed(0.0, 10.0), 1.5);
   map.safety_margin_m = r.number("safety_margin_m", Range::closed(0.0, 100.0), 2.0);
   std::set<std::string> names;
-  r.forEach("obstacles", false, [&](const MapReader& o, std::size_t index) {
-    const std::string name = o.text("name", "obstacle_" + std::to_string(index));
+  r.forEach("obstacles", false, limits::kMaxObstacles,
+            "ObstacleMap.true_obstacles is sequence<ObstacleShape, " + std::to_string(limits::kMaxObstacles) +
+                "> in idl/usv.idl",
+            [&](const MapReader& o, std::size_t index) {
+    const std::string name = o.boundedText("name", limits::kMaxObstacleNameLength,
+                                           "ObstacleShape.name is string<" +
+                                               std::to_string(limits::kMaxObstacleNameLength) + ">",
+                                           "obstacle_" + std::to_string(index));
     if (!names.insert(name).second) o.fail("name", "'" + name + "' is used by another obstacle");
     const bool is_polygon = o.has("polygon");
     const bool is_circle = o.has("circle");
     if (is_polygon == is_circle) o.fail("polygon", "give exactly one of 'polygon' or 'circle'");
     try {
       if (is_polygon) {
-        map.true_obstacles.emplace_back(name, geom::Polygon(o.points("polygon", 3)));
+        map.true_obstacles.emplace_back(
+            name, geom::Polygon(o.points("polygon", 3, limits::kMaxPolygonVertices,
+                                         "ObstacleShape.vertices is sequence<Point2, " +
+                                             std::to_string(limits::kMaxPolygonVertices) + ">")));
       } else {
         const MapReader c = o.map("circle");
-        const geom::Circle circle{c.point("centre"), c.number("radius_m", Range::above(0.0))};
+        const geom::Circle circle{c.point("centre"),
+                                  c.number("radius_m", Range::aboveUpTo(0.0, limits::kMaxCoordinate_m))};
         c.rejectUnknownKeys();
         map.true_obstacles.emplace_back(name, circle);
       }
@@ -63,23 +86,26 @@ planner::PlannerConfig parsePlanner(const MapReader& r) {
                     ? planner::Heuristic::kEuclidean
                     : planner::Heuristic::kOctile;
   p.resolution_m = r.number("resolution_m", Range::closed(0.1, 50.0), p.resolution_m);
-  p.turning_radius_m = r.number("turning_radius_m", Range::above(0.0), p.turning_radius_m);
+  p.turning_radius_m = r.number("turning_radius_m", Range::aboveUpTo(0.0, 1.0e4), p.turning_radius_m);
   p.smoothing_square_half_side_m =
-      r.number("smoothing_square_half_side_m", Range::above(0.0), p.smoothing_square_half_side_m);
+      r.number("smoothing_square_half_side_m", Range::aboveUpTo(0.0, 1.0e3), p.smoothing_square_half_side_m);
   p.budget_ms = r.number("budget_ms", Range::closed(0.0, 60000.0), p.budget_ms);
   p.sample_spacing_m = r.number("sample_spacing_m", Range::closed(0.01, 0.5), p.sample_spacing_m);
   return p;
 }
 
 dynamics::VesselLimits parseLimits(const MapReader& r, dynamics::VesselLimits limits) {
-  limits.max_surge_mps = r.number("max_surge_mps", Range::above(0.0), limits.max_surge_mps);
-  limits.max_yaw_rate_radps = r.number("max_yaw_rate_radps", Range::above(0.0), limits.max_yaw_rate_radps);
+  limits.max_surge_mps = r.number("max_surge_mps", Range::aboveUpTo(0.0, kMaxSpeed_mps), limits.max_surge_mps);
+  limits.max_yaw_rate_radps =
+      r.number("max_yaw_rate_radps", Range::aboveUpTo(0.0, kMaxYawRate_radps), limits.max_yaw_rate_radps);
   limits.surge_time_constant_s =
-      r.number("surge_time_constant_s", Range::above(0.0), limits.surge_time_constant_s);
-  limits.yaw_time_constant_s = r.number("yaw_time_constant_s", Range::above(0.0), limits.yaw_time_constant_s);
-  limits.heading_gain_per_s = r.number("heading_gain_per_s", Range::above(0.0), limits.heading_gain_per_s);
-  limits.length_m = r.number("length_m", Range::above(0.0), limits.length_m);
-  limits.beam_m = r.number("beam_m", Range::above(0.0), limits.beam_m);
+      r.number("surge_time_constant_s", Range::aboveUpTo(0.0, kMaxTimeConstant_s), limits.surge_time_constant_s);
+  limits.yaw_time_constant_s =
+      r.number("yaw_time_constant_s", Range::aboveUpTo(0.0, kMaxTimeConstant_s), limits.yaw_time_constant_s);
+  limits.heading_gain_per_s =
+      r.number("heading_gain_per_s", Range::aboveUpTo(0.0, kMaxHeadingGain_per_s), limits.heading_gain_per_s);
+  limits.length_m = r.number("length_m", Range::aboveUpTo(0.0, kMaxHullLength_m), limits.length_m);
+  limits.beam_m = r.number("beam_m", Range::aboveUpTo(0.0, kMaxHullBeam_m), limits.beam_m);
   return limits;
 }
 
@@ -87,7 +113,7 @@ TargetSpec parseTarget(const MapReader& r) {
   TargetSpec t;
   t.start_m = r.point("start");
   t.start_heading_rad = geom::wrapAngle(r.number("heading_deg", Range::closed(-360, 360), 0.0) * kDegToRad);
-  t.speed_mps = r.number("speed_mps", Range::above(0.0), t.speed_mps);
+  t.speed_mps = r.number("speed_mps", Range::aboveUpTo(0.0, kMaxSpeed_mps), t.speed_mps);
   dynamics::VesselLimits defaults;
   defaults.max_surge_mps = t.speed_mps;
   defaults.max_yaw_rate_radps = 0.7;  // omega_goal of Table 1
@@ -98,13 +124,13 @@ TargetSpec parseTarget(const MapReader& r) {
   const std::string behaviour = r.choice("behaviour", {"route", "escape"}, "route");
   t.behaviour = behaviour == "route" ? TargetBehaviour::kRoute : TargetBehaviour::kEscape;
   if (t.behaviour == TargetBehaviour::kRoute) {
-    t.route_m = r.points("route", 1);
+    t.route_m = r.points("route", 1);  // not sent over DDS: no IDL bound
   } else if (r.has("route")) {
     r.fail("route", "only a 'route' target follows a route; remove it or set behaviour: route");
   }
   t.loop_route = r.boolean("loop_route", false);
-  t.waypoint_radius_m = r.number("waypoint_radius_m", Range::above(0.0), t.waypoint_radius_m);
-  t.detection_range_m = r.number("detection_range_m", Range::above(0.0), t.detection_range_m);
+  t.waypoint_radius_m = r.number("waypoint_radius_m", Range::aboveUpTo(0.0, kMaxTolerance_m), t.waypoint_radius_m);
+  t.detection_range_m = r.number("detection_range_m", Range::aboveUpTo(0.0, kMaxHuntLength_m), t.detection_range_m);
   return t;
 }
 
@@ -117,7 +143,7 @@ SimulationConfig parseSimulation(const MapReader& r) {
   s.state_rate_hz = r.number("state_rate_hz", Range::closed(0.1, 1000.0), s.state_rate_hz);
   s.agent_silence_timeout_s = r.number("agent_silence_timeout_s", Range::closed(0.5, 600.0), s.agent_silence_timeout_s);
   s.startup_timeout_s = r.number("startup_timeout_s", Range::closed(1.0, 600.0), s.startup_timeout_s);
-  s.boundary_margin_m = r.number("boundary_margin_m", Range::atLeast(0.0), s.boundary_margin_m);
+  s.boundary_margin_m = r.number("boundary_margin_m", Range::closed(0.0, kMaxHuntLength_m), s.boundary_margin_m);
   return s;
 }
 
@@ -127,10 +153,10 @@ HuntConfig parseHunt(const MapReader& r, const Scenario& s) {
   h.strategy = strategy == "paper" ? Strategy::kPaper : strategy == "approaching" ? Strategy::kApproaching : Strategy::kApf;
 
   const MapReader u = r.optionalMap("u_array");
-  h.u_array.a_m = u.number("a_m", Range::above(0.0), h.u_array.a_m);
-  h.u_array.b_m = u.number("b_m", Range::above(0.0), h.u_array.b_m);
-  h.u_array.eta = u.number("eta", Range::above(0.0), h.u_array.eta);
-  h.u_array.lambda_m = u.number("lambda_m", Range::above(0.0), h.u_array.lambda_m);
+  h.u_array.a_m = u.number("a_m", Range::aboveUpTo(0.0, kMaxTolerance_m), h.u_array.a_m);
+  h.u_array.b_m = u.number("b_m", Range::aboveUpTo(0.0, kMaxHuntLength_m), h.u_array.b_m);
+  h.u_array.eta = u.number("eta", Range::aboveUpTo(0.0, 1000.0), h.u_array.eta);
+  h.u_array.lambda_m = u.number("lambda_m", Range::aboveUpTo(0.0, kMaxTolerance_m), h.u_array.lambda_m);
   u.rejectUnknownKeys();
   // Eq. 15's condition, read for y = x^2 / a - b: the U keeps lambda from the target.
   const double a = h.u_array.a_m, lambda = h.u_array.lambda_m;
@@ -143,39 +169,39 @@ HuntConfig parseHunt(const MapReader& r, const Scenario& s) {
     u.fail("b_m", out.str());
   }
 
-  h.min_vessel_separation_m = r.number("min_vessel_separation_m", Range::atLeast(0.0), h.min_vessel_separation_m);
+  h.min_vessel_separation_m = r.number("min_vessel_separation_m", Range::closed(0.0, 1000.0), h.min_vessel_separation_m);
   // Eq. 18 gives a number without unit; radius_scale_m turns it into Rv.
-  h.radius_scale_m = r.number("radius_scale_m", Range::above(0.0), s.planner.turning_radius_m);
+  h.radius_scale_m = r.number("radius_scale_m", Range::aboveUpTo(0.0, kMaxTolerance_m), s.planner.turning_radius_m);
   const std::vector<double> ship_speeds(s.vessels.size(), s.cruise_speed_mps);
   const std::vector<double> ship_yaw_rates(s.vessels.size(), s.vessel_limits.max_yaw_rate_radps);
   const double eq18 = hunt::eq18Factor(s.target.speed_mps, s.target.limits.max_yaw_rate_radps, ship_speeds, ship_yaw_rates);
   // The capture circle must leave room between hull and target; the defaults never go
   // below it (Eq. 18 gives small rings for one or two vessels).
   const double safe = h.min_vessel_separation_m + 0.5 * (s.vessel_limits.length_m + s.target.limits.length_m);
-  h.encircle_radius_m = r.number("encircle_radius_m", Range::above(0.0), std::max(eq18 * h.radius_scale_m, 2.5 * safe));
-  h.capture_radius_m = r.number("capture_radius_m", Range::above(0.0), std::max(0.6 * h.encircle_radius_m, 1.5 * safe));
-  h.capture_tolerance_m = r.number("capture_tolerance_m", Range::atLeast(0.0), h.capture_tolerance_m);
-  h.capture_hold_s = r.number("capture_hold_s", Range::atLeast(0.0), h.capture_hold_s);
+  h.encircle_radius_m = r.number("encircle_radius_m", Range::aboveUpTo(0.0, kMaxHuntLength_m), std::max(eq18 * h.radius_scale_m, 2.5 * safe));
+  h.capture_radius_m = r.number("capture_radius_m", Range::aboveUpTo(0.0, kMaxHuntLength_m), std::max(0.6 * h.encircle_radius_m, 1.5 * safe));
+  h.capture_tolerance_m = r.number("capture_tolerance_m", Range::closed(0.0, kMaxTolerance_m), h.capture_tolerance_m);
+  h.capture_hold_s = r.number("capture_hold_s", Range::closed(0.0, kMaxHuntDuration_s), h.capture_hold_s);
   h.max_angular_gap_deg = r.number("max_angular_gap_deg", Range::closed(1.0, 359.0), h.max_angular_gap_deg);
-  h.reassign_period_s = r.number("reassign_period_s", Range::above(0.0), h.reassign_period_s);
-  h.slot_tolerance_m = r.number("slot_tolerance_m", Range::above(0.0), h.slot_tolerance_m);
-  h.ring_tolerance_m = r.number("ring_tolerance_m", Range::above(0.0), h.ring_tolerance_m);
-  h.settle_s = r.number("settle_s", Range::atLeast(0.0), h.settle_s);
-  h.encircle_trigger_m = r.number("encircle_trigger_m", Range::atLeast(0.0), h.encircle_trigger_m);
+  h.reassign_period_s = r.number("reassign_period_s", Range::aboveUpTo(0.0, kMaxHuntDuration_s), h.reassign_period_s);
+  h.slot_tolerance_m = r.number("slot_tolerance_m", Range::aboveUpTo(0.0, kMaxTolerance_m), h.slot_tolerance_m);
+  h.ring_tolerance_m = r.number("ring_tolerance_m", Range::aboveUpTo(0.0, kMaxTolerance_m), h.ring_tolerance_m);
+  h.settle_s = r.number("settle_s", Range::closed(0.0, kMaxHuntDuration_s), h.settle_s);
+  h.encircle_trigger_m = r.number("encircle_trigger_m", Range::closed(0.0, kMaxHuntLength_m), h.encircle_trigger_m);
   h.ambush_margin_s = r.number("ambush_margin_s", Range::closed(0.0, 600.0), h.ambush_margin_s);
   h.ring_margin_s = r.number("ring_margin_s", Range::closed(0.0, 600.0), h.ring_margin_s);
-  h.boundary_alert_m = r.number("boundary_alert_m", Range::atLeast(0.0), h.boundary_alert_m);
-  h.pre_form_limit_s = r.number("pre_form_limit_s", Range::above(0.0), h.pre_form_limit_s);
+  h.boundary_alert_m = r.number("boundary_alert_m", Range::closed(0.0, kMaxHuntLength_m), h.boundary_alert_m);
+  h.pre_form_limit_s = r.number("pre_form_limit_s", Range::aboveUpTo(0.0, 86400.0), h.pre_form_limit_s);
   h.prediction_horizon_s = r.number("prediction_horizon_s", Range::closed(1.0, 3600.0), h.prediction_horizon_s);
   h.block_gap_deg = r.number("block_gap_deg", Range::closed(1.0, 359.0), h.block_gap_deg);
   h.block_step_deg = r.number("block_step_deg", Range::closed(0.1, 90.0), h.block_step_deg);
-  h.block_min_s = r.number("block_min_s", Range::atLeast(0.0), h.block_min_s);
-  h.block_max_s = r.number("block_max_s", Range::atLeast(0.0), h.block_max_s);
+  h.block_min_s = r.number("block_min_s", Range::closed(0.0, kMaxHuntDuration_s), h.block_min_s);
+  h.block_max_s = r.number("block_max_s", Range::closed(0.0, kMaxHuntDuration_s), h.block_max_s);
   const MapReader apf = r.optionalMap("apf");
-  h.apf.attraction_gain_per_s = apf.number("attraction_gain_per_s", Range::above(0.0), h.apf.attraction_gain_per_s);
-  h.apf.obstacle_influence_m = apf.number("obstacle_influence_m", Range::above(0.0), h.apf.obstacle_influence_m);
-  h.apf.obstacle_gain_mps = apf.number("obstacle_gain_mps", Range::atLeast(0.0), h.apf.obstacle_gain_mps);
-  h.apf.vessel_gain_mps = apf.number("vessel_gain_mps", Range::atLeast(0.0), h.apf.vessel_gain_mps);
+  h.apf.attraction_gain_per_s = apf.number("attraction_gain_per_s", Range::aboveUpTo(0.0, 100.0), h.apf.attraction_gain_per_s);
+  h.apf.obstacle_influence_m = apf.number("obstacle_influence_m", Range::aboveUpTo(0.0, kMaxTolerance_m), h.apf.obstacle_influence_m);
+  h.apf.obstacle_gain_mps = apf.number("obstacle_gain_mps", Range::closed(0.0, 1000.0), h.apf.obstacle_gain_mps);
+  h.apf.vessel_gain_mps = apf.number("vessel_gain_mps", Range::closed(0.0, 1000.0), h.apf.vessel_gain_mps);
   apf.rejectUnknownKeys();
 
   if (h.capture_radius_m >= h.encircle_radius_m) {
@@ -209,11 +235,98 @@ void checkInFreeWater(const MapReader& r, const std::string& key, geom::Vec2 p, 
   }
 }
 
+/// Refuses a map whose planner grid could not be held: every agent and the coordinator
+/// build one (limits::kMaxPlannerGridCells).
+void checkPlannerGrid(const MapReader& planner_reader, const MapConfig& map, double resolution_m) {
+  const double width = map.bounds.max.x - map.bounds.min.x;
+  const double height = map.bounds.max.y - map.bounds.min.y;
+  // The planner's own cell count (OccupancyGrid::rasterise).
+  const auto cellsFor = [&](double res) {
+    return std::ceil(width / res - 1e-9) * std::ceil(height / res - 1e-9);
+  };
+  const double cap = static_cast<double>(limits::kMaxPlannerGridCells);
+  const double cells = cellsFor(resolution_m);
+  if (cells <= cap) return;
+  // The finest resolution that fits, rounded up to a centimetre.
+  double finest = std::ceil(std::sqrt(width * height / cap) * 100.0) / 100.0;
+  while (cellsFor(finest) > cap) finest += 0.01;
+  std::ostringstream out;
+  out << "the planner's grid over map.bounds (" << width << " m x " << height << " m) at " << resolution_m
+      << " m cells would have " << std::ceil(width / resolution_m - 1e-9) << " x "
+      << std::ceil(height / resolution_m - 1e-9) << " = " << cells << " cells; allowed at most "
+      << limits::kMaxPlannerGridCells << " (2^24) cells, about 41 bytes each in every agent and the coordinator; "
+      << "allowed resolution_m for this map: [" << finest << ", 50]";
+  planner_reader.fail("resolution_m", out.str());
+}
+
+/// The hull rectangle (length along the heading, beam across) centred on the position,
+/// as the simulator's collision check places it.
+geom::Polygon hullAt(geom::Vec2 position, double heading_rad, const dynamics::VesselLimits& hull) {
+  const geom::Vec2 along = geom::unitVector(heading_rad) * (0.5 * hull.length_m);
+  const geom::Vec2 across = geom::perpendicularLeft(geom::unitVector(heading_rad)) * (0.5 * hull.beam_m);
+  return geom::Polygon({position - along - across, position + along - across, position + along + across,
+                        position - along + across});
+}
+
+bool hullTouches(const geom::Polygon& hull, const geom::Obstacle& obstacle) {
+  if (!hull.boundingBox().overlaps(obstacle.boundingBox())) return false;
+  if (const geom::Circle* c = obstacle.circle()) {
+    return geom::distance(hull, c->centre) <= c->radius_m + obstacle.inflation_m();
+  }
+  return geom::distance(hull, *obstacle.polygon()) <= obstacle.inflation_m();
+}
+
+/// A hull already placed, for the overlap check of the hulls placed after it.
+struct PlacedHull {
+  std::string what;  // "vessel 3"
+  geom::Polygon shape;
+};
+
+/// A run whose hulls overlap at tick 0 records collisions before anyone moved: refuses a
+/// hull that touches a true obstacle or a hull placed before it.
+void checkStartHull(const MapReader& r, const std::string& key, const std::string& what, const geom::Polygon& hull,
+                    const MapConfig& map, const std::vector<PlacedHull>& placed) {
+  const std::string allowed = "; allowed: a start where the hull (length_m x beam_m along the heading) is apart "
+                              "from every obstacle and every other hull";
+  for (const geom::Obstacle& o : map.true_obstacles) {
+    if (hullTouches(hull, o)) r.fail(key, "the hull of " + what + " touches the obstacle '" + o.name() + "'" + allowed);
+  }
+  for (const PlacedHull& other : placed) {
+    if (geom::distance(hull, other.shape) <= 0.0) {
+      r.fail(key, "the hull of " + what + " overlaps the hull of " + other.what + allowed);
+    }
+  }
+}
+
+/// The target escapes within boundary_margin_m of the boundary (sim::WorldSimulator): a
+/// margin that leaves no water, or a target that starts inside it, ends the run at tick 0.
+void checkBoundaryMargin(const MapReader& sim_reader, const MapReader& target_reader, const Scenario& s) {
+  const geom::Aabb& b = s.map.bounds;
+  const double margin = s.simulation.boundary_margin_m;
+  const double half_side = 0.5 * std::min(b.max.x - b.min.x, b.max.y - b.min.y);
+  if (margin >= half_side) {
+    std::ostringstream out;
+    out << margin << " m leaves no water inside the map (half its smaller side is " << half_side
+        << " m), so the target would escape at once; allowed [0, " << half_side << ")";
+    sim_reader.fail("boundary_margin_m", out.str());
+  }
+  const geom::Vec2 p = s.target.start_m;
+  const double to_boundary = std::min({p.x - b.min.x, b.max.x - p.x, p.y - b.min.y, b.max.y - p.y});
+  if (to_boundary <= margin) {
+    std::ostringstream out;
+    out << "(" << p.x << ", " << p.y << ") is " << to_boundary
+        << " m from the map boundary, within simulation.boundary_margin_m = " << margin
+        << " m, so the run would end 'escaped' at once; allowed: more than " << margin << " m inside map.bounds";
+    target_reader.fail("start", out.str());
+  }
+}
+
 Scenario parseDocument(const YAML::Node& root, const std::string& origin) {
   const MapReader top(root, origin, "");
   Scenario s;
   s.source_file = origin;
-  s.name = top.text("name");
+  s.name = top.boundedText("name", limits::kMaxScenarioNameLength,
+                           "ObstacleMap.scenario_name is string<" + std::to_string(limits::kMaxScenarioNameLength) + ">");
   s.seed = top.unsignedInteger("seed", std::numeric_limits<std::uint64_t>::max(), 0);
 
   const MapReader map_reader = top.map("map");
@@ -223,10 +336,12 @@ Scenario parseDocument(const YAML::Node& root, const std::string& origin) {
   const MapReader planner_reader = top.optionalMap("planner");
   s.planner = parsePlanner(planner_reader);
   planner_reader.rejectUnknownKeys();
+  checkPlannerGrid(planner_reader, s.map, s.planner.resolution_m);
 
   const MapReader model = top.optionalMap("vessel_model");
   s.vessel_limits = parseLimits(model, s.vessel_limits);
-  s.cruise_speed_mps = model.number("cruise_speed_mps", Range::above(0.0), s.vessel_limits.max_surge_mps);
+  s.cruise_speed_mps =
+      model.number("cruise_speed_mps", Range::aboveUpTo(0.0, kMaxSpeed_mps), s.vessel_limits.max_surge_mps);
   model.rejectUnknownKeys();
   if (s.cruise_speed_mps > s.vessel_limits.max_surge_mps) {
     model.fail("cruise_speed_mps", "must not exceed vessel_model.max_surge_mps");
@@ -240,7 +355,9 @@ Scenario parseDocument(const YAML::Node& root, const std::string& origin) {
   }
 
   std::set<std::uint16_t> ids;
-  top.forEach("vessels", true, [&](const MapReader& v, std::size_t) {
+  std::vector<PlacedHull> hulls;
+  top.forEach("vessels", true, limits::kMaxFleet, "the DDS resource limits and discovery are sized for this",
+              [&](const MapReader& v, std::size_t) {
     VesselSpec spec;
     spec.id = static_cast<std::uint16_t>(v.unsignedInteger("id", 65535));
     if (spec.id == 0) v.fail("id", "0 is reserved; allowed [1, 65535]");
@@ -248,15 +365,21 @@ Scenario parseDocument(const YAML::Node& root, const std::string& origin) {
     spec.start_m = v.point("start");
     spec.start_heading_rad = geom::wrapAngle(v.number("heading_deg", Range::closed(-360, 360), 0.0) * kDegToRad);
     checkInFreeWater(v, "start", spec.start_m, s.map);
+    const std::string what = "vessel " + std::to_string(spec.id);
+    const geom::Polygon hull = hullAt(spec.start_m, spec.start_heading_rad, s.vessel_limits);
+    checkStartHull(v, "start", what, hull, s.map, hulls);
+    hulls.push_back({what, hull});
     s.vessels.push_back(spec);
   });
-  if (s.vessels.empty() || s.vessels.size() > kMaxFleet) {
-    top.fail("vessels", "must list between 1 and " + std::to_string(kMaxFleet) + " vessels");
+  if (s.vessels.empty()) {
+    top.fail("vessels", "must list between 1 and " + std::to_string(limits::kMaxFleet) + " vessels");
   }
 
   const MapReader target = top.map("target");
   s.target = parseTarget(target);
   checkInFreeWater(target, "start", s.target.start_m, s.map);
+  checkStartHull(target, "start", "the target", hullAt(s.target.start_m, s.target.start_heading_rad, s.target.limits),
+                 s.map, hulls);
   for (std::size_t i = 0; i < s.target.route_m.size(); ++i) {
     checkInFreeWater(target, "route[" + std::to_string(i) + "]", s.target.route_m[i], s.map);
   }
@@ -265,6 +388,7 @@ Scenario parseDocument(const YAML::Node& root, const std::string& origin) {
   const MapReader sim = top.optionalMap("simulation");
   s.simulation = parseSimulation(sim);
   sim.rejectUnknownKeys();
+  checkBoundaryMargin(sim, target, s);
 
   const MapReader hunt = top.optionalMap("hunt");
   s.hunt = parseHunt(hunt, s);
@@ -291,6 +415,7 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& origin) 
     throw ScenarioError(origin + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
   }
   if (!root.IsMap()) throw ScenarioError(origin + ": a scenario must be a YAML mapping");
+  detail::rejectDuplicateKeys(root, origin);
   return parseDocument(root, origin);
 }
 

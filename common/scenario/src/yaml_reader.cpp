@@ -1,7 +1,11 @@
 #include "yaml_reader.hpp"
 
 #include <cmath>
+#include <map>
 #include <sstream>
+#include <utility>
+
+#include "usv/scenario/limits.hpp"
 
 namespace usv::scenario::detail {
 
@@ -13,6 +17,7 @@ bool Range::contains(double v) const {
 
 std::string Range::describe() const {
   std::ostringstream out;
+  out.precision(12);  // 1000000, not 1e+06
   out << (min_inclusive ? "[" : "(");
   if (std::isinf(min)) out << "-inf"; else out << min;
   out << ", ";
@@ -123,6 +128,20 @@ std::string MapReader::text(const std::string& key, const std::string& fallback)
   return has(key) ? text(key) : fallback;
 }
 
+std::string MapReader::boundedText(const std::string& key, std::size_t max_bytes, const std::string& bound_name) const {
+  const std::string value = text(key);
+  if (value.empty() || value.size() > max_bytes) {
+    fail(key, "is " + std::to_string(value.size()) + " bytes long; allowed 1 .. " + std::to_string(max_bytes) +
+                  " bytes (" + bound_name + " in idl/usv.idl)");
+  }
+  return value;
+}
+
+std::string MapReader::boundedText(const std::string& key, std::size_t max_bytes, const std::string& bound_name,
+                                   const std::string& fallback) const {
+  return has(key) ? boundedText(key, max_bytes, bound_name) : fallback;
+}
+
 std::string MapReader::choice(const std::string& key, const std::vector<std::string>& allowed,
                               const std::string& fallback) const {
   const std::string value = text(key, fallback);
@@ -136,15 +155,28 @@ std::string MapReader::choice(const std::string& key, const std::vector<std::str
 
 geom::Vec2 parsePoint(const YAML::Node& node, const MapReader& owner, const std::string& key) {
   if (!node.IsSequence() || node.size() != 2) owner.fail(key, "must be a point [x_m, y_m]");
-  return {scalarNumber(node[0], owner, key), scalarNumber(node[1], owner, key)};
+  const geom::Vec2 p{scalarNumber(node[0], owner, key), scalarNumber(node[1], owner, key)};
+  const Range coordinate = Range::closed(-limits::kMaxCoordinate_m, limits::kMaxCoordinate_m);
+  if (!coordinate.contains(p.x) || !coordinate.contains(p.y)) {
+    std::ostringstream out;
+    out << "(" << p.x << ", " << p.y << ") is out of range; allowed " << coordinate.describe()
+        << " m on both axes (the world frame is a local tangent plane)";
+    owner.fail(key, out.str());
+  }
+  return p;
 }
 
 geom::Vec2 MapReader::point(const std::string& key) const { return parsePoint(required(key), *this, key); }
 
-std::vector<geom::Vec2> MapReader::points(const std::string& key, std::size_t min_count) const {
+std::vector<geom::Vec2> MapReader::points(const std::string& key, std::size_t min_count, std::size_t max_count,
+                                          const std::string& bound_name) const {
   const YAML::Node node = required(key);
   if (!node.IsSequence() || node.size() < min_count) {
     fail(key, "must be a list of at least " + std::to_string(min_count) + " points [x_m, y_m]");
+  }
+  if (node.size() > max_count) {
+    fail(key, "has " + std::to_string(node.size()) + " points; allowed " + std::to_string(min_count) + " .. " +
+                  std::to_string(max_count) + (bound_name.empty() ? "" : " (" + bound_name + " in idl/usv.idl)"));
   }
   std::vector<geom::Vec2> result;
   for (std::size_t i = 0; i < node.size(); ++i) {
@@ -162,7 +194,8 @@ MapReader MapReader::optionalMap(const std::string& key) const {
   return map(key);
 }
 
-void MapReader::forEach(const std::string& key, bool is_required,
+void MapReader::forEach(const std::string& key, bool is_required, std::size_t max_count,
+                        const std::string& bound_name,
                         const std::function<void(const MapReader&, std::size_t)>& visit) const {
   if (!has(key)) {
     if (is_required) fail(key, "is required but missing");
@@ -170,6 +203,10 @@ void MapReader::forEach(const std::string& key, bool is_required,
   }
   const YAML::Node list = node_[key];
   if (!list.IsSequence()) fail(key, "must be a list");
+  if (list.size() > max_count) {
+    fail(key, "has " + std::to_string(list.size()) + " entries; allowed " + (is_required ? "1" : "0") + " .. " +
+                  std::to_string(max_count) + " (" + bound_name + ")");
+  }
   for (std::size_t i = 0; i < list.size(); ++i) {
     const MapReader element(list[i], origin_, keyPath(key) + "[" + std::to_string(i) + "]");
     visit(element, i);
@@ -186,6 +223,50 @@ void MapReader::rejectUnknownKeys() const {
                           "' is not a known setting here (check its spelling and docs/scenario.md)");
     }
   }
+}
+
+namespace {
+
+std::string childPath(const std::string& path, const std::string& key) { return path.empty() ? key : path + "." + key; }
+
+void rejectDuplicateKeysIn(const YAML::Node& node, const std::string& origin, const std::string& path,
+                           std::set<std::pair<std::size_t, int>>& visited) {
+  if (!node.IsMap() && !node.IsSequence()) return;
+  // An alias is the same node as its anchor (same mark): each is checked once, which also
+  // keeps a document of nested aliases from costing exponential time.
+  const YAML::Mark mark = node.Mark();
+  if (mark.pos >= 0 && !visited.insert({static_cast<std::size_t>(mark.pos), static_cast<int>(node.Type())}).second) {
+    return;
+  }
+  if (node.IsSequence()) {
+    for (std::size_t i = 0; i < node.size(); ++i) {
+      rejectDuplicateKeysIn(node[i], origin, path + "[" + std::to_string(i) + "]", visited);
+    }
+    return;
+  }
+  std::map<std::string, int> first_line;  // key -> 1-based line of its first occurrence
+  for (const auto& entry : node) {
+    const int line = entry.first.Mark().line + 1;
+    if (!entry.first.IsScalar()) {
+      throw ScenarioError(origin + ":" + std::to_string(line) + ": a key under '" +
+                          (path.empty() ? "<top level>" : path) + "' is not a plain name (a list or mapping used as a key)");
+    }
+    const std::string& key = entry.first.Scalar();
+    const auto [it, inserted] = first_line.emplace(key, line);
+    if (!inserted) {
+      throw ScenarioError(origin + ":" + std::to_string(line) + ": key '" + childPath(path, key) +
+                          "' appears twice in one mapping, at lines " + std::to_string(it->second) + " and " +
+                          std::to_string(line) + "; a key may appear once (remove one of them)");
+    }
+    rejectDuplicateKeysIn(entry.second, origin, childPath(path, key), visited);
+  }
+}
+
+}  // namespace
+
+void rejectDuplicateKeys(const YAML::Node& root, const std::string& origin) {
+  std::set<std::pair<std::size_t, int>> visited;
+  rejectDuplicateKeysIn(root, origin, "", visited);
 }
 
 }  // namespace usv::scenario::detail

@@ -5,6 +5,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cstddef>
 #include <functional>
 #include <limits>
 #include <set>
@@ -25,6 +26,8 @@ struct Range {
   static Range atLeast(double v) { return {v, std::numeric_limits<double>::infinity(), true, true}; }
   static Range above(double v) { return {v, std::numeric_limits<double>::infinity(), false, true}; }
   static Range closed(double lo, double hi) { return {lo, hi, true, true}; }
+  /// (lo, hi]: a positive quantity with a sane upper end.
+  static Range aboveUpTo(double lo, double hi) { return {lo, hi, false, true}; }
   static Range any() { return {}; }
   bool contains(double v) const;
   std::string describe() const;
@@ -42,16 +45,24 @@ class MapReader {
   bool boolean(const std::string& key, bool fallback) const;
   std::string text(const std::string& key) const;
   std::string text(const std::string& key, const std::string& fallback) const;
+  /// A string of 1 .. max_bytes bytes (a bounded string of the IDL).
+  std::string boundedText(const std::string& key, std::size_t max_bytes, const std::string& bound_name) const;
+  std::string boundedText(const std::string& key, std::size_t max_bytes, const std::string& bound_name,
+                          const std::string& fallback) const;
   /// One of `allowed`; the error lists them.
   std::string choice(const std::string& key, const std::vector<std::string>& allowed,
                      const std::string& fallback) const;
   geom::Vec2 point(const std::string& key) const;
-  std::vector<geom::Vec2> points(const std::string& key, std::size_t min_count) const;
+  /// A list of min_count .. max_count points; the count is checked before any point is read.
+  std::vector<geom::Vec2> points(const std::string& key, std::size_t min_count,
+                                 std::size_t max_count = std::numeric_limits<std::size_t>::max(),
+                                 const std::string& bound_name = "") const;
   MapReader map(const std::string& key) const;
   /// A missing key reads as an empty mapping (every field then takes its default).
   MapReader optionalMap(const std::string& key) const;
-  /// Calls visit(reader, index) for each element, each element a mapping.
-  void forEach(const std::string& key, bool required,
+  /// Calls visit(reader, index) for each element, each element a mapping. A list of
+  /// more than max_count elements is refused before any element is read.
+  void forEach(const std::string& key, bool required, std::size_t max_count, const std::string& bound_name,
                const std::function<void(const MapReader&, std::size_t)>& visit) const;
 
   /// Throws for any key of this mapping that was never read.
@@ -71,6 +82,12 @@ class MapReader {
   mutable std::set<std::string> read_keys_;
 };
 
+/// A point [x_m, y_m], each coordinate finite and within +-limits::kMaxCoordinate_m.
 geom::Vec2 parsePoint(const YAML::Node& node, const MapReader& owner, const std::string& key);
+
+/// Throws for a mapping anywhere in the document that holds one key twice (yaml-cpp keeps
+/// both pairs and node[key] answers the first, so the second would be silently ignored),
+/// and for a key that is not a plain scalar. The message names both lines.
+void rejectDuplicateKeys(const YAML::Node& root, const std::string& origin);
 
 }  // namespace usv::scenario::detail
