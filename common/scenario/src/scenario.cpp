@@ -251,9 +251,10 @@ void checkPlannerGrid(const MapReader& planner_reader, const MapConfig& map, dou
   double finest = std::ceil(std::sqrt(width * height / cap) * 100.0) / 100.0;
   while (cellsFor(finest) > cap) finest += 0.01;
   std::ostringstream out;
+  const auto whole = [](double v) { return static_cast<unsigned long long>(v); };
   out << "the planner's grid over map.bounds (" << width << " m x " << height << " m) at " << resolution_m
-      << " m cells would have " << std::ceil(width / resolution_m - 1e-9) << " x "
-      << std::ceil(height / resolution_m - 1e-9) << " = " << cells << " cells; allowed at most "
+      << " m cells would have " << whole(std::ceil(width / resolution_m - 1e-9)) << " x "
+      << whole(std::ceil(height / resolution_m - 1e-9)) << " = " << whole(cells) << " cells; allowed at most "
       << limits::kMaxPlannerGridCells << " (2^24) cells, about 41 bytes each in every agent and the coordinator; "
       << "allowed resolution_m for this map: [" << finest << ", 50]";
   planner_reader.fail("resolution_m", out.str());
