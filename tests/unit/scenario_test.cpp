@@ -222,6 +222,10 @@ TEST(ScenarioBounds, PlannerGridTooLargeForThePlannersIsRefused) {
   // The resolution the message offers loads; a hair finer does not.
   EXPECT_EQ(errorOf(big + "planner: {resolution_m: 0.49}\n"), "");
   EXPECT_NE(errorOf(big + "planner: {resolution_m: 0.48}\n"), "");
+  // A map too large for any allowed resolution says so.
+  const std::string e_huge = errorOf(withLine("bounds: {min: [-100, -100], max: [100, 100]}",
+                                              "bounds: {min: [-1e6, -1e6], max: [1e6, 1e6]}"));
+  EXPECT_TRUE(mentions(e_huge, "1600000000 cells even at the coarsest planner.resolution_m of 50 m")) << e_huge;
   // Exactly 2^24 cells (4096 x 4096 at 1 m) is still allowed.
   EXPECT_EQ(errorOf(withLine("bounds: {min: [-100, -100], max: [100, 100]}",
                              "bounds: {min: [-100, -100], max: [3996, 3996]}")),

@@ -29,6 +29,7 @@ constexpr double kMaxHullBeam_m = 100.0;
 constexpr double kMaxHuntLength_m = 1.0e5;       // radii, ranges, trigger distances: 100 km
 constexpr double kMaxTolerance_m = 1.0e4;
 constexpr double kMaxHuntDuration_s = 3600.0;
+constexpr double kMaxResolution_m = 50.0;        // coarsest planner grid cell
 
 MapConfig parseMap(const MapReader& r) {
   MapConfig map;
@@ -85,7 +86,7 @@ planner::PlannerConfig parsePlanner(const MapReader& r) {
   p.heuristic = r.choice("heuristic", {"euclidean", "octile"}, "euclidean") == "euclidean"
                     ? planner::Heuristic::kEuclidean
                     : planner::Heuristic::kOctile;
-  p.resolution_m = r.number("resolution_m", Range::closed(0.1, 50.0), p.resolution_m);
+  p.resolution_m = r.number("resolution_m", Range::closed(0.1, kMaxResolution_m), p.resolution_m);
   p.turning_radius_m = r.number("turning_radius_m", Range::aboveUpTo(0.0, 1.0e4), p.turning_radius_m);
   p.smoothing_square_half_side_m =
       r.number("smoothing_square_half_side_m", Range::aboveUpTo(0.0, 1.0e3), p.smoothing_square_half_side_m);
@@ -247,16 +248,25 @@ void checkPlannerGrid(const MapReader& planner_reader, const MapConfig& map, dou
   const double cap = static_cast<double>(limits::kMaxPlannerGridCells);
   const double cells = cellsFor(resolution_m);
   if (cells <= cap) return;
-  // The finest resolution that fits, rounded up to a centimetre.
+  // The finest resolution that fits, rounded up to a centimetre (a few steps at most: the
+  // square root is within one cell a side of the answer).
   double finest = std::ceil(std::sqrt(width * height / cap) * 100.0) / 100.0;
-  while (cellsFor(finest) > cap) finest += 0.01;
+  for (int step = 0; step < 100000 && cellsFor(finest) > cap; ++step) finest += 0.01;
   std::ostringstream out;
   const auto whole = [](double v) { return static_cast<unsigned long long>(v); };
   out << "the planner's grid over map.bounds (" << width << " m x " << height << " m) at " << resolution_m
       << " m cells would have " << whole(std::ceil(width / resolution_m - 1e-9)) << " x "
       << whole(std::ceil(height / resolution_m - 1e-9)) << " = " << whole(cells) << " cells; allowed at most "
       << limits::kMaxPlannerGridCells << " (2^24) cells, about 41 bytes each in every agent and the coordinator; "
-      << "allowed resolution_m for this map: [" << finest << ", 50]";
+      << "allowed resolution_m for this map: [" << finest << ", " << kMaxResolution_m << "]";
+  if (finest > kMaxResolution_m) {
+    out.str("");
+    out << "the planner's grid over map.bounds (" << width << " m x " << height << " m) would have "
+        << whole(cellsFor(kMaxResolution_m)) << " cells even at the coarsest planner.resolution_m of "
+        << kMaxResolution_m << " m; allowed at most " << limits::kMaxPlannerGridCells
+        << " (2^24) cells: make the map smaller";
+    planner_reader.fail("resolution_m", out.str());
+  }
   planner_reader.fail("resolution_m", out.str());
 }
 
