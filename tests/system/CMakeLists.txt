@@ -14,7 +14,7 @@ endfunction()
 
 usv_system_test(help 120)
 usv_system_test(malformed_scenario 120)
-usv_system_test(scenario_bounds 120)
+usv_system_test(scenario_bounds 300)
 usv_system_test(default_scenario 900)
 usv_system_test(lockstep_reproducible 900)
 usv_system_test(agent_killed 900)

@@ -26,72 +26,89 @@ refused() {  # refused NAME SCENARIO EXPECTED_TEXT...
   checked=$((checked + 1))
 }
 
-variant() {  # variant NAME PYTHON_EDIT: prints the path of a copy of default.yaml so edited
-  scenario_variant "$base" "$scratch/$1.yaml" "$2"
-  echo "$scratch/$1.yaml"
+# Every offending file is written by one Python run (PyYAML's start-up is the slow part).
+python3 - "$base" "$scratch" <<'PY'
+import math, sys, yaml
+base, out = sys.argv[1], sys.argv[2]
+edits = {
+    'polygon_257': '''s["map"]["obstacles"][0]["polygon"] = [[round(-20 + 30 * math.cos(2 * math.pi * i / 257), 3),
+                                        round(190 + 30 * math.sin(2 * math.pi * i / 257), 3)] for i in range(257)]''',
+    'obstacles_513': '''s["map"]["obstacles"] += [{"name": f"buoy_{i}", "circle": {"centre": [5000 + 10 * i, 5000], "radius_m": 1}}
+                          for i in range(513 - len(s["map"]["obstacles"]))]''',
+    'name_129': '''s["name"] = "n" * 129''',
+    'obstacle_name_65': '''s["map"]["obstacles"][0]["name"] = "r" * 65''',
+    'fleet_65': '''s["vessels"] = [{"id": i + 1, "start": [-440 + 12 * (i % 13), -440 + 10 * (i // 13)]} for i in range(65)]''',
+    'grid_too_large': '''s["map"]["bounds"] = {"min": [-100000, -100000], "max": [100000, 100000]}
+s["planner"]["resolution_m"] = 1.0''',
+    'hull_1e300': '''s["vessel_model"]["length_m"] = 1e300''',
+    'target_beam_1e300': '''s["target"]["limits"]["beam_m"] = 1e300''',
+    'speed_1e300': '''s["vessel_model"]["max_surge_mps"] = 1e300''',
+    'coordinate_1e300': '''s["target"]["start"] = [1e300, 0]''',
+    'margin_over_map': '''s.setdefault("simulation", {})["boundary_margin_m"] = 1000''',
+    'target_in_margin': '''s["simulation"]["boundary_margin_m"] = 200''',
+    'two_vessels_one_spot': '''s["vessels"][1]["start"] = list(s["vessels"][0]["start"])''',
+    'vessel_on_target': '''s["vessels"][0]["start"] = list(s["target"]["start"])''',
+    'hull_on_rock': '''s["map"]["expansion_coefficient"] = 0
+s["map"]["safety_margin_m"] = 0
+s["vessels"][0]["start"] = [-90 + 14, -60]
+s["vessels"][0]["heading_deg"] = 0''',
+    'inside_expanded': '''s["vessels"][2]["start"] = [-90, -40]''',
 }
+for name, edit in edits.items():
+    s = yaml.safe_load(open(base))
+    exec(edit)
+    yaml.safe_dump(s, open(f"{out}/{name}.yaml", "w"), sort_keys=False)
+PY
 
 # ---- bounds of idl/usv.idl ---------------------------------------------------------------
-f=$(variant polygon_257 '
-import math
-s["map"]["obstacles"][0]["polygon"] = [[round(-20 + 30 * math.cos(2 * math.pi * i / 257), 3),
-                                        round(190 + 30 * math.sin(2 * math.pi * i / 257), 3)] for i in range(257)]')
+f=$scratch/polygon_257.yaml
 refused "polygon over 256 vertices" "$f" "'map.obstacles[0].polygon'" "has 257 points; allowed 3 .. 256"
 
-f=$(variant obstacles_513 '
-s["map"]["obstacles"] += [{"name": f"buoy_{i}", "circle": {"centre": [5000 + 10 * i, 5000], "radius_m": 1}}
-                          for i in range(513 - len(s["map"]["obstacles"]))]')
+f=$scratch/obstacles_513.yaml
 refused "over 512 obstacles" "$f" "'map.obstacles'" "has 513 entries; allowed 0 .. 512"
 
-f=$(variant name_129 's["name"] = "n" * 129')
+f=$scratch/name_129.yaml
 refused "scenario name over 128 bytes" "$f" "'name'" "allowed 1 .. 128 bytes"
 
-f=$(variant obstacle_name_65 's["map"]["obstacles"][0]["name"] = "r" * 65')
+f=$scratch/obstacle_name_65.yaml
 refused "obstacle name over 64 bytes" "$f" "'map.obstacles[0].name'" "allowed 1 .. 64 bytes"
 
-f=$(variant fleet_65 '
-s["vessels"] = [{"id": i + 1, "start": [-440 + 12 * (i % 13), -440 + 10 * (i // 13)]} for i in range(65)]')
+f=$scratch/fleet_65.yaml
 refused "over 64 vessels" "$f" "'vessels'" "has 65 entries; allowed 1 .. 64"
 
 # ---- the planner's grid ------------------------------------------------------------------
-f=$(variant grid_too_large '
-s["map"]["bounds"] = {"min": [-100000, -100000], "max": [100000, 100000]}
-s["planner"]["resolution_m"] = 1.0')
+f=$scratch/grid_too_large.yaml
 refused "planner grid over 2^24 cells" "$f" "'planner.resolution_m'" "allowed at most 16777216"
 
 # ---- absurd values -----------------------------------------------------------------------
-f=$(variant hull_1e300 's["vessel_model"]["length_m"] = 1e300')
-refused "hull length 1e300" "$f" "'vessel_model.length_m'" "allowed (0, 500]"
+f=$scratch/hull_1e300.yaml
+refused "hull length 1e300" "$f" "'vessel_model.length_m'" "allowed [0.1, 500]"
 
-f=$(variant target_beam_1e300 's["target"]["limits"]["beam_m"] = 1e300')
-refused "target beam 1e300" "$f" "'target.limits.beam_m'" "allowed (0, 100]"
+f=$scratch/target_beam_1e300.yaml
+refused "target beam 1e300" "$f" "'target.limits.beam_m'" "allowed [0.1, 100]"
 
-f=$(variant speed_1e300 's["vessel_model"]["max_surge_mps"] = 1e300')
+f=$scratch/speed_1e300.yaml
 refused "surge speed 1e300" "$f" "'vessel_model.max_surge_mps'" "allowed (0, 100]"
 
-f=$(variant coordinate_1e300 's["target"]["start"] = [1e300, 0]')
+f=$scratch/coordinate_1e300.yaml
 refused "coordinate 1e300" "$f" "'target.start'" "allowed [-1000000, 1000000]"
 
-f=$(variant margin_over_map 's.setdefault("simulation", {})["boundary_margin_m"] = 1000')
+f=$scratch/margin_over_map.yaml
 refused "boundary margin larger than the map" "$f" "'simulation.boundary_margin_m'" "allowed [0, 450)"
 
-f=$(variant target_in_margin 's["simulation"]["boundary_margin_m"] = 200')
+f=$scratch/target_in_margin.yaml
 refused "target starting within the boundary margin" "$f" "'target.start'" "escaped"
 
-f=$(variant two_vessels_one_spot 's["vessels"][1]["start"] = list(s["vessels"][0]["start"])')
+f=$scratch/two_vessels_one_spot.yaml
 refused "two vessels on one spot" "$f" "'vessels[1].start'" "overlaps the hull of vessel 1"
 
-f=$(variant vessel_on_target 's["vessels"][0]["start"] = list(s["target"]["start"])')
+f=$scratch/vessel_on_target.yaml
 refused "a vessel on the target" "$f" "'target.start'" "overlaps the hull of vessel 1"
 
-f=$(variant hull_on_rock '
-s["map"]["expansion_coefficient"] = 0
-s["map"]["safety_margin_m"] = 0
-s["vessels"][0]["start"] = [-90 + 14, -60]
-s["vessels"][0]["heading_deg"] = 0')
+f=$scratch/hull_on_rock.yaml
 refused "a hull on an obstacle" "$f" "'vessels[0].start'" "touches the obstacle 'mid_rock'"
 
-f=$(variant inside_expanded 's["vessels"][2]["start"] = [-90, -40]')
+f=$scratch/inside_expanded.yaml
 refused "a start inside an expanded obstacle" "$f" "'vessels[2].start'" "inside the expanded obstacle 'mid_rock'"
 
 # ---- duplicate keys (PyYAML cannot write them: appended as text) ---------------------------

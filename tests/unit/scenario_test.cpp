@@ -235,8 +235,9 @@ TEST(ScenarioBounds, PlannerGridTooLargeForThePlannersIsRefused) {
 TEST(ScenarioBounds, EveryPhysicalQuantityHasASaneUpperEnd) {
   // Each is refused at 1e300 with its key and its range named.
   const std::vector<std::pair<std::string, std::string>> cases = {
-      {"vessel_model: {length_m: 1e300}\n", "'vessel_model.length_m': 1e+300 is out of range; allowed (0, 500]"},
+      {"vessel_model: {length_m: 1e300}\n", "'vessel_model.length_m': 1e+300 is out of range; allowed [0.1, 500]"},
       {"vessel_model: {beam_m: 1e300}\n", "'vessel_model.beam_m'"},
+      {"vessel_model: {beam_m: 1e-9}\n", "'vessel_model.beam_m': 1e-09 is out of range; allowed [0.1, 100]"},
       {"vessel_model: {max_surge_mps: 1e300}\n", "'vessel_model.max_surge_mps': 1e+300 is out of range; allowed (0, 100]"},
       {"vessel_model: {max_yaw_rate_radps: 1e300}\n", "'vessel_model.max_yaw_rate_radps'"},
       {"vessel_model: {surge_time_constant_s: 1e300}\n", "'vessel_model.surge_time_constant_s'"},

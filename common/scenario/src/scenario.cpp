@@ -24,6 +24,7 @@ constexpr double kMaxSpeed_mps = 100.0;          // ~194 knots
 constexpr double kMaxYawRate_radps = 10.0;       // a full turn in 0.6 s
 constexpr double kMaxTimeConstant_s = 600.0;
 constexpr double kMaxHeadingGain_per_s = 100.0;
+constexpr double kMinHullSide_m = 0.1;           // smaller is no boat (and no usable footprint)
 constexpr double kMaxHullLength_m = 500.0;       // the largest ships are ~460 m
 constexpr double kMaxHullBeam_m = 100.0;
 constexpr double kMaxHuntLength_m = 1.0e5;       // radii, ranges, trigger distances: 100 km
@@ -105,8 +106,8 @@ dynamics::VesselLimits parseLimits(const MapReader& r, dynamics::VesselLimits li
       r.number("yaw_time_constant_s", Range::aboveUpTo(0.0, kMaxTimeConstant_s), limits.yaw_time_constant_s);
   limits.heading_gain_per_s =
       r.number("heading_gain_per_s", Range::aboveUpTo(0.0, kMaxHeadingGain_per_s), limits.heading_gain_per_s);
-  limits.length_m = r.number("length_m", Range::aboveUpTo(0.0, kMaxHullLength_m), limits.length_m);
-  limits.beam_m = r.number("beam_m", Range::aboveUpTo(0.0, kMaxHullBeam_m), limits.beam_m);
+  limits.length_m = r.number("length_m", Range::closed(kMinHullSide_m, kMaxHullLength_m), limits.length_m);
+  limits.beam_m = r.number("beam_m", Range::closed(kMinHullSide_m, kMaxHullBeam_m), limits.beam_m);
   return limits;
 }
 
@@ -252,20 +253,18 @@ void checkPlannerGrid(const MapReader& planner_reader, const MapConfig& map, dou
   // square root is within one cell a side of the answer).
   double finest = std::ceil(std::sqrt(width * height / cap) * 100.0) / 100.0;
   for (int step = 0; step < 100000 && cellsFor(finest) > cap; ++step) finest += 0.01;
-  std::ostringstream out;
   const auto whole = [](double v) { return static_cast<unsigned long long>(v); };
-  out << "the planner's grid over map.bounds (" << width << " m x " << height << " m) at " << resolution_m
-      << " m cells would have " << whole(std::ceil(width / resolution_m - 1e-9)) << " x "
-      << whole(std::ceil(height / resolution_m - 1e-9)) << " = " << whole(cells) << " cells; allowed at most "
-      << limits::kMaxPlannerGridCells << " (2^24) cells, about 41 bytes each in every agent and the coordinator; "
-      << "allowed resolution_m for this map: [" << finest << ", " << kMaxResolution_m << "]";
+  std::ostringstream out;
+  out << "the planner's grid over map.bounds (" << width << " m x " << height << " m) ";
   if (finest > kMaxResolution_m) {
-    out.str("");
-    out << "the planner's grid over map.bounds (" << width << " m x " << height << " m) would have "
-        << whole(cellsFor(kMaxResolution_m)) << " cells even at the coarsest planner.resolution_m of "
+    out << "would have " << whole(cellsFor(kMaxResolution_m)) << " cells even at the coarsest planner.resolution_m of "
         << kMaxResolution_m << " m; allowed at most " << limits::kMaxPlannerGridCells
         << " (2^24) cells: make the map smaller";
-    planner_reader.fail("resolution_m", out.str());
+  } else {
+    out << "at " << resolution_m << " m cells would have " << whole(std::ceil(width / resolution_m - 1e-9)) << " x "
+        << whole(std::ceil(height / resolution_m - 1e-9)) << " = " << whole(cells) << " cells; allowed at most "
+        << limits::kMaxPlannerGridCells << " (2^24) cells, about 41 bytes each in every agent and the coordinator; "
+        << "allowed resolution_m for this map: [" << finest << ", " << kMaxResolution_m << "]";
   }
   planner_reader.fail("resolution_m", out.str());
 }
