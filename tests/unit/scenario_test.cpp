@@ -222,6 +222,9 @@ TEST(ScenarioBounds, PlannerGridTooLargeForThePlannersIsRefused) {
   // The resolution the message offers loads; a hair finer does not.
   EXPECT_EQ(errorOf(big + "planner: {resolution_m: 0.49}\n"), "");
   EXPECT_NE(errorOf(big + "planner: {resolution_m: 0.48}\n"), "");
+  // A map narrower than one cell has no grid at all.
+  const std::string e_thin = errorOf(withLine("max: [100, 100]", "max: [100, -99.5]"));
+  EXPECT_TRUE(mentions(e_thin, "'map.bounds': 200 m x 0.5 m is narrower than one planner cell")) << e_thin;
   // A map too large for any allowed resolution says so.
   const std::string e_huge = errorOf(withLine("bounds: {min: [-100, -100], max: [100, 100]}",
                                               "bounds: {min: [-1e6, -1e6], max: [1e6, 1e6]}"));

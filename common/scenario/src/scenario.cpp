@@ -239,9 +239,16 @@ void checkInFreeWater(const MapReader& r, const std::string& key, geom::Vec2 p, 
 
 /// Refuses a map whose planner grid could not be held: every agent and the coordinator
 /// build one (limits::kMaxPlannerGridCells).
-void checkPlannerGrid(const MapReader& planner_reader, const MapConfig& map, double resolution_m) {
+void checkPlannerGrid(const MapReader& map_reader, const MapReader& planner_reader, const MapConfig& map,
+                      double resolution_m) {
   const double width = map.bounds.max.x - map.bounds.min.x;
   const double height = map.bounds.max.y - map.bounds.min.y;
+  if (width < resolution_m || height < resolution_m) {
+    std::ostringstream out;
+    out << width << " m x " << height << " m is narrower than one planner cell; allowed: sides of at least "
+        << "planner.resolution_m = " << resolution_m << " m";
+    map_reader.fail("bounds", out.str());
+  }
   // The planner's own cell count (OccupancyGrid::rasterise).
   const auto cellsFor = [&](double res) {
     return std::ceil(width / res - 1e-9) * std::ceil(height / res - 1e-9);
@@ -346,7 +353,7 @@ Scenario parseDocument(const YAML::Node& root, const std::string& origin) {
   const MapReader planner_reader = top.optionalMap("planner");
   s.planner = parsePlanner(planner_reader);
   planner_reader.rejectUnknownKeys();
-  checkPlannerGrid(planner_reader, s.map, s.planner.resolution_m);
+  checkPlannerGrid(map_reader, planner_reader, s.map, s.planner.resolution_m);
 
   const MapReader model = top.optionalMap("vessel_model");
   s.vessel_limits = parseLimits(model, s.vessel_limits);
