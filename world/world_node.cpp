@@ -54,7 +54,13 @@ WorldNode::WorldNode(const scenario::Scenario& scenario, dds::Participant& parti
       run_statuses_(participant, scenario.vessels.size()),
       fleet_states_(participant, scenario.vessels.size()),
       obstacle_map_(participant, scenario.vessels.size()),
-      hunt_statuses_(participant, scenario.vessels.size(), dds::ReaderOptions{nullptr, 64, wake_}),
+      hunt_statuses_(participant, scenario.vessels.size(),
+                     [&] {
+                       dds::ReaderOptions o;
+                       o.queue_limit = 64;
+                       o.wake = wake_;
+                       return o;
+                     }()),
       commands_(participant, scenario.vessels.size(),
                 [&] {
                   dds::ReaderOptions o;
@@ -134,6 +140,12 @@ void WorldNode::publishTick(bool finished) {
 
 void WorldNode::takeCommands() {
   const double now = steadySeconds();
+  // Commands for ids outside the scenario never reach the queue; they are counted here.
+  const std::uint64_t unknown = commands_.foreignKeySamples();
+  for (; counted_unknown_commands_ < unknown; ++counted_unknown_commands_) {
+    ++summary_.unknown_vessel_commands;
+    world_.countRejectedCommand();
+  }
   for (const auto& received : commands_.takeAllWithWriters()) {
     const msg::VesselCommand& m = received.sample;
     const sim::CommandVerdict verdict =
@@ -259,6 +271,32 @@ void WorldNode::stepAndRecord() {
   printProgress(false);
 }
 
+bool WorldNode::coordinatorGoneTooLong() {
+  // The agents wait for their assignments while no coordinator is there (run.sh restarts
+  // one); they keep repeating their answers, so nobody is silent. A coordinator that does
+  // not come back within the silence timeout ends the run.
+  const double now = steadySeconds();
+  if (hunt_statuses_.matchedPublishers() > 0) {
+    if (coordinator_gone_since_s_) {
+      std::cout << "world: a coordinator is back at tick " << world_.tick() << std::endl;
+    }
+    coordinator_seen_ = true;
+    coordinator_gone_since_s_.reset();
+    return false;
+  }
+  if (!coordinator_seen_) return false;
+  if (!coordinator_gone_since_s_) {
+    coordinator_gone_since_s_ = now;
+    std::cout << "world: the coordinator is gone at tick " << world_.tick() << "; waiting up to "
+              << scenario_.simulation.agent_silence_timeout_s << " s for one" << std::endl;
+    return false;
+  }
+  if (now - *coordinator_gone_since_s_ <= scenario_.simulation.agent_silence_timeout_s) return false;
+  summary_.failure = "the coordinator was gone at tick " + std::to_string(world_.tick()) + " and none came back within " +
+                     "simulation.agent_silence_timeout_s";
+  return true;
+}
+
 bool WorldNode::startUp() {
   // Every agent answers tick 0 once it has the map, the states and its assignment.
   const double deadline = steadySeconds() + scenario_.simulation.startup_timeout_s;
@@ -299,6 +337,7 @@ void WorldNode::runLockStep() {
       stepAndRecord();
       continue;
     }
+    if (coordinatorGoneTooLong()) break;
     wake_->waitChange(seen, steadyTimePoint(steadySeconds() + kSilenceCheckPeriod_s));
   }
 }
@@ -366,7 +405,6 @@ int WorldNode::run() {
   tick_timing_.flush();
   summary_.wall_time_s = wallSeconds();
   for (const auto& [key, count] : foreign_commands_) summary_.foreign_commands.push_back({key.first, key.second, count});
-  summary_.unknown_vessel_commands += commands_.counters().foreign_key_samples;
   summary_.tick_wall = summarise(tick_wall_s_);
   summary_.tick_lateness = summarise(tick_lateness_s_);
   node::writeFileAtomically(options_.out_dir + "/result.json", resultJson(world_, summary_));

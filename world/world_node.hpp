@@ -3,6 +3,7 @@
 
 #include <deque>
 #include <map>
+#include <optional>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -51,6 +52,8 @@ class WorldNode {
   void updateLiveness(bool judge_silence);
   void markLost(std::uint16_t id, const std::string& reason);
   bool startUp();
+  /// True (and the failure set) when no coordinator has been there for the silence timeout.
+  bool coordinatorGoneTooLong();
   void runLockStep();
   void runRealTime();
   void stepAndRecord();
@@ -84,6 +87,9 @@ class WorldNode {
   double start_wall_s_ = 0.0;
   double last_tick_wall_s_ = 0.0;
   double last_progress_wall_s_ = -1e9;
+  std::uint64_t counted_unknown_commands_ = 0;
+  bool coordinator_seen_ = false;
+  std::optional<double> coordinator_gone_since_s_;
 };
 
 }  // namespace usv::world

@@ -4,7 +4,8 @@
 #   (1) beside busy loops at 4x the cores, with agent 1 SIGSTOPped for 3 s three times;
 #   (2) inside a cgroup (v1 cpu controller) whose quota is a quarter of one core.
 # Each must end with the same outcome, no vessel lost, every process exit 0, and a
-# trajectory.csv byte-identical to the idle run's.
+# trajectory.csv byte-identical to the idle run's. In (1) the recorder is SIGSTOPped for
+# 3 s too: its run log must still hold every tick (the lock-step writers wait for it).
 source "$(dirname "$0")/lib.sh"
 
 scenario=$scratch/load.yaml
@@ -43,9 +44,14 @@ for at_tick in 100 250 400; do
   done
   agent=$(pgrep -f -- "usv_agent --scenario $scenario --id 1" | head -n 1 || true)
   [[ -n $agent ]] || break
-  kill -STOP "$agent"
+  victims=("$agent")
+  if ((at_tick == 250)); then
+    recorder=$(pgrep -f -- "usv_recorder .*--out $scratch/starved" | head -n 1 || true)
+    [[ -n $recorder ]] && victims+=("$recorder")
+  fi
+  kill -STOP "${victims[@]}"
   sleep 3
-  kill -CONT "$agent"
+  kill -CONT "${victims[@]}"
   stops=$((stops + 1))
 done
 status=0
@@ -54,6 +60,9 @@ kill "${busy[@]}" 2>/dev/null || true
 ((status == 0)) || fail "starved run: run.sh exited $status: $(tail -5 "$scratch/starved.out")"
 ((stops == 3)) || fail "agent 1 was stopped $stops time(s) only (the run ended first?)"
 compare_with_idle "$scratch/starved" "beside $((4 * $(nproc))) busy loops with agent 1 stopped 3 x 3 s"
+# The run log holds every tick once, though the recorder was stopped for 3 s.
+logged=$(python3 -c 'import sqlite3,sys; c=sqlite3.connect(sys.argv[1]); print(c.execute("select count(distinct tick), count(*) from run_status").fetchone())' "$scratch/starved/run.db")
+[[ $logged == "($((ticks + 1)), $((ticks + 1)))" ]] || fail "run.db run_status holds (distinct ticks, rows) $logged, expected $((ticks + 1)) of each"
 echo "ok: beside $((4 * $(nproc))) busy loops, agent 1 stopped 3 x 3 s: identical ($(json "$scratch/starved/result.json" 'r["wall_time_s"]') s wall, idle $(json "$scratch/idle/result.json" 'r["wall_time_s"]') s)"
 
 # --- (2) a CPU quota ---------------------------------------------------------------------

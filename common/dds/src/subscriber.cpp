@@ -103,6 +103,11 @@ bool ReaderMonitor::waitForMatched(std::size_t count, std::chrono::milliseconds 
   return changed_.wait_for(lock, timeout, [&] { return matched_ >= count; });
 }
 
+std::uint64_t ReaderMonitor::foreignKeySamples() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return counters_.foreign_key_samples;
+}
+
 ReaderCounters ReaderMonitor::counters() const {
   std::lock_guard<std::mutex> lock(mutex_);
   return counters_;

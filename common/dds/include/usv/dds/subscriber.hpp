@@ -119,6 +119,7 @@ class ReaderMonitor : public eprosima::fastdds::dds::DataReaderListener {
   std::size_t matched() const;
   bool waitForMatched(std::size_t count, std::chrono::milliseconds timeout);
   ReaderCounters counters() const;
+  std::uint64_t foreignKeySamples() const;
 
  protected:
   /// Book-keeping of one valid sample; call with mutex_ held.
@@ -201,6 +202,8 @@ class Subscriber {
   }
 
   ReaderCounters counters() const { return listener_->counters(); }
+  /// Samples dropped by ReaderOptions::accept_key so far (cheaper than counters()).
+  std::uint64_t foreignKeySamples() const { return listener_->foreignKeySamples(); }
   eprosima::fastdds::dds::DataReader& native() { return *reader_; }
 
  private:
