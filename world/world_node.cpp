@@ -78,8 +78,13 @@ WorldNode::WorldNode(const scenario::Scenario& scenario, dds::Participant& parti
                     events->liveliness_lost.push_back(event.writer);
                   };
                   std::vector<std::uint16_t> ids = vesselIds(scenario);
-                  o.accept_key = [ids](dds::InstanceKey key) {
-                    return std::find(ids.begin(), ids.end(), key) != ids.end();
+                  // Dropped before they are stored, so a flood of invented ids cannot take
+                  // the reader's instances; remembered to be counted and named.
+                  o.accept_key = [ids, events](dds::InstanceKey key) {
+                    if (std::find(ids.begin(), ids.end(), key) != ids.end()) return true;
+                    const std::lock_guard<std::mutex> lock(events->mutex);
+                    events->unknown_ids.push_back(key);
+                    return false;
                   };
                   return o;
                 }()),
@@ -141,10 +146,17 @@ void WorldNode::publishTick(bool finished) {
 void WorldNode::takeCommands() {
   const double now = steadySeconds();
   // Commands for ids outside the scenario never reach the queue; they are counted here.
-  const std::uint64_t unknown = commands_.foreignKeySamples();
-  for (; counted_unknown_commands_ < unknown; ++counted_unknown_commands_) {
+  std::vector<std::uint16_t> unknown_ids;
+  {
+    const std::lock_guard<std::mutex> lock(writer_events_->mutex);
+    unknown_ids.swap(writer_events_->unknown_ids);
+  }
+  for (std::uint16_t id : unknown_ids) {
     ++summary_.unknown_vessel_commands;
     world_.countRejectedCommand();
+    if (summary_.unknown_vessel_commands <= 100) {
+      std::cerr << "world: rejected command at tick " << world_.tick() << ": unknown vessel id " << id << "\n";
+    }
   }
   for (const auto& received : commands_.takeAllWithWriters()) {
     const msg::VesselCommand& m = received.sample;

@@ -42,6 +42,7 @@ class WorldNode {
     std::mutex mutex;
     std::vector<dds::WriterId> gone;
     std::vector<dds::WriterId> liveliness_lost;
+    std::vector<std::uint16_t> unknown_ids;  // commands dropped for ids outside the scenario
   };
 
   void publishMap();
@@ -87,7 +88,6 @@ class WorldNode {
   double start_wall_s_ = 0.0;
   double last_tick_wall_s_ = 0.0;
   double last_progress_wall_s_ = -1e9;
-  std::uint64_t counted_unknown_commands_ = 0;
   bool coordinator_seen_ = false;
   std::optional<double> coordinator_gone_since_s_;
 };
