@@ -310,78 +310,166 @@ def read_json(path):
         return None
 
 
+class LogFollower:
+    """Follows a log file as it grows (inotify, no polling) and hands each line to a callback
+    with this process's monotonic time of arrival.
+
+    Reading the world's log directly (rather than run.sh's copy through tail and sed) keeps
+    the arrival times close to the world's writes; they still include this process's wake-up
+    latency, which a loaded machine makes large (lines then arrive in batches).
+    """
+
+    IN_MODIFY, IN_CREATE, IN_CLOSE_WRITE, IN_CLOEXEC = 0x2, 0x100, 0x8, 0o2000000
+
+    def __init__(self, directory, name, on_line):
+        import ctypes
+        import ctypes.util
+        self._libc = ctypes.CDLL(ctypes.util.find_library("c") or "libc.so.6", use_errno=True)
+        self.directory, self.name, self.on_line = directory, name, on_line
+        self._fd = self._libc.inotify_init1(self.IN_CLOEXEC)
+        if self._fd < 0:
+            raise OSError(ctypes.get_errno(), "inotify_init1")
+        self._dir_watch = self._libc.inotify_add_watch(self._fd, directory.encode(), self.IN_CREATE)
+        self._stop_r, self._stop_w = os.pipe()
+        self._thread = threading.Thread(target=self._loop, daemon=True)
+        self._file = None
+        self._partial = ""
+
+    def start(self):
+        self._thread.start()
+
+    def stop(self):
+        os.write(self._stop_w, b"x")
+        self._thread.join()
+        os.close(self._fd)
+        os.close(self._stop_r)
+        os.close(self._stop_w)
+        if self._file:
+            self._file.close()
+
+    def _open(self):
+        if self._file is None:
+            path = os.path.join(self.directory, self.name)
+            if os.path.exists(path):
+                self._libc.inotify_add_watch(self._fd, path.encode(), self.IN_MODIFY | self.IN_CLOSE_WRITE)
+                self._file = open(path, errors="replace")
+
+    def _drain(self):
+        self._open()
+        if self._file is None:
+            return
+        data = self._file.read()
+        if not data:
+            return
+        now = time.monotonic()
+        data = self._partial + data
+        lines = data.split("\n")
+        self._partial = lines.pop()
+        for line in lines:
+            self.on_line(now, line)
+
+    def _loop(self):
+        import select
+        while True:
+            self._drain()
+            ready, _, _ = select.select([self._fd, self._stop_r], [], [])
+            if self._fd in ready:
+                os.read(self._fd, 65536)
+            if self._stop_r in ready:
+                self._drain()
+                if self._partial:
+                    self.on_line(time.monotonic(), self._partial)
+                return
+
+
 def run_once(build, scenario, run_dir, extra_args=(), timeout_s=300, step_s=0.05, sampler_interval_s=0.5,
              sample_processes=True, expected_processes=None, log=print):
     """Runs deploy/run.sh once; returns a dict of measurements (see swarm_bench's --help)."""
     os.makedirs(run_dir, exist_ok=True)
+    run_dir = os.path.abspath(run_dir)
+    for stale in ("world.log", "tick_timing.csv"):  # an older run's lines must not be read as this one's
+        if os.path.exists(os.path.join(run_dir, stale)):
+            os.remove(os.path.join(run_dir, stale))
     scenario = os.path.abspath(scenario)
-    # run.sh's own limit ends the run; the extra margin covers its teardown.
     cmd = [build.run_sh, scenario, "--out", run_dir, "--timeout", str(int(timeout_s)), "--progress-interval", "0",
            *extra_args]
     env = dict(os.environ, BUILD_DIR=build.build_dir)
     sampler = ProcessSampler(scenario, expected_processes, sampler_interval_s) if sample_processes else None
     ticks_seen = []  # (monotonic time, tick)
+    marks = {}       # event name -> monotonic time
     started = time.monotonic()
-    first_tick_at = None
-    outcome_line_at = None
+
+    def on_world_line(now, line):
+        m = TICK_LINE.match(line)
+        if m:
+            tick = int(m.group(2))
+            if "first_tick" not in marks and tick >= 1:
+                marks["first_tick"] = now
+                if sampler:
+                    sampler.snapshot("first_tick")
+            ticks_seen.append((now, tick))
+        elif "lock-step run starts" in line:
+            marks.setdefault("loop_start", now)
+        elif line.startswith("world: scenario") and "realtime mode" in line:
+            marks.setdefault("loop_start", now)
+        elif line.startswith("world: outcome") and "outcome" not in marks:
+            marks["outcome"] = now
+            if sampler:
+                sampler.snapshot("last_tick", with_pss=True)
+
+    follower = LogFollower(run_dir, "world.log", on_world_line)
+    follower.start()
     with open(os.path.join(run_dir, "bench_run_sh.stderr"), "w") as err, \
             open(os.path.join(run_dir, "bench_run_sh.stdout"), "w") as out_copy:
-        proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=err, text=True, env=env,
-                                start_new_session=True, bufsize=1)
+        proc = subprocess.Popen(cmd, stdout=out_copy, stderr=err, env=env, start_new_session=True)
         if sampler:
             sampler.start()
-        killer = threading.Timer(timeout_s + 120, lambda: os.killpg(proc.pid, signal.SIGKILL))
-        killer.daemon = True
-        killer.start()
         try:
-            for line in proc.stdout:
-                now = time.monotonic()
-                out_copy.write(line)
-                m = TICK_LINE.match(line)
-                if m:
-                    tick = int(m.group(2))
-                    if first_tick_at is None and tick >= 1:
-                        first_tick_at = now
-                        if sampler:
-                            sampler.snapshot("first_tick")
-                    ticks_seen.append((now, tick))
-                elif "world: outcome" in line and outcome_line_at is None:
-                    outcome_line_at = now
-                    if sampler:
-                        sampler.snapshot("last_tick", with_pss=True)
+            # run.sh's own --timeout ends the run; this covers its teardown going wrong.
+            rc = proc.wait(timeout=timeout_s + 120)
+        except subprocess.TimeoutExpired:
+            os.killpg(proc.pid, signal.SIGKILL)
             rc = proc.wait()
         finally:
-            killer.cancel()
+            follower.stop()
             if sampler:
                 sampler.stop()
     wall_total = time.monotonic() - started
+    with open(os.path.join(run_dir, "bench_tick_arrivals.csv"), "w") as f:
+        f.write("tick,arrival_s\n")
+        for t, k in ticks_seen:
+            f.write(f"{k},{t - started:.6f}\n")
 
     result = read_json(os.path.join(run_dir, "result.json")) or {}
     ticks = int(result.get("ticks") or (ticks_seen[-1][1] if ticks_seen else 0))
 
-    # Per-tick wall from the progress lines: consecutive distinct ticks.
+    # Per-tick wall from the progress lines: consecutive distinct ticks. Lines that came in
+    # one read share one arrival time; when many do, the spread of arrival times says more
+    # about this process's wake-ups than about the ticks, so no median / p99 is derived.
     per_tick = []
+    batched = 0
     last_t, last_k = None, None
     for t, k in ticks_seen:
-        if last_k is not None and k > last_k and last_k >= 1:
+        if last_k is not None and k > last_k:
             per_tick.append((t - last_t) / (k - last_k))
+            batched += t == last_t
         if last_k is None or k > last_k:
             last_t, last_k = t, k
+    batched_fraction = batched / len(per_tick) if per_tick else None
     source = "progress lines"
+    if batched_fraction is not None and batched_fraction > 0.05:
+        per_tick = []
+        source = "progress lines (batched: no per-tick spread)"
     from_file = tick_timing_from_file(run_dir)
     if from_file:
         per_tick, source = from_file, "tick_timing.csv"
-    window_ticks = 0
-    window_wall = None
-    distinct = sorted({k for _, k in ticks_seen})
-    if len(distinct) >= 2:
-        first = next(t for t, k in ticks_seen if k == distinct[0])
-        last = next(t for t, k in ticks_seen if k == distinct[-1])
-        window_ticks = distinct[-1] - distinct[0]
-        window_wall = last - first
-    speedup_ticks = (window_ticks * step_s / window_wall) if window_wall else None
-    if source == "tick_timing.csv" and per_tick:
-        speedup_ticks = len(per_tick) * step_s / sum(per_tick) if sum(per_tick) > 0 else None
+    first_tick = ticks_seen[0][1] if ticks_seen else None
+    window_ticks = (ticks - first_tick) if ticks_seen and ticks > first_tick else 0
+    window_wall = (marks["outcome"] - marks["first_tick"]) if "outcome" in marks and "first_tick" in marks else None
+    loop_wall = (marks["outcome"] - marks["loop_start"]) if "outcome" in marks and "loop_start" in marks else None
+    speedup_ticks = (ticks * step_s / loop_wall) if loop_wall and ticks else None
+    if source == "tick_timing.csv" and per_tick and sum(per_tick) > 0:
+        speedup_ticks = len(per_tick) * step_s / sum(per_tick)
 
     record = {
         "run_dir": run_dir,
@@ -392,22 +480,27 @@ def run_once(build, scenario, run_dir, extra_args=(), timeout_s=300, step_s=0.05
         "sim_time_s": result.get("sim_time_s"),
         "world_wall_time_s": result.get("wall_time_s"),
         "run_sh_wall_s": wall_total,
-        "startup_wall_s": (first_tick_at - started) if first_tick_at else None,
+        "startup_wall_s": (marks["loop_start"] - started) if "loop_start" in marks else None,
+        "tick_loop_wall_s": loop_wall,
         "lost_vessels": len(result.get("lost_vessels") or []),
         "collisions": result.get("collisions"),
         "tick_wall_source": source,
         "tick_wall_s_median": statistics.median(per_tick) if per_tick else None,
         "tick_wall_s_p99": percentile(per_tick, 99),
-        "tick_wall_s_mean": (window_wall / window_ticks) if window_wall and window_ticks else None,
+        "tick_wall_s_mean": (loop_wall / ticks) if loop_wall and ticks else None,
+        "tick_wall_batched_fraction": batched_fraction,
         "speedup_tick_loop": speedup_ticks,
         "speedup_run": (result["sim_time_s"] / result["wall_time_s"])
         if result.get("sim_time_s") and result.get("wall_time_s") else None,
         "tick_lateness_s_p99": lateness_p99(result),
         "samples_per_tick": samples_per_tick(run_dir, ticks),
-        "processes": sampler.per_kind(window_ticks or ticks) if sampler else None,
+        "cpu_window_ticks": window_ticks,
+        "cpu_window_wall_s": window_wall,
+        "processes": sampler.per_kind(window_ticks) if sampler else None,
     }
     log(f"    -> exit {rc}, {record['outcome']}, {ticks} ticks, "
-        f"median tick {fmt_ms(record['tick_wall_s_median'])} ms, speed-up x{fmt(record['speedup_tick_loop'], 1)}, "
+        f"mean tick {fmt_ms(record['tick_wall_s_mean'])} ms, median {fmt_ms(record['tick_wall_s_median'])} ms, "
+        f"speed-up x{fmt(record['speedup_tick_loop'], 1)}, "
         f"{record['lost_vessels']} lost, {wall_total:.1f} s")
     return record
 
