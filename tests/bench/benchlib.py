@@ -95,17 +95,34 @@ def percentile(values, q):
     return v[lo] + (v[hi] - v[lo]) * (pos - lo)
 
 
-def read_cpu_s(pid):
-    """CPU seconds of a process: /proc/PID/schedstat (ns on CPU) or utime + stime of /proc/PID/stat."""
+def read_cpu(pid):
+    """(CPU seconds, times scheduled in) of a whole process, or None if it is gone.
+
+    Sums /proc/PID/task/*/schedstat (ns on CPU, timeslices) over its threads: /proc/PID/schedstat
+    alone is the main thread's. Falls back to utime + stime of /proc/PID/stat (whole
+    process, clock-tick resolution; no switch count) where schedstat is missing.
+    """
     try:
-        with open(f"/proc/{pid}/schedstat") as f:
-            return int(f.read().split()[0]) / 1e9
-    except (OSError, ValueError, IndexError):
-        pass
+        tasks = os.listdir(f"/proc/{pid}/task")
+    except OSError:
+        return None
+    cpu_ns = switches = 0
+    counted = 0
+    for tid in tasks:
+        try:
+            with open(f"/proc/{pid}/task/{tid}/schedstat") as f:
+                fields = f.read().split()
+            cpu_ns += int(fields[0])
+            switches += int(fields[2])
+            counted += 1
+        except (OSError, ValueError, IndexError):
+            continue
+    if counted:
+        return cpu_ns / 1e9, switches
     try:
         with open(f"/proc/{pid}/stat") as f:
             fields = f.read().rsplit(")", 1)[1].split()
-        return (int(fields[11]) + int(fields[12])) / CLK_TCK  # utime, stime (fields 14 and 15)
+        return (int(fields[11]) + int(fields[12])) / CLK_TCK, None  # utime, stime (fields 14 and 15)
     except (OSError, ValueError, IndexError):
         return None
 
@@ -160,9 +177,9 @@ class ProcessSampler:
         self.interval_s = interval_s
         self.pss_interval_s = pss_interval_s
         self.procs = {}      # pid -> (kind, label)
-        self.last_cpu = {}   # pid -> cpu seconds at the last reading
+        self.last_cpu = {}   # pid -> (cpu seconds, times scheduled in) at the last reading
         self.peak_pss = {}   # pid -> kB
-        self.snapshots = {}  # name -> {pid: cpu seconds}
+        self.snapshots = {}  # name -> {pid: (cpu seconds, times scheduled in)}
         self.rescan = True
         self._lock = threading.Lock()
         self._stop = threading.Event()
@@ -184,7 +201,7 @@ class ProcessSampler:
                 self.rescan = False
         reading = {}
         for pid in list(self.procs):
-            cpu = read_cpu_s(pid)
+            cpu = read_cpu(pid)
             if cpu is None:
                 continue
             reading[pid] = cpu
@@ -219,8 +236,10 @@ class ProcessSampler:
                 out[kind] = None
                 continue
             # A process that started after the first tick (real time does not wait) counts from 0.
-            window = [end[p] - start.get(p, 0.0) for p in pids if p in end]
-            total = [self.last_cpu[p] for p in pids if p in self.last_cpu]
+            window = [end[p][0] - start.get(p, (0.0, 0))[0] for p in pids if p in end]
+            switches = [end[p][1] - start.get(p, (0.0, 0))[1] for p in pids
+                        if p in end and end[p][1] is not None and start.get(p, (0.0, 0))[1] is not None]
+            total = [self.last_cpu[p][0] for p in pids if p in self.last_cpu]
             pss = [self.peak_pss[p] / 1024.0 for p in pids if p in self.peak_pss]
             entry = {
                 "processes": len(pids),
@@ -228,6 +247,8 @@ class ProcessSampler:
                 "cpu_s_total_sum": sum(total) if total else None,
                 "cpu_s_per_1000_ticks_mean": (statistics.mean(window) * 1000.0 / ticks) if window and ticks else None,
                 "cpu_s_per_1000_ticks_max": (max(window) * 1000.0 / ticks) if window and ticks else None,
+                # Times a thread of the process was scheduled in, per tick: wake-ups (polls show here).
+                "wakeups_per_tick_mean": (statistics.mean(switches) / ticks) if switches and ticks else None,
                 "pss_mb_peak_mean": statistics.mean(pss) if pss else None,
                 "pss_mb_peak_max": max(pss) if pss else None,
             }
