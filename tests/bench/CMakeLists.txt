@@ -25,3 +25,10 @@ if(OMPL_FOUND)
 else()
   message(STATUS "planner_bench: OMPL not found, OMPL baselines disabled")
 endif()
+
+# The run benchmarks (swarm_bench, load_bench) are scripts driving deploy/run.sh; their
+# helpers (the N-vessel scenario maker, the run-folder parsers) are checked as a unit test.
+# python3 (with PyYAML) is already needed by deploy/experiment.py.
+add_test(NAME unit.bench_tools
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_bench_tools.py --build-dir ${CMAKE_BINARY_DIR})
+set_tests_properties(unit.bench_tools PROPERTIES LABELS unit TIMEOUT 120)
