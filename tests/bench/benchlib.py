@@ -484,8 +484,10 @@ def run_once(build, scenario, run_dir, extra_args=(), timeout_s=300, step_s=0.05
     from_file = tick_timing_from_file(run_dir)
     if from_file:
         per_tick, source = from_file, "tick_timing.csv"
-    first_tick = ticks_seen[0][1] if ticks_seen else None
-    window_ticks = (ticks - first_tick) if ticks_seen and ticks > first_tick else 0
+    # The CPU window opens when the first tick line is read; lines read with it were already
+    # written by then, so the window starts at the last tick of that read.
+    window_start_tick = max((k for t, k in ticks_seen if t == marks.get("first_tick")), default=None)
+    window_ticks = (ticks - window_start_tick) if window_start_tick is not None and ticks > window_start_tick else 0
     window_wall = (marks["outcome"] - marks["first_tick"]) if "outcome" in marks and "first_tick" in marks else None
     loop_wall = (marks["outcome"] - marks["loop_start"]) if "outcome" in marks and "loop_start" in marks else None
     speedup_ticks = (ticks * step_s / loop_wall) if loop_wall and ticks else None
