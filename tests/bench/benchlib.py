@@ -406,11 +406,12 @@ class LogFollower:
 def run_once(build, scenario, run_dir, extra_args=(), timeout_s=300, step_s=0.05, sampler_interval_s=0.5,
              sample_processes=True, expected_processes=None, log=print):
     """Runs deploy/run.sh once; returns a dict of measurements (see swarm_bench's --help)."""
-    os.makedirs(run_dir, exist_ok=True)
     run_dir = os.path.abspath(run_dir)
-    for stale in ("world.log", "tick_timing.csv"):  # an older run's lines must not be read as this one's
-        if os.path.exists(os.path.join(run_dir, stale)):
-            os.remove(os.path.join(run_dir, stale))
+    # A fresh, empty folder: an older run's lines must not be read as this one's, and run.sh
+    # may refuse a folder that holds another run.
+    if os.path.isdir(run_dir) and os.listdir(run_dir):
+        raise SystemExit(f"bench: run folder {run_dir} exists and is not empty; choose another --out")
+    os.makedirs(run_dir, exist_ok=True)
     scenario = os.path.abspath(scenario)
     cmd = [build.run_sh, scenario, "--out", run_dir, "--timeout", str(int(timeout_s)), "--progress-interval", "0",
            *extra_args]
@@ -440,8 +441,8 @@ def run_once(build, scenario, run_dir, extra_args=(), timeout_s=300, step_s=0.05
 
     follower = LogFollower(run_dir, "world.log", on_world_line)
     follower.start()
-    with open(os.path.join(run_dir, "bench_run_sh.stderr"), "w") as err, \
-            open(os.path.join(run_dir, "bench_run_sh.stdout"), "w") as out_copy:
+    # run.sh's own output stays beside the run folder, which is run.sh's alone.
+    with open(run_dir + ".run_sh.stderr", "w") as err, open(run_dir + ".run_sh.stdout", "w") as out_copy:
         proc = subprocess.Popen(cmd, stdout=out_copy, stderr=err, env=env, start_new_session=True)
         if sampler:
             sampler.start()
@@ -456,7 +457,7 @@ def run_once(build, scenario, run_dir, extra_args=(), timeout_s=300, step_s=0.05
             if sampler:
                 sampler.stop()
     wall_total = time.monotonic() - started
-    with open(os.path.join(run_dir, "bench_tick_arrivals.csv"), "w") as f:
+    with open(run_dir + ".tick_arrivals.csv", "w") as f:
         f.write("tick,arrival_s\n")
         for t, k in ticks_seen:
             f.write(f"{k},{t - started:.6f}\n")
