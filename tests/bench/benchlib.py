@@ -309,7 +309,10 @@ def tick_timing_from_file(run_dir):
 
 def lateness_p99(result):
     """p99 of result.json's tick_lateness_s (a list of seconds, an object with p99, or one number); or None."""
-    value = result.get("tick_lateness_s") if isinstance(result, dict) else None
+    if not isinstance(result, dict):
+        return None
+    # The world writes its wall-clock figures under "timing".
+    value = result.get("tick_lateness_s", result.get("timing", {}).get("tick_lateness_s"))
     if value is None:
         return None
     if isinstance(value, (int, float)):
