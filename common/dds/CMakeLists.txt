@@ -8,6 +8,7 @@ usv_library(usv_dds usv::dds
   src/subscriber.cpp
   src/obstacle_convert.cpp
   src/json.cpp
+  src/vessel_filter.cpp
 )
 target_include_directories(usv_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(usv_dds PUBLIC usv::topics usv::geometry fastrtps fastcdr Threads::Threads)

@@ -60,6 +60,11 @@ fdds::DataWriterQos writerQos(detail::ParticipantCore& core, const std::string& 
     qos.resource_limits().max_samples_per_instance = kLosslessDepth;
   }
   apply(sizeResources(keyed, fleet_size, qos.history(), qos.resource_limits()), qos.resource_limits());
+  // Writer-side content filtering (an agent's own assignment): one filter per reader.
+  if (keyed) {
+    qos.writer_resource_limits().reader_filters_allocation.maximum =
+        static_cast<std::size_t>(fleet_size + kSpareInstances + 8);
+  }
   return qos;
 }
 

@@ -11,6 +11,7 @@
 #include <fastrtps/xmlparser/XMLProfileManager.h>
 
 #include "usv/dds/topics.hpp"
+#include "usv/dds/vessel_filter.hpp"
 
 namespace usv::dds {
 namespace {
@@ -161,6 +162,7 @@ ParticipantCore::ParticipantCore(const DdsOptions& options, const std::string& n
                    " from profile '" + options.participant_profile + "' of '" +
                    profiles_.participant_file + "' (Fast DDS logged the reason above)");
   }
+  registerVesselFilter(*participant_);
   publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
   if (publisher_ == nullptr || subscriber_ == nullptr) {
@@ -191,6 +193,25 @@ fdds::Topic& ParticipantCore::topic(const std::string& topic_name,
   fdds::Topic* topic = participant_->create_topic(topic_name, type_name, fdds::TOPIC_QOS_DEFAULT);
   if (topic == nullptr) throw DdsError("cannot create DDS topic '" + topic_name + "'");
   return *topic;
+}
+
+fdds::ContentFilteredTopic& ParticipantCore::filteredTopic(const std::string& topic_name,
+                                                          const std::string& expression,
+                                                          const std::vector<std::string>& parameters) {
+  std::lock_guard<std::mutex> lock(topics_mutex_);
+  std::string name = topic_name + "|" + expression;
+  for (const std::string& p : parameters) name += "|" + p;
+  if (fdds::TopicDescription* existing = participant_->lookup_topicdescription(name)) {
+    if (auto* filtered = dynamic_cast<fdds::ContentFilteredTopic*>(existing)) return *filtered;
+  }
+  auto* related = dynamic_cast<fdds::Topic*>(participant_->lookup_topicdescription(topic_name));
+  if (related == nullptr) throw DdsError("content filter on '" + topic_name + "' before the topic exists");
+  fdds::ContentFilteredTopic* filtered =
+      participant_->create_contentfilteredtopic(name, related, expression, parameters, kVesselFilterClass);
+  if (filtered == nullptr) {
+    throw DdsError("cannot create the content filter '" + expression + "' on topic '" + topic_name + "'");
+  }
+  return *filtered;
 }
 
 }  // namespace detail

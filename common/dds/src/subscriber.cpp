@@ -119,7 +119,7 @@ void ReaderMonitor::noteSampleLocked(const fdds::SampleInfo& info, InstanceKey k
   keys_of_writer_[info.publication_handle].insert(key);
 }
 
-fdds::DataReader* createReader(ParticipantCore& core, fdds::Topic& topic,
+fdds::DataReader* createReader(ParticipantCore& core, fdds::TopicDescription& topic,
                                const fdds::DataReaderQos& qos, ReaderMonitor& monitor) {
   fdds::DataReader* reader =
       core.subscriber().create_datareader(&topic, qos, &monitor, fdds::StatusMask::all());

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "usv/dds/vessel_filter.hpp"
 #include "usv/node/shutdown.hpp"
 
 namespace usv::node {
@@ -41,6 +42,8 @@ TickClient::TickClient(dds::Participant& participant, TickClientOptions options)
     dds::ReaderOptions own_only = latest_only;
     const std::uint16_t own = *options_.own_vessel;
     own_only.accept_key = [own](dds::InstanceKey key) { return key == own; };
+    own_only.content_filter = dds::kVesselFilterExpression;
+    own_only.content_filter_parameters = {std::to_string(own)};
     assignment_reader_ = std::make_unique<dds::Subscriber<dds::AssignmentTopic>>(participant, fleet_size, own_only);
     command_writer_ = std::make_unique<dds::Publisher<dds::VesselCommandTopic>>(participant, fleet_size, wake_);
   }

@@ -11,6 +11,7 @@
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/ContentFilteredTopic.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TopicDataType.hpp>
 
@@ -65,6 +66,11 @@ class ParticipantCore {
   /// allocates the generated type support; ownership passes to Fast DDS.
   eprosima::fastdds::dds::Topic& topic(const std::string& topic_name,
                                        eprosima::fastdds::dds::TopicDataType* (*make_type)());
+  /// A content-filtered view of a topic created before with topic(), with the vessel id
+  /// filter class (vessel_filter.hpp); one per distinct expression and parameters.
+  eprosima::fastdds::dds::ContentFilteredTopic& filteredTopic(const std::string& topic_name,
+                                                              const std::string& expression,
+                                                              const std::vector<std::string>& parameters);
 
  private:
   DdsOptions options_;

@@ -90,6 +90,11 @@ struct ReaderOptions {
   /// When set, samples whose key it refuses are dropped before they are stored (and
   /// counted as foreign_key_samples): a stray id cannot take a slot of the tables.
   std::function<bool(InstanceKey)> accept_key;
+  /// A DDS content filter on the topic (e.g. "vessel_id = %0" with {"2"}): matching
+  /// writers drop the other samples before sending them (Fast DDS writer-side filtering),
+  /// so an agent gets its own assignment, not the whole fleet's.
+  std::string content_filter;
+  std::vector<std::string> content_filter_parameters;
 };
 
 namespace detail {
@@ -145,7 +150,7 @@ class ReaderMonitor : public eprosima::fastdds::dds::DataReaderListener {
 };
 
 eprosima::fastdds::dds::DataReader* createReader(ParticipantCore& core,
-                                                  eprosima::fastdds::dds::Topic& topic,
+                                                  eprosima::fastdds::dds::TopicDescription& topic,
                                                   const eprosima::fastdds::dds::DataReaderQos& qos,
                                                   ReaderMonitor& monitor);
 void deleteReader(ParticipantCore& core, eprosima::fastdds::dds::DataReader* reader);
@@ -161,11 +166,14 @@ class Subscriber {
   /// instances of keyed topics (ignored for unkeyed ones). Throws DdsError or
   /// std::invalid_argument.
   Subscriber(Participant& participant, std::size_t fleet_size, ReaderOptions options = {})
-      : core_(participant.core()), listener_(std::make_unique<Listener>(std::move(options))) {
-    auto& topic = core_->topic(Topic::kName, &makeType);
+      : core_(participant.core()), listener_(std::make_unique<Listener>(options)) {
+    eprosima::fastdds::dds::TopicDescription* topic = &core_->topic(Topic::kName, &makeType);
+    if (!options.content_filter.empty()) {
+      topic = &core_->filteredTopic(Topic::kName, options.content_filter, options.content_filter_parameters);
+    }
     const bool keep_every_sample = listener_->keepsEverySample();
     reader_ = detail::createReader(
-        *core_, topic,
+        *core_, *topic,
         readerQos(*core_, Topic::kReaderProfile, Topic::kKeyed, fleet_size, keep_every_sample),
         *listener_);
   }
