@@ -22,7 +22,7 @@ using ReturnCode_t = eprosima::fastrtps::types::ReturnCode_t;
 // CDR encapsulation header (2 bytes of kind, 2 of options), then the first field.
 constexpr std::size_t kFirstFieldOffset = 4;
 
-class VesselIdFilter : public fdds::IContentFilter {
+class VesselIdFilter final : public fdds::IContentFilter {
  public:
   explicit VesselIdFilter(std::uint16_t id) : id_(id) {}
   void setId(std::uint16_t id) { id_ = id; }
@@ -39,7 +39,7 @@ class VesselIdFilter : public fdds::IContentFilter {
   std::uint16_t id_;
 };
 
-class VesselIdFilterFactory : public fdds::IContentFilterFactory {
+class VesselIdFilterFactory final : public fdds::IContentFilterFactory {
  public:
   ReturnCode_t create_content_filter(const char*, const char*, const fdds::TopicDataType*, const char* expression,
                                      const ParameterSeq& parameters, fdds::IContentFilter*& filter) override {
