@@ -2,11 +2,24 @@
 """Runs K seeded trials per strategy, each a real multi-process lock-step run (deploy/run.sh),
 with random USV start positions shared by every strategy of a trial, and summarises them.
 
-Writes into --out: trials.csv (one row per run), summary.json and summary.md (per strategy),
-and trials/<strategy>-<k>/ (each run's folder, as run.sh writes it)."""
+A run that run.sh calls invalid (exit code not 0, or result.json "valid": false: a process
+crashed, a vessel was lost that nobody killed, data lost, the run failed) is played again, up
+to twice; a trial still invalid then is counted in its own column ("invalid"), never as an
+escape, timeout or capture of its strategy: rates and medians are over the valid trials.
+
+Writes into --out: trials.csv (one row per trial and strategy), summary.json and summary.md
+(per strategy), trials/<strategy>-<k>/ (each run's folder, as run.sh writes it; an invalid
+attempt is kept beside it as <strategy>-<k>.invalid-<n>/), done/<strategy>-<k>.json (the row
+of a finished trial) and experiment.json (the arguments, for --resume).
+
+An existing --out is refused unless --resume (play only the trials not yet finished, with the
+same arguments: a stopped experiment continues and ends with the same summary) or --force
+(delete it and start over). Ctrl-C stops the runs under way; their trials are played again
+on --resume."""
 
 import argparse
 import csv
+import signal
 import json
 import math
 import os
@@ -22,6 +35,35 @@ import yaml
 DEPLOY_DIR = os.path.dirname(os.path.abspath(__file__))
 SOURCE_DIR = os.path.dirname(DEPLOY_DIR)
 STRATEGIES = ("paper", "approaching", "apf")
+RERUNS = 2  # an invalid run is played again up to this many times
+# The arguments that make an experiment; --resume refuses others.
+IDENTITY = ("scenario_text", "trials", "strategies", "seed", "usvs", "min_start_distance", "max_start_distance")
+
+
+class UniqueKeyLoader(yaml.SafeLoader):
+    """PyYAML's safe loader, but a key given twice in one mapping is an error (PyYAML would
+    silently keep the last one, the C++ loader the first)."""
+
+    def construct_mapping(self, node, deep=False):
+        seen = {}
+        for key_node, _ in node.value:
+            key = self.construct_object(key_node, deep=True)
+            if key in seen:
+                raise yaml.constructor.ConstructorError(
+                    None, None, f"duplicate key '{key}' (first at line {seen[key] + 1})", key_node.start_mark)
+            seen[key] = key_node.start_mark.line
+        return super().construct_mapping(node, deep)
+
+
+def load_yaml(path):
+    """The YAML file, or exit with its name, the line and what is wrong."""
+    try:
+        with open(path) as f:
+            return yaml.load(f, Loader=UniqueKeyLoader)
+    except yaml.YAMLError as e:
+        mark = getattr(e, "problem_mark", None)
+        where = f" line {mark.line + 1}" if mark else ""
+        sys.exit(f"experiment: {path}{where}: {getattr(e, 'problem', None) or e}")
 
 
 def parse_args():
@@ -39,6 +81,10 @@ def parse_args():
     p.add_argument("--max-start-distance", type=float, default=400.0,
                    help="largest distance from a USV's random start to the target, m (default 400)")
     p.add_argument("--jobs", type=int, default=1, help="runs at once (default 1; each run is 2 + N processes)")
+    again = p.add_mutually_exclusive_group()
+    again.add_argument("--resume", action="store_true",
+                       help="continue the experiment in --out: play only the trials not yet finished")
+    again.add_argument("--force", action="store_true", help="delete an existing --out and start over")
     a = p.parse_args()
     errors = []
     if not 1 <= a.trials <= 1000:
@@ -104,25 +150,36 @@ def trial_scenario(base, trial, seed, n, args, bin_dir, folder):
 def run_one(scenario_path, run_dir, bin_dir):
     env = dict(os.environ)
     env["BUILD_DIR"] = os.path.dirname(bin_dir)
-    with open(os.path.join(os.path.dirname(run_dir), os.path.basename(run_dir) + ".out"), "w") as log:
+    with open(run_dir + ".out", "w") as log:
+        # Its own session: a Ctrl-C meant for the experiment reaches the runs only through it.
         return subprocess.Popen([os.path.join(DEPLOY_DIR, "run.sh"), scenario_path, "--out", run_dir],
-                                stdout=log, stderr=subprocess.STDOUT, env=env)
+                                stdout=log, stderr=subprocess.STDOUT, env=env, start_new_session=True)
 
 
-def row_of(trial, strategy, scenario, run_dir):
+def judged(run_dir, exit_code):
+    """(valid, the run's result.json or {}, why not valid)."""
     try:
         with open(os.path.join(run_dir, "result.json")) as f:
             r = json.load(f)
     except (OSError, ValueError):
-        r = {"outcome": "failed"}
+        return False, {}, [f"run.sh exited {exit_code} and left no readable result.json"]
+    reasons = list(r.get("invalid_reasons", []))
+    if exit_code != 0 and not reasons:
+        reasons = [f"run.sh exited {exit_code}"]
+    return exit_code == 0 and r.get("valid") is True, r, reasons
+
+
+def row_of(trial, strategy, scenario, run_dir, r, valid, reasons, attempts, exit_code):
     vessels = r.get("vessels", [])
     return {
-        "trial": trial, "strategy": strategy, "seed": scenario["seed"], "outcome": r.get("outcome", "failed"),
+        "trial": trial, "strategy": strategy, "seed": scenario["seed"], "valid": valid,
+        "outcome": r.get("outcome", "failed"),
         "capture_time_s": r.get("capture_time_s"), "sim_time_s": r.get("sim_time_s"),
         "wall_time_s": r.get("wall_time_s"), "collisions": r.get("collisions", 0),
         "min_usv_target_m": r.get("min_vessel_target_distance_m"), "min_usv_usv_m": r.get("min_vessel_vessel_distance_m"),
         "total_path_length_m": round(sum(v.get("path_length_m", 0.0) for v in vessels), 2),
-        "lost_vessels": len(r.get("lost_vessels", [])), "run_dir": os.path.relpath(run_dir),
+        "lost_vessels": len(r.get("lost_vessels", [])), "attempts": attempts, "exit_code": exit_code,
+        "invalid_reasons": "; ".join(reasons) if not valid else "", "run_dir": os.path.relpath(run_dir),
     }
 
 
@@ -141,17 +198,22 @@ def summarise(rows, strategies):
     # Each strategy's own median is taken over the trials it captured, so a strategy that
     # also captures the hard trials is penalised for it; the paired median compares the
     # strategies on the trials that every one of them captured.
-    captured_by = {s: {r["trial"] for r in rows if r["strategy"] == s and r["outcome"] == "captured"}
+    # Invalid trials count for no strategy: every figure but "invalid" is over the valid ones.
+    captured_by = {s: {r["trial"] for r in rows if r["strategy"] == s and r["valid"] and r["outcome"] == "captured"}
                    for s in strategies}
     common = set.intersection(*captured_by.values()) if captured_by else set()
     summary = {}
     for s in strategies:
-        mine = [r for r in rows if r["strategy"] == s]
+        everything = [r for r in rows if r["strategy"] == s]
+        mine = [r for r in everything if r["valid"]]
         captured = [r for r in mine if r["outcome"] == "captured"]
         times = [r["capture_time_s"] for r in captured if r["capture_time_s"] is not None]
         finite = lambda key: [r[key] for r in mine if r[key] is not None]
         summary[s] = {
-            "trials": len(mine),
+            "trials": len(everything),
+            "valid_trials": len(mine),
+            "invalid": len(everything) - len(mine),
+            "reruns": sum(r["attempts"] - 1 for r in everything),
             "captured": len(captured),
             "capture_rate": round(len(captured) / len(mine), 4) if mine else None,
             "median_capture_time_s": round(statistics.median(times), 2) if times else None,
@@ -162,7 +224,6 @@ def summarise(rows, strategies):
                 if common else None),
             "escapes": sum(r["outcome"] == "escaped" for r in mine),
             "timeouts": sum(r["outcome"] == "timeout" for r in mine),
-            "failed": sum(r["outcome"] == "failed" for r in mine),
             "collisions": sum(int(r["collisions"] or 0) for r in mine),
             "min_usv_target_m": round(min(finite("min_usv_target_m")), 2) if finite("min_usv_target_m") else None,
             "min_usv_usv_m": round(min(finite("min_usv_usv_m")), 2) if finite("min_usv_usv_m") else None,
@@ -172,12 +233,12 @@ def summarise(rows, strategies):
 
 
 def markdown(summary, args, wall_s):
-    head = ["strategy", "trials", "captured", "capture rate", "median capture time (s)", "mean capture time (s)",
-            "median on trials all captured (s)", "escapes", "timeouts", "failed", "collisions", "min USV-target (m)", "min USV-USV (m)",
-            "mean total path (m)"]
-    keys = ["trials", "captured", "capture_rate", "median_capture_time_s", "mean_capture_time_s",
+    head = ["strategy", "trials", "invalid", "captured", "capture rate", "median capture time (s)",
+            "mean capture time (s)", "median on trials all captured (s)", "escapes", "timeouts", "collisions",
+            "min USV-target (m)", "min USV-USV (m)", "mean total path (m)"]
+    keys = ["trials", "invalid", "captured", "capture_rate", "median_capture_time_s", "mean_capture_time_s",
             "median_capture_time_all_captured_s", "escapes",
-            "timeouts", "failed", "collisions", "min_usv_target_m", "min_usv_usv_m", "mean_total_path_length_m"]
+            "timeouts", "collisions", "min_usv_target_m", "min_usv_usv_m", "mean_total_path_length_m"]
     def fmt(key, v):
         if v is None:
             return "-"
@@ -190,9 +251,56 @@ def markdown(summary, args, wall_s):
     for s, row in summary.items():
         lines.append("| " + " | ".join([s] + [fmt(k, row[k]) for k in keys]) + " |")
     common = next(iter(summary.values()))["trials_all_captured"] if summary else 0
+    invalid = sum(row["invalid"] for row in summary.values())
+    reruns = sum(row["reruns"] for row in summary.values())
     lines += ["", f"Median capture time is over each strategy's own captures; the column beside it is over "
-              f"the {common} trials that every strategy captured."]
+              f"the {common} trials that every strategy captured. An invalid trial (run.sh exit code not 0: "
+              f"a crash, a vessel lost that nobody killed, lost data, a failed run; played {RERUNS + 1} times) "
+              f"counts for no strategy: capture rates are over the valid trials. Invalid: {invalid}; "
+              f"runs played again: {reruns}."]
     return "\n".join(lines) + "\n"
+
+
+def prepare_out(args):
+    """Creates --out, or checks that it is this experiment's (--resume), or clears it (--force)."""
+    with open(args.scenario) as f:
+        identity = {"scenario_text": f.read(), "trials": args.trials, "strategies": args.strategies,
+                    "seed": args.seed, "usvs": args.usvs, "min_start_distance": args.min_start_distance,
+                    "max_start_distance": args.max_start_distance}
+    record = os.path.join(args.out, "experiment.json")
+    exists = os.path.isdir(args.out) and os.listdir(args.out)
+    if exists and args.force:
+        shutil.rmtree(args.out)
+    elif exists and not args.resume:
+        sys.exit(f"experiment: --out {args.out} exists and is not empty; add --resume to continue the "
+                 "experiment in it, or --force to delete it and start over")
+    elif exists:
+        try:
+            with open(record) as f:
+                before = json.load(f)
+        except (OSError, ValueError):
+            sys.exit(f"experiment: --resume: {record} is missing or unreadable: {args.out} is not an experiment folder")
+        changed = [k for k in IDENTITY if before.get(k) != identity[k]]
+        if changed:
+            sys.exit(f"experiment: --resume: {args.out} was started with other arguments "
+                     f"({', '.join(changed)} differ); resume with the same ones, or use --force")
+    elif args.resume:
+        sys.exit(f"experiment: --resume: there is no experiment in {args.out} to resume")
+    for sub in ("trials", "scenarios", "done"):
+        os.makedirs(os.path.join(args.out, sub), exist_ok=True)
+    with open(record + ".tmp", "w") as f:
+        json.dump(identity, f, indent=2)
+    os.replace(record + ".tmp", record)
+
+
+def write_json_atomically(path, value):
+    with open(path + ".tmp", "w") as f:
+        json.dump(value, f, indent=2)
+    os.replace(path + ".tmp", path)
+
+
+class Interrupted(Exception):
+    pass
 
 
 def main():
@@ -201,13 +309,12 @@ def main():
     problem = check_scenario(args.scenario, bin_dir)
     if problem:
         sys.exit(f"experiment: {problem}")
-    with open(args.scenario) as f:
-        base = yaml.safe_load(f)
+    base = load_yaml(args.scenario)
     args.seed = base.get("seed", 0) if args.seed is None else args.seed
     args.usvs = len(base["vessels"]) if args.usvs is None else args.usvs
-    os.makedirs(os.path.join(args.out, "trials"), exist_ok=True)
+    prepare_out(args)
     scenario_dir = os.path.join(args.out, "scenarios")
-    os.makedirs(scenario_dir, exist_ok=True)
+    done_dir = os.path.join(args.out, "done")
 
     jobs = []
     for trial in range(args.trials):
@@ -220,22 +327,69 @@ def main():
                 yaml.safe_dump(s, f, sort_keys=False)
             jobs.append((trial, strategy, s, path, os.path.abspath(os.path.join(args.out, "trials", f"{strategy}-{trial}"))))
 
+    def done_file(job):
+        return os.path.join(done_dir, f"{job[1]}-{job[0]}.json")
+
+    rows = []
+    for job in jobs:
+        if os.path.isfile(done_file(job)):
+            with open(done_file(job)) as f:
+                rows.append(json.load(f))
+    pending = [job for job in jobs if not os.path.isfile(done_file(job))]
+    for job in pending:  # what an interrupted session left of an unfinished trial
+        shutil.rmtree(job[4], ignore_errors=True)
+        for n in range(1, RERUNS + 1):
+            shutil.rmtree(f"{job[4]}.invalid-{n}", ignore_errors=True)
+    if rows:
+        sys.stderr.write(f"experiment: resuming: {len(rows)} of {len(jobs)} runs already done\n")
+
+    def on_signal(signum, frame):
+        raise Interrupted()
+    signal.signal(signal.SIGINT, on_signal)
+    signal.signal(signal.SIGTERM, on_signal)
+
     started = time.monotonic()
-    rows, running, pending = [], [], list(jobs)
-    progress(0, len(jobs), started, "")
-    while pending or running:
-        while pending and len(running) < args.jobs:
-            job = pending.pop(0)
-            shutil.rmtree(job[4], ignore_errors=True)
-            running.append((job, run_one(job[3], job[4], bin_dir)))
-        time.sleep(0.2)
-        for entry in list(running):
-            job, proc = entry
+    running = []  # (job, attempt, process)
+    total = len(jobs)
+    try:
+        progress(len(rows), total, started, "")
+        attempts = {}
+        while pending or running:
+            while pending and len(running) < args.jobs:
+                job = pending.pop(0)
+                attempt = attempts.get(job[4], 0) + 1
+                attempts[job[4]] = attempt
+                running.append((job, attempt, run_one(job[3], job[4], bin_dir)))
+            time.sleep(0.2)  # only paces the progress bar: results come from each run's exit code
+            for entry in list(running):
+                job, attempt, proc = entry
+                if proc.poll() is None:
+                    continue
+                running.remove(entry)
+                valid, result, reasons = judged(job[4], proc.returncode)
+                if not valid and attempt <= RERUNS:
+                    # Keep the invalid attempt for inspection, and play the trial again.
+                    os.replace(job[4], f"{job[4]}.invalid-{attempt}")
+                    if os.path.exists(job[4] + ".out"):
+                        os.replace(job[4] + ".out", f"{job[4]}.invalid-{attempt}.out")
+                    pending.insert(0, job)
+                    sys.stderr.write(f"\nexperiment: {job[1]} trial {job[0]} invalid "
+                                     f"({'; '.join(reasons)}); playing it again\n")
+                    continue
+                row = row_of(job[0], job[1], job[2], job[4], result, valid, reasons, attempt, proc.returncode)
+                write_json_atomically(done_file(job), row)
+                rows.append(row)
+                progress(len(rows), total, started,
+                         f"{job[1]} trial {job[0]}: {row['outcome'] if valid else 'invalid'}")
+    except Interrupted:
+        for _, _, proc in running:
             if proc.poll() is None:
-                continue
-            running.remove(entry)
-            rows.append(row_of(job[0], job[1], job[2], job[4]))
-            progress(len(rows), len(jobs), started, f"{job[1]} trial {job[0]}: {rows[-1]['outcome']}")
+                proc.send_signal(signal.SIGTERM)
+        for _, _, proc in running:
+            proc.wait()
+        sys.stderr.write(f"\nexperiment: interrupted with {len(rows)} of {total} runs done; "
+                         f"continue with the same arguments and --resume\n")
+        sys.exit(130)
     sys.stderr.write("\n")
     wall = time.monotonic() - started
 
@@ -245,9 +399,9 @@ def main():
         w.writeheader()
         w.writerows(rows)
     summary = summarise(rows, args.strategies)
-    with open(os.path.join(args.out, "summary.json"), "w") as f:
-        json.dump({"scenario": args.scenario, "trials": args.trials, "seed": args.seed, "usvs": args.usvs,
-                   "wall_time_s": round(wall, 1), "strategies": summary}, f, indent=2)
+    write_json_atomically(os.path.join(args.out, "summary.json"),
+                          {"scenario": args.scenario, "trials": args.trials, "seed": args.seed, "usvs": args.usvs,
+                           "wall_time_s": round(wall, 1), "strategies": summary})
     text = markdown(summary, args, wall)
     with open(os.path.join(args.out, "summary.md"), "w") as f:
         f.write(text)

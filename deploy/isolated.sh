@@ -9,6 +9,8 @@
 #   pid      every process CMD starts is killed when CMD exits (no stray server or agent
 #            keeps running, invisible, in a forgotten namespace).
 # All processes started by CMD share these namespaces and talk to each other normally.
+# USV_HOST_PROC_FD names an open descriptor of the host's /proc, for host PIDs (run.sh's
+# processes.json).
 #
 # Exit status: CMD's own (128+N if a signal N killed it); 125 when the namespaces could not
 # be set up. SIGTERM, SIGINT or SIGHUP to isolated.sh is passed to CMD as SIGTERM; if
@@ -121,6 +123,13 @@ if ! probe_error=$(unshare "${unshare_flags[@]}" true 2>&1); then
 fi
 
 self_path=$(readlink -f "${BASH_SOURCE[0]}")
+# Inside, /proc shows the namespace's own PIDs. An open descriptor of this side's /proc lets
+# CMD name its processes by their host PIDs: /proc/self/fd/$USV_HOST_PROC_FD/<pid>/status (NSpid
+# maps one to the other). Nested under another isolated.sh, the outermost one's is kept.
+if [[ -z "${USV_HOST_PROC_FD:-}" || ! -r /proc/self/fd/${USV_HOST_PROC_FD}/self/status ]]; then
+  exec {host_proc_fd}</proc
+  export USV_HOST_PROC_FD=$host_proc_fd
+fi
 # unshare 2.38 blocks SIGTERM/SIGINT in its parent process instead of forwarding them, so
 # this shell stays in front and forwards them to the namespace's PID 1 (our inner stage).
 # A request that arrives before that PID 1 has its handler would be ignored by it, so the

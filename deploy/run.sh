@@ -1,21 +1,33 @@
 #!/usr/bin/env bash
 # run.sh SCENARIO [flags]: plays one hunt with real processes (world, coordinator, one agent
-# per USV), prints the world's progress, stops everything at the end, writes a run folder.
+# per USV), prints the world's progress, watches every process, stops everything at the end,
+# writes a run folder and says with its exit code whether the run can be trusted.
 set -euo pipefail
+# The whole script is one block, read before it runs: editing run.sh during a run (a merge, a
+# checkout) cannot change the run.
+{
+
+# Exit codes (docs/deploy.md, "run.sh exit codes"); run_verdict.py decides 0 and 3-6.
+readonly EXIT_ERROR=1 EXIT_BAD_INPUT=2 EXIT_OUT_IN_USE=7 EXIT_INTERRUPTED=130
 
 usage() {
   cat <<USAGE
-usage: deploy/run.sh SCENARIO [--out DIR] [--domain N] [--timeout SECONDS] [--host-network]
-                     [--external ID[,ID...]] [--no-record] [--view] [--view-port N]
+usage: deploy/run.sh SCENARIO [--out DIR] [--force] [--domain N] [--timeout SECONDS]
+                     [--host-network] [--external ID[,ID...]] [--no-record]
+                     [--view] [--view-port N] [--view-linger SECONDS]
                      [--progress-interval SECONDS]
 
 Starts usv_recorder, usv_world, usv_coordinator and one usv_agent per vessel of SCENARIO, prints the
-world's progress (sim time, phase, distances), and stops every process when the hunt ends
-(captured, escaped, time limit) or on Ctrl-C, with SIGTERM then SIGKILL after a grace time.
+world's progress (sim time, phase, distances), watches every process, and stops them all when
+the hunt ends (captured, escaped, time limit), when the world dies, or on Ctrl-C: SIGTERM to
+all, one grace period for all together, then SIGKILL. A coordinator that dies is restarted
+with the same arguments (up to 3 times); a recorder that dies ends the run.
 
-  --out DIR          run folder (default: runs/<scenario>-<date>-<time>)
+  --out DIR          run folder (default: runs/<scenario>-<date>-<time>); locked while the run
+                     plays (DIR/run.lock); a folder holding another run is refused
+  --force            play into an --out folder that holds another run (its files are replaced)
   --domain N         DDS domain id, 0..232 (default: \$USV_DDS_DOMAIN or 0)
-  --timeout SECONDS  wall-clock limit for the whole run (default: 900)
+  --timeout SECONDS  wall-clock limit for the whole run (default: 900); past it the run is failed
   --host-network     run on this host's loopback instead of a private network namespace
                      (lets a bridge on this host join; DDS still stays on 127.0.0.1)
   --external IDS     start no agent for these vessel ids (comma-separated): a bridge (a
@@ -25,14 +37,35 @@ world's progress (sim time, phase, distances), and stops every process when the 
   --no-record        do not start usv_recorder (no run.db)
   --view             start usv_viewer: the hunt live in a browser, at the printed address
                      on 127.0.0.1 (it reads run.db, so it runs on this host even when the
-                     run is isolated); docs/viewer.md
+                     run is isolated); it stays up after the run until Ctrl-C; docs/viewer.md
   --view-port N      the viewer's port (default: 8765)
+  --view-linger SECONDS
+                     with --view: keep the viewer up this long after the run, then exit
+                     (default: until Ctrl-C)
   --progress-interval SECONDS
                      wall time between the world's progress lines (default: 1)
   --help             this text
 
+Exit codes:
+  0    the run completed (captured, escaped, timeout) and is valid
+  1    run.sh itself could not go on (e.g. the viewer could not start)
+  2    bad input: a flag, the scenario file, or a missing binary
+  3    the run failed: result.json outcome "failed" (the world died, gave a failure, or the
+       wall-clock limit passed)
+  4    a process crashed or was killed by someone else than run.sh (the coordinator
+       restarted, an agent killed: its vessel lost)
+  5    a vessel was lost although its agent ran to the end (or an external vessel was lost)
+  6    data lost: the recorder lost samples (exit code 3) or died, run.db missing or short
+  7    the --out folder is in use by another run.sh or holds another run (see --force)
+  125  the private namespaces could not be set up (deploy/isolated.sh)
+  130  interrupted (Ctrl-C / SIGTERM)
+When several apply: 130, then 3, 6, 4, 5. result.json then also holds "valid" (exit code 0),
+"invalid_reasons" (every reason found), "exit_code" and "faults" (what run.sh saw happen:
+processes that ended during the run, restarts, kills).
+
 The run folder holds result.json, trajectory.csv, distances.csv, assignments.csv, run.db
-(every topic, docs/recording.md), processes.json and each process's log.
+(every topic, docs/recording.md), processes.json (host PIDs and exit codes), pids.txt (the
+PIDs as seen by run.sh, inside the namespace) and each process's log.
 Environment: BUILD_DIR (default build/), USV_DDS_PROFILE (default deploy/profiles/localhost.xml).
 USAGE
 }
@@ -40,9 +73,11 @@ USAGE
 deploy_dir=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 source_dir=$(dirname "$deploy_dir")
 bin_dir=${BUILD_DIR:-$source_dir/build}/bin
+verdict_py=$deploy_dir/run_verdict.py
 
 scenario=""
 out_dir=""
+force=0
 domain=${USV_DDS_DOMAIN:-0}
 wall_timeout=900
 host_network=0
@@ -51,12 +86,15 @@ record=1
 progress_interval=1
 view=0
 view_port=8765
+view_linger=""
 original_args=("$@")
+bad_input() { echo "run.sh: $*" >&2; exit "$EXIT_BAD_INPUT"; }
 while (($#)); do
   case "$1" in
     --help|-h) usage; exit 0 ;;
     --out) out_dir=${2:?--out needs a folder}; shift 2 ;;
     --out=*) out_dir=${1#*=}; shift ;;
+    --force) force=1; shift ;;
     --domain) domain=${2:?--domain needs a number}; shift 2 ;;
     --domain=*) domain=${1#*=}; shift ;;
     --timeout) wall_timeout=${2:?--timeout needs seconds}; shift 2 ;;
@@ -70,21 +108,25 @@ while (($#)); do
     --view) view=1; shift ;;
     --view-port) view_port=${2:?--view-port needs a number}; shift 2 ;;
     --view-port=*) view_port=${1#*=}; shift ;;
-    --*) echo "run.sh: unknown flag $1 (see --help)" >&2; exit 2 ;;
-    *) [[ -z "$scenario" ]] || { echo "run.sh: one scenario only (got '$scenario' and '$1')" >&2; exit 2; }
+    --view-linger) view_linger=${2:?--view-linger needs seconds}; shift 2 ;;
+    --view-linger=*) view_linger=${1#*=}; shift ;;
+    --*) bad_input "unknown flag $1 (see --help)" ;;
+    *) [[ -z "$scenario" ]] || bad_input "one scenario only (got '$scenario' and '$1')"
        scenario=$1; shift ;;
   esac
 done
-[[ -n "$scenario" ]] || { usage >&2; exit 2; }
-[[ -f "$scenario" ]] || { echo "run.sh: scenario file '$scenario' not found" >&2; exit 2; }
-[[ "$domain" =~ ^[0-9]+$ && "$domain" -le 232 ]] || { echo "run.sh: --domain must be 0..232, got '$domain'" >&2; exit 2; }
-[[ -z "$external" || "$external" =~ ^[0-9]+(,[0-9]+)*$ ]] || { echo "run.sh: --external takes vessel ids separated by commas, got '$external'" >&2; exit 2; }
-[[ "$wall_timeout" =~ ^[0-9]+$ && "$wall_timeout" -ge 1 ]] || { echo "run.sh: --timeout must be whole seconds >= 1" >&2; exit 2; }
-[[ "$progress_interval" =~ ^[0-9]+(\.[0-9]+)?$ ]] || { echo "run.sh: --progress-interval must be seconds >= 0, got '$progress_interval'" >&2; exit 2; }
-[[ "$view_port" =~ ^[0-9]+$ && "$view_port" -ge 1 && "$view_port" -le 65535 ]] || { echo "run.sh: --view-port must be 1..65535, got '$view_port'" >&2; exit 2; }
-((view == 0 || record)) || { echo "run.sh: --view shows the run log: it cannot go with --no-record" >&2; exit 2; }
+[[ -n "$scenario" ]] || { usage >&2; exit "$EXIT_BAD_INPUT"; }
+[[ -f "$scenario" ]] || bad_input "scenario file '$scenario' not found"
+[[ "$domain" =~ ^[0-9]+$ && "$domain" -le 232 ]] || bad_input "--domain must be 0..232, got '$domain'"
+[[ -z "$external" || "$external" =~ ^[0-9]+(,[0-9]+)*$ ]] || bad_input "--external takes vessel ids separated by commas, got '$external'"
+[[ "$wall_timeout" =~ ^[0-9]+$ && "$wall_timeout" -ge 1 ]] || bad_input "--timeout must be whole seconds >= 1"
+[[ "$progress_interval" =~ ^[0-9]+(\.[0-9]+)?$ ]] || bad_input "--progress-interval must be seconds >= 0, got '$progress_interval'"
+[[ "$view_port" =~ ^[0-9]+$ && "$view_port" -ge 1 && "$view_port" -le 65535 ]] || bad_input "--view-port must be 1..65535, got '$view_port'"
+[[ -z "$view_linger" || "$view_linger" =~ ^[0-9]+(\.[0-9]+)?$ ]] || bad_input "--view-linger must be seconds >= 0, got '$view_linger'"
+[[ -z "$view_linger" ]] || ((view)) || bad_input "--view-linger goes with --view"
+((view == 0 || record)) || bad_input "--view shows the run log: it cannot go with --no-record"
 for b in usv_world usv_coordinator usv_agent usv_scenario usv_recorder usv_viewer; do
-  [[ -x "$bin_dir/$b" ]] || { echo "run.sh: $bin_dir/$b not found; run deploy/setup.sh first" >&2; exit 2; }
+  [[ -x "$bin_dir/$b" ]] || bad_input "$bin_dir/$b not found; run deploy/setup.sh first"
 done
 
 # Unless asked otherwise, run in a private network namespace (loopback only). Inside one
@@ -99,83 +141,228 @@ if ((host_network == 0)) && ! only_loopback; then
   isolate=1
 fi
 
-# Reject a bad scenario before anything starts: the message names the key.
-vessel_ids=$("$bin_dir/usv_scenario" --scenario "$scenario" --vessel-ids) || exit 2
-declare -A is_external=()
-for id in ${external//,/ }; do
-  [[ " $vessel_ids " == *" $id "* ]] || { echo "run.sh: --external $id is not a vessel of $scenario (vessels: $vessel_ids)" >&2; exit 2; }
-  is_external[$id]=1
-done
 name=$(basename "$scenario" .yaml)
 out_dir=${out_dir:-$source_dir/runs/$name-$(date +%Y%m%d-%H%M%S)}
-mkdir -p "$out_dir"
+mkdir -p "$out_dir" || bad_input "cannot create the run folder '$out_dir'"
 out_dir=$(cd "$out_dir" && pwd)
-# An older run's log would show in the viewer until the recorder replaces it.
-rm -f "$out_dir/result.json" "$out_dir/processes.json" "$out_dir/run.db" "$out_dir/run.db-wal" "$out_dir/run.db-shm"
+
+# One run.sh per folder: the lock is held until run.sh exits (an isolated child run.sh
+# inherits it from the run.sh that started the viewer, USV_RUN_LOCK_FD).
+if [[ -n "${USV_RUN_LOCK_FD:-}" ]]; then
+  lock_fd=$USV_RUN_LOCK_FD
+else
+  exec {lock_fd}>>"$out_dir/run.lock"
+  if ! flock -n "$lock_fd"; then
+    echo "run.sh: $out_dir is in use: another run.sh is playing into it (it holds $out_dir/run.lock)" >&2
+    exit "$EXIT_OUT_IN_USE"
+  fi
+  old_run=()
+  for f in result.json processes.json pids.txt; do [[ -e "$out_dir/$f" ]] && old_run+=("$f"); done
+  if ((${#old_run[@]})) && ((force == 0)); then
+    echo "run.sh: $out_dir holds another run (${old_run[*]}); choose another --out, or add --force to replace it" >&2
+    exit "$EXIT_OUT_IN_USE"
+  fi
+  # An older run's log would show in the viewer until the recorder replaces it.
+  rm -f "$out_dir"/{result.json,processes.json,pids.txt,run.db,run.db-wal,run.db-shm}
+fi
+
+# Reject a bad scenario before anything starts: the message names the key.
+vessel_ids=$("$bin_dir/usv_scenario" --scenario "$scenario" --vessel-ids) || exit "$EXIT_BAD_INPUT"
+declare -A is_external=()
+for id in ${external//,/ }; do
+  [[ " $vessel_ids " == *" $id "* ]] || bad_input "--external $id is not a vessel of $scenario (vessels: $vessel_ids)"
+  is_external[$id]=1
+done
 
 start_viewer() {  # the viewer, in the background; its pid in viewer_pid; fails if it cannot listen
-  "$bin_dir/usv_viewer" --run "$out_dir" --port "$view_port" --exit-after-end 2 >"$out_dir/viewer.log" 2>&1 &
+  "$bin_dir/usv_viewer" --run "$out_dir" --port "$view_port" >"$out_dir/viewer.log" 2>&1 &
   viewer_pid=$!
   sleep 0.3
   if ! kill -0 "$viewer_pid" 2>/dev/null; then
     echo "run.sh: the viewer did not start: $(tail -n 1 "$out_dir/viewer.log")" >&2
-    exit 1
+    exit "$EXIT_ERROR"
   fi
   echo "view: http://127.0.0.1:$view_port/ (replay later: $bin_dir/usv_viewer --run $out_dir --port $view_port)"
+}
+
+# SIGKILL: a timer caught between fork and exec would otherwise run this shell's traps.
+stop_timer() { [[ -z "${1:-}" ]] || { kill -KILL "$1" 2>/dev/null || true; wait "$1" 2>/dev/null || true; }; }
+
+viewer_stop_requested=0
+linger_viewer() {  # keeps the viewer (pid $1) up after the run: --view-linger S, or until Ctrl-C
+  local pid=$1 timer="" ended_pid="" status=0
+  trap 'viewer_stop_requested=1' INT TERM
+  viewer_status=""
+  if kill -0 "$pid" 2>/dev/null && ((viewer_stop_requested == 0)); then
+    if [[ -n "$view_linger" ]]; then
+      echo "run: the viewer stays at http://127.0.0.1:$view_port/ for $view_linger s"
+      sleep "$view_linger" & timer=$!
+      wait -n -p ended_pid "$pid" "$timer" || status=$?
+      [[ "$ended_pid" != "$pid" ]] || viewer_status=$status
+      stop_timer "$timer"
+    else
+      echo "run: the viewer stays at http://127.0.0.1:$view_port/ until Ctrl-C"
+      wait -n -p ended_pid "$pid" || status=$?  # returns on Ctrl-C (the trap) or when the viewer ends
+      [[ "$ended_pid" != "$pid" ]] || viewer_status=$status
+    fi
+  fi
+  if [[ -z "$viewer_status" ]]; then
+    kill -TERM "$pid" 2>/dev/null || true
+    viewer_status=0
+    wait "$pid" 2>/dev/null || viewer_status=$?
+  fi
+}
+
+add_viewer_to_processes() {  # add_viewer_to_processes [HOST_PID]: the viewer's entry in processes.json
+  [[ -f "$out_dir/processes.json" ]] || return 0
+  python3 - "$out_dir/processes.json" "${1:-$viewer_pid}" "$viewer_pid" "$viewer_status" <<'PY' || true
+import json, sys
+path, pid, ns_pid, code = sys.argv[1], int(sys.argv[2]), int(sys.argv[3]), int(sys.argv[4])
+procs = json.load(open(path))
+procs["viewer"] = {"pid": pid, "exit_code": code, "stopped_by_run_sh": "TERM"}
+if ns_pid != pid:
+    procs["viewer"]["namespace_pid"] = ns_pid
+json.dump(procs, open(path, "w"), indent=2)
+PY
 }
 
 if ((isolate)); then
   # The viewer reads only the run log, so it stays here, on this host's 127.0.0.1 where a
   # browser reaches it, while the run goes into the namespace.
   start_viewer
-  trap : INT  # Ctrl-C reaches the run inside, which stops; then the viewer is stopped
+  trap 'viewer_stop_requested=1' INT  # Ctrl-C reaches the run inside, which stops; then the viewer
   status=0
-  USV_VIEWER_OUTSIDE=1 "$deploy_dir/isolated.sh" "$deploy_dir/run.sh" "${original_args[@]}" --out "$out_dir" || status=$?
-  for _ in $(seq 50); do kill -0 "$viewer_pid" 2>/dev/null || break; sleep 0.1; done
-  kill -TERM "$viewer_pid" 2>/dev/null || true
-  wait "$viewer_pid" 2>/dev/null || true
+  USV_VIEWER_OUTSIDE=1 USV_RUN_LOCK_FD=$lock_fd "$deploy_dir/isolated.sh" "$deploy_dir/run.sh" \
+    "${original_args[@]}" --out "$out_dir" || status=$?
+  linger_viewer "$viewer_pid"
+  add_viewer_to_processes
   exit "$status"
 fi
 
 export USV_DDS_DOMAIN=$domain
-declare -A pid_of=()
-declare -A exit_of=()
-names=()
+run_started=$SECONDS
 
-start() {  # start NAME BINARY ARGS...
-  local label=$1; shift
-  "$@" >"$out_dir/$label.log" 2>&1 &
-  pid_of[$label]=$!
-  names+=("$label")
-  echo "$label ${pid_of[$label]}" >>"$out_dir/pids.txt"
-}
-
-alive() { kill -0 "$1" 2>/dev/null; }
-
-reap() {  # reap NAME: records the exit code of a finished process
-  local label=$1 status=0
-  [[ -n "${exit_of[$label]:-}" ]] && return 0
-  wait "${pid_of[$label]}" 2>/dev/null || status=$?
-  exit_of[$label]=$status
-}
-
-stop_all() {  # SIGTERM, a grace period, then SIGKILL for what is left
-  local grace=${1:-5} label deadline
-  for label in "${names[@]}"; do alive "${pid_of[$label]}" && kill -TERM "${pid_of[$label]}" 2>/dev/null || true; done
-  deadline=$((SECONDS + grace))
-  for label in "${names[@]}"; do
-    while alive "${pid_of[$label]}" && ((SECONDS < deadline)); do sleep 0.1; done
-    if alive "${pid_of[$label]}"; then
-      echo "run.sh: $label did not stop in ${grace} s; killing it" >&2
-      kill -KILL "${pid_of[$label]}" 2>/dev/null || true
-    fi
-    reap "$label"
+# Host PIDs: isolated.sh passes an open descriptor of the host's /proc (USV_HOST_PROC_FD);
+# through it "self" is the reader's host PID and NSpid maps host PIDs to ours.
+host_proc=/proc
+if [[ -n "${USV_HOST_PROC_FD:-}" && -r /proc/self/fd/$USV_HOST_PROC_FD/self/status ]]; then
+  host_proc=/proc/self/fd/$USV_HOST_PROC_FD
+fi
+# The subshell reads its own status: its parent is this shell.
+my_host_pid=$(while read -r key value; do [[ $key == PPid: ]] && { echo "$value"; break; }; done <"$host_proc/self/status")
+[[ "$host_proc" != /proc ]] || [[ "$(awk '/^NSpid:/ { print NF }' /proc/self/status)" == 2 ]] || my_host_pid=""
+host_pid_of() {  # host_pid_of PID: the host PID of our child PID, or nothing if unknown
+  local pid=$1 child ns_pids
+  [[ -n "$my_host_pid" ]] || return 0
+  [[ "$host_proc" != /proc ]] || { echo "$pid"; return 0; }
+  for child in $(cat "$host_proc/$my_host_pid/task/$my_host_pid/children" 2>/dev/null); do
+    ns_pids=$(awk '/^NSpid:/ { print $NF }' "$host_proc/$child/status" 2>/dev/null) || continue
+    [[ "$ns_pids" == "$pid" ]] && { echo "$child"; return 0; }
   done
 }
 
+declare -A pid_of=() host_pid=() exit_of=() stopped_by=() ended_early=() restarts=() command_of=()
+declare -A label_of=()
+names=()
+faults_file=$(mktemp "${TMPDIR:-/tmp}/run-faults-XXXXXX")
+processes_file=$(mktemp "${TMPDIR:-/tmp}/run-processes-XXXXXX")
+timer_pid=""
+tail_pid=""
+cleanup() {
+  # A child killed between fork and exec may still run this trap: only run.sh itself cleans.
+  [[ "$BASHPID" == "$$" ]] || return 0
+  rm -f "$faults_file" "$processes_file"
+  [[ -z "$timer_pid" ]] || kill -KILL "$timer_pid" 2>/dev/null || true
+  [[ -z "$tail_pid" ]] || kill "$tail_pid" 2>/dev/null || true
+}
+trap cleanup EXIT
+
+launch() {  # launch LABEL: (re)starts LABEL's command, its output appended to LABEL.log
+  local label=$1
+  eval "set -- ${command_of[$label]}"
+  "$@" >>"$out_dir/$label.log" 2>&1 &
+  pid_of[$label]=$!
+  label_of[$!]=$label
+  unset "exit_of[$label]" "stopped_by[$label]"
+  echo "$label $!" >>"$out_dir/pids.txt"
+}
+
+start() {  # start LABEL BINARY ARGS...
+  local label=$1; shift
+  command_of[$label]=$(printf '%q ' "$@")
+  restarts[$label]=0
+  names+=("$label")
+  : >"$out_dir/$label.log"
+  launch "$label"
+}
+
+alive_labels() {  # the labels of the processes not yet reaped, into the array `alive`
+  alive=()
+  local label
+  for label in "${names[@]}"; do [[ -n "${exit_of[$label]:-}" ]] || alive+=("$label"); done
+}
+
+last_tick() { python3 "$verdict_py" last-tick "$out_dir" 2>/dev/null || true; }
+
+fault() {  # fault LABEL EXIT_CODE ACTION: what run.sh saw, for result.json's "faults"
+  printf '%s\t%s\t%s\t%s\t%s\n' "$1" "$2" "$(last_tick)" "$((SECONDS - run_started))" "$3" >>"$faults_file"
+}
+
+# wait_next [TIMER_PID]: waits, without polling, until a watched process or the timer ends.
+# Sets `ended` to the label (or "timer"), `ended_status`; `ended` is empty after a signal.
+wait_next() {
+  local pids=() label done_pid="" status=0
+  alive_labels
+  for label in "${alive[@]}"; do pids+=("${pid_of[$label]}"); done
+  [[ -z "${1:-}" ]] || pids+=("$1")
+  ended=""
+  ended_status=0
+  ((${#pids[@]})) || return 0
+  wait -n -p done_pid "${pids[@]}" || status=$?
+  [[ -n "$done_pid" ]] || return 0
+  if [[ "$done_pid" == "${1:-}" ]]; then ended=timer; return 0; fi
+  ended=${label_of[$done_pid]}
+  ended_status=$status
+  exit_of[$ended]=$status
+}
+
+signal_all() {  # signal_all TERM|KILL: every process still running
+  local label
+  alive_labels
+  for label in "${alive[@]}"; do
+    kill "-$1" "${pid_of[$label]}" 2>/dev/null || true
+    stopped_by[$label]=$1
+  done
+}
+
+# reap_within SECONDS: reaps what ends within SECONDS, for all processes together.
+reap_within() {
+  local timer
+  sleep "$1" & timer=$!
+  while :; do
+    alive_labels
+    ((${#alive[@]})) || break
+    wait_next "$timer"
+    [[ "$ended" != timer ]] || { timer=""; break; }
+  done
+  stop_timer "$timer"
+}
+
+stop_all() {  # SIGTERM to all, one grace period for all together, then SIGKILL
+  local label
+  signal_all TERM
+  reap_within 5
+  alive_labels
+  if ((${#alive[@]})); then
+    echo "run.sh: ${alive[*]} did not stop within 5 s of SIGTERM; killing" >&2
+    for label in "${alive[@]}"; do fault "$label" 137 "killed: did not stop within 5 s of SIGTERM"; done
+    signal_all KILL
+    reap_within 5
+  fi
+}
+
 interrupted=0
-on_signal() { interrupted=1; }
-trap on_signal INT TERM
+trap 'interrupted=1' INT TERM
 
 : >"$out_dir/pids.txt"
 echo "run: scenario $scenario, vessels [$vessel_ids], domain $domain, folder $out_dir"
@@ -184,9 +371,6 @@ if ((${#is_external[@]})); then
 fi
 if ((view)) && [[ -z "${USV_VIEWER_OUTSIDE:-}" ]]; then
   start_viewer
-  pid_of[viewer]=$viewer_pid
-  names+=(viewer)
-  echo "viewer $viewer_pid" >>"$out_dir/pids.txt"
 fi
 if ((record)); then
   # First, so that it hears every topic from the first sample on.
@@ -202,50 +386,99 @@ for id in $vessel_ids; do
   sleep 0.05
   start "agent_$id" "$bin_dir/usv_agent" --scenario "$scenario" --id "$id"
 done
+for label in "${names[@]}"; do host_pid[$label]=$(host_pid_of "${pid_of[$label]}"); done
 
 tail -n +1 -F "$out_dir/world.log" --pid="${pid_of[world]}" 2>/dev/null | sed -u 's/^/  /' &
 tail_pid=$!
 
-deadline=$((SECONDS + wall_timeout))
-while alive "${pid_of[world]}" && ((interrupted == 0)) && ((SECONDS < deadline)); do sleep 0.2; done
-reason="finished"
-if ((interrupted)); then reason="interrupted"; elif alive "${pid_of[world]}"; then reason="wall-clock timeout"; fi
-if [[ $reason != finished ]]; then
-  echo "run.sh: $reason; stopping the run" >&2
-  kill -TERM "${pid_of[world]}" 2>/dev/null || true
-fi
-# The world has written its result (or been told to); the others see RunStatus.finished
-# and exit on their own within the grace time.
-for label in "${names[@]}"; do
-  grace_end=$((SECONDS + 10))
-  while alive "${pid_of[$label]}" && ((SECONDS < grace_end)); do sleep 0.1; done
+readonly max_coordinator_restarts=3
+sleep "$wall_timeout" & timer_pid=$!
+ended_by=""
+while [[ -z "$ended_by" ]]; do
+  wait_next "$timer_pid"
+  if ((interrupted)); then ended_by=interrupted; break; fi
+  case "$ended" in
+    "") ;;  # a signal we do not act on woke the wait
+    timer) timer_pid=""; ended_by=wall-clock-timeout ;;
+    world)
+      if [[ -f "$out_dir/result.json" ]] && ((ended_status == 0 || ended_status == 3)); then
+        ended_by=finished
+      else
+        echo "run.sh: usv_world ended during the run ($ended_status); stopping every process" >&2
+        fault world "$ended_status" "run stopped"
+        ended_by=world-gone
+      fi ;;
+    coordinator)
+      ended_early[coordinator]=1
+      if ((ended_status == 0 || ended_status == 3)); then
+        # 0: it saw the run finish before the world exited; 3: it saw the world vanish.
+        ((ended_status == 0)) || fault coordinator 3 "none: it saw the world vanish"
+      elif ((restarts[coordinator] < max_coordinator_restarts)); then
+        restarts[coordinator]=$((restarts[coordinator] + 1))
+        echo "run.sh: usv_coordinator ended ($ended_status); restarting it (${restarts[coordinator]} of $max_coordinator_restarts)" >&2
+        fault coordinator "$ended_status" "restarted (${restarts[coordinator]} of $max_coordinator_restarts)"
+        echo "run.sh: restart ${restarts[coordinator]} after $ended_status" >>"$out_dir/coordinator.log"
+        launch coordinator
+        host_pid[coordinator]=$(host_pid_of "${pid_of[coordinator]}")
+      else
+        echo "run.sh: usv_coordinator ended ($ended_status) after $max_coordinator_restarts restarts; stopping the run" >&2
+        fault coordinator "$ended_status" "run stopped: no restart left"
+        ended_by=coordinator-gone
+      fi ;;
+    recorder)
+      ended_early[recorder]=1
+      # Exit 0: it recorded the run's final status (it may go before the world does).
+      if ((ended_status != 0)); then
+        echo "run.sh: usv_recorder ended during the run ($ended_status): its log is incomplete; stopping the run" >&2
+        fault recorder "$ended_status" "run stopped: data lost"
+        ended_by=recorder-gone
+      fi ;;
+    *)
+      ended_early[$ended]=1
+      if ((ended_status != 0)); then
+        fault "$ended" "$ended_status" "none: the world decides whether its vessel is lost"
+        echo "run.sh: $ended ended during the run ($ended_status)" >&2
+      fi ;;
+  esac
 done
-stop_all 5
+stop_timer "$timer_pid"; timer_pid=""
+
+case "$ended_by" in
+  finished)
+    # The world has written its result; the others see RunStatus.finished and exit on their
+    # own, all within one grace period.
+    reap_within 10
+    stop_all ;;
+  world-gone|recorder-gone|coordinator-gone)
+    stop_all ;;
+  interrupted|wall-clock-timeout)
+    echo "run.sh: ${ended_by//-/ }; stopping the run" >&2
+    # The world writes its result when told to stop; the others then end on their own.
+    if [[ -z "${exit_of[world]:-}" ]]; then kill -TERM "${pid_of[world]}" 2>/dev/null || true; stopped_by[world]=TERM; fi
+    reap_within 10
+    stop_all ;;
+esac
 kill "$tail_pid" 2>/dev/null || true
 wait "$tail_pid" 2>/dev/null || true
+tail_pid=""
 
 # Without isolation, SHM segments of a killed process would stay in /dev/shm.
 if ((host_network)) && command -v fastdds >/dev/null; then fastdds shm clean >/dev/null 2>&1 || true; fi
 
-{
-  echo "{"
-  sep=""
-  for label in "${names[@]}"; do
-    printf '%s  "%s": {"pid": %s, "exit_code": %s}' "$sep" "$label" "${pid_of[$label]}" "${exit_of[$label]}"
-    sep=$',\n'
-  done
-  printf '\n}\n'
-} >"$out_dir/processes.json"
+for label in "${names[@]}"; do
+  printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$label" "${host_pid[$label]:-}" "${pid_of[$label]}" "${exit_of[$label]}" \
+    "${stopped_by[$label]:--}" "${ended_early[$label]:-0}" "${restarts[$label]}"
+done >"$processes_file"
+exit_code=$(python3 "$verdict_py" verdict --out "$out_dir" --processes "$processes_file" --faults "$faults_file" \
+  --ended-by "$ended_by" --record "$record" --wall-timeout "$wall_timeout" --external "$external") || {
+  echo "run.sh: could not judge the run (run_verdict.py failed)" >&2; exit "$EXIT_ERROR"; }
+echo "run: ${ended_by//-/ }; outcome $(python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["outcome"])' \
+  "$out_dir/result.json"); exit code $exit_code; result $out_dir/result.json"
 
-if [[ ! -f "$out_dir/result.json" ]]; then
-  printf '{\n  "outcome": "failed",\n  "failure": "the world wrote no result (%s, exit code %s)"\n}\n' \
-    "$reason" "${exit_of[world]}" >"$out_dir/result.json"
+if [[ -n "${viewer_pid:-}" ]]; then
+  ((interrupted == 0)) || viewer_stop_requested=1
+  linger_viewer "$viewer_pid"
+  add_viewer_to_processes "$(host_pid_of "$viewer_pid")"
 fi
-
-failed=()
-for label in "${names[@]}"; do [[ "${exit_of[$label]}" == 0 ]] || failed+=("$label=${exit_of[$label]}"); done
-echo "run: $reason; result $out_dir/result.json"
-if ((${#failed[@]})); then echo "run: processes that did not exit 0: ${failed[*]}" >&2; fi
-((interrupted)) && exit 130
-[[ "${exit_of[world]}" == 0 && $reason == finished ]] || exit 1
-exit 0
+exit "$exit_code"
+}
