@@ -129,6 +129,14 @@ for b in usv_world usv_coordinator usv_agent usv_scenario usv_recorder usv_viewe
   [[ -x "$bin_dir/$b" ]] || bad_input "$bin_dir/$b not found; run deploy/setup.sh first"
 done
 
+# Reject a bad scenario before anything starts: the message names the key.
+vessel_ids=$("$bin_dir/usv_scenario" --scenario "$scenario" --vessel-ids) || exit "$EXIT_BAD_INPUT"
+declare -A is_external=()
+for id in ${external//,/ }; do
+  [[ " $vessel_ids " == *" $id "* ]] || bad_input "--external $id is not a vessel of $scenario (vessels: $vessel_ids)"
+  is_external[$id]=1
+done
+
 # Unless asked otherwise, run in a private network namespace (loopback only). Inside one
 # already (only lo exists), there is nothing to do.
 only_loopback() { [[ "$(ip -o link show | awk -F': ' '{ sub(/@.*/, "", $2); print $2 }')" == "lo" ]]; }
@@ -165,14 +173,6 @@ else
   # An older run's log would show in the viewer until the recorder replaces it.
   rm -f "$out_dir"/{result.json,processes.json,pids.txt,run.db,run.db-wal,run.db-shm}
 fi
-
-# Reject a bad scenario before anything starts: the message names the key.
-vessel_ids=$("$bin_dir/usv_scenario" --scenario "$scenario" --vessel-ids) || exit "$EXIT_BAD_INPUT"
-declare -A is_external=()
-for id in ${external//,/ }; do
-  [[ " $vessel_ids " == *" $id "* ]] || bad_input "--external $id is not a vessel of $scenario (vessels: $vessel_ids)"
-  is_external[$id]=1
-done
 
 start_viewer() {  # the viewer, in the background; its pid in viewer_pid; fails if it cannot listen
   "$bin_dir/usv_viewer" --run "$out_dir" --port "$view_port" >"$out_dir/viewer.log" 2>&1 &
@@ -311,14 +311,23 @@ fault() {  # fault LABEL EXIT_CODE ACTION: what run.sh saw, for result.json's "f
 # wait_next [TIMER_PID]: waits, without polling, until a watched process or the timer ends.
 # Sets `ended` to the label (or "timer"), `ended_status`; `ended` is empty after a signal.
 wait_next() {
-  local pids=() label done_pid="" status=0
+  local pids=() label done_pid="" status=0 pid
   alive_labels
   for label in "${alive[@]}"; do pids+=("${pid_of[$label]}"); done
   [[ -z "${1:-}" ]] || pids+=("$1")
   ended=""
   ended_status=0
   ((${#pids[@]})) || return 0
-  wait -n -p done_pid "${pids[@]}" || status=$?
+  # bash 5.2's `wait -n PID...` never returns for a child that ended while the shell ran a
+  # foreground command (it is no longer a job); plain `wait PID` still has its status.
+  for pid in "${pids[@]}"; do
+    if ! kill -0 "$pid" 2>/dev/null; then
+      wait "$pid" 2>/dev/null || status=$?
+      done_pid=$pid
+      break
+    fi
+  done
+  [[ -n "$done_pid" ]] || wait -n -p done_pid "${pids[@]}" 2>/dev/null || status=$?
   [[ -n "$done_pid" ]] || return 0
   if [[ "$done_pid" == "${1:-}" ]]; then ended=timer; return 0; fi
   ended=${label_of[$done_pid]}
@@ -326,10 +335,11 @@ wait_next() {
   exit_of[$ended]=$status
 }
 
-signal_all() {  # signal_all TERM|KILL: every process still running
+signal_all() {  # signal_all TERM|KILL: every process still running (TERM: once each)
   local label
   alive_labels
   for label in "${alive[@]}"; do
+    [[ $1 == KILL || -z "${stopped_by[$label]:-}" ]] || continue
     kill "-$1" "${pid_of[$label]}" 2>/dev/null || true
     stopped_by[$label]=$1
   done
@@ -404,6 +414,7 @@ while [[ -z "$ended_by" ]]; do
       if [[ -f "$out_dir/result.json" ]] && ((ended_status == 0 || ended_status == 3)); then
         ended_by=finished
       else
+        signal_all TERM  # first: the others must not run on without the world
         echo "run.sh: usv_world ended during the run ($ended_status); stopping every process" >&2
         fault world "$ended_status" "run stopped"
         ended_by=world-gone
@@ -421,6 +432,7 @@ while [[ -z "$ended_by" ]]; do
         launch coordinator
         host_pid[coordinator]=$(host_pid_of "${pid_of[coordinator]}")
       else
+        signal_all TERM
         echo "run.sh: usv_coordinator ended ($ended_status) after $max_coordinator_restarts restarts; stopping the run" >&2
         fault coordinator "$ended_status" "run stopped: no restart left"
         ended_by=coordinator-gone
@@ -429,6 +441,7 @@ while [[ -z "$ended_by" ]]; do
       ended_early[recorder]=1
       # Exit 0: it recorded the run's final status (it may go before the world does).
       if ((ended_status != 0)); then
+        signal_all TERM  # first: every tick played from now on would be unrecorded
         echo "run.sh: usv_recorder ended during the run ($ended_status): its log is incomplete; stopping the run" >&2
         fault recorder "$ended_status" "run stopped: data lost"
         ended_by=recorder-gone

@@ -138,7 +138,9 @@ def verdict(a):
     if outcome not in COMPLETED_OUTCOMES:
         code = EXIT_DATA_LOST if a.ended_by == "recorder-gone" else EXIT_FAILED
         if a.ended_by != "interrupted":
-            reasons.append((code, f"outcome {outcome}: {result.get('failure', 'no reason given')}"))
+            lost = ", ".join(f"vessel {l.get('id')} ({l.get('reason')})" for l in result.get("lost_vessels", []))
+            why = result.get("failure") or (f"the world gave no reason; lost: {lost}" if lost else "the world gave no reason")
+            reasons.append((code, f"outcome {outcome}: {why}"))
     elif world and world["exit_code"] not in (0,) and world["stopped_by"] is None:
         reasons.append((EXIT_PROCESS_DIED, f"usv_world ended with {describe_exit(world['exit_code'])} after writing "
                                            f"a completed result ({outcome})"))

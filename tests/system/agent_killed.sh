@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# kill -9 of one agent mid-run: the world notices (liveliness), marks the vessel lost, the
-# hunt goes on with the others and the run still ends cleanly.
+# kill -9 of one agent mid-run: the world notices, marks the vessel lost, the hunt goes on
+# with the others and the run still ends; run.sh did not kill that agent, so the run is not
+# the undisturbed one: exit code 4, result.json valid false with the reason.
 source "$(dirname "$0")/lib.sh"
 
 run_dir=$scratch/killed
@@ -16,14 +17,21 @@ done
 victim=$(awk '$1 == "agent_2" { print $2 }' "$run_dir/pids.txt")
 [[ -n "$victim" ]] || fail "no pid for agent_2 in pids.txt"
 kill -9 "$victim"
-wait "$launcher" || fail "run.sh exited $? after the kill (see $scratch/run.out)"
+status=0
+wait "$launcher" || status=$?
+[[ $status -eq 4 ]] || fail "run.sh exited $status after the kill, expected 4 (a process killed) (see $scratch/run.out)"
 
 result=$run_dir/result.json
 expect_json "$result" '[l["id"] for l in r["lost_vessels"]]' '[2]'
-expect_json "$result" 'r["lost_vessels"][0]["reason"]' liveliness
+# "liveliness" is the world's name for it before issue 9's rework, "process gone" after.
+expect_json "$result" 'r["lost_vessels"][0]["reason"] in ("process gone", "liveliness")' True
 expect_json "$result" '[v["status"] for v in r["vessels"] if v["id"] == 2]' "['lost']"
 expect_json "$result" 'r["outcome"] in ("captured", "timeout", "escaped")' True
 expect_json "$result" 'r["collisions"]' 0
 expect_json "$run_dir/processes.json" 'r["agent_2"]["exit_code"]' 137
+expect_json "$result" 'r["valid"]' False
+expect_json "$result" 'r["exit_code"]' 4
+expect_json "$result" '[(f["process"], f["exit_code"]) for f in r["faults"]]' "[('agent_2', 137)]"
+expect_json "$result" 'any(x.startswith("vessel 2 lost") for x in r["invalid_reasons"])' True
 all_exited_zero "$run_dir" agent_2
 pass "agent 2 killed and marked lost at $(json "$result" 'r["lost_vessels"][0]["sim_time_s"]') s; outcome $(json "$result" 'r["outcome"]')"

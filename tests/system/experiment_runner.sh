@@ -11,7 +11,7 @@ grep -q "ETA" "$scratch/experiment.err" || fail "no progress bar with an ETA"
 [[ $(($(wc -l <"$out/trials.csv") - 1)) -eq 4 ]] || fail "trials.csv should hold 4 runs"
 expect_json "$out/summary.json" 'sorted(r["strategies"])' "['apf', 'paper']"
 expect_json "$out/summary.json" 'all(s["trials"] == 2 for s in r["strategies"].values())' True
-expect_json "$out/summary.json" 'all(s["failed"] == 0 for s in r["strategies"].values())' True
+expect_json "$out/summary.json" 'all(s["invalid"] == 0 and s["valid_trials"] == 2 for s in r["strategies"].values())' True
 expect_json "$out/summary.json" 'len({s["trials_all_captured"] for s in r["strategies"].values()})' 1
 grep -q "| paper | 2 |" "$out/summary.md" || fail "summary.md lacks the paper row"
 # The same trial gives every strategy the same start positions.

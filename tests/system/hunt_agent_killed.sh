@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# kill -9 of one of four USVs mid-hunt: the world marks it lost within a second of the
-# kill (liveliness), the coordinator re-assigns the slots to the three left, and the hunt
-# still ends captured.
+# kill -9 of one of four USVs mid-hunt: the world marks it lost, the coordinator re-assigns
+# the slots to the three left, and the hunt still ends captured; run.sh exits 4 (a process
+# killed that it did not kill: not the undisturbed run).
 source "$(dirname "$0")/lib.sh"
 scenario=$scratch/four.yaml
 scenario_variant "$source_dir/deploy/scenarios/paper_hunt_escape.yaml" "$scenario" '
@@ -16,11 +16,15 @@ for _ in $(seq 1 1200); do
 done
 victim=$(awk '$1 == "agent_3" { print $2 }' "$run_dir/pids.txt")
 kill -9 "$victim"
-wait "$launcher" || fail "run.sh exited $? (see $scratch/run.out)"
+status=0
+wait "$launcher" || status=$?
+[[ $status -eq 4 ]] || fail "run.sh exited $status, expected 4 (a process killed) (see $scratch/run.out)"
 result=$run_dir/result.json
 expect_json "$result" '[l["id"] for l in r["lost_vessels"]]' '[3]'
 expect_json "$result" 'r["outcome"]' captured
 expect_json "$result" 'r["collisions"]' 0
+expect_json "$result" 'r["valid"]' False
+expect_json "$result" 'any(x.startswith("vessel 3 lost") for x in r["invalid_reasons"])' True
 all_exited_zero "$run_dir" agent_3
 # The coordinator re-assigned: its last assignment names the three survivors only.
 python3 - "$run_dir/assignments.csv" <<'PY' || fail "no re-assignment to the three survivors in assignments.csv"

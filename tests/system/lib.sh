@@ -45,3 +45,20 @@ exec(sys.argv[3])
 yaml.safe_dump(s, open(sys.argv[2], "w"), sort_keys=False)
 PY
 }
+
+# wait_for_sim_time RUN_DIR SECONDS LAUNCHER_PID: until the world's progress passes SECONDS of
+# sim time (give run.sh --progress-interval 0.1); fails if the run ends first.
+wait_for_sim_time() {
+  local run_dir=$1 seconds=$2 launcher=$3
+  while :; do
+    if [[ -f "$run_dir/world.log" ]] && awk -v s="$seconds" '$1 == "t=" && $2 + 0 >= s { found = 1 } END { exit !found }' "$run_dir/world.log"; then
+      return 0
+    fi
+    kill -0 "$launcher" 2>/dev/null || fail "the run ended before ${seconds} s of sim time"
+    sleep 0.1
+  done
+}
+
+pid_in_run() {  # pid_in_run RUN_DIR LABEL: the newest PID run.sh started for LABEL (pids.txt)
+  awk -v l="$2" '$1 == l { p = $2 } END { print p }' "$1/pids.txt"
+}

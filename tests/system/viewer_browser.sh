@@ -24,9 +24,10 @@ for _ in $(seq 300); do [[ -f "$scratch/browser-ready" ]] && break; kill -0 "$br
 [[ -f "$scratch/browser-ready" ]] || fail "chromium did not start: $(cat "$scratch/live.log")"
 
 run_dir=$scratch/live
-"$run_sh" "$source_dir/deploy/scenarios/default.yaml" --out "$run_dir" --domain 13 --view --view-port "$port" \
+"$run_sh" "$source_dir/deploy/scenarios/default.yaml" --out "$run_dir" --domain 13 --view --view-port "$port" --view-linger 3 \
   >"$scratch/run.log" 2>&1 || fail "run.sh --view exited $?: $(tail -n 5 "$scratch/run.log")"
 grep -q "view: http://127.0.0.1:$port/" "$scratch/run.log" || fail "run.sh --view printed no address"
+grep -q "the viewer stays at http://127.0.0.1:$port/ for 3 s" "$scratch/run.log" || fail "run.sh --view-linger 3 did not keep the viewer up after the run"
 all_exited_zero "$run_dir"
 expect_json "$run_dir/processes.json" '"viewer" in r' True
 status=0
