@@ -251,14 +251,23 @@ fi
 # The subshell reads its own status: its parent is this shell.
 my_host_pid=$(while read -r key value; do [[ $key == PPid: ]] && { echo "$value"; break; }; done <"$host_proc/self/status")
 [[ "$host_proc" != /proc ]] || [[ "$(awk '/^NSpid:/ { print NF }' /proc/self/status)" == 2 ]] || my_host_pid=""
-host_pid_of() {  # host_pid_of PID: the host PID of our child PID, or nothing if unknown
-  local pid=$1 child ns_pids
+ns_pid_of_host_pid() {  # the last NSpid entry (the PID in the innermost namespace) of a host PID
+  local key rest
+  while read -r key rest; do
+    [[ $key == NSpid: ]] && { echo "${rest##*[[:space:]]}"; return 0; }
+  done 2>/dev/null <"$host_proc/$1/status" || true
+}
+find_host_pids() {  # fills host_pid[LABEL] for every running child, in one pass over our children
+  local child ns label
   [[ -n "$my_host_pid" ]] || return 0
-  [[ "$host_proc" != /proc ]] || { echo "$pid"; return 0; }
+  declare -A label_of_ns=()
+  for label in "${names[@]}"; do label_of_ns[${pid_of[$label]}]=$label; done
+  [[ -n "${viewer_pid:-}" ]] && label_of_ns[$viewer_pid]=viewer
   for child in $(cat "$host_proc/$my_host_pid/task/$my_host_pid/children" 2>/dev/null); do
-    ns_pids=$(awk '/^NSpid:/ { print $NF }' "$host_proc/$child/status" 2>/dev/null) || continue
-    [[ "$ns_pids" == "$pid" ]] && { echo "$child"; return 0; }
+    if [[ "$host_proc" == /proc ]]; then ns=$child; else ns=$(ns_pid_of_host_pid "$child"); fi
+    [[ -n "$ns" && -n "${label_of_ns[$ns]:-}" ]] && host_pid[${label_of_ns[$ns]}]=$child
   done
+  return 0
 }
 
 declare -A pid_of=() host_pid=() exit_of=() stopped_by=() ended_early=() restarts=() command_of=()
@@ -396,7 +405,7 @@ for id in $vessel_ids; do
   sleep 0.05
   start "agent_$id" "$bin_dir/usv_agent" --scenario "$scenario" --id "$id"
 done
-for label in "${names[@]}"; do host_pid[$label]=$(host_pid_of "${pid_of[$label]}"); done
+find_host_pids
 
 tail -n +1 -F "$out_dir/world.log" --pid="${pid_of[world]}" 2>/dev/null | sed -u 's/^/  /' &
 tail_pid=$!
@@ -430,7 +439,7 @@ while [[ -z "$ended_by" ]]; do
         fault coordinator "$ended_status" "restarted (${restarts[coordinator]} of $max_coordinator_restarts)"
         echo "run.sh: restart ${restarts[coordinator]} after $ended_status" >>"$out_dir/coordinator.log"
         launch coordinator
-        host_pid[coordinator]=$(host_pid_of "${pid_of[coordinator]}")
+        find_host_pids
       else
         signal_all TERM
         echo "run.sh: usv_coordinator ended ($ended_status) after $max_coordinator_restarts restarts; stopping the run" >&2
@@ -491,7 +500,7 @@ echo "run: ${ended_by//-/ }; outcome $(python3 -c 'import json,sys; print(json.l
 if [[ -n "${viewer_pid:-}" ]]; then
   ((interrupted == 0)) || viewer_stop_requested=1
   linger_viewer "$viewer_pid"
-  add_viewer_to_processes "$(host_pid_of "$viewer_pid")"
+  add_viewer_to_processes "${host_pid[viewer]:-}"
 fi
 exit "$exit_code"
 }
