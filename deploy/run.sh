@@ -198,12 +198,12 @@ linger_viewer() {  # keeps the viewer (pid $1) up after the run: --view-linger S
       echo "run: the viewer stays at http://127.0.0.1:$view_port/ for $view_linger s"
       sleep "$view_linger" & timer=$!
       wait -n -p ended_pid "$pid" "$timer" || status=$?
-      [[ "$ended_pid" != "$pid" ]] || viewer_status=$status
+      [[ "${ended_pid:-}" != "$pid" ]] || viewer_status=$status
       stop_timer "$timer"
     else
       echo "run: the viewer stays at http://127.0.0.1:$view_port/ until Ctrl-C"
       wait -n -p ended_pid "$pid" || status=$?  # returns on Ctrl-C (the trap) or when the viewer ends
-      [[ "$ended_pid" != "$pid" ]] || viewer_status=$status
+      [[ "${ended_pid:-}" != "$pid" ]] || viewer_status=$status
     fi
   fi
   if [[ -z "$viewer_status" ]]; then
@@ -336,9 +336,9 @@ wait_next() {
       break
     fi
   done
-  [[ -n "$done_pid" ]] || wait -n -p done_pid "${pids[@]}" 2>/dev/null || status=$?
-  [[ -n "$done_pid" ]] || return 0
-  if [[ "$done_pid" == "${1:-}" ]]; then ended=timer; return 0; fi
+  [[ -n "${done_pid:-}" ]] || wait -n -p done_pid "${pids[@]}" 2>/dev/null || status=$?
+  [[ -n "${done_pid:-}" ]] || return 0
+  if [[ "${done_pid:-}" == "${1:-}" ]]; then ended=timer; return 0; fi
   ended=${label_of[$done_pid]}
   ended_status=$status
   exit_of[$ended]=$status
