@@ -179,7 +179,7 @@ start_viewer() {  # the viewer, in the background; its pid in viewer_pid; fails 
   viewer_pid=$!
   sleep 0.3
   if ! kill -0 "$viewer_pid" 2>/dev/null; then
-    echo "run.sh: the viewer did not start: $(tail -n 1 "$out_dir/viewer.log")" >&2
+    echo "run.sh: the viewer did not start on port $view_port: $(tail -n 1 "$out_dir/viewer.log") (another port: --view-port N)" >&2
     exit "$EXIT_ERROR"
   fi
   echo "view: http://127.0.0.1:$view_port/ (replay later: $bin_dir/usv_viewer --run $out_dir --port $view_port)"
