@@ -36,6 +36,8 @@ DEPLOY_DIR = os.path.dirname(os.path.abspath(__file__))
 SOURCE_DIR = os.path.dirname(DEPLOY_DIR)
 STRATEGIES = ("paper", "approaching", "apf")
 RERUNS = 2  # an invalid run is played again up to this many times
+# The launcher of one run; another (same arguments, same run folder) only for tests.
+RUN_SH = os.environ.get("USV_EXPERIMENT_RUN_SH", os.path.join(DEPLOY_DIR, "run.sh"))
 # The arguments that make an experiment; --resume refuses others.
 IDENTITY = ("scenario_text", "trials", "strategies", "seed", "usvs", "min_start_distance", "max_start_distance")
 
@@ -152,7 +154,7 @@ def run_one(scenario_path, run_dir, bin_dir):
     env["BUILD_DIR"] = os.path.dirname(bin_dir)
     with open(run_dir + ".out", "w") as log:
         # Its own session: a Ctrl-C meant for the experiment reaches the runs only through it.
-        return subprocess.Popen([os.path.join(DEPLOY_DIR, "run.sh"), scenario_path, "--out", run_dir],
+        return subprocess.Popen([RUN_SH, scenario_path, "--out", run_dir],
                                 stdout=log, stderr=subprocess.STDOUT, env=env, start_new_session=True)
 
 
