@@ -311,10 +311,10 @@ alive_labels() {  # the labels of the processes not yet reaped, into the array `
   for label in "${names[@]}"; do [[ -n "${exit_of[$label]:-}" ]] || alive+=("$label"); done
 }
 
-last_tick() { python3 "$verdict_py" last-tick "$out_dir" 2>/dev/null || true; }
-
 fault() {  # fault LABEL EXIT_CODE ACTION: what run.sh saw, for result.json's "faults"
-  printf '%s\t%s\t%s\t%s\t%s\n' "$1" "$2" "$(last_tick)" "$((SECONDS - run_started))" "$3" >>"$faults_file"
+  # The wall time, not a tick: the verdict finds the tick in run.db (recv_wall_ns), which
+  # reading run.db now would get late on a loaded machine while the world runs on.
+  printf '%s\t%s\t%s\t%s\t%s\n' "$1" "$2" "$EPOCHREALTIME" "$((SECONDS - run_started))" "$3" >>"$faults_file"
 }
 
 # wait_next [TIMER_PID]: waits, without polling, until a watched process or the timer ends.

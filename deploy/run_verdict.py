@@ -3,7 +3,7 @@
 process's exit, who stopped it, the faults) and from the run folder (result.json, run.db),
 then writes processes.json and rewrites result.json with "valid", "invalid_reasons",
 "exit_code" and "faults". Prints the exit code run.sh is to return (docs/deploy.md, "run.sh
-exit codes"). Also answers `last-tick DIR`: the newest tick in DIR/run.db, or nothing.
+exit codes").
 
 Not meant to be called by hand; run.sh passes:
   run_verdict.py verdict --out DIR --processes TSV --faults TSV --ended-by WHY
@@ -80,15 +80,33 @@ def read_processes(path):
     return procs
 
 
-def read_faults(path):
-    """run.sh's fault lines: process, exit code, tick ('' if unknown), wall time s, action."""
+def tick_at(out_dir, epoch_s):
+    """The newest run_status tick the recorder had received by wall time epoch_s, or None."""
+    path = os.path.join(out_dir, "run.db")
+    if not os.path.isfile(path):
+        return None
+    try:
+        con = sqlite3.connect(f"file:{path}?mode=ro", uri=True, timeout=5)
+        try:
+            return con.execute("SELECT max(tick) FROM run_status WHERE recv_wall_ns <= ?",
+                               (int(epoch_s * 1e9),)).fetchone()[0]
+        finally:
+            con.close()
+    except sqlite3.Error:
+        return None
+
+
+def read_faults(path, out_dir):
+    """run.sh's fault lines: process, exit code, wall clock (s since the epoch), wall time
+    since the run's start (s), action."""
     faults = []
     with open(path) as f:
         for line in f:
-            label, code, tick, wall, action = line.rstrip("\n").split("\t")
+            label, code, epoch, wall, action = line.rstrip("\n").split("\t")
             fault = {"process": label, "exit": describe_exit(code), "exit_code": int(code)}
-            if tick:
-                fault["tick"] = int(tick)
+            tick = tick_at(out_dir, float(epoch))
+            if tick is not None:
+                fault["tick"] = tick
             fault["wall_time_s"] = float(wall)
             fault["action"] = action
             faults.append(fault)
@@ -97,7 +115,7 @@ def read_faults(path):
 
 def verdict(a):
     procs = read_processes(a.processes)
-    faults = read_faults(a.faults)
+    faults = read_faults(a.faults, a.out)
     external = {int(i) for i in a.external.split(",") if i}
     result_path = os.path.join(a.out, "result.json")
     try:
@@ -114,8 +132,8 @@ def verdict(a):
     # The run's outcome: the world's result, unless run.sh ended the run for a fault.
     stop_note = {
         "wall-clock-timeout": f"wall-clock timeout: the run took more than run.sh --timeout {a.wall_timeout} s",
-        "recorder-gone": "usv_recorder ended during the run ({how}{tick}): the run was stopped, its log is incomplete",
-        "coordinator-gone": "usv_coordinator kept dying ({how}{tick}) after {n} restart(s): the run was stopped",
+        "recorder-gone": "usv_recorder ended during the run ({how}); the run was stopped{tick}: its log is incomplete",
+        "coordinator-gone": "usv_coordinator kept dying ({how}) after {n} restart(s): the run was stopped{tick}",
     }
     if result is None:
         if world is None:
@@ -173,7 +191,7 @@ def verdict(a):
         head = f"vessel {vid} lost ({why}) at {t} s"
         if vid in external or agent is None:
             reasons.append((EXIT_VESSEL_LOST, f"{head}: an external vessel (its bridge is not run.sh's)"))
-        elif agent["stopped_by"] is None and (agent["exit_code"] != 0 or agent["ended_early"]):
+        elif agent["stopped_by"] is None and agent["exit_code"] != 0:
             reasons.append((EXIT_PROCESS_DIED, f"{head}: its agent ended with {describe_exit(agent['exit_code'])}, "
                                                "not stopped by run.sh"))
         else:
@@ -226,10 +244,6 @@ def verdict(a):
 
 
 def main():
-    if len(sys.argv) == 3 and sys.argv[1] == "last-tick":
-        ticks = db_ticks(sys.argv[2])
-        print("" if not ticks or ticks[0] is None else ticks[0])
-        return
     p = argparse.ArgumentParser(prog="run_verdict.py", description=__doc__,
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("mode", choices=["verdict"])
