@@ -411,6 +411,7 @@ tail -n +1 -F "$out_dir/world.log" --pid="${pid_of[world]}" 2>/dev/null | sed -u
 tail_pid=$!
 
 readonly max_coordinator_restarts=3
+world_has_result() { [[ -f "$out_dir/result.json" ]]; }  # removed at the start: this run's
 sleep "$wall_timeout" & timer_pid=$!
 ended_by=""
 while [[ -z "$ended_by" ]]; do
@@ -430,9 +431,10 @@ while [[ -z "$ended_by" ]]; do
       fi ;;
     coordinator)
       ended_early[coordinator]=1
-      if ((ended_status == 0 || ended_status == 3)); then
-        # 0: it saw the run finish before the world exited; 3: it saw the world vanish.
-        ((ended_status == 0)) || fault coordinator 3 "none: it saw the world vanish"
+      if ((ended_status == 0 || ended_status == 3)) || world_has_result; then
+        # 0: it saw the run finish before the world exited; 3: it saw the world vanish; after
+        # the world's result a crash changes nothing of the run (the verdict still counts it).
+        ((ended_status == 0)) || fault coordinator "$ended_status" "none: the run had ended or the world vanished"
       elif ((restarts[coordinator] < max_coordinator_restarts)); then
         restarts[coordinator]=$((restarts[coordinator] + 1))
         echo "run.sh: usv_coordinator ended ($ended_status); restarting it (${restarts[coordinator]} of $max_coordinator_restarts)" >&2
@@ -448,12 +450,15 @@ while [[ -z "$ended_by" ]]; do
       fi ;;
     recorder)
       ended_early[recorder]=1
-      # Exit 0: it recorded the run's final status (it may go before the world does).
-      if ((ended_status != 0)); then
+      # Exit 0: it recorded the run's final status (it may go before the world does). After
+      # the world's result, a non-zero exit is lost data for the verdict, not a reason to stop.
+      if ((ended_status != 0)) && ! world_has_result; then
         signal_all TERM  # first: every tick played from now on would be unrecorded
         echo "run.sh: usv_recorder ended during the run ($ended_status): its log is incomplete; stopping the run" >&2
         fault recorder "$ended_status" "run stopped: data lost"
         ended_by=recorder-gone
+      elif ((ended_status != 0)); then
+        fault recorder "$ended_status" "none: after the world's result (data lost)"
       fi ;;
     *)
       ended_early[$ended]=1
