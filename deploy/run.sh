@@ -52,7 +52,7 @@ Exit codes:
   2    bad input: a flag, the scenario file, or a missing binary
   3    the run failed: result.json outcome "failed" (the world died, gave a failure, or the
        wall-clock limit passed)
-  4    a process crashed or was killed by someone else than run.sh (the coordinator
+  4    a process crashed or was killed by someone other than run.sh (the coordinator
        restarted, an agent killed: its vessel lost)
   5    a vessel was lost although its agent ran to the end (or an external vessel was lost)
   6    data lost: the recorder lost samples (exit code 3) or died, run.db missing or short
