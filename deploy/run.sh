@@ -49,7 +49,7 @@ with the same arguments (up to 3 times); a recorder that dies ends the run.
 Exit codes:
   0    the run completed (captured, escaped, timeout) and is valid
   1    run.sh itself could not go on (e.g. the viewer could not start)
-  2    bad input: a flag, the scenario file, or a missing binary
+  2    bad input: a flag, the scenario file, or a missing binary (or usv_world refused it)
   3    the run failed: result.json outcome "failed" (the world died, gave a failure, or the
        wall-clock limit passed)
   4    a process crashed or was killed by someone other than run.sh (the coordinator
@@ -59,7 +59,7 @@ Exit codes:
   7    the --out folder is in use by another run.sh or holds another run (see --force)
   125  the private namespaces could not be set up (deploy/isolated.sh)
   130  interrupted (Ctrl-C / SIGTERM)
-When several apply: 130, then 3, 6, 4, 5. result.json then also holds "valid" (exit code 0),
+When several apply: 130, then 2, 3, 6, 4, 5. result.json then also holds "valid" (exit code 0),
 "invalid_reasons" (every reason found), "exit_code" and "faults" (what run.sh saw happen:
 processes that ended during the run, restarts, kills).
 

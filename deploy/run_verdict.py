@@ -19,15 +19,17 @@ import sys
 
 # run.sh's exit codes; docs/deploy.md lists them with what leads to each.
 EXIT_COMPLETED = 0
+EXIT_BAD_INPUT = 2
 EXIT_FAILED = 3
 EXIT_PROCESS_DIED = 4
 EXIT_VESSEL_LOST = 5
 EXIT_DATA_LOST = 6
 EXIT_INTERRUPTED = 130
 # When several apply, the first of this order is returned (all are in invalid_reasons).
-PRECEDENCE = (EXIT_INTERRUPTED, EXIT_FAILED, EXIT_DATA_LOST, EXIT_PROCESS_DIED, EXIT_VESSEL_LOST)
+PRECEDENCE = (EXIT_INTERRUPTED, EXIT_BAD_INPUT, EXIT_FAILED, EXIT_DATA_LOST, EXIT_PROCESS_DIED, EXIT_VESSEL_LOST)
 
 COMPLETED_OUTCOMES = ("captured", "escaped", "timeout")
+WORLD_BAD_INPUT = 2
 WORLD_VANISHED = 3  # agents' and the coordinator's exit code when the world went away
 RECORDER_LOST_DATA = 3
 
@@ -138,6 +140,9 @@ def verdict(a):
     if result is None:
         if world is None:
             why = "usv_world never started"
+        elif world["stopped_by"] is None and world["exit_code"] == WORLD_BAD_INPUT:
+            why = "usv_world refused its input (exit code 2; its message is in world.log)"
+            reasons.append((EXIT_BAD_INPUT, why))
         elif world["stopped_by"] is None and world["exit_code"] != 0:
             why = f"usv_world died ({describe_exit(world['exit_code'])}){at_tick(a.out)} without writing a result"
         else:
