@@ -362,12 +362,14 @@ def main():
                 attempt = attempts.get(job[4], 0) + 1
                 attempts[job[4]] = attempt
                 running.append((job, attempt, run_one(job[3], job[4], bin_dir)))
-            time.sleep(0.2)  # only paces the progress bar: results come from each run's exit code
+            # Blocks until a run ends (no polling); the progress line is redrawn then.
+            pid, wait_status = os.wait()
             for entry in list(running):
                 job, attempt, proc = entry
-                if proc.poll() is None:
+                if proc.pid != pid:
                     continue
                 running.remove(entry)
+                proc.returncode = os.waitstatus_to_exitcode(wait_status)
                 valid, result, reasons = judged(job[4], proc.returncode)
                 if not valid and attempt <= RERUNS:
                     # Keep the invalid attempt for inspection, and play the trial again.
@@ -383,6 +385,7 @@ def main():
                 rows.append(row)
                 progress(len(rows), total, started,
                          f"{job[1]} trial {job[0]}: {row['outcome'] if valid else 'invalid'}")
+                break
     except Interrupted:
         for _, _, proc in running:
             if proc.poll() is None:
