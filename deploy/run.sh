@@ -158,6 +158,7 @@ out_dir=$(cd "$out_dir" && pwd)
 # inherits it from the run.sh that started the viewer, USV_RUN_LOCK_FD).
 if [[ -n "${USV_RUN_LOCK_FD:-}" ]]; then
   lock_fd=$USV_RUN_LOCK_FD
+  unset USV_RUN_LOCK_FD  # for this run.sh only, not for the processes it starts
 else
   exec {lock_fd}>>"$out_dir/run.lock"
   if ! flock -n "$lock_fd"; then
