@@ -11,9 +11,9 @@ usv_gtest(dds_options_test LABEL unit SOURCES dds_options_test.cpp LIBS usv::dds
 
 # Planner (common/planner).
 usv_gtest(grid_search_test LABEL unit SOURCES grid_search_test.cpp LIBS usv::planner)
-set(USV_MOVINGAI_DIR "${PROJECT_SOURCE_DIR}/../shared/benchdata/movingai" CACHE PATH "Moving AI benchmark maps and scenarios")
+# Moving AI benchmark maps and scenarios, shipped in the repository (tests/data/movingai).
 usv_gtest(movingai_test LABEL unit SOURCES movingai_test.cpp LIBS usv::planner)
-target_compile_definitions(movingai_test PRIVATE USV_MOVINGAI_DIR="${USV_MOVINGAI_DIR}")
+target_compile_definitions(movingai_test PRIVATE USV_MOVINGAI_DIR="${PROJECT_SOURCE_DIR}/tests/data/movingai")
 usv_gtest(formation_test LABEL unit SOURCES formation_test.cpp LIBS usv::hunt)
 usv_gtest(smoother_test LABEL unit SOURCES smoother_test.cpp LIBS usv::planner)
 usv_gtest(planner_test LABEL unit SOURCES planner_test.cpp LIBS usv::planner usv::scenario)
@@ -22,3 +22,7 @@ usv_gtest(dds_json_test LABEL unit SOURCES dds_json_test.cpp LIBS usv::dds)
 usv_gtest(record_test LABEL unit SOURCES record_test.cpp LIBS usv::record)
 usv_gtest(plot_test LABEL unit SOURCES plot_test.cpp LIBS usv::plot)
 usv_gtest(shutdown_test LABEL unit SOURCES shutdown_test.cpp LIBS usv::node)
+
+# The repository tracks no generated output (ctest's Testing/ folder).
+add_test(NAME unit.repository_hygiene COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/repository_hygiene.sh)
+set_tests_properties(unit.repository_hygiene PROPERTIES LABELS unit SKIP_RETURN_CODE 77)

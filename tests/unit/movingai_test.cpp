@@ -1,5 +1,7 @@
-// Reproduces the optimal lengths of the Moving AI benchmark scenarios on a sample of rows
-// of each map (every map, rows spread over all buckets so long queries are included).
+// Reproduces the optimal lengths of the Moving AI benchmark scenarios on every row shipped
+// in tests/data/movingai/ (a sample of each map's rows, spread over all buckets so long
+// queries are included; tests/data/movingai/README.md). Missing data is a failure: a
+// clone of the repository holds it.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -12,16 +14,13 @@ using namespace usv::planner;
 
 namespace {
 
-#ifndef USV_MOVINGAI_DIR
-#define USV_MOVINGAI_DIR "/work/shared/benchdata/movingai"
-#endif
-
 class MovingAi : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(MovingAi, OptimalLengthsOnSampledRows) {
   const std::filesystem::path dir(USV_MOVINGAI_DIR);
   const std::string map_file = (dir / GetParam()).string();
-  if (!std::filesystem::exists(map_file)) GTEST_SKIP() << "benchmark data not found: " << map_file;
+  ASSERT_TRUE(std::filesystem::exists(map_file)) << "benchmark map missing: " << map_file;
+  ASSERT_TRUE(std::filesystem::exists(map_file + ".scen")) << "benchmark scenarios missing: " << map_file << ".scen";
   const OccupancyGrid grid = loadMovingAiMap(map_file);
   const std::vector<MovingAiQuery> queries = loadMovingAiScenarios(map_file + ".scen");
   ASSERT_FALSE(queries.empty());
@@ -30,12 +29,7 @@ TEST_P(MovingAi, OptimalLengthsOnSampledRows) {
 
   GridSearch search(grid);
   SearchResult result;  // reused across queries
-  // About 30 rows per map, evenly spread, plus the last (usually the longest) row.
-  const std::size_t step = std::max<std::size_t>(1, queries.size() / 30);
-  std::vector<std::size_t> rows;
-  for (std::size_t i = step / 2; i < queries.size(); i += step) rows.push_back(i);
-  rows.push_back(queries.size() - 1);
-  for (std::size_t row : rows) {
+  for (std::size_t row = 0; row < queries.size(); ++row) {
     const MovingAiQuery& q = queries[row];
     for (SearchAlgorithm a : {SearchAlgorithm::kAStar, SearchAlgorithm::kJumpPoint}) {
       for (Heuristic h : {Heuristic::kEuclidean, Heuristic::kOctile}) {
