@@ -1,5 +1,8 @@
 # The default hunt: 3 USVs hunt, with the paper's method, a target that follows its route
-# among islands.
+# among islands. The target runs east along the north of the map, the USVs come up from the
+# south: its predicted path stays inside the map long enough for the U-shaped ambush to be
+# laid on it, so the hunt goes through the paper's phases (pre-form with the U array until
+# the target meets the USVs at about 40 s, encircle, capture at about 62 s).
 # Values from Table 1 of the paper, made consistent (docs/paper-mapping.md):
 #   u = 15 m/s and r = 1 rad/s give a minimum turning radius u / r = 15 m (not 3 m),
 #   so the planner's arcs use 15 m and the smoothing square Rs is 2 R = 30 m.
@@ -33,17 +36,17 @@ vessel_model:
   beam_m: 2.5
 
 vessels:
-  - {id: 1, start: [-380, -380], heading_deg: 45}
-  - {id: 2, start: [-300, -400], heading_deg: 60}
-  - {id: 3, start: [-400, -300], heading_deg: 30}
+  - {id: 1, start: [-70, -330], heading_deg: 90}
+  - {id: 2, start: [30, -330], heading_deg: 90}
+  - {id: 3, start: [130, -300], heading_deg: 90}
 
 target:
-  start: [-100, 320]
-  heading_deg: -30
+  start: [-400, 320]
+  heading_deg: 0
   speed_mps: 10.0                  # v_goal of Table 1
   limits: {max_yaw_rate_radps: 0.7, length_m: 6.0, beam_m: 2.5}
   behaviour: route
-  route: [[100, 250], [320, 180], [360, -100], [200, -330], [-60, -360]]
+  route: [[100, 320], [320, 180], [360, -100], [200, -330], [-60, -360]]
 
 simulation:
   mode: lockstep
