@@ -1,5 +1,6 @@
 #include "run_data.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -54,8 +55,8 @@ std::string readAll(const fs::path& path) {
 }
 
 RunData fromLog(const fs::path& log_path, double sample_period_s) {
-  const record::Timeline timeline =
-      record::readTimeline(log_path.string(), static_cast<std::int64_t>(sample_period_s * 1e9));
+  // Every tick, for the phases' exact times; the tracks are sampled from them.
+  const record::Timeline timeline = record::readTimeline(log_path.string(), 0);
   RunData run;
   run.source = log_path.string();
   if (!timeline.map) throw std::runtime_error(log_path.string() + ": the log holds no obstacle map (usv/obstacle_map)");
@@ -65,13 +66,37 @@ RunData fromLog(const fs::path& log_path, double sample_period_s) {
   run.bounds = {{map.bounds_min.x_m, map.bounds_min.y_m}, {map.bounds_max.x_m, map.bounds_max.y_m}};
   for (const auto& s : map.true_obstacles) run.true_obstacles.push_back(toObstacle(s, "true", run.source));
   for (const auto& s : map.planning_obstacles) run.planning_obstacles.push_back(toObstacle(s, "planning", run.source));
-  for (const record::Frame& f : timeline.frames) {
+  double next_sample_s = -1e300;
+  for (std::size_t i = 0; i < timeline.frames.size(); ++i) {
+    const record::Frame& f = timeline.frames[i];
     const double t = static_cast<double>(f.sim_time_ns) * 1e-9;
+    if (i > 0) {
+      const double step = t - static_cast<double>(timeline.frames[i - 1].sim_time_ns) * 1e-9;
+      if (step > 0.0 && (run.step_s == 0.0 || step < run.step_s)) run.step_s = step;
+    }
+    const int phase = f.hunt ? f.hunt->phase : 0;
+    if (run.phases.empty() || run.phases.back().phase != phase) {
+      if (!run.phases.empty()) run.phases.back().to_s = t;
+      run.phases.push_back({t, t, phase});
+    }
+    run.phases.back().to_s = t;
+    const bool last = i + 1 == timeline.frames.size();
+    if (t + 1e-9 < next_sample_s && !last) continue;
+    next_sample_s = t + sample_period_s;
     for (const record::VesselStateRow& v : f.vessels) run.vessels[v.vessel_id].push_back({t, {v.x_m, v.y_m}, v.heading_rad});
     if (f.target) run.target.push_back({t, {f.target->x_m, f.target->y_m}, f.target->heading_rad});
-    const int phase = f.hunt ? f.hunt->phase : 0;
-    if (run.phases.empty() || run.phases.back().phase != phase) run.phases.push_back({t, t, phase});
-    run.phases.back().to_s = t;
+    HuntMoment moment{t, phase, {}, std::nullopt, 0.0};
+    std::vector<const record::AssignmentRow*> slots;
+    for (const record::AssignmentRow& a : f.assignments) {
+      if (a.phase == phase) slots.push_back(&a);  // a lost vessel's last slot is of an older phase
+    }
+    std::sort(slots.begin(), slots.end(), [](const auto* a, const auto* b) { return a->slot < b->slot; });
+    for (const auto* a : slots) moment.slot_points.push_back({a->point_x_m, a->point_y_m});
+    if (f.hunt && f.hunt->formation_radius_m > 0.0) {
+      moment.circle_centre = geom::Vec2{f.hunt->formation_centre_x_m, f.hunt->formation_centre_y_m};
+      moment.circle_radius_m = f.hunt->formation_radius_m;
+    }
+    run.hunt.push_back(std::move(moment));
   }
   const record::Frame& last = timeline.frames.back();
   if (last.status) {

@@ -25,6 +25,16 @@ struct PhaseSpan {
   int phase = 0;  // msg::HuntPhase ordinal
 };
 
+/// The hunt's formation at one moment: the virtual points in slot order (the U array
+/// during pre-form, the fan while blocking) and the circle (encircle, capture).
+struct HuntMoment {
+  double t_s = 0.0;
+  int phase = 0;  // msg::HuntPhase ordinal
+  std::vector<geom::Vec2> slot_points;
+  std::optional<geom::Vec2> circle_centre;
+  double circle_radius_m = 0.0;
+};
+
 struct RunData {
   std::string source;         ///< what it was read from, for messages
   std::string scenario_name;
@@ -33,7 +43,9 @@ struct RunData {
   std::vector<geom::Obstacle> planning_obstacles;
   std::map<std::uint16_t, std::vector<TrackPoint>> vessels;
   std::vector<TrackPoint> target;
-  std::vector<PhaseSpan> phases;
+  std::vector<PhaseSpan> phases;  ///< at tick resolution; each to the next one's start
+  std::vector<HuntMoment> hunt;   ///< sampled like the tracks; empty without run.db
+  double step_s = 0.0;            ///< sim time of one tick; 0 when unknown
   std::string outcome;        ///< "captured", ... ; empty when unknown
   std::optional<double> capture_time_s;
   std::optional<geom::Vec2> final_circle_centre;  ///< the last formation circle, if any

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <map>
 #include <set>
+#include <sstream>
 #include <stdexcept>
 
 extern char** environ;
@@ -41,16 +42,13 @@ struct Frame {
   geom::Vec2 at(geom::Vec2 p) const { return {x(p.x), y(p.y)}; }
 };
 
-enum class Swatch { kLine, kPatch, kDot, kBoat };
+enum class Swatch { kLine, kDottedLine, kPatch, kDot, kBoat };
 
 struct LegendItem {
   Swatch swatch;
   std::string label;
   Style style;
 };
-
-// Rough width of a text in DejaVu Sans (digits are 0.64 em, letters 0.55-0.65 em).
-double textWidth(const std::string& text, double font) { return static_cast<double>(text.size()) * 0.6 * font; }
 
 // Legend entries flow left to right, each as wide as its text, wrapping to a new row at
 // the plot's width; returns each entry's top-left corner and the legend's height.
@@ -92,6 +90,10 @@ void drawLegend(Svg& svg, const std::vector<LegendItem>& items, double left, dou
     const double sw = 2.2 * font;
     switch (item.swatch) {
       case Swatch::kLine: svg.line(x, y, x + sw, y, item.style); break;
+      case Swatch::kDottedLine:
+        svg.line(x, y, x + sw, y, item.style);
+        for (double dx : {0.15, 0.5, 0.85}) svg.circle(x + dx * sw, y, 0.3 * font, areaStyle(item.style.stroke));
+        break;
       case Swatch::kPatch: svg.rect(x, y - 0.4 * font, sw, 0.8 * font, item.style); break;
       case Swatch::kDot: svg.circle(x + sw / 2, y, 0.38 * font, item.style); break;
       case Swatch::kBoat:
@@ -105,10 +107,34 @@ void drawLegend(Svg& svg, const std::vector<LegendItem>& items, double left, dou
   svg.endGroup();
 }
 
-// Grid, ticks and tick labels, axis titles; `equal` maps (square grid) use one step.
+// The title, wrapped to the figure's width, from the top left; returns the height it takes.
+constexpr double kTitleScale = 1.1;
+double titleHeight(const std::string& title, double width, double font) {
+  if (title.empty()) return 1.0 * font;
+  return (1.0 + 1.3 * static_cast<double>(wrapText(title, width - font, font * kTitleScale, true).size())) * font;
+}
+void drawTitle(Svg& svg, const std::string& title, double width, double font) {
+  const std::vector<std::string> lines = wrapText(title, width - font, font * kTitleScale, true);
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    svg.text(0.5 * font, (1.4 + 1.3 * static_cast<double>(i)) * font, lines[i], {font * kTitleScale, Anchor::kStart, kInk, true},
+             "title");
+  }
+}
+
+std::string widestTick(const std::vector<double>& ticks) {
+  const double step = ticks.size() > 1 ? ticks[1] - ticks[0] : 1.0;
+  std::string widest;
+  for (double v : ticks) {
+    const std::string t = tickText(v, step);
+    if (t.size() > widest.size()) widest = t;
+  }
+  return widest;
+}
+
+// Grid, ticks and tick labels, axis titles (an empty title is left out).
 void drawAxes(Svg& svg, const Frame& f, const std::string& x_title, const std::string& y_title, double font,
-              double x_step_hint, double y_step_hint) {
-  svg.beginGroup("axes");
+              double x_step_hint, double y_step_hint, const std::string& id = "axes") {
+  svg.beginGroup(id, "axes");
   const std::vector<double> xt = niceTicks(f.x0, f.x1, static_cast<int>(x_step_hint));
   const std::vector<double> yt = niceTicks(f.y0, f.y1, static_cast<int>(y_step_hint));
   const double xs = xt.size() > 1 ? xt[1] - xt[0] : 1.0;
@@ -128,35 +154,136 @@ void drawAxes(Svg& svg, const Frame& f, const std::string& x_title, const std::s
     svg.text(f.left - 0.6 * font, f.y(v) + 0.35 * font, tickText(v, ys), {font, Anchor::kEnd, kInk}, "tick y");
   }
   svg.rect(f.left, f.top, f.width, f.height, lineStyle(kInk, 0.6));
-  svg.text(f.left + f.width / 2, f.top + f.height + 2.75 * font, x_title, {font, Anchor::kMiddle, kInk}, "axis-title x");
+  if (!x_title.empty()) {
+    svg.text(f.left + f.width / 2, f.top + f.height + 2.75 * font, x_title, {font, Anchor::kMiddle, kInk}, "axis-title x");
+  }
   TextStyle vertical{font, Anchor::kMiddle, kInk};
   vertical.rotate_deg = -90.0;
   // Left of the widest tick label; a rotated glyph reaches 0.75 em left of its baseline.
   const double title_x = f.left - 0.6 * font - textWidth(std::string(widest_label, '0'), font * 1.06) - 0.5 * font;
-  svg.text(title_x, f.top + f.height / 2, y_title, vertical, "axis-title y");
+  if (!y_title.empty()) svg.text(title_x, f.top + f.height / 2, y_title, vertical, "axis-title y");
   svg.endGroup();
 }
 
-void drawObstacle(Svg& svg, const Frame& f, double scale, const geom::Obstacle& o, const std::string& fill,
-                  const std::string& edge, bool dashed) {
-  const double inflation = o.inflation_m() * scale;
-  Style outline = areaStyle(fill, edge, 0.5);
-  if (dashed) outline.dash = "2 1.5";
+// The outline of an inflated polygon (the Minkowski sum of the core with a disc of radius
+// r), in page coordinates: each edge moved out by r, joined by an arc round every convex
+// corner and through the corner itself at a concave one. Where the pieces cross (concave
+// corners, narrow bays) they run inside the shape, which the drawing masks out.
+std::string inflatedOutline(const Frame& f, double scale, const geom::Polygon& core, double inflation_m) {
+  const std::vector<geom::Vec2>& v = core.vertices();  // counter-clockwise
+  const std::size_t n = v.size();
+  const double r = inflation_m * scale;
+  auto normal = [&](std::size_t i) {  // outward unit normal of edge i (v[i] to v[i+1]), world frame
+    const geom::Vec2 d = v[(i + 1) % n] - v[i];
+    const double len = std::hypot(d.x, d.y);
+    return geom::Vec2{d.y / len, -d.x / len};
+  };
+  auto page = [&](geom::Vec2 world_point, geom::Vec2 world_offset) {
+    const geom::Vec2 p = f.at(world_point);
+    return geom::Vec2{p.x + world_offset.x * r, p.y - world_offset.y * r};  // the page's y points down
+  };
+  std::string d;
+  auto to = [&](char command, geom::Vec2 p) { d += command + svgNumber(p.x) + " " + svgNumber(p.y) + " "; };
+  for (std::size_t i = 0; i < n; ++i) {
+    const geom::Vec2 before = normal((i + n - 1) % n), after = normal(i);
+    const geom::Vec2 in = v[i] - v[(i + n - 1) % n], out = v[(i + 1) % n] - v[i];
+    const bool convex = in.x * out.y - in.y * out.x > 0.0;
+    to(i == 0 ? 'M' : 'L', page(v[i], before));
+    if (convex) {
+      // Counter-clockwise in the world is clockwise on the page: sweep flag 0.
+      const geom::Vec2 end = page(v[i], after);
+      d += "A" + svgNumber(r) + " " + svgNumber(r) + " 0 0 0 " + svgNumber(end.x) + " " + svgNumber(end.y) + " ";
+    } else {
+      to('L', page(v[i], {0.0, 0.0}));
+      to('L', page(v[i], after));
+    }
+    to('L', page(v[(i + 1) % n], after));
+  }
+  d += "Z";
+  return d;
+}
+
+// Page shapes of an obstacle: its area (fill), and for inflated ones its outline.
+void drawObstacleArea(Svg& svg, const Frame& f, double scale, const geom::Obstacle& o, const Style& style,
+                      const std::string& css_class) {
   if (const geom::Circle* c = o.circle()) {
-    svg.circle(f.x(c->centre.x), f.y(c->centre.y), (c->radius_m + o.inflation_m()) * scale, outline, "obstacle");
+    svg.circle(f.x(c->centre.x), f.y(c->centre.y), (c->radius_m + o.inflation_m()) * scale, style, css_class);
     return;
   }
   std::vector<geom::Vec2> points;
   for (const geom::Vec2& v : o.polygon()->vertices()) points.push_back(f.at(v));
-  if (inflation > 0.0) {
+  if (o.inflation_m() > 0.0) {
     // The inflated polygon (core + disc) is the core filled and stroked 2 r wide with round
     // joins: exactly the Minkowski sum.
-    Style swept = areaStyle(fill, fill, 2.0 * inflation);
+    Style swept = style;
+    swept.stroke = style.fill;
+    swept.stroke_width = 2.0 * o.inflation_m() * scale;
+    swept.dash.clear();
     swept.round_joins = true;
-    svg.polygon(points, swept, "obstacle");
+    svg.polygon(points, swept, css_class);
   } else {
-    svg.polygon(points, outline, "obstacle");
+    svg.polygon(points, style, css_class);
   }
+}
+
+// True obstacles: filled with an edge. Expanded ones: filled, then every outline dashed
+// where it bounds the union of the expanded shapes (a mask hides what lies inside any of
+// them), as the legend's swatch shows.
+void drawObstacles(Svg& svg, const Frame& f, double scale, const std::vector<geom::Obstacle>& expanded,
+                   const std::vector<geom::Obstacle>& true_obstacles, const std::string& prefix,
+                   const std::string& clip_id) {
+  const std::string mask_id = prefix + "expanded-inside";
+  const double edge = 0.5;
+  if (!expanded.empty()) {
+    svg.beginMask(mask_id, f.left, f.top, f.width, f.height);
+    svg.rect(f.left, f.top, f.width, f.height, areaStyle("white"));
+    for (const geom::Obstacle& o : expanded) {
+      // Everything deeper inside than half the edge's width is hidden.
+      const double inset = edge / 2.0;
+      if (const geom::Circle* c = o.circle()) {
+        const double r = (c->radius_m + o.inflation_m()) * scale - inset;
+        if (r > 0.0) svg.circle(f.x(c->centre.x), f.y(c->centre.y), r, areaStyle("black"));
+        continue;
+      }
+      std::vector<geom::Vec2> points;
+      for (const geom::Vec2& v : o.polygon()->vertices()) points.push_back(f.at(v));
+      const double width = 2.0 * (o.inflation_m() * scale - inset);
+      Style inside = width > 0.0 ? areaStyle("black", "black", width) : areaStyle("black");
+      inside.round_joins = true;
+      // Without inflation the outline is the polygon's own edge: hide nothing of it.
+      if (width > 0.0) svg.polygon(points, inside);
+    }
+    svg.endGroup();
+  }
+  svg.beginGroup(prefix + "obstacles-expanded", "obstacles-expanded", clip_id);
+  Style outline = lineStyle(kExpandedEdge, edge, "2 1.5");
+  for (const geom::Obstacle& o : expanded) {
+    svg.beginGroup("", "obstacle");
+    svg.title(o.name());
+    drawObstacleArea(svg, f, scale, o, areaStyle(kExpandedFill), "area");
+    std::string d;
+    if (const geom::Circle* c = o.circle()) {
+      const double r = (c->radius_m + o.inflation_m()) * scale;
+      const double cx = f.x(c->centre.x), cy = f.y(c->centre.y);
+      d = "M" + svgNumber(cx - r) + " " + svgNumber(cy) + " A" + svgNumber(r) + " " + svgNumber(r) + " 0 1 0 " +
+          svgNumber(cx + r) + " " + svgNumber(cy) + " A" + svgNumber(r) + " " + svgNumber(r) + " 0 1 0 " +
+          svgNumber(cx - r) + " " + svgNumber(cy) + " Z";
+    } else if (o.inflation_m() > 0.0) {
+      d = inflatedOutline(f, scale, *o.polygon(), o.inflation_m());
+    } else {
+      for (const geom::Vec2& v : o.polygon()->vertices()) {
+        const geom::Vec2 p = f.at(v);
+        d += (d.empty() ? "M" : "L") + svgNumber(p.x) + " " + svgNumber(p.y) + " ";
+      }
+      d += "Z";
+    }
+    svg.path(d, outline, "outline", mask_id);
+    svg.endGroup();
+  }
+  svg.endGroup();
+  svg.beginGroup(prefix + "obstacles-true", "obstacles-true", clip_id);
+  for (const geom::Obstacle& o : true_obstacles) drawObstacleArea(svg, f, scale, o, areaStyle(kTrueFill, kTrueEdge, edge), "obstacle");
+  svg.endGroup();
 }
 
 void drawBoat(Svg& svg, geom::Vec2 at, double heading, double size, const std::string& colour) {
@@ -188,70 +315,68 @@ std::vector<double> niceTicks(double min, double max, int count) {
   return ticks;
 }
 
-std::string drawMap(const MapFigure& m) {
-  const double font = m.font_pt;
-  const double width = m.width_mm * kPointsPerMm;
-  const double w_m = m.bounds.max.x - m.bounds.min.x;
-  const double h_m = m.bounds.max.y - m.bounds.min.y;
-  if (!(w_m > 0.0) || !(h_m > 0.0)) throw std::invalid_argument("map figure: bounds must have a positive size");
-  const double left = 5.0 * font, right = 1.0 * font;
-  const double top = (m.title.empty() ? 1.0 : 2.2) * font;
-  const double plot_w = width - left - right;
-  const double scale = plot_w / w_m;  // points per metre, the same on both axes
-  const double plot_h = h_m * scale;
+namespace {
 
-  std::vector<LegendItem> legend;
-  for (const Series& s : m.tracks) {
-    if (!s.label.empty()) legend.push_back({Swatch::kLine, s.label, lineStyle(s.colour, s.width_pt, s.dash)});
+// The legend of a map: every distinct label of tracks, markers and circles, then the
+// obstacle kinds.
+void addMapLegend(std::vector<LegendItem>& legend, std::set<std::string>& seen, const std::vector<Series>& tracks,
+                  const std::vector<Marker>& markers, const std::vector<MapCircle>& circles) {
+  for (const Series& s : tracks) {
+    if (!s.label.empty() && seen.insert(s.label).second) {
+      legend.push_back({s.vertex_dots ? Swatch::kDottedLine : Swatch::kLine, s.label, lineStyle(s.colour, s.width_pt, s.dash)});
+    }
   }
-  for (const Marker& k : m.markers) {
-    if (k.legend.empty()) continue;
-    legend.push_back({std::isnan(k.heading_rad) ? Swatch::kDot : Swatch::kBoat, k.legend, areaStyle(k.legend_colour.empty() ? k.colour : k.legend_colour, "#17202a", 0.4)});
+  for (const Marker& k : markers) {
+    if (k.legend.empty() || !seen.insert(k.legend).second) continue;
+    legend.push_back({std::isnan(k.heading_rad) ? Swatch::kDot : Swatch::kBoat, k.legend,
+                      areaStyle(k.legend_colour.empty() ? k.colour : k.legend_colour, "#17202a", 0.4)});
   }
-  for (const MapCircle& c : m.circles) {
-    if (!c.legend.empty()) legend.push_back({Swatch::kLine, c.legend, lineStyle(c.colour, 0.8, "3 2")});
+  for (const MapCircle& c : circles) {
+    if (!c.legend.empty() && seen.insert(c.legend).second) legend.push_back({Swatch::kLine, c.legend, lineStyle(c.colour, 0.8, "3 2")});
   }
-  if (!m.true_obstacles.empty()) legend.push_back({Swatch::kPatch, "obstacle", areaStyle(kTrueFill, kTrueEdge, 0.5)});
-  if (!m.planning_obstacles.empty()) {
-    legend.push_back({Swatch::kPatch, "expanded (Eq. 4 + margin)", areaStyle(kExpandedFill, kExpandedEdge, 0.5, "2 1.5")});
-  }
-  const double bottom = 3.6 * font;
-  const double height = top + plot_h + bottom + legendHeight(legend, plot_w, font);
+}
 
-  Svg svg(width, height);
-  if (!m.title.empty()) svg.text(left, 1.4 * font, m.title, {font * 1.1, Anchor::kStart, kInk, true}, "title");
-  const Frame f{left, top, plot_w, plot_h, m.bounds.min.x, m.bounds.max.x, m.bounds.min.y, m.bounds.max.y};
-  svg.rect(f.left, f.top, f.width, f.height, areaStyle(kWater), "water");
-  const double tick_count = std::max(2.0, std::round(plot_w / (4.5 * font)));
-  drawAxes(svg, f, "x (east), m", "y (north), m", font, tick_count, std::max(2.0, tick_count * plot_h / plot_w));
-  svg.beginGroup("obstacles-expanded");
-  for (const geom::Obstacle& o : m.planning_obstacles) drawObstacle(svg, f, scale, o, kExpandedFill, kExpandedEdge, true);
+void addObstacleLegend(std::vector<LegendItem>& legend, bool true_ones, bool expanded) {
+  if (true_ones) legend.push_back({Swatch::kPatch, "obstacle", areaStyle(kTrueFill, kTrueEdge, 0.5)});
+  if (expanded) legend.push_back({Swatch::kPatch, "expanded (Eq. 4 + margin)", areaStyle(kExpandedFill, kExpandedEdge, 0.5, "2 1.5")});
+}
+
+// Water, obstacles, circles, tracks and markers of one map frame; everything but the
+// markers is clipped to the frame (a boat at the edge stays whole). `prefix` keeps the
+// ids of several panels apart.
+void drawMapContent(Svg& svg, const Frame& f, double scale, double font, const std::vector<geom::Obstacle>& true_obstacles,
+                    const std::vector<geom::Obstacle>& expanded, const std::vector<Series>& tracks,
+                    const std::vector<Marker>& markers, const std::vector<MapCircle>& circles, const std::string& prefix) {
+  const std::string clip_id = prefix + "map-frame";
+  svg.beginClipPath(clip_id);
+  svg.rect(f.left, f.top, f.width, f.height, areaStyle("white"));
   svg.endGroup();
-  svg.beginGroup("obstacles-true");
-  for (const geom::Obstacle& o : m.true_obstacles) drawObstacle(svg, f, scale, o, kTrueFill, kTrueEdge, false);
-  svg.endGroup();
-  svg.beginGroup("circles");
-  for (const MapCircle& c : m.circles) {
+  drawObstacles(svg, f, scale, expanded, true_obstacles, prefix, clip_id);
+  svg.beginGroup(prefix + "circles", "circles", clip_id);
+  for (const MapCircle& c : circles) {
     svg.circle(f.x(c.centre.x), f.y(c.centre.y), c.radius_m * scale, lineStyle(c.colour, 0.8, "3 2"), "circle");
   }
   svg.endGroup();
-  svg.beginGroup("tracks");
-  for (const Series& s : m.tracks) {
+  svg.beginGroup(prefix + "tracks", "tracks", clip_id);
+  for (const Series& s : tracks) {
     if (s.points.empty()) continue;
     std::vector<geom::Vec2> page;
     for (const geom::Vec2& p : s.points) page.push_back(f.at(p));
     Style style = lineStyle(s.colour, s.width_pt, s.dash);
     style.round_joins = true;
-    svg.polyline(page, style, s.id, "track");
+    svg.polyline(page, style, s.id.empty() ? "" : prefix + s.id, "track");
     if (!s.label.empty()) svg.title(s.label);
     if (s.vertex_dots) {
-      for (const geom::Vec2& p : page) svg.circle(p.x, p.y, 0.8, areaStyle(s.colour), "vertex");
+      for (const geom::Vec2& p : page) svg.circle(p.x, p.y, s.dot_pt, areaStyle(s.colour), "vertex");
     }
   }
   svg.endGroup();
-  svg.beginGroup("markers");
-  for (const Marker& k : m.markers) {
+  svg.beginGroup(prefix + "markers", "markers");
+  for (const Marker& k : markers) {
     const geom::Vec2 at = f.at(k.at);
+    if (at.x < f.left - 1e-6 || at.x > f.left + f.width + 1e-6 || at.y < f.top - 1e-6 || at.y > f.top + f.height + 1e-6) {
+      continue;  // outside a cropped frame
+    }
     if (std::isnan(k.heading_rad)) {
       svg.circle(at.x, at.y, k.size_pt, areaStyle(k.colour, "#17202a", 0.4), "marker");
     } else {
@@ -262,7 +387,139 @@ std::string drawMap(const MapFigure& m) {
     }
   }
   svg.endGroup();
+}
+
+}  // namespace
+
+double textWidth(const std::string& text, double font, bool bold) {
+  // DejaVu Sans: digits 0.64 em, lower case 0.5-0.65 em, spaces 0.32 em; bold about 8 % wider.
+  double em = 0.0;
+  for (unsigned char c : text) {
+    if (c >= 0x80 && c < 0xc0) continue;  // a UTF-8 continuation byte: the glyph was counted
+    em += c == ' ' ? 0.32 : (c == 'i' || c == 'l' || c == '.' || c == ',' || c == ':' || c == '(' || c == ')') ? 0.35
+                                                                                                              : 0.62;
+  }
+  return em * font * (bold ? 1.08 : 1.0);
+}
+
+std::vector<std::string> wrapText(const std::string& text, double width, double font, bool bold) {
+  std::vector<std::string> lines;
+  std::istringstream words(text);
+  std::string line;
+  for (std::string word; words >> word;) {
+    const std::string longer = line.empty() ? word : line + " " + word;
+    if (!line.empty() && textWidth(longer, font, bold) > width) {
+      lines.push_back(line);
+      line = word;
+    } else {
+      line = longer;
+    }
+  }
+  if (!line.empty()) lines.push_back(line);
+  return lines;
+}
+
+std::string drawMap(const MapFigure& m) {
+  const double font = m.font_pt;
+  const double width = m.width_mm * kPointsPerMm;
+  const double w_m = m.bounds.max.x - m.bounds.min.x;
+  const double h_m = m.bounds.max.y - m.bounds.min.y;
+  if (!(w_m > 0.0) || !(h_m > 0.0)) throw std::invalid_argument("map figure: bounds must have a positive size");
+  const double left = 5.0 * font, right = 1.0 * font;
+  const double top = titleHeight(m.title, width, font) + (m.title.empty() ? 0.0 : 0.4 * font);
+  const double plot_w = width - left - right;
+  const double scale = plot_w / w_m;  // points per metre, the same on both axes
+  const double plot_h = h_m * scale;
+
+  std::vector<LegendItem> legend;
+  std::set<std::string> seen;
+  addMapLegend(legend, seen, m.tracks, m.markers, m.circles);
+  addObstacleLegend(legend, !m.true_obstacles.empty(), !m.planning_obstacles.empty());
+  const double bottom = 3.6 * font;
+  const double height = top + plot_h + bottom + legendHeight(legend, plot_w, font);
+
+  Svg svg(width, height);
+  if (!m.title.empty()) drawTitle(svg, m.title, width, font);
+  const Frame f{left, top, plot_w, plot_h, m.bounds.min.x, m.bounds.max.x, m.bounds.min.y, m.bounds.max.y};
+  svg.rect(f.left, f.top, f.width, f.height, areaStyle(kWater), "water");
+  const double tick_count = std::max(2.0, std::round(plot_w / (4.5 * font)));
+  drawAxes(svg, f, "x (east), m", "y (north), m", font, tick_count, std::max(2.0, tick_count * plot_h / plot_w));
+  drawMapContent(svg, f, scale, font, m.true_obstacles, m.planning_obstacles, m.tracks, m.markers, m.circles, "");
   drawLegend(svg, legend, left, top + plot_h + bottom, plot_w, font);
+  return svg.str();
+}
+
+std::string drawMapPanels(const PanelFigure& m) {
+  const double font = m.font_pt;
+  const double width = m.width_mm * kPointsPerMm;
+  const double w_m = m.bounds.max.x - m.bounds.min.x;
+  const double h_m = m.bounds.max.y - m.bounds.min.y;
+  if (!(w_m > 0.0) || !(h_m > 0.0)) throw std::invalid_argument("panel figure: bounds must have a positive size");
+  if (m.panels.empty()) throw std::invalid_argument("panel figure: no panel");
+  const int n = static_cast<int>(m.panels.size());
+  const int columns = std::clamp(m.columns > 0 ? m.columns : static_cast<int>(std::floor(m.width_mm / 44.0)), 1, n);
+  const int rows = (n + columns - 1) / columns;
+
+  // Every panel shows the same area: the tick labels are the same, and so is their room.
+  const double outer_left = 1.8 * font;  // the y axis title, once, left of the first column
+  const double right = 0.8 * font;
+  const double cell_w = (width - outer_left - right) / columns;
+  // The tick labels are known only once the scale is: guess with a first layout.
+  auto tickLabelRoom = [&](double plot_w) {
+    const int count = static_cast<int>(std::max(2.0, std::round(plot_w * h_m / w_m / (3.5 * font))));
+    return textWidth(widestTick(niceTicks(m.bounds.min.y, m.bounds.max.y, count)), font) + 1.0 * font;
+  };
+  double label_room = tickLabelRoom(cell_w - 3.5 * font);
+  label_room = tickLabelRoom(cell_w - label_room - 0.6 * font);
+  const double plot_w = cell_w - label_room - 0.6 * font;
+  const double scale = plot_w / w_m;
+  const double plot_h = h_m * scale;
+  // Captions wrap to their panel's width; every row leaves room for the longest.
+  std::size_t caption_lines = 1;
+  for (const MapPanel& p : m.panels) caption_lines = std::max(caption_lines, wrapText(p.caption, cell_w - 0.5 * font, font).size());
+  const double caption_h = (0.5 + 1.15 * static_cast<double>(caption_lines)) * font, ticks_h = 1.9 * font;
+  const double top = titleHeight(m.title, width, font) + (m.title.empty() ? 0.0 : 0.2 * font);
+  const double row_h = caption_h + plot_h + ticks_h;
+
+  std::vector<LegendItem> legend;
+  std::set<std::string> seen;
+  for (const MapPanel& p : m.panels) addMapLegend(legend, seen, p.tracks, p.markers, p.circles);
+  addObstacleLegend(legend, !m.true_obstacles.empty(), !m.planning_obstacles.empty());
+  const double legend_top = top + rows * row_h + 1.4 * font;
+  const double legend_w = width - outer_left - right;
+  const double height = legend_top + legendHeight(legend, legend_w, font);
+
+  Svg svg(width, height);
+  if (!m.title.empty()) drawTitle(svg, m.title, width, font);
+  const int x_ticks = static_cast<int>(std::max(3.0, std::round(plot_w / (3.8 * font))));
+  const int y_ticks = static_cast<int>(std::max(2.0, std::round(plot_h / (3.5 * font))));
+  for (int i = 0; i < n; ++i) {
+    const MapPanel& panel = m.panels[static_cast<std::size_t>(i)];
+    const int row = i / columns, column = i % columns;
+    const double left = outer_left + column * cell_w + label_room;
+    const double panel_top = top + row * row_h + caption_h;
+    const std::string prefix = "p" + std::to_string(i + 1) + "-";
+    svg.beginGroup("panel-" + std::to_string(i + 1), "panel");
+    const std::vector<std::string> caption = wrapText(panel.caption, cell_w - 0.5 * font, font);
+    const double caption_left = outer_left + column * cell_w + 0.5 * font;
+    for (std::size_t line = 0; line < caption.size(); ++line) {
+      svg.text(caption_left, panel_top - caption_h + (1.05 + 1.15 * static_cast<double>(line)) * font, caption[line],
+               {font, Anchor::kStart, kInk}, "caption");
+    }
+    const Frame f{left, panel_top, plot_w, plot_h, m.bounds.min.x, m.bounds.max.x, m.bounds.min.y, m.bounds.max.y};
+    svg.rect(f.left, f.top, f.width, f.height, areaStyle(kWater), "");
+    // Axis titles once: x under the bottom row, y left of the first column.
+    const bool bottom_row = row == rows - 1 || i + columns >= n;
+    drawAxes(svg, f, "", column == 0 && row == (rows - 1) / 2 ? "y (north), m" : "", font, x_ticks, y_ticks, prefix + "axes");
+    drawMapContent(svg, f, scale, font, m.true_obstacles, m.planning_obstacles, panel.tracks, panel.markers,
+                   panel.circles, prefix);
+    if (bottom_row && column == 0) {
+      svg.text(outer_left + (width - outer_left - right) / 2, top + rows * row_h + 0.6 * font, "x (east), m",
+               {font, Anchor::kMiddle, kInk}, "axis-title x");
+    }
+    svg.endGroup();
+  }
+  drawLegend(svg, legend, outer_left, legend_top, legend_w, font);
   return svg.str();
 }
 
@@ -295,28 +552,31 @@ std::string drawChart(const LineChart& c) {
   for (const Series& s : c.series) {
     if (!s.label.empty()) legend.push_back({Swatch::kLine, s.label, lineStyle(s.colour, s.width_pt, s.dash)});
   }
-  std::set<std::string> band_labels;
+  // Only bands that are drawn: inside the time range and longer than min_band_s (a phase
+  // that lasted one tick is no phase of the hunt a reader can see).
+  std::vector<Band> bands;
   for (const Band& b : c.bands) {
+    const double from = std::clamp(b.from, x0, x1), to = std::clamp(b.to, x0, x1);
+    if (to > from && b.to - b.from > c.min_band_s) bands.push_back({from, to, b.label, b.colour});
+  }
+  std::set<std::string> band_labels;
+  for (const Band& b : bands) {
     if (!b.label.empty() && band_labels.insert(b.label).second) {
       legend.push_back({Swatch::kPatch, b.label, areaStyle(b.colour)});
     }
   }
   const double left = 5.6 * font, right = 1.2 * font;
-  const double top = (c.title.empty() ? 1.0 : 2.2) * font;
+  const double top = titleHeight(c.title, width, font) + (c.title.empty() ? 0.0 : 0.4 * font);
   const double plot_w = width - left - right;
   const double plot_h = c.plot_height_mm * kPointsPerMm;
   const double bottom = 3.6 * font;
   const double height = top + plot_h + bottom + legendHeight(legend, plot_w, font);
 
   Svg svg(width, height);
-  if (!c.title.empty()) svg.text(left, 1.4 * font, c.title, {font * 1.1, Anchor::kStart, kInk, true}, "title");
+  if (!c.title.empty()) drawTitle(svg, c.title, width, font);
   const Frame f{left, top, plot_w, plot_h, x0, x1, y0, y1};
   svg.beginGroup("bands");
-  for (const Band& b : c.bands) {
-    const double from = std::clamp(b.from, x0, x1), to = std::clamp(b.to, x0, x1);
-    if (to <= from) continue;
-    svg.rect(f.x(from), f.top, f.x(to) - f.x(from), f.height, areaStyle(b.colour), "");
-  }
+  for (const Band& b : bands) svg.rect(f.x(b.from), f.top, f.x(b.to) - f.x(b.from), f.height, areaStyle(b.colour), "");
   svg.endGroup();
   drawAxes(svg, f, c.x_title, c.y_title, font, std::max(2.0, std::round(plot_w / (5.0 * font))), 5);
   svg.beginGroup("series");

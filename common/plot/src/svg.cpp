@@ -33,6 +33,8 @@ std::string pointList(const std::vector<geom::Vec2>& points) {
 
 }  // namespace
 
+std::string svgNumber(double v) { return num(v); }
+
 Style lineStyle(const std::string& colour, double width_pt, const std::string& dash) {
   Style s;
   s.stroke = colour;
@@ -83,15 +85,29 @@ std::string Svg::styleAttributes(const Style& s) {
   return out;
 }
 
-void Svg::beginGroup(const std::string& id, const std::string& css_class) {
-  body_ << "<g" << attribute("id", id) << attribute("class", css_class) << ">\n";
-  ++open_groups_;
+void Svg::beginGroup(const std::string& id, const std::string& css_class, const std::string& clip_id,
+                     const std::string& mask_id) {
+  body_ << "<g" << attribute("id", id) << attribute("class", css_class)
+        << attribute("clip-path", clip_id.empty() ? "" : "url(#" + clip_id + ")")
+        << attribute("mask", mask_id.empty() ? "" : "url(#" + mask_id + ")") << ">\n";
+  closers_.push_back("</g>");
+}
+
+void Svg::beginClipPath(const std::string& id) {
+  body_ << "<clipPath" << attribute("id", id) << ">\n";
+  closers_.push_back("</clipPath>");
+}
+
+void Svg::beginMask(const std::string& id, double x, double y, double w, double h) {
+  body_ << "<mask" << attribute("id", id) << " maskUnits=\"userSpaceOnUse\" x=\"" << num(x) << "\" y=\"" << num(y)
+        << "\" width=\"" << num(w) << "\" height=\"" << num(h) << "\">\n";
+  closers_.push_back("</mask>");
 }
 
 void Svg::endGroup() {
-  if (open_groups_ == 0) throw std::logic_error("SVG: endGroup() without beginGroup()");
-  body_ << "</g>\n";
-  --open_groups_;
+  if (closers_.empty()) throw std::logic_error("SVG: endGroup() without beginGroup()");
+  body_ << closers_.back() << "\n";
+  closers_.pop_back();
 }
 
 void Svg::rect(double x, double y, double w, double h, const Style& style, const std::string& id) {
@@ -120,6 +136,11 @@ void Svg::circle(double cx, double cy, double r, const Style& style, const std::
         << num(r) << "\"" << styleAttributes(style) << "/>\n";
 }
 
+void Svg::path(const std::string& d, const Style& style, const std::string& css_class, const std::string& mask_id) {
+  body_ << "<path" << attribute("class", css_class) << attribute("mask", mask_id.empty() ? "" : "url(#" + mask_id + ")")
+        << " d=\"" << escapeXml(d) << "\"" << styleAttributes(style) << "/>\n";
+}
+
 void Svg::text(double x, double y, const std::string& content, const TextStyle& style, const std::string& css_class) {
   static const char* const kAnchors[] = {"start", "middle", "end"};
   body_ << "<text" << attribute("class", css_class) << " x=\"" << num(x) << "\" y=\"" << num(y) << "\" font-size=\""
@@ -135,7 +156,7 @@ void Svg::text(double x, double y, const std::string& content, const TextStyle& 
 void Svg::title(const std::string& content) { body_ << "<title>" << escapeXml(content) << "</title>\n"; }
 
 std::string Svg::str() const {
-  if (open_groups_ != 0) throw std::logic_error("SVG: a group is still open");
+  if (!closers_.empty()) throw std::logic_error("SVG: a group is still open");
   std::ostringstream out;
   // Width and height in points: the figure's print size; the view box in the same units.
   out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"

@@ -24,6 +24,12 @@ inline const std::string kTargetColour = "#d62728";
 /// Tick positions at 1, 2 or 5 x 10^k covering [min, max] with about `count` intervals.
 std::vector<double> niceTicks(double min, double max, int count);
 
+/// Rough width in points of a text at `font_pt` in DejaVu Sans (the figures' font).
+double textWidth(const std::string& text, double font_pt, bool bold = false);
+/// The text broken at spaces into lines no wider than `width_pt` (a single word wider
+/// than that stays whole on its line).
+std::vector<std::string> wrapText(const std::string& text, double width_pt, double font_pt, bool bold = false);
+
 /// A polyline in data coordinates: a track on the map, a curve on a chart.
 struct Series {
   std::string id;                  ///< SVG id of the polyline (e.g. "track-usv-1"), may be empty
@@ -33,6 +39,7 @@ struct Series {
   std::string dash;                ///< e.g. "3 2"
   bool vertex_dots = false;        ///< a dot on every point (turning points)
   std::vector<geom::Vec2> points;
+  double dot_pt = 0.8;             ///< radius of the vertex dots
 };
 
 /// A point of interest on the map: a start (circle), a boat at its heading (triangle).
@@ -54,8 +61,10 @@ struct MapCircle {
   std::string legend;
 };
 
+/// What the map figures draw. The map's content is clipped to its frame; expanded
+/// obstacles are filled and outlined (dashed) along the union of their shapes.
 struct MapFigure {
-  std::string title;
+  std::string title;               ///< wrapped to the figure's width
   geom::Aabb bounds;
   std::vector<geom::Obstacle> true_obstacles;
   std::vector<geom::Obstacle> planning_obstacles;  ///< drawn under the true ones
@@ -63,6 +72,30 @@ struct MapFigure {
   std::vector<Marker> markers;
   std::vector<MapCircle> circles;
   double width_mm = 88.0;          ///< the whole figure, legend included
+  double font_pt = 7.5;
+};
+
+/// One moment of a hunt (the paper's Fig. 24 a-d): the tracks up to then, every vessel at
+/// that moment, and the formation of that moment (the U array through its virtual points,
+/// or the circle).
+struct MapPanel {
+  std::string caption;             ///< above the panel, e.g. "(a) 20 s: pre-form (U-array)"
+  std::vector<Series> tracks;
+  std::vector<Marker> markers;
+  std::vector<MapCircle> circles;
+};
+
+/// Several moments side by side, every panel showing the same area (`bounds`, a crop of
+/// the map) at the same scale, with one legend under all (every distinct label of the
+/// panels' tracks, markers and circles).
+struct PanelFigure {
+  std::string title;               ///< wrapped to the figure's width
+  geom::Aabb bounds;
+  std::vector<geom::Obstacle> true_obstacles;
+  std::vector<geom::Obstacle> planning_obstacles;
+  std::vector<MapPanel> panels;
+  int columns = 0;                 ///< 0: as many as fit at about 44 mm each
+  double width_mm = 88.0;
   double font_pt = 7.5;
 };
 
@@ -81,12 +114,15 @@ struct LineChart {
   std::vector<Series> series;
   std::vector<Band> bands;
   std::optional<double> x_min, x_max, y_min, y_max;  ///< default: the data's range (y from 0)
+  double min_band_s = 0.0;         ///< bands not longer than this are left out, legend entry too
   double width_mm = 88.0;
   double plot_height_mm = 50.0;
   double font_pt = 7.5;
 };
 
 std::string drawMap(const MapFigure& figure);
+/// Throws std::invalid_argument for empty bounds or no panel.
+std::string drawMapPanels(const PanelFigure& figure);
 std::string drawChart(const LineChart& chart);
 
 /// Writes text to path; throws std::runtime_error naming the file on failure.

@@ -43,6 +43,9 @@ struct TextStyle {
 /// Escapes &, <, >, " and ' for SVG text and attribute values.
 std::string escapeXml(const std::string& text);
 
+/// A coordinate as written into the SVG (to 0.01 pt), for building path data.
+std::string svgNumber(double v);
+
 class Svg {
  public:
   Svg(double width_pt, double height_pt);
@@ -50,9 +53,16 @@ class Svg {
   double width() const { return width_; }
   double height() const { return height_; }
 
-  /// <g id="..." class="...">; either may be empty.
-  void beginGroup(const std::string& id, const std::string& css_class = "");
+  /// <g id="..." class="...">; either may be empty. `clip_id` / `mask_id` name a clipPath /
+  /// mask defined before (beginClipPath, beginMask); empty: none.
+  void beginGroup(const std::string& id, const std::string& css_class = "", const std::string& clip_id = "",
+                  const std::string& mask_id = "");
   void endGroup();
+  /// <clipPath id="...">: the shapes drawn until endGroup() are the clip region.
+  void beginClipPath(const std::string& id);
+  /// <mask id="..."> over the page rectangle (x, y, w, h): the shapes drawn until
+  /// endGroup() set what shows through (white: shown, black: hidden).
+  void beginMask(const std::string& id, double x, double y, double w, double h);
 
   void rect(double x, double y, double w, double h, const Style& style, const std::string& id = "");
   void line(double x1, double y1, double x2, double y2, const Style& style);
@@ -60,6 +70,8 @@ class Svg {
                 const std::string& css_class = "");
   void polygon(const std::vector<geom::Vec2>& points, const Style& style, const std::string& css_class = "");
   void circle(double cx, double cy, double r, const Style& style, const std::string& css_class = "");
+  /// A <path> with the path data `d` (built with the same coordinates as the rest).
+  void path(const std::string& d, const Style& style, const std::string& css_class = "", const std::string& mask_id = "");
   void text(double x, double y, const std::string& content, const TextStyle& style,
             const std::string& css_class = "");
   /// A <title> for the element just opened (tooltips; names a group for readers).
@@ -72,7 +84,7 @@ class Svg {
   static std::string styleAttributes(const Style& style);
   double width_;
   double height_;
-  int open_groups_ = 0;
+  std::vector<std::string> closers_;  ///< end tags of the open groups, clip paths, masks
   std::ostringstream body_;
 };
 
