@@ -99,7 +99,8 @@ std::string outcomeText(const plot_tool::RunData& run) {
   if (run.outcome.empty()) return "";
   std::ostringstream text;
   text << run.outcome;
-  if (run.capture_time_s) text << " at " << std::lround(*run.capture_time_s) << " s";
+  // A no-break space keeps the number and its unit on one line when the title wraps.
+  if (run.capture_time_s) text << " at " << std::lround(*run.capture_time_s) << "\u00a0s";
   return text.str();
 }
 
@@ -203,7 +204,7 @@ std::string momentPanels(const plot_tool::RunData& run, const std::vector<double
     const double t = moments[k];
     plot::MapPanel panel;
     std::ostringstream caption;
-    caption << "(" << static_cast<char>('a' + k % 26) << ") " << t << " s";
+    caption << "(" << static_cast<char>('a' + k % 26) << ") " << t << "\u00a0s";
     const plot_tool::HuntMoment* hunt = huntAt(run, t);
     if (hunt && hunt->phase > 0) caption << ": " << plot_tool::phaseName(hunt->phase);
     std::size_t index = 0;
@@ -226,7 +227,7 @@ std::string momentPanels(const plot_tool::RunData& run, const std::vector<double
       }
       if (hunt->circle_centre && !pre_form) {
         panel.circles.push_back({*hunt->circle_centre, hunt->circle_radius_m, "#7d3c98", "formation circle"});
-        caption << ", R = " << std::round(hunt->circle_radius_m * 10) / 10 << " m";
+        caption << ", R\u00a0=\u00a0" << std::round(hunt->circle_radius_m * 10) / 10 << "\u00a0m";
       }
     }
     panel.caption = caption.str();

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <filesystem>
 #include <iostream>
+#include <stdexcept>
 #include <thread>
 
 #include "run_feed.hpp"
@@ -30,7 +31,9 @@ int runViewer(int argc, char** argv) {
         .option("db", "FILE", "run log to show instead of --run DIR")
         .option("port", "N", "TCP port on 127.0.0.1 (0: any free port, printed)", "8765")
         .option("frame-period", "SECONDS", "sim time between the frames sent to the page", "0.1")
-        .option("wait", "SECONDS", "how long to wait for the log to appear", "60")
+        .option("wait", "SECONDS",
+                "wait this long for the log to appear, for a run that is starting (default: 60 with\n"
+                "--exit-after-end, as run.sh --view starts it; else the log must exist)")
         .option("exit-after-end", "SECONDS", "exit this long after the run has ended (default: serve until stopped)")
         .epilogue("Open http://127.0.0.1:PORT/ in a browser. The page is plain HTML/JS served by this process.\n"
                   "Reads the run log only (docs/recording.md); no DDS. docs/viewer.md has the HTTP API.\n");
@@ -45,10 +48,31 @@ int runViewer(int argc, char** argv) {
     }
     const int port = static_cast<int>(cli.integer("port", 0, 65535));
     options.frame_period_ns = static_cast<std::int64_t>(cli.number("frame-period", 0.0, 60.0) * 1e9);
-    options.wait_for_log = milliseconds(static_cast<long>(cli.number("wait", 0.0, 86400.0) * 1000.0));
     std::optional<milliseconds> exit_after_end;
     if (cli.maybeText("exit-after-end")) {
       exit_after_end = milliseconds(static_cast<long>(cli.number("exit-after-end", 0.0, 86400.0) * 1000.0));
+    }
+    // Waiting for the log makes sense only for a run that is starting (run.sh --view starts
+    // the viewer before the recorder); a finished run's folder without run.db never gets one.
+    const bool follow_start = cli.maybeText("wait") || exit_after_end;
+    const double wait_s = cli.maybeText("wait") ? cli.number("wait", 0.0, 86400.0) : 60.0;
+    options.wait_for_log = milliseconds(static_cast<long>(wait_s * 1000.0));
+    if (!follow_start) {
+      const std::filesystem::path log(options.log_path);
+      std::error_code error;
+      if (!std::filesystem::exists(log, error)) {
+        std::string why = options.log_path + " does not exist";
+        const std::filesystem::path dir = log.parent_path().empty() ? "." : log.parent_path();
+        if (!cli.maybeText("db") && !std::filesystem::is_directory(dir, error)) {
+          why = dir.string() + " is not a folder";
+        } else if (!cli.maybeText("db") && std::filesystem::exists(dir / "result.json", error)) {
+          why += ": this run was not recorded (run.sh --no-record); usv_plot " + dir.string() +
+                 " draws its figures from trajectory.csv";
+        } else if (!cli.maybeText("db")) {
+          why += ": not a run folder (run.sh writes run.db into runs/<scenario>-<date>-<time>/)";
+        }
+        throw std::runtime_error(why + "; to wait for a run that is starting, give --wait SECONDS");
+      }
     }
 
     viewer::RunFeed feed(options);
@@ -56,7 +80,7 @@ int runViewer(int argc, char** argv) {
     const int bound = server.bind(port);
     if (bound < 0) {
       std::cerr << "usv_viewer: cannot listen on " << viewer::ViewerServer::kHost << ":" << port
-                << " (in use? choose another with --port)\n";
+                << " (in use? choose another with --port, or with run.sh --view: --view-port N)\n";
       return 1;
     }
     feed.start();

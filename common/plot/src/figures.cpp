@@ -229,11 +229,11 @@ void drawObstacleArea(Svg& svg, const Frame& f, double scale, const geom::Obstac
 // True obstacles: filled with an edge. Expanded ones: filled, then every outline dashed
 // where it bounds the union of the expanded shapes (a mask hides what lies inside any of
 // them), as the legend's swatch shows.
-void drawObstacles(Svg& svg, const Frame& f, double scale, const std::vector<geom::Obstacle>& expanded,
+void drawObstacles(Svg& svg, const Frame& f, double scale, double font, const std::vector<geom::Obstacle>& expanded,
                    const std::vector<geom::Obstacle>& true_obstacles, const std::string& prefix,
                    const std::string& clip_id) {
   const std::string mask_id = prefix + "expanded-inside";
-  const double edge = 0.5;
+  const double edge = 0.5 * font / 7.5;  // 0.5 pt at the figures' 7.5 pt text, thicker on larger figures
   if (!expanded.empty()) {
     svg.beginMask(mask_id, f.left, f.top, f.width, f.height);
     svg.rect(f.left, f.top, f.width, f.height, areaStyle("white"));
@@ -256,7 +256,7 @@ void drawObstacles(Svg& svg, const Frame& f, double scale, const std::vector<geo
     svg.endGroup();
   }
   svg.beginGroup(prefix + "obstacles-expanded", "obstacles-expanded", clip_id);
-  Style outline = lineStyle(kExpandedEdge, edge, "2 1.5");
+  Style outline = lineStyle(kExpandedEdge, edge, svgNumber(4.0 * edge) + " " + svgNumber(3.0 * edge));
   for (const geom::Obstacle& o : expanded) {
     svg.beginGroup("", "obstacle");
     svg.title(o.name());
@@ -351,7 +351,7 @@ void drawMapContent(Svg& svg, const Frame& f, double scale, double font, const s
   svg.beginClipPath(clip_id);
   svg.rect(f.left, f.top, f.width, f.height, areaStyle("white"));
   svg.endGroup();
-  drawObstacles(svg, f, scale, expanded, true_obstacles, prefix, clip_id);
+  drawObstacles(svg, f, scale, font, expanded, true_obstacles, prefix, clip_id);
   svg.beginGroup(prefix + "circles", "circles", clip_id);
   for (const MapCircle& c : circles) {
     svg.circle(f.x(c.centre.x), f.y(c.centre.y), c.radius_m * scale, lineStyle(c.colour, 0.8, "3 2"), "circle");
@@ -425,7 +425,11 @@ std::string drawMap(const MapFigure& m) {
   const double w_m = m.bounds.max.x - m.bounds.min.x;
   const double h_m = m.bounds.max.y - m.bounds.min.y;
   if (!(w_m > 0.0) || !(h_m > 0.0)) throw std::invalid_argument("map figure: bounds must have a positive size");
-  const double left = 5.0 * font, right = 1.0 * font;
+  // Room on the right for half of the last x tick label, which is centred on the frame's edge.
+  const double left = 5.0 * font;
+  const double right = std::max(1.0 * font, 0.5 * textWidth(widestTick(niceTicks(m.bounds.min.x, m.bounds.max.x,
+                                                                                   static_cast<int>(std::max(2.0, std::round((width - left) / (4.5 * font)))))),
+                                                              font) + 0.3 * font);
   const double top = titleHeight(m.title, width, font) + (m.title.empty() ? 0.0 : 0.4 * font);
   const double plot_w = width - left - right;
   const double scale = plot_w / w_m;  // points per metre, the same on both axes
@@ -462,7 +466,7 @@ std::string drawMapPanels(const PanelFigure& m) {
 
   // Every panel shows the same area: the tick labels are the same, and so is their room.
   const double outer_left = 1.8 * font;  // the y axis title, once, left of the first column
-  const double right = 0.8 * font;
+  const double right = std::max(0.8 * font, 0.5 * textWidth(widestTick(niceTicks(m.bounds.min.x, m.bounds.max.x, 4)), font));
   const double cell_w = (width - outer_left - right) / columns;
   // The tick labels are known only once the scale is: guess with a first layout.
   auto tickLabelRoom = [&](double plot_w) {
