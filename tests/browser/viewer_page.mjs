@@ -3,7 +3,9 @@
 // live:   waits for the page (the viewer may not be up yet), then watches the hunt as it
 //         happens: the vessels' positions must change while the run is live; screenshots
 //         DIR/live.png (mid-run) and DIR/live-finished.png.
-// replay: the finished run plays: pause, slider, speed; screenshot DIR/replay.png.
+// replay: the finished run plays: pause, slider, speed; the distances are named; wheel zoom,
+//         drag, "Fit hunt" and "Whole map"; labels do not overlap; screenshots
+//         DIR/replay.png, DIR/replay-end.png and DIR/replay-fit-hunt.png.
 // Only pages of 127.0.0.1 are loaded; any other request is refused.
 import { chromium } from 'playwright-core';
 import fs from 'node:fs';
@@ -150,6 +152,70 @@ try {
     check(s.playing && advanced > 8 && advanced < 40, `at 20x it played ${advanced.toFixed(1)} s of sim time in 1 s`);
     await page.click('#playPause');
     await page.screenshot({ path: path.join(outDir, 'replay.png') });
+
+    // The two distances are named: the table's (Eq. 25, Manhattan, by default) and the
+    // header's nearest distance (Euclidean).
+    const names = await page.evaluate(() => ({
+      column: document.getElementById('distanceHead').textContent,
+      header: document.querySelector('header').textContent,
+    }));
+    check(/Eq\. 25/.test(names.column) && /Manhattan/.test(names.column), `the table names its distance: '${names.column}'`);
+    check(/nearest USV-target \(Euclidean\)/.test(names.header), 'the header names its distance Euclidean');
+    await page.selectOption('#distanceKind', 'euclidean');
+    await sleep(100);
+    const column = await page.evaluate(() => document.getElementById('distanceHead').textContent);
+    check(/Euclidean/.test(column), `the table's column follows the chart's measure: '${column}'`);
+
+    // Zoom and pan: the wheel zooms about the pointer, a drag moves the view.
+    const zoomState = () => page.evaluate(() => window.usvViewer.zoom());
+    const box = await page.locator('#map').boundingBox();
+    const z0 = await zoomState();
+    await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+    await page.mouse.wheel(0, -600);
+    await sleep(300);
+    const z1 = await zoomState();
+    check(z1.k > 1.5 * z0.k, `the wheel zooms in: x${z0.k.toFixed(2)} to x${z1.k.toFixed(2)}`);
+    await page.mouse.down();
+    await page.mouse.move(box.x + box.width / 2 + 120, box.y + box.height / 2 + 60, { steps: 6 });
+    await page.mouse.up();
+    await sleep(200);
+    const z2 = await zoomState();
+    check(z2.centre[0] < z1.centre[0] - 1 && z2.centre[1] > z1.centre[1] + 1,
+      `dragging right and down shows what lies west and north: centre (${z1.centre.map(Math.round)}) to (${z2.centre.map(Math.round)})`);
+
+    // "Fit hunt" at the end of the run: every vessel and the target on the canvas, closer
+    // than the whole map.
+    await page.evaluate(() => window.usvViewer.seek(1e9));
+    await page.click('#fitMap');
+    await sleep(300);
+    // At the whole map the captured vessels sit close together: their labels must not overlap.
+    const labels = await page.evaluate(() => window.usvViewer.labelBoxes());
+    const overlapping = [];
+    for (let i = 0; i < labels.length; ++i) {
+      for (let j = i + 1; j < labels.length; ++j) {
+        const a = labels[i], b = labels[j];
+        if (a.x < b.x + b.w && b.x < a.x + a.w && a.y < b.y + b.h && b.y < a.y + a.h) overlapping.push(`${a.text}/${b.text}`);
+      }
+    }
+    const shownVessels = (await state()).shown.vessels.length;
+    check(labels.length === shownVessels + 1, `a label for every vessel and the target (${labels.length})`);
+    check(overlapping.length === 0, `labels do not pile up at the whole map${overlapping.length ? ': ' + overlapping.join(', ') : ''}`);
+    await page.screenshot({ path: path.join(outDir, 'replay-end.png') });
+    await page.click('#fitHunt');
+    await sleep(300);
+    const fit = await page.evaluate(() => {
+      const v = window.usvViewer, f = v.shown(), c = document.getElementById('map');
+      const points = f.vessels.concat(f.target ? [f.target] : []);
+      return {
+        k: v.zoom().k,
+        inside: points.every((p) => {
+          const [x, y] = v.toCanvas(p.x, p.y);
+          return x >= 0 && y >= 0 && x <= c.clientWidth && y <= c.clientHeight;
+        }),
+      };
+    });
+    check(fit.k > 1.5 && fit.inside, `Fit hunt zooms in (x${fit.k.toFixed(1)}) and keeps every vessel and the target in view`);
+    await page.screenshot({ path: path.join(outDir, 'replay-fit-hunt.png') });
   }
   check(errors.length === 0, `no script errors on the page${errors.length ? ': ' + errors.join('; ') : ''}`);
 } finally {

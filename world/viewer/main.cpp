@@ -32,8 +32,7 @@ int runViewer(int argc, char** argv) {
         .option("port", "N", "TCP port on 127.0.0.1 (0: any free port, printed)", "8765")
         .option("frame-period", "SECONDS", "sim time between the frames sent to the page", "0.1")
         .option("wait", "SECONDS",
-                "wait this long for the log to appear, for a run that is starting (default: 60 with\n"
-                "--exit-after-end, as run.sh --view starts it; else the log must exist)")
+                "wait this long for the log of a run that is starting (default: 60 with --exit-after-end, else none)")
         .option("exit-after-end", "SECONDS", "exit this long after the run has ended (default: serve until stopped)")
         .epilogue("Open http://127.0.0.1:PORT/ in a browser. The page is plain HTML/JS served by this process.\n"
                   "Reads the run log only (docs/recording.md); no DDS. docs/viewer.md has the HTTP API.\n");

@@ -12,7 +12,7 @@ const USV_COLOURS = ['#1f77b4', '#2ca02c', '#9467bd', '#ff7f0e', '#17becf', '#8c
 const TARGET_COLOUR = '#d62728';
 
 const run = { info: null, map: null, frames: [], pathsByVessel: new Map(), ended: false, vesselIds: [] };
-const view = { following: true, playing: false, speed: 10, t: 0, lastNow: null, shown: null };
+const view = { following: true, playing: false, speed: 10, t: 0, lastNow: null, shown: null, labelBoxes: [] };
 const $ = (id) => document.getElementById(id);
 
 function colourOf(id) {
@@ -160,17 +160,53 @@ const mapCanvas = $('map');
 const staticLayer = { canvas: document.createElement('canvas'), dirty: true };
 let transform = null;
 
-function fitTransform(width, height) {
+// The view: `k` times the scale that fits the whole map, with the world point (cx, cy) at
+// the canvas centre (null: the map's centre). Wheel zooms about the pointer, a drag pans,
+// "Fit hunt" frames the vessels, the target and the formation, "Whole map" goes back.
+const zoom = { k: 1, cx: null, cy: null };
+const ZOOM_MIN = 0.5, ZOOM_MAX = 400;
+
+function makeTransform(width, height) {
   const [x0, y0, x1, y1] = run.map ? run.map.bounds : [-500, -500, 500, 500];
-  const margin = 34;
-  const scale = Math.min((width - 2 * margin) / (x1 - x0), (height - 2 * margin) / (y1 - y0));
-  const ox = (width - (x1 - x0) * scale) / 2, oy = (height - (y1 - y0) * scale) / 2;
+  const margin = 34 * (window.devicePixelRatio || 1);
+  const fit = Math.min((width - 2 * margin) / (x1 - x0), (height - 2 * margin) / (y1 - y0));
+  const scale = fit * zoom.k;
+  const cx = zoom.cx === null ? (x0 + x1) / 2 : zoom.cx, cy = zoom.cy === null ? (y0 + y1) / 2 : zoom.cy;
   return {
-    scale,
-    x: (wx) => ox + (wx - x0) * scale,
-    y: (wy) => oy + (y1 - wy) * scale,  // north up
+    scale, fit, width, height,
+    x: (wx) => width / 2 + (wx - cx) * scale,
+    y: (wy) => height / 2 - (wy - cy) * scale,  // north up
+    toWorld: (px, py) => [cx + (px - width / 2) / scale, cy - (py - height / 2) / scale],
     bounds: [x0, y0, x1, y1],
   };
+}
+
+function setZoom(k, cx, cy) {
+  zoom.k = Math.max(ZOOM_MIN, Math.min(ZOOM_MAX, k));
+  zoom.cx = cx;
+  zoom.cy = cy;
+  staticLayer.dirty = true;
+}
+
+function fitMap() { setZoom(1, null, null); }
+
+// Frames what matters in the frame shown: every vessel, the target, the virtual points and
+// the circle, with room around them.
+function fitHunt() {
+  const frame = view.shown;
+  if (!frame || !transform) return;
+  let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity;
+  const add = (x, y, r = 0) => { x0 = Math.min(x0, x - r); y0 = Math.min(y0, y - r); x1 = Math.max(x1, x + r); y1 = Math.max(y1, y + r); };
+  for (const v of frame.vessels) add(v.x, v.y);
+  if (frame.target) add(frame.target.x, frame.target.y);
+  for (const p of frame.points) add(p.x, p.y);
+  if (frame.hunt && frame.hunt.r > 0) add(frame.hunt.cx, frame.hunt.cy, frame.hunt.r);
+  if (!(x1 >= x0)) return;
+  const pad = 0.15 * Math.max(x1 - x0, y1 - y0) + 30;
+  x0 -= pad; y0 -= pad; x1 += pad; y1 += pad;
+  const margin = 34 * (window.devicePixelRatio || 1);
+  const scale = Math.min((transform.width - 2 * margin) / (x1 - x0), (transform.height - 2 * margin) / (y1 - y0));
+  setZoom(scale / transform.fit, (x0 + x1) / 2, (y0 + y1) / 2);
 }
 
 function resizeCanvas(canvas) {
@@ -230,27 +266,39 @@ function drawStatic(tf, width, height) {
   const [x0, y0, x1, y1] = tf.bounds;
   ctx.fillStyle = '#d6eaf8';
   ctx.fillRect(tf.x(x0), tf.y(y1), (x1 - x0) * tf.scale, (y1 - y0) * tf.scale);
-  // Grid every "nice" number of metres, labelled on the left and bottom edges.
-  const step = niceStep(Math.max(x1 - x0, y1 - y0), 8);
-  ctx.font = `${11 * ratio}px system-ui, sans-serif`;
-  ctx.fillStyle = '#34495e';
-  ctx.strokeStyle = 'rgba(52, 73, 94, 0.18)';
-  ctx.lineWidth = 1;
-  ctx.textAlign = 'center';
-  ctx.textBaseline = 'top';
-  for (let gx = Math.ceil(x0 / step) * step; gx <= x1; gx += step) {
-    ctx.beginPath(); ctx.moveTo(tf.x(gx), tf.y(y0)); ctx.lineTo(tf.x(gx), tf.y(y1)); ctx.stroke();
-    ctx.fillText(String(gx), tf.x(gx), tf.y(y0) + 3 * ratio);
-  }
-  ctx.textAlign = 'right';
-  ctx.textBaseline = 'middle';
-  for (let gy = Math.ceil(y0 / step) * step; gy <= y1; gy += step) {
-    ctx.beginPath(); ctx.moveTo(tf.x(x0), tf.y(gy)); ctx.lineTo(tf.x(x1), tf.y(gy)); ctx.stroke();
-    ctx.fillText(String(gy), tf.x(x0) - 3 * ratio, tf.y(gy));
+  // The part of the map on the canvas: grid every "nice" number of metres over it,
+  // labelled along its left and bottom edges.
+  const [cx0, cy1] = tf.toWorld(0, 0), [cx1, cy0] = tf.toWorld(width, height);
+  const vx0 = Math.max(x0, cx0), vx1 = Math.min(x1, cx1), vy0 = Math.max(y0, cy0), vy1 = Math.min(y1, cy1);
+  if (vx1 > vx0 && vy1 > vy0) {
+    const step = niceStep(Math.max(vx1 - vx0, vy1 - vy0), 8);
+    const digits = step < 1 ? Math.ceil(-Math.log10(step)) : 0;
+    ctx.font = `${11 * ratio}px system-ui, sans-serif`;
+    ctx.fillStyle = '#34495e';
+    ctx.strokeStyle = 'rgba(52, 73, 94, 0.18)';
+    ctx.lineWidth = 1;
+    const labelY = Math.min(tf.y(vy0) + 3 * ratio, height - 14 * ratio);
+    const labelX = Math.max(tf.x(vx0) - 3 * ratio, 30 * ratio);
+    ctx.textAlign = 'center';
+    ctx.textBaseline = 'top';
+    for (let k = Math.ceil(vx0 / step); k * step <= vx1; ++k) {
+      const gx = k * step;
+      ctx.beginPath(); ctx.moveTo(tf.x(gx), tf.y(vy0)); ctx.lineTo(tf.x(gx), tf.y(vy1)); ctx.stroke();
+      ctx.fillText(gx.toFixed(digits), tf.x(gx), labelY);
+    }
+    ctx.textAlign = 'right';
+    ctx.textBaseline = 'middle';
+    for (let k = Math.ceil(vy0 / step); k * step <= vy1; ++k) {
+      const gy = k * step;
+      ctx.beginPath(); ctx.moveTo(tf.x(vx0), tf.y(gy)); ctx.lineTo(tf.x(vx1), tf.y(gy)); ctx.stroke();
+      ctx.fillText(gy.toFixed(digits), labelX, tf.y(gy));
+    }
   }
   ctx.textAlign = 'left';
   ctx.textBaseline = 'bottom';
-  ctx.fillText('x east, y north, m', tf.x(x0), tf.y(y1) - 2 * ratio);
+  ctx.fillStyle = '#34495e';
+  ctx.fillText('x east, y north, m' + (zoom.k !== 1 ? `  (zoom x${zoom.k.toFixed(1)})` : ''),
+    Math.max(tf.x(x0), 4 * ratio), Math.max(tf.y(y1) - 2 * ratio, 14 * ratio));
   ctx.strokeStyle = '#34495e';
   ctx.strokeRect(tf.x(x0), tf.y(y1), (x1 - x0) * tf.scale, (y1 - y0) * tf.scale);
   if (!run.map) return;
@@ -283,7 +331,7 @@ function drawMap(index) {
   const resized = resizeCanvas(mapCanvas);
   const width = mapCanvas.width, height = mapCanvas.height;
   if (resized || staticLayer.dirty || !transform) {
-    transform = fitTransform(width, height);
+    transform = makeTransform(width, height);
     drawStatic(transform, width, height);
     staticLayer.dirty = false;
   }
@@ -384,6 +432,13 @@ function drawMap(index) {
   }
 
   const boat = 16 * ratio;
+  const labels = new LabelPlacer(ctx, ratio);
+  const boats = [];
+  if (frame.target) boats.push({ x: tf.x(frame.target.x), y: tf.y(frame.target.y), text: 'target' });
+  for (const v of frame.vessels) {
+    boats.push({ x: tf.x(v.x), y: tf.y(v.y), text: `USV ${v.id}` + (v.s === 1 ? ' (collided)' : v.s === 2 ? ' (lost)' : '') });
+  }
+  for (const b of boats) labels.avoid(b.x - boat * 0.6, b.y - boat * 0.6, boat * 1.2, boat * 1.2);
   if (frame.target) {
     const tg = frame.target;
     if (tg.ev) {
@@ -394,24 +449,72 @@ function drawMap(index) {
       ctx.stroke();
     }
     drawBoat(ctx, tf.x(tg.x), tf.y(tg.y), tg.h, boat * 1.1, TARGET_COLOUR);
-    label(ctx, 'target', tf.x(tg.x), tf.y(tg.y), ratio);
   }
   for (const v of frame.vessels) {
     const fill = v.s === 0 || v.s === 3 ? colourOf(v.id) : '#95a5a6';  // collided / lost: grey
     drawBoat(ctx, tf.x(v.x), tf.y(v.y), v.h, boat, fill);
-    label(ctx, `USV ${v.id}` + (v.s === 1 ? ' (collided)' : v.s === 2 ? ' (lost)' : ''), tf.x(v.x), tf.y(v.y), ratio);
   }
+  for (const b of boats) labels.place(b.text, b.x, b.y);
+  view.labelBoxes = labels.placed.map((p) => ({ text: p.text, x: p.x, y: p.y, w: p.w, h: p.h }));
 }
 
-function label(ctx, text, x, y, ratio) {
-  ctx.font = `600 ${11 * ratio}px system-ui, sans-serif`;
-  ctx.textAlign = 'left';
-  ctx.textBaseline = 'bottom';
-  ctx.lineWidth = 3 * ratio;
-  ctx.strokeStyle = 'rgba(255, 255, 255, 0.85)';
-  ctx.strokeText(text, x + 9 * ratio, y - 7 * ratio);
-  ctx.fillStyle = '#17202a';
-  ctx.fillText(text, x + 9 * ratio, y - 7 * ratio);
+// Labels beside their boats, each at the first of a ring of places round the boat that
+// overlaps no label or boat placed before (else the least covered one), with a thin line
+// back to the boat when it sits further out.
+class LabelPlacer {
+  constructor(ctx, ratio) {
+    this.ctx = ctx;
+    this.ratio = ratio;
+    this.placed = [];
+    this.obstacles = [];
+    ctx.font = `600 ${11 * ratio}px system-ui, sans-serif`;
+  }
+
+  avoid(x, y, w, h) { this.obstacles.push({ x, y, w, h }); }
+
+  static overlap(a, b) {
+    const w = Math.min(a.x + a.w, b.x + b.w) - Math.max(a.x, b.x);
+    const h = Math.min(a.y + a.h, b.y + b.h) - Math.max(a.y, b.y);
+    return w > 0 && h > 0 ? w * h : 0;
+  }
+
+  place(text, bx, by) {
+    const r = this.ratio, ctx = this.ctx;
+    ctx.font = `600 ${11 * r}px system-ui, sans-serif`;
+    const w = ctx.measureText(text).width + 4 * r, h = 14 * r;
+    const near = 10 * r, far = 24 * r;  // just off the boat (its box reaches 9.6 px), and further out
+    const spots = [];
+    for (const d of [near, far, far + h]) {
+      spots.push([bx + d, by - d / 2 - h], [bx + d, by + d / 2], [bx - d - w, by - d / 2 - h], [bx - d - w, by + d / 2],
+        [bx - w / 2, by - d - h], [bx - w / 2, by + d]);
+    }
+    let best = null;
+    spots.forEach(([x, y], ring) => {
+      if (best && best.covered === 0) return;
+      const box = { x, y, w, h };
+      let covered = 0;
+      for (const o of this.placed) covered += LabelPlacer.overlap(box, o);
+      for (const o of this.obstacles) covered += LabelPlacer.overlap(box, o);
+      if (!best || covered < best.covered) best = { box, covered, far: ring >= 6 };
+    });
+    const { x, y } = best.box;
+    if (best.far) {
+      ctx.beginPath();
+      ctx.moveTo(bx, by);
+      ctx.lineTo(Math.max(x, Math.min(bx, x + w)), Math.max(y, Math.min(by, y + h)));
+      ctx.strokeStyle = 'rgba(23, 32, 42, 0.6)';
+      ctx.lineWidth = 1 * r;
+      ctx.stroke();
+    }
+    ctx.textAlign = 'left';
+    ctx.textBaseline = 'middle';
+    ctx.lineWidth = 3 * r;
+    ctx.strokeStyle = 'rgba(255, 255, 255, 0.85)';
+    ctx.strokeText(text, x + 2 * r, y + h / 2);
+    ctx.fillStyle = '#17202a';
+    ctx.fillText(text, x + 2 * r, y + h / 2);
+    this.placed.push({ text, x, y, w, h });
+  }
 }
 
 // ---- the distance chart ---------------------------------------------------------------------
@@ -525,6 +628,7 @@ function updatePanels(index) {
     $('nearest').textContent = s.dmin === null ? '-' : `${s.dmin.toFixed(1)} m`;
   }
   const kind = $('distanceKind').value;
+  $('distanceHead').textContent = kind === 'euclidean' ? 'distance (Euclidean)' : 'distance (Eq. 25, Manhattan)';
   const rows = frame ? frame.vessels.map((v) => {
     const d = frame.target ? distance(v, frame.target, kind).toFixed(1) + ' m' : '-';
     return `<tr><td><span class="swatch" style="background:${colourOf(v.id)}"></span></td><td>USV ${v.id}</td>` +
@@ -572,6 +676,40 @@ document.addEventListener('keydown', (e) => {
   if (e.code === 'Space' && e.target.tagName !== 'SELECT') { e.preventDefault(); $('playPause').click(); }
 });
 window.addEventListener('resize', () => { staticLayer.dirty = true; });
+$('fitHunt').addEventListener('click', fitHunt);
+$('fitMap').addEventListener('click', fitMap);
+
+// Zoom about the pointer: the world point under it stays put.
+mapCanvas.addEventListener('wheel', (e) => {
+  e.preventDefault();
+  if (!transform) return;
+  const ratio = window.devicePixelRatio || 1;
+  const rect = mapCanvas.getBoundingClientRect();
+  const px = (e.clientX - rect.left) * ratio, py = (e.clientY - rect.top) * ratio;
+  const [wx, wy] = transform.toWorld(px, py);
+  const k = Math.max(ZOOM_MIN, Math.min(ZOOM_MAX, zoom.k * Math.exp(-e.deltaY * 0.0015)));
+  const scale = transform.fit * k;
+  setZoom(k, wx - (px - transform.width / 2) / scale, wy + (py - transform.height / 2) / scale);
+}, { passive: false });
+
+// Drag to pan.
+let drag = null;
+mapCanvas.addEventListener('pointerdown', (e) => {
+  if (!transform) return;
+  const [cx, cy] = transform.toWorld(transform.width / 2, transform.height / 2);
+  drag = { x: e.clientX, y: e.clientY, cx, cy };
+  mapCanvas.setPointerCapture(e.pointerId);
+  mapCanvas.classList.add('dragging');
+});
+mapCanvas.addEventListener('pointermove', (e) => {
+  if (!drag || !transform) return;
+  const ratio = window.devicePixelRatio || 1;
+  setZoom(zoom.k, drag.cx - ((e.clientX - drag.x) * ratio) / transform.scale, drag.cy + ((e.clientY - drag.y) * ratio) / transform.scale);
+});
+const endDrag = () => { drag = null; mapCanvas.classList.remove('dragging'); };
+mapCanvas.addEventListener('pointerup', endDrag);
+mapCanvas.addEventListener('pointercancel', endDrag);
+mapCanvas.addEventListener('dblclick', fitMap);
 view.speed = Number($('speed').value);
 
 function render(now) {
@@ -597,6 +735,15 @@ window.usvViewer = {
   pathCount: () => [...run.pathsByVessel.values()].reduce((n, list) => n + list.length, 0),
   play, pause, seek,
   setSpeed: (s) => { view.speed = s; },
+  // The view: zoom factor over the whole map, the world point at the centre, where a
+  // world point is drawn (CSS pixels of the map canvas), and the labels' boxes (canvas px).
+  zoom: () => ({ k: zoom.k, centre: transform ? transform.toWorld(transform.width / 2, transform.height / 2) : null }),
+  toCanvas: (x, y) => {
+    const ratio = window.devicePixelRatio || 1;
+    return transform ? [transform.x(x) / ratio, transform.y(y) / ratio] : null;
+  },
+  labelBoxes: () => view.labelBoxes || [],
+  fitHunt, fitMap,
 };
 
 buildLegend();
