@@ -94,7 +94,10 @@ try {
           if (!seen.has(id)) seen.set(id, new Set());
           seen.get(id).add(`${x},${y}`);
         }
-        if (!liveShot && s.frames > 150 && s.paths > 0) {
+        // The screenshot (slow on a loaded machine) once every vessel has been seen moving,
+        // so that it does not eat the short live window before the movement is sampled.
+        const allMoved = seen.size >= 3 && [...seen.values()].every((p) => p.size >= 3);
+        if (!liveShot && allMoved && s.frames > 150 && s.paths > 0) {
           await page.screenshot({ path: path.join(outDir, 'live.png') });
           liveShot = true;
           console.log(`live screenshot at sim time ${s.latest.t} s: ${path.join(outDir, 'live.png')}`);

@@ -9,6 +9,7 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <string_view>
 #include <stdexcept>
 
 extern char** environ;
@@ -392,14 +393,20 @@ void drawMapContent(Svg& svg, const Frame& f, double scale, double font, const s
 }  // namespace
 
 double textWidth(const std::string& text, double font, bool bold) {
-  // DejaVu Sans: digits 0.64 em, lower case 0.5-0.65 em, spaces 0.32 em; bold about 8 % wider.
+  // Advance widths of DejaVu Sans, in em, rounded up: digits and most lower case 0.64,
+  // narrow letters and punctuation less, m / w and capitals more; bold about 10 % wider.
   double em = 0.0;
   for (unsigned char c : text) {
     if (c >= 0x80 && c < 0xc0) continue;  // a UTF-8 continuation byte: the glyph was counted
-    em += c == ' ' ? 0.32 : (c == 'i' || c == 'l' || c == '.' || c == ',' || c == ':' || c == '(' || c == ')') ? 0.35
-                                                                                                              : 0.62;
+    const std::string_view narrow = "ijl", slim = "frt()-[]", tiny = " .,:;!|'";
+    if (tiny.find(static_cast<char>(c)) != std::string_view::npos) em += 0.33;
+    else if (narrow.find(static_cast<char>(c)) != std::string_view::npos) em += 0.29;
+    else if (slim.find(static_cast<char>(c)) != std::string_view::npos) em += 0.41;
+    else if (c == 'm' || c == 'w' || c == 'M' || c == 'W') em += 0.98;
+    else if (c >= 'A' && c <= 'Z') em += 0.75;
+    else em += 0.64;
   }
-  return em * font * (bold ? 1.08 : 1.0);
+  return em * font * (bold ? 1.1 : 1.0);
 }
 
 std::vector<std::string> wrapText(const std::string& text, double width, double font, bool bold) {
@@ -507,8 +514,10 @@ std::string drawMapPanels(const PanelFigure& m) {
     const std::vector<std::string> caption = wrapText(panel.caption, cell_w - 0.5 * font, font);
     const double caption_left = outer_left + column * cell_w + 0.5 * font;
     for (std::size_t line = 0; line < caption.size(); ++line) {
-      svg.text(caption_left, panel_top - caption_h + (1.05 + 1.15 * static_cast<double>(line)) * font, caption[line],
-               {font, Anchor::kStart, kInk}, "caption");
+      // Bottom-aligned: the last line just above the panel, whatever the row's longest caption.
+      const double lines_below = static_cast<double>(caption.size() - 1 - line);
+      svg.text(caption_left, panel_top - (0.45 + 1.15 * lines_below) * font, caption[line], {font, Anchor::kStart, kInk},
+               "caption");
     }
     const Frame f{left, panel_top, plot_w, plot_h, m.bounds.min.x, m.bounds.max.x, m.bounds.min.y, m.bounds.max.y};
     svg.rect(f.left, f.top, f.width, f.height, areaStyle(kWater), "");
