@@ -1,6 +1,7 @@
-// usv_plot RUN_DIR: the paper's figures of a run: the trajectory map (Fig. 21 / 24) and the
-// distance of each USV to the target over time (Fig. 20 / 22 / 25), as Eq. 25 distance and
-// as Euclidean distance; SVG, plus PNG when rsvg-convert is installed.
+// usv_plot RUN_DIR: the paper's figures of a run: the trajectory map (Fig. 21), the hunt at
+// chosen moments, one panel each (Fig. 24 a-d), and the distance of each USV to the target
+// over time (Fig. 20 / 22 / 25), as Eq. 25 distance and as Euclidean distance; SVG, plus
+// PNG when rsvg-convert is installed.
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -76,9 +77,13 @@ constexpr int kPreFormPhase = 2;
 constexpr int kBlockPhase = 5;
 
 // --crop: "auto" (around the moments), "map" (the whole map) or x0,y0,x1,y1 in metres.
-std::optional<geom::Aabb> parseCrop(const std::string& text) {
-  if (text == "auto") return std::nullopt;
-  if (text == "map") return geom::Aabb{{-1e300, -1e300}, {1e300, 1e300}};
+struct Crop {
+  enum class Kind { kAuto, kMap, kBox } kind = Kind::kAuto;
+  geom::Aabb box;  ///< for kBox
+};
+Crop parseCrop(const std::string& text) {
+  if (text == "auto") return {Crop::Kind::kAuto, {}};
+  if (text == "map") return {Crop::Kind::kMap, {}};
   std::vector<double> v;
   bool numbers = true;
   std::istringstream in(text);
@@ -92,7 +97,7 @@ std::optional<geom::Aabb> parseCrop(const std::string& text) {
     throw node::UsageError("usv_plot: --crop takes auto, map or x0,y0,x1,y1 in metres with x1 > x0 and y1 > y0; got '" +
                            text + "'");
   }
-  return geom::Aabb{{v[0], v[1]}, {v[2], v[3]}};
+  return {Crop::Kind::kBox, geom::Aabb{{v[0], v[1]}, {v[2], v[3]}}};
 }
 
 std::string outcomeText(const plot_tool::RunData& run) {
@@ -309,7 +314,7 @@ int runPlot(int argc, char** argv) {
     const double dpi = cli.number("dpi", 30.0, 2400.0);
     const std::vector<double> snapshots = cli.maybeText("at") ? parseTimes(cli.text("at")) : std::vector<double>{};
 
-    const std::optional<geom::Aabb> crop = parseCrop(cli.text("crop"));
+    const Crop crop = parseCrop(cli.text("crop"));
 
     const plot_tool::RunData run = plot_tool::loadRun(*run_dir, cli.maybeText("scenario"), cli.number("sample", 0.0, 60.0));
     const double end_s = run.vessels.empty() || run.vessels.begin()->second.empty() ? 0.0 : run.vessels.begin()->second.back().t_s;
@@ -327,8 +332,9 @@ int runPlot(int argc, char** argv) {
         {"distance_euclidean", distanceChart(run, true, !cli.has("no-phases"), width_mm)},
     };
     if (!snapshots.empty()) {
-      geom::Aabb area = crop ? *crop : autoCrop(run, snapshots);
-      if (crop && crop->min.x < -1e299) area = run.bounds;  // --crop map
+      const geom::Aabb area = crop.kind == Crop::Kind::kBox   ? crop.box
+                              : crop.kind == Crop::Kind::kMap ? run.bounds
+                                                              : autoCrop(run, snapshots);
       figures.push_back({"trajectory_at", momentPanels(run, snapshots, area, width_mm)});
     }
     bool png_warned = false;
