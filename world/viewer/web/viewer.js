@@ -384,6 +384,7 @@ function drawMap(index) {
   }
 
   const hunt = frame.hunt;
+  const textBoxes = [];  // texts drawn before the labels, which the labels keep clear of
   if ($('showFormation').checked && hunt) {
     ctx.strokeStyle = '#7d3c98';
     ctx.lineWidth = 1.5 * ratio;
@@ -395,7 +396,10 @@ function drawMap(index) {
       ctx.fillStyle = '#7d3c98';
       ctx.font = `${11 * ratio}px system-ui, sans-serif`;
       ctx.textAlign = 'left';
-      ctx.fillText(`R = ${hunt.r.toFixed(1)} m`, tf.x(hunt.cx + hunt.r) + 4 * ratio, tf.y(hunt.cy));
+      const text = `R = ${hunt.r.toFixed(1)} m`, tx = tf.x(hunt.cx + hunt.r) + 4 * ratio, ty = tf.y(hunt.cy);
+      ctx.textBaseline = 'alphabetic';
+      ctx.fillText(text, tx, ty);
+      textBoxes.push({ x: tx, y: ty - 11 * ratio, w: ctx.measureText(text).width, h: 13 * ratio });
     }
     if (hunt.phase === 2 && frame.points.length > 1) {
       // The U-shaped array: the virtual points in slot order.
@@ -439,6 +443,7 @@ function drawMap(index) {
     boats.push({ x: tf.x(v.x), y: tf.y(v.y), text: `USV ${v.id}` + (v.s === 1 ? ' (collided)' : v.s === 2 ? ' (lost)' : '') });
   }
   for (const b of boats) labels.avoid(b.x - boat * 0.6, b.y - boat * 0.6, boat * 1.2, boat * 1.2);
+  for (const t of textBoxes) labels.avoid(t.x, t.y, t.w, t.h);
   if (frame.target) {
     const tg = frame.target;
     if (tg.ev) {
