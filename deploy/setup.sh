@@ -20,7 +20,7 @@ packages=(
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
   libeigen3-dev libfcl-dev libccd-dev libyaml-cpp-dev
   libgtest-dev
-  iproute2 util-linux procps python3 python3-yaml
+  iproute2 util-linux procps python3 python3-yaml nftables
   libsqlite3-dev libcpp-httplib-dev librsvg2-bin
   chromium nodejs
 )
