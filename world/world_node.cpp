@@ -59,6 +59,7 @@ WorldNode::WorldNode(const scenario::Scenario& scenario, dds::Participant& parti
                        dds::ReaderOptions o;
                        o.queue_limit = 64;
                        o.wake = wake_;
+                       o.keep_every_sample = lock_step_;
                        return o;
                      }()),
       commands_(participant, scenario.vessels.size(),
@@ -66,6 +67,9 @@ WorldNode::WorldNode(const scenario::Scenario& scenario, dds::Participant& parti
                   dds::ReaderOptions o;
                   o.queue_limit = 4096;
                   o.wake = wake_;
+                  // Room for commands that arrive after a lost one until it is repaired
+                  // (KEEP_LAST 1 stalled lock-step runs under UDP loss; topics.md section 3).
+                  o.keep_every_sample = lock_step_;
                   auto events = writer_events_;
                   o.on_writer_matched = [events](const dds::WriterId& writer, bool matched) {
                     if (matched) return;

@@ -34,6 +34,10 @@ TickClient::TickClient(dds::Participant& participant, TickClientOptions options)
   dds::ReaderOptions latest_only;
   latest_only.queue_limit = 0;
   latest_only.wake = wake_;
+  // Lock-step: room in the reader for samples that arrive after a lost one, until the lost
+  // one is repaired. With KEEP_LAST 1 a later sample fills the history and the repaired
+  // one finds no room: measured with 10-30 % UDP loss, runs stalled for 20 s.
+  latest_only.keep_every_sample = options_.lock_step;
 
   dds::ReaderOptions fleet_options = latest_only;
   fleet_options.queue_limit = 16;  // taken at every wake; the newest tick is what counts
