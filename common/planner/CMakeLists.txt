@@ -8,6 +8,7 @@ usv_library(usv_planner usv::planner
   src/smoother.cpp
   src/bspline.cpp
   src/planner.cpp
+  src/shared_grid.cpp
   src/svg.cpp
   src/visibility_graph.cpp
 )

@@ -7,6 +7,12 @@
 
 namespace usv::planner {
 
+std::size_t OccupancyGrid::bitWords(int width, int height) {
+  const std::size_t row_words = (static_cast<std::size_t>(width) + 2 + 63) / 64;
+  const std::size_t column_words = (static_cast<std::size_t>(height) + 2 + 63) / 64;
+  return row_words * (static_cast<std::size_t>(height) + 2) + column_words * (static_cast<std::size_t>(width) + 2);
+}
+
 OccupancyGrid::OccupancyGrid(int width, int height, double resolution_m, geom::Vec2 origin_m)
     : width_(width), height_(height), resolution_m_(resolution_m), origin_m_(origin_m) {
   if (width <= 0 || height <= 0) throw std::invalid_argument("grid size must be positive");
@@ -14,21 +20,116 @@ OccupancyGrid::OccupancyGrid(int width, int height, double resolution_m, geom::V
     throw std::invalid_argument("grid resolution must be finite and > 0");
   }
   if (!geom::isFinite(origin_m)) throw std::invalid_argument("grid origin must be finite");
-  cells_.assign(static_cast<std::size_t>(width + 2) * static_cast<std::size_t>(height + 2), 1);
-  for (int y = 0; y < height; ++y) {
-    std::fill_n(cells_.begin() + static_cast<std::ptrdiff_t>(paddedIndex({0, y})), width, std::uint8_t{0});
+  if (static_cast<double>(width + 2) * static_cast<double>(height + 2) > 2.0e9) {
+    throw std::invalid_argument("grid too large for 32-bit cell indices");
   }
+  row_words_ = (width + 2 + 63) / 64;
+  column_words_ = (height + 2 + 63) / 64;
+  // Everything blocked (the border, the bits past it), then the grid's cells freed.
+  owned_.assign(bitWords(width, height), ~std::uint64_t{0});
+  bindOwned();
+  std::uint64_t* rows = owned_.data();
+  std::uint64_t* columns = rows + static_cast<std::size_t>(row_words_) * static_cast<std::size_t>(height + 2);
+  auto clearRange = [](std::uint64_t* line, int from, int to) {  // bits [from, to)
+    for (int b = from; b < to; ++b) line[b >> 6] &= ~(std::uint64_t{1} << (b & 63));
+  };
+  for (int py = 1; py <= height; ++py) clearRange(rows + static_cast<std::size_t>(py) * row_words_, 1, width + 1);
+  for (int px = 1; px <= width; ++px) clearRange(columns + static_cast<std::size_t>(px) * column_words_, 1, height + 1);
+}
+
+OccupancyGrid OccupancyGrid::view(int width, int height, double resolution_m, geom::Vec2 origin_m,
+                                  std::shared_ptr<const void> keep_alive, const std::uint64_t* bits) {
+  if (width <= 0 || height <= 0) throw std::invalid_argument("grid size must be positive");
+  if (!(resolution_m > 0.0) || !std::isfinite(resolution_m)) {
+    throw std::invalid_argument("grid resolution must be finite and > 0");
+  }
+  if (!keep_alive || !bits) throw std::invalid_argument("grid view needs its memory");
+  OccupancyGrid g;
+  g.width_ = width;
+  g.height_ = height;
+  g.resolution_m_ = resolution_m;
+  g.origin_m_ = origin_m;
+  g.row_words_ = (width + 2 + 63) / 64;
+  g.column_words_ = (height + 2 + 63) / 64;
+  g.keep_alive_ = std::move(keep_alive);
+  g.rows_ = bits;
+  g.columns_ = bits + static_cast<std::size_t>(g.row_words_) * static_cast<std::size_t>(height + 2);
+  return g;
+}
+
+void OccupancyGrid::bindOwned() {
+  if (keep_alive_) return;
+  rows_ = owned_.empty() ? nullptr : owned_.data();
+  columns_ = owned_.empty() ? nullptr : rows_ + static_cast<std::size_t>(row_words_) * static_cast<std::size_t>(height_ + 2);
+}
+
+OccupancyGrid::OccupancyGrid(const OccupancyGrid& o)
+    : width_(o.width_), height_(o.height_), resolution_m_(o.resolution_m_), origin_m_(o.origin_m_),
+      row_words_(o.row_words_), column_words_(o.column_words_), owned_(o.owned_), keep_alive_(o.keep_alive_),
+      rows_(o.rows_), columns_(o.columns_) {
+  bindOwned();
+}
+
+OccupancyGrid::OccupancyGrid(OccupancyGrid&& o) noexcept
+    : width_(o.width_), height_(o.height_), resolution_m_(o.resolution_m_), origin_m_(o.origin_m_),
+      row_words_(o.row_words_), column_words_(o.column_words_), owned_(std::move(o.owned_)),
+      keep_alive_(std::move(o.keep_alive_)), rows_(o.rows_), columns_(o.columns_) {
+  bindOwned();
+  o = OccupancyGrid();
+}
+
+OccupancyGrid& OccupancyGrid::operator=(const OccupancyGrid& o) {
+  if (this != &o) {
+    OccupancyGrid copy(o);
+    *this = std::move(copy);
+  }
+  return *this;
+}
+
+OccupancyGrid& OccupancyGrid::operator=(OccupancyGrid&& o) noexcept {
+  if (this == &o) return *this;
+  width_ = o.width_;
+  height_ = o.height_;
+  resolution_m_ = o.resolution_m_;
+  origin_m_ = o.origin_m_;
+  row_words_ = o.row_words_;
+  column_words_ = o.column_words_;
+  owned_ = std::move(o.owned_);
+  keep_alive_ = std::move(o.keep_alive_);
+  rows_ = o.rows_;
+  columns_ = o.columns_;
+  bindOwned();
+  o.width_ = o.height_ = o.row_words_ = o.column_words_ = 0;
+  o.owned_.clear();
+  o.keep_alive_.reset();
+  o.rows_ = o.columns_ = nullptr;
+  return *this;
 }
 
 void OccupancyGrid::setBlocked(Cell c, bool is_blocked) {
   if (!inside(c)) throw std::out_of_range("cell outside the grid");
-  cells_[paddedIndex(c)] = is_blocked ? 1 : 0;
+  if (keep_alive_) throw std::logic_error("grid is a read-only view (shared grid file)");
+  const int px = c.x + 1;
+  const int py = c.y + 1;
+  std::uint64_t* rows = owned_.data();
+  std::uint64_t* columns = rows + static_cast<std::size_t>(row_words_) * static_cast<std::size_t>(height_ + 2);
+  std::uint64_t& rw = rows[static_cast<std::size_t>(py) * row_words_ + static_cast<std::size_t>(px >> 6)];
+  std::uint64_t& cw = columns[static_cast<std::size_t>(px) * column_words_ + static_cast<std::size_t>(py >> 6)];
+  const std::uint64_t rb = std::uint64_t{1} << (px & 63);
+  const std::uint64_t cb = std::uint64_t{1} << (py & 63);
+  if (is_blocked) {
+    rw |= rb;
+    cw |= cb;
+  } else {
+    rw &= ~rb;
+    cw &= ~cb;
+  }
 }
 
 std::size_t OccupancyGrid::blockedCount() const {
   std::size_t n = 0;
   for (int y = 0; y < height_; ++y) {
-    for (int x = 0; x < width_; ++x) n += cells_[paddedIndex({x, y})];
+    for (int x = 0; x < width_; ++x) n += blockedPadded(x + 1, y + 1) ? 1 : 0;
   }
   return n;
 }
@@ -120,10 +221,13 @@ OccupancyGrid OccupancyGrid::rasterise(const geom::Aabb& bounds, const std::vect
 
   // Cells that reach past the bounds (the last row or column when the extent is not a
   // multiple of the resolution) are outside the map: blocked.
+  // A cell's box reaches past the bounds by its column or by its row alone.
+  std::vector<bool> column_past(static_cast<std::size_t>(grid.width()));
+  for (int x = 0; x < grid.width(); ++x) column_past[static_cast<std::size_t>(x)] = grid.cellBox({x, 0}).max.x > bounds.max.x + 1e-9;
   for (int y = 0; y < grid.height(); ++y) {
+    const bool row_past = grid.cellBox({0, y}).max.y > bounds.max.y + 1e-9;
     for (int x = 0; x < grid.width(); ++x) {
-      const geom::Aabb box = grid.cellBox({x, y});
-      if (box.max.x > bounds.max.x + 1e-9 || box.max.y > bounds.max.y + 1e-9) grid.setBlocked({x, y}, true);
+      if (row_past || column_past[static_cast<std::size_t>(x)]) grid.setBlocked({x, y}, true);
     }
   }
   for (const geom::Obstacle& o : obstacles) {

@@ -18,8 +18,6 @@ inline double octile(int dx, int dy) {
   const int b = std::abs(dy);
   return a > b ? (a - b) + kSqrt2 * b : (b - a) + kSqrt2 * a;
 }
-// Direction index for the straight-jump tables.
-inline int straightIndex(int dx, int dy) { return dx > 0 ? 0 : dx < 0 ? 1 : dy > 0 ? 2 : 3; }
 }  // namespace
 
 const char* toString(SearchStatus status) {
@@ -33,29 +31,52 @@ const char* toString(SearchStatus status) {
   return "unknown";
 }
 
-GridSearch::GridSearch(const OccupancyGrid& grid)
-    : grid_(&grid), blocked_(grid.paddedData()), stride_(grid.stride()), nodes_(grid.paddedSize()) {
+GridSearch::GridSearch(const OccupancyGrid& grid) : grid_(&grid), stride_(grid.stride()) {
+  tiles_x_ = (grid.stride() + (1 << kTileShift) - 1) >> kTileShift;
+  const int tiles_y = (grid.height() + 2 + (1 << kTileShift) - 1) >> kTileShift;
+  tile_slot_.assign(static_cast<std::size_t>(tiles_x_) * static_cast<std::size_t>(tiles_y), 0);
   heap_.reserve(1024);
 }
 
+std::size_t GridSearch::stateBytes() const {
+  return pool_.capacity() * sizeof(Node) + tile_slot_.capacity() * sizeof(std::uint32_t) +
+         used_tiles_.capacity() * sizeof(std::uint32_t) + heap_.capacity() * sizeof(HeapEntry);
+}
+
 void GridSearch::beginQuery() {
-  ++generation_;
-  if (generation_ == 0) {  // wrapped: every stamp could collide, clear them once
-    for (Node& n : nodes_) n.stamp = 0;
-    generation_ = 1;
-  }
+  for (std::uint32_t t : used_tiles_) tile_slot_[t] = 0;
+  used_tiles_.clear();
+  pool_tiles_in_use_ = 0;
   heap_.clear();
 }
 
-GridSearch::Node& GridSearch::node(std::size_t i) {
-  Node& n = nodes_[i];
-  if (n.stamp != generation_) {
-    n.stamp = generation_;
-    n.g = kInf;
-    n.parent = -1;
-    n.heap = kNew;
+std::uint32_t GridSearch::slotOf(std::size_t i) {
+  const std::uint32_t s = static_cast<std::uint32_t>(stride_);
+  const std::uint32_t ii = static_cast<std::uint32_t>(i);
+  const std::uint32_t px = ii % s;
+  const std::uint32_t py = ii / s;
+  const std::size_t tile = static_cast<std::size_t>(py >> kTileShift) * static_cast<std::size_t>(tiles_x_) + (px >> kTileShift);
+  std::uint32_t t = tile_slot_[tile];
+  if (t == 0) {
+    t = ++pool_tiles_in_use_;
+    const std::size_t first = static_cast<std::size_t>(t - 1) * kTileCells;
+    if (pool_.size() < first + kTileCells) pool_.resize(first + kTileCells);
+    std::fill_n(pool_.begin() + static_cast<std::ptrdiff_t>(first), kTileCells, Node{kInf, -1, kNew});
+    tile_slot_[tile] = t;
+    used_tiles_.push_back(static_cast<std::uint32_t>(tile));
   }
-  return n;
+  const std::uint32_t mask = (1u << kTileShift) - 1;
+  return (t - 1) * kTileCells + (((py & mask) << kTileShift) | (px & mask));
+}
+
+const GridSearch::Node& GridSearch::touched(std::size_t i) const {
+  const std::uint32_t s = static_cast<std::uint32_t>(stride_);
+  const std::uint32_t ii = static_cast<std::uint32_t>(i);
+  const std::uint32_t px = ii % s;
+  const std::uint32_t py = ii / s;
+  const std::size_t tile = static_cast<std::size_t>(py >> kTileShift) * static_cast<std::size_t>(tiles_x_) + (px >> kTileShift);
+  const std::uint32_t mask = (1u << kTileShift) - 1;
+  return pool_[(tile_slot_[tile] - 1) * kTileCells + (((py & mask) << kTileShift) | (px & mask))];
 }
 
 double GridSearch::heuristic(std::size_t i) const {
@@ -79,11 +100,11 @@ void GridSearch::siftUp(std::size_t pos) {
     const std::size_t parent = (pos - 1) / 2;
     if (!heapLess(e, heap_[parent])) break;
     heap_[pos] = heap_[parent];
-    nodes_[static_cast<std::size_t>(heap_[pos].node)].heap = static_cast<std::int32_t>(pos);
+    pool_[heap_[pos].slot].heap = static_cast<std::int32_t>(pos);
     pos = parent;
   }
   heap_[pos] = e;
-  nodes_[static_cast<std::size_t>(e.node)].heap = static_cast<std::int32_t>(pos);
+  pool_[e.slot].heap = static_cast<std::int32_t>(pos);
 }
 
 void GridSearch::siftDown(std::size_t pos) {
@@ -95,21 +116,22 @@ void GridSearch::siftDown(std::size_t pos) {
     if (child + 1 < n && heapLess(heap_[child + 1], heap_[child])) ++child;
     if (!heapLess(heap_[child], e)) break;
     heap_[pos] = heap_[child];
-    nodes_[static_cast<std::size_t>(heap_[pos].node)].heap = static_cast<std::int32_t>(pos);
+    pool_[heap_[pos].slot].heap = static_cast<std::int32_t>(pos);
     pos = child;
   }
   heap_[pos] = e;
-  nodes_[static_cast<std::size_t>(e.node)].heap = static_cast<std::int32_t>(pos);
+  pool_[e.slot].heap = static_cast<std::int32_t>(pos);
 }
 
 void GridSearch::push(std::size_t i, double g, std::size_t parent) {
-  Node& n = node(i);
+  const std::uint32_t slot = slotOf(i);
+  Node& n = pool_[slot];
   if (n.heap == kClosed || g >= n.g) return;
   n.g = g;
   n.parent = static_cast<std::int32_t>(parent);
   const double f = g + heuristic(i);
   if (n.heap == kNew) {
-    heap_.push_back({f, g, static_cast<std::int32_t>(i)});
+    heap_.push_back({f, g, static_cast<std::int32_t>(i), slot});
     siftUp(heap_.size() - 1);
   } else {
     const std::size_t pos = static_cast<std::size_t>(n.heap);
@@ -119,9 +141,10 @@ void GridSearch::push(std::size_t i, double g, std::size_t parent) {
   }
 }
 
-std::size_t GridSearch::pop() {
+std::size_t GridSearch::pop(std::uint32_t& slot) {
   const std::size_t top = static_cast<std::size_t>(heap_.front().node);
-  nodes_[top].heap = kClosed;
+  slot = heap_.front().slot;
+  pool_[slot].heap = kClosed;
   heap_.front() = heap_.back();
   heap_.pop_back();
   if (!heap_.empty()) siftDown(0);
@@ -155,102 +178,120 @@ void GridSearch::search(Cell start, Cell goal, const SearchOptions& options, Sea
   goal_x_ = goal.x;
   goal_y_ = goal.y;
   const std::size_t s = grid_->paddedIndex(start);
-  node(s);
   push(s, 0.0, s);
-  nodes_[s].parent = -1;
-  bool found = false;
-  if (options.algorithm == SearchAlgorithm::kJumpPoint) {
-    if (jump_[0].empty()) buildJumpTables();
-    found = runJumpPoint(options.limits, result);
-  } else {
-    found = runAStar(options.limits, result);
-  }
+  pool_[slotOf(s)].parent = -1;
+  const bool found = options.algorithm == SearchAlgorithm::kJumpPoint ? runJumpPoint(options.limits, result)
+                                                                      : runAStar(options.limits, result);
   if (found) {
     result.status = SearchStatus::kFound;
-    result.cost_cells = nodes_[goal_].g;
+    result.cost_cells = touched(goal_).g;
     reconstruct(goal_, result);
   }
 }
 
 bool GridSearch::runAStar(const SearchLimits& limits, SearchResult& result) {
-  const std::int64_t st = stride_;
-  const std::int64_t offsets[8] = {1, -1, st, -st, st + 1, st - 1, -st + 1, -st - 1};
+  const int moves[8][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}, {1, 1}, {-1, 1}, {1, -1}, {-1, -1}};
+  const std::uint32_t st = static_cast<std::uint32_t>(stride_);
   while (!heap_.empty()) {
     if (result.expanded >= limits.max_expansions ||
         (limits.should_stop && result.expanded % limits.poll_every == 0 && limits.should_stop())) {
       result.status = SearchStatus::kBudgetExhausted;
       return false;
     }
-    const std::size_t i = pop();
+    std::uint32_t slot = 0;
+    const std::size_t i = pop(slot);
     ++result.expanded;
     if (i == goal_) return true;
-    const double g = nodes_[i].g;
-    const std::int64_t ii = static_cast<std::int64_t>(i);
+    const double g = pool_[slot].g;
+    const int px = static_cast<int>(static_cast<std::uint32_t>(i) % st);
+    const int py = static_cast<int>(static_cast<std::uint32_t>(i) / st);
     for (int k = 0; k < 8; ++k) {
-      const std::int64_t j = ii + offsets[k];
-      if (blocked_[j]) continue;
+      const int dx = moves[k][0];
+      const int dy = moves[k][1];
+      if (grid_->blockedPadded(px + dx, py + dy)) continue;
       double cost = 1.0;
       if (k >= 4) {
         // Diagonal: both orthogonal neighbours must be free.
-        const std::int64_t dx = (k == 4 || k == 6) ? 1 : -1;
-        const std::int64_t dy = (k == 4 || k == 5) ? st : -st;
-        if (blocked_[ii + dx] || blocked_[ii + dy]) continue;
+        if (grid_->blockedPadded(px + dx, py) || grid_->blockedPadded(px, py + dy)) continue;
         cost = kSqrt2;
       }
       ++result.generated;
-      push(static_cast<std::size_t>(j), g + cost, i);
+      push(static_cast<std::size_t>(static_cast<std::int64_t>(i) + dy * stride_ + dx), g + cost, i);
     }
   }
   result.status = SearchStatus::kUnreachable;
   return false;
 }
 
-void GridSearch::buildJumpTables() {
-  const int w = grid_->width();
-  const int h = grid_->height();
-  auto blockedAt = [this](int x, int y) { return blocked_[grid_->paddedIndex({x, y})] != 0; };
-  // A cell entered moving (dx, dy) straight is a jump point when it has a forced
-  // neighbour: a perpendicular cell that is free while the cell behind it is blocked
-  // (so that cell could not have been reached diagonally without cutting a corner).
-  auto isJumpPoint = [&](int x, int y, int dx, int dy) {
-    const int px = dy != 0 ? 1 : 0;
-    const int py = dx != 0 ? 1 : 0;
-    return (blockedAt(x - dx + px, y - dy + py) && !blockedAt(x + px, y + py)) ||
-           (blockedAt(x - dx - px, y - dy - py) && !blockedAt(x - px, y - py));
-  };
-  const int dirs[4][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
-  for (int k = 0; k < 4; ++k) {
-    std::vector<std::int32_t>& table = jump_[k];
-    table.assign(grid_->paddedSize(), 0);
-    const int dx = dirs[k][0];
-    const int dy = dirs[k][1];
-    // Sweep against the direction so each cell reads its already-computed successor.
-    const int outer = dx != 0 ? h : w;
-    const int inner = dx != 0 ? w : h;
-    for (int a = 0; a < outer; ++a) {
-      for (int b = 0; b < inner; ++b) {
-        const int along = (dx + dy > 0) ? inner - 1 - b : b;
-        const int x = dx != 0 ? along : a;
-        const int y = dx != 0 ? a : along;
-        const int nx = x + dx;
-        const int ny = y + dy;
-        std::int32_t v = 0;
-        if (blockedAt(nx, ny)) {
-          v = 0;
-        } else if (isJumpPoint(nx, ny, dx, dy)) {
-          v = 1;
-        } else {
-          const std::int32_t next = table[grid_->paddedIndex({nx, ny})];
-          v = next > 0 ? next + 1 : next - 1;
-        }
-        table[grid_->paddedIndex({x, y})] = v;
-      }
+namespace {
+
+// The first event along a line of bits read forwards from bit `from`: a blocked cell of
+// `line`, or a forced-neighbour cell (a side cell free while the one behind it, towards
+// `from`, is blocked) of `side_a` or `side_b`. Returns the event's bit and whether it is
+// blocked. Every line ends in blocked bits, so there always is one.
+inline int firstEventForward(const std::uint64_t* line, const std::uint64_t* side_a, const std::uint64_t* side_b,
+                             int from, bool& is_blocked) {
+  int w = from >> 6;
+  std::uint64_t low_mask = ~std::uint64_t{0} << (from & 63);
+  for (;; ++w, low_mask = ~std::uint64_t{0}) {
+    const std::uint64_t a = side_a[w];
+    const std::uint64_t b = side_b[w];
+    const std::uint64_t a_behind = (a << 1) | (w > 0 ? side_a[w - 1] >> 63 : 1);
+    const std::uint64_t b_behind = (b << 1) | (w > 0 ? side_b[w - 1] >> 63 : 1);
+    const std::uint64_t r = line[w] & low_mask;
+    const std::uint64_t ev = r | (((a_behind & ~a) | (b_behind & ~b)) & low_mask);
+    if (ev != 0) {
+      const int bit = __builtin_ctzll(ev);
+      is_blocked = (r >> bit) & 1;
+      return (w << 6) + bit;
     }
   }
 }
 
+// The same, read backwards from bit `from` (the cell behind is the one above).
+inline int firstEventBackward(const std::uint64_t* line, const std::uint64_t* side_a, const std::uint64_t* side_b,
+                              int words, int from, bool& is_blocked) {
+  int w = from >> 6;
+  std::uint64_t high_mask = (from & 63) == 63 ? ~std::uint64_t{0} : (std::uint64_t{1} << ((from & 63) + 1)) - 1;
+  for (;; --w, high_mask = ~std::uint64_t{0}) {
+    const std::uint64_t a = side_a[w];
+    const std::uint64_t b = side_b[w];
+    const std::uint64_t a_behind = (a >> 1) | ((w + 1 < words ? side_a[w + 1] : ~std::uint64_t{0}) << 63);
+    const std::uint64_t b_behind = (b >> 1) | ((w + 1 < words ? side_b[w + 1] : ~std::uint64_t{0}) << 63);
+    const std::uint64_t r = line[w] & high_mask;
+    const std::uint64_t ev = r | (((a_behind & ~a) | (b_behind & ~b)) & high_mask);
+    if (ev != 0) {
+      const int bit = 63 - __builtin_clzll(ev);
+      is_blocked = (r >> bit) & 1;
+      return (w << 6) + bit;
+    }
+  }
+}
+
+}  // namespace
+
+int GridSearch::straightRun(int px, int py, int dx, int dy) const {
+  const OccupancyGrid& g = *grid_;
+  bool is_blocked = false;
+  int distance = 0;
+  if (dx != 0) {
+    const std::uint64_t* line = g.rowBits(py);
+    const std::uint64_t* above = g.rowBits(py + 1);
+    const std::uint64_t* below = g.rowBits(py - 1);
+    distance = dx > 0 ? firstEventForward(line, above, below, px + 1, is_blocked) - px
+                      : px - firstEventBackward(line, above, below, g.rowWords(), px - 1, is_blocked);
+  } else {
+    const std::uint64_t* line = g.columnBits(px);
+    const std::uint64_t* right = g.columnBits(px + 1);
+    const std::uint64_t* left = g.columnBits(px - 1);
+    distance = dy > 0 ? firstEventForward(line, right, left, py + 1, is_blocked) - py
+                      : py - firstEventBackward(line, right, left, g.columnWords(), py - 1, is_blocked);
+  }
+  return is_blocked ? -(distance - 1) : distance;
+}
+
 std::int64_t GridSearch::jumpStraight(int x, int y, int dx, int dy, int& jx, int& jy) const {
-  const std::int32_t v = jump_[straightIndex(dx, dy)][grid_->paddedIndex({x, y})];
+  const int v = straightRun(x + 1, y + 1, dx, dy);
   const int reach = v > 0 ? v : -v;
   // The goal on the ray, no farther than the jump point or the wall, ends the jump.
   if (dx != 0) {
@@ -275,17 +316,17 @@ std::int64_t GridSearch::jumpStraight(int x, int y, int dx, int dy, int& jx, int
 }
 
 std::int64_t GridSearch::jumpDiagonal(int x, int y, int dx, int dy, int& jx, int& jy) const {
-  const std::int64_t step_x = dx;
-  const std::int64_t step_y = dy * stride_;
-  std::int64_t i = static_cast<std::int64_t>(grid_->paddedIndex({x, y}));
+  const OccupancyGrid& g = *grid_;
   const std::int64_t goal = static_cast<std::int64_t>(goal_);
   int tx = 0;
   int ty = 0;
   for (;;) {
-    if (blocked_[i + step_x] || blocked_[i + step_y] || blocked_[i + step_x + step_y]) return -1;
-    i += step_x + step_y;
+    const int px = x + 1;
+    const int py = y + 1;
+    if (g.blockedPadded(px + dx, py) || g.blockedPadded(px, py + dy) || g.blockedPadded(px + dx, py + dy)) return -1;
     x += dx;
     y += dy;
+    const std::int64_t i = static_cast<std::int64_t>(g.paddedIndex({x, y}));
     if (i == goal || jumpStraight(x, y, dx, 0, tx, ty) >= 0 || jumpStraight(x, y, 0, dy, tx, ty) >= 0) {
       jx = x;
       jy = y;
@@ -301,15 +342,16 @@ bool GridSearch::runJumpPoint(const SearchLimits& limits, SearchResult& result) 
       result.status = SearchStatus::kBudgetExhausted;
       return false;
     }
-    const std::size_t i = pop();
+    std::uint32_t slot = 0;
+    const std::size_t i = pop(slot);
     ++result.expanded;
     if (i == goal_) return true;
     const Cell c = grid_->cellOfPaddedIndex(i);
-    const double g = nodes_[i].g;
+    const double g = pool_[slot].g;
     int dirs[8][2];
     int n = 0;
-    const std::int32_t parent = nodes_[i].parent;
-    auto freeAt = [this](int x, int y) { return blocked_[grid_->paddedIndex({x, y})] == 0; };
+    const std::int32_t parent = pool_[slot].parent;
+    auto freeAt = [this](int x, int y) { return !grid_->blockedPadded(x + 1, y + 1); };
     if (parent < 0) {
       const int all[8][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}, {1, 1}, {1, -1}, {-1, 1}, {-1, -1}};
       for (const auto& d : all) {
@@ -372,8 +414,8 @@ void GridSearch::reconstruct(std::size_t goal, SearchResult& result) const {
   std::int64_t i = static_cast<std::int64_t>(goal);
   Cell prev = grid_->cellOfPaddedIndex(goal);
   out.push_back(prev);
-  while (nodes_[static_cast<std::size_t>(i)].parent >= 0) {
-    i = nodes_[static_cast<std::size_t>(i)].parent;
+  while (touched(static_cast<std::size_t>(i)).parent >= 0) {
+    i = touched(static_cast<std::size_t>(i)).parent;
     const Cell c = grid_->cellOfPaddedIndex(static_cast<std::size_t>(i));
     const int dx = sign(c.x - prev.x);
     const int dy = sign(c.y - prev.y);

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "usv/planner/bspline.hpp"
+#include "usv/planner/shared_grid.hpp"
 #include "usv/planner/simplify.hpp"
 
 namespace usv::planner {
@@ -146,17 +147,40 @@ Planner::Planner(const geom::Aabb& bounds, std::vector<geom::Obstacle> true_obst
   if (!(config_.clearance_m >= 0.0)) throw std::invalid_argument("planner: clearance_m must be >= 0");
   if (!options_.now_ms) options_.now_ms = steadyNowMs;
   const double t0 = now();
-  grid_ = OccupancyGrid::rasterise(bounds_, planning_obstacles_, config_.resolution_m);
+  buildGrid();
   rasterise_ms_ = now() - t0;
   search_ = std::make_unique<GridSearch>(grid_);
   planning_exact_ = std::make_unique<ExactClearance>(planning_obstacles_);
   true_exact_ = std::make_unique<ExactClearance>(true_obstacles_);
   if (options_.validate_with_fcl) planning_fcl_ = std::make_unique<FclClearance>(planning_obstacles_);
-  // Build the jump tables now rather than in the first query.
-  if (config_.search == SearchAlgorithm::kJumpPoint) search_->prepareJumpPoint();
 }
 
 Planner::~Planner() = default;
+
+void Planner::buildGrid() {
+  auto rasterise = [this] { return OccupancyGrid::rasterise(bounds_, planning_obstacles_, config_.resolution_m); };
+  // The cell count rasterise() will give (NaN for bad bounds, which rasterise rejects).
+  const double cells = std::ceil((bounds_.max.x - bounds_.min.x) / config_.resolution_m - 1e-9) *
+                       std::ceil((bounds_.max.y - bounds_.min.y) / config_.resolution_m - 1e-9);
+  if (cells >= static_cast<double>(options_.share_grid_min_cells) && cells <= 2.0e8) {
+    const std::string dir = options_.shared_grid_dir.empty() ? defaultSharedGridDir() : options_.shared_grid_dir;
+    if (!dir.empty()) {
+      try {
+        SharedGrid shared =
+            openSharedGrid(dir, sharedGridKey(bounds_, planning_obstacles_, config_.resolution_m), rasterise);
+        grid_ = std::move(shared.grid);
+        shared_grid_file_ = std::move(shared.file);
+        if (!shared.rebuilt_because.empty()) {
+          shared_grid_note_ = "rebuilt " + shared_grid_file_ + ": " + shared.rebuilt_because;
+        }
+        return;
+      } catch (const std::runtime_error& e) {
+        shared_grid_note_ = std::string(e.what()) + "; the grid is private to this process";
+      }
+    }
+  }
+  grid_ = rasterise();
+}
 
 double Planner::now() const { return options_.now_ms(); }
 

@@ -7,9 +7,12 @@
 //   kAStar     - textbook A* with a binary-heap open list (decrease-key);
 //   kJumpPoint - A* over jump points (Harabor and Grastien's pruning rules for the
 //                no-corner-cutting move set): same optimal cost, far fewer heap operations.
-// The searcher keeps its node arrays between queries, stamped with a generation counter,
-// so a query allocates nothing proportional to the map after the first one. Not
-// thread-safe: one GridSearch per thread.
+// Search state (g, parent, open-list position) lives only for the cells a query touches:
+// in tiles of 8 x 8 cells taken from a pool when a query first touches them and returned
+// when the next query begins, so memory follows the search, not the map (a jump-point
+// query on a 25-million-cell chart touches a few thousand tiles). Straight jumps scan the
+// grid's bit rows and columns 64 cells a word; there are no per-cell jump tables. The
+// pool keeps its capacity between queries. Not thread-safe: one GridSearch per thread.
 
 #include <cstddef>
 #include <cstdint>
@@ -57,37 +60,43 @@ class GridSearch {
   void search(Cell start, Cell goal, const SearchOptions& options, SearchResult& result);
   SearchResult search(Cell start, Cell goal, const SearchOptions& options);
 
-  /// Builds the goal-independent jump tables of kJumpPoint now (else the first
-  /// jump-point query does). Call again after changing the grid.
-  void prepareJumpPoint() { buildJumpTables(); }
+  /// Bytes of search state held now (tile pool, tile index, open list).
+  std::size_t stateBytes() const;
 
   const OccupancyGrid& grid() const { return *grid_; }
 
  private:
   struct Node {
     double g = 0.0;
-    std::uint32_t stamp = 0;   // generation in which g / parent / state are valid
     std::int32_t parent = -1;  // padded index
     std::int32_t heap = -1;    // position in heap_, -1 when closed, -2 when never opened
   };
   struct HeapEntry {
     double f;
     double g;
-    std::int32_t node;
+    std::int32_t node;   // padded index
+    std::uint32_t slot;  // position of its Node in pool_
   };
+  static constexpr int kTileShift = 3;  // tiles of 8 x 8 cells
+  static constexpr int kTileCells = 1 << (2 * kTileShift);
 
   void beginQuery();
-  Node& node(std::size_t i);
+  // The node of padded index i, its tile taken from the pool on first touch.
+  std::uint32_t slotOf(std::size_t i);
+  // The node of a padded index this query has touched.
+  const Node& touched(std::size_t i) const;
   double heuristic(std::size_t i) const;
   void push(std::size_t i, double g, std::size_t parent);  // open or improve
-  std::size_t pop();
+  std::size_t pop(std::uint32_t& slot);
   void siftUp(std::size_t pos);
   void siftDown(std::size_t pos);
   bool heapLess(const HeapEntry& a, const HeapEntry& b) const;
 
   bool runAStar(const SearchLimits& limits, SearchResult& result);
   bool runJumpPoint(const SearchLimits& limits, SearchResult& result);
-  void buildJumpTables();
+  // Along the straight ray from padded cell (px, py) in direction (dx, dy): n > 0 when
+  // the n-th cell is a jump point, else -n free cells then a blocked one.
+  int straightRun(int px, int py, int dx, int dy) const;
   // Jump from cell (x, y) in direction (dx, dy); returns the padded index of the jump
   // point (or of the goal) and its cell, or -1.
   std::int64_t jumpStraight(int x, int y, int dx, int dy, int& jx, int& jy) const;
@@ -95,15 +104,13 @@ class GridSearch {
   void reconstruct(std::size_t goal, SearchResult& result) const;
 
   const OccupancyGrid* grid_;
-  const std::uint8_t* blocked_;
   std::int64_t stride_;
-  std::vector<Node> nodes_;
+  int tiles_x_ = 0;
+  std::vector<std::uint32_t> tile_slot_;  // per tile: 1 + its pool tile, 0 when untouched
+  std::vector<std::uint32_t> used_tiles_; // tiles touched by this query
+  std::vector<Node> pool_;
+  std::uint32_t pool_tiles_in_use_ = 0;
   std::vector<HeapEntry> heap_;
-  std::uint32_t generation_ = 0;
-  // Straight-jump tables (one per direction E, W, N, S), indexed by padded index: n > 0
-  // means the n-th cell along the ray is a jump point; n <= 0 means -n free cells follow,
-  // then a blocked one. Goal-independent, so built once per grid.
-  std::vector<std::int32_t> jump_[4];
   std::size_t goal_ = 0;
   int goal_cx_ = 0;
   int goal_cy_ = 0;

@@ -91,6 +91,13 @@ struct PlannerOptions {
   std::function<double()> now_ms;
   /// Build the FCL world and validate final paths with it (else exact geometry only).
   bool validate_with_fcl = true;
+  /// Share the grid with the other planning processes of this host through a memory-mapped
+  /// grid file (shared_grid.hpp) when it has at least this many cells (default 4 Mi, e.g.
+  /// 2 km x 2 km at 1 m); 0: always; SIZE_MAX: never. Smaller grids cost little to build
+  /// and hold (2 bits a cell) and stay private.
+  std::size_t share_grid_min_cells = std::size_t{1} << 22;
+  /// Directory of the grid files; empty: defaultSharedGridDir().
+  std::string shared_grid_dir;
 };
 
 class Planner {
@@ -119,9 +126,17 @@ class Planner {
   const ClearanceOracle& planningClearance() const { return *planning_exact_; }
   const ClearanceOracle& trueClearance() const { return *true_exact_; }
   double rasteriseMs() const { return rasterise_ms_; }
+  /// The grid file this planner maps; empty when its grid is private.
+  const std::string& sharedGridFile() const { return shared_grid_file_; }
+  /// Why a grid that should have been shared is private (the directory or file could not
+  /// be used), or that the file was rebuilt and why; empty otherwise.
+  const std::string& sharedGridNote() const { return shared_grid_note_; }
+  /// Bytes of grid search state held now (grows with the largest query's touched area).
+  std::size_t searchStateBytes() const { return search_->stateBytes(); }
 
  private:
   double now() const;
+  void buildGrid();
   bool snapToFreeCell(geom::Vec2 p, Cell& cell) const;
   void computeMetrics(PlanResult& result, double radius) const;
 
@@ -137,6 +152,8 @@ class Planner {
   std::unique_ptr<FclClearance> planning_fcl_;
   SearchResult search_result_;
   double rasterise_ms_ = 0.0;
+  std::string shared_grid_file_;
+  std::string shared_grid_note_;
 };
 
 /// Checks a line-and-arc path: continuity (position and heading gaps below 1e-6), every
