@@ -177,11 +177,13 @@ long runForPeakRss(const std::vector<std::string>& args, int& exit_status) {
 bool readSmapsRollup(pid_t pid, long& pss_kb, long& rss_kb) {
   std::ifstream in("/proc/" + std::to_string(pid) + "/smaps_rollup");
   if (!in) return false;
-  std::string key;
-  long value = 0;
-  std::string unit;
   pss_kb = rss_kb = -1;
-  while (in >> key >> value >> unit) {
+  std::string line;
+  while (std::getline(in, line)) {  // "Pss:   1234 kB" after a header line naming the range
+    std::istringstream fields(line);
+    std::string key;
+    long value = 0;
+    if (!(fields >> key >> value)) continue;
     if (key == "Pss:") pss_kb = value;
     if (key == "Rss:") rss_kb = value;
   }

@@ -60,6 +60,12 @@ class GridSearch {
   void search(Cell start, Cell goal, const SearchOptions& options, SearchResult& result);
   SearchResult search(Cell start, Cell goal, const SearchOptions& options);
 
+  /// What a jump-point search sees along the straight ray from cell c in direction
+  /// (dx, dy) (one of them 0, the other +-1): n > 0 when the n-th cell along it is a jump
+  /// point (it has a forced neighbour), else -n, the free cells before the first blocked
+  /// one. Read from the bit rows / columns of the grid.
+  int straightRun(Cell c, int dx, int dy) const { return straightRun(c.x + 1, c.y + 1, dx, dy); }
+
   /// Bytes of search state held now (tile pool, tile index, open list).
   std::size_t stateBytes() const;
 
