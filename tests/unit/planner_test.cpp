@@ -308,6 +308,61 @@ TEST(VisibilityGraph, ShortestPathAroundASquareIsExact) {
   EXPECT_FALSE(g.shortestPath({0, 0}, {30, 0}).found);  // start inside
 }
 
+TEST(VisibilityGraph, ZeroMarginPolygonsAreNotCrossedAlongTheirDiagonals) {
+  // Without inflation a polygon's triangles only share their diagonals; the bound must
+  // still go around the polygon (Issue 14: 652.06 m reported for a 661.53 m optimum).
+  const std::vector<geom::Obstacle> square{box("sq", {-10, -10}, {10, 10})};
+  const VisibilityGraph gs(square, {{-50, -50}, {50, 50}});
+  // Corner to corner across either diagonal: around one corner, 2 sqrt(30^2 + 10^2).
+  for (const auto& [a, b] : {std::pair<geom::Vec2, geom::Vec2>{{-20, -20}, {20, 20}}, {{20, -20}, {-20, 20}}}) {
+    const VisibilityGraph::Result r = gs.shortestPath(a, b);
+    ASSERT_TRUE(r.found);
+    EXPECT_NEAR(r.length_m, 2.0 * std::sqrt(1000.0), 1e-9);
+  }
+  EXPECT_FALSE(gs.visible({-10, -10}, {10, 10}));  // the diagonal, vertex to vertex
+  EXPECT_TRUE(gs.visible({-10, -10}, {10, -10}));  // an edge
+  EXPECT_FALSE(gs.shortestPath({1, 1}, {30, 0}).found);  // start on the inside of a diagonal
+  // An L: the straight line runs through its inner corner (5, 5); the optimum goes round
+  // an arm's end, 2 sqrt(5^2 + 25^2).
+  const std::vector<geom::Obstacle> ell{geom::Obstacle(
+      "L", geom::Polygon({{0, 0}, {20, 0}, {20, 5}, {5, 5}, {5, 20}, {0, 20}}))};
+  const VisibilityGraph gl(ell, {{-50, -50}, {50, 50}});
+  const VisibilityGraph::Result r = gl.shortestPath({25, 25}, {-5, -5});
+  ASSERT_TRUE(r.found);
+  EXPECT_NEAR(r.length_m, 2.0 * std::sqrt(650.0), 1e-9);
+  // Along the boundary is allowed: from outside the notch corner to the arm's end.
+  EXPECT_TRUE(gl.visible({5, 5}, {20, 5}));
+  EXPECT_FALSE(gl.visible({0, 0}, {5, 5}));
+}
+
+TEST(VisibilityGraph, ZeroMarginSceneBoundIsBelowEveryPlannedPath) {
+  // paper_scene1 with no expansion and no margin: the planner's paths keep out of the
+  // true shapes, so none may be shorter than the bound.
+  usv::scenario::Scenario s = usv::scenario::loadScenario(std::string(USV_SOURCE_DIR) + "/deploy/scenarios/paper_scene1.yaml");
+  const auto shapes = geom::expandForPlanning(s.map.true_obstacles, 0.0, 0.0);
+  PlannerConfig c = s.planner;
+  c.method = Method::kAStar;
+  Planner p(s.map.bounds, shapes, shapes, c);
+  const VisibilityGraph graph(shapes, s.map.bounds);
+  std::mt19937 rng(14);
+  std::uniform_real_distribution<double> u(-440.0, 440.0);
+  int checked = 0;
+  for (int k = 0; k < 40; ++k) {
+    PlanRequest q;
+    q.start = {u(rng), u(rng)};
+    q.goal = {u(rng), u(rng)};
+    const PlanResult r = p.plan(q);
+    if (!r.ok()) continue;
+    const VisibilityGraph::Result lb = graph.shortestPath(q.start, q.goal);
+    ASSERT_TRUE(lb.found);
+    EXPECT_LE(lb.length_m, r.metrics.length_m + 1e-6);
+    // The grid path (8-connected, then shortcut) is within a few percent of the optimum.
+    EXPECT_GE(lb.length_m, r.metrics.length_m / 1.1);
+    ++checked;
+  }
+  EXPECT_GT(checked, 20);
+}
+
 TEST(BSpline, ClampedThroughEndsAndExactOnALine) {
   const BSplineCurve line = bsplineThrough({{0, 0}, {1, 0}, {2, 0}, {3, 0}, {4, 0}}, 0.5);
   EXPECT_NEAR(line.samples.length(), 4.0, 1e-9);

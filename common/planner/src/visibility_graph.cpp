@@ -86,6 +86,7 @@ VisibilityGraph::VisibilityGraph(const std::vector<geom::Obstacle>& obstacles, c
       pts.pop_back();
       rings.push_back(convexHull(pts));
     } else {
+      if (r <= err) cores_.push_back({*o.polygon(), o.polygon()->boundingBox()});
       for (const auto& tri : o.polygon()->triangulate()) {
         std::vector<geom::Vec2> pts;
         if (r <= 0.0) {
@@ -162,6 +163,18 @@ bool VisibilityGraph::insideAnyPiece(geom::Vec2 p) const {
   return false;
 }
 
+bool VisibilityGraph::insideAnyCore(geom::Vec2 p) const {
+  for (const Core& core : cores_) {
+    if (!core.polygon.contains(p)) continue;
+    double to_boundary = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < core.polygon.size(); ++i) {
+      to_boundary = std::min(to_boundary, geom::distance(core.polygon.edge(i), p));
+    }
+    if (to_boundary > 1e-7) return true;
+  }
+  return false;
+}
+
 bool VisibilityGraph::tangentAt(const Vertex& v, geom::Vec2 towards) {
   // The line from v towards the other point must leave v's piece entirely on one side
   // locally (both piece neighbours on the same side), or the segment enters the piece or
@@ -180,12 +193,47 @@ bool VisibilityGraph::visible(geom::Vec2 a, geom::Vec2 b) const {
     if (!piece.box.overlaps(box)) continue;
     if (insideLength(piece.ring, a, b) * len > 1e-6) return false;
   }
+  for (const Core& core : cores_) {
+    if (core.box.overlaps(box) && crossesCoreInside(core, a, b)) return false;
+  }
   return true;
+}
+
+bool VisibilityGraph::crossesCoreInside(const Core& core, geom::Vec2 a, geom::Vec2 b) const {
+  // Cut the segment where it meets the polygon's boundary (edge crossings and vertices on
+  // it); each piece between two cuts is then wholly inside, outside or on the boundary,
+  // which its midpoint tells.
+  const geom::Polygon& poly = core.polygon;
+  const geom::Vec2 d = b - a;
+  const double len2 = geom::squaredNorm(d);
+  std::vector<double> cuts{0.0, 1.0};
+  for (std::size_t i = 0; i < poly.size(); ++i) {
+    const geom::Segment e = poly.edge(i);
+    const geom::Vec2 v = e.a;
+    const double t = geom::dot(v - a, d) / len2;
+    if (t > 0.0 && t < 1.0 && geom::distance(a + d * t, v) < 1e-9) cuts.push_back(t);
+    const geom::Vec2 f = e.b - e.a;
+    const double den = geom::cross(d, f);
+    if (std::abs(den) <= 1e-15 * std::sqrt(len2) * geom::norm(f)) continue;
+    const double te = geom::cross(e.a - a, f) / den;
+    const double ue = geom::cross(e.a - a, d) / den;
+    if (te > 0.0 && te < 1.0 && ue >= 0.0 && ue <= 1.0) cuts.push_back(te);
+  }
+  std::sort(cuts.begin(), cuts.end());
+  for (std::size_t k = 1; k < cuts.size(); ++k) {
+    if ((cuts[k] - cuts[k - 1]) * std::sqrt(len2) <= 1e-6) continue;
+    const geom::Vec2 mid = a + d * (0.5 * (cuts[k - 1] + cuts[k]));
+    if (!poly.contains(mid)) continue;
+    double to_boundary = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < poly.size(); ++i) to_boundary = std::min(to_boundary, geom::distance(poly.edge(i), mid));
+    if (to_boundary > 1e-7) return true;
+  }
+  return false;
 }
 
 VisibilityGraph::Result VisibilityGraph::shortestPath(geom::Vec2 start, geom::Vec2 goal) const {
   Result result;
-  if (insideAnyPiece(start) || insideAnyPiece(goal)) return result;
+  if (insideAnyPiece(start) || insideAnyPiece(goal) || insideAnyCore(start) || insideAnyCore(goal)) return result;
   if (visible(start, goal)) {
     result.found = true;
     result.length_m = geom::distance(start, goal);

@@ -8,7 +8,10 @@
 // The pieces lie inside the true shape, so the shortest path around them is never longer
 // than the shortest path around the shape: a lower bound, within `max_chord_error_m` per
 // arc. A path may touch pieces (run along edges, through vertices) but not cross their
-// interiors.
+// interiors. Without inflation the triangles of a polygon only share their diagonals, so
+// a segment along a diagonal would cross no triangle's interior and yet run through the
+// polygon: such polygons are also checked whole (a segment may run along their boundary
+// or outside them, never through their inside).
 
 #include <optional>
 #include <vector>
@@ -48,9 +51,17 @@ class VisibilityGraph {
     geom::Vec2 next;
   };
   bool insideAnyPiece(geom::Vec2 p) const;
+  bool insideAnyCore(geom::Vec2 p) const;
   static bool tangentAt(const Vertex& v, geom::Vec2 towards);
 
+  struct Core {
+    geom::Polygon polygon;
+    geom::Aabb box;
+  };
+  bool crossesCoreInside(const Core& core, geom::Vec2 a, geom::Vec2 b) const;
+
   std::vector<Piece> pieces_;
+  std::vector<Core> cores_;  // polygons without inflation, checked whole
   std::vector<Vertex> vertices_;
   std::vector<std::vector<std::pair<std::size_t, double>>> adjacency_;
   geom::Aabb bounds_;
