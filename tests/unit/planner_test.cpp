@@ -199,6 +199,31 @@ TEST(Planner, BaselinesAreMeasuredTheSameWay) {
   EXPECT_LT(c.metrics.total_turning_deg, a.metrics.total_turning_deg);
 }
 
+TEST(Planner, BSplineNotesSayEveryProblem) {
+  // Planning shapes = true shapes (no margin): a B-spline cutting the island's corners
+  // enters both, and bends tighter than R; the note must say all of it (Issue 14, item 2).
+  SmallMap m;
+  const auto shapes = geom::expandForPlanning(m.truth, 0.0, 0.0);
+  Planner p(m.bounds, shapes, shapes, smallConfig());
+  int with_all_three = 0;
+  for (double y : {60.0, 80.0, 100.0, 120.0, 140.0}) {
+    PlanRequest q;
+    q.start = {20, y};
+    q.goal = {180, 200.0 - y};
+    q.method = Method::kBSpline;
+    const PlanResult r = p.plan(q);
+    ASSERT_EQ(r.status, PlanStatus::kFound);
+    const bool says_planning = r.message.find("planning (expanded) shape") != std::string::npos;
+    const bool says_true = r.message.find("enters a true obstacle by up to") != std::string::npos;
+    const bool says_curvature = r.message.find("curvature") != std::string::npos;
+    EXPECT_EQ(says_planning, !r.metrics.collision_free) << r.message;
+    EXPECT_EQ(says_true, !(r.metrics.min_clearance_true_m > 0.0)) << r.message;
+    EXPECT_EQ(says_curvature, !r.metrics.curvature_ok) << r.message;
+    with_all_three += says_planning && says_true && says_curvature;
+  }
+  EXPECT_GT(with_all_three, 0);
+}
+
 TEST(Planner, RepeatedQueriesAgree) {
   SmallMap m;
   Planner p(m.bounds, m.truth, m.planning, smallConfig());

@@ -323,14 +323,26 @@ void Planner::plan(const PlanRequest& request, PlanResult& result) {
     result.metrics.max_curvature = spline.max_curvature;
     result.metrics.total_turning_deg = spline.total_turning_rad * kRadToDeg;
     t = now();
-    const double clearance = polylineClearance(spline.samples.points(), validator);
+    const double clearance = polylineClearance(result.path.points(), validator);
     result.metrics.time.validate_ms = now() - t;
-    std::string note;
-    if (!(clearance > config_.clearance_m)) note = "B-spline touches or enters a planning shape";
-    if (spline.max_curvature > 1.0 / radius + 1e-9) {
-      note += (note.empty() ? "" : "; ") + std::string("B-spline curvature above 1/R");
+    std::ostringstream note;
+    if (!(clearance > config_.clearance_m)) {
+      const double true_clearance = polylineClearance(result.path.points(), *true_exact_);
+      note << "B-spline touches or enters a planning (expanded) shape";
+      if (!(true_clearance > 0.0)) {
+        // How deep: the largest distance of a sample inside a true obstacle.
+        double depth = 0.0;
+        for (const geom::Vec2& q : result.path.points()) {
+          for (const geom::Obstacle& o : true_obstacles_) depth = std::max(depth, -signedDistance(o, q));
+        }
+        note << " and enters a true obstacle by up to " << depth << " m";
+      }
     }
-    finish(PlanStatus::kFound, note);
+    if (spline.max_curvature > 1.0 / radius + 1e-9) {
+      note << (note.tellp() > 0 ? "; " : "") << "B-spline curvature " << spline.max_curvature << " 1/m above 1/R = "
+           << 1.0 / radius;
+    }
+    finish(PlanStatus::kFound, note.str());
     computeMetrics(result, radius);
     return;
   }
