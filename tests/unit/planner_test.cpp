@@ -224,6 +224,66 @@ TEST(Planner, BSplineNotesSayEveryProblem) {
   EXPECT_GT(with_all_three, 0);
 }
 
+namespace {
+
+// True when some forward motion of curvature at most 1/R leaves the start pose and stays
+// clear of the planning shapes for `distance_m`: one of a fan of constant-curvature arcs.
+bool forwardMotionPossible(const ClearanceOracle& planning, geom::Vec2 start, double heading, double radius,
+                           double distance_m) {
+  for (int k = -10; k <= 10; ++k) {
+    const double curvature = k / (10.0 * radius);
+    Path arc;
+    arc.append(PathPiece{start, heading, distance_m, curvature});
+    bool clear = true;
+    const SampledPath samples = SampledPath::fromPath(arc, 0.25);
+    for (const geom::Vec2& q : samples.points()) clear = clear && planning.distance(q) > 0.02;
+    if (clear) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+TEST(Planner, StartHeadingsFailOnlyWhereNoForwardMotionIsPossible) {
+  // Issue 14, item 3: random starts with random headings on the paper scenes without the
+  // Eq. 4 expansion (2 m margin): a start heading may make the query fail only when the
+  // vessel cannot move forward from it at all.
+  for (int scene : {1, 2}) {
+    usv::scenario::Scenario s = usv::scenario::loadScenario(std::string(USV_SOURCE_DIR) + "/deploy/scenarios/paper_scene" +
+                                                            std::to_string(scene) + ".yaml");
+    const auto shapes = geom::expandForPlanning(s.map.true_obstacles, 0.0, 2.0);
+    PlannerConfig c = s.planner;
+    c.max_yaw_rate_radps = s.vessel_limits.max_yaw_rate_radps;
+    c.budget_ms = 1e6;
+    Planner p(s.map.bounds, s.map.true_obstacles, shapes, c);
+    std::mt19937 rng(scene == 1 ? 141u : 142u);
+    std::uniform_real_distribution<double> pos(-440.0, 440.0);
+    std::uniform_real_distribution<double> ang(-geom::kPi, geom::kPi);
+    int found = 0;
+    int failed = 0;
+    PlanResult r;
+    for (int i = 0; i < 150; ++i) {
+      PlanRequest q;
+      q.start = {pos(rng), pos(rng)};
+      q.goal = {pos(rng), pos(rng)};
+      q.start_heading_rad = ang(rng);
+      q.speed_mps = s.cruise_speed_mps;
+      p.plan(q, r);
+      if (r.status == PlanStatus::kStartBlocked || r.status == PlanStatus::kGoalBlocked) continue;
+      if (r.status == PlanStatus::kFound) {
+        expectValidPath(r, q, p.planningClearance());
+        ++found;
+        continue;
+      }
+      ++failed;
+      EXPECT_FALSE(forwardMotionPossible(p.planningClearance(), q.start, *q.start_heading_rad, r.metrics.turning_radius_m,
+                                         r.metrics.turning_radius_m))
+          << "scene " << scene << ": " << toString(r.status) << ": " << r.message;
+    }
+    EXPECT_GT(found, 100);
+  }
+}
+
 TEST(Planner, RepeatedQueriesAgree) {
   SmallMap m;
   Planner p(m.bounds, m.truth, m.planning, smallConfig());

@@ -240,10 +240,28 @@ void Planner::plan(const PlanRequest& request, PlanResult& result) {
   const double deadline = t0 + budget;
   const double radius = turningRadius(request.speed_mps);
   result.metrics.turning_radius_m = radius;
+  result.metrics.budget_ms = budget;
   auto finish = [&](PlanStatus status, std::string message) {
     result.status = status;
     result.message = std::move(message);
     result.metrics.time.total_ms = now() - t0;
+  };
+  // The time budget is checked at every search expansion and between stages, so a query
+  // ends at most one search step or one stage after its deadline, and says where.
+  auto noteBudgetHit = [&](const char* stage) {
+    if (result.metrics.budget_hit) return;
+    result.metrics.budget_hit = true;
+    result.metrics.budget_stage = stage;
+  };
+  auto deadlinePassed = [&](const char* stage) {
+    if (now() < deadline) return false;
+    noteBudgetHit(stage);
+    return true;
+  };
+  auto budgetMessage = [&](const char* what) {
+    std::ostringstream out;
+    out << what << " (budget " << budget << " ms, hit in stage " << result.metrics.budget_stage << ")";
+    return out.str();
   };
 
   auto checkEnd = [&](geom::Vec2 p, const char* what, PlanStatus blocked, Cell& cell) -> bool {
@@ -271,6 +289,7 @@ void Planner::plan(const PlanRequest& request, PlanResult& result) {
   if (!checkEnd(request.start, "start", PlanStatus::kStartBlocked, start_cell)) return;
   if (!checkEnd(request.goal, "goal", PlanStatus::kGoalBlocked, goal_cell)) return;
   if (!(budget > 0.0)) {
+    noteBudgetHit("start");
     finish(PlanStatus::kBudgetExhausted, "zero time budget");
     return;
   }
@@ -281,6 +300,7 @@ void Planner::plan(const PlanRequest& request, PlanResult& result) {
   so.heuristic = config_.heuristic;
   so.limits.max_expansions = config_.max_expansions;
   so.limits.should_stop = [this, deadline] { return now() >= deadline; };
+  so.limits.poll_every = 1;
   double t = now();
   search_->search(start_cell, goal_cell, so, search_result_);
   result.metrics.time.search_ms = now() - t;
@@ -291,8 +311,13 @@ void Planner::plan(const PlanRequest& request, PlanResult& result) {
     case SearchStatus::kGoalBlocked: finish(PlanStatus::kGoalBlocked, "goal cell blocked"); return;
     case SearchStatus::kUnreachable: finish(PlanStatus::kUnreachable, "no grid path from start to goal"); return;
     case SearchStatus::kBudgetExhausted:
-      finish(PlanStatus::kBudgetExhausted, "grid search ran out of budget");
+      noteBudgetHit("search");
+      finish(PlanStatus::kBudgetExhausted, budgetMessage("grid search ran out of budget"));
       return;
+  }
+  if (deadlinePassed("search")) {
+    finish(PlanStatus::kBudgetExhausted, budgetMessage("budget ran out with the grid search"));
+    return;
   }
   result.metrics.grid_path_cells = search_result_.cells.size();
   result.grid_path.reserve(search_result_.cells.size() + 2);
@@ -357,6 +382,10 @@ void Planner::plan(const PlanRequest& request, PlanResult& result) {
   tautenPath(result.polyline, *planning_exact_, build_clearance, config_.taut_passes, &stats);
   result.metrics.time.simplify_ms = now() - t;
   result.metrics.line_of_sight_checks = stats.line_of_sight_checks;
+  if (deadlinePassed("simplify")) {
+    finish(PlanStatus::kBudgetExhausted, budgetMessage("budget ran out with the simplification"));
+    return;
+  }
 
   // 3. Smoothing, with fallbacks: denser polylines (smaller turning steps).
   t = now();
@@ -370,6 +399,10 @@ void Planner::plan(const PlanRequest& request, PlanResult& result) {
   const double legs[] = {2.0 * radius, 0.5 * radius};
   for (double max_leg : legs) {
     if (smooth.ok || smooth.failure == "budget") break;
+    if (deadlinePassed("smooth")) {
+      smooth.failure = "budget";
+      break;
+    }
     const std::string first_failure = smooth.failure;
     std::vector<geom::Vec2> dense = simplifyPath(result.grid_path, *planning_exact_, build_clearance, &stats, max_leg);
     tautenPath(dense, *planning_exact_, build_clearance, config_.taut_passes, &stats);
@@ -386,57 +419,28 @@ void Planner::plan(const PlanRequest& request, PlanResult& result) {
     }
   }
   if (!smooth.ok && smooth.failure != "budget" && request.start_heading_rad) {
-    // Local re-plan from the turn: follow one of the two start circles for 30, 60, ...
-    // 240 degrees, then plan again from the end of that arc, with its heading.
-    const double h0 = *request.start_heading_rad;
-    bool blocked_side[2] = {false, false};
-    bool done = false;
-    for (int k = 1; k <= 8 && !done; ++k) {
-      for (int side = 0; side < 2 && !done; ++side) {
-        if (blocked_side[side] || now() >= deadline) continue;
-        const double sigma = side == 0 ? 1.0 : -1.0;
-        const double phi = k * geom::kPi / 6.0;
-        const geom::Vec2 centre = request.start + geom::perpendicularLeft(geom::unitVector(h0)) * (sigma * radius);
-        const Arc arc{centre, radius, geom::headingOf(request.start - centre), sigma * phi};
-        if (!arcClear(*planning_exact_, arc, build_clearance)) {
-          blocked_side[side] = true;  // a longer turn on this side would hit the same obstacle
-          continue;
-        }
-        const geom::Vec2 p = arc.pointAt(1.0);
-        Cell from;
-        if (!insideBounds(bounds_, p) || !snapToFreeCell(p, from)) continue;
-        search_->search(from, goal_cell, so, search_result_);
-        result.metrics.nodes_expanded += search_result_.expanded;
-        if (search_result_.status != SearchStatus::kFound) continue;
-        std::vector<geom::Vec2> nodes{p};
-        for (const Cell& c : search_result_.cells) nodes.push_back(grid_.centre(c));
-        nodes.push_back(request.goal);
-        std::vector<geom::Vec2> poly = simplifyPath(nodes, *planning_exact_, build_clearance, &stats);
-        tautenPath(poly, *planning_exact_, build_clearance, config_.taut_passes, &stats);
-        SmoothResult retry = smoothPath(poly, h0 + sigma * phi, *planning_exact_, sc, stop);
-        if (!retry.ok) continue;
-        Path joined;
-        joined.append(PathPiece{request.start, h0, radius * phi, sigma / radius});
-        for (const PathPiece& piece : retry.path.pieces()) joined.append(piece);
-        retry.path = std::move(joined);
-        retry.polyline.insert(retry.polyline.begin(), request.start);
-        for (CornerReport& c : retry.corners) ++c.vertex;
-        std::ostringstream out;
-        out << "fallback: " << smooth.failure << "; turned " << (sigma > 0 ? "left" : "right") << " by "
-            << k * 30 << " deg first and re-planned from there";
-        fallback_note = out.str();
-        result.used_fallback = true;
-        smooth = std::move(retry);
-        result.polyline = smooth.polyline;
-        done = true;
-      }
+    // The path cannot leave the start along its heading: search for a start manoeuvre.
+    SmoothResult escaped;
+    std::string manoeuvre;
+    searchStartManoeuvre(request, goal_cell, radius, build_clearance, sc, so, deadline, stats, result.metrics, escaped,
+                         manoeuvre);
+    if (escaped.ok) {
+      fallback_note = "fallback: " + smooth.failure + "; " + manoeuvre;
+      result.used_fallback = true;
+      smooth = std::move(escaped);
+      result.polyline = smooth.polyline;
+    } else if (escaped.failure == "budget") {
+      smooth.failure = "budget";
+    } else if (!manoeuvre.empty()) {
+      smooth.failure += "; " + manoeuvre;
     }
   }
   result.metrics.time.smooth_ms = now() - t;
   if (!smooth.ok) {
     std::ostringstream out;
     if (smooth.failure == "budget") {
-      finish(PlanStatus::kBudgetExhausted, "smoothing ran out of budget");
+      noteBudgetHit("smooth");
+      finish(PlanStatus::kBudgetExhausted, budgetMessage("smoothing ran out of budget"));
       return;
     }
     out << "no feasible smooth path: " << smooth.failure << " [reproduce: start " << formatPoint(request.start)
@@ -450,6 +454,13 @@ void Planner::plan(const PlanRequest& request, PlanResult& result) {
   result.corners = std::move(smooth.corners);
   if (!smooth.polyline.empty()) result.polyline = std::move(smooth.polyline);
   for (const CornerReport& c : result.corners) result.used_fallback = result.used_fallback || c.fallback;
+
+  if (deadlinePassed("smooth")) {
+    finish(PlanStatus::kBudgetExhausted, budgetMessage("budget ran out with the smoothing"));
+    result.curve = Path();
+    result.corners.clear();
+    return;
+  }
 
   // 4. Validation of the whole path (FCL): G1, curvature, clearance.
   t = now();
@@ -465,8 +476,157 @@ void Planner::plan(const PlanRequest& request, PlanResult& result) {
   t = now();
   result.path = SampledPath::fromPath(result.curve, config_.sample_spacing_m);
   result.metrics.time.sample_ms = now() - t;
+  // A valid path finished by the last stage past the deadline is still returned; the
+  // metrics say the budget was hit there.
+  deadlinePassed("validate");
   finish(PlanStatus::kFound, fallback_note);
   computeMetrics(result, radius);
+}
+
+namespace {
+
+// One start manoeuvre: straight s0, arc of phi to side sigma (+1 left) at radius R,
+// straight s1; with its end pose and the lower bound used to order the search.
+struct StartManoeuvre {
+  double s0 = 0.0;
+  double phi = 0.0;
+  double sigma = 0.0;
+  double s1 = 0.0;
+  double length = 0.0;
+  geom::Vec2 end;
+  double end_heading = 0.0;
+  double bound = 0.0;  // length + straight line from the end to the goal
+};
+
+std::string describe(const StartManoeuvre& m) {
+  std::ostringstream out;
+  out << "start manoeuvre of " << m.length << " m (";
+  if (m.s0 > 0.0) out << m.s0 << " m ahead, ";
+  if (m.phi > 0.0) out << "turn " << (m.sigma > 0 ? "left" : "right") << " " << std::lround(m.phi * kRadToDeg) << " deg";
+  if (m.s1 > 0.0) out << ", " << m.s1 << " m ahead";
+  out << ")";
+  return out.str();
+}
+
+}  // namespace
+
+void Planner::searchStartManoeuvre(const PlanRequest& request, Cell goal_cell, double radius, double build_clearance,
+                                   const SmootherConfig& sc, const SearchOptions& so, double deadline,
+                                   SimplifyStats& stats, PathMetrics& metrics, SmoothResult& out,
+                                   std::string& description) {
+  // Forward motions of curvature <= 1/R from the start pose: a straight of 0 to 3 R, an
+  // arc of 30 to 330 degrees to either side, and a straight of 0 or R. The planner's own
+  // pipeline (grid search, simplification, smoothing) continues from each end pose with
+  // its heading, and the shortest whole path (manoeuvre + plan) wins. Candidates are
+  // tried in order of a lower bound on that length (the manoeuvre plus the straight line
+  // to the goal) until the bound reaches the best path found, kMaxPlans plans were made
+  // or the deadline passes. A blocked straight or arc blocks every longer one.
+  constexpr int kMaxPlans = 24;
+  const double h0 = *request.start_heading_rad;
+  const geom::Vec2 start = request.start;
+  const ClearanceOracle& oracle = *planning_exact_;
+  std::vector<StartManoeuvre> candidates;
+  const double first_straights[] = {0.0, 0.5 * radius, radius, 2.0 * radius, 3.0 * radius};
+  const double last_straights[] = {0.0, radius};
+  auto add = [&](double s0, double phi, double sigma, double s1, geom::Vec2 end, double end_heading) {
+    if (!insideBounds(bounds_, end)) return;
+    StartManoeuvre m;
+    m.s0 = s0;
+    m.phi = phi;
+    m.sigma = sigma;
+    m.s1 = s1;
+    m.length = m.s0 + radius * m.phi + m.s1;
+    m.end = end;
+    m.end_heading = end_heading;
+    m.bound = m.length + geom::distance(end, request.goal);
+    candidates.push_back(m);
+  };
+  for (double s0 : first_straights) {
+    const geom::Vec2 p0 = start + geom::unitVector(h0) * s0;
+    if (s0 > 0.0) {
+      if (!oracle.segmentClear({start, p0}, build_clearance)) break;
+      add(s0, 0.0, 0.0, 0.0, p0, h0);
+    }
+    for (double sigma : {1.0, -1.0}) {
+      const geom::Vec2 centre = p0 + geom::perpendicularLeft(geom::unitVector(h0)) * (sigma * radius);
+      for (int k = 1; k <= 11; ++k) {
+        const double phi = k * geom::kPi / 6.0;
+        const Arc arc{centre, radius, geom::headingOf(p0 - centre), sigma * phi};
+        if (!arcClear(oracle, arc, build_clearance)) break;
+        const geom::Vec2 p1 = arc.pointAt(1.0);
+        const double h1 = h0 + sigma * phi;
+        for (double s1 : last_straights) {
+          const geom::Vec2 p2 = p1 + geom::unitVector(h1) * s1;
+          if (s1 > 0.0 && !oracle.segmentClear({p1, p2}, build_clearance)) break;
+          add(s0, phi, sigma, s1, p2, h1);
+        }
+      }
+    }
+  }
+  if (candidates.empty()) {
+    description = "no start manoeuvre of curvature <= 1/R is clear of the planning shapes";
+    return;
+  }
+  std::stable_sort(candidates.begin(), candidates.end(),
+                   [](const StartManoeuvre& a, const StartManoeuvre& b) { return a.bound < b.bound; });
+  auto stop = [this, deadline] { return now() >= deadline; };
+  double best_total = kInf;
+  const StartManoeuvre* best = nullptr;
+  int plans = 0;
+  for (const StartManoeuvre& m : candidates) {
+    if (m.bound >= best_total || plans >= kMaxPlans) break;
+    if (now() >= deadline) {
+      if (!metrics.budget_hit) {
+        metrics.budget_hit = true;
+        metrics.budget_stage = "start manoeuvre";
+      }
+      if (!best) out.failure = "budget";
+      break;
+    }
+    Cell from;
+    if (!snapToFreeCell(m.end, from)) continue;
+    search_->search(from, goal_cell, so, search_result_);
+    metrics.nodes_expanded += search_result_.expanded;
+    if (search_result_.status != SearchStatus::kFound) continue;
+    ++plans;
+    std::vector<geom::Vec2> nodes{m.end};
+    for (const Cell& c : search_result_.cells) nodes.push_back(grid_.centre(c));
+    nodes.push_back(request.goal);
+    std::vector<geom::Vec2> poly = simplifyPath(nodes, oracle, build_clearance, &stats);
+    tautenPath(poly, oracle, build_clearance, config_.taut_passes, &stats);
+    if (poly.size() >= 2 && geom::distance(poly[0], poly[1]) <= 0.0) continue;
+    SmoothResult retry = smoothPath(poly, m.end_heading, oracle, sc, stop);
+    if (!retry.ok) continue;
+    const double total = m.length + retry.path.length();
+    if (total < best_total) {
+      best_total = total;
+      best = &m;
+      out = std::move(retry);
+    }
+  }
+  if (!best) {
+    if (out.failure.empty()) {
+      std::ostringstream why;
+      why << "no plan from any of " << candidates.size() << " start manoeuvres (" << plans << " tried)";
+      description = why.str();
+    }
+    return;
+  }
+  Path joined;
+  const geom::Vec2 p0 = start + geom::unitVector(h0) * best->s0;
+  if (best->s0 > 0.0) joined.append(PathPiece{start, h0, best->s0, 0.0});
+  if (best->phi > 0.0) joined.append(PathPiece{p0, h0, radius * best->phi, best->sigma / radius});
+  if (best->s1 > 0.0) {
+    const PathPiece& arc = joined.pieces().back();
+    joined.append(PathPiece{arc.end(), arc.endHeading(), best->s1, 0.0});
+  }
+  for (const PathPiece& piece : out.path.pieces()) joined.append(piece);
+  out.path = std::move(joined);
+  out.polyline.insert(out.polyline.begin(), start);
+  for (CornerReport& c : out.corners) ++c.vertex;
+  std::ostringstream what;
+  what << describe(*best) << " then re-planned from there";
+  description = what.str();
 }
 
 void Planner::computeMetrics(PlanResult& result, double radius) const {

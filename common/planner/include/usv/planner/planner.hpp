@@ -22,6 +22,7 @@
 #include "usv/planner/grid_search.hpp"
 #include "usv/planner/path.hpp"
 #include "usv/planner/planner_config.hpp"
+#include "usv/planner/simplify.hpp"
 #include "usv/planner/smoother.hpp"
 
 namespace usv::planner {
@@ -70,6 +71,9 @@ struct PathMetrics {
   std::size_t polyline_vertices = 0;
   std::size_t line_of_sight_checks = 0;
   StageTimes time;
+  double budget_ms = 0.0;        // the query's time budget
+  bool budget_hit = false;       // the deadline passed during the query (it ended there)
+  std::string budget_stage;      // where: start, search, simplify, smooth, start manoeuvre, validate
 };
 
 struct PlanResult {
@@ -137,6 +141,10 @@ class Planner {
  private:
   double now() const;
   void buildGrid();
+  // The start-manoeuvre fallback (planner.cpp): `out.ok` when a path was found.
+  void searchStartManoeuvre(const PlanRequest& request, Cell goal_cell, double radius, double build_clearance,
+                            const SmootherConfig& sc, const SearchOptions& so, double deadline, SimplifyStats& stats,
+                            PathMetrics& metrics, SmoothResult& out, std::string& description);
   bool snapToFreeCell(geom::Vec2 p, Cell& cell) const;
   void computeMetrics(PlanResult& result, double radius) const;
 
