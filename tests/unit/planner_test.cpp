@@ -284,6 +284,55 @@ TEST(Planner, StartHeadingsFailOnlyWhereNoForwardMotionIsPossible) {
   }
 }
 
+TEST(Planner, StartManoeuvreLeavesAChannelBeforeTurning) {
+  // Heading north in a channel narrower than the turning circle, goal behind: no turn is
+  // possible at the start, so the path first runs out of the channel, turns in open water
+  // and comes back round the wall (what turning at the start alone could not find).
+  const geom::Aabb bounds{{0, 0}, {200, 200}};
+  const std::vector<geom::Obstacle> truth{box("west", {90, 60}, {95, 100}), box("east", {107, 60}, {112, 100})};
+  const auto planning = geom::expandForPlanning(truth, 0.0, 2.0);
+  PlannerConfig c = smallConfig();
+  c.turning_radius_m = 15.0;
+  Planner p(bounds, truth, planning, c);
+  PlanRequest q;
+  q.start = {101, 70};
+  q.start_heading_rad = 0.5 * geom::kPi;
+  q.goal = {101, 40};
+  const PlanResult r = p.plan(q);
+  expectValidPath(r, q, p.planningClearance());
+  EXPECT_NE(r.message.find("start manoeuvre"), std::string::npos) << r.message;
+  EXPECT_GT(r.metrics.length_m, 2.0 * 30.0 + 30.0);  // out of the channel, round the wall
+  // The same channel closed at its north end: no forward motion, a clear failure.
+  std::vector<geom::Obstacle> closed = truth;
+  closed.push_back(box("north", {90, 100}, {112, 105}));
+  const auto closed_planning = geom::expandForPlanning(closed, 0.0, 2.0);
+  Planner pc(bounds, closed, closed_planning, c);
+  const PlanResult rc = pc.plan(q);
+  EXPECT_EQ(rc.status, PlanStatus::kSmoothingFailed);
+  EXPECT_TRUE(rc.path.empty());
+  EXPECT_NE(rc.message.find("start manoeuvre"), std::string::npos) << rc.message;
+}
+
+TEST(Planner, Issue14StartHeadingQueryIsPlanned) {
+  // The query of issue 14 (item 3): no expansion, 2 m margin, R = 15 m.
+  for (int scene : {1, 2}) {
+    usv::scenario::Scenario s = usv::scenario::loadScenario(std::string(USV_SOURCE_DIR) + "/deploy/scenarios/paper_scene" +
+                                                            std::to_string(scene) + ".yaml");
+    const auto shapes = geom::expandForPlanning(s.map.true_obstacles, 0.0, 2.0);
+    PlannerConfig c = s.planner;
+    c.budget_ms = 1e6;
+    Planner p(s.map.bounds, s.map.true_obstacles, shapes, c);
+    PlanRequest q;
+    q.start = {196.3, -101.38};
+    q.start_heading_rad = -98.4 * geom::kPi / 180.0;
+    q.goal = {-63.35, 21.39};
+    q.speed_mps = 15.0;
+    const PlanResult r = p.plan(q);
+    EXPECT_DOUBLE_EQ(r.metrics.turning_radius_m, 15.0);
+    expectValidPath(r, q, p.planningClearance());
+  }
+}
+
 TEST(Planner, RepeatedQueriesAgree) {
   SmallMap m;
   Planner p(m.bounds, m.truth, m.planning, smallConfig());
