@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <random>
+#include <set>
 
 #include "usv/planner/bspline.hpp"
 #include "usv/planner/planner.hpp"
@@ -331,6 +332,57 @@ TEST(Planner, Issue14StartHeadingQueryIsPlanned) {
     EXPECT_DOUBLE_EQ(r.metrics.turning_radius_m, 15.0);
     expectValidPath(r, q, p.planningClearance());
   }
+}
+
+TEST(Planner, BudgetIsNeverExceededByMoreThanOneStep) {
+  // Issue 14, item 4, on a clock that advances 1 ms at every reading: the planner reads it
+  // at every search expansion and between stages, so once a reading reaches the deadline
+  // the query ends within a few readings (the stage's own time and the total), whichever
+  // stage it was in, and the metrics say the budget was hit and where.
+  SmallMap m;
+  double clock = 0.0;
+  double deadline = 0.0;
+  int readings_after_deadline = 0;
+  PlannerOptions o;
+  o.now_ms = [&] {
+    clock += 1.0;
+    if (clock > deadline) ++readings_after_deadline;  // this reading is at or past it
+    return clock;
+  };
+  Planner p(m.bounds, m.truth, m.planning, smallConfig(), o);
+  std::set<std::string> stages;
+  int found = 0;
+  for (const double heading : {0.25 * geom::kPi, -0.75 * geom::kPi}) {
+    for (int budget = 1; budget <= 60; ++budget) {  // a whole plan takes about 25 readings
+      PlanRequest q;
+      q.start = {30, 20};
+      q.start_heading_rad = heading;
+      q.goal = {130, 185};
+      q.budget_ms = budget;
+      deadline = clock + 1.0 + budget;  // the first reading is the query's start, t0
+      readings_after_deadline = 0;
+      const PlanResult r = p.plan(q);
+      EXPECT_DOUBLE_EQ(r.metrics.budget_ms, budget);
+      if (r.metrics.budget_hit) {
+        stages.insert(r.metrics.budget_stage);
+        // The reading that found the deadline passed, then the stage time and the total.
+        EXPECT_LE(readings_after_deadline, 3) << "budget " << budget << " stage " << r.metrics.budget_stage;
+        EXPECT_LE(r.metrics.time.total_ms, budget + 3.0);
+        if (r.status != PlanStatus::kFound) {
+          EXPECT_EQ(r.status, PlanStatus::kBudgetExhausted) << r.message;
+          EXPECT_NE(r.message.find("budget"), std::string::npos) << r.message;
+        }
+      } else {
+        EXPECT_LE(r.metrics.time.total_ms, budget);
+        EXPECT_NE(r.status, PlanStatus::kBudgetExhausted);
+      }
+      found += r.ok();
+    }
+  }
+  EXPECT_GT(found, 0);
+  // The sweep ends queries in the search and in later stages.
+  EXPECT_TRUE(stages.count("search"));
+  EXPECT_GE(stages.size(), 3u);
 }
 
 TEST(Planner, RepeatedQueriesAgree) {
