@@ -258,6 +258,19 @@ void Planner::plan(const PlanRequest& request, PlanResult& result) {
     noteBudgetHit(stage);
     return true;
   };
+  // Stage times from one clock reading per stage end (the previous end is the next start),
+  // and deadline checks on that same reading.
+  double t = 0.0;
+  auto lap = [&](double& stage_ms) {
+    const double end = now();
+    stage_ms = end - t;
+    t = end;
+  };
+  auto passedAtLap = [&](const char* stage) {
+    if (t < deadline) return false;
+    noteBudgetHit(stage);
+    return true;
+  };
   auto budgetMessage = [&](const char* what) {
     std::ostringstream out;
     out << what << " (budget " << budget << " ms, hit in stage " << result.metrics.budget_stage << ")";
@@ -301,9 +314,9 @@ void Planner::plan(const PlanRequest& request, PlanResult& result) {
   so.limits.max_expansions = config_.max_expansions;
   so.limits.should_stop = [this, deadline] { return now() >= deadline; };
   so.limits.poll_every = 1;
-  double t = now();
+  t = now();
   search_->search(start_cell, goal_cell, so, search_result_);
-  result.metrics.time.search_ms = now() - t;
+  lap(result.metrics.time.search_ms);
   result.metrics.nodes_expanded = search_result_.expanded;
   switch (search_result_.status) {
     case SearchStatus::kFound: break;
@@ -315,7 +328,7 @@ void Planner::plan(const PlanRequest& request, PlanResult& result) {
       finish(PlanStatus::kBudgetExhausted, budgetMessage("grid search ran out of budget"));
       return;
   }
-  if (deadlinePassed("search")) {
+  if (passedAtLap("search")) {
     finish(PlanStatus::kBudgetExhausted, budgetMessage("budget ran out with the grid search"));
     return;
   }
@@ -329,27 +342,24 @@ void Planner::plan(const PlanRequest& request, PlanResult& result) {
       planning_fcl_ ? static_cast<const ClearanceOracle&>(*planning_fcl_) : *planning_exact_;
 
   if (result.method == Method::kAStar) {
-    t = now();
     const std::vector<geom::Vec2> nodes = removeCollinear(result.grid_path);
     result.path = SampledPath::fromPolyline(nodes, config_.sample_spacing_m);
-    result.metrics.time.sample_ms = now() - t;
+    lap(result.metrics.time.sample_ms);
     result.polyline = nodes;
     finish(PlanStatus::kFound, "");
     computeMetrics(result, radius);
     return;
   }
   if (result.method == Method::kBSpline) {
-    t = now();
     const std::vector<geom::Vec2> control = removeCollinear(result.grid_path);
     BSplineCurve spline = bsplineThrough(control, config_.sample_spacing_m, 8);
-    result.metrics.time.smooth_ms = now() - t;
+    lap(result.metrics.time.smooth_ms);
     result.polyline = control;
     result.path = std::move(spline.samples);
     result.metrics.max_curvature = spline.max_curvature;
     result.metrics.total_turning_deg = spline.total_turning_rad * kRadToDeg;
-    t = now();
     const double clearance = polylineClearance(result.path.points(), validator);
-    result.metrics.time.validate_ms = now() - t;
+    lap(result.metrics.time.validate_ms);
     std::ostringstream note;
     if (!(clearance > config_.clearance_m)) {
       const double true_clearance = polylineClearance(result.path.points(), *true_exact_);
@@ -376,19 +386,17 @@ void Planner::plan(const PlanRequest& request, PlanResult& result) {
   // clearance than is validated, so that FCL and the exact geometry never disagree about a
   // path that grazes a shape.
   const double build_clearance = config_.clearance_m + kBuildMargin_m;
-  t = now();
   SimplifyStats stats;
   result.polyline = simplifyPath(result.grid_path, *planning_exact_, build_clearance, &stats);
   tautenPath(result.polyline, *planning_exact_, build_clearance, config_.taut_passes, &stats);
-  result.metrics.time.simplify_ms = now() - t;
+  lap(result.metrics.time.simplify_ms);
   result.metrics.line_of_sight_checks = stats.line_of_sight_checks;
-  if (deadlinePassed("simplify")) {
+  if (passedAtLap("simplify")) {
     finish(PlanStatus::kBudgetExhausted, budgetMessage("budget ran out with the simplification"));
     return;
   }
 
   // 3. Smoothing, with fallbacks: denser polylines (smaller turning steps).
-  t = now();
   SmootherConfig sc;
   sc.turning_radius_m = radius;
   sc.square_half_side_m = config_.smoothing_square_half_side_m;
@@ -435,7 +443,7 @@ void Planner::plan(const PlanRequest& request, PlanResult& result) {
       smooth.failure += "; " + manoeuvre;
     }
   }
-  result.metrics.time.smooth_ms = now() - t;
+  lap(result.metrics.time.smooth_ms);
   if (!smooth.ok) {
     std::ostringstream out;
     if (smooth.failure == "budget") {
@@ -455,7 +463,7 @@ void Planner::plan(const PlanRequest& request, PlanResult& result) {
   if (!smooth.polyline.empty()) result.polyline = std::move(smooth.polyline);
   for (const CornerReport& c : result.corners) result.used_fallback = result.used_fallback || c.fallback;
 
-  if (deadlinePassed("smooth")) {
+  if (passedAtLap("smooth")) {
     finish(PlanStatus::kBudgetExhausted, budgetMessage("budget ran out with the smoothing"));
     result.curve = Path();
     result.corners.clear();
@@ -463,22 +471,21 @@ void Planner::plan(const PlanRequest& request, PlanResult& result) {
   }
 
   // 4. Validation of the whole path (FCL): G1, curvature, clearance.
-  t = now();
   const std::string invalid = validatePath(result.curve, validator, radius, config_.clearance_m);
-  result.metrics.time.validate_ms = now() - t;
+  lap(result.metrics.time.validate_ms);
   if (!invalid.empty()) {
     finish(PlanStatus::kSmoothingFailed, "smoothed path failed validation: " + invalid);
     result.curve = Path();
     return;
   }
 
+  // A valid path finished by the validation past the deadline is still returned (only
+  // the sampling is left); the metrics say the budget was hit there.
+  passedAtLap("validate");
+
   // 5. Samples.
-  t = now();
   result.path = SampledPath::fromPath(result.curve, config_.sample_spacing_m);
-  result.metrics.time.sample_ms = now() - t;
-  // A valid path finished by the last stage past the deadline is still returned; the
-  // metrics say the budget was hit there.
-  deadlinePassed("validate");
+  lap(result.metrics.time.sample_ms);
   finish(PlanStatus::kFound, fallback_note);
   computeMetrics(result, radius);
 }
