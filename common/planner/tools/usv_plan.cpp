@@ -33,7 +33,9 @@ margin) with the planner of Sec. 4.1 of Chen et al. (Sensors 2023) or a baseline
   --goal X,Y        goal position in metres
   --method M        proposed (A* + simplification + Algorithm 1 smoothing, default: the
                     scenario's), bspline (A* + cubic B-spline), astar (the grid path)
-  --json            print status, metrics and the path (every <= sample_spacing_m) as JSON
+  --json            print status, metrics and the path (every <= sample_spacing_m) as JSON;
+                    budget_hit / budget_stage say whether and where the time budget
+                    (planner.budget_ms) ended or marked the query
   --svg FILE        draw obstacles (true and expanded), grid path, simplified polyline
                     and final path, with axes in metres and a legend
   --help            this text
@@ -214,6 +216,9 @@ int main(int argc, char** argv) {
     o << "  \"stage_times_ms\": {\"search\": " << json(m.time.search_ms) << ", \"simplify\": " << json(m.time.simplify_ms)
       << ", \"smooth\": " << json(m.time.smooth_ms) << ", \"validate\": " << json(m.time.validate_ms)
       << ", \"sample\": " << json(m.time.sample_ms) << "},\n";
+    o << "  \"budget_ms\": " << json(m.budget_ms) << ",\n";
+    o << "  \"budget_hit\": " << (m.budget_hit ? "true" : "false") << ",\n";
+    o << "  \"budget_stage\": " << (m.budget_hit ? jsonString(m.budget_stage) : std::string("null")) << ",\n";
     o << "  \"turning_radius_m\": " << json(m.turning_radius_m) << ",\n";
     o << "  \"collision_free\": " << (m.collision_free ? "true" : "false") << ",\n";
     o << "  \"curvature_ok\": " << (m.curvature_ok ? "true" : "false") << ",\n";
@@ -241,6 +246,9 @@ int main(int argc, char** argv) {
   } else {
     std::cout << "status: " << planner::toString(result.status) << "\n";
     if (!result.message.empty()) std::cout << "message: " << result.message << "\n";
+    if (m.budget_hit) {
+      std::cout << "budget: hit in stage " << m.budget_stage << " (budget " << m.budget_ms << " ms)\n";
+    }
     if (result.ok()) {
       std::cout << std::fixed << std::setprecision(2) << "method: " << planner::toString(result.method) << "\n"
                 << "length_m: " << m.length_m << "\n"
