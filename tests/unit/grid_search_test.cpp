@@ -265,6 +265,31 @@ TEST(GridSearch, StraightRunsMatchTheDefinition) {
   }
 }
 
+TEST(GridSearch, StraightRunsSkipQuietWordsExactly) {
+  // A wide, sparse grid: long runs of free words that the scans skip in blocks, with
+  // obstacles and single cells at word edges (bits 0 and 63) where skipping could go wrong.
+  OccupancyGrid g = randomGrid(3000, 200, 0.002, 4);
+  for (int y = 10; y < 190; y += 37) {
+    g.setBlocked({62, y}, true);     // padded x 63: the last bit of word 0
+    g.setBlocked({1023, y + 1}, true);  // padded x 1024: the first bit of word 16
+    g.setBlocked({2047, y + 3}, true);
+  }
+  const GridSearch search(g);
+  std::mt19937 rng(8);
+  std::uniform_int_distribution<int> x(0, g.width() - 1);
+  std::uniform_int_distribution<int> y(0, g.height() - 1);
+  const int dirs[4][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
+  for (int k = 0; k < 6000; ++k) {
+    // Rows next to the edge cells, and anywhere.
+    const Cell c = k % 2 ? Cell{x(rng), y(rng)} : Cell{x(rng), 9 + 37 * (k % 5) + (k / 2) % 5};
+    if (!g.inside(c) || g.blocked(c)) continue;
+    for (const auto& d : dirs) {
+      ASSERT_EQ(search.straightRun(c, d[0], d[1]), referenceStraightRun(g, c, d[0], d[1]))
+          << "cell " << c.x << "," << c.y << " direction " << d[0] << "," << d[1];
+    }
+  }
+}
+
 TEST(GridSearch, RandomGridsOptimalAndStateReused) {
   const OccupancyGrid g = randomGrid(200, 90, 0.25, 9);
   GridSearch reused(g);

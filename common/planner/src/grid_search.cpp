@@ -36,10 +36,34 @@ GridSearch::GridSearch(const OccupancyGrid& grid) : grid_(&grid), stride_(grid.s
   const int tiles_y = (grid.height() + 2 + (1 << kTileShift) - 1) >> kTileShift;
   tile_slot_.assign(static_cast<std::size_t>(tiles_x_) * static_cast<std::size_t>(tiles_y), 0);
   heap_.reserve(1024);
+  // Busy words: a word of a line can hold a jump-point event only if it, the same word of
+  // a side line, or the side bits next to it are not all free. Scans skip the quiet ones
+  // 64 words (4096 cells) at a time.
+  auto build = [](int lines, int words, auto bits, std::vector<std::uint64_t>& busy, int& busy_words) {
+    busy_words = (words + 63) / 64;
+    busy.assign(static_cast<std::size_t>(lines) * static_cast<std::size_t>(busy_words), ~std::uint64_t{0});
+    for (int k = 1; k + 1 < lines; ++k) {
+      const std::uint64_t* line = bits(k);
+      const std::uint64_t* a = bits(k + 1);
+      const std::uint64_t* b = bits(k - 1);
+      std::uint64_t* out = busy.data() + static_cast<std::size_t>(k) * static_cast<std::size_t>(busy_words);
+      for (int w = 0; w < busy_words * 64; ++w) {
+        bool is_busy = true;
+        if (w > 0 && w + 1 < words) {
+          is_busy = (line[w] | a[w] | b[w]) != 0 || ((a[w - 1] | b[w - 1]) >> 63) != 0 || ((a[w + 1] | b[w + 1]) & 1u) != 0;
+        }
+        if (!is_busy) out[w >> 6] &= ~(std::uint64_t{1} << (w & 63));
+      }
+    }
+  };
+  build(grid.height() + 2, grid.rowWords(), [&grid](int k) { return grid.rowBits(k); }, row_busy_, row_busy_words_);
+  build(grid.width() + 2, grid.columnWords(), [&grid](int k) { return grid.columnBits(k); }, column_busy_,
+        column_busy_words_);
 }
 
 std::size_t GridSearch::stateBytes() const {
   return pool_.capacity() * sizeof(Node) + tile_slot_.capacity() * sizeof(std::uint32_t) +
+         (row_busy_.capacity() + column_busy_.capacity()) * sizeof(std::uint64_t) +
          used_tiles_.capacity() * sizeof(std::uint32_t) + heap_.capacity() * sizeof(HeapEntry);
 }
 
@@ -229,11 +253,27 @@ namespace {
 // `line`, or a forced-neighbour cell (a side cell free while the one behind it, towards
 // `from`, is blocked) of `side_a` or `side_b`. Returns the event's bit and whether it is
 // blocked. Every line ends in blocked bits, so there always is one.
+// The first busy word at or after w (the last word of a line always is).
+inline int nextBusy(const std::uint64_t* busy, int w) {
+  int i = w >> 6;
+  std::uint64_t m = busy[i] & (~std::uint64_t{0} << (w & 63));
+  while (m == 0) m = busy[++i];
+  return (i << 6) + __builtin_ctzll(m);
+}
+
+// The last busy word at or before w (the first word of a line always is).
+inline int previousBusy(const std::uint64_t* busy, int w) {
+  int i = w >> 6;
+  std::uint64_t m = busy[i] & ((w & 63) == 63 ? ~std::uint64_t{0} : (std::uint64_t{1} << ((w & 63) + 1)) - 1);
+  while (m == 0) m = busy[--i];
+  return (i << 6) + 63 - __builtin_clzll(m);
+}
+
 inline int firstEventForward(const std::uint64_t* line, const std::uint64_t* side_a, const std::uint64_t* side_b,
-                             int from, bool& is_blocked) {
+                             const std::uint64_t* busy, int from, bool& is_blocked) {
   int w = from >> 6;
   std::uint64_t low_mask = ~std::uint64_t{0} << (from & 63);
-  for (;; ++w, low_mask = ~std::uint64_t{0}) {
+  for (;; w = nextBusy(busy, w + 1), low_mask = ~std::uint64_t{0}) {
     const std::uint64_t a = side_a[w];
     const std::uint64_t b = side_b[w];
     const std::uint64_t a_behind = (a << 1) | (w > 0 ? side_a[w - 1] >> 63 : 1);
@@ -250,10 +290,10 @@ inline int firstEventForward(const std::uint64_t* line, const std::uint64_t* sid
 
 // The same, read backwards from bit `from` (the cell behind is the one above).
 inline int firstEventBackward(const std::uint64_t* line, const std::uint64_t* side_a, const std::uint64_t* side_b,
-                              int words, int from, bool& is_blocked) {
+                              const std::uint64_t* busy, int words, int from, bool& is_blocked) {
   int w = from >> 6;
   std::uint64_t high_mask = (from & 63) == 63 ? ~std::uint64_t{0} : (std::uint64_t{1} << ((from & 63) + 1)) - 1;
-  for (;; --w, high_mask = ~std::uint64_t{0}) {
+  for (;; w = previousBusy(busy, w - 1), high_mask = ~std::uint64_t{0}) {
     const std::uint64_t a = side_a[w];
     const std::uint64_t b = side_b[w];
     const std::uint64_t a_behind = (a >> 1) | ((w + 1 < words ? side_a[w + 1] : ~std::uint64_t{0}) << 63);
@@ -278,14 +318,17 @@ int GridSearch::straightRun(int px, int py, int dx, int dy) const {
     const std::uint64_t* line = g.rowBits(py);
     const std::uint64_t* above = g.rowBits(py + 1);
     const std::uint64_t* below = g.rowBits(py - 1);
-    distance = dx > 0 ? firstEventForward(line, above, below, px + 1, is_blocked) - px
-                      : px - firstEventBackward(line, above, below, g.rowWords(), px - 1, is_blocked);
+    const std::uint64_t* busy = row_busy_.data() + static_cast<std::size_t>(py) * static_cast<std::size_t>(row_busy_words_);
+    distance = dx > 0 ? firstEventForward(line, above, below, busy, px + 1, is_blocked) - px
+                      : px - firstEventBackward(line, above, below, busy, g.rowWords(), px - 1, is_blocked);
   } else {
     const std::uint64_t* line = g.columnBits(px);
     const std::uint64_t* right = g.columnBits(px + 1);
     const std::uint64_t* left = g.columnBits(px - 1);
-    distance = dy > 0 ? firstEventForward(line, right, left, py + 1, is_blocked) - py
-                      : py - firstEventBackward(line, right, left, g.columnWords(), py - 1, is_blocked);
+    const std::uint64_t* busy =
+        column_busy_.data() + static_cast<std::size_t>(px) * static_cast<std::size_t>(column_busy_words_);
+    distance = dy > 0 ? firstEventForward(line, right, left, busy, py + 1, is_blocked) - py
+                      : py - firstEventBackward(line, right, left, busy, g.columnWords(), py - 1, is_blocked);
   }
   return is_blocked ? -(distance - 1) : distance;
 }

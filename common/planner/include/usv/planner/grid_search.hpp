@@ -11,7 +11,8 @@
 // in tiles of 8 x 8 cells taken from a pool when a query first touches them and returned
 // when the next query begins, so memory follows the search, not the map (a jump-point
 // query on a 25-million-cell chart touches a few thousand tiles). Straight jumps scan the
-// grid's bit rows and columns 64 cells a word; there are no per-cell jump tables. The
+// grid's bit rows and columns 64 cells a word, skipping runs of quiet words (free, with
+// free sides) 4096 cells at a time; there are no per-cell jump tables. The
 // pool keeps its capacity between queries. Not thread-safe: one GridSearch per thread.
 
 #include <cstddef>
@@ -117,6 +118,12 @@ class GridSearch {
   std::vector<Node> pool_;
   std::uint32_t pool_tiles_in_use_ = 0;
   std::vector<HeapEntry> heap_;
+  // Per row / column line of the grid, one bit per 64-bit word of it: 1 when the word may
+  // hold a jump-point event (built once, 1/64 bit a cell per direction).
+  std::vector<std::uint64_t> row_busy_;
+  std::vector<std::uint64_t> column_busy_;
+  int row_busy_words_ = 0;
+  int column_busy_words_ = 0;
   std::size_t goal_ = 0;
   int goal_cx_ = 0;
   int goal_cy_ = 0;
