@@ -413,6 +413,11 @@ TEST(SharedGrid, BuiltOnceThenMappedAndRebuiltWhenCorrupt) {
   const SharedGrid again = openSharedGrid(dir.path.string(), key, build);
   EXPECT_EQ(again.rebuilt_because, "truncated or wrong size");
   EXPECT_EQ(builds, 3);
+  // A directory others may write to is refused.
+  const std::filesystem::path open_dir = dir.path / "open";
+  std::filesystem::create_directory(open_dir);
+  std::filesystem::permissions(open_dir, std::filesystem::perms::all);
+  EXPECT_THROW(openSharedGrid(open_dir.string(), key, build), std::runtime_error);
   // An unusable directory is an error naming it.
   try {
     openSharedGrid("/proc/usv-no-such-dir", key, build);

@@ -220,6 +220,15 @@ SharedGrid openSharedGrid(const std::string& dir, std::uint64_t key, const std::
   if (::mkdir(dir.c_str(), 0700) != 0 && errno != EEXIST) {
     throw std::runtime_error(dir + ": cannot create the shared grid directory: " + errnoText());
   }
+  // Under a world-writable parent (/dev/shm, /tmp) another user could have made it: use
+  // only a real directory of ours that nobody else can write to.
+  struct stat st {};
+  if (::lstat(dir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode)) {
+    throw std::runtime_error(dir + ": the shared grid directory is not a directory");
+  }
+  if (st.st_uid != ::getuid() || (st.st_mode & (S_IWGRP | S_IWOTH)) != 0) {
+    throw std::runtime_error(dir + ": the shared grid directory must belong to this user and not be writable by others");
+  }
   SharedGrid out;
   out.file = dir + "/usv-grid-" + hexKey(key) + ".bin";
   auto tryMap = [&](std::string& why) -> bool {
