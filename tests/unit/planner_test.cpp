@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <random>
+#include <set>
 
 #include "usv/planner/bspline.hpp"
 #include "usv/planner/planner.hpp"
@@ -199,6 +200,192 @@ TEST(Planner, BaselinesAreMeasuredTheSameWay) {
   EXPECT_LT(c.metrics.total_turning_deg, a.metrics.total_turning_deg);
 }
 
+TEST(Planner, BSplineNotesSayEveryProblem) {
+  // Planning shapes = true shapes (no margin): a B-spline cutting the island's corners
+  // enters both, and bends tighter than R; the note must say all of it (Issue 14, item 2).
+  SmallMap m;
+  const auto shapes = geom::expandForPlanning(m.truth, 0.0, 0.0);
+  Planner p(m.bounds, shapes, shapes, smallConfig());
+  int with_all_three = 0;
+  for (double y : {60.0, 80.0, 100.0, 120.0, 140.0}) {
+    PlanRequest q;
+    q.start = {20, y};
+    q.goal = {180, 200.0 - y};
+    q.method = Method::kBSpline;
+    const PlanResult r = p.plan(q);
+    ASSERT_EQ(r.status, PlanStatus::kFound);
+    const bool says_planning = r.message.find("planning (expanded) shape") != std::string::npos;
+    const bool says_true = r.message.find("enters a true obstacle by up to") != std::string::npos;
+    const bool says_curvature = r.message.find("curvature") != std::string::npos;
+    EXPECT_EQ(says_planning, !r.metrics.collision_free) << r.message;
+    EXPECT_EQ(says_true, !(r.metrics.min_clearance_true_m > 0.0)) << r.message;
+    EXPECT_EQ(says_curvature, !r.metrics.curvature_ok) << r.message;
+    with_all_three += says_planning && says_true && says_curvature;
+  }
+  EXPECT_GT(with_all_three, 0);
+}
+
+namespace {
+
+// True when some forward motion of curvature at most 1/R leaves the start pose and stays
+// clear of the planning shapes for `distance_m`: one of a fan of constant-curvature arcs.
+bool forwardMotionPossible(const ClearanceOracle& planning, geom::Vec2 start, double heading, double radius,
+                           double distance_m) {
+  for (int k = -10; k <= 10; ++k) {
+    const double curvature = k / (10.0 * radius);
+    Path arc;
+    arc.append(PathPiece{start, heading, distance_m, curvature});
+    bool clear = true;
+    const SampledPath samples = SampledPath::fromPath(arc, 0.25);
+    for (const geom::Vec2& q : samples.points()) clear = clear && planning.distance(q) > 0.02;
+    if (clear) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+TEST(Planner, StartHeadingsFailOnlyWhereNoForwardMotionIsPossible) {
+  // Issue 14, item 3: random starts with random headings on the paper scenes without the
+  // Eq. 4 expansion (2 m margin): a start heading may make the query fail only when the
+  // vessel cannot move forward from it at all.
+  for (int scene : {1, 2}) {
+    usv::scenario::Scenario s = usv::scenario::loadScenario(std::string(USV_SOURCE_DIR) + "/deploy/scenarios/paper_scene" +
+                                                            std::to_string(scene) + ".yaml");
+    const auto shapes = geom::expandForPlanning(s.map.true_obstacles, 0.0, 2.0);
+    PlannerConfig c = s.planner;
+    c.max_yaw_rate_radps = s.vessel_limits.max_yaw_rate_radps;
+    c.budget_ms = 1e6;
+    Planner p(s.map.bounds, s.map.true_obstacles, shapes, c);
+    std::mt19937 rng(scene == 1 ? 141u : 142u);
+    std::uniform_real_distribution<double> pos(-440.0, 440.0);
+    std::uniform_real_distribution<double> ang(-geom::kPi, geom::kPi);
+    int found = 0;
+    int failed = 0;
+    PlanResult r;
+    for (int i = 0; i < 150; ++i) {
+      PlanRequest q;
+      q.start = {pos(rng), pos(rng)};
+      q.goal = {pos(rng), pos(rng)};
+      q.start_heading_rad = ang(rng);
+      q.speed_mps = s.cruise_speed_mps;
+      p.plan(q, r);
+      if (r.status == PlanStatus::kStartBlocked || r.status == PlanStatus::kGoalBlocked) continue;
+      if (r.status == PlanStatus::kFound) {
+        expectValidPath(r, q, p.planningClearance());
+        ++found;
+        continue;
+      }
+      ++failed;
+      EXPECT_FALSE(forwardMotionPossible(p.planningClearance(), q.start, *q.start_heading_rad, r.metrics.turning_radius_m,
+                                         r.metrics.turning_radius_m))
+          << "scene " << scene << ": " << toString(r.status) << ": " << r.message;
+    }
+    EXPECT_GT(found, 100);
+  }
+}
+
+TEST(Planner, StartManoeuvreLeavesAChannelBeforeTurning) {
+  // Heading north in a channel narrower than the turning circle, goal behind: no turn is
+  // possible at the start, so the path first runs out of the channel, turns in open water
+  // and comes back round the wall (what turning at the start alone could not find).
+  const geom::Aabb bounds{{0, 0}, {200, 200}};
+  const std::vector<geom::Obstacle> truth{box("west", {90, 60}, {95, 100}), box("east", {107, 60}, {112, 100})};
+  const auto planning = geom::expandForPlanning(truth, 0.0, 2.0);
+  PlannerConfig c = smallConfig();
+  c.turning_radius_m = 15.0;
+  Planner p(bounds, truth, planning, c);
+  PlanRequest q;
+  q.start = {101, 70};
+  q.start_heading_rad = 0.5 * geom::kPi;
+  q.goal = {101, 40};
+  const PlanResult r = p.plan(q);
+  expectValidPath(r, q, p.planningClearance());
+  EXPECT_NE(r.message.find("start manoeuvre"), std::string::npos) << r.message;
+  EXPECT_GT(r.metrics.length_m, 2.0 * 30.0 + 30.0);  // out of the channel, round the wall
+  // The same channel closed at its north end: no forward motion, a clear failure.
+  std::vector<geom::Obstacle> closed = truth;
+  closed.push_back(box("north", {90, 100}, {112, 105}));
+  const auto closed_planning = geom::expandForPlanning(closed, 0.0, 2.0);
+  Planner pc(bounds, closed, closed_planning, c);
+  const PlanResult rc = pc.plan(q);
+  EXPECT_EQ(rc.status, PlanStatus::kSmoothingFailed);
+  EXPECT_TRUE(rc.path.empty());
+  EXPECT_NE(rc.message.find("start manoeuvre"), std::string::npos) << rc.message;
+}
+
+TEST(Planner, Issue14StartHeadingQueryIsPlanned) {
+  // The query of issue 14 (item 3): no expansion, 2 m margin, R = 15 m.
+  for (int scene : {1, 2}) {
+    usv::scenario::Scenario s = usv::scenario::loadScenario(std::string(USV_SOURCE_DIR) + "/deploy/scenarios/paper_scene" +
+                                                            std::to_string(scene) + ".yaml");
+    const auto shapes = geom::expandForPlanning(s.map.true_obstacles, 0.0, 2.0);
+    PlannerConfig c = s.planner;
+    c.budget_ms = 1e6;
+    Planner p(s.map.bounds, s.map.true_obstacles, shapes, c);
+    PlanRequest q;
+    q.start = {196.3, -101.38};
+    q.start_heading_rad = -98.4 * geom::kPi / 180.0;
+    q.goal = {-63.35, 21.39};
+    q.speed_mps = 15.0;
+    const PlanResult r = p.plan(q);
+    EXPECT_DOUBLE_EQ(r.metrics.turning_radius_m, 15.0);
+    expectValidPath(r, q, p.planningClearance());
+  }
+}
+
+TEST(Planner, BudgetIsNeverExceededByMoreThanOneStep) {
+  // Issue 14, item 4, on a clock that advances 1 ms at every reading: the planner reads it
+  // at every search expansion and between stages, so once a reading reaches the deadline
+  // the query ends within a few readings (the stage's own time and the total), whichever
+  // stage it was in, and the metrics say the budget was hit and where.
+  SmallMap m;
+  double clock = 0.0;
+  double deadline = 0.0;
+  int readings_after_deadline = 0;
+  PlannerOptions o;
+  o.now_ms = [&] {
+    clock += 1.0;
+    if (clock > deadline) ++readings_after_deadline;  // this reading is at or past it
+    return clock;
+  };
+  Planner p(m.bounds, m.truth, m.planning, smallConfig(), o);
+  std::set<std::string> stages;
+  int found = 0;
+  for (const double heading : {0.25 * geom::kPi, -0.75 * geom::kPi}) {
+    for (int budget = 1; budget <= 60; ++budget) {  // a whole plan takes about 25 readings
+      PlanRequest q;
+      q.start = {30, 20};
+      q.start_heading_rad = heading;
+      q.goal = {130, 185};
+      q.budget_ms = budget;
+      deadline = clock + 1.0 + budget;  // the first reading is the query's start, t0
+      readings_after_deadline = 0;
+      const PlanResult r = p.plan(q);
+      EXPECT_DOUBLE_EQ(r.metrics.budget_ms, budget);
+      if (r.metrics.budget_hit) {
+        stages.insert(r.metrics.budget_stage);
+        // The reading that found the deadline passed, then the stage time and the total.
+        EXPECT_LE(readings_after_deadline, 3) << "budget " << budget << " stage " << r.metrics.budget_stage;
+        EXPECT_LE(r.metrics.time.total_ms, budget + 3.0);
+        if (r.status != PlanStatus::kFound) {
+          EXPECT_EQ(r.status, PlanStatus::kBudgetExhausted) << r.message;
+          EXPECT_NE(r.message.find("budget"), std::string::npos) << r.message;
+        }
+      } else {
+        // Checked after the validation: only the sampling and the total reading follow.
+        EXPECT_LE(r.metrics.time.total_ms, budget + 2.0);
+        EXPECT_NE(r.status, PlanStatus::kBudgetExhausted);
+      }
+      found += r.ok();
+    }
+  }
+  EXPECT_GT(found, 0);
+  // The sweep ends queries in the search and in later stages.
+  EXPECT_TRUE(stages.count("search"));
+  EXPECT_GE(stages.size(), 3u);
+}
+
 TEST(Planner, RepeatedQueriesAgree) {
   SmallMap m;
   Planner p(m.bounds, m.truth, m.planning, smallConfig());
@@ -306,6 +493,61 @@ TEST(VisibilityGraph, ShortestPathAroundASquareIsExact) {
   EXPECT_LE(r.length_m, exact + 1e-9);
   EXPECT_NEAR(r.length_m, exact, 0.01);
   EXPECT_FALSE(g.shortestPath({0, 0}, {30, 0}).found);  // start inside
+}
+
+TEST(VisibilityGraph, ZeroMarginPolygonsAreNotCrossedAlongTheirDiagonals) {
+  // Without inflation a polygon's triangles only share their diagonals; the bound must
+  // still go around the polygon (Issue 14: 652.06 m reported for a 661.53 m optimum).
+  const std::vector<geom::Obstacle> square{box("sq", {-10, -10}, {10, 10})};
+  const VisibilityGraph gs(square, {{-50, -50}, {50, 50}});
+  // Corner to corner across either diagonal: around one corner, 2 sqrt(30^2 + 10^2).
+  for (const auto& [a, b] : {std::pair<geom::Vec2, geom::Vec2>{{-20, -20}, {20, 20}}, {{20, -20}, {-20, 20}}}) {
+    const VisibilityGraph::Result r = gs.shortestPath(a, b);
+    ASSERT_TRUE(r.found);
+    EXPECT_NEAR(r.length_m, 2.0 * std::sqrt(1000.0), 1e-9);
+  }
+  EXPECT_FALSE(gs.visible({-10, -10}, {10, 10}));  // the diagonal, vertex to vertex
+  EXPECT_TRUE(gs.visible({-10, -10}, {10, -10}));  // an edge
+  EXPECT_FALSE(gs.shortestPath({1, 1}, {30, 0}).found);  // start on the inside of a diagonal
+  // An L: the straight line runs through its inner corner (5, 5); the optimum goes round
+  // an arm's end, 2 sqrt(5^2 + 25^2).
+  const std::vector<geom::Obstacle> ell{geom::Obstacle(
+      "L", geom::Polygon({{0, 0}, {20, 0}, {20, 5}, {5, 5}, {5, 20}, {0, 20}}))};
+  const VisibilityGraph gl(ell, {{-50, -50}, {50, 50}});
+  const VisibilityGraph::Result r = gl.shortestPath({25, 25}, {-5, -5});
+  ASSERT_TRUE(r.found);
+  EXPECT_NEAR(r.length_m, 2.0 * std::sqrt(650.0), 1e-9);
+  // Along the boundary is allowed: from outside the notch corner to the arm's end.
+  EXPECT_TRUE(gl.visible({5, 5}, {20, 5}));
+  EXPECT_FALSE(gl.visible({0, 0}, {5, 5}));
+}
+
+TEST(VisibilityGraph, ZeroMarginSceneBoundIsBelowEveryPlannedPath) {
+  // paper_scene1 with no expansion and no margin: the planner's paths keep out of the
+  // true shapes, so none may be shorter than the bound.
+  usv::scenario::Scenario s = usv::scenario::loadScenario(std::string(USV_SOURCE_DIR) + "/deploy/scenarios/paper_scene1.yaml");
+  const auto shapes = geom::expandForPlanning(s.map.true_obstacles, 0.0, 0.0);
+  PlannerConfig c = s.planner;
+  c.method = Method::kAStar;
+  Planner p(s.map.bounds, shapes, shapes, c);
+  const VisibilityGraph graph(shapes, s.map.bounds);
+  std::mt19937 rng(14);
+  std::uniform_real_distribution<double> u(-440.0, 440.0);
+  int checked = 0;
+  for (int k = 0; k < 40; ++k) {
+    PlanRequest q;
+    q.start = {u(rng), u(rng)};
+    q.goal = {u(rng), u(rng)};
+    const PlanResult r = p.plan(q);
+    if (!r.ok()) continue;
+    const VisibilityGraph::Result lb = graph.shortestPath(q.start, q.goal);
+    ASSERT_TRUE(lb.found);
+    EXPECT_LE(lb.length_m, r.metrics.length_m + 1e-6);
+    // The grid path (8-connected, then shortcut) is within a few percent of the optimum.
+    EXPECT_GE(lb.length_m, r.metrics.length_m / 1.1);
+    ++checked;
+  }
+  EXPECT_GT(checked, 20);
 }
 
 TEST(BSpline, ClampedThroughEndsAndExactOnALine) {
