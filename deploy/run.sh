@@ -176,7 +176,8 @@ else
 fi
 
 start_viewer() {  # the viewer, in the background; its pid in viewer_pid; fails if it cannot listen
-  "$bin_dir/usv_viewer" --run "$out_dir" --port "$view_port" >"$out_dir/viewer.log" 2>&1 &
+  # --wait: the run log appears once the recorder is up.
+  "$bin_dir/usv_viewer" --run "$out_dir" --port "$view_port" --wait 60 >"$out_dir/viewer.log" 2>&1 &
   viewer_pid=$!
   sleep 0.3
   if ! kill -0 "$viewer_pid" 2>/dev/null; then

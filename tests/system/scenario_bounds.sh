@@ -115,7 +115,9 @@ refused "a start inside an expanded obstacle" "$f" "'vessels[2].start'" "inside 
 f=$scratch/duplicate_key.yaml
 { cat "$base"; printf 'seed: 8\n'; } >"$f"
 line=$(wc -l <"$f")
-refused "a duplicate top-level key" "$f" "'seed' appears twice" "at lines 7 and $line"
+first=$(grep -n '^seed:' "$base" | head -n 1 | cut -d: -f1)
+[[ -n $first ]] || fail "$base has no top-level seed key"
+refused "a duplicate top-level key" "$f" "'seed' appears twice" "at lines $first and $line"
 
 f=$scratch/duplicate_nested_key.yaml
 sed 's/^  step_s: 0.05$/  step_s: 0.05\n  step_s: 0.1/' "$base" >"$f"
