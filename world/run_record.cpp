@@ -20,7 +20,17 @@ std::string resultJson(const sim::WorldSimulator& world, const RunSummary& summa
   j.field("sim_time_s", world.simTime_s());
   j.field("ticks", static_cast<unsigned long long>(world.tick()));
   j.field("wall_time_s", summary.wall_time_s);
-  j.field("collisions", static_cast<unsigned long long>(world.collisions().size()));
+  // "collisions" is every collision event (kept for older readers); the strategy is judged
+  // by "strategy_collisions": its vessels' own, without the target's running aground.
+  const sim::CollisionCounts counts = sim::countByKind(world.collisions());
+  j.field("collisions", static_cast<unsigned long long>(counts.total()));
+  j.field("strategy_collisions", static_cast<unsigned long long>(counts.strategy()));
+  j.key("collisions_by_kind").beginObject();
+  j.field("vessel-obstacle", static_cast<unsigned long long>(counts.vessel_obstacle));
+  j.field("vessel-vessel", static_cast<unsigned long long>(counts.vessel_vessel));
+  j.field("vessel-target", static_cast<unsigned long long>(counts.vessel_target));
+  j.field("target-obstacle", static_cast<unsigned long long>(counts.target_obstacle));
+  j.endObject();
   j.field("seed", static_cast<unsigned long long>(summary.seed));
   j.field("scenario", summary.scenario_name);
   j.field("scenario_file", summary.scenario_file);
@@ -40,7 +50,8 @@ std::string resultJson(const sim::WorldSimulator& world, const RunSummary& summa
   j.key("collision_events").beginArray();
   for (const sim::CollisionEvent& e : world.collisions()) {
     j.beginObject().field("sim_time_s", e.sim_time_s).field("kind", sim::toString(e.kind));
-    j.field("vessel_id", static_cast<unsigned>(e.vessel_id)).field("other", e.other).endObject();
+    j.field("vessel_id", static_cast<unsigned>(e.vessel_id)).field("other", e.other);
+    j.field("counts_against_strategy", sim::countsAgainstStrategy(e.kind)).field("while_lost", e.while_lost).endObject();
   }
   j.endArray();
 
@@ -51,8 +62,9 @@ std::string resultJson(const sim::WorldSimulator& world, const RunSummary& summa
   j.endArray();
 
   j.key("lost_vessels").beginArray();
-  for (const LostVessel& l : summary.lost) {
-    j.beginObject().field("id", static_cast<unsigned>(l.id)).field("sim_time_s", l.sim_time_s).field("reason", l.reason).endObject();
+  for (const sim::VesselLoss& l : world.lostVessels()) {
+    j.beginObject().field("id", static_cast<unsigned>(l.id)).field("sim_time_s", l.first_lost_s).field("reason", l.reason);
+    j.field("times_lost", l.times_lost).field("status", sim::toString(l.final_status)).endObject();
   }
   j.endArray();
 

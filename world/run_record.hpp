@@ -16,12 +16,6 @@ struct PhaseChange {
   std::string phase;
 };
 
-struct LostVessel {
-  std::uint16_t id = 0;
-  double sim_time_s = 0.0;
-  std::string reason;  // "process gone", "liveliness", "silent", "never joined"
-};
-
 struct Readmission {
   std::uint16_t id = 0;
   double sim_time_s = 0.0;
@@ -50,7 +44,6 @@ struct RunSummary {
   std::string time_mode;
   double wall_time_s = 0.0;
   std::vector<PhaseChange> phase_changes;
-  std::vector<LostVessel> lost;
   std::vector<Readmission> readmitted;
   std::vector<ForeignCommands> foreign_commands;
   std::uint64_t unknown_vessel_commands = 0;  // commands for ids outside the scenario

@@ -214,11 +214,10 @@ void WorldNode::takeCommands() {
 }
 
 void WorldNode::markLost(std::uint16_t id, const std::string& reason) {
-  const sim::SimVessel* v = world_.findVessel(id);
   liveness_.markLost(id);
-  if (v == nullptr || v->status == sim::VesselStatus::kLost || v->status == sim::VesselStatus::kCollided) return;
-  world_.markLost(id);
-  summary_.lost.push_back({id, world_.simTime_s(), reason});
+  // The world keeps one record per vessel (result.json lost_vessels); an already lost or a
+  // collided vessel is not lost again.
+  if (!world_.markLost(id, reason)) return;
   std::cout << "world: vessel " << id << " lost (" << reason << ") at t=" << world_.simTime_s() << " s" << std::endl;
 }
 

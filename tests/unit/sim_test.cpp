@@ -67,6 +67,120 @@ TEST(WorldSimulator, VesselVesselCollisionMarksBoth) {
   ASSERT_EQ(world.collisions().size(), 2u);
   EXPECT_EQ(world.collisions()[0].kind, sim::CollisionEvent::Kind::kVesselVessel);
   EXPECT_EQ(world.findVessel(2)->status, sim::VesselStatus::kCollided);
+  // One contact, one event for each vessel: both count against the strategy.
+  const sim::CollisionCounts counts = sim::countByKind(world.collisions());
+  EXPECT_EQ(counts.vessel_vessel, 2u);
+  EXPECT_EQ(counts.strategy(), 2u);
+  EXPECT_EQ(counts.total(), 2u);
+}
+
+TEST(WorldSimulator, TargetRunningOntoAnIslandIsNotTheStrategysCollision) {
+  // The reef lies 47 m ahead of the target's bow: turning at most 0.05 rad/s, it cannot
+  // turn away in time.
+  const auto s = scenario::parseScenario(R"(
+name: aground
+map:
+  bounds: {min: [-300, -300], max: [300, 300]}
+  safety_margin_m: 1.0
+  obstacles:
+    - {name: reef, circle: {centre: [60, 0], radius_m: 10}}
+vessels:
+  - {id: 1, start: [-100, -100]}
+  - {id: 2, start: [-100, 100]}
+target:
+  start: [0, 0]
+  heading_deg: 0
+  route: [[200, 0]]
+  limits: {max_yaw_rate_radps: 0.05}
+simulation: {step_s: 0.05, time_limit_s: 60}
+)",
+                                         "aground.yaml");
+  sim::WorldSimulator world(s);
+  for (int i = 0; i < 200 && world.collisions().empty(); ++i) world.step();
+  ASSERT_EQ(world.collisions().size(), 1u);
+  const sim::CollisionEvent& e = world.collisions()[0];
+  EXPECT_EQ(e.kind, sim::CollisionEvent::Kind::kTargetObstacle);
+  EXPECT_STREQ(sim::toString(e.kind), "target-obstacle");
+  EXPECT_EQ(e.vessel_id, 0u);
+  EXPECT_EQ(e.other, "reef");
+  EXPECT_FALSE(sim::countsAgainstStrategy(e.kind));
+  const sim::CollisionCounts counts = sim::countByKind(world.collisions());
+  EXPECT_EQ(counts.target_obstacle, 1u);
+  EXPECT_EQ(counts.strategy(), 0u);
+  EXPECT_EQ(counts.total(), 1u);
+  EXPECT_EQ(world.countWithStatus(sim::VesselStatus::kCollided), 0u);
+  // Aground, it is not counted again on the next ticks.
+  for (int i = 0; i < 20; ++i) world.step();
+  EXPECT_EQ(world.collisions().size(), 1u);
+}
+
+TEST(WorldSimulator, VesselRammingTheTargetCountsAgainstTheStrategy) {
+  const auto s = makeScenario("  speed_mps: 1\n  route: [[200, 0]]\n",
+                              "  - {id: 1, start: [-60, 0]}\n  - {id: 2, start: [-100, 100]}\n");
+  sim::WorldSimulator world(s);
+  ASSERT_EQ(world.applyCommand(1, ahead(10.0)), sim::CommandResult::kAccepted);
+  for (int i = 0; i < 400 && world.collisions().empty(); ++i) world.step();
+  ASSERT_EQ(world.collisions().size(), 1u);
+  EXPECT_EQ(world.collisions()[0].kind, sim::CollisionEvent::Kind::kVesselTarget);
+  EXPECT_EQ(world.collisions()[0].vessel_id, 1u);
+  EXPECT_TRUE(sim::countsAgainstStrategy(world.collisions()[0].kind));
+  const sim::CollisionCounts counts = sim::countByKind(world.collisions());
+  EXPECT_EQ(counts.vessel_target, 1u);
+  EXPECT_EQ(counts.strategy(), 1u);
+}
+
+TEST(WorldSimulator, VesselLostTwiceIsListedOnceWithItsFirstReason) {
+  const auto s = makeScenario();
+  sim::WorldSimulator world(s);
+  world.applyCommand(1, ahead(2.0));
+  world.applyCommand(2, ahead(2.0));
+  for (int i = 0; i < 10; ++i) world.step();
+  EXPECT_TRUE(world.markLost(1, "silent"));
+  EXPECT_FALSE(world.markLost(1, "process gone"));  // already lost: no second record
+  world.step();
+  world.readmit(1);
+  EXPECT_EQ(world.findVessel(1)->status, sim::VesselStatus::kActive);
+  ASSERT_EQ(world.lostVessels().size(), 1u);
+  EXPECT_EQ(world.lostVessels()[0].final_status, sim::VesselStatus::kActive);
+  world.step();
+  EXPECT_TRUE(world.markLost(1, "process gone"));
+  const auto lost = world.lostVessels();
+  ASSERT_EQ(lost.size(), 1u);
+  EXPECT_EQ(lost[0].id, 1u);
+  EXPECT_EQ(lost[0].reason, "silent");
+  EXPECT_NEAR(lost[0].first_lost_s, 0.5, 1e-9);
+  EXPECT_EQ(lost[0].times_lost, 2);
+  EXPECT_EQ(lost[0].final_status, sim::VesselStatus::kLost);
+  EXPECT_FALSE(world.markLost(9, "silent"));  // unknown id
+}
+
+TEST(WorldSimulator, CollidedVesselIsNeverListedLost) {
+  // Collided, then its agent goes: it stays collided, not lost.
+  const auto s = makeScenario();
+  sim::WorldSimulator world(s);
+  world.applyCommand(1, ahead(10.0));
+  for (int i = 0; i < 400 && world.collisions().empty(); ++i) world.step();
+  ASSERT_EQ(world.findVessel(1)->status, sim::VesselStatus::kCollided);
+  EXPECT_FALSE(world.markLost(1, "process gone"));
+  EXPECT_EQ(world.findVessel(1)->status, sim::VesselStatus::kCollided);
+  EXPECT_TRUE(world.lostVessels().empty());
+
+  // Lost, then rammed while it lies stopped: its collision is its record, and the event
+  // says it was lost then.
+  const auto s2 = makeScenario("  route: [[200, 0]]\n",
+                               "  - {id: 1, start: [-200, 200]}\n  - {id: 2, start: [-150, 200], heading_deg: 180}\n");
+  sim::WorldSimulator rammed(s2);
+  ASSERT_TRUE(rammed.markLost(2, "never joined"));
+  rammed.applyCommand(1, ahead(5.0));
+  for (int i = 0; i < 400 && rammed.collisions().empty(); ++i) rammed.step();
+  ASSERT_EQ(rammed.collisions().size(), 2u);
+  for (const sim::CollisionEvent& e : rammed.collisions()) {
+    EXPECT_EQ(e.kind, sim::CollisionEvent::Kind::kVesselVessel);
+    EXPECT_EQ(e.while_lost, e.vessel_id == 2) << "vessel " << e.vessel_id;
+  }
+  EXPECT_EQ(rammed.findVessel(2)->status, sim::VesselStatus::kCollided);
+  EXPECT_TRUE(rammed.lostVessels().empty());
+  EXPECT_EQ(rammed.countWithStatus(sim::VesselStatus::kLost), 0u);
 }
 
 TEST(WorldSimulator, InvalidCommandsAreRejectedAndCounted) {
@@ -108,8 +222,8 @@ TEST(WorldSimulator, TimeoutAndAllLostAreOutcomes) {
   EXPECT_NEAR(world.simTime_s(), 60.0, 1e-9);
 
   sim::WorldSimulator lost_world(s);
-  lost_world.markLost(1);
-  lost_world.markLost(2);
+  lost_world.markLost(1, "silent");
+  lost_world.markLost(2, "silent");
   lost_world.step();
   EXPECT_EQ(lost_world.outcome(), sim::Outcome::kFailed);
 }

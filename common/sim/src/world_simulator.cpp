@@ -41,6 +41,21 @@ const char* toString(CollisionEvent::Kind kind) {
   return "unknown";
 }
 
+bool countsAgainstStrategy(CollisionEvent::Kind kind) { return kind != CollisionEvent::Kind::kTargetObstacle; }
+
+CollisionCounts countByKind(const std::vector<CollisionEvent>& events) {
+  CollisionCounts counts;
+  for (const CollisionEvent& e : events) {
+    switch (e.kind) {
+      case CollisionEvent::Kind::kVesselObstacle: ++counts.vessel_obstacle; break;
+      case CollisionEvent::Kind::kVesselVessel: ++counts.vessel_vessel; break;
+      case CollisionEvent::Kind::kVesselTarget: ++counts.vessel_target; break;
+      case CollisionEvent::Kind::kTargetObstacle: ++counts.target_obstacle; break;
+    }
+  }
+  return counts;
+}
+
 WorldSimulator::WorldSimulator(const scenario::Scenario& scenario)
     : scenario_(scenario),
       step_s_(scenario.simulation.step_s),
@@ -109,13 +124,30 @@ CommandResult WorldSimulator::applyCommand(std::uint16_t vessel_id, const dynami
   return CommandResult::kAccepted;
 }
 
-void WorldSimulator::markLost(std::uint16_t vessel_id) {
+bool WorldSimulator::markLost(std::uint16_t vessel_id, const std::string& reason) {
   for (SimVessel& v : vessels_) {
-    if (v.id == vessel_id && v.status != VesselStatus::kCollided) {
-      v.status = VesselStatus::kLost;
-      v.command = dynamics::VesselCommand{};  // all stop
+    if (v.id != vessel_id) continue;
+    if (v.status == VesselStatus::kCollided || v.status == VesselStatus::kLost) return false;
+    v.status = VesselStatus::kLost;
+    v.command = dynamics::VesselCommand{};  // all stop
+    if (v.times_lost++ == 0) {
+      v.first_lost_s = simTime_s();
+      v.first_lost_reason = reason;
     }
+    return true;
   }
+  return false;
+}
+
+std::vector<VesselLoss> WorldSimulator::lostVessels() const {
+  std::vector<VesselLoss> lost;
+  for (const SimVessel& v : vessels_) {
+    if (v.times_lost == 0 || v.status == VesselStatus::kCollided) continue;
+    lost.push_back({v.id, v.first_lost_s, v.first_lost_reason, v.times_lost, v.status});
+  }
+  std::stable_sort(lost.begin(), lost.end(),
+                   [](const VesselLoss& a, const VesselLoss& b) { return a.first_lost_s < b.first_lost_s; });
+  return lost;
 }
 
 void WorldSimulator::readmit(std::uint16_t vessel_id) {
@@ -175,7 +207,7 @@ void WorldSimulator::updateClearances() {
 void WorldSimulator::detectCollisions() {
   const double now = simTime_s();
   auto collide = [&](SimVessel& v, CollisionEvent::Kind kind, std::string other) {
-    collisions_.push_back({kind, now, v.id, std::move(other)});
+    collisions_.push_back({kind, now, v.id, std::move(other), v.status == VesselStatus::kLost});
     v.status = VesselStatus::kCollided;
     v.command = dynamics::VesselCommand{};
     v.state.surge_mps = 0.0;
@@ -204,7 +236,7 @@ void WorldSimulator::detectCollisions() {
   }
   if (!target_collided_) {
     if (const auto hit = true_world_.hullCollision(poseOf(target_), target_hull_)) {
-      collisions_.push_back({CollisionEvent::Kind::kTargetObstacle, now, 0, true_world_.obstacle(*hit).name()});
+      collisions_.push_back({CollisionEvent::Kind::kTargetObstacle, now, 0, true_world_.obstacle(*hit).name(), false});
       target_collided_ = true;
       target_.surge_mps = 0.0;
       target_.yaw_rate_radps = 0.0;

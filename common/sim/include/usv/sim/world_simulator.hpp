@@ -32,16 +32,48 @@ struct SimVessel {
   double min_obstacle_distance_m = 0.0;     // hull to nearest true obstacle, over the run
   double min_vessel_distance_m = 0.0;       // hull to nearest other USV hull, over the run
   double min_target_distance_m = 0.0;       // hull to the target hull, over the run
+  // Losses of the vessel's agent (markLost): how often, and the first one's time and reason.
+  int times_lost = 0;
+  double first_lost_s = 0.0;
+  std::string first_lost_reason;
 };
 
+/// One hull that hit something. A vessel-vessel contact gives two events, one for each
+/// vessel; every other kind one. Each vessel collides at most once (it is stopped and
+/// out of the hunt), the target at most once with an obstacle.
 struct CollisionEvent {
   enum class Kind { kVesselObstacle, kVesselVessel, kVesselTarget, kTargetObstacle };
   Kind kind = Kind::kVesselObstacle;
   double sim_time_s = 0.0;
   std::uint16_t vessel_id = 0;   // 0 for the target
   std::string other;             // obstacle name, "vessel N" or "target"
+  bool while_lost = false;       // the vessel was lost (no agent steering it) when it hit
 };
 const char* toString(CollisionEvent::Kind kind);
+/// The vessels' own collisions (vessel-obstacle, vessel-vessel, vessel-target) count
+/// against the hunting strategy; a target running onto an obstacle does not.
+bool countsAgainstStrategy(CollisionEvent::Kind kind);
+
+/// Collision events by kind. `strategy()` is the number of the strategy's vessels that
+/// collided (one event per collided vessel), `total()` every event.
+struct CollisionCounts {
+  std::size_t vessel_obstacle = 0;
+  std::size_t vessel_vessel = 0;  // events, two per contact
+  std::size_t vessel_target = 0;
+  std::size_t target_obstacle = 0;
+  std::size_t strategy() const { return vessel_obstacle + vessel_vessel + vessel_target; }
+  std::size_t total() const { return strategy() + target_obstacle; }
+};
+CollisionCounts countByKind(const std::vector<CollisionEvent>& events);
+
+/// A vessel whose agent was lost, once however often it was lost (and re-admitted).
+struct VesselLoss {
+  std::uint16_t id = 0;
+  double first_lost_s = 0.0;
+  std::string reason;  // the first loss's
+  int times_lost = 0;
+  VesselStatus final_status = VesselStatus::kLost;  // kActive once re-admitted
+};
 
 class WorldSimulator {
  public:
@@ -57,8 +89,10 @@ class WorldSimulator {
                              std::string* reason = nullptr);
   /// Counts a command refused before it could be applied (malformed, or for a future tick).
   void countRejectedCommand() { ++rejected_commands_; }
-  /// The vessel's agent is gone: it stops and is no longer part of the hunt.
-  void markLost(std::uint16_t vessel_id);
+  /// The vessel's agent is gone (`reason`: "process gone", "silent", ...): it stops and is
+  /// no longer part of the hunt. Returns false, changing nothing, when the vessel is unknown,
+  /// already lost or collided: a collided vessel is out of the hunt, not lost.
+  bool markLost(std::uint16_t vessel_id, const std::string& reason);
   /// A lost vessel's agent is back: the vessel is active again (still stopped until its
   /// next valid command).
   void readmit(std::uint16_t vessel_id);
@@ -75,6 +109,9 @@ class WorldSimulator {
   std::optional<double> captureTime_s() const { return capture_.captureTime(); }
   const hunt::Encirclement& encirclement() const { return capture_.last(); }
   const std::vector<CollisionEvent>& collisions() const { return collisions_; }
+  /// Every vessel ever lost, once each, in the order of their first loss; a vessel that
+  /// collided (even after it was lost) is not among them: its collision is its record.
+  std::vector<VesselLoss> lostVessels() const;
   std::uint32_t rejectedCommands() const { return rejected_commands_; }
   std::size_t countWithStatus(VesselStatus status) const;
   /// Smallest USV-target hull distance at the current tick (infinity with no USV).
