@@ -171,13 +171,34 @@ def judged(run_dir, exit_code):
     return exit_code == 0 and r.get("valid") is True, r, reasons
 
 
+COLLISION_KINDS = ("vessel-obstacle", "vessel-vessel", "vessel-target", "target-obstacle")
+# The vessels' own collisions count against a strategy; the target running aground does not.
+STRATEGY_KINDS = ("vessel-obstacle", "vessel-vessel", "vessel-target")
+
+
+def collisions_by_kind(r):
+    """{kind: events} of a result.json; from its collision_events when it predates
+    collisions_by_kind (a vessel-vessel contact is two events, one per vessel)."""
+    if isinstance(r.get("collisions_by_kind"), dict):
+        return {k: int(r["collisions_by_kind"].get(k, 0)) for k in COLLISION_KINDS}
+    events = r.get("collision_events", [])
+    return {k: sum(e.get("kind") == k for e in events) for k in COLLISION_KINDS}
+
+
+def column(kind):
+    return "collisions_" + kind.replace("-", "_")
+
+
 def row_of(trial, strategy, scenario, run_dir, r, valid, reasons, attempts, exit_code):
     vessels = r.get("vessels", [])
+    kinds = collisions_by_kind(r)
     return {
         "trial": trial, "strategy": strategy, "seed": scenario["seed"], "valid": valid,
         "outcome": r.get("outcome", "failed"),
         "capture_time_s": r.get("capture_time_s"), "sim_time_s": r.get("sim_time_s"),
         "wall_time_s": r.get("wall_time_s"), "collisions": r.get("collisions", 0),
+        "strategy_collisions": sum(kinds[k] for k in STRATEGY_KINDS),
+        **{column(k): kinds[k] for k in COLLISION_KINDS},
         "min_usv_target_m": r.get("min_vessel_target_distance_m"), "min_usv_usv_m": r.get("min_vessel_vessel_distance_m"),
         "total_path_length_m": round(sum(v.get("path_length_m", 0.0) for v in vessels), 2),
         "lost_vessels": len(r.get("lost_vessels", [])), "attempts": attempts, "exit_code": exit_code,
@@ -227,6 +248,9 @@ def summarise(rows, strategies):
             "escapes": sum(r["outcome"] == "escaped" for r in mine),
             "timeouts": sum(r["outcome"] == "timeout" for r in mine),
             "collisions": sum(int(r["collisions"] or 0) for r in mine),
+            # A row written before the split (--resume of an older experiment) has only the total.
+            "strategy_collisions": sum(int(r.get("strategy_collisions", r["collisions"]) or 0) for r in mine),
+            "collisions_by_kind": {k: sum(int(r.get(column(k)) or 0) for r in mine) for k in COLLISION_KINDS},
             "min_usv_target_m": round(min(finite("min_usv_target_m")), 2) if finite("min_usv_target_m") else None,
             "min_usv_usv_m": round(min(finite("min_usv_usv_m")), 2) if finite("min_usv_usv_m") else None,
             "mean_total_path_length_m": round(statistics.mean(finite("total_path_length_m")), 1) if mine else None,
@@ -236,14 +260,18 @@ def summarise(rows, strategies):
 
 def markdown(summary, args, wall_s):
     head = ["strategy", "trials", "invalid", "captured", "capture rate", "median capture time (s)",
-            "mean capture time (s)", "median on trials all captured (s)", "escapes", "timeouts", "collisions",
+            "mean capture time (s)", "median on trials all captured (s)", "escapes", "timeouts",
+            "strategy collisions", "collisions V-O / V-V / V-T / T-O",
             "min USV-target (m)", "min USV-USV (m)", "mean total path (m)"]
     keys = ["trials", "invalid", "captured", "capture_rate", "median_capture_time_s", "mean_capture_time_s",
             "median_capture_time_all_captured_s", "escapes",
-            "timeouts", "collisions", "min_usv_target_m", "min_usv_usv_m", "mean_total_path_length_m"]
+            "timeouts", "strategy_collisions", "collisions_by_kind", "min_usv_target_m", "min_usv_usv_m",
+            "mean_total_path_length_m"]
     def fmt(key, v):
         if v is None:
             return "-"
+        if key == "collisions_by_kind":
+            return " / ".join(str(v[k]) for k in COLLISION_KINDS)
         return f"{100 * v:.0f}%" if key == "capture_rate" else str(v)
     lines = [f"# Experiment: {os.path.basename(args.scenario)}", "",
              f"{args.trials} trials per strategy, seed {args.seed}, {args.usvs} USVs, random starts "
@@ -259,7 +287,11 @@ def markdown(summary, args, wall_s):
               f"the {common} trials that every strategy captured. An invalid trial (run.sh exit code not 0: "
               f"a crash, a vessel lost that nobody killed, lost data, a failed run; played {RERUNS + 1} times) "
               f"counts for no strategy: capture rates are over the valid trials. Invalid: {invalid}; "
-              f"runs played again: {reruns}."]
+              f"runs played again: {reruns}.", "",
+              "Collisions are events over the valid trials, by kind: V-O a USV hit an obstacle, V-V two USVs "
+              "touched (one event for each, so two per contact), V-T a USV hit the target, T-O the target ran "
+              "onto an obstacle. Strategy collisions are the USVs' own (V-O + V-V + V-T): the number of USVs "
+              "the strategy lost to a collision; the target running aground is not counted against it."]
     return "\n".join(lines) + "\n"
 
 
@@ -400,7 +432,8 @@ def main():
 
     rows.sort(key=lambda r: (r["trial"], args.strategies.index(r["strategy"])))
     with open(os.path.join(args.out, "trials.csv"), "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
+        # Every row's columns (rows of an older experiment resumed may lack the newer ones).
+        w = csv.DictWriter(f, fieldnames=list(dict.fromkeys(k for r in rows for k in r)), restval="")
         w.writeheader()
         w.writerows(rows)
     summary = summarise(rows, args.strategies)
