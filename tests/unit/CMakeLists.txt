@@ -27,3 +27,7 @@ usv_gtest(shutdown_test LABEL unit SOURCES shutdown_test.cpp LIBS usv::node)
 # The repository tracks no generated output (ctest's Testing/ folder).
 add_test(NAME unit.repository_hygiene COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/repository_hygiene.sh)
 set_tests_properties(unit.repository_hygiene PROPERTIES LABELS unit SKIP_RETURN_CODE 77)
+
+# result.json of the world (world/run_record.cpp), built here without the world's DDS node.
+usv_gtest(run_record_test LABEL unit SOURCES run_record_test.cpp ${PROJECT_SOURCE_DIR}/world/run_record.cpp LIBS usv::node)
+target_include_directories(run_record_test PRIVATE ${PROJECT_SOURCE_DIR}/world)
