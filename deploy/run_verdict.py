@@ -193,7 +193,9 @@ def verdict(a):
     for lost in result.get("lost_vessels", []) if outcome in COMPLETED_OUTCOMES else []:
         vid, why, t = lost.get("id"), lost.get("reason", "?"), lost.get("sim_time_s")
         agent = procs.get(f"agent_{vid}")
-        head = f"vessel {vid} lost ({why}) at {t} s"
+        # One entry per vessel (result.json): the first loss, and how often it was lost.
+        times = lost.get("times_lost", 1)
+        head = f"vessel {vid} lost ({why}) at {t} s" + (f", {times} times in all" if times > 1 else "")
         if vid in external or agent is None:
             reasons.append((EXIT_VESSEL_LOST, f"{head}: an external vessel (its bridge is not run.sh's)"))
         elif agent["stopped_by"] is None and agent["exit_code"] != 0:

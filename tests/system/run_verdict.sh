@@ -59,6 +59,10 @@ lost = dict(done, lost_vessels=[{"id": 2, "sim_time_s": 3.5, "reason": "silent"}
 check("false loss", case("false loss", result=lost), 5, "yet its agent ran to the end")
 check("killed agent", case("killed agent", result=lost, exits={"agent_2": 137}), 4, "vessel 2 lost (silent) at 3.5 s")
 check("external lost", case("external lost", result=lost, external="2"), 5, "external")
+lost_twice = dict(done, lost_vessels=[{"id": 2, "sim_time_s": 3.5, "reason": "silent", "times_lost": 2, "status": "active"}])
+out = case("lost twice", result=lost_twice)
+check("lost twice", out, 5, "vessel 2 lost (silent) at 3.5 s, 2 times in all, yet its agent ran to the end")
+assert sum("vessel 2" in x for x in out["invalid_reasons"]) == 1, out["invalid_reasons"]
 check("recorder lost data", case("recorder lost data", result=done, exits={"recorder": 3}), 6, "lost data (exit code 3)")
 check("short run.db", case("short run.db", result=done, db_ticks=80), 6, "run_status up to tick 80, the world ran 100")
 check("no run.db", case("no run.db", result=done, db_ticks=None), 6, "no readable run.db")
