@@ -426,7 +426,8 @@ int WorldNode::run() {
   std::cout << "world: outcome " << (summary_.failure.empty() ? sim::toString(world_.outcome()) : "failed");
   if (world_.captureTime_s()) std::cout << " at t=" << *world_.captureTime_s() << " s";
   if (!summary_.failure.empty()) std::cout << " (" << summary_.failure << ")";
-  std::cout << "; " << world_.collisions().size() << " collision(s); " << summary_.late_commands
+  std::cout << "; " << world_.collisions().size() << " collision(s), "
+            << sim::countByKind(world_.collisions()).strategy() << " of them the USVs' own; " << summary_.late_commands
             << " repeated command(s); result in " << options_.out_dir << "/result.json" << std::endl;
   std::cout << "usv-stats: samples_received="
             << commands_.counters().samples_received + hunt_statuses_.counters().samples_received << std::endl;
