@@ -214,11 +214,10 @@ void WorldNode::takeCommands() {
 }
 
 void WorldNode::markLost(std::uint16_t id, const std::string& reason) {
-  const sim::SimVessel* v = world_.findVessel(id);
   liveness_.markLost(id);
-  if (v == nullptr || v->status == sim::VesselStatus::kLost || v->status == sim::VesselStatus::kCollided) return;
-  world_.markLost(id);
-  summary_.lost.push_back({id, world_.simTime_s(), reason});
+  // The world keeps one record per vessel (result.json lost_vessels); an already lost or a
+  // collided vessel is not lost again.
+  if (!world_.markLost(id, reason)) return;
   std::cout << "world: vessel " << id << " lost (" << reason << ") at t=" << world_.simTime_s() << " s" << std::endl;
 }
 
@@ -427,7 +426,8 @@ int WorldNode::run() {
   std::cout << "world: outcome " << (summary_.failure.empty() ? sim::toString(world_.outcome()) : "failed");
   if (world_.captureTime_s()) std::cout << " at t=" << *world_.captureTime_s() << " s";
   if (!summary_.failure.empty()) std::cout << " (" << summary_.failure << ")";
-  std::cout << "; " << world_.collisions().size() << " collision(s); " << summary_.late_commands
+  std::cout << "; " << world_.collisions().size() << " collision(s), "
+            << sim::countByKind(world_.collisions()).strategy() << " of them the USVs' own; " << summary_.late_commands
             << " repeated command(s); result in " << options_.out_dir << "/result.json" << std::endl;
   std::cout << "usv-stats: samples_received="
             << commands_.counters().samples_received + hunt_statuses_.counters().samples_received << std::endl;
