@@ -77,14 +77,6 @@ std::vector<VirtualPoint> PaperCoordinator::slotsFor(double now_s, const TargetS
 
 void PaperCoordinator::assign(double now_s, const std::vector<VesselSnapshot>& vessels,
                               const std::vector<VirtualPoint>& slots, bool use_travel_time, bool force) {
-  std::vector<std::vector<double>> cost(vessels.size(), std::vector<double>(slots.size()));
-  for (std::size_t i = 0; i < vessels.size(); ++i) {
-    for (std::size_t j = 0; j < slots.size(); ++j) {
-      cost[i][j] = use_travel_time && travel_time_
-                       ? travel_time_(vessels[i].id, vessels[i].position_m, slots[j].position_m)
-                       : interceptTime(vessels[i].position_m, settings_.v_ship_mps, slots[j]);
-    }
-  }
   std::vector<int> current;
   for (const VesselSnapshot& v : vessels) {
     const auto it = slot_of_vessel_.find(v.id);
@@ -96,6 +88,15 @@ void PaperCoordinator::assign(double now_s, const std::vector<VesselSnapshot>& v
   }
   if (!force && now_s - last_solve_s_ < settings_.reassign_period_s) return;
   last_solve_s_ = now_s;
+  // The costs (each a planned path with travel times) only once a solve is due.
+  std::vector<std::vector<double>> cost(vessels.size(), std::vector<double>(slots.size()));
+  for (std::size_t i = 0; i < vessels.size(); ++i) {
+    for (std::size_t j = 0; j < slots.size(); ++j) {
+      cost[i][j] = use_travel_time && travel_time_
+                       ? travel_time_(vessels[i].id, vessels[i].position_m, slots[j].position_m)
+                       : interceptTime(vessels[i].position_m, settings_.v_ship_mps, slots[j]);
+    }
+  }
   const std::vector<int> best = solveAssignment(cost);
   if (!force && !(assignmentCost(cost, best) < (1.0 - settings_.reassign_gain) * assignmentCost(cost, current))) return;
   if (!force && best == current) return;
