@@ -57,7 +57,7 @@ fdds::DataWriterQos writerQos(detail::ParticipantCore& core, const std::string& 
   const bool carries_ticks = profile != profiles::kMapWriter;
   if (core.options().lossless_writers && carries_ticks) {
     qos.history().kind = fdds::KEEP_ALL_HISTORY_QOS;
-    qos.resource_limits().max_samples_per_instance = kLosslessDepth;
+    qos.resource_limits().max_samples_per_instance = losslessDepth(fleet_size);
   }
   apply(sizeResources(keyed, fleet_size, qos.history(), qos.resource_limits()), qos.resource_limits());
   // Writer-side content filtering (an agent's own assignment): one filter per reader.
@@ -77,7 +77,7 @@ fdds::DataReaderQos readerQos(detail::ParticipantCore& core, const std::string& 
   }
   if (keep_every_sample) {
     qos.history().kind = fdds::KEEP_ALL_HISTORY_QOS;
-    qos.resource_limits().max_samples_per_instance = kLosslessDepth;
+    qos.resource_limits().max_samples_per_instance = losslessDepth(fleet_size);
   }
   apply(sizeResources(keyed, fleet_size, qos.history(), qos.resource_limits()), qos.resource_limits());
   return qos;

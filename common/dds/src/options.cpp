@@ -108,4 +108,9 @@ std::string describe(const DdsOptions& options) {
          " (" + options.profile_source + "), domain " + std::to_string(options.domain_id);
 }
 
+int losslessDepth(std::size_t fleet_size) {
+  const std::size_t scaled = kLosslessDepthPerVessel * fleet_size;
+  return scaled > static_cast<std::size_t>(kLosslessDepth) ? static_cast<int>(scaled) : kLosslessDepth;
+}
+
 }  // namespace usv::dds

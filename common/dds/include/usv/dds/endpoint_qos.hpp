@@ -36,7 +36,7 @@ ResourceSizing sizeResources(bool keyed, std::size_t fleet_size,
                              const eprosima::fastdds::dds::ResourceLimitsQosPolicy& from_profile);
 
 /// Writer QoS of the named profile with resource limits sized for the fleet; with the
-/// participant's lossless_writers, KEEP_ALL of depth kLosslessDepth for every topic that
+/// participant's lossless_writers, KEEP_ALL of depth losslessDepth(fleet_size) for every topic that
 /// carries ticks (all but the obstacle map).
 /// Throws DdsError when the profile does not exist.
 eprosima::fastdds::dds::DataWriterQos writerQos(detail::ParticipantCore& core,
@@ -44,7 +44,7 @@ eprosima::fastdds::dds::DataWriterQos writerQos(detail::ParticipantCore& core,
                                                 std::size_t fleet_size);
 
 /// Reader QoS of the named profile with resource limits sized for the fleet; with
-/// keep_every_sample, KEEP_ALL of depth kLosslessDepth instead of the profile's history.
+/// keep_every_sample, KEEP_ALL of depth losslessDepth(fleet_size) instead of the profile's history.
 eprosima::fastdds::dds::DataReaderQos readerQos(detail::ParticipantCore& core,
                                                 const std::string& profile, bool keyed,
                                                 std::size_t fleet_size,

@@ -5,6 +5,7 @@
 //   2. environment         USV_DDS_PROFILE     and  USV_DDS_DOMAIN
 //   3. defaults            deploy/profiles/localhost.xml of the source tree, domain 0
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -33,13 +34,19 @@ struct DdsOptions {
   double participant_lease_s = 0.0;
   double lease_announcement_s = 0.0;
   /// State and command writers keep every sample until each reliable reader has it
-  /// (KEEP_ALL with flow control, depth kLosslessDepth) instead of the profile's KEEP_LAST:
+  /// (KEEP_ALL with flow control, depth losslessDepth(fleet)) instead of the profile's KEEP_LAST:
   /// lock-step runs, where a slow recorder must slow the run down, never miss a tick.
   bool lossless_writers = false;
 };
 
-/// Samples per instance a lossless writer holds before write() waits for acknowledgments.
-inline constexpr int kLosslessDepth = 1000;
+/// Samples per instance a lossless writer or reader holds: before write() waits for
+/// acknowledgments, kLosslessDepthPerVessel x fleet size, at least kLosslessDepth. Measured
+/// (docs/performance.md): Fast DDS 2.9 searches a writer's history linearly on every
+/// acknowledgment, so 1000 cost 3 vessels half their speed, while 128 stalled 48 vessels
+/// for seconds waiting for acknowledgments.
+inline constexpr int kLosslessDepth = 128;
+inline constexpr int kLosslessDepthPerVessel = 20;
+int losslessDepth(std::size_t fleet_size);
 
 /// The profile file used when neither --dds-profile nor USV_DDS_PROFILE is given.
 std::string defaultProfileFile();
