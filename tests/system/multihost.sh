@@ -16,7 +16,8 @@
 # MULTIHOST_LOSS_PERCENT=P (multihost_loss10.sh, multihost_loss30.sh) drops P % of the UDP
 # datagrams arriving on each veth, at random (nftables in both namespaces; tc netem is not
 # available here), and checks that the lock-step run is byte-identical to one on this
-# machine's loopback without loss: only slower.
+# machine's loopback without loss: only slower. MULTIHOST_MODE=realtime
+# (multihost_realtime_loss10.sh): in real time, that no vessel is lost.
 #
 # Runs inside deploy/isolated.sh (ctest does it): the namespaces are created inside its
 # private network namespace, so nothing can reach the host's network, and its private
@@ -25,6 +26,8 @@ source "$(dirname "$0")/lib.sh"
 
 discovery=${MULTIHOST_DISCOVERY:-multicast}
 loss_percent=${MULTIHOST_LOSS_PERCENT:-0}
+time_mode=${MULTIHOST_MODE:-lockstep}
+[[ $time_mode == lockstep || $time_mode == realtime ]] || fail "MULTIHOST_MODE must be lockstep or realtime"
 [[ $loss_percent =~ ^[0-9]+$ && $loss_percent -lt 100 ]] || fail "MULTIHOST_LOSS_PERCENT must be 0..99"
 [[ $discovery == multicast || $discovery == server ]] || fail "MULTIHOST_DISCOVERY must be multicast or server"
 interfaces=$(ip -o link show | awk -F': ' '{ sub(/@.*/, "", $2); print $2 }')
@@ -85,7 +88,7 @@ ns_exec() {
 
 # --- profiles --------------------------------------------------------------------------
 scenario=$scratch/short.yaml
-scenario_variant "$source_dir/deploy/scenarios/default.yaml" "$scenario" "s['simulation']['time_limit_s'] = ${MULTIHOST_TIME_LIMIT_S:-20}"
+scenario_variant "$source_dir/deploy/scenarios/default.yaml" "$scenario" "s['simulation']['time_limit_s'] = ${MULTIHOST_TIME_LIMIT_S:-20}; s['simulation']['mode'] = '$time_mode'"
 # make_profile SIDE FILE: a copy of deploy/profiles/FILE (with topics_qos.xml next to it) in
 # $scratch/profiles_SIDE, edited by the sed script on stdin; prints its path.
 make_profile() {
@@ -268,6 +271,18 @@ read -r tx_packets rx_packets < <(ip -n "$ns_a" -s -j link show vethA |
 ticks=$(json "$result" 'r["ticks"]')
 ((tx_packets > 2 * ticks && rx_packets > 2 * ticks)) ||
   fail "only $tx_packets packets sent and $rx_packets received on host A's veth over $ticks ticks"
+if ((loss_percent > 0)) && [[ $time_mode == realtime ]]; then
+  # Real time does not wait: a lost sample is late, not repeated; what must hold is that no
+  # vessel is lost (checked above) and the world kept its steps.
+  dropped=0
+  for ns in "$ns_a" "$ns_b"; do
+    n=$(ip netns exec "$ns" nft list table inet usvloss | awk '/counter/ { for (i = 1; i < NF; i++) if ($i == "packets") print $(i + 1) }')
+    dropped=$((dropped + n))
+  done
+  ((dropped > 0)) || fail "the loss rules dropped nothing"
+  pass "real time with $loss_percent % UDP loss between two namespaces ($dropped datagrams dropped): no vessel lost over $ticks ticks, lateness p99 $(json "$result" 'r["timing"]["tick_lateness_s"]["p99"]') s, $(json "$result" 'r["timing"]["late_ticks"]') late tick(s)"
+  exit 0
+fi
 if ((loss_percent > 0)); then
   dropped=0
   for ns in "$ns_a" "$ns_b"; do
