@@ -77,7 +77,7 @@ fdds::DataReaderQos readerQos(detail::ParticipantCore& core, const std::string& 
   }
   if (keep_every_sample) {
     qos.history().kind = fdds::KEEP_ALL_HISTORY_QOS;
-    qos.resource_limits().max_samples_per_instance = losslessDepth(fleet_size);
+    qos.resource_limits().max_samples_per_instance = kLosslessReaderDepth;
   }
   apply(sizeResources(keyed, fleet_size, qos.history(), qos.resource_limits()), qos.resource_limits());
   return qos;

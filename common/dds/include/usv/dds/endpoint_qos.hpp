@@ -44,7 +44,7 @@ eprosima::fastdds::dds::DataWriterQos writerQos(detail::ParticipantCore& core,
                                                 std::size_t fleet_size);
 
 /// Reader QoS of the named profile with resource limits sized for the fleet; with
-/// keep_every_sample, KEEP_ALL of depth losslessDepth(fleet_size) instead of the profile's history.
+/// keep_every_sample, KEEP_ALL of depth kLosslessReaderDepth instead of the profile's history.
 eprosima::fastdds::dds::DataReaderQos readerQos(detail::ParticipantCore& core,
                                                 const std::string& profile, bool keyed,
                                                 std::size_t fleet_size,

@@ -47,6 +47,10 @@ struct DdsOptions {
 inline constexpr int kLosslessDepth = 128;
 inline constexpr int kLosslessDepthPerVessel = 20;
 int losslessDepth(std::size_t fleet_size);
+/// Samples per instance a reader that keeps every sample may hold. Costs nothing while the
+/// listener drains it; it only has to outlast a burst (a late joiner's backlog of up to
+/// losslessDepth samples of every instance, plus what arrives meanwhile).
+inline constexpr int kLosslessReaderDepth = 4096;
 
 /// The profile file used when neither --dds-profile nor USV_DDS_PROFILE is given.
 std::string defaultProfileFile();

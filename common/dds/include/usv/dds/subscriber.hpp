@@ -83,7 +83,7 @@ struct ReaderOptions {
   /// Called from a Fast DDS thread when a writer matches (true) or goes away (false: it was
   /// deleted, or its participant left or lost its lease).
   std::function<void(const WriterId&, bool matched)> on_writer_matched;
-  /// Keep every sample in the reader's history (KEEP_ALL, depth losslessDepth(fleet)) until the
+  /// Keep every sample in the reader's history (KEEP_ALL, depth kLosslessReaderDepth) until the
   /// listener has taken it, instead of the profile's KEEP_LAST: a recorder that must miss
   /// nothing. With the writers' lossless mode, a slow reader then slows the writer.
   bool keep_every_sample = false;
