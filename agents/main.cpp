@@ -60,6 +60,9 @@ class AgentNode {
     std::cout << "agent " << id_ << ": " << node::toString(wait) << "; " << (follower_ ? follower_->plansMade() : 0)
               << " plan(s), " << commands_sent_ << " command(s)" << std::endl;
     std::cout << "usv-stats: samples_received=" << client_.samplesReceived() << std::endl;
+    if (const std::string refused = client_.refusalSummary(); !refused.empty()) {
+      std::cout << "agent " << id_ << ": trust: " << refused << std::endl;
+    }
     if (wait == node::TickWait::kWorldGone) {
       std::cerr << "agent " << id_ << ": the world left without a final status; stopping\n";
       return 3;
@@ -79,6 +82,7 @@ class AgentNode {
     o.own_vessel = id;
     o.wait_for_assignment = true;
     o.want_map = true;
+    o.last_tick = node::lastPossibleTick(s);
     return o;
   }
 

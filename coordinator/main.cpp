@@ -58,6 +58,9 @@ class CoordinatorNode {
     std::cout << "coordinator: " << node::toString(wait) << " after tick " << (next_tick == 0 ? 0 : next_tick - 1)
               << " (" << ticks << " tick(s) processed), epoch " << last_epoch_ << std::endl;
     std::cout << "usv-stats: samples_received=" << client_.samplesReceived() << std::endl;
+    if (const std::string refused = client_.refusalSummary(); !refused.empty()) {
+      std::cout << "coordinator: trust: " << refused << std::endl;
+    }
     if (wait == node::TickWait::kWorldGone) {
       std::cerr << "coordinator: the world left without a final status; stopping\n";
       return 3;
@@ -70,6 +73,7 @@ class CoordinatorNode {
     node::TickClientOptions o;
     for (const auto& v : s.vessels) o.vessel_ids.push_back(v.id);
     o.lock_step = s.simulation.mode == scenario::TimeMode::kLockStep;
+    o.last_tick = node::lastPossibleTick(s);
     return o;
   }
 

@@ -3,3 +3,7 @@
 # commands (tests/system/bridge_commands.sh).
 usv_executable(usv_bridge_probe bridge_probe.cpp)
 target_link_libraries(usv_bridge_probe PRIVATE usv::node usv::dds usv::scenario)
+# usv_forge: a stranger writing forged states, run status, map, commands and assignments
+# once (tests/system/forged_writes.sh).
+usv_executable(usv_forge forge.cpp)
+target_link_libraries(usv_forge PRIVATE usv::node usv::dds usv::scenario)

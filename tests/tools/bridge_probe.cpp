@@ -119,6 +119,7 @@ struct ProbeConfig {
   std::size_t fleet_size = kDefaultFleetSize;
   std::vector<std::uint16_t> vessel_ids;  // from the scenario, when given
   std::optional<double> max_surge_mps;  // from the scenario, when given
+  std::optional<std::uint64_t> last_tick;  // from the scenario, when given
   double speed_mps = 5.0;
   double stand_off_m = 30.0;
   double max_wall_s = 600.0;
@@ -178,6 +179,7 @@ class BridgeProbe {
     o.lock_step = true;
     o.own_vessel = config.id;
     o.wait_for_assignment = false;  // the probe steers by itself
+    o.last_tick = config.last_tick;
     return o;
   }
 
@@ -309,6 +311,7 @@ int runProbe(int argc, char** argv) {
       config.fleet_size = scenario.vessels.size();
       for (const auto& v : scenario.vessels) config.vessel_ids.push_back(v.id);
       config.max_surge_mps = scenario.vessel_limits.max_surge_mps;
+      config.last_tick = node::lastPossibleTick(scenario);
       if (config.speed_mps > *config.max_surge_mps) {
         throw node::UsageError("usv_bridge_probe: --speed is above the scenario's max_surge_mps");
       }

@@ -3,18 +3,22 @@
 // last RunStatus (finished = true) has been recorded, the world has gone, or on
 // SIGINT/SIGTERM, after committing everything it has: 0 when nothing was missed, 3 when
 // a sample was lost (a reader's counters, or a tick missing in lock-step).
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
+#include <deque>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <set>
 #include <sstream>
 #include <thread>
 #include <tuple>
 
 #include "message_rows.hpp"
 #include "usv/dds/options.hpp"
+#include "usv/dds/participant_binding.hpp"
 #include "usv/dds/participant.hpp"
 #include "usv/dds/subscriber.hpp"
 #include "usv/dds/topics.hpp"
@@ -36,10 +40,32 @@ std::int64_t wallNowNs() {
       .count();
 }
 
+// Who may write a topic (docs/topics.md section 6.9).
+enum class Owner {
+  kWorld,        // the world's participant only: the first run status's writer
+  kCoordinator,  // the coordinator in charge (another one once it has gone)
+  kAnyone,       // commands and plans: recorded from anyone (the world judges commands)
+};
+template <class Topic>
+constexpr Owner ownerOf() {
+  if constexpr (std::is_same_v<Topic, dds::VesselStateTopic> || std::is_same_v<Topic, dds::TargetStateTopic> ||
+                std::is_same_v<Topic, dds::ObstacleMapTopic> || std::is_same_v<Topic, dds::RunStatusTopic>) {
+    return Owner::kWorld;
+  } else if constexpr (std::is_same_v<Topic, dds::AssignmentTopic> || std::is_same_v<Topic, dds::HuntStatusTopic>) {
+    return Owner::kCoordinator;
+  } else {
+    return Owner::kAnyone;
+  }
+}
+
 // One reader per topic of dds::AllTopics, held in a tuple so that no topic can be missed.
 template <class Topic>
 struct Channel {
   std::unique_ptr<dds::Subscriber<Topic>> reader;
+  // Coordinator topics: samples waiting for the world to reach their tick, or for their
+  // writer to be in charge (a restarted coordinator, while the old one is not yet gone).
+  std::deque<dds::Received<typename Topic::Type>> pending;
+  std::uint64_t refused = 0;
 };
 template <class Tuple>
 struct ChannelsFor;
@@ -58,7 +84,13 @@ struct RecorderOptions {
   milliseconds linger{50};
   // Lock-step: every tick is published, so a missing run status tick is a lost sample.
   bool every_tick_published = false;
+  // The scenario's vessels: samples of keyed topics for other ids are refused before they
+  // take a reader instance (empty: no scenario, every id is taken).
+  std::vector<std::uint16_t> vessel_ids;
 };
+
+// Samples held for a coordinator topic at most; beyond it the oldest are refused.
+constexpr std::size_t kMaxPendingSamples = 100000;
 
 constexpr int kExitDataLost = 3;
 
@@ -96,7 +128,9 @@ class Recorder {
       }
       if (finished_at && now - *finished_at >= options_.linger) break;
       if (status_reader.matchedPublishers() > 0) world_seen = true;
-      if (world_seen && !finished_ && status_reader.matchedPublishers() == 0) {
+      // A stranger's run status writer may still be matched when the world's has gone.
+      const bool world_left = status_reader.matchedPublishers() == 0 || (world_ && !world_binding_->present(*world_));
+      if (world_seen && !finished_ && world_left) {
         world_gone = true;
         std::cerr << "recorder: the world left without a final status" << std::endl;
         break;
@@ -107,6 +141,7 @@ class Recorder {
       wake_->waitChange(seen, deadline);
     }
     drainAll();
+    writeRefusals();
     const bool complete = writeReaderCounters();
     log_.finish();
     std::cout << "recorder: " << log_.rowsWritten() << " row(s) in " << options_.log_path
@@ -119,32 +154,150 @@ class Recorder {
 
  private:
   template <class Topic>
-  void open(Channel<Topic>& channel, dds::Participant& participant, const dds::ReaderOptions& reader_options) {
+  void open(Channel<Topic>& channel, dds::Participant& participant, dds::ReaderOptions reader_options) {
+    if (Topic::kKeyed && !options_.vessel_ids.empty()) {
+      reader_options.accept_key = [ids = options_.vessel_ids](dds::InstanceKey key) {
+        return std::find(ids.begin(), ids.end(), key) != ids.end();
+      };
+    }
+    if constexpr (ownerOf<Topic>() == Owner::kCoordinator) {
+      reader_options.on_writer_matched = [binding = coordinator_](const dds::WriterId& writer, bool matched) {
+        binding->noteWriterMatched(dds::participantOf(writer), matched);
+      };
+    } else if constexpr (std::is_same_v<Topic, dds::RunStatusTopic>) {
+      reader_options.on_writer_matched = [binding = world_binding_](const dds::WriterId& writer, bool matched) {
+        binding->noteWriterMatched(dds::participantOf(writer), matched);
+      };
+    }
     channel.reader = std::make_unique<dds::Subscriber<Topic>>(participant, options_.fleet_size, reader_options);
+  }
+
+  template <class Sample>
+  void record(const Sample& sample, std::int64_t now) {
+    log_.add(recorder::toRow(sample), now);
+    ++samples_received_;
+  }
+
+  template <class Topic>
+  void refuse(Channel<Topic>& channel, const dds::WriterId& writer, const char* why) {
+    if (channel.refused++ == 0) {
+      std::cerr << "recorder: refused " << Topic::kName << " from writer " << dds::describeWriter(writer) << ": " << why
+                << std::endl;
+    }
+  }
+
+  // The world is the participant of the first run status; until it is known, the world's
+  // topics wait in their readers.
+  void learnWorld() {
+    if (world_) return;
+    auto& channel = std::get<Channel<dds::RunStatusTopic>>(channels_);
+    held_statuses_ = channel.reader->takeAllWithWriters();
+    if (held_statuses_.empty()) return;
+    world_ = dds::participantOf(held_statuses_.front().writer);
+    world_binding_->bind(*world_);
+    std::cout << "recorder: the world is participant " << dds::describeParticipant(*world_) << std::endl;
+  }
+
+  template <class Topic>
+  void drainWorldTopic(Channel<Topic>& channel, std::int64_t now) {
+    std::vector<dds::Received<typename Topic::Type>> samples;
+    if constexpr (std::is_same_v<Topic, dds::RunStatusTopic>) samples.swap(held_statuses_);
+    for (auto& r : channel.reader->takeAllWithWriters()) samples.push_back(std::move(r));
+    for (const auto& received : samples) {
+      if (dds::participantOf(received.writer) != *world_) {
+        refuse(channel, received.writer, "not the world's participant");
+        continue;
+      }
+      record(received.sample, now);
+      if constexpr (std::is_same_v<Topic, dds::RunStatusTopic>) {
+        noteStatusTick(received.sample.tick());
+        if (received.sample.finished()) {
+          finished_ = true;
+          final_tick_ = received.sample.tick();
+        }
+      }
+    }
+  }
+
+  // Coordinator topics: taken from the coordinator in charge, and only up to the world's
+  // newest tick + 1 (a coordinator computes tick k after the world published it); the
+  // rest waits (the world's run status of that tick may still be on its way).
+  template <class Topic>
+  void drainCoordinatorTopic(Channel<Topic>& channel, std::int64_t now) {
+    for (auto& r : channel.reader->takeAllWithWriters()) channel.pending.push_back(std::move(r));
+    while (channel.pending.size() > kMaxPendingSamples) {
+      refuse(channel, channel.pending.front().writer, "held too long");
+      channel.pending.pop_front();
+    }
+    if (!last_status_tick_) return;
+    std::deque<dds::Received<typename Topic::Type>> still_pending;
+    for (auto& received : channel.pending) {
+      const dds::ParticipantPrefix from = dds::participantOf(received.writer);
+      if (received.sample.tick() > *last_status_tick_ + 1) {
+        still_pending.push_back(std::move(received));
+        continue;
+      }
+      if (!coordinator_->owner() && coordinator_->present(from) && coordinator_->bind(from)) {
+        if (!in_charge_before_.empty()) {
+          std::cout << "recorder: coordinator " << dds::describeParticipant(from) << " is now in charge" << std::endl;
+        }
+        in_charge_before_.insert(from);
+      }
+      // A coordinator once in charge may still deliver its last samples after it has gone.
+      if (coordinator_->owner() == from || in_charge_before_.count(from) > 0) {
+        record(received.sample, now);
+      } else if (coordinator_->present(from)) {
+        still_pending.push_back(std::move(received));  // in charge once the current one has gone?
+      } else {
+        refuse(channel, received.writer, "not the coordinator in charge");
+      }
+    }
+    channel.pending.swap(still_pending);
+  }
+
+  // At the end: what is still held was never in charge, or beyond the world's last tick.
+  template <class Topic>
+  void refusePending(Channel<Topic>& channel) {
+    for (const auto& received : channel.pending) refuse(channel, received.writer, "never in charge, or a tick the world never reached");
+    channel.pending.clear();
   }
 
   template <class Topic>
   void drain(Channel<Topic>& channel) {
-    const auto samples = channel.reader->takeAll();
-    if (samples.empty()) return;
     const std::int64_t now = wallNowNs();
-    samples_received_ += samples.size();
-    for (const auto& sample : samples) {
-      log_.add(recorder::toRow(sample), now);
-      if constexpr (std::is_same_v<Topic, dds::RunStatusTopic>) {
-        noteStatusTick(sample.tick());
-        if (sample.finished()) {
-          finished_ = true;
-          final_tick_ = sample.tick();
-        }
-      }
+    if constexpr (ownerOf<Topic>() == Owner::kWorld) {
+      if (world_) drainWorldTopic(channel, now);
+    } else if constexpr (ownerOf<Topic>() == Owner::kCoordinator) {
+      if (world_) drainCoordinatorTopic(channel, now);
+    } else {
+      for (const auto& sample : channel.reader->takeAll()) record(sample, now);
     }
   }
 
   // State topics come first in AllTopics, so the log learns the step before the rows
   // stamped by tick only.
   void drainAll() {
+    learnWorld();
     std::apply([&](auto&... channel) { (drain(channel), ...); }, channels_);
+  }
+
+  // What was refused, per topic ("" when nothing), for the log's meta and stderr.
+  template <class Topic>
+  static std::string refusalText(const Channel<Topic>& channel, std::uint64_t& total) {
+    const std::uint64_t n = channel.refused + channel.reader->foreignKeySamples();
+    total += n;
+    return n == 0 ? "" : std::string(Topic::kName) + ": " + std::to_string(n) + "; ";
+  }
+
+  void writeRefusals() {
+    std::apply([&](auto&... channel) { (refusePending(channel), ...); }, channels_);
+    std::uint64_t total = 0;
+    std::string detail;
+    std::apply([&](auto&... channel) { ((detail += refusalText(channel, total)), ...); }, channels_);
+    log_.setMeta("refused_samples", std::to_string(total));
+    log_.setMeta("refused_by_topic", detail.empty() ? "none" : detail);
+    std::cerr << "recorder: refused " << total << " sample(s) from writers not owning their topic, with ids outside "
+              << "the scenario, or ticks the world never reached" << (detail.empty() ? "" : ": " + detail) << std::endl;
   }
 
   void noteStatusTick(std::uint64_t tick) {
@@ -185,6 +338,12 @@ class Recorder {
   std::optional<std::uint64_t> last_status_tick_;
   std::uint64_t missing_ticks_ = 0;
   std::uint64_t samples_received_ = 0;
+  // The world's participant (first run status's writer) and the coordinator in charge.
+  std::optional<dds::ParticipantPrefix> world_;
+  std::vector<dds::Received<msg::RunStatus>> held_statuses_;
+  std::shared_ptr<dds::ParticipantBinding> world_binding_ = std::make_shared<dds::ParticipantBinding>(false);
+  std::shared_ptr<dds::ParticipantBinding> coordinator_ = std::make_shared<dds::ParticipantBinding>(true);
+  std::set<dds::ParticipantPrefix> in_charge_before_;
 };
 
 std::string readFile(const std::string& path) {
@@ -225,6 +384,7 @@ int runRecorder(int argc, char** argv) {
       scenario = scenario::loadScenario(*file);
       options.fleet_size = scenario->vessels.size();
       options.every_tick_published = scenario->simulation.mode == scenario::TimeMode::kLockStep;
+      for (const auto& v : scenario->vessels) options.vessel_ids.push_back(v.id);
     }
     if (const auto parent = std::filesystem::path(options.log_path).parent_path(); !parent.empty()) {
       std::filesystem::create_directories(parent);

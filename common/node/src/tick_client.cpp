@@ -1,6 +1,8 @@
 #include "usv/node/tick_client.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <iostream>
 
 #include "usv/dds/vessel_filter.hpp"
 #include "usv/node/shutdown.hpp"
@@ -14,6 +16,10 @@ dds::DdsOptions forTimeMode(dds::DdsOptions options, scenario::TimeMode mode) {
     options.lossless_writers = true;
   }
   return options;
+}
+
+std::uint64_t lastPossibleTick(const scenario::Scenario& scenario) {
+  return static_cast<std::uint64_t>(std::llround(scenario.simulation.time_limit_s / scenario.simulation.step_s)) + 1;
 }
 
 const char* toString(TickWait wait) {
@@ -41,6 +47,11 @@ TickClient::TickClient(dds::Participant& participant, TickClientOptions options)
 
   dds::ReaderOptions fleet_options = latest_only;
   fleet_options.queue_limit = 16;  // taken at every wake; the newest tick is what counts
+  fleet_options.on_writer_matched = [gone = gone_fleet_writers_](const dds::WriterId& writer, bool matched) {
+    if (matched) return;
+    const std::lock_guard<std::mutex> lock(gone->mutex);
+    gone->writers.push_back(writer);
+  };
   fleet_reader_ = std::make_unique<dds::Subscriber<dds::FleetStateTopic>>(participant, fleet_size, fleet_options);
   if (options_.own_vessel) {
     dds::ReaderOptions own_only = latest_only;
@@ -48,11 +59,17 @@ TickClient::TickClient(dds::Participant& participant, TickClientOptions options)
     own_only.accept_key = [own](dds::InstanceKey key) { return key == own; };
     own_only.content_filter = dds::kVesselFilterExpression;
     own_only.content_filter_parameters = {std::to_string(own)};
+    own_only.queue_limit = 16;  // with the writer of each: the coordinator in charge is checked
+    own_only.on_writer_matched = [coordinator = coordinator_](const dds::WriterId& writer, bool matched) {
+      coordinator->noteWriterMatched(dds::participantOf(writer), matched);
+    };
     assignment_reader_ = std::make_unique<dds::Subscriber<dds::AssignmentTopic>>(participant, fleet_size, own_only);
     command_writer_ = std::make_unique<dds::Publisher<dds::VesselCommandTopic>>(participant, fleet_size, wake_);
   }
   if (options_.want_map) {
-    map_reader_ = std::make_unique<dds::Subscriber<dds::ObstacleMapTopic>>(participant, fleet_size, latest_only);
+    dds::ReaderOptions map_options = latest_only;
+    map_options.queue_limit = 16;  // with the writer of each: only the world's is taken
+    map_reader_ = std::make_unique<dds::Subscriber<dds::ObstacleMapTopic>>(participant, fleet_size, map_options);
   }
   next_keep_alive_ = dds::WakeSignal::Clock::now() + options_.keep_alive_period;
 }
@@ -64,6 +81,28 @@ const msg::VesselState* TickClient::vessel(std::uint16_t id) const {
   return nullptr;
 }
 
+bool TickClient::worldWriterGone() {
+  std::vector<dds::WriterId> gone;
+  {
+    const std::lock_guard<std::mutex> lock(gone_fleet_writers_->mutex);
+    gone.swap(gone_fleet_writers_->writers);
+  }
+  for (const dds::WriterId& w : gone) {
+    if (world_writer_ && w == *world_writer_) world_writer_gone_ = true;
+  }
+  return world_writer_gone_;
+}
+
+bool TickClient::plausibleFleet(const msg::FleetState& s) const {
+  if (options_.last_tick && s.tick() > *options_.last_tick) return false;
+  // The world stamps every part of a fleet state with the tick of the whole.
+  if (s.status().tick() != s.tick() || s.target().tick() != s.tick()) return false;
+  for (const msg::VesselState& v : s.vessels()) {
+    if (v.tick() != s.tick()) return false;
+  }
+  return true;
+}
+
 bool TickClient::takeFleet() {
   bool changed = false;
   for (auto& received : fleet_reader_->takeAllWithWriters()) {
@@ -71,10 +110,19 @@ bool TickClient::takeFleet() {
     // of this topic is a stranger and changes nothing.
     if (!world_writer_) world_writer_ = received.writer;
     if (received.writer != *world_writer_) {
-      ++foreign_fleet_samples_;
+      if (foreign_fleet_samples_++ == 0) {
+        std::cerr << "refused usv/fleet_state from writer " << dds::describeWriter(received.writer)
+                  << ": the world is " << dds::describeWriter(*world_writer_) << "\n";
+      }
       continue;
     }
     const msg::FleetState& s = received.sample;
+    if (!plausibleFleet(s)) {
+      if (implausible_fleet_samples_++ == 0) {
+        std::cerr << "refused usv/fleet_state of tick " << s.tick() << ": beyond the run's last tick or stamped inconsistently\n";
+      }
+      continue;
+    }
     // Ticks only go forward; the final status is kept whatever its tick.
     if (!have_fleet_ || s.tick() > fleet_.tick() || (s.status().finished() && !fleet_.status().finished())) {
       fleet_ = s;
@@ -87,10 +135,84 @@ bool TickClient::takeFleet() {
   return changed;
 }
 
+void TickClient::adoptAssignment(const msg::Assignment& a) {
+  if (!assignment_ || a.tick() >= assignment_->tick()) assignment_ = a;
+}
+
 void TickClient::takeAssignments() {
-  if (!assignment_reader_) return;
-  auto latest = assignment_reader_->latest(*options_.own_vessel);
-  if (latest && (!assignment_ || latest->tick() >= assignment_->tick())) assignment_ = std::move(latest);
+  // Ticks are judged against the fleet's: until the first fleet state the samples wait.
+  if (!assignment_reader_ || !have_fleet_) return;
+  for (auto& received : assignment_reader_->takeAllWithWriters()) {
+    const msg::Assignment& a = received.sample;
+    // Lock-step: the coordinator computes tick k+1 only after the world published it,
+    // which it did only after this vessel answered tick k, so never beyond our tick + 1.
+    const bool beyond_world = (options_.last_tick && a.tick() > *options_.last_tick) ||
+                              (options_.lock_step && a.tick() > fleet_.tick() + 1);
+    const dds::ParticipantPrefix from = dds::participantOf(received.writer);
+    if (beyond_world) {
+      if (refused_assignments_++ < 10) {
+        std::cerr << "refused usv/assignment of tick " << a.tick() << " from writer " << dds::describeWriter(received.writer)
+                  << ": the world is at tick " << fleet_.tick() << "\n";
+      }
+      continue;
+    }
+    if (coordinator_->check(from) == dds::ParticipantBinding::Verdict::kStranger) {
+      auto& held = held_assignments_[from];
+      if (held.tick() <= a.tick()) held = a;
+      if (refused_assignments_++ < 10) {
+        std::cerr << "refused usv/assignment from writer " << dds::describeWriter(received.writer)
+                  << ": another coordinator is in charge\n";
+      }
+      continue;
+    }
+    adoptAssignment(a);
+  }
+  // The coordinator in charge has gone (a restart): the newest assignment held from a
+  // participant still there becomes the first of the new one.
+  if (!coordinator_->owner() && !held_assignments_.empty()) {
+    auto newest = held_assignments_.end();
+    for (auto it = held_assignments_.begin(); it != held_assignments_.end(); ++it) {
+      if (coordinator_->present(it->first) && (newest == held_assignments_.end() || it->second.tick() > newest->second.tick())) {
+        newest = it;
+      }
+    }
+    if (newest != held_assignments_.end() && coordinator_->bind(newest->first)) {
+      ++coordinator_changes_;
+      std::cerr << "usv/assignment: coordinator " << dds::describeParticipant(newest->first) << " is now in charge\n";
+      adoptAssignment(newest->second);
+    }
+    held_assignments_.clear();
+  } else if (!coordinator_->owner()) {
+    held_assignments_.clear();
+  }
+}
+
+void TickClient::takeMaps() {
+  for (auto& received : map_reader_->takeAllWithWriters()) {
+    held_maps_[dds::participantOf(received.writer)] = std::move(received.sample);
+  }
+  // The map is the world's: written by the participant of the fleet states' writer.
+  if (!world_writer_ || map_) return;
+  const dds::ParticipantPrefix world = dds::participantOf(*world_writer_);
+  for (auto& [from, map] : held_maps_) {
+    if (from == world) {
+      map_ = std::move(map);
+    } else {
+      ++foreign_maps_;
+      std::cerr << "refused usv/obstacle_map from participant " << dds::describeParticipant(from)
+                << ": the world is " << dds::describeParticipant(world) << "\n";
+    }
+  }
+  held_maps_.clear();
+}
+
+std::string TickClient::refusalSummary() const {
+  if (refusedSamples() == 0 && coordinator_changes_ == 0) return "";
+  return "refused_samples=" + std::to_string(refusedSamples()) + " (fleet_state from strangers " +
+         std::to_string(foreign_fleet_samples_) + ", implausible fleet_state " +
+         std::to_string(implausible_fleet_samples_) + ", obstacle_map " + std::to_string(foreign_maps_) +
+         ", assignment " + std::to_string(refused_assignments_) + "), coordinator changes " +
+         std::to_string(coordinator_changes_);
 }
 
 bool TickClient::complete(std::uint64_t min_tick) const {
@@ -106,6 +228,7 @@ std::optional<TickWait> TickClient::endOfRun() const {
   if (stopRequested()) return TickWait::kStopped;
   if (have_fleet_ && fleet_.status().finished()) return TickWait::kFinished;
   if (world_seen_ && fleet_reader_->matchedPublishers() == 0) return TickWait::kWorldGone;
+  if (world_writer_gone_) return TickWait::kWorldGone;  // a stranger's writer may still be matched
   return std::nullopt;
 }
 
@@ -119,6 +242,7 @@ TickWait TickClient::waitForTick(std::uint64_t min_tick) {
   for (;;) {
     const std::uint64_t seen = wake_->generation();
     takeFleet();
+    worldWriterGone();
     takeAssignments();
     if (complete(min_tick)) {
       fresh_fleet_ = false;
@@ -135,13 +259,12 @@ TickWait TickClient::waitForTick(std::uint64_t min_tick) {
 TickWait TickClient::waitForMap() {
   for (;;) {
     const std::uint64_t seen = wake_->generation();
-    if (map_reader_) {
-      if (auto map = map_reader_->latest()) {
-        map_ = std::move(map);
-        return TickWait::kReady;
-      }
-    }
     takeFleet();
+    worldWriterGone();
+    if (map_reader_) {
+      takeMaps();
+      if (map_) return TickWait::kReady;
+    }
     if (const auto end = endOfRun()) return *end;
     if (!wake_->waitChange(seen, next_keep_alive_)) {
       keepAlive();

@@ -8,11 +8,14 @@
 
 #include <chrono>
 #include <cstdint>
+#include <map>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "usv/dds/participant_binding.hpp"
 #include "usv/dds/publisher.hpp"
 #include "usv/dds/subscriber.hpp"
 #include "usv/dds/topics.hpp"
@@ -32,6 +35,10 @@ inline constexpr double kLockStepLeaseAnnouncement_s = 1.0;
 /// lease above and lossless writers; in real time the profile's quick lease.
 dds::DdsOptions forTimeMode(dds::DdsOptions options, scenario::TimeMode mode);
 
+/// The latest tick a run of this scenario can publish (its time limit, plus one for
+/// rounding): a state or assignment stamped later is forged or corrupt.
+std::uint64_t lastPossibleTick(const scenario::Scenario& scenario);
+
 struct TickClientOptions {
   /// Vessels of the scenario, in scenario order (sizes the keyed readers).
   std::vector<std::uint16_t> vessel_ids;
@@ -46,6 +53,9 @@ struct TickClientOptions {
   bool wait_for_assignment = false;
   /// Subscribe to the obstacle map (waitForMap).
   bool want_map = false;
+  /// Fleet states and assignments stamped later than this are refused (lastPossibleTick);
+  /// none: a bridge without the scenario.
+  std::optional<std::uint64_t> last_tick;
   /// How often the last answer is repeated while waiting (docs/topics.md section 6.3).
   std::chrono::milliseconds keep_alive_period{250};
 };
@@ -93,10 +103,30 @@ class TickClient {
   std::uint64_t samplesReceived() const;
   /// Fleet states dropped because they came from another writer than the world's.
   std::uint64_t foreignFleetSamples() const { return foreign_fleet_samples_; }
+  /// Fleet states of the world's writer refused as implausible (a tick beyond the run's
+  /// last, or parts stamped with another tick than the whole).
+  std::uint64_t implausibleFleetSamples() const { return implausible_fleet_samples_; }
+  /// Obstacle maps refused: not written by the world's participant.
+  std::uint64_t foreignMaps() const { return foreign_maps_; }
+  /// Assignments refused: from another participant than the coordinator in charge, or a
+  /// tick the world has not reached.
+  std::uint64_t refusedAssignments() const { return refused_assignments_; }
+  /// Times another coordinator took over after the one in charge had gone.
+  std::uint64_t coordinatorChanges() const { return coordinator_changes_; }
+  /// One line naming what was refused ("" when nothing), for the process's log.
+  std::string refusalSummary() const;
+  /// Every sample refused by the rules above ("who is trusted", docs/topics.md 6.9).
+  std::uint64_t refusedSamples() const {
+    return foreign_fleet_samples_ + implausible_fleet_samples_ + foreign_maps_ + refused_assignments_;
+  }
 
  private:
   bool takeFleet();
+  bool plausibleFleet(const msg::FleetState& s) const;
   void takeAssignments();
+  void adoptAssignment(const msg::Assignment& a);
+  void takeMaps();
+  bool worldWriterGone();
   bool complete(std::uint64_t min_tick) const;
   void keepAlive();
   std::optional<TickWait> endOfRun() const;
@@ -114,6 +144,25 @@ class TickClient {
   std::optional<dds::WriterId> world_writer_;
   bool world_seen_ = false;
   std::uint64_t foreign_fleet_samples_ = 0;
+  std::uint64_t implausible_fleet_samples_ = 0;
+  /// Writers of usv/fleet_state that went away (filled by a Fast DDS thread).
+  struct GoneWriters {
+    std::mutex mutex;
+    std::vector<dds::WriterId> writers;
+  };
+  std::shared_ptr<GoneWriters> gone_fleet_writers_ = std::make_shared<GoneWriters>();
+  bool world_writer_gone_ = false;
+  /// The coordinator in charge: the participant of the first assignment taken; another
+  /// one once it has gone.
+  std::shared_ptr<dds::ParticipantBinding> coordinator_ = std::make_shared<dds::ParticipantBinding>(true);
+  /// The newest own assignment of each other participant, refused while the coordinator
+  /// in charge is there; the one of a restarted coordinator is taken when the old is gone.
+  std::map<dds::ParticipantPrefix, msg::Assignment> held_assignments_;
+  std::uint64_t refused_assignments_ = 0;
+  std::uint64_t coordinator_changes_ = 0;
+  /// Maps received, newest per participant, until the world's participant is known.
+  std::map<dds::ParticipantPrefix, msg::ObstacleMap> held_maps_;
+  std::uint64_t foreign_maps_ = 0;
   std::optional<msg::Assignment> assignment_;
   std::optional<msg::ObstacleMap> map_;
   std::optional<msg::VesselCommand> last_answer_;

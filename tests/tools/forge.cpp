@@ -1,0 +1,215 @@
+// usv_forge: a stranger on the domain that writes, once, every forgery of issue 11 that the
+// plain profiles must shrug off (docs/topics.md section 6.9): an obstacle map without
+// islands (at once, kept available to late joiners while it lives), then, once the world
+// has published tick --at: RunStatus and FleetState with finished = true, TargetState,
+// VesselState, FleetState and RunStatus stamped with tick 2^64-2, commands for --bogus-ids
+// vessel ids outside the scenario, and Assignments sending vessel --victim to a far corner
+// (stamped with the current tick, the next, and 2^64-2). Prints one JSON line per forgery,
+// waits until every reader has acknowledged them, and exits.
+#include <chrono>
+#include <cstdint>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "usv/dds/obstacle_convert.hpp"
+#include "usv/dds/options.hpp"
+#include "usv/dds/participant.hpp"
+#include "usv/dds/publisher.hpp"
+#include "usv/node/cli.hpp"
+#include "usv/node/process.hpp"
+#include "usv/node/shutdown.hpp"
+#include "usv/node/tick_client.hpp"
+#include "usv/scenario/scenario.hpp"
+
+namespace usv {
+namespace {
+
+using std::chrono::milliseconds;
+
+/// The far-future tick of the issue: one below the largest, so that tick + 1 does not wrap.
+constexpr std::uint64_t kFarFutureTick = ~std::uint64_t{0} - 1;
+/// How long each forgery may wait for its readers' acknowledgments.
+constexpr milliseconds kAckTimeout{5000};
+
+struct ForgeConfig {
+  std::uint64_t at_tick = 40;
+  std::uint16_t victim = 1;
+  std::size_t bogus_ids = 8;
+};
+
+class Forger {
+ public:
+  Forger(const scenario::Scenario& scenario, const ForgeConfig& config, dds::Participant& participant)
+      : scenario_(scenario),
+        config_(config),
+        fleet_size_(scenario.vessels.size()),
+        client_(participant, clientOptions(scenario)),
+        maps_(participant, fleet_size_),
+        run_statuses_(participant, fleet_size_),
+        fleet_states_(participant, fleet_size_),
+        target_states_(participant, fleet_size_),
+        vessel_states_(participant, fleet_size_),
+        // Room for the bogus instances on our side: the readers are the ones to refuse them.
+        commands_(participant, fleet_size_ + config.bogus_ids),
+        assignments_(participant, fleet_size_) {}
+
+  int run() {
+    forgeEmptyMap();
+    const node::TickWait wait = client_.waitForTick(config_.at_tick);
+    if (wait != node::TickWait::kReady) {
+      std::cerr << "usv_forge: the run ended before tick " << config_.at_tick << " (" << node::toString(wait) << ")\n";
+      return 1;
+    }
+    const std::uint64_t tick = client_.tick();
+    forgeFinished();
+    forgeFarFutureStates();
+    forgeBogusCommands(tick);
+    forgeAssignments(tick);
+    std::cout << "{\"summary\":true,\"at_tick\":" << tick << ",\"forgeries\":" << written_ << ",\"failed\":" << failed_
+              << "}" << std::endl;
+    return failed_ == 0 ? 0 : 1;
+  }
+
+ private:
+  static node::TickClientOptions clientOptions(const scenario::Scenario& s) {
+    node::TickClientOptions o;
+    for (const auto& v : s.vessels) o.vessel_ids.push_back(v.id);
+    o.lock_step = true;
+    return o;
+  }
+
+  template <class Topic>
+  void forge(dds::Publisher<Topic>& writer, const typename Topic::Type& sample, const std::string& what) {
+    // Several forgeries share an instance (KEEP_LAST 1): each is acknowledged before the next.
+    const bool written = writer.write(sample) && writer.waitForAcknowledgments(kAckTimeout);
+    std::cout << "{\"forgery\":\"" << what << "\",\"topic\":\"" << Topic::kName
+              << "\",\"written\":" << (written ? "true" : "false") << "}" << std::endl;
+    (written ? written_ : failed_) += 1;
+  }
+
+  void forgeEmptyMap() {
+    dds::ObstacleMapData map;
+    map.scenario_name = scenario_.name;
+    map.bounds_min = scenario_.map.bounds.min;
+    map.bounds_max = scenario_.map.bounds.max;
+    // No islands: an agent planning on it would steer through them.
+    maps_.write(dds::toMessage(map));
+    std::cout << "{\"forgery\":\"empty-map\",\"topic\":\"usv/obstacle_map\",\"written\":true}" << std::endl;
+    ++written_;
+  }
+
+  void forgeFinished() {
+    msg::FleetState fleet = client_.fleet();
+    fleet.status().finished(true);
+    fleet.status().outcome(msg::OUTCOME_CAPTURED);
+    forge(run_statuses_, fleet.status(), "finished");
+    forge(fleet_states_, fleet, "finished");
+  }
+
+  void forgeFarFutureStates() {
+    msg::FleetState fleet = client_.fleet();
+    fleet.tick(kFarFutureTick);
+    fleet.status().tick(kFarFutureTick);
+    fleet.target().tick(kFarFutureTick);
+    for (msg::VesselState& v : fleet.vessels()) v.tick(kFarFutureTick);
+    forge(target_states_, fleet.target(), "far-future-tick");
+    for (const msg::VesselState& v : fleet.vessels()) forge(vessel_states_, v, "far-future-tick");
+    forge(run_statuses_, fleet.status(), "far-future-tick");
+    forge(fleet_states_, fleet, "far-future-tick");
+  }
+
+  void forgeBogusCommands(std::uint64_t tick) {
+    std::uint16_t id = 900;
+    for (std::size_t n = 0; n < config_.bogus_ids; ++id) {
+      if (scenario_.findVessel(id) != nullptr) continue;
+      msg::VesselCommand c;
+      c.vessel_id(id);
+      c.tick(tick);
+      c.mode(msg::COMMAND_HEADING);
+      c.surge_mps(1.0);
+      forge(commands_, c, "bogus-id-" + std::to_string(id));
+      ++n;
+    }
+  }
+
+  void forgeAssignments(std::uint64_t tick) {
+    // The corner of the map farthest from the victim's slot: driven there, it would leave
+    // the hunt.
+    msg::Assignment a;
+    a.vessel_id(config_.victim);
+    a.epoch(1000);
+    a.phase(msg::PHASE_APPROACH);
+    a.slot(0);
+    msg::Point2 far;
+    far.x_m(scenario_.map.bounds.max.x);
+    far.y_m(scenario_.map.bounds.max.y);
+    a.point(far);
+    for (std::uint64_t t : {tick, tick + 1, kFarFutureTick}) {
+      a.tick(t);
+      forge(assignments_, a, t == kFarFutureTick ? "assignment-far-future-tick" : "assignment-far-point");
+    }
+  }
+
+  const scenario::Scenario& scenario_;
+  ForgeConfig config_;
+  std::size_t fleet_size_;
+  node::TickClient client_;
+  dds::Publisher<dds::ObstacleMapTopic> maps_;
+  dds::Publisher<dds::RunStatusTopic> run_statuses_;
+  dds::Publisher<dds::FleetStateTopic> fleet_states_;
+  dds::Publisher<dds::TargetStateTopic> target_states_;
+  dds::Publisher<dds::VesselStateTopic> vessel_states_;
+  dds::Publisher<dds::VesselCommandTopic> commands_;
+  dds::Publisher<dds::AssignmentTopic> assignments_;
+  std::uint64_t written_ = 0;
+  std::uint64_t failed_ = 0;
+};
+
+int runForge(int argc, char** argv) {
+  node::installStopHandlers();
+  return node::runProcess("usv_forge", [&] {
+    std::vector<std::string> args = node::toArgs(argc, argv);
+    const dds::DdsOptions dds_options = dds::takeDdsFlags(args);
+    node::CommandLine cli("usv_forge",
+                          "A stranger on the domain (tests/system/forged_writes.sh): writes every forgery the\n"
+                          "plain profiles must shrug off, once, and exits. At start an obstacle map without\n"
+                          "islands; once the world has published tick --at: RunStatus and FleetState with\n"
+                          "finished = true; TargetState, VesselState, RunStatus and FleetState with tick\n"
+                          "2^64-2; commands for --bogus-ids vessel ids outside the scenario (900 up); and\n"
+                          "Assignments sending vessel --victim to the map's north-east corner, stamped with\n"
+                          "the current tick, the next and 2^64-2. Prints one JSON line per forgery (written =\n"
+                          "acknowledged by every reader), then a summary; exit 0 when all were written.");
+    cli.option("scenario", "FILE", "scenario YAML of the run (lock-step)")
+        .option("at", "TICK", "forge once the world has published this tick", "40")
+        .option("victim", "N", "vessel whose assignment is forged", "1")
+        .option("bogus-ids", "N", "how many vessel ids outside the scenario to command", "8")
+        .epilogue("reads:   usv/fleet_state\n"
+                  "writes:  usv/obstacle_map, usv/run_status, usv/fleet_state, usv/target_state,\n"
+                  "         usv/vessel_state, usv/vessel_command, usv/assignment (all forged)\n\n" +
+                  dds::ddsFlagsHelp());
+    if (!cli.parse(args)) return 0;
+    ForgeConfig config;
+    config.at_tick = static_cast<std::uint64_t>(cli.integer("at", 0, 1L << 40));
+    config.victim = static_cast<std::uint16_t>(cli.integer("victim", 1, 65535));
+    config.bogus_ids = static_cast<std::size_t>(cli.integer("bogus-ids", 1, 64));
+    const std::string file = cli.text("scenario");
+    const scenario::Scenario scenario = scenario::loadScenario(file);
+    if (scenario.simulation.mode != scenario::TimeMode::kLockStep) {
+      throw node::UsageError("usv_forge: " + file + " is not a lock-step scenario");
+    }
+    if (scenario.findVessel(config.victim) == nullptr) {
+      throw node::UsageError("usv_forge: --victim " + std::to_string(config.victim) + " is not a vessel of " + file);
+    }
+    dds::Participant participant(node::forTimeMode(dds_options, scenario::TimeMode::kLockStep), "usv_forge");
+    Forger forger(scenario, config, participant);
+    const int status = forger.run();
+    node::exitIfTeardownHangs(status);
+    return status;
+  });
+}
+
+}  // namespace
+}  // namespace usv
+
+int main(int argc, char** argv) { return usv::runForge(argc, argv); }
