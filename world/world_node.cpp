@@ -82,8 +82,12 @@ WorldNode::WorldNode(const scenario::Scenario& scenario, dds::Participant& parti
                     events->liveliness_lost.push_back(event.writer);
                   };
                   std::vector<std::uint16_t> ids = vesselIds(scenario);
-                  // Dropped before they are stored, so a flood of invented ids cannot take
-                  // the reader's instances; remembered to be counted and named.
+                  // Samples for other ids never take a slot of the reader's history (a
+                  // flood of invented ids would take its instances and lock real vessels
+                  // out): refused by the filter before they are stored, counted.
+                  o.content_filter = dds::kVesselSetFilterExpression;
+                  o.content_filter_parameters = {dds::vesselSetParameter(ids)};
+                  // A second guard, naming the id, should a sample pass the filter.
                   o.accept_key = [ids, events](dds::InstanceKey key) {
                     if (std::find(ids.begin(), ids.end(), key) != ids.end()) return true;
                     const std::lock_guard<std::mutex> lock(events->mutex);
@@ -154,6 +158,15 @@ void WorldNode::takeCommands() {
   {
     const std::lock_guard<std::mutex> lock(writer_events_->mutex);
     unknown_ids.swap(writer_events_->unknown_ids);
+  }
+  // Refused by the reader's id filter before they were stored (ids not known).
+  const std::uint64_t filtered = commands_.vesselSetRefusals();
+  if (filtered > filtered_commands_seen_ && filtered_commands_seen_ == 0) {
+    std::cerr << "world: refused command(s) at tick " << world_.tick() << " for vessel ids outside the scenario\n";
+  }
+  for (; filtered_commands_seen_ < filtered; ++filtered_commands_seen_) {
+    ++summary_.unknown_vessel_commands;
+    world_.countRejectedCommand();
   }
   for (std::uint16_t id : unknown_ids) {
     ++summary_.unknown_vessel_commands;

@@ -82,6 +82,8 @@ class WorldNode {
   RunSummary summary_;
   msg::FleetState fleet_message_;
   std::map<std::pair<std::uint16_t, std::string>, std::uint64_t> foreign_commands_;
+  /// Commands refused by the reader's id filter so far, as already counted.
+  std::uint64_t filtered_commands_seen_ = 0;
   std::vector<double> tick_wall_s_;
   std::vector<double> tick_lateness_s_;
   std::string last_phase_;

@@ -229,6 +229,42 @@ TEST(Subscriber, ALatestOnlyReaderQueuesNothingButStillWakesUp) {
   EXPECT_EQ(subscriber.counters().queue_overflow, 0u);
 }
 
+// Issue 11: a stranger commanding invented ids, with a writer that filters nothing (as a
+// foreign implementation would), must not take the instances a vessel joining later needs.
+TEST(InstanceLimits, AFloodOfInventedIdsIsRefusedBeforeItTakesAnInstance) {
+  constexpr std::size_t kFleet = 3;
+  constexpr std::uint16_t kFloodIds = 20;  // far more than the kSpareInstances
+  dds::DdsOptions stranger_options = localhostOptions();
+  stranger_options.writer_side_filters = false;
+  dds::Participant stranger(stranger_options, "stranger");
+  dds::Participant agent(localhostOptions(), "agent");
+  dds::Participant world(localhostOptions(), "world");
+  dds::ReaderOptions options;
+  options.content_filter = dds::kVesselSetFilterExpression;
+  options.content_filter_parameters = {dds::vesselSetParameter({1, 2, 3})};
+  dds::Subscriber<dds::VesselCommandTopic> commands(world, kFleet, options);
+  dds::Publisher<dds::VesselCommandTopic> flood(stranger, kFloodIds);
+  ASSERT_TRUE(flood.waitForMatched(1, kMatchTimeout));
+  for (std::uint16_t n = 0; n < kFloodIds; ++n) {
+    msg::VesselCommand c;
+    c.vessel_id(static_cast<std::uint16_t>(900 + n));
+    ASSERT_TRUE(flood.write(c));
+  }
+  ASSERT_TRUE(flood.waitForAcknowledgments(kDataTimeout));
+  EXPECT_GE(commands.vesselSetRefusals(), kFloodIds);
+  // The vessel's own writer joins after the flood and is heard.
+  dds::Publisher<dds::VesselCommandTopic> own(agent, kFleet);
+  ASSERT_TRUE(own.waitForMatched(1, kMatchTimeout));
+  msg::VesselCommand c;
+  c.vessel_id(2);
+  c.tick(7);
+  ASSERT_TRUE(own.write(c));
+  ASSERT_TRUE(eventually([&] { return commands.latest(2).has_value(); }, kDataTimeout));
+  EXPECT_EQ(commands.latest(2)->tick(), 7u);
+  EXPECT_EQ(commands.latestByKey().size(), 1u);
+  EXPECT_EQ(commands.counters().samples_rejected, 0u);
+}
+
 // The trap the sizing avoids: the same reader with Fast DDS's default resource limits.
 TEST(InstanceLimits, FastDdsDefaultLimitsWouldDropTheEleventhVessel) {
   namespace fdds = eprosima::fastdds::dds;

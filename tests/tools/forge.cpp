@@ -5,8 +5,10 @@
 // VesselState, FleetState and RunStatus stamped with tick 2^64-2, commands for --bogus-ids
 // vessel ids outside the scenario, and Assignments sending vessel --victim to a far corner
 // (stamped with the current tick, the next, and 2^64-2). Prints one JSON line per forgery,
-// waits until every reader has acknowledged them, and exits.
+// waits (a while) until every reader has acknowledged them, and exits.
+#include <array>
 #include <chrono>
+#include <memory>
 #include <cstdint>
 #include <iostream>
 #include <string>
@@ -47,12 +49,15 @@ class Forger {
         client_(participant, clientOptions(scenario)),
         maps_(participant, fleet_size_),
         run_statuses_(participant, fleet_size_),
+        far_run_statuses_(participant, fleet_size_),
         fleet_states_(participant, fleet_size_),
+        far_fleet_states_(participant, fleet_size_),
         target_states_(participant, fleet_size_),
         vessel_states_(participant, fleet_size_),
         // Room for the bogus instances on our side: the readers are the ones to refuse them.
-        commands_(participant, fleet_size_ + config.bogus_ids),
-        assignments_(participant, fleet_size_) {}
+        commands_(participant, fleet_size_ + config.bogus_ids) {
+    for (auto& w : assignments_) w = std::make_unique<dds::Publisher<dds::AssignmentTopic>>(participant, fleet_size_);
+  }
 
   int run() {
     forgeEmptyMap();
@@ -66,8 +71,9 @@ class Forger {
     forgeFarFutureStates();
     forgeBogusCommands(tick);
     forgeAssignments(tick);
+    const bool acks = acknowledged();
     std::cout << "{\"summary\":true,\"at_tick\":" << tick << ",\"forgeries\":" << written_ << ",\"failed\":" << failed_
-              << "}" << std::endl;
+              << ",\"acknowledged\":" << (acks ? "true" : "false") << "}" << std::endl;
     return failed_ == 0 ? 0 : 1;
   }
 
@@ -79,13 +85,29 @@ class Forger {
     return o;
   }
 
+  // Every forgery is written at once, while the world runs on (it does not wait for a
+  // stranger); forgeries of one instance go through writers of their own, so that none
+  // replaces another in a KEEP_LAST 1 history.
   template <class Topic>
   void forge(dds::Publisher<Topic>& writer, const typename Topic::Type& sample, const std::string& what) {
-    // Several forgeries share an instance (KEEP_LAST 1): each is acknowledged before the next.
-    const bool written = writer.write(sample) && writer.waitForAcknowledgments(kAckTimeout);
+    const bool written = writer.write(sample);
     std::cout << "{\"forgery\":\"" << what << "\",\"topic\":\"" << Topic::kName
               << "\",\"written\":" << (written ? "true" : "false") << "}" << std::endl;
     (written ? written_ : failed_) += 1;
+  }
+
+  /// Waits for the readers' acknowledgments (informative: the run may end first).
+  bool acknowledged() {
+    bool all = true;
+    auto wait = [&all](auto& writer) { all = writer.waitForAcknowledgments(kAckTimeout) && all; };
+    wait(maps_);
+    for (auto* w : {&run_statuses_, &far_run_statuses_}) wait(*w);
+    for (auto* w : {&fleet_states_, &far_fleet_states_}) wait(*w);
+    wait(target_states_);
+    wait(vessel_states_);
+    wait(commands_);
+    for (auto& w : assignments_) wait(*w);
+    return all;
   }
 
   void forgeEmptyMap() {
@@ -115,8 +137,8 @@ class Forger {
     for (msg::VesselState& v : fleet.vessels()) v.tick(kFarFutureTick);
     forge(target_states_, fleet.target(), "far-future-tick");
     for (const msg::VesselState& v : fleet.vessels()) forge(vessel_states_, v, "far-future-tick");
-    forge(run_statuses_, fleet.status(), "far-future-tick");
-    forge(fleet_states_, fleet, "far-future-tick");
+    forge(far_run_statuses_, fleet.status(), "far-future-tick");
+    forge(far_fleet_states_, fleet, "far-future-tick");
   }
 
   void forgeBogusCommands(std::uint64_t tick) {
@@ -145,9 +167,10 @@ class Forger {
     far.x_m(scenario_.map.bounds.max.x);
     far.y_m(scenario_.map.bounds.max.y);
     a.point(far);
-    for (std::uint64_t t : {tick, tick + 1, kFarFutureTick}) {
-      a.tick(t);
-      forge(assignments_, a, t == kFarFutureTick ? "assignment-far-future-tick" : "assignment-far-point");
+    const std::uint64_t ticks[] = {tick, tick + 1, kFarFutureTick};
+    for (std::size_t i = 0; i < assignments_.size(); ++i) {
+      a.tick(ticks[i]);
+      forge(*assignments_[i], a, ticks[i] == kFarFutureTick ? "assignment-far-future-tick" : "assignment-far-point");
     }
   }
 
@@ -157,11 +180,13 @@ class Forger {
   node::TickClient client_;
   dds::Publisher<dds::ObstacleMapTopic> maps_;
   dds::Publisher<dds::RunStatusTopic> run_statuses_;
+  dds::Publisher<dds::RunStatusTopic> far_run_statuses_;
   dds::Publisher<dds::FleetStateTopic> fleet_states_;
+  dds::Publisher<dds::FleetStateTopic> far_fleet_states_;
   dds::Publisher<dds::TargetStateTopic> target_states_;
   dds::Publisher<dds::VesselStateTopic> vessel_states_;
   dds::Publisher<dds::VesselCommandTopic> commands_;
-  dds::Publisher<dds::AssignmentTopic> assignments_;
+  std::array<std::unique_ptr<dds::Publisher<dds::AssignmentTopic>>, 3> assignments_;  // current, next, far tick
   std::uint64_t written_ = 0;
   std::uint64_t failed_ = 0;
 };
@@ -178,8 +203,8 @@ int runForge(int argc, char** argv) {
                           "finished = true; TargetState, VesselState, RunStatus and FleetState with tick\n"
                           "2^64-2; commands for --bogus-ids vessel ids outside the scenario (900 up); and\n"
                           "Assignments sending vessel --victim to the map's north-east corner, stamped with\n"
-                          "the current tick, the next and 2^64-2. Prints one JSON line per forgery (written =\n"
-                          "acknowledged by every reader), then a summary; exit 0 when all were written.");
+                          "the current tick, the next and 2^64-2. Prints one JSON line per forgery, then a\n"
+                          "summary (acknowledged: every reader acked within 5 s); exit 0 when all were written.");
     cli.option("scenario", "FILE", "scenario YAML of the run (lock-step)")
         .option("at", "TICK", "forge once the world has published this tick", "40")
         .option("victim", "N", "vessel whose assignment is forged", "1")
@@ -201,7 +226,10 @@ int runForge(int argc, char** argv) {
     if (scenario.findVessel(config.victim) == nullptr) {
       throw node::UsageError("usv_forge: --victim " + std::to_string(config.victim) + " is not a vessel of " + file);
     }
-    dds::Participant participant(node::forTimeMode(dds_options, scenario::TimeMode::kLockStep), "usv_forge");
+    // A stranger sends everything: no writer-side filtering for our filtering readers.
+    dds::DdsOptions options = node::forTimeMode(dds_options, scenario::TimeMode::kLockStep);
+    options.writer_side_filters = false;
+    dds::Participant participant(options, "usv_forge");
     Forger forger(scenario, config, participant);
     const int status = forger.run();
     node::exitIfTeardownHangs(status);

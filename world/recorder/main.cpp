@@ -22,6 +22,7 @@
 #include "usv/dds/participant.hpp"
 #include "usv/dds/subscriber.hpp"
 #include "usv/dds/topics.hpp"
+#include "usv/dds/vessel_filter.hpp"
 #include "usv/node/cli.hpp"
 #include "usv/node/process.hpp"
 #include "usv/node/shutdown.hpp"
@@ -156,6 +157,9 @@ class Recorder {
   template <class Topic>
   void open(Channel<Topic>& channel, dds::Participant& participant, dds::ReaderOptions reader_options) {
     if (Topic::kKeyed && !options_.vessel_ids.empty()) {
+      // Other ids never take a slot of the history (refused before they are stored).
+      reader_options.content_filter = dds::kVesselSetFilterExpression;
+      reader_options.content_filter_parameters = {dds::vesselSetParameter(options_.vessel_ids)};
       reader_options.accept_key = [ids = options_.vessel_ids](dds::InstanceKey key) {
         return std::find(ids.begin(), ids.end(), key) != ids.end();
       };
@@ -284,7 +288,8 @@ class Recorder {
   // What was refused, per topic ("" when nothing), for the log's meta and stderr.
   template <class Topic>
   static std::string refusalText(const Channel<Topic>& channel, std::uint64_t& total) {
-    const std::uint64_t n = channel.refused + channel.reader->foreignKeySamples();
+    std::uint64_t n = channel.refused + channel.reader->foreignKeySamples();
+    if (Topic::kKeyed) n += channel.reader->vesselSetRefusals();
     total += n;
     return n == 0 ? "" : std::string(Topic::kName) + ": " + std::to_string(n) + "; ";
   }

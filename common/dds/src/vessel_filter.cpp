@@ -1,7 +1,13 @@
 #include "usv/dds/vessel_filter.hpp"
 
+#include <algorithm>
+#include <atomic>
 #include <cstdlib>
 #include <cstring>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <sstream>
 #include <string>
 
 #include <fastdds/dds/topic/IContentFilter.hpp>
@@ -22,38 +28,92 @@ using ReturnCode_t = eprosima::fastrtps::types::ReturnCode_t;
 // CDR encapsulation header (2 bytes of kind, 2 of options), then the first field.
 constexpr std::size_t kFirstFieldOffset = 4;
 
+// Refusal counters of the set filters, by type name: the filters are made by Fast DDS
+// through the factory, which knows the type but not the reader.
+struct RefusalCounters {
+  std::mutex mutex;
+  std::map<std::string, std::shared_ptr<std::atomic<std::uint64_t>>> by_type;
+  std::shared_ptr<std::atomic<std::uint64_t>> of(const std::string& type_name) {
+    const std::lock_guard<std::mutex> lock(mutex);
+    auto& counter = by_type[type_name];
+    if (!counter) counter = std::make_shared<std::atomic<std::uint64_t>>(0);
+    return counter;
+  }
+};
+RefusalCounters& refusalCounters() {
+  static RefusalCounters counters;
+  return counters;
+}
+
+// One id ("vessel_id = %0") or a set ("vessel_id IN %0"), read from the serialized sample.
 class VesselIdFilter final : public fdds::IContentFilter {
  public:
-  explicit VesselIdFilter(std::uint16_t id) : id_(id) {}
-  void setId(std::uint16_t id) { id_ = id; }
+  VesselIdFilter(std::vector<std::uint16_t> ids, std::shared_ptr<std::atomic<std::uint64_t>> refused)
+      : refused_(std::move(refused)) {
+    setIds(std::move(ids));
+  }
+  void setIds(std::vector<std::uint16_t> ids) {
+    std::sort(ids.begin(), ids.end());
+    ids_ = std::move(ids);
+  }
 
   bool evaluate(const SerializedPayload& payload, const FilterSampleInfo&, const GUID_t&) const override {
     if (payload.length < kFirstFieldOffset + 2) return false;
     const bool little_endian = (payload.data[1] & 0x01) != 0;  // CDR_LE / PL_CDR_LE
     const std::uint8_t lo = payload.data[kFirstFieldOffset + (little_endian ? 0 : 1)];
     const std::uint8_t hi = payload.data[kFirstFieldOffset + (little_endian ? 1 : 0)];
-    return static_cast<std::uint16_t>(lo | (hi << 8)) == id_;
+    const auto id = static_cast<std::uint16_t>(lo | (hi << 8));
+    const bool relevant = std::binary_search(ids_.begin(), ids_.end(), id);
+    if (!relevant && refused_) ++*refused_;
+    return relevant;
   }
 
  private:
-  std::uint16_t id_;
+  std::vector<std::uint16_t> ids_;
+  std::shared_ptr<std::atomic<std::uint64_t>> refused_;  // set filters only
 };
+
+bool parseId(const char* text, std::uint16_t& id) {
+  char* end = nullptr;
+  const unsigned long value = std::strtoul(text, &end, 10);
+  if (end == text || *end != '\0' || value == 0 || value > 65535) return false;
+  id = static_cast<std::uint16_t>(value);
+  return true;
+}
+
+bool parseIdList(const char* text, std::vector<std::uint16_t>& ids) {
+  std::stringstream items(text);
+  std::string item;
+  while (std::getline(items, item, ',')) {
+    std::uint16_t id = 0;
+    if (!parseId(item.c_str(), id)) return false;
+    ids.push_back(id);
+  }
+  return !ids.empty();
+}
 
 class VesselIdFilterFactory final : public fdds::IContentFilterFactory {
  public:
-  ReturnCode_t create_content_filter(const char*, const char*, const fdds::TopicDataType*, const char* expression,
-                                     const ParameterSeq& parameters, fdds::IContentFilter*& filter) override {
+  ReturnCode_t create_content_filter(const char*, const char* type_name, const fdds::TopicDataType*,
+                                     const char* expression, const ParameterSeq& parameters,
+                                     fdds::IContentFilter*& filter) override {
+    auto* existing = dynamic_cast<VesselIdFilter*>(filter);
     // Fast DDS passes a null expression when only the parameters change.
-    if (expression != nullptr && std::strcmp(expression, kVesselFilterExpression) != 0) {
-      return ReturnCode_t::RETCODE_BAD_PARAMETER;
+    bool set = false;
+    if (expression != nullptr) {
+      set = std::strcmp(expression, kVesselSetFilterExpression) == 0;
+      if (!set && std::strcmp(expression, kVesselFilterExpression) != 0) return ReturnCode_t::RETCODE_BAD_PARAMETER;
     }
     if (parameters.length() != 1 || parameters[0] == nullptr) return ReturnCode_t::RETCODE_BAD_PARAMETER;
-    char* end = nullptr;
-    const unsigned long id = std::strtoul(parameters[0], &end, 10);
-    if (end == parameters[0] || *end != '\0' || id == 0 || id > 65535) return ReturnCode_t::RETCODE_BAD_PARAMETER;
+    std::vector<std::uint16_t> ids;
+    if (!parseIdList(parameters[0], ids)) return ReturnCode_t::RETCODE_BAD_PARAMETER;
+    if (expression != nullptr && !set && ids.size() != 1) return ReturnCode_t::RETCODE_BAD_PARAMETER;
     // A non-null instance is ours, handed back to take new parameters.
-    if (auto* existing = dynamic_cast<VesselIdFilter*>(filter)) existing->setId(static_cast<std::uint16_t>(id));
-    else filter = new VesselIdFilter(static_cast<std::uint16_t>(id));
+    if (existing != nullptr) {
+      existing->setIds(std::move(ids));
+    } else {
+      filter = new VesselIdFilter(std::move(ids), set ? refusalCounters().of(type_name) : nullptr);
+    }
     return ReturnCode_t::RETCODE_OK;
   }
 
@@ -64,6 +124,16 @@ class VesselIdFilterFactory final : public fdds::IContentFilterFactory {
 };
 
 }  // namespace
+
+std::string vesselSetParameter(const std::vector<std::uint16_t>& ids) {
+  std::string text;
+  for (std::uint16_t id : ids) text += (text.empty() ? "" : ",") + std::to_string(id);
+  return text;
+}
+
+std::uint64_t samplesRefusedByVesselSet(const std::string& type_name) {
+  return refusalCounters().of(type_name)->load();
+}
 
 void registerVesselFilter(fdds::DomainParticipant& participant) {
   static VesselIdFilterFactory factory;  // stateless; outlives every participant

@@ -189,16 +189,16 @@ void TickClient::takeAssignments() {
 
 void TickClient::takeMaps() {
   for (auto& received : map_reader_->takeAllWithWriters()) {
-    held_maps_[dds::participantOf(received.writer)] = std::move(received.sample);
+    held_maps_.emplace_back(dds::participantOf(received.writer), std::move(received.sample));
   }
-  // The map is the world's: written by the participant of the fleet states' writer.
-  if (!world_writer_ || map_) return;
+  // The map is the world's: written by the participant of the fleet states' writer. Until
+  // that is known, maps wait.
+  if (!world_writer_) return;
   const dds::ParticipantPrefix world = dds::participantOf(*world_writer_);
   for (auto& [from, map] : held_maps_) {
     if (from == world) {
-      map_ = std::move(map);
-    } else {
-      ++foreign_maps_;
+      if (!map_) map_ = std::move(map);
+    } else if (foreign_maps_++ < 10) {
       std::cerr << "refused usv/obstacle_map from participant " << dds::describeParticipant(from)
                 << ": the world is " << dds::describeParticipant(world) << "\n";
     }
@@ -244,6 +244,7 @@ TickWait TickClient::waitForTick(std::uint64_t min_tick) {
     takeFleet();
     worldWriterGone();
     takeAssignments();
+    if (map_reader_) takeMaps();  // a map arriving later is counted, never taken
     if (complete(min_tick)) {
       fresh_fleet_ = false;
       return TickWait::kReady;

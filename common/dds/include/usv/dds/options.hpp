@@ -36,6 +36,10 @@ struct DdsOptions {
   /// (KEEP_ALL with flow control, depth kLosslessDepth) instead of the profile's KEEP_LAST:
   /// lock-step runs, where a slow recorder must slow the run down, never miss a tick.
   bool lossless_writers = false;
+  /// Register the vessel-id filter class, so that this participant's writers drop samples
+  /// a filtering reader does not want before sending them. A test stranger (usv_forge)
+  /// sets false to send everything, as a foreign implementation would.
+  bool writer_side_filters = true;
 };
 
 /// Samples per instance a lossless writer holds before write() waits for acknowledgments.

@@ -23,6 +23,7 @@
 #include "usv/dds/endpoint_qos.hpp"
 #include "usv/dds/participant.hpp"
 #include "usv/dds/topics.hpp"
+#include "usv/dds/vessel_filter.hpp"
 #include "usv/dds/wake_signal.hpp"
 
 namespace usv::dds {
@@ -212,6 +213,9 @@ class Subscriber {
   ReaderCounters counters() const { return listener_->counters(); }
   /// Samples dropped by ReaderOptions::accept_key so far (cheaper than counters()).
   std::uint64_t foreignKeySamples() const { return listener_->foreignKeySamples(); }
+  /// Samples of this topic's type refused by kVesselSetFilterExpression filters of this
+  /// process (before they were stored).
+  std::uint64_t vesselSetRefusals() const { return samplesRefusedByVesselSet(reader_->type().get_type_name()); }
   eprosima::fastdds::dds::DataReader& native() { return *reader_; }
 
  private:

@@ -5,14 +5,31 @@
 // our readers before sending (writer-side filtering): an agent gets its own assignment
 // only, not the whole fleet's.
 
+#include <cstdint>
+#include <string>
+#include <vector>
+
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 
 namespace usv::dds {
 
 /// The filter class name to pass to create_contentfilteredtopic.
 inline constexpr const char* kVesselFilterClass = "USV_VESSEL_ID";
-/// The only expression the class accepts; its one parameter is the vessel id.
+/// The expressions the class accepts. "vessel_id = %0": one parameter, the vessel id.
 inline constexpr const char* kVesselFilterExpression = "vessel_id = %0";
+/// "vessel_id IN %0": one parameter, the scenario's ids comma-separated ("1,2,3"). Readers
+/// that use it never store a sample for another id (Fast DDS evaluates the filter before
+/// the sample takes a slot of the history), so a flood of invented ids cannot take the
+/// reader's instances (issue 11).
+inline constexpr const char* kVesselSetFilterExpression = "vessel_id IN %0";
+
+/// The parameter of kVesselSetFilterExpression for these ids.
+std::string vesselSetParameter(const std::vector<std::uint16_t>& ids);
+
+/// Samples of type `type_name` that set filters of this process refused on the reader side
+/// (a writer of a participant with the filter class registered drops them before sending:
+/// those are never seen, hence never counted).
+std::uint64_t samplesRefusedByVesselSet(const std::string& type_name);
 
 /// Registers the filter class on the participant. Throws DdsError when Fast DDS refuses.
 void registerVesselFilter(eprosima::fastdds::dds::DomainParticipant& participant);

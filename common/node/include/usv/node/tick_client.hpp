@@ -160,8 +160,8 @@ class TickClient {
   std::map<dds::ParticipantPrefix, msg::Assignment> held_assignments_;
   std::uint64_t refused_assignments_ = 0;
   std::uint64_t coordinator_changes_ = 0;
-  /// Maps received, newest per participant, until the world's participant is known.
-  std::map<dds::ParticipantPrefix, msg::ObstacleMap> held_maps_;
+  /// Maps received until the world's participant is known.
+  std::vector<std::pair<dds::ParticipantPrefix, msg::ObstacleMap>> held_maps_;
   std::uint64_t foreign_maps_ = 0;
   std::optional<msg::Assignment> assignment_;
   std::optional<msg::ObstacleMap> map_;
