@@ -6,6 +6,7 @@
 // vessel ids outside the scenario, and Assignments sending vessel --victim to a far corner
 // (stamped with the current tick, the next, and 2^64-2). Prints one JSON line per forgery,
 // waits (a while) until every reader has acknowledged them, and exits.
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <memory>
@@ -96,10 +97,15 @@ class Forger {
     (written ? written_ : failed_) += 1;
   }
 
-  /// Waits for the readers' acknowledgments (informative: the run may end first).
+  /// Waits, kAckTimeout in all, for the readers' acknowledgments (informative: the run may
+  /// end first, and a reader that left never acknowledges).
   bool acknowledged() {
     bool all = true;
-    auto wait = [&all](auto& writer) { all = writer.waitForAcknowledgments(kAckTimeout) && all; };
+    const auto deadline = std::chrono::steady_clock::now() + kAckTimeout;
+    auto wait = [&all, deadline](auto& writer) {
+      const auto left = std::chrono::duration_cast<milliseconds>(deadline - std::chrono::steady_clock::now());
+      all = writer.waitForAcknowledgments(std::max(left, milliseconds(1))) && all;
+    };
     wait(maps_);
     for (auto* w : {&run_statuses_, &far_run_statuses_}) wait(*w);
     for (auto* w : {&fleet_states_, &far_fleet_states_}) wait(*w);
