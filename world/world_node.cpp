@@ -86,7 +86,7 @@ WorldNode::WorldNode(const scenario::Scenario& scenario, dds::Participant& parti
                   // flood of invented ids would take its instances and lock real vessels
                   // out): refused by the filter before they are stored, counted.
                   o.content_filter = dds::kVesselSetFilterExpression;
-                  o.content_filter_parameters = {dds::vesselSetParameter(ids)};
+                  o.content_filter_parameters = dds::vesselSetParameters(ids);
                   // A second guard, naming the id, should a sample pass the filter.
                   o.accept_key = [ids, events](dds::InstanceKey key) {
                     if (std::find(ids.begin(), ids.end(), key) != ids.end()) return true;
@@ -159,12 +159,18 @@ void WorldNode::takeCommands() {
     const std::lock_guard<std::mutex> lock(writer_events_->mutex);
     unknown_ids.swap(writer_events_->unknown_ids);
   }
-  // Refused by the reader's id filter before they were stored (ids not known).
-  const std::uint64_t filtered = commands_.vesselSetRefusals();
-  if (filtered > filtered_commands_seen_ && filtered_commands_seen_ == 0) {
-    std::cerr << "world: refused command(s) at tick " << world_.tick() << " for vessel ids outside the scenario\n";
+  // Refused by the reader's id filter before they were stored: counted, and named like
+  // those the accept_key guard catches.
+  for (std::uint16_t id : commands_.takeVesselSetRefusedIds()) {
+    if (summary_.unknown_vessel_commands + 1 <= 100) {
+      std::cerr << "world: rejected command at tick " << world_.tick() << ": unknown vessel id " << id << "\n";
+    }
+    ++summary_.unknown_vessel_commands;
+    world_.countRejectedCommand();
+    ++filtered_commands_seen_;
   }
-  for (; filtered_commands_seen_ < filtered; ++filtered_commands_seen_) {
+  const std::uint64_t filtered = commands_.vesselSetRefusals();  // read after: it never falls behind the ids
+  for (; filtered_commands_seen_ < filtered; ++filtered_commands_seen_) {  // beyond the named ones
     ++summary_.unknown_vessel_commands;
     world_.countRejectedCommand();
   }

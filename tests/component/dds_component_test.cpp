@@ -241,7 +241,7 @@ TEST(InstanceLimits, AFloodOfInventedIdsIsRefusedBeforeItTakesAnInstance) {
   dds::Participant world(localhostOptions(), "world");
   dds::ReaderOptions options;
   options.content_filter = dds::kVesselSetFilterExpression;
-  options.content_filter_parameters = {dds::vesselSetParameter({1, 2, 3})};
+  options.content_filter_parameters = dds::vesselSetParameters({1, 2, 3});
   dds::Subscriber<dds::VesselCommandTopic> commands(world, kFleet, options);
   dds::Publisher<dds::VesselCommandTopic> flood(stranger, kFloodIds);
   ASSERT_TRUE(flood.waitForMatched(1, kMatchTimeout));

@@ -316,8 +316,11 @@ int runProbe(int argc, char** argv) {
         throw node::UsageError("usv_bridge_probe: --speed is above the scenario's max_surge_mps");
       }
     }
-    dds::Participant participant(node::forTimeMode(dds_options, scenario::TimeMode::kLockStep),
-                                 "usv_bridge_probe_" + std::to_string(config.id));
+    // Like a bridge on another DDS implementation, the probe's writers do not filter for the
+    // readers: its unknown-vessel command must reach the world's own filter.
+    dds::DdsOptions options = node::forTimeMode(dds_options, scenario::TimeMode::kLockStep);
+    options.writer_side_filters = false;
+    dds::Participant participant(options, "usv_bridge_probe_" + std::to_string(config.id));
     BridgeProbe probe(config, participant);
     return probe.run();
   });

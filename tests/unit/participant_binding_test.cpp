@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "usv/dds/participant_binding.hpp"
+#include "usv/dds/vessel_filter.hpp"
 
 namespace usv {
 namespace {
@@ -64,6 +65,26 @@ TEST(ParticipantBinding, WithoutRebindTheOwnerStaysBoundAfterItHasGone) {
   EXPECT_EQ(binding.owner(), participant(1));
   EXPECT_FALSE(binding.present(participant(1)));
   EXPECT_EQ(binding.check(participant(2)), Verdict::kStranger);
+}
+
+// The id set of the command and recorder readers' filter fits Fast DDS's parameters
+// (255 characters each, 100 of them).
+TEST(VesselSetFilter, ParametersListEveryIdInChunksFastDdsCarries) {
+  EXPECT_EQ(dds::vesselSetParameters({1, 2, 3}), std::vector<std::string>{"1,2,3"});
+  std::vector<std::uint16_t> ids;
+  for (std::uint16_t id = 60000; id < 60200; ++id) ids.push_back(id);
+  const std::vector<std::string> parameters = dds::vesselSetParameters(ids);
+  ASSERT_GT(parameters.size(), 1u);
+  std::string joined;
+  for (const std::string& p : parameters) {
+    EXPECT_LE(p.size(), 255u);
+    joined += (joined.empty() ? "" : ",") + p;
+  }
+  std::string expected;
+  for (std::uint16_t id : ids) expected += (expected.empty() ? "" : ",") + std::to_string(id);
+  EXPECT_EQ(joined, expected);
+  std::vector<std::uint16_t> too_many(5000, 65535);
+  EXPECT_THROW(dds::vesselSetParameters(too_many), std::invalid_argument);
 }
 
 }  // namespace

@@ -159,7 +159,7 @@ class Recorder {
     if (Topic::kKeyed && !options_.vessel_ids.empty()) {
       // Other ids never take a slot of the history (refused before they are stored).
       reader_options.content_filter = dds::kVesselSetFilterExpression;
-      reader_options.content_filter_parameters = {dds::vesselSetParameter(options_.vessel_ids)};
+      reader_options.content_filter_parameters = dds::vesselSetParameters(options_.vessel_ids);
       reader_options.accept_key = [ids = options_.vessel_ids](dds::InstanceKey key) {
         return std::find(ids.begin(), ids.end(), key) != ids.end();
       };

@@ -65,6 +65,8 @@ fdds::DataWriterQos writerQos(detail::ParticipantCore& core, const std::string& 
     qos.writer_resource_limits().reader_filters_allocation.maximum =
         static_cast<std::size_t>(fleet_size + kSpareInstances + 8);
   }
+  // A writer that filters for nobody sends every sample; the readers' filters drop them.
+  if (!core.options().writer_side_filters) qos.writer_resource_limits().reader_filters_allocation.maximum = 0;
   return qos;
 }
 

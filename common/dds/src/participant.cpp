@@ -162,7 +162,7 @@ ParticipantCore::ParticipantCore(const DdsOptions& options, const std::string& n
                    " from profile '" + options.participant_profile + "' of '" +
                    profiles_.participant_file + "' (Fast DDS logged the reason above)");
   }
-  if (options.writer_side_filters) registerVesselFilter(*participant_);
+  registerVesselFilter(*participant_);
   publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
   if (publisher_ == nullptr || subscriber_ == nullptr) {

@@ -8,6 +8,7 @@
 #include <memory>
 #include <mutex>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 
 #include <fastdds/dds/topic/IContentFilter.hpp>
@@ -30,14 +31,25 @@ constexpr std::size_t kFirstFieldOffset = 4;
 
 // Refusal counters of the set filters, by type name: the filters are made by Fast DDS
 // through the factory, which knows the type but not the reader.
+struct Refusals {
+  std::atomic<std::uint64_t> count{0};
+  std::mutex mutex;
+  std::vector<std::uint16_t> ids;  // not yet taken, at most kMaxKeptIds
+  static constexpr std::size_t kMaxKeptIds = 1000;
+  void note(std::uint16_t id) {
+    ++count;
+    const std::lock_guard<std::mutex> lock(mutex);
+    if (ids.size() < kMaxKeptIds) ids.push_back(id);
+  }
+};
 struct RefusalCounters {
   std::mutex mutex;
-  std::map<std::string, std::shared_ptr<std::atomic<std::uint64_t>>> by_type;
-  std::shared_ptr<std::atomic<std::uint64_t>> of(const std::string& type_name) {
+  std::map<std::string, std::shared_ptr<Refusals>> by_type;
+  std::shared_ptr<Refusals> of(const std::string& type_name) {
     const std::lock_guard<std::mutex> lock(mutex);
-    auto& counter = by_type[type_name];
-    if (!counter) counter = std::make_shared<std::atomic<std::uint64_t>>(0);
-    return counter;
+    auto& refusals = by_type[type_name];
+    if (!refusals) refusals = std::make_shared<Refusals>();
+    return refusals;
   }
 };
 RefusalCounters& refusalCounters() {
@@ -48,10 +60,11 @@ RefusalCounters& refusalCounters() {
 // One id ("vessel_id = %0") or a set ("vessel_id IN %0"), read from the serialized sample.
 class VesselIdFilter final : public fdds::IContentFilter {
  public:
-  VesselIdFilter(std::vector<std::uint16_t> ids, std::shared_ptr<std::atomic<std::uint64_t>> refused)
+  VesselIdFilter(std::vector<std::uint16_t> ids, std::shared_ptr<Refusals> refused)
       : refused_(std::move(refused)) {
     setIds(std::move(ids));
   }
+  bool isSet() const { return refused_ != nullptr; }
   void setIds(std::vector<std::uint16_t> ids) {
     std::sort(ids.begin(), ids.end());
     ids_ = std::move(ids);
@@ -64,13 +77,13 @@ class VesselIdFilter final : public fdds::IContentFilter {
     const std::uint8_t hi = payload.data[kFirstFieldOffset + (little_endian ? 1 : 0)];
     const auto id = static_cast<std::uint16_t>(lo | (hi << 8));
     const bool relevant = std::binary_search(ids_.begin(), ids_.end(), id);
-    if (!relevant && refused_) ++*refused_;
+    if (!relevant && refused_) refused_->note(id);
     return relevant;
   }
 
  private:
   std::vector<std::uint16_t> ids_;
-  std::shared_ptr<std::atomic<std::uint64_t>> refused_;  // set filters only
+  std::shared_ptr<Refusals> refused_;  // set filters only
 };
 
 bool parseId(const char* text, std::uint16_t& id) {
@@ -104,10 +117,14 @@ class VesselIdFilterFactory final : public fdds::IContentFilterFactory {
       set = std::strcmp(expression, kVesselSetFilterExpression) == 0;
       if (!set && std::strcmp(expression, kVesselFilterExpression) != 0) return ReturnCode_t::RETCODE_BAD_PARAMETER;
     }
-    if (parameters.length() != 1 || parameters[0] == nullptr) return ReturnCode_t::RETCODE_BAD_PARAMETER;
+    if (parameters.length() == 0) return ReturnCode_t::RETCODE_BAD_PARAMETER;
+    if (expression == nullptr && existing != nullptr) set = existing->isSet();
+    if (!set && parameters.length() != 1) return ReturnCode_t::RETCODE_BAD_PARAMETER;
     std::vector<std::uint16_t> ids;
-    if (!parseIdList(parameters[0], ids)) return ReturnCode_t::RETCODE_BAD_PARAMETER;
-    if (expression != nullptr && !set && ids.size() != 1) return ReturnCode_t::RETCODE_BAD_PARAMETER;
+    for (decltype(parameters.length()) i = 0; i < parameters.length(); ++i) {
+      if (parameters[i] == nullptr || !parseIdList(parameters[i], ids)) return ReturnCode_t::RETCODE_BAD_PARAMETER;
+    }
+    if (!set && ids.size() != 1) return ReturnCode_t::RETCODE_BAD_PARAMETER;
     // A non-null instance is ours, handed back to take new parameters.
     if (existing != nullptr) {
       existing->setIds(std::move(ids));
@@ -125,14 +142,32 @@ class VesselIdFilterFactory final : public fdds::IContentFilterFactory {
 
 }  // namespace
 
-std::string vesselSetParameter(const std::vector<std::uint16_t>& ids) {
-  std::string text;
-  for (std::uint16_t id : ids) text += (text.empty() ? "" : ",") + std::to_string(id);
-  return text;
+std::vector<std::string> vesselSetParameters(const std::vector<std::uint16_t>& ids) {
+  constexpr std::size_t kMaxParameterLength = 250;  // Fast DDS: 255 characters each
+  constexpr std::size_t kMaxParameters = 100;       // Fast DDS: 100 parameters
+  std::vector<std::string> parameters;
+  for (std::uint16_t id : ids) {
+    const std::string item = std::to_string(id);
+    if (parameters.empty() || parameters.back().size() + 1 + item.size() > kMaxParameterLength) parameters.emplace_back();
+    parameters.back() += (parameters.back().empty() ? "" : ",") + item;
+  }
+  if (parameters.size() > kMaxParameters) {
+    throw std::invalid_argument("vessel id filter: " + std::to_string(ids.size()) + " ids do not fit " +
+                                std::to_string(kMaxParameters) + " filter parameters");
+  }
+  return parameters;
 }
 
 std::uint64_t samplesRefusedByVesselSet(const std::string& type_name) {
-  return refusalCounters().of(type_name)->load();
+  return refusalCounters().of(type_name)->count.load();
+}
+
+std::vector<std::uint16_t> takeIdsRefusedByVesselSet(const std::string& type_name) {
+  const std::shared_ptr<Refusals> refusals = refusalCounters().of(type_name);
+  const std::lock_guard<std::mutex> lock(refusals->mutex);
+  std::vector<std::uint16_t> ids;
+  ids.swap(refusals->ids);
+  return ids;
 }
 
 void registerVesselFilter(fdds::DomainParticipant& participant) {

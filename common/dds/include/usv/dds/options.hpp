@@ -36,9 +36,10 @@ struct DdsOptions {
   /// (KEEP_ALL with flow control, depth kLosslessDepth) instead of the profile's KEEP_LAST:
   /// lock-step runs, where a slow recorder must slow the run down, never miss a tick.
   bool lossless_writers = false;
-  /// Register the vessel-id filter class, so that this participant's writers drop samples
-  /// a filtering reader does not want before sending them. A test stranger (usv_forge)
-  /// sets false to send everything, as a foreign implementation would.
+  /// This participant's writers drop samples a filtering reader does not want before
+  /// sending them (Fast DDS writer-side content filtering). A stranger or a bridge that
+  /// must reach the readers' own filters (usv_forge, usv_bridge_probe) sets false to send
+  /// everything, as another DDS implementation would.
   bool writer_side_filters = true;
 };
 

@@ -216,6 +216,8 @@ class Subscriber {
   /// Samples of this topic's type refused by kVesselSetFilterExpression filters of this
   /// process (before they were stored).
   std::uint64_t vesselSetRefusals() const { return samplesRefusedByVesselSet(reader_->type().get_type_name()); }
+  /// The ids of those samples since the previous call (the first 1000), to name them.
+  std::vector<InstanceKey> takeVesselSetRefusedIds() { return takeIdsRefusedByVesselSet(reader_->type().get_type_name()); }
   eprosima::fastdds::dds::DataReader& native() { return *reader_; }
 
  private:
