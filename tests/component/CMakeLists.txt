@@ -21,6 +21,8 @@ function(usv_component_gtest name)
 endfunction()
 
 usv_component_gtest(dds_component_test SOURCES dds_component_test.cpp LIBS usv::dds)
+# TickClient takes each topic from its owner only (issue 11 item 5).
+usv_component_gtest(tick_client_trust_test SOURCES tick_client_trust_test.cpp LIBS usv::node usv::dds)
 
 # The shipped participant profiles, each in its own isolated run, given as a user gives it.
 add_executable(dds_profile_test dds_profile_test.cpp)
