@@ -1,13 +1,14 @@
 #!/usr/bin/env bash
 # Issue 11 test (e): a stranger on the plain-profile domain (usv_forge) writes every forgery
 # of the issue once: an obstacle map without islands (before the run starts, kept for late
-# joiners while it lives), then at tick 40 RunStatus and FleetState with finished = true,
-# TargetState, VesselState, RunStatus and FleetState stamped with tick 2^64-2, commands for
-# 8 vessel ids outside the scenario, and Assignments sending vessel 1 to a far corner; then
-# it exits. (A second command writer for a real vessel is system.stray_command.) The run
-# must be byte-identical to an undisturbed one, every process must exit 0, and the
-# refusals must be counted: result.json, the recorder's log and run.db meta, the agents'
-# and the coordinator's logs.
+# joiners while it lives), then, once every process of the run has matched it and the world
+# is at tick 40: RunStatus and FleetState with finished = true, TargetState, VesselState,
+# RunStatus and FleetState stamped with tick 2^64-2, commands for 8 vessel ids outside the
+# scenario, and Assignments sending vessel 1 to a far corner; it stays until the run ends.
+# (A second command writer for a real vessel is system.stray_command.) The run must be
+# byte-identical to an undisturbed one, every process must exit 0, and the refusals must be
+# counted: result.json, the recorder's log and run.db meta, the agents' and the
+# coordinator's logs.
 source "$(dirname "$0")/lib.sh"
 
 scenario=$scratch/short.yaml
@@ -29,7 +30,7 @@ forge_status=0
 wait "$forger" || forge_status=$?
 ((forge_status == 0)) || fail "usv_forge exited $forge_status: $(tail -3 "$scratch/forge.err")"
 ((launcher_status == 0)) || fail "run.sh exited $launcher_status: $(tail -5 "$scratch/run.out")"
-expect_json <(tail -1 "$scratch/forge.jsonl") 'r["failed"] == 0 and r["forgeries"] >= 20' True
+expect_json <(grep '"summary"' "$scratch/forge.jsonl") 'r["failed"] == 0 and r["forgeries"] >= 20 and r["readers_matched"]' True
 all_exited_zero "$run_dir"
 
 result=$run_dir/result.json

@@ -4,8 +4,8 @@
 // has published tick --at: RunStatus and FleetState with finished = true, TargetState,
 // VesselState, FleetState and RunStatus stamped with tick 2^64-2, commands for --bogus-ids
 // vessel ids outside the scenario, and Assignments sending vessel --victim to a far corner
-// (stamped with the current tick, the next, and 2^64-2). Prints one JSON line per forgery,
-// waits (a while) until every reader has acknowledged them, and exits.
+// (stamped with the current tick, the next, and 2^64-2). Waits, before forging, until the
+// run's readers have matched; prints one JSON line per forgery; stays until the run ends.
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -32,8 +32,10 @@ using std::chrono::milliseconds;
 
 /// The far-future tick of the issue: one below the largest, so that tick + 1 does not wrap.
 constexpr std::uint64_t kFarFutureTick = ~std::uint64_t{0} - 1;
-/// How long each forgery may wait for its readers' acknowledgments.
+/// How long all forgeries together may wait for their readers' acknowledgments.
 constexpr milliseconds kAckTimeout{5000};
+/// How long the run's readers may take to match our writers.
+constexpr milliseconds kMatchTimeout{60000};
 
 struct ForgeConfig {
   std::uint64_t at_tick = 40;
@@ -62,6 +64,9 @@ class Forger {
 
   int run() {
     forgeEmptyMap();
+    // Every reader of the run has matched our writers before we forge, so that none
+    // misses a forgery (a stranger that only some processes heard would test little).
+    const bool matched = waitForReaders();
     const node::TickWait wait = client_.waitForTick(config_.at_tick);
     if (wait != node::TickWait::kReady) {
       std::cerr << "usv_forge: the run ended before tick " << config_.at_tick << " (" << node::toString(wait) << ")\n";
@@ -74,8 +79,38 @@ class Forger {
     forgeAssignments(tick);
     const bool acks = acknowledged();
     std::cout << "{\"summary\":true,\"at_tick\":" << tick << ",\"forgeries\":" << written_ << ",\"failed\":" << failed_
-              << ",\"acknowledged\":" << (acks ? "true" : "false") << "}" << std::endl;
+              << ",\"readers_matched\":" << (matched ? "true" : "false") << ",\"acknowledged\":" << (acks ? "true" : "false")
+              << "}" << std::endl;
+    // Stay until the run ends: a process that joins later (a restarted coordinator) still
+    // gets the transient-local forgeries.
+    const node::TickWait end = client_.waitForTick(~std::uint64_t{0});
+    std::cerr << "usv_forge: " << node::toString(end) << "\n";
     return failed_ == 0 ? 0 : 1;
+  }
+
+  /// The run's readers of each forged topic (run.sh: world, coordinator, one agent per
+  /// vessel, recorder); false when some had not matched within kMatchTimeout.
+  bool waitForReaders() {
+    const std::size_t agents = fleet_size_;
+    bool all = true;
+    const auto deadline = std::chrono::steady_clock::now() + kMatchTimeout;
+    auto wait = [&all, deadline](auto& writer, std::size_t readers, const char* topic) {
+      const auto left = std::chrono::duration_cast<milliseconds>(deadline - std::chrono::steady_clock::now());
+      if (!writer.waitForMatched(readers, std::max(left, milliseconds(1)))) {
+        std::cerr << "usv_forge: fewer than " << readers << " reader(s) of " << topic << " matched\n";
+        all = false;
+      }
+    };
+    wait(maps_, agents + 1, "usv/obstacle_map");            // agents, recorder
+    wait(fleet_states_, agents + 1, "usv/fleet_state");     // agents, coordinator
+    wait(far_fleet_states_, agents + 1, "usv/fleet_state");
+    wait(run_statuses_, 1, "usv/run_status");               // recorder
+    wait(far_run_statuses_, 1, "usv/run_status");
+    wait(target_states_, 1, "usv/target_state");
+    wait(vessel_states_, 1, "usv/vessel_state");
+    wait(commands_, 2, "usv/vessel_command");               // world, recorder
+    for (auto& w : assignments_) wait(*w, agents + 1, "usv/assignment");  // agents, recorder
+    return all;
   }
 
  private:
@@ -204,13 +239,15 @@ int runForge(int argc, char** argv) {
     const dds::DdsOptions dds_options = dds::takeDdsFlags(args);
     node::CommandLine cli("usv_forge",
                           "A stranger on the domain (tests/system/forged_writes.sh): writes every forgery the\n"
-                          "plain profiles must shrug off, once, and exits. At start an obstacle map without\n"
+                          "plain profiles must shrug off, once. At start an obstacle map without\n"
                           "islands; once the world has published tick --at: RunStatus and FleetState with\n"
                           "finished = true; TargetState, VesselState, RunStatus and FleetState with tick\n"
                           "2^64-2; commands for --bogus-ids vessel ids outside the scenario (900 up); and\n"
                           "Assignments sending vessel --victim to the map's north-east corner, stamped with\n"
                           "the current tick, the next and 2^64-2. Prints one JSON line per forgery, then a\n"
-                          "summary (acknowledged: every reader acked within 5 s); exit 0 when all were written.");
+                          "summary (readers_matched: the run's readers (run.sh's processes) had matched first;\n"
+                          "acknowledged: every reader acked within 5 s). Stays until the run ends; exit 0\n"
+                          "when every forgery was written.");
     cli.option("scenario", "FILE", "scenario YAML of the run (lock-step)")
         .option("at", "TICK", "forge once the world has published this tick", "40")
         .option("victim", "N", "vessel whose assignment is forged", "1")

@@ -301,8 +301,10 @@ class Recorder {
     std::apply([&](auto&... channel) { ((detail += refusalText(channel, total)), ...); }, channels_);
     log_.setMeta("refused_samples", std::to_string(total));
     log_.setMeta("refused_by_topic", detail.empty() ? "none" : detail);
-    std::cerr << "recorder: refused " << total << " sample(s) from writers not owning their topic, with ids outside "
-              << "the scenario, or ticks the world never reached" << (detail.empty() ? "" : ": " + detail) << std::endl;
+    if (total > 0) {
+      std::cerr << "recorder: refused " << total << " sample(s) from writers not owning their topic, with ids outside "
+                << "the scenario, or ticks the world never reached: " << detail << std::endl;
+    }
   }
 
   void noteStatusTick(std::uint64_t tick) {
