@@ -37,6 +37,11 @@ struct DdsOptions {
   /// (KEEP_ALL with flow control, depth losslessDepth(fleet)) instead of the profile's KEEP_LAST:
   /// lock-step runs, where a slow recorder must slow the run down, never miss a tick.
   bool lossless_writers = false;
+  /// This participant's writers drop samples a filtering reader does not want before
+  /// sending them (Fast DDS writer-side content filtering). A stranger or a bridge that
+  /// must reach the readers' own filters (usv_forge, usv_bridge_probe) sets false to send
+  /// everything, as another DDS implementation would.
+  bool writer_side_filters = true;
 };
 
 /// Samples per instance a lossless writer or reader holds: before write() waits for
