@@ -145,7 +145,11 @@ if [[ $discovery == server ]]; then
   sleep 0.5
 fi
 status=0
-USV_DDS_PROFILE=$profile "$run_sh" "$scenario" --host-network --external 1,2,3 --out "$run_dir" \
+# Real time over a lossy link: the run log cannot be complete (a late sample is dropped,
+# not repeated, and the recorder says so), so that run goes without the recorder.
+record_flag=""
+[[ $(grep -c "mode: realtime" "$scenario") -gt 0 ]] && record_flag=--no-record
+USV_DDS_PROFILE=$profile "$run_sh" "$scenario" --host-network --external 1,2,3 --out "$run_dir" $record_flag \
   --domain "$domain" --timeout "$wall_limit" || status=$?
 if [[ -n $server ]]; then
   # It shuts down cleanly (exit 0) on SIGINT; SIGTERM kills it (exit 143).
@@ -208,7 +212,11 @@ wait "$host_b" || status_b=$?
 # --- every process exited 0, no vessel lost ---------------------------------------------
 result=$run_dir/result.json
 all_exited_zero "$run_dir"
-expect_json "$run_dir/processes.json" 'sorted(r.keys())' "['coordinator', 'recorder', 'world']"
+if [[ $time_mode == realtime ]]; then
+  expect_json "$run_dir/processes.json" 'sorted(r.keys())' "['coordinator', 'world']"
+else
+  expect_json "$run_dir/processes.json" 'sorted(r.keys())' "['coordinator', 'recorder', 'world']"
+fi
 bad_agents=$(awk '$2 != 0' "$agents_dir/exit_codes.txt")
 [[ -z "$bad_agents" && $(wc -l <"$agents_dir/exit_codes.txt") -eq 3 ]] ||
   fail "agents on host B: $(tr '\n' ' ' <"$agents_dir/exit_codes.txt") (logs in $agents_dir)"
