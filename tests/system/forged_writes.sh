@@ -50,9 +50,9 @@ db = sqlite3.connect(sys.argv[1])
 meta = dict(db.execute("SELECT key, value FROM meta"))
 refused = int(meta["refused_samples"])
 detail = meta["refused_by_topic"]
-# finished x2, far-future run status: 2 of run_status; 1 target, 2+ vessel states, the map,
-# 8 bogus commands, 3 assignments.
-assert refused >= 17, (refused, detail)
+# Each forged topic is refused at least once. How many of the same-instance forgeries of
+# one topic reach the recorder before the run ends depends on timing, so no total here.
+assert refused >= 6, (refused, detail)
 for topic in ("usv/run_status", "usv/target_state", "usv/vessel_state", "usv/obstacle_map",
               "usv/vessel_command", "usv/assignment"):
     assert topic in detail, (topic, detail)
