@@ -12,7 +12,8 @@
 source "$(dirname "$0")/lib.sh"
 
 scenario=$scratch/short.yaml
-scenario_variant "$source_dir/deploy/scenarios/default.yaml" "$scenario" 's["simulation"]["time_limit_s"] = 12'
+# Long enough (in wall time) for the forger to match every process of the run first.
+scenario_variant "$source_dir/deploy/scenarios/default.yaml" "$scenario" 's["simulation"]["time_limit_s"] = 50; s["simulation"]["step_s"] = 0.02'
 forge_tick=40
 
 "$run_sh" "$scenario" --out "$scratch/reference" --domain 73 --timeout 300 >"$scratch/reference.out" 2>&1 ||
