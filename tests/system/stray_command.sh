@@ -6,7 +6,8 @@
 source "$(dirname "$0")/lib.sh"
 
 scenario=$scratch/short.yaml
-scenario_variant "$source_dir/deploy/scenarios/default.yaml" "$scenario" 's["simulation"]["time_limit_s"] = 15'
+# Long enough (in wall time) for the stray writer to join before the run ends.
+scenario_variant "$source_dir/deploy/scenarios/default.yaml" "$scenario" 's["simulation"]["time_limit_s"] = 50; s["simulation"]["step_s"] = 0.02'
 stray_tick=100
 
 "$run_sh" "$scenario" --out "$scratch/reference" --domain 71 --timeout 300 >"$scratch/reference.out" 2>&1 ||
