@@ -409,7 +409,12 @@ TEST(Liveliness, DeletingACommandWriterIsNoticedAsLivelinessLost) {
   ASSERT_TRUE(publisher->waitForMatched(1, kMatchTimeout));
   ASSERT_TRUE(publisher->write(command(5, 1)));
   ASSERT_TRUE(commands.waitForData(kDataTimeout));
-  ASSERT_TRUE(eventually([&] { return commands.counters().alive_writers == 1; }, kDataTimeout));
+  // Asserting while waiting: a starved test process must not let the 500 ms lease lapse
+  // here, or the loss seen below would be the lease's, not the deletion's.
+  ASSERT_TRUE(eventually([&] {
+    publisher->assertLiveliness();
+    return commands.counters().alive_writers == 1;
+  }, kDataTimeout));
 
   publisher.reset();
   ASSERT_TRUE(eventually([&] { return recorder.sawLost(5); }, kDataTimeout));
