@@ -23,6 +23,10 @@ packages=(
   iproute2 util-linux procps python3 python3-yaml nftables
   libsqlite3-dev libcpp-httplib-dev librsvg2-bin
   chromium nodejs
+  openssl tcpdump
+  libgeographiclib-dev geographiclib-tools nlohmann-json3-dev
+  gpsd gpsd-clients libgps-dev
+  cyclonedds-dev cyclonedds-tools
 )
 
 # One dpkg-query call for the whole list: a package it does not know is left out of its
