@@ -205,9 +205,7 @@ int runAgent(int argc, char** argv) {
     dds::Participant participant(node::forTimeMode(dds_options, scenario.simulation.mode),
                                  "usv_agent_" + std::to_string(id));
     AgentNode agent(scenario, id, participant);
-    const int status = agent.run();
-    node::exitIfTeardownHangs(status);
-    return status;
+    node::endProcessWithoutDdsTeardown(agent.run());
   });
 }
 

@@ -206,10 +206,12 @@ int runCoordinator(int argc, char** argv) {
     if (!cli.parse(args)) return 0;
     const scenario::Scenario scenario = scenario::loadScenario(cli.text("scenario"));
     dds::Participant participant(node::forTimeMode(dds_options, scenario.simulation.mode), "usv_coordinator");
-    CoordinatorNode coordinator(scenario, participant, cli.text("out"));
-    const int status = coordinator.run();
-    node::exitIfTeardownHangs(status);
-    return status;
+    int status = 0;
+    {
+      CoordinatorNode coordinator(scenario, participant, cli.text("out"));
+      status = coordinator.run();
+    }  // assignments.csv is closed here
+    node::endProcessWithoutDdsTeardown(status);
   });
 }
 

@@ -15,7 +15,7 @@ usage() {
 usage: deploy/run.sh SCENARIO [--out DIR] [--force] [--domain N] [--timeout SECONDS]
                      [--host-network] [--external ID[,ID...]] [--no-record]
                      [--view] [--view-port N] [--view-linger SECONDS]
-                     [--progress-interval SECONDS]
+                     [--progress-interval SECONDS] [--discovery auto|simple|server]
 
 Starts usv_recorder, usv_world, usv_coordinator and one usv_agent per vessel of SCENARIO, prints the
 world's progress (sim time, phase, distances), watches every process, and stops them all when
@@ -44,6 +44,12 @@ with the same arguments (up to 3 times); a recorder that dies ends the run.
                      (default: until Ctrl-C)
   --progress-interval SECONDS
                      wall time between the world's progress lines (default: 1)
+  --discovery MODE   how the run's participants find each other: simple (multicast on
+                     loopback, the profile's own), server (run.sh starts a Fast DDS discovery
+                     server on 127.0.0.1:11811 and every process uses
+                     deploy/profiles/discovery_server.xml), auto (default: server from
+                     $discovery_server_from_vessels vessels on, when the run is isolated and USV_DDS_PROFILE is
+                     not set; simple otherwise). docs/deploy.md says why
   --help             this text
 
 Exit codes:
@@ -87,6 +93,10 @@ progress_interval=1
 view=0
 view_port=8765
 view_linger=""
+discovery=auto
+# From this fleet size on, discovery through a server is faster than the simple protocol
+# (measured: docs/deploy.md, "Many vessels").
+discovery_server_from_vessels=24
 original_args=("$@")
 bad_input() { echo "run.sh: $*" >&2; exit "$EXIT_BAD_INPUT"; }
 while (($#)); do
@@ -110,6 +120,8 @@ while (($#)); do
     --view-port=*) view_port=${1#*=}; shift ;;
     --view-linger) view_linger=${2:?--view-linger needs seconds}; shift 2 ;;
     --view-linger=*) view_linger=${1#*=}; shift ;;
+    --discovery) discovery=${2:?--discovery needs auto, simple or server}; shift 2 ;;
+    --discovery=*) discovery=${1#*=}; shift ;;
     --*) bad_input "unknown flag $1 (see --help)" ;;
     *) [[ -z "$scenario" ]] || bad_input "one scenario only (got '$scenario' and '$1')"
        scenario=$1; shift ;;
@@ -124,6 +136,7 @@ done
 [[ "$view_port" =~ ^[0-9]+$ && "$view_port" -ge 1 && "$view_port" -le 65535 ]] || bad_input "--view-port must be 1..65535, got '$view_port'"
 [[ -z "$view_linger" || "$view_linger" =~ ^[0-9]+(\.[0-9]+)?$ ]] || bad_input "--view-linger must be seconds >= 0, got '$view_linger'"
 [[ -z "$view_linger" ]] || ((view)) || bad_input "--view-linger goes with --view"
+[[ "$discovery" =~ ^(auto|simple|server)$ ]] || bad_input "--discovery must be auto, simple or server, got '$discovery'"
 ((view == 0 || record)) || bad_input "--view shows the run log: it cannot go with --no-record"
 for b in usv_world usv_coordinator usv_agent usv_scenario usv_recorder usv_viewer; do
   [[ -x "$bin_dir/$b" ]] || bad_input "$bin_dir/$b not found; run deploy/setup.sh first"
@@ -272,7 +285,7 @@ find_host_pids() {  # fills host_pid[LABEL] for every running child, in one pass
   return 0
 }
 
-declare -A pid_of=() host_pid=() exit_of=() stopped_by=() ended_early=() restarts=() command_of=()
+declare -A pid_of=() host_pid=() exit_of=() stopped_by=() ended_early=() restarts=() command_of=() service_labels=()
 declare -A label_of=()
 names=()
 faults_file=$(mktemp "${TMPDIR:-/tmp}/run-faults-XXXXXX")
@@ -356,13 +369,19 @@ signal_all() {  # signal_all TERM|KILL: every process still running (TERM: once 
   done
 }
 
-# reap_within SECONDS: reaps what ends within SECONDS, for all processes together.
+# reap_within SECONDS [services]: reaps what ends within SECONDS, for all processes together;
+# without "services", it stops waiting when only services (a discovery server) are left:
+# they never end on their own, stop_all ends them.
 reap_within() {
   local timer
   sleep "$1" & timer=$!
   while :; do
     alive_labels
-    ((${#alive[@]})) || break
+    local waiting_for=0 label
+    for label in "${alive[@]}"; do
+      [[ "${2:-}" == services || -z "${service_labels[$label]:-}" ]] && waiting_for=$((waiting_for + 1))
+    done
+    ((waiting_for)) || break
     wait_next "$timer"
     [[ "$ended" != timer ]] || { timer=""; break; }
   done
@@ -372,13 +391,13 @@ reap_within() {
 stop_all() {  # SIGTERM to all, one grace period for all together, then SIGKILL
   local label
   signal_all TERM
-  reap_within 5
+  reap_within 5 services
   alive_labels
   if ((${#alive[@]})); then
     echo "run.sh: ${alive[*]} did not stop within 5 s of SIGTERM; killing" >&2
     for label in "${alive[@]}"; do fault "$label" 137 "killed: did not stop within 5 s of SIGTERM"; done
     signal_all KILL
-    reap_within 5
+    reap_within 5 services
   fi
 }
 
@@ -389,6 +408,24 @@ trap 'interrupted=1' INT TERM
 echo "run: scenario $scenario, vessels [$vessel_ids], domain $domain, folder $out_dir"
 if ((${#is_external[@]})); then
   echo "run: no agent for vessel(s) ${external//,/ }: a bridge must answer for them on domain $domain"
+fi
+if [[ "$discovery" == auto ]]; then
+  # A server on the host's own loopback could clash with another run's, and a bridge joining
+  # from outside would have to know of it: only an isolated run chooses it by itself.
+  fleet_size=$(wc -w <<<"$vessel_ids")
+  if ((host_network == 0)) && [[ -z "${USV_DDS_PROFILE:-}" ]] && ((fleet_size >= discovery_server_from_vessels)); then
+    discovery=server
+  else
+    discovery=simple
+  fi
+fi
+if [[ "$discovery" == server ]]; then
+  command -v fast-discovery-server >/dev/null || bad_input "--discovery server needs fast-discovery-server (Debian fastdds-tools)"
+  export USV_DDS_PROFILE=$deploy_dir/profiles/discovery_server.xml
+  # Clients that start before it is up keep calling it until it answers: no wait needed.
+  start discovery fast-discovery-server -x "usv.discovery_server@$USV_DDS_PROFILE"
+  service_labels[discovery]=1
+  echo "run: discovery through a server on 127.0.0.1:11811 ($USV_DDS_PROFILE)"
 fi
 if ((view)) && [[ -z "${USV_VIEWER_OUTSIDE:-}" ]]; then
   start_viewer
@@ -450,6 +487,11 @@ while [[ -z "$ended_by" ]]; do
         fault coordinator "$ended_status" "run stopped: no restart left"
         ended_by=coordinator-gone
       fi ;;
+    discovery)
+      ended_early[discovery]=1
+      # Processes already matched keep talking directly; none can join any more.
+      fault discovery "$ended_status" "none: the discovery server is gone, no process can join from now on"
+      echo "run.sh: the discovery server ended during the run ($ended_status)" >&2 ;;
     recorder)
       ended_early[recorder]=1
       # Exit 0: it recorded the run's final status (it may go before the world does). After

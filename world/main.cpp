@@ -40,10 +40,12 @@ int runWorld(int argc, char** argv) {
     std::filesystem::create_directories(options.out_dir);
 
     dds::Participant participant(node::forTimeMode(dds_options, scenario.simulation.mode), "usv_world");
-    world::WorldNode node(scenario, participant, options);
-    const int status = node.run();
-    node::exitIfTeardownHangs(status);
-    return status;
+    int status = 0;
+    {
+      world::WorldNode node(scenario, participant, options);
+      status = node.run();
+    }  // its files are closed here
+    node::endProcessWithoutDdsTeardown(status);
   });
 }
 }  // namespace

@@ -413,12 +413,7 @@ int runRecorder(int argc, char** argv) {
     Recorder recorder(participant, log, options);
     std::cout << "recorder: recording every topic into " << options.log_path << std::endl;
     const int status = recorder.run();
-    // Everything is committed and closed. Fast DDS 2.9.1 can abort on an internal assertion
-    // (PDP::check_remote_participant_liveliness) while the other participants of a finished
-    // run leave at the same moment, as seen once in ~50 runs here: leave now, without
-    // tearing the participant down, so the run's last process cannot fail on its way out.
-    std::cout.flush();
-    std::_Exit(status);
+    node::endProcessWithoutDdsTeardown(status);  // the log is committed
   });
 }
 

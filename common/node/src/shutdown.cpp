@@ -73,4 +73,9 @@ void exitIfTeardownHangs(int status, std::chrono::seconds limit) {
   }).detach();
 }
 
+void endProcessWithoutDdsTeardown(int status) {
+  std::fflush(nullptr);
+  std::_Exit(status);
+}
+
 }  // namespace usv::node
