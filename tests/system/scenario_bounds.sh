@@ -78,7 +78,7 @@ refused "over 64 vessels" "$f" "'vessels'" "has 65 entries; allowed 1 .. 64"
 
 # ---- the planner's grid ------------------------------------------------------------------
 f=$scratch/grid_too_large.yaml
-refused "planner grid over 2^24 cells" "$f" "'planner.resolution_m'" "allowed at most 16777216"
+refused "planner grid over 2^27 cells" "$f" "'planner.resolution_m'" "allowed at most 134217728"
 
 # ---- absurd values -----------------------------------------------------------------------
 f=$scratch/hull_1e300.yaml

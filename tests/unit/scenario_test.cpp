@@ -217,11 +217,11 @@ TEST(ScenarioBounds, PlannerGridTooLargeForThePlannersIsRefused) {
   const std::string e = errorOf(big + "planner: {resolution_m: 0.1}\n");
   EXPECT_TRUE(mentions(e, "'planner.resolution_m'")) << e;
   EXPECT_TRUE(mentions(e, "20000 x 20000 = 400000000 cells")) << e;
-  EXPECT_TRUE(mentions(e, "allowed at most 16777216")) << e;
-  EXPECT_TRUE(mentions(e, "allowed resolution_m for this map: [0.49, 50]")) << e;
+  EXPECT_TRUE(mentions(e, "allowed at most 134217728 (2^27)")) << e;
+  EXPECT_TRUE(mentions(e, "allowed resolution_m for this map: [0.18, 50]")) << e;
   // The resolution the message offers loads; a hair finer does not.
-  EXPECT_EQ(errorOf(big + "planner: {resolution_m: 0.49}\n"), "");
-  EXPECT_NE(errorOf(big + "planner: {resolution_m: 0.48}\n"), "");
+  EXPECT_EQ(errorOf(big + "planner: {resolution_m: 0.18}\n"), "");
+  EXPECT_NE(errorOf(big + "planner: {resolution_m: 0.17}\n"), "");
   // A map narrower than one cell has no grid at all.
   const std::string e_thin = errorOf(withLine("max: [100, 100]", "max: [100, -99.5]"));
   EXPECT_TRUE(mentions(e_thin, "'map.bounds': 200 m x 0.5 m is narrower than one planner cell")) << e_thin;
@@ -229,9 +229,12 @@ TEST(ScenarioBounds, PlannerGridTooLargeForThePlannersIsRefused) {
   const std::string e_huge = errorOf(withLine("bounds: {min: [-100, -100], max: [100, 100]}",
                                               "bounds: {min: [-1e6, -1e6], max: [1e6, 1e6]}"));
   EXPECT_TRUE(mentions(e_huge, "1600000000 cells even at the coarsest planner.resolution_m of 50 m")) << e_huge;
-  // Exactly 2^24 cells (4096 x 4096 at 1 m) is still allowed.
+  // Exactly 2^27 cells (16384 x 8192 at 1 m) is still allowed, one more row is not.
   EXPECT_EQ(errorOf(withLine("bounds: {min: [-100, -100], max: [100, 100]}",
-                             "bounds: {min: [-100, -100], max: [3996, 3996]}")),
+                             "bounds: {min: [-100, -100], max: [16284, 8092]}")),
+            "");
+  EXPECT_NE(errorOf(withLine("bounds: {min: [-100, -100], max: [100, 100]}",
+                             "bounds: {min: [-100, -100], max: [16284, 8093]}")),
             "");
 }
 

@@ -266,11 +266,12 @@ void checkPlannerGrid(const MapReader& map_reader, const MapReader& planner_read
   if (finest > kMaxResolution_m) {
     out << "would have " << whole(cellsFor(kMaxResolution_m)) << " cells even at the coarsest planner.resolution_m of "
         << kMaxResolution_m << " m; allowed at most " << limits::kMaxPlannerGridCells
-        << " (2^24) cells: make the map smaller";
+        << " (" << limits::kMaxPlannerGridCellsText << ") cells: make the map smaller";
   } else {
     out << "at " << resolution_m << " m cells would have " << whole(std::ceil(width / resolution_m - 1e-9)) << " x "
         << whole(std::ceil(height / resolution_m - 1e-9)) << " = " << whole(cells) << " cells; allowed at most "
-        << limits::kMaxPlannerGridCells << " (2^24) cells, about 41 bytes each in every agent and the coordinator; "
+        << limits::kMaxPlannerGridCells << " (" << limits::kMaxPlannerGridCellsText
+        << ") cells, 2 bits each in a grid file the planning processes of a host share; "
         << "allowed resolution_m for this map: [" << finest << ", " << kMaxResolution_m << "]";
   }
   planner_reader.fail("resolution_m", out.str());

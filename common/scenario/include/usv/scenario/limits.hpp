@@ -23,11 +23,13 @@ inline constexpr std::size_t kMaxScenarioNameLength = 128;
 inline constexpr std::size_t kMaxFleet = 64;
 
 /// Cells of the planner's occupancy grid, ceil(width / resolution) x ceil(height /
-/// resolution). Every agent and the coordinator hold one grid with its search arrays:
-/// about 41 bytes a cell (1 byte occupancy, a 24-byte search node, 16 bytes of jump
-/// tables; common/planner grid.hpp, grid_search.hpp), so 2^24 cells are about 0.7 GB per
-/// process. The planner itself refuses more than 2e8 cells and indexes cells with int32.
-inline constexpr std::size_t kMaxPlannerGridCells = std::size_t{1} << 24;
+/// resolution). The grid costs 2 bits a cell (bit-packed by rows and by columns), in one
+/// read-only file that every planning process of a host maps (docs/planner.md); search
+/// state is kept only for the cells a query touches. 2^27 cells (e.g. 16 km x 8 km at
+/// 1 m) are a 32 MB grid. The planner itself refuses more than 2e8 cells and indexes
+/// cells with int32.
+inline constexpr std::size_t kMaxPlannerGridCells = std::size_t{1} << 27;
+inline constexpr const char* kMaxPlannerGridCellsText = "2^27";
 
 /// Every coordinate of the file (bounds, starts, routes, obstacle vertices and centres)
 /// lies within +-1000 km of the origin: the world frame is a local tangent plane.
