@@ -29,6 +29,8 @@ find_package(SQLite3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 find_program(FASTDDSGEN fastddsgen REQUIRED)
+# Optional: another vendor's bridge and reader for the system tests (tests/tools/cyclone).
+find_package(CycloneDDS QUIET)
 
 function(usv_library name alias)
   add_library(${name} ${ARGN})

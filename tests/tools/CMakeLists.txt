@@ -7,3 +7,10 @@ target_link_libraries(usv_bridge_probe PRIVATE usv::node usv::dds usv::scenario)
 # once (tests/system/forged_writes.sh).
 usv_executable(usv_forge forge.cpp)
 target_link_libraries(usv_forge PRIVATE usv::node usv::dds usv::scenario)
+# usv_cyclone_bridge, usv_cyclone_reader: the same topics from Cyclone DDS, in C
+# (tests/system/cyclone_bridge.sh, docs/cyclone.md).
+if(CycloneDDS_FOUND)
+  add_subdirectory(cyclone)
+else()
+  message(STATUS "CycloneDDS not found: no usv_cyclone_bridge / usv_cyclone_reader (deploy/setup.sh installs it)")
+endif()
