@@ -45,3 +45,7 @@ usv_system_test(experiment_collisions 120)
 usv_system_test(run_verdict 60)
 usv_system_test(multihost_realtime_loss10 600)
 usv_system_test(forged_writes 600)
+# Another vendor's bridge and reader (Cyclone DDS, C; built only when CycloneDDS is found).
+if(TARGET usv_cyclone_bridge)
+  usv_system_test(cyclone_bridge 300)
+endif()

@@ -8,9 +8,15 @@ enumerations, booleans and strings exactly. usv/fleet_state (not recorded) is ch
 against the per-vessel, target and run status rows of its tick.
 
 Both are compared as multisets of whole samples, so every sample must be on both sides as
-often (repeated commands included). One difference is allowed and reported: the recorder
-stops 0.3 s after the world's final run status, so samples the coordinator writes for that
-final tick (assignment, hunt_status) may be missing from run.db; nothing else may.
+often (repeated commands included). Two differences are allowed and reported:
+  - usv/vessel_command is volatile: a reader gets a command writer's samples only once it
+    has matched that writer, and the agents wait for the world's reader, not for ours or
+    the recorder's. Per vessel, the commands before the first tick that both sides hold
+    are left out (counted in "before_both_matched"); from that tick on, both must be equal.
+  - The recorder stops 0.3 s after the world's final run status, so samples the
+    coordinator writes for that final tick (assignment, hunt_status) may be missing from
+    run.db.
+Nothing else may differ.
 
 Prints one JSON line (per topic: samples on each side, matched, missing on either side,
 the first differences) and exits 0 when everything matches, 1 otherwise, 2 on bad input.
@@ -148,6 +154,23 @@ def maps_from_db(db):
     return out
 
 
+def from_first_common_tick(samples, rows, tick_index):
+    """Commands (field 0: vessel id) from each vessel's first tick held on both sides on;
+    returns them and, per vessel, that tick and how many were left out on each side."""
+    def first_ticks(items):
+        first = {}
+        for t in items:
+            first[t[0]] = min(first.get(t[0], t[tick_index]), t[tick_index])
+        return first
+    got, want = first_ticks(samples), first_ticks(rows)
+    start = {v: max(got[v], want[v]) for v in got.keys() & want.keys()}
+    keep = lambda t: t[0] in start and t[tick_index] >= start[t[0]]
+    skipped = {str(v): {"from_tick": start.get(v), "received_left_out": sum(1 for t in samples if t[0] == v and not keep(t)),
+                        "recorded_left_out": sum(1 for t in rows if t[0] == v and not keep(t))}
+               for v in sorted(got.keys() | want.keys())}
+    return [t for t in samples if keep(t)], [t for t in rows if keep(t)], skipped
+
+
 def compare(name, received, recorded, final_tick=None, tick_of=None):
     """Multiset comparison; returns the topic's report."""
     got, want = collections.Counter(received), collections.Counter(recorded)
@@ -202,8 +225,16 @@ def main():
     for topic, (table, key, fields) in TOPICS.items():
         tick_index = [f for f, _, _ in fields].index("tick")
         rows = [row_tuple(r, fields) for r in db.execute(f"SELECT * FROM {table} ORDER BY seq")]
-        reports[topic] = compare(topic, [sample_tuple(s, fields) for s in received.get(topic, [])], rows,
-                                 final_tick, lambda t, i=tick_index: t[i])
+        samples = [sample_tuple(s, fields) for s in received.get(topic, [])]
+        skipped = None
+        if topic == "usv/vessel_command":
+            samples, rows, skipped = from_first_common_tick(samples, rows, tick_index)
+        reports[topic] = compare(topic, samples, rows, final_tick, lambda t, i=tick_index: t[i])
+        if skipped is not None:
+            reports[topic]["before_both_matched"] = skipped
+            # A vessel whose commands only one side holds is a difference, not a late match.
+            if any(v["from_tick"] is None for v in skipped.values()):
+                reports[topic]["ok"] = False
     reports["usv/planned_path"] = compare(
         "usv/planned_path", [path_tuple_from_sample(s) for s in received.get("usv/planned_path", [])], paths_from_db(db))
     reports["usv/obstacle_map"] = compare(
