@@ -47,42 +47,56 @@ wait "$reader_pid" || reader_status=$?
 ((reader_status == 0)) || fail "usv_cyclone_reader exited $reader_status: $(tail -3 "$scratch/reader.err")"
 grep -q "no agent for vessel(s) 2" "$scratch/run.out" || fail "run.sh did not report vessel 2 as external"
 
-# The run: captured, clean, vessel 2 in the hunt to the end.
-result=$run_dir/result.json
+# The run folder, the bridge's and the reader's summaries, and the reader's samples against
+# run.db, checked in one go (one Python start: on a loaded machine each costs seconds).
 all_exited_zero "$run_dir"
-expect_json "$run_dir/processes.json" 'sorted(r.keys())' "['agent_1', 'agent_3', 'coordinator', 'recorder', 'world']"
-expect_json "$result" 'r["outcome"]' captured
-expect_json "$result" 'r["collisions"]' 0
-expect_json "$result" 'len(r["lost_vessels"])' 0
-expect_json "$result" 'r["rejected_commands"]' 0
-expect_json "$result" 'len(r.get("foreign_commands", []))' 0
-expect_json "$result" '[v["status"] for v in r["vessels"] if v["id"] == 2]' "['active']"
-expect_json "$result" '[v["path_length_m"] > 500 for v in r["vessels"] if v["id"] == 2]' '[True]'
-ticks=$(json "$result" 'r["ticks"]')
-
-# The bridge answered every tick once (and only repeated while waiting).
-summary=$scratch/bridge-summary.json
-grep '"summary":true' "$scratch/bridge.out" >"$summary" || fail "the bridge printed no summary"
-expect_json "$summary" 'r["ended"]' finished
-expect_json "$summary" 'r["outcome"]' captured
-expect_json "$summary" 'r["commands_sent"]' "$ticks"
-expect_json "$summary" 'r["failed_writes"]' 0
-expect_json "$summary" 'r["foreign_fleet_samples"] + r["implausible_fleet_samples"] + r["refused_assignments"]' 0
-# ... and the world's run log holds its command for every tick 0..ticks-1.
-answered=$(sqlite3 "$run_dir/run.db" "SELECT count(DISTINCT tick) || ' ' || min(tick) || ' ' || max(tick) FROM vessel_command WHERE vessel_id = 2")
-[[ "$answered" == "$ticks 0 $((ticks - 1))" ]] || fail "run.db holds vessel 2's commands for (count min max) '$answered', expected '$ticks 0 $((ticks - 1))'"
-
-# The Cyclone reader: nothing lost or rejected, and the same samples as run.db.
+grep '"summary":true' "$scratch/bridge.out" >"$scratch/bridge-summary.json" || fail "the bridge printed no summary"
 echo "$reader_summary" >"$scratch/reader-summary.json"
-expect_json "$scratch/reader-summary.json" 'r["ended"]' finished
-expect_json "$scratch/reader-summary.json" 'sum(r["lost"].values()) + sum(r["rejected"].values())' 0
 report=$scratch/compare.json
-python3 "$source_dir/tests/tools/cyclone/compare_run_db.py" "$samples" "$run_dir/run.db" --json "$report" >/dev/null ||
-  fail "the Cyclone reader's samples differ from run.db: $(cat "$report" 2>/dev/null)"
-expect_json "$report" 'r["ok"]' True
-# Every state of every tick went through Cyclone, not just some.
-expect_json "$report" 'r["topics"]["usv/vessel_state"]["matched"] == 3 * (r["final_tick"] + 1)' True
-expect_json "$report" 'r["topics"]["usv/fleet_state"]["received"] == r["final_tick"] + 1' True
-
-matched=$(json "$report" 'sum(t.get("matched", t.get("parts_matched", 0)) for t in r["topics"].values())')
-pass "captured after $ticks ticks with vessel 2 on Cyclone DDS ($(json "$summary" 'r["keep_alives"]') keep-alive repeats); the Cyclone reader's $matched samples equal run.db bit for bit"
+python3 "$source_dir/tests/tools/cyclone/compare_run_db.py" "$scratch/cyclone_samples.jsonl" "$run_dir/run.db" \
+  --json "$report" >/dev/null || fail "the Cyclone reader's samples differ from run.db: $(cat "$report" 2>/dev/null)"
+checked=$(python3 - "$run_dir" "$scratch" <<'PY'
+import json, sqlite3, sys
+run_dir, scratch = sys.argv[1], sys.argv[2]
+load = lambda path: json.load(open(path))
+result, procs = load(f"{run_dir}/result.json"), load(f"{run_dir}/processes.json")
+bridge, reader = load(f"{scratch}/bridge-summary.json"), load(f"{scratch}/reader-summary.json")
+report = load(f"{scratch}/compare.json")
+ticks = result["ticks"]
+vessel2 = [v for v in result["vessels"] if v["id"] == 2]
+answered = sqlite3.connect(f"{run_dir}/run.db").execute(
+    "SELECT count(DISTINCT tick), min(tick), max(tick) FROM vessel_command WHERE vessel_id = 2").fetchone()
+topics = report["topics"]
+checks = {
+    # The run: captured, clean, vessel 2 in the hunt to the end, no agent for it.
+    "processes": sorted(procs) == ["agent_1", "agent_3", "coordinator", "recorder", "world"],
+    "outcome captured": result["outcome"] == "captured",
+    "no collision": result["collisions"] == 0,
+    "no vessel lost": result["lost_vessels"] == [],
+    "no rejected or foreign command": result["rejected_commands"] == 0 and not result.get("foreign_commands"),
+    "vessel 2 active and moved": [(v["status"], v["path_length_m"] > 500) for v in vessel2] == [("active", True)],
+    # The bridge answered every tick once, and the world has each answer.
+    "bridge finished": bridge["ended"] == "finished" and bridge["outcome"] == "captured",
+    "bridge answered every tick": bridge["commands_sent"] == ticks and bridge["failed_writes"] == 0,
+    "bridge refused nothing": bridge["foreign_fleet_samples"] + bridge["implausible_fleet_samples"]
+                              + bridge["refused_assignments"] == 0,
+    "run.db has vessel 2's command of every tick": tuple(answered) == (ticks, 0, ticks - 1),
+    # The reader: nothing lost, every sample equal to run.db, every tick of the states.
+    "reader finished": reader["ended"] == "finished",
+    "reader lost nothing": sum(reader["lost"].values()) + sum(reader["rejected"].values()) == 0,
+    "samples equal run.db": report["ok"],
+    "every vessel state": topics["usv/vessel_state"]["matched"] == 3 * (report["final_tick"] + 1),
+    "every fleet state": topics["usv/fleet_state"]["received"] == report["final_tick"] + 1,
+    "final tick is the run's": report["final_tick"] == ticks,
+}
+failed = [name for name, ok in checks.items() if not ok]
+if failed:
+    print("failed checks: " + ", ".join(failed) + f"; answered {answered}; bridge {bridge}", file=sys.stderr)
+    sys.exit(1)
+matched = sum(t.get("matched", t.get("parts_matched", 0)) for t in topics.values())
+late = {v: d["from_tick"] for v, d in topics["usv/vessel_command"]["before_both_matched"].items() if d["from_tick"]}
+print(f"captured after {ticks} ticks with vessel 2 on Cyclone DDS ({bridge['keep_alives']} keep-alive repeats); "
+      f"the Cyclone reader's {matched} samples equal run.db bit for bit (commands compared from tick {late or 0})")
+PY
+) || fail "see above (run folder $run_dir)"
+pass "$checked"

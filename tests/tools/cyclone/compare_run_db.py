@@ -12,7 +12,8 @@ often (repeated commands included). Two differences are allowed and reported:
   - usv/vessel_command is volatile: a reader gets a command writer's samples only once it
     has matched that writer, and the agents wait for the world's reader, not for ours or
     the recorder's. Per vessel, the commands before the first tick that both sides hold
-    are left out (counted in "before_both_matched"); from that tick on, both must be equal.
+    are left out (counted in "before_both_matched"), and that tick's repeats count once;
+    from then on, both must be equal.
   - The recorder stops 0.3 s after the world's final run status, so samples the
     coordinator writes for that final tick (assignment, hunt_status) may be missing from
     run.db.
@@ -165,10 +166,26 @@ def from_first_common_tick(samples, rows, tick_index):
     got, want = first_ticks(samples), first_ticks(rows)
     start = {v: max(got[v], want[v]) for v in got.keys() & want.keys()}
     keep = lambda t: t[0] in start and t[tick_index] >= start[t[0]]
-    skipped = {str(v): {"from_tick": start.get(v), "received_left_out": sum(1 for t in samples if t[0] == v and not keep(t)),
-                        "recorded_left_out": sum(1 for t in rows if t[0] == v and not keep(t))}
+
+    def kept(items):
+        # At the first common tick one side may hold a repeat of that tick's command sent
+        # before the other side had matched: that tick counts once per distinct sample.
+        seen_at_start, out = set(), []
+        for t in items:
+            if not keep(t):
+                continue
+            if t[tick_index] == start[t[0]]:
+                if t in seen_at_start:
+                    continue
+                seen_at_start.add(t)
+            out.append(t)
+        return out
+    got_kept, want_kept = kept(samples), kept(rows)
+    skipped = {str(v): {"from_tick": start.get(v),
+                        "received_left_out": sum(1 for t in samples if t[0] == v) - sum(1 for t in got_kept if t[0] == v),
+                        "recorded_left_out": sum(1 for t in rows if t[0] == v) - sum(1 for t in want_kept if t[0] == v)}
                for v in sorted(got.keys() | want.keys())}
-    return [t for t in samples if keep(t)], [t for t in rows if keep(t)], skipped
+    return got_kept, want_kept, skipped
 
 
 def compare(name, received, recorded, final_tick=None, tick_of=None):
