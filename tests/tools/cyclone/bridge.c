@@ -58,7 +58,7 @@ struct counters {
   uint64_t foreign_fleet_samples;
   uint64_t implausible_fleet_samples;
   uint64_t refused_assignments;
-  uint64_t ticks_without_hunt; /* ticks answered with a stop: own vessel not in the hunt */
+  uint64_t ticks_without_hunt; /* ticks answered with a stop: own vessel collided or lost */
 };
 
 static void usage(FILE *out) {
@@ -325,7 +325,9 @@ static int run(struct bridge *b) {
         return 1;
       }
       const usv_msg_VesselCommand cmd = steer(&b->config, &b->view);
-      if (cmd.surge_mps == 0.0 && !b->view.have_assignment) ++b->n.ticks_without_hunt;
+      if (b->view.own.status != usv_msg_VESSEL_ACTIVE && b->view.own.status != usv_msg_VESSEL_WAITING) {
+        ++b->n.ticks_without_hunt;
+      }
       write_command(b, &cmd);
       b->last_answer = cmd;
       b->have_answer = true;
