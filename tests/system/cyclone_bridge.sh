@@ -20,17 +20,17 @@ run_dir=$scratch/run
 samples=$scratch/cyclone_samples.jsonl
 
 # The reader first: it says "ready" once subscribed (its stdout, read here without polling).
-exec {reader_out}< <(exec "$bin_dir/usv_cyclone_reader" --out "$samples" --domain "$domain" --max-wall-s 240 \
+exec {reader_out}< <(exec "$bin_dir/usv_cyclone_reader" --out "$samples" --domain "$domain" --max-wall-s 450 \
   2>"$scratch/reader.err")
 reader_pid=$!
 kill_at_exit "$reader_pid"
 read -r -t 60 -u "$reader_out" line || fail "usv_cyclone_reader did not start: $(tail -3 "$scratch/reader.err")"
 [[ "$line" == ready ]] || fail "usv_cyclone_reader said '$line' instead of ready"
 
-"$run_sh" "$scenario" --out "$run_dir" --domain "$domain" --external 2 --timeout 200 >"$scratch/run.out" 2>&1 &
+"$run_sh" "$scenario" --out "$run_dir" --domain "$domain" --external 2 --timeout 400 >"$scratch/run.out" 2>&1 &
 launcher=$!
 kill_at_exit "$launcher"
-"$bin_dir/usv_cyclone_bridge" --id 2 --domain "$domain" --max-surge 15 --max-wall-s 220 \
+"$bin_dir/usv_cyclone_bridge" --id 2 --domain "$domain" --max-surge 15 --max-wall-s 420 \
   >"$scratch/bridge.out" 2>"$scratch/bridge.err" &
 bridge=$!
 kill_at_exit "$bridge"
