@@ -12,9 +12,10 @@
       (maxInitialPeersRange 64 in localhost.xml: indices 0..63) looks for it, and probes
       the ports of indices 0..MaxAutoParticipantIndex at 127.0.0.1 for peers.
     - MaxAutoParticipantIndex 63: Cyclone's default (9) allows 10 participants per host;
-      a Cyclone bridge joining a run with 10 participants already running (a 7-vessel
-      fleet: world, coordinator, recorder, 7 agents) fails with "Failed to find a free
-      participant index". 63 matches the 64 indices Fast DDS probes.
+      a Cyclone bridge joining a run with 10 participants already running (world,
+      coordinator, recorder and 7 agents: one vessel of an 8-vessel fleet on the bridge)
+      fails with "Failed to find a free participant index". 63 matches the 64 indices Fast
+      DDS probes (tests/system/cyclone_participant_index.sh).
   Use: usv_cyclone_bridge / usv_cyclone_reader load this file by default (--config FILE
   for another); other Cyclone programs: CYCLONEDDS_URI=file://$PWD/deploy/profiles/cyclone.xml
 -->
