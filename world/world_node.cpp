@@ -333,9 +333,12 @@ bool WorldNode::coordinatorGoneTooLong() {
 
 bool WorldNode::startUp() {
   // Every agent answers tick 0 once it has the map, the states and its assignment.
-  const double deadline = steadySeconds() + scenario_.simulation.startup_timeout_s;
+  // The time limit runs from the last agent that joined: on a starved machine discovery of
+  // a large fleet is slow but goes on, and only a start-up that has stalled is given up.
+  double deadline = steadySeconds() + scenario_.simulation.startup_timeout_s;
   double next_report = steadySeconds() + 5.0;
   liveness_.onTickPublished(steadySeconds());
+  std::size_t still_waiting = liveness_.waitingFor(0).size();
   while (!liveness_.complete(0)) {
     const std::uint64_t seen = wake_->generation();
     if (node::stopRequested()) return false;
@@ -344,6 +347,11 @@ bool WorldNode::startUp() {
     noteHuntPhase();
     if (liveness_.complete(0)) break;
     const double now = steadySeconds();
+    const std::size_t waiting = liveness_.waitingFor(0).size();
+    if (waiting < still_waiting) {
+      still_waiting = waiting;
+      deadline = now + scenario_.simulation.startup_timeout_s;
+    }
     if (now >= deadline) break;
     if (now >= next_report) {
       std::cout << "world: waiting for " << liveness_.waitingFor(0).size() << " agent(s) to join" << std::endl;
