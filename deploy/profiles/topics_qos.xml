@@ -24,6 +24,14 @@
                    the full bound (4.3 MB) per allocated sample, hence allocated_samples 1;
                    the REALLOC part matters only if a type ever becomes unbounded.
 
+    usv.report.*   usv/vessel_report: best effort, keep last 1, volatile. A measured boat's
+                   position is worth something only while it is new: a lost report is
+                   replaced by the next one (1..20 Hz), never retransmitted, and a slow or
+                   distant reader never blocks the bridge. The reader requests best effort,
+                   so a RELIABLE writer of another stack matches too. No deadline and
+                   AUTOMATIC liveliness: the world judges a report's age by its content
+                   (scenario external_vessels.stale_after_s / lost_after_s).
+
   Resource limits: the values below suit up to 64 vessels for tools that use these
   profiles directly; usv::dds overrides them in code from the fleet size (Fast DDS's own
   default of 10 instances silently drops the 11th vessel).
@@ -177,6 +185,44 @@
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
+        <data_sharing><kind>OFF</kind></data_sharing>
+      </qos>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+    </data_reader>
+
+    <!-- ===== vessel reports (measured vessels) ======================================== -->
+    <data_writer profile_name="usv.report.writer">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos>
+          <max_samples>64</max_samples>
+          <max_instances>64</max_instances>
+          <max_samples_per_instance>1</max_samples_per_instance>
+          <allocated_samples>8</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>BEST_EFFORT</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+        <publishMode><kind>SYNCHRONOUS</kind></publishMode>
+        <data_sharing><kind>OFF</kind></data_sharing>
+      </qos>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+    </data_writer>
+
+    <data_reader profile_name="usv.report.reader">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos>
+          <max_samples>64</max_samples>
+          <max_instances>64</max_instances>
+          <max_samples_per_instance>1</max_samples_per_instance>
+          <allocated_samples>8</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>BEST_EFFORT</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>

@@ -111,7 +111,8 @@ TEST(RoundTrip, PlannedPath) { expectRoundTrip<dds::PlannedPathTopic>(); }
 TEST(RoundTrip, Assignment) { expectRoundTrip<dds::AssignmentTopic>(); }
 TEST(RoundTrip, HuntStatus) { expectRoundTrip<dds::HuntStatusTopic>(); }
 TEST(RoundTrip, FleetState) { expectRoundTrip<dds::FleetStateTopic>(); }
-static_assert(std::tuple_size_v<dds::AllTopics> == 9, "a topic was added: add its RoundTrip case");
+TEST(RoundTrip, VesselReport) { expectRoundTrip<dds::VesselReportTopic>(); }
+static_assert(std::tuple_size_v<dds::AllTopics> == 10, "a topic was added: add its RoundTrip case");
 
 // ---- the QoS contract of docs/topics.md, as Fast DDS actually applied it ----------------
 
@@ -129,14 +130,17 @@ void expectContract(dds::Participant& participant, std::size_t fleet) {
   const fdds::DataWriterQos& w = publisher.native().get_qos();
   const fdds::DataReaderQos& r = subscriber.native().get_qos();
   const bool command = std::string(Topic::kName) == "usv/vessel_command";
+  const bool report = std::string(Topic::kName) == "usv/vessel_report";
 
-  EXPECT_EQ(w.reliability().kind, fdds::RELIABLE_RELIABILITY_QOS);
-  EXPECT_EQ(r.reliability().kind, fdds::RELIABLE_RELIABILITY_QOS);
+  const auto reliability = report ? fdds::BEST_EFFORT_RELIABILITY_QOS : fdds::RELIABLE_RELIABILITY_QOS;
+  EXPECT_EQ(w.reliability().kind, reliability);
+  EXPECT_EQ(r.reliability().kind, reliability);
   EXPECT_EQ(w.history().kind, fdds::KEEP_LAST_HISTORY_QOS);
   EXPECT_EQ(w.history().depth, 1);
   EXPECT_EQ(r.history().kind, fdds::KEEP_LAST_HISTORY_QOS);
   EXPECT_EQ(r.history().depth, 1);
-  const auto durability = command ? fdds::VOLATILE_DURABILITY_QOS : fdds::TRANSIENT_LOCAL_DURABILITY_QOS;
+  const auto durability =
+      command || report ? fdds::VOLATILE_DURABILITY_QOS : fdds::TRANSIENT_LOCAL_DURABILITY_QOS;
   EXPECT_EQ(w.durability().kind, durability);
   EXPECT_EQ(r.durability().kind, durability);
   EXPECT_EQ(w.data_sharing().kind(), fdds::OFF);

@@ -35,6 +35,7 @@ inline void fill(msg::ObstacleMap& s) {
   s.true_obstacles({shape});
   shape.inflation_m(2.0);
   s.planning_obstacles({shape});
+  s.origin().valid(true); s.origin().lat_deg(59.4370); s.origin().lon_deg(24.7536);
 }
 inline void fill(msg::RunStatus& s) {
   s.sim_time_ns(3'000'000'000); s.tick(30); s.outcome(msg::OUTCOME_CAPTURED); s.capture_time_s(2.9);
@@ -70,6 +71,12 @@ inline void fill(msg::FleetState& s) {
   s.vessels(vessels);
   fill(s.target());
   fill(s.status());
+}
+inline void fill(msg::VesselReport& s) {
+  s.vessel_id(2); s.measurement_time_ns(1'797'000'000'123'456'789); s.fix_quality(msg::FIX_RTK_FIXED);
+  s.position_frame(msg::POSITION_WGS84); s.x_m(0.0); s.y_m(0.0); s.lat_deg(59.4371);
+  s.lon_deg(24.7538); s.horizontal_accuracy_m(0.05); s.heading_rad(0.3); s.course_rad(0.32);
+  s.speed_mps(2.1); s.yaw_rate_valid(true); s.yaw_rate_radps(-0.01);
 }
 
 }  // namespace usv::test

@@ -54,7 +54,8 @@ fdds::DataWriterQos writerQos(detail::ParticipantCore& core, const std::string& 
     throw DdsError("data writer profile '" + profile + "' is not defined (loaded from '" +
                    core.profiles().participant_file + "')");
   }
-  const bool carries_ticks = profile != profiles::kMapWriter;
+  // The map is one sample; reports are measurements, where only the newest counts.
+  const bool carries_ticks = profile != profiles::kMapWriter && profile != profiles::kReportWriter;
   if (core.options().lossless_writers && carries_ticks) {
     qos.history().kind = fdds::KEEP_ALL_HISTORY_QOS;
     qos.resource_limits().max_samples_per_instance = losslessDepth(fleet_size);

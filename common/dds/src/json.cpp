@@ -66,6 +66,11 @@ std::string name(msg::PlanStatus v) {
   return enumName(v, {"PLAN_NONE", "PLAN_FOUND", "PLAN_START_BLOCKED", "PLAN_GOAL_BLOCKED",
                       "PLAN_UNREACHABLE", "PLAN_BUDGET_EXHAUSTED", "PLAN_DIRECT"});
 }
+std::string name(msg::FixQuality v) {
+  return enumName(v, {"FIX_NONE", "FIX_GNSS", "FIX_DGNSS", "FIX_RTK_FLOAT", "FIX_RTK_FIXED",
+                      "FIX_DEAD_RECKONING", "FIX_SIMULATED"});
+}
+std::string name(msg::PositionFrame v) { return enumName(v, {"POSITION_LOCAL", "POSITION_WGS84"}); }
 
 // Builds {"key":value,...} in field order.
 class Object {
@@ -143,6 +148,34 @@ std::string toJson(const msg::ObstacleMap& m) {
       .field("safety_margin_m", number(m.safety_margin_m()))
       .field("true_obstacles", array(m.true_obstacles()))
       .field("planning_obstacles", array(m.planning_obstacles()))
+      .field("origin", toJson(m.origin()))
+      .str();
+}
+
+std::string toJson(const msg::GeoOrigin& o) {
+  return Object()
+      .field("valid", boolean(o.valid()))
+      .field("lat_deg", number(o.lat_deg()))
+      .field("lon_deg", number(o.lon_deg()))
+      .str();
+}
+
+std::string toJson(const msg::VesselReport& r) {
+  return Object()
+      .field("vessel_id", number(static_cast<unsigned long long>(r.vessel_id())))
+      .field("measurement_time_ns", number(static_cast<long long>(r.measurement_time_ns())))
+      .field("fix_quality", name(r.fix_quality()))
+      .field("position_frame", name(r.position_frame()))
+      .field("x_m", number(r.x_m()))
+      .field("y_m", number(r.y_m()))
+      .field("lat_deg", number(r.lat_deg()))
+      .field("lon_deg", number(r.lon_deg()))
+      .field("horizontal_accuracy_m", number(r.horizontal_accuracy_m()))
+      .field("heading_rad", number(r.heading_rad()))
+      .field("course_rad", number(r.course_rad()))
+      .field("speed_mps", number(r.speed_mps()))
+      .field("yaw_rate_valid", boolean(r.yaw_rate_valid()))
+      .field("yaw_rate_radps", number(r.yaw_rate_radps()))
       .str();
 }
 

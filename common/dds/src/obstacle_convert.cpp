@@ -48,6 +48,11 @@ void checkMapScalars(const std::string& scenario_name, geom::Vec2 bounds_min, ge
   }
 }
 
+void checkOrigin(geo::GeoPoint origin) {
+  const std::string problem = geo::geoPointProblem(origin);
+  if (!problem.empty()) fail("obstacle map: origin: " + problem);
+}
+
 std::vector<msg::ObstacleShape> toMessages(const std::vector<geom::Obstacle>& obstacles,
                                            const char* list) {
   checkListSize(obstacles.size(), list);
@@ -154,6 +159,12 @@ msg::ObstacleMap toMessage(const ObstacleMapData& map) {
   message.safety_margin_m(map.safety_margin_m);
   message.true_obstacles(toMessages(map.true_obstacles, "true_obstacles"));
   message.planning_obstacles(toMessages(map.planning_obstacles, "planning_obstacles"));
+  if (map.origin) {
+    checkOrigin(*map.origin);
+    message.origin().valid(true);
+    message.origin().lat_deg(map.origin->lat_deg);
+    message.origin().lon_deg(map.origin->lon_deg);
+  }
   return message;
 }
 
@@ -168,6 +179,10 @@ ObstacleMapData fromMessage(const msg::ObstacleMap& message) {
                   map.safety_margin_m);
   map.true_obstacles = fromMessages(message.true_obstacles(), "true_obstacles");
   map.planning_obstacles = fromMessages(message.planning_obstacles(), "planning_obstacles");
+  if (message.origin().valid()) {
+    map.origin = geo::GeoPoint{message.origin().lat_deg(), message.origin().lon_deg()};
+    checkOrigin(*map.origin);
+  }
   return map;
 }
 

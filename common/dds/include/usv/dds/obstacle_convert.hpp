@@ -5,10 +5,12 @@
 // ObstacleConversionError naming the shape and the problem, never a crash.
 
 #include <cstddef>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "usv/geo/local_frame.hpp"
 #include "usv/geometry/obstacle.hpp"
 #include "usv/idl/usv.h"
 
@@ -35,6 +37,9 @@ struct ObstacleMapData {
   double safety_margin_m = 0.0;       ///< >= 0, m
   std::vector<geom::Obstacle> true_obstacles;
   std::vector<geom::Obstacle> planning_obstacles;
+  /// The scenario's map.origin: the WGS84 point of the world frame's origin (ObstacleMap
+  /// origin.valid = true); empty for a purely local map. geo::LocalFrame converts.
+  std::optional<geo::GeoPoint> origin;
 };
 
 /// Polygon cores are sent counter-clockwise with their area centroid as `centre` and
@@ -51,7 +56,8 @@ geom::Obstacle fromMessage(const msg::ObstacleShape& shape);
 
 /// Throws ObstacleConversionError for more than kMaxObstaclesPerList obstacles in a list
 /// (naming the limit), a scenario name over kMaxScenarioNameLength, non-finite bounds or
-/// bounds with min >= max, a negative or non-finite E or margin, or any bad obstacle.
+/// bounds with min >= max, a negative or non-finite E or margin, an origin that is not a
+/// WGS84 position (geo::geoPointProblem), or any bad obstacle.
 msg::ObstacleMap toMessage(const ObstacleMapData& map);
 
 /// Validates as toMessage does, plus every shape as fromMessage(ObstacleShape) does; the

@@ -23,6 +23,8 @@ inline constexpr const char* kCommandWriter = "usv.command.writer";
 inline constexpr const char* kCommandReader = "usv.command.reader";
 inline constexpr const char* kMapWriter = "usv.map.writer";
 inline constexpr const char* kMapReader = "usv.map.reader";
+inline constexpr const char* kReportWriter = "usv.report.writer";
+inline constexpr const char* kReportReader = "usv.report.reader";
 }  // namespace profiles
 
 namespace detail {
@@ -108,10 +110,20 @@ struct FleetStateTopic : detail::TopicBase<msg::FleetState, msg::FleetStatePubSu
   static InstanceKey keyOf(const Type&) { return 0; }
 };
 
+/// usv/vessel_report: a real boat's bridge -> world, one instance per external vessel, at
+/// the rate of its sensors; best effort, volatile (the newest measurement is all that counts).
+struct VesselReportTopic
+    : detail::TopicBase<msg::VesselReport, msg::VesselReportPubSubType, true> {
+  static constexpr const char* kName = "usv/vessel_report";
+  static constexpr const char* kWriterProfile = profiles::kReportWriter;
+  static constexpr const char* kReaderProfile = profiles::kReportReader;
+  static InstanceKey keyOf(const Type& sample) { return sample.vessel_id(); }
+};
+
 /// Every topic, for code that must visit them all (profile checks, tools, tests).
 using AllTopics = std::tuple<VesselStateTopic, TargetStateTopic, ObstacleMapTopic, RunStatusTopic,
                              VesselCommandTopic, PlannedPathTopic, AssignmentTopic,
-                             HuntStatusTopic, FleetStateTopic>;
+                             HuntStatusTopic, FleetStateTopic, VesselReportTopic>;
 
 /// The topics the run log records: every topic but usv/fleet_state, whose content is the
 /// per-vessel states, the target state and the run status recorded already.
