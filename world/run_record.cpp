@@ -80,6 +80,24 @@ std::string resultJson(const sim::WorldSimulator& world, const RunSummary& summa
   }
   j.endArray();
   j.field("unknown_vessel_commands", static_cast<unsigned long long>(summary.unknown_vessel_commands));
+  if (summary.external.present) {
+    const ExternalSummary& e = summary.external;
+    j.key("external_vessels").beginObject();
+    j.key("rejected_reports").beginObject();
+    j.field("total", static_cast<unsigned long long>(e.rejected_reports));
+    j.key("by_reason").beginObject();
+    for (const auto& [reason, count] : e.rejected_by_reason) j.field(reason.c_str(), static_cast<unsigned long long>(count));
+    j.endObject().endObject();
+    j.field("ignored_commands", static_cast<unsigned long long>(e.ignored_commands));
+    j.key("vessels").beginArray();
+    for (const sim::ExternalVesselCounts& v : e.vessels) {
+      j.beginObject().field("id", static_cast<unsigned>(v.id));
+      j.field("accepted_reports", static_cast<unsigned long long>(v.accepted));
+      j.field("rejected_reports", static_cast<unsigned long long>(v.rejected));
+      j.field("times_stale", v.times_stale).field("times_lost", v.times_lost).endObject();
+    }
+    j.endArray().endObject();
+  }
   // Wall-clock figures: they differ between runs of the same seed, everything else may not.
   j.key("timing").beginObject();
   j.field("repeated_commands", static_cast<unsigned long long>(summary.late_commands));

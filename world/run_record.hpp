@@ -4,9 +4,11 @@
 
 #include <cstdint>
 #include <fstream>
+#include <map>
 #include <string>
 #include <vector>
 
+#include "usv/sim/external_reports.hpp"
 #include "usv/sim/world_simulator.hpp"
 
 namespace usv::world {
@@ -37,6 +39,15 @@ struct TimingSummary {
 };
 TimingSummary summarise(std::vector<double> values_s);
 
+/// The measured vessels' reports (result.json external_vessels), when the scenario has any.
+struct ExternalSummary {
+  bool present = false;
+  std::uint64_t rejected_reports = 0;
+  std::map<std::string, std::uint64_t> rejected_by_reason;
+  std::vector<sim::ExternalVesselCounts> vessels;
+  std::uint64_t ignored_commands = 0;  // usv/vessel_command samples for an external vessel
+};
+
 struct RunSummary {
   std::string scenario_name;
   std::string scenario_file;
@@ -52,6 +63,7 @@ struct RunSummary {
   TimingSummary tick_lateness;                // real time: how late each step ran
   std::uint64_t late_ticks = 0;               // real time: steps later than one step
   std::string failure;  // why the run failed, when it did
+  ExternalSummary external;
 };
 
 std::string resultJson(const sim::WorldSimulator& world, const RunSummary& summary);

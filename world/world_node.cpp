@@ -30,6 +30,37 @@ std::vector<std::uint16_t> vesselIds(const scenario::Scenario& s) {
   return ids;
 }
 
+/// The vessels whose agents answer commands (external vessels move themselves).
+std::vector<std::uint16_t> simulatedVesselIds(const scenario::Scenario& s) {
+  std::vector<std::uint16_t> ids;
+  for (const auto& v : s.vessels) {
+    if (v.source == scenario::VesselSource::kSimulated) ids.push_back(v.id);
+  }
+  return ids;
+}
+
+sim::VesselReportData fromMessage(const msg::VesselReport& m) {
+  sim::VesselReportData r;
+  r.vessel_id = m.vessel_id();
+  r.measurement_time_ns = m.measurement_time_ns();
+  r.fix_quality = static_cast<std::uint32_t>(m.fix_quality());
+  r.position_frame = static_cast<std::uint32_t>(m.position_frame());
+  r.x_m = m.x_m();
+  r.y_m = m.y_m();
+  r.lat_deg = m.lat_deg();
+  r.lon_deg = m.lon_deg();
+  r.horizontal_accuracy_m = m.horizontal_accuracy_m();
+  r.heading_rad = m.heading_rad();
+  r.course_rad = m.course_rad();
+  r.speed_mps = m.speed_mps();
+  r.yaw_rate_valid = m.yaw_rate_valid();
+  r.yaw_rate_radps = m.yaw_rate_radps();
+  return r;
+}
+
+// Log lines per kind of refusal before the world only counts.
+constexpr std::uint64_t kMaxLoggedRefusals = 100;
+
 sim::WriterKey keyOf(const dds::WriterId& writer) {
   sim::WriterKey key{};
   std::memcpy(key.data(), writer.value, key.size());
@@ -46,7 +77,8 @@ WorldNode::WorldNode(const scenario::Scenario& scenario, dds::Participant& parti
       options_(std::move(options)),
       lock_step_(scenario.simulation.mode == scenario::TimeMode::kLockStep),
       world_(scenario),
-      liveness_(vesselIds(scenario), lock_step_, scenario.simulation.agent_silence_timeout_s),
+      liveness_(simulatedVesselIds(scenario), lock_step_, scenario.simulation.agent_silence_timeout_s),
+      external_reports_(scenario, steadySeconds()),
       wake_(std::make_shared<dds::WakeSignal>()),
       writer_events_(std::make_shared<WriterEvents>()),
       vessel_states_(participant, scenario.vessels.size()),
@@ -96,6 +128,22 @@ WorldNode::WorldNode(const scenario::Scenario& scenario, dds::Participant& parti
                   };
                   return o;
                 }()),
+      reports_(participant, scenario.vessels.size(),
+               [&] {
+                 dds::ReaderOptions o;
+                 o.queue_limit = 1024;
+                 o.wake = wake_;
+                 auto events = writer_events_;
+                 std::vector<std::uint16_t> ids = vesselIds(scenario);
+                 // Reports for ids outside the scenario never take an instance of the reader.
+                 o.accept_key = [ids, events](dds::InstanceKey key) {
+                   if (std::find(ids.begin(), ids.end(), key) != ids.end()) return true;
+                   const std::lock_guard<std::mutex> lock(events->mutex);
+                   events->unknown_report_ids.push_back(key);
+                   return false;
+                 };
+                 return o;
+               }()),
       trajectory_(options_.out_dir + "/trajectory.csv"),
       distances_(options_.out_dir + "/distances.csv", 0.5),
       tick_timing_(options_.out_dir + "/tick_timing.csv", std::ios::trunc) {
@@ -106,6 +154,7 @@ WorldNode::WorldNode(const scenario::Scenario& scenario, dds::Participant& parti
   summary_.scenario_file = scenario.source_file;
   summary_.seed = scenario.seed;
   summary_.time_mode = scenario::toString(scenario.simulation.mode);
+  summary_.external.present = !external_reports_.counts().empty();
 }
 
 double WorldNode::wallSeconds() const { return steadySeconds() - start_wall_s_; }
@@ -119,6 +168,7 @@ void WorldNode::publishMap() {
   map.safety_margin_m = scenario_.map.safety_margin_m;
   map.true_obstacles = scenario_.map.true_obstacles;
   map.planning_obstacles = scenario_.map.planning_obstacles;
+  map.origin = scenario_.map.origin;
   obstacle_map_.write(dds::toMessage(map));
 }
 
@@ -183,6 +233,14 @@ void WorldNode::takeCommands() {
   }
   for (const auto& received : commands_.takeAllWithWriters()) {
     const msg::VesselCommand& m = received.sample;
+    if (external_reports_.isExternal(m.vessel_id())) {
+      // The boat moves itself; its bridge steers it, not the world.
+      if (summary_.external.ignored_commands++ == 0) {
+        std::cerr << "world: ignoring commands for vessel " << m.vessel_id()
+                  << ": it is external (its state comes from usv/vessel_report)\n";
+      }
+      continue;
+    }
     const sim::CommandVerdict verdict =
         liveness_.onCommand(m.vessel_id(), m.tick(), keyOf(received.writer), world_.tick(), now);
     for (std::uint16_t id : liveness_.takeReadmitted()) {
@@ -228,6 +286,63 @@ void WorldNode::takeCommands() {
     // A refused answer is still an answer: the vessel keeps its last valid command.
     if (result == sim::CommandResult::kInvalid) {
       std::cerr << "world: rejected command at tick " << world_.tick() << ": " << why << "\n";
+    }
+  }
+}
+
+void WorldNode::takeReports() {
+  const double now = steadySeconds();
+  std::vector<std::uint16_t> unknown_ids;
+  {
+    const std::lock_guard<std::mutex> lock(writer_events_->mutex);
+    unknown_ids.swap(writer_events_->unknown_report_ids);
+  }
+  for (std::uint16_t id : unknown_ids) {
+    external_reports_.countRejected(sim::ReportVerdict::kUnknownVessel);
+    if (external_reports_.rejectedTotal() <= kMaxLoggedRefusals) {
+      std::cerr << "world: rejected vessel report: unknown vessel id " << id << "\n";
+    }
+  }
+  for (const msg::VesselReport& m : reports_.takeAll()) {
+    std::string why;
+    const sim::ReportVerdict verdict = external_reports_.onReport(fromMessage(m), now, &why);
+    if (verdict != sim::ReportVerdict::kAccepted) {
+      if (external_reports_.rejectedTotal() <= kMaxLoggedRefusals) {
+        std::cerr << "world: rejected vessel report (" << sim::toString(verdict) << ") at t=" << world_.simTime_s()
+                  << " s: " << why << "\n";
+      }
+      continue;
+    }
+    world_.setMeasuredState(m.vessel_id(), *external_reports_.state(m.vessel_id()));
+  }
+  external_reports_.update(now);
+  for (const sim::ReportEvent& e : external_reports_.takeEvents()) {
+    switch (e.kind) {
+      case sim::ReportEvent::Kind::kFirstReport:
+        std::cout << "world: vessel " << e.vessel_id << " (external) first report at t=" << world_.simTime_s() << " s"
+                  << std::endl;
+        break;
+      case sim::ReportEvent::Kind::kStale:
+        std::cout << "world: vessel " << e.vessel_id << " (external) stale: no valid report for "
+                  << scenario_.external.stale_after_s << " s at t=" << world_.simTime_s() << " s" << std::endl;
+        break;
+      case sim::ReportEvent::Kind::kFresh:
+        std::cout << "world: vessel " << e.vessel_id << " (external) reports again at t=" << world_.simTime_s() << " s"
+                  << std::endl;
+        break;
+      case sim::ReportEvent::Kind::kLost:
+        markLost(e.vessel_id, e.reason);
+        break;
+      case sim::ReportEvent::Kind::kBack: {
+        const sim::SimVessel* v = world_.findVessel(e.vessel_id);
+        if (v == nullptr || v->status != sim::VesselStatus::kLost) break;
+        world_.readmit(e.vessel_id);
+        world_.setMeasuredState(e.vessel_id, *external_reports_.state(e.vessel_id));
+        summary_.readmitted.push_back({e.vessel_id, world_.simTime_s()});
+        std::cout << "world: vessel " << e.vessel_id << " (external) re-admitted at t=" << world_.simTime_s() << " s"
+                  << std::endl;
+        break;
+      }
     }
   }
 }
@@ -385,6 +500,7 @@ void WorldNode::runRealTime() {
   while (world_.outcome() == sim::Outcome::kRunning && !node::stopRequested()) {
     const std::uint64_t seen = wake_->generation();
     takeCommands();
+    takeReports();
     updateLiveness(true);
     noteHuntPhase();
     const double now = steadySeconds();
@@ -408,6 +524,7 @@ void WorldNode::runRealTime() {
       printProgress(false);
       continue;
     }
+    // External vessels' staleness is judged at least every step.
     wake_->waitChange(seen, steadyTimePoint(next_step));
   }
 }
@@ -438,6 +555,9 @@ int WorldNode::run() {
   distances_.flush();
   tick_timing_.flush();
   summary_.wall_time_s = wallSeconds();
+  summary_.external.rejected_reports = external_reports_.rejectedTotal();
+  summary_.external.rejected_by_reason = external_reports_.rejectedByReason();
+  summary_.external.vessels = external_reports_.counts();
   for (const auto& [key, count] : foreign_commands_) summary_.foreign_commands.push_back({key.first, key.second, count});
   summary_.tick_wall = summarise(tick_wall_s_);
   summary_.tick_lateness = summarise(tick_lateness_s_);

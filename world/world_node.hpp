@@ -15,6 +15,7 @@
 #include "usv/dds/topics.hpp"
 #include "usv/dds/wake_signal.hpp"
 #include "usv/scenario/scenario.hpp"
+#include "usv/sim/external_reports.hpp"
 #include "usv/sim/vessel_liveness.hpp"
 #include "usv/sim/world_simulator.hpp"
 
@@ -43,12 +44,16 @@ class WorldNode {
     std::vector<dds::WriterId> gone;
     std::vector<dds::WriterId> liveliness_lost;
     std::vector<std::uint16_t> unknown_ids;  // commands dropped for ids outside the scenario
+    std::vector<std::uint16_t> unknown_report_ids;  // reports dropped for ids outside the scenario
   };
 
   void publishMap();
   void publishTick(bool finished);
   /// Judges every command received (owner, tick) and applies the answers.
   void takeCommands();
+  /// Judges every vessel report received and takes the valid ones as the external
+  /// vessels' states; then marks stale, lost and returning external vessels.
+  void takeReports();
   /// Hands writer events to the liveness rule, then marks lost and re-admits vessels.
   void updateLiveness(bool judge_silence);
   void markLost(std::uint16_t id, const std::string& reason);
@@ -67,6 +72,7 @@ class WorldNode {
   bool lock_step_;
   sim::WorldSimulator world_;
   sim::VesselLiveness liveness_;
+  sim::ExternalReports external_reports_;
   std::shared_ptr<dds::WakeSignal> wake_;
   std::shared_ptr<WriterEvents> writer_events_;
   dds::Publisher<dds::VesselStateTopic> vessel_states_;
@@ -76,6 +82,7 @@ class WorldNode {
   dds::Publisher<dds::ObstacleMapTopic> obstacle_map_;
   dds::Subscriber<dds::HuntStatusTopic> hunt_statuses_;
   dds::Subscriber<dds::VesselCommandTopic> commands_;
+  dds::Subscriber<dds::VesselReportTopic> reports_;
   TrajectoryWriter trajectory_;
   DistanceWriter distances_;
   std::ofstream tick_timing_;

@@ -24,6 +24,9 @@ usv_gtest(dds_json_test LABEL unit SOURCES dds_json_test.cpp LIBS usv::dds)
 usv_gtest(record_test LABEL unit SOURCES record_test.cpp LIBS usv::record)
 usv_gtest(plot_test LABEL unit SOURCES plot_test.cpp LIBS usv::plot)
 usv_gtest(shutdown_test LABEL unit SOURCES shutdown_test.cpp LIBS usv::node)
+# Geodetic frame against GeographicLib's CartConvert; measured vessels (issue 12).
+usv_gtest(geo_test LABEL unit SOURCES geo_test.cpp LIBS usv::geo)
+usv_gtest(measured_vessels_test LABEL unit SOURCES measured_vessels_test.cpp LIBS usv::sim usv::scenario)
 
 # The repository tracks no generated output (ctest's Testing/ folder).
 add_test(NAME unit.repository_hygiene COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/repository_hygiene.sh)

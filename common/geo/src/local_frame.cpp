@@ -51,8 +51,15 @@ geom::Vec2 LocalFrame::toLocal(GeoPoint point) const {
 }
 
 GeoPoint LocalFrame::toGeodetic(geom::Vec2 local) const {
-  double lat = 0.0, lon = 0.0, height = 0.0;
-  impl_->cartesian.Reverse(local.x, local.y, 0.0, lat, lon, height);
+  // The point of the ellipsoid (height 0) straight below or above (x, y) along the frame's
+  // up axis, so that toLocal(toGeodetic(p)) gives p back: (x, y, 0) itself lies d^2 / 2R
+  // above the ellipsoid (0.5 m at 2.5 km) and would come back displaced sideways.
+  double lat = 0.0, lon = 0.0, height = 0.0, up = 0.0;
+  for (int iteration = 0; iteration < 8; ++iteration) {
+    impl_->cartesian.Reverse(local.x, local.y, up, lat, lon, height);
+    if (std::abs(height) < 1e-6) break;
+    up -= height;
+  }
   return {lat, lon};
 }
 

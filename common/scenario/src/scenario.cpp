@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "usv/hunt/formation.hpp"
+#include "usv/scenario/geojson.hpp"
 #include "usv/scenario/limits.hpp"
 #include "yaml_reader.hpp"
 
@@ -31,6 +32,50 @@ constexpr double kMaxHuntLength_m = 1.0e5;       // radii, ranges, trigger dista
 constexpr double kMaxTolerance_m = 1.0e4;
 constexpr double kMaxHuntDuration_s = 3600.0;
 constexpr double kMaxResolution_m = 50.0;        // coarsest planner grid cell
+
+/// The GeoJSON path as written, resolved against the scenario file's directory.
+std::string resolveNextTo(const std::string& scenario_origin, const std::string& path) {
+  if (path.empty() || path.front() == '/') return path;
+  const std::size_t slash = scenario_origin.find_last_of('/');
+  if (slash == std::string::npos) return path;
+  return scenario_origin.substr(0, slash + 1) + path;
+}
+
+/// map.origin and map.obstacles_geojson: the local frame's place on the Earth, and the
+/// islands drawn in (lon, lat).
+void parseGeodetic(const MapReader& r, MapConfig& map, std::set<std::string>& names) {
+  if (r.has("origin")) {
+    const MapReader o = r.map("origin");
+    const geo::GeoPoint origin{o.number("lat_deg", Range{-90.0, 90.0, false, false}),
+                               o.number("lon_deg", Range::closed(-180.0, 180.0))};
+    o.rejectUnknownKeys();
+    map.origin = origin;
+  }
+  if (!r.has("obstacles_geojson")) return;
+  map.obstacles_geojson = r.text("obstacles_geojson");
+  if (!map.origin) {
+    r.fail("obstacles_geojson", "needs map.origin {lat_deg, lon_deg}: GeoJSON positions are WGS84 (lon, lat)");
+  }
+  map.obstacles_geojson_path = resolveNextTo(r.origin(), map.obstacles_geojson);
+  std::vector<geom::Obstacle> islands;
+  try {
+    islands = loadGeoJsonObstacles(map.obstacles_geojson_path, geo::LocalFrame(*map.origin), map.bounds);
+  } catch (const GeoJsonError& e) {
+    r.fail("obstacles_geojson", e.what());
+  }
+  for (geom::Obstacle& island : islands) {
+    if (!names.insert(island.name()).second) {
+      r.fail("obstacles_geojson", map.obstacles_geojson_path + ": obstacle name '" + island.name() +
+                                      "' is used by another obstacle");
+    }
+    map.true_obstacles.push_back(std::move(island));
+  }
+  if (map.true_obstacles.size() > limits::kMaxObstacles) {
+    r.fail("obstacles_geojson", "map.obstacles and the GeoJSON islands make " + std::to_string(map.true_obstacles.size()) +
+                                    " obstacles; allowed at most " + std::to_string(limits::kMaxObstacles) +
+                                    " (ObstacleMap.true_obstacles is sequence<ObstacleShape, 512> in idl/usv.idl)");
+  }
+}
 
 MapConfig parseMap(const MapReader& r) {
   MapConfig map;
@@ -73,6 +118,7 @@ MapConfig parseMap(const MapReader& r) {
       o.fail(is_polygon ? "polygon" : "circle", e.what());
     }
   });
+  parseGeodetic(r, map, names);
   map.planning_obstacles =
       geom::expandForPlanning(map.true_obstacles, map.expansion_coefficient, map.safety_margin_m);
   return map;
@@ -373,6 +419,7 @@ Scenario parseDocument(const YAML::Node& root, const std::string& origin) {
 
   std::set<std::uint16_t> ids;
   std::vector<PlacedHull> hulls;
+  std::vector<std::pair<MapReader, std::uint16_t>> external_vessels;  // checked against the mode below
   top.forEach("vessels", true, limits::kMaxFleet, "the DDS resource limits and discovery are sized for this",
               [&](const MapReader& v, std::size_t) {
     VesselSpec spec;
@@ -381,6 +428,9 @@ Scenario parseDocument(const YAML::Node& root, const std::string& origin) {
     if (!ids.insert(spec.id).second) v.fail("id", std::to_string(spec.id) + " is used by another vessel");
     spec.start_m = v.point("start");
     spec.start_heading_rad = geom::wrapAngle(v.number("heading_deg", Range::closed(-360, 360), 0.0) * kDegToRad);
+    spec.source = v.choice("source", {"simulated", "external"}, "simulated") == "simulated" ? VesselSource::kSimulated
+                                                                                         : VesselSource::kExternal;
+    if (spec.source == VesselSource::kExternal) external_vessels.emplace_back(v, spec.id);
     checkInFreeWater(v, "start", spec.start_m, s.map);
     const std::string what = "vessel " + std::to_string(spec.id);
     const geom::Polygon hull = hullAt(spec.start_m, spec.start_heading_rad, s.vessel_limits);
@@ -406,6 +456,25 @@ Scenario parseDocument(const YAML::Node& root, const std::string& origin) {
   s.simulation = parseSimulation(sim);
   sim.rejectUnknownKeys();
   checkBoundaryMargin(sim, target, s);
+  if (s.simulation.mode == TimeMode::kLockStep && !external_vessels.empty()) {
+    // A measured boat moves on the wall clock; lock-step would stand the sim clock still.
+    const auto& [reader, id] = external_vessels.front();
+    reader.fail("source", "vessel " + std::to_string(id) +
+                              " is external (its state comes from usv/vessel_report), which needs simulation.mode: "
+                              "realtime; this scenario is lockstep");
+  }
+
+  const MapReader external = top.optionalMap("external");
+  s.external.stale_after_s = external.number("stale_after_s", Range::aboveUpTo(0.0, 600.0), s.external.stale_after_s);
+  s.external.lost_after_s = external.number("lost_after_s", Range::aboveUpTo(0.0, 3600.0), s.external.lost_after_s);
+  s.external.max_speed_factor = external.number("max_speed_factor", Range::closed(1.0, 10.0), s.external.max_speed_factor);
+  external.rejectUnknownKeys();
+  if (s.external.lost_after_s <= s.external.stale_after_s) {
+    std::ostringstream out;
+    out << s.external.lost_after_s << " s is not longer than external.stale_after_s = " << s.external.stale_after_s
+        << " s (a vessel is stale before it is lost); allowed (" << s.external.stale_after_s << ", 3600]";
+    external.fail("lost_after_s", out.str());
+  }
 
   const MapReader hunt = top.optionalMap("hunt");
   s.hunt = parseHunt(hunt, s);
@@ -448,6 +517,9 @@ const char* toString(TargetBehaviour behaviour) {
   return behaviour == TargetBehaviour::kRoute ? "route" : "escape";
 }
 const char* toString(TimeMode mode) { return mode == TimeMode::kLockStep ? "lockstep" : "realtime"; }
+const char* toString(VesselSource source) {
+  return source == VesselSource::kSimulated ? "simulated" : "external";
+}
 const char* toString(Strategy strategy) {
   switch (strategy) {
     case Strategy::kPaper: return "paper";

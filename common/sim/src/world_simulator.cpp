@@ -76,6 +76,7 @@ WorldSimulator::WorldSimulator(const scenario::Scenario& scenario)
     v.min_obstacle_distance_m = kInf;
     v.min_vessel_distance_m = kInf;
     v.min_target_distance_m = kInf;
+    v.external = spec.source == scenario::VesselSource::kExternal;
     vessels_.push_back(v);
   }
   std::sort(vessels_.begin(), vessels_.end(), [](const SimVessel& a, const SimVessel& b) { return a.id < b.id; });
@@ -156,6 +157,18 @@ void WorldSimulator::readmit(std::uint16_t vessel_id) {
   }
 }
 
+bool WorldSimulator::setMeasuredState(std::uint16_t vessel_id, const dynamics::VesselState& state) {
+  for (SimVessel& v : vessels_) {
+    if (v.id != vessel_id) continue;
+    if (!v.external || v.status == VesselStatus::kCollided) return false;
+    v.path_length_m += geom::distance(v.state.position_m, state.position_m);
+    v.state = state;
+    if (v.status == VesselStatus::kWaiting) v.status = VesselStatus::kActive;
+    return true;
+  }
+  return false;
+}
+
 void WorldSimulator::step() {
   if (outcome_ != Outcome::kRunning) return;
   const double dt = step_s_ / substeps_;
@@ -168,6 +181,7 @@ void WorldSimulator::step() {
       target_collided_ ? dynamics::VesselCommand{} : target_controller_.decide(target_, usv_positions, &target_evading_);
 
   for (SimVessel& v : vessels_) {
+    if (v.external) continue;  // it moves itself: setMeasuredState
     // Collided and lost vessels drift to a stop under the all-stop command.
     const dynamics::VesselCommand command = v.status == VesselStatus::kActive ? v.command : dynamics::VesselCommand{};
     const geom::Vec2 before = v.state.position_m;

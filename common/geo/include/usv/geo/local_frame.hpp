@@ -38,7 +38,8 @@ class LocalFrame {
   /// plane (the up component, a few metres per km, is dropped).
   geom::Vec2 toLocal(GeoPoint point) const;
 
-  /// The WGS84 point under a local position (on the tangent plane, height 0).
+  /// The WGS84 point (on the ellipsoid, height 0) whose toLocal is `local`: the exact
+  /// inverse of toLocal.
   GeoPoint toGeodetic(geom::Vec2 local) const;
 
  private:

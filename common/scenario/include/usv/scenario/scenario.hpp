@@ -4,11 +4,13 @@
 // or a value out of range is a ScenarioError naming the file, the key and the allowed range.
 
 #include <cstdint>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "usv/dynamics/vessel_model.hpp"
+#include "usv/geo/local_frame.hpp"
 #include "usv/geometry/obstacle.hpp"
 #include "usv/planner/planner_config.hpp"
 
@@ -25,12 +27,35 @@ struct MapConfig {
   double safety_margin_m = 2.0;                          // added around every expanded shape, m
   std::vector<geom::Obstacle> true_obstacles;            // what a hull really hits
   std::vector<geom::Obstacle> planning_obstacles;        // Eq. 4 + margin: what plans avoid
+  /// map.origin: the WGS84 point of the local frame's origin (geo::LocalFrame); empty for a
+  /// purely local map.
+  std::optional<geo::GeoPoint> origin;
+  /// map.obstacles_geojson as given, and resolved against the scenario file's directory
+  /// (empty: none). Its islands are in true_obstacles after the map.obstacles entries.
+  std::string obstacles_geojson;
+  std::string obstacles_geojson_path;
 };
+
+/// Where a vessel's motion comes from: the world's own simulation, or reports of a real
+/// (or externally simulated) boat on usv/vessel_report (docs/topics.md).
+enum class VesselSource { kSimulated, kExternal };
 
 struct VesselSpec {
   std::uint16_t id = 1;
   geom::Vec2 start_m;
   double start_heading_rad = 0.0;
+  VesselSource source = VesselSource::kSimulated;
+};
+
+/// How the world judges the reports of external vessels (section `external`).
+struct ExternalConfig {
+  /// No accepted report for this long (world clock, from its arrival): the vessel is stale.
+  double stale_after_s = 2.0;
+  /// No accepted report for this long: the vessel is lost and its slot re-assigned.
+  double lost_after_s = 5.0;
+  /// A report farther from the last accepted one than this x max_surge_mps x dt (plus the
+  /// two reports' horizontal accuracies) is a jump, refused; also caps speed_mps.
+  double max_speed_factor = 1.5;
 };
 
 enum class TargetBehaviour { kRoute, kEscape };
@@ -117,6 +142,7 @@ struct Scenario {
   TargetSpec target;
   SimulationConfig simulation;
   HuntConfig hunt;
+  ExternalConfig external;
 
   const VesselSpec* findVessel(std::uint16_t id) const;
 };
@@ -129,5 +155,6 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& origin);
 const char* toString(TargetBehaviour behaviour);
 const char* toString(TimeMode mode);
 const char* toString(Strategy strategy);
+const char* toString(VesselSource source);
 
 }  // namespace usv::scenario

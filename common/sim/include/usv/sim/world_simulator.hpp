@@ -36,6 +36,9 @@ struct SimVessel {
   int times_lost = 0;
   double first_lost_s = 0.0;
   std::string first_lost_reason;
+  /// Scenario `source: external`: not integrated; its state is the last accepted report
+  /// (setMeasuredState).
+  bool external = false;
 };
 
 /// One hull that hit something. A vessel-vessel contact gives two events, one for each
@@ -96,6 +99,11 @@ class WorldSimulator {
   /// A lost vessel's agent is back: the vessel is active again (still stopped until its
   /// next valid command).
   void readmit(std::uint16_t vessel_id);
+
+  /// An external vessel's state from its last accepted report: taken as it is (position,
+  /// heading, velocities), the distance counted as sailed, and a waiting vessel becomes
+  /// active. Returns false, changing nothing, for an unknown, simulated or collided vessel.
+  bool setMeasuredState(std::uint16_t vessel_id, const dynamics::VesselState& state);
 
   /// Advances one tick: vessels, then the target, then collisions, then the outcome.
   /// Does nothing once the outcome is decided.
