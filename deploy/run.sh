@@ -30,7 +30,8 @@ with the same arguments (up to 3 times); a recorder that dies ends the run.
   --timeout SECONDS  wall-clock limit for the whole run (default: 900); past it the run is failed
   --host-network     run on this host's loopback instead of a private network namespace
                      (lets a bridge on this host join; DDS still stays on 127.0.0.1)
-  --external IDS     start no agent for these vessel ids (comma-separated): a bridge (a
+  --external IDS     start no agent for these vessel ids (comma-separated; the scenario's
+                     "source: external" vessels are added by themselves): a bridge (a
                      real boat, a test program) answers for them over DDS on the same
                      domain and profile; in lock-step the world waits for its commands
                      (docs/topics.md, section 6)
@@ -135,6 +136,13 @@ declare -A is_external=()
 for id in ${external//,/ }; do
   [[ " $vessel_ids " == *" $id "* ]] || bad_input "--external $id is not a vessel of $scenario (vessels: $vessel_ids)"
   is_external[$id]=1
+done
+# A scenario's `source: external` vessels move on their own reports (usv/vessel_report):
+# no agent for them either, as if given with --external.
+for id in $("$bin_dir/usv_scenario" --scenario "$scenario" --external-ids); do
+  [[ -z "${is_external[$id]:-}" ]] || continue
+  is_external[$id]=1
+  external=${external:+$external,}$id
 done
 
 # Unless asked otherwise, run in a private network namespace (loopback only). Inside one

@@ -30,7 +30,7 @@ int runWorld(int argc, char** argv) {
                   "         tick_timing.csv, trajectory.csv, distances.csv, result.json in --out\n"
                   "exit:    0 the run completed (captured, escaped, timeout); 3 it failed (see result.json);\n"
                   "         2 bad input; 1 other errors\n"
-                  "reads:   usv/vessel_command, usv/hunt_status (for progress)\n\n" +
+                  "reads:   usv/vessel_command, usv/hunt_status (for progress), usv/vessel_report (external vessels)\n\n" +
                   dds::ddsFlagsHelp());
     if (!cli.parse(args)) return 0;
     const scenario::Scenario scenario = scenario::loadScenario(cli.text("scenario"));

@@ -13,11 +13,22 @@ int main(int argc, char** argv) {
                           "vessel ids only. Exit status 2 and a message naming the key when it is invalid.");
     cli.option("scenario", "FILE", "scenario YAML (see docs/scenario.md)")
         .flag("vessel-ids", "print only the vessel ids, space-separated")
+        .flag("external-ids", "print only the ids of the vessels with source: external, space-separated")
         .flag("time-limit", "print only simulation.time_limit_s");
     if (!cli.parse(node::toArgs(argc, argv))) return 0;
     const scenario::Scenario s = scenario::loadScenario(cli.text("scenario"));
     if (cli.has("vessel-ids")) {
       for (std::size_t i = 0; i < s.vessels.size(); ++i) std::cout << (i ? " " : "") << s.vessels[i].id;
+      std::cout << "\n";
+      return 0;
+    }
+    if (cli.has("external-ids")) {
+      const char* separator = "";
+      for (const scenario::VesselSpec& v : s.vessels) {
+        if (v.source != scenario::VesselSource::kExternal) continue;
+        std::cout << separator << v.id;
+        separator = " ";
+      }
       std::cout << "\n";
       return 0;
     }
@@ -29,6 +40,10 @@ int main(int argc, char** argv) {
               << "  map: " << s.map.true_obstacles.size() << " obstacle(s), bounds [" << s.map.bounds.min.x << ", "
               << s.map.bounds.max.x << "] x [" << s.map.bounds.min.y << ", " << s.map.bounds.max.y << "] m, E = "
               << s.map.expansion_coefficient << ", margin " << s.map.safety_margin_m << " m\n"
+              << "  map origin: "
+              << (s.map.origin ? std::to_string(s.map.origin->lat_deg) + " N, " + std::to_string(s.map.origin->lon_deg) + " E"
+                               : std::string("none (local map)"))
+              << (s.map.obstacles_geojson.empty() ? "" : ", islands from " + s.map.obstacles_geojson_path) << "\n"
               << "  vessels: " << s.vessels.size() << ", max " << s.vessel_limits.max_surge_mps << " m/s, "
               << s.vessel_limits.max_yaw_rate_radps << " rad/s, R = " << s.planner.turning_radius_m << " m\n"
               << "  target: " << scenario::toString(s.target.behaviour) << " at " << s.target.speed_mps << " m/s\n"

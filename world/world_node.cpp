@@ -157,6 +157,11 @@ WorldNode::WorldNode(const scenario::Scenario& scenario, dds::Participant& parti
   summary_.external.present = !external_reports_.counts().empty();
 }
 
+void WorldNode::requestStop() {
+  stop_requested_ = true;
+  wake_->notify();
+}
+
 double WorldNode::wallSeconds() const { return steadySeconds() - start_wall_s_; }
 
 void WorldNode::publishMap() {
@@ -497,7 +502,7 @@ void WorldNode::runRealTime() {
   double next_step = steadySeconds();
   double next_publish = next_step;
   last_tick_wall_s_ = next_step;
-  while (world_.outcome() == sim::Outcome::kRunning && !node::stopRequested()) {
+  while (world_.outcome() == sim::Outcome::kRunning && !node::stopRequested() && !stop_requested_) {
     const std::uint64_t seen = wake_->generation();
     takeCommands();
     takeReports();
@@ -545,6 +550,9 @@ int WorldNode::run() {
   noteHuntPhase();
   if (node::stopRequested() && world_.outcome() == sim::Outcome::kRunning && summary_.failure.empty()) {
     summary_.failure = "stopped by a signal";
+  }
+  if (stop_requested_ && world_.outcome() == sim::Outcome::kRunning && summary_.failure.empty()) {
+    summary_.failure = "stopped on request";
   }
   if (world_.outcome() == sim::Outcome::kFailed && summary_.failure.empty()) {
     summary_.failure = "every vessel is lost or collided";

@@ -1,6 +1,7 @@
 #pragma once
 // The world simulator process: the WorldSimulator driven over DDS, in lock-step or real time.
 
+#include <atomic>
 #include <deque>
 #include <map>
 #include <optional>
@@ -36,6 +37,8 @@ class WorldNode {
   /// Runs to the end of the hunt (or a stop request); writes the run folder. Returns the
   /// process exit code.
   int run();
+  /// Asks a running run() to end as a signal would (from another thread; tests).
+  void requestStop();
 
  private:
   // What the DDS listener threads report about command writers.
@@ -97,6 +100,7 @@ class WorldNode {
   double start_wall_s_ = 0.0;
   double last_tick_wall_s_ = 0.0;
   double last_progress_wall_s_ = -1e9;
+  std::atomic<bool> stop_requested_{false};
   bool coordinator_seen_ = false;
   std::optional<double> coordinator_gone_since_s_;
 };

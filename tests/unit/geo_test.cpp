@@ -7,6 +7,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -21,7 +22,9 @@ constexpr const char* kCartConvert = "/usr/bin/CartConvert";
 
 /// Runs CartConvert on `input` lines and returns its output lines (three numbers each).
 std::vector<std::array<double, 3>> cartConvert(const std::string& arguments, const std::string& input) {
-  const std::string command = "printf '" + input + "' | " + kCartConvert + " " + arguments;
+  const std::string input_file = ::testing::TempDir() + "cartconvert_input.txt";
+  std::ofstream(input_file) << input;
+  const std::string command = std::string(kCartConvert) + " " + arguments + " --input-file " + input_file;
   FILE* pipe = popen(command.c_str(), "r");
   EXPECT_NE(pipe, nullptr) << command;
   std::vector<std::array<double, 3>> rows;
@@ -29,6 +32,7 @@ std::vector<std::array<double, 3>> cartConvert(const std::string& arguments, con
   std::array<double, 3> row{};
   while (std::fscanf(pipe, "%lf %lf %lf", &row[0], &row[1], &row[2]) == 3) rows.push_back(row);
   EXPECT_EQ(pclose(pipe), 0) << command << " failed (is geographiclib-tools installed? deploy/setup.sh)";
+  std::remove(input_file.c_str());
   return rows;
 }
 
@@ -59,7 +63,7 @@ TEST(LocalFrame, ForwardAgreesWithCartConvert) {
     const geo::LocalFrame frame(c.origin);
     std::ostringstream input;
     input.precision(12);
-    for (const geo::GeoPoint& p : c.points) input << p.lat_deg << " " << p.lon_deg << " 0\\n";
+    for (const geo::GeoPoint& p : c.points) input << p.lat_deg << " " << p.lon_deg << " 0\n";
     const auto rows = cartConvert(originArguments(c.origin), input.str());
     ASSERT_EQ(rows.size(), c.points.size());
     for (std::size_t i = 0; i < rows.size(); ++i) {

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -163,7 +164,11 @@ TEST(GeoJson, PolygonsAndMultiPolygonsBecomeLocalIslands) {
   const geom::Aabb box = skerry.boundingBox();
   EXPECT_NEAR(box.max.x - box.min.x, 102.5, 1.0);
   EXPECT_NEAR(box.max.y - box.min.y, 111.3, 1.0);
-  EXPECT_NEAR(box.min.x, frame.toLocal({59.33, 18.9010}).x, 1e-9);
+  // The south-west corner is exactly where LocalFrame puts (lon 18.9010, lat 59.33).
+  const geom::Vec2 corner = frame.toLocal({59.33, 18.9010});
+  double nearest = 1e9;
+  for (const geom::Vec2& v : skerry.vertices()) nearest = std::min(nearest, geom::distance(v, corner));
+  EXPECT_LT(nearest, 1e-9);
 }
 
 TEST(GeoJson, MalformedInputIsAnErrorNamingTheFeature) {

@@ -229,4 +229,32 @@ TEST(ObstacleConvert, MalformedMapNamesTheListAndIndex) {
   EXPECT_THROW(dds::fromMessage(message), ObstacleConversionError);
 }
 
+// map.origin travels on the map (issue 12): absent stays absent, present comes back, and an
+// origin that is no WGS84 position is refused both ways.
+TEST(ObstacleConvert, MapOriginRoundTripsAndIsValidated) {
+  dds::ObstacleMapData map;
+  map.scenario_name = "chart";
+  map.bounds_min = {-100, -100};
+  map.bounds_max = {100, 100};
+  EXPECT_FALSE(dds::toMessage(map).origin().valid());
+  EXPECT_FALSE(dds::fromMessage(dds::toMessage(map)).origin.has_value());
+  map.origin = geo::GeoPoint{59.33, 18.9};
+  const msg::ObstacleMap message = dds::toMessage(map);
+  EXPECT_TRUE(message.origin().valid());
+  const dds::ObstacleMapData back = dds::fromMessage(message);
+  ASSERT_TRUE(back.origin.has_value());
+  EXPECT_EQ(back.origin->lat_deg, 59.33);
+  EXPECT_EQ(back.origin->lon_deg, 18.9);
+  msg::ObstacleMap bad = message;
+  bad.origin().lat_deg(std::numeric_limits<double>::quiet_NaN());
+  try {
+    dds::fromMessage(bad);
+    ADD_FAILURE() << "a NaN origin was accepted";
+  } catch (const ObstacleConversionError& e) {
+    EXPECT_NE(std::string(e.what()).find("origin: latitude is not finite"), std::string::npos) << e.what();
+  }
+  map.origin = geo::GeoPoint{0.0, 200.0};
+  EXPECT_THROW(dds::toMessage(map), ObstacleConversionError);
+}
+
 }  // namespace usv
