@@ -45,3 +45,5 @@ usv_system_test(experiment_collisions 120)
 usv_system_test(run_verdict 60)
 usv_system_test(multihost_realtime_loss10 600)
 usv_system_test(forged_writes 600)
+# Islands from a GeoJSON chart (issue 12 item 2).
+usv_system_test(geojson_scenario 900)
