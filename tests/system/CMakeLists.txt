@@ -52,3 +52,5 @@ endif()
 if(TARGET usv_cyclone_reader)
   usv_system_test(cyclone_participant_index 120)
 endif()
+# Islands from a GeoJSON chart (issue 12 item 2).
+usv_system_test(geojson_scenario 900)
