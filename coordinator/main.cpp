@@ -3,7 +3,9 @@
 #include <cmath>
 #include <fstream>
 #include <iostream>
+#include <functional>
 #include <memory>
+#include <optional>
 
 #include "usv/dds/options.hpp"
 #include "usv/dds/participant.hpp"
@@ -16,6 +18,9 @@
 #include "usv/node/convert.hpp"
 #include "usv/node/process.hpp"
 #include "usv/node/shutdown.hpp"
+#include "usv/node/standby.hpp"
+#include "usv/dds/participant_binding.hpp"
+#include "usv/dds/subscriber.hpp"
 #include "usv/node/tick_client.hpp"
 #include "usv/scenario/scenario.hpp"
 
@@ -26,21 +31,19 @@ using std::chrono::milliseconds;
 
 class CoordinatorNode {
  public:
-  CoordinatorNode(const scenario::Scenario& scenario, dds::Participant& participant, const std::string& out_dir)
+  CoordinatorNode(const scenario::Scenario& scenario, dds::Participant& participant, const std::string& out_dir,
+                  bool standby)
       : scenario_(scenario),
-        client_(participant, clientOptions(scenario)),
+        out_dir_(out_dir),
+        in_charge_(!standby),
+        client_(participant, clientOptions(scenario, standby, [this] { return primaryGoneWhileWaiting(); })),
         assignments_(participant, scenario.vessels.size()),
         hunt_status_(participant, scenario.vessels.size()),
         strategy_(makeStrategy()) {
     for (const auto& v : scenario.vessels) ids_.push_back(v.id);
-    if (!out_dir.empty()) {
-      // A coordinator restarted mid-run carries the log on.
-      const std::string path = out_dir + "/assignments.csv";
-      const bool resumed = std::ifstream(path).peek() != std::ifstream::traits_type::eof();
-      assignment_log_.open(path, std::ios::app);
-      if (!assignment_log_) throw std::runtime_error("cannot write " + path);
-      if (!resumed) assignment_log_ << "tick,sim_time_s,epoch,phase,vessel_id,slot,point_x_m,point_y_m\n";
-    }
+    if (standby) watchPrimary(participant);
+    // A standby writes the log only once it is in charge.
+    if (in_charge_) openAssignmentLog();
   }
 
   /// Exit code: 0 when the run finished or a stop was asked for, 3 when the world vanished.
@@ -49,11 +52,26 @@ class CoordinatorNode {
     std::uint64_t ticks = 0;
     node::TickWait wait;
     // In lock-step each assignment is computed from the states of one tick alone; a
-    // coordinator started mid-run picks the hunt up at the newest tick.
-    while ((wait = client_.waitForTick(next_tick)) == node::TickWait::kReady) {
-      publishFor(client_.tick());
-      next_tick = client_.tick() + 1;
-      ++ticks;
+    // coordinator started mid-run picks the hunt up at the newest tick. A standby computes
+    // every tick in turn (TickClientOptions::every_tick), as the primary does.
+    while ((wait = client_.waitForTick(next_tick)) == node::TickWait::kReady || wait == node::TickWait::kInterrupted) {
+      if (wait == node::TickWait::kReady) {
+        TickOutput out = compute(client_.tick());
+        if (in_charge_) {
+          publish(out);
+        } else {
+          standby_.ownTick(out.status.tick(), out.status, out.assignments);
+        }
+        last_output_ = std::move(out);
+        next_tick = client_.tick() + 1;
+        ++ticks;
+      }
+      if (primary_status_) {
+        takePrimarySamples();  // once in charge: the own samples, refused and dropped
+        if (!in_charge_ && !client_.behind() && standby_.shouldTakeOver(primaryPresent(), client_.finished())) {
+          takeOver();
+        }
+      }
     }
     std::cout << "coordinator: " << node::toString(wait) << " after tick " << (next_tick == 0 ? 0 : next_tick - 1)
               << " (" << ticks << " tick(s) processed), epoch " << last_epoch_ << std::endl;
@@ -61,6 +79,7 @@ class CoordinatorNode {
     if (const std::string refused = client_.refusalSummary(); !refused.empty()) {
       std::cout << "coordinator: trust: " << refused << std::endl;
     }
+    if (primary_status_) reportStandby();
     if (wait == node::TickWait::kWorldGone) {
       std::cerr << "coordinator: the world left without a final status; stopping\n";
       return 3;
@@ -69,11 +88,123 @@ class CoordinatorNode {
   }
 
  private:
-  static node::TickClientOptions clientOptions(const scenario::Scenario& s) {
+  /// One tick's output: what a coordinator in charge publishes.
+  struct TickOutput {
+    double sim_time_s = 0.0;
+    std::size_t active = 0;
+    bool changed = false;  // a new epoch or phase: logged
+    hunt::CoordinatorOutput hunt;
+    std::vector<msg::Assignment> assignments;
+    msg::HuntStatus status;
+  };
+
+  // --- hot standby (docs/topics.md section 6.10) ---
+
+  void watchPrimary(dds::Participant& participant) {
+    // Every sample the primary publishes, to compare with the own output of that tick;
+    // its writers' matches say when it has gone.
+    dds::ReaderOptions options;
+    options.wake = client_.wake();
+    options.keep_every_sample = true;
+    options.queue_limit = 1 << 16;
+    options.on_writer_matched = [primary = primary_](const dds::WriterId& writer, bool matched) {
+      primary->noteWriterMatched(dds::participantOf(writer), matched);
+    };
+    primary_status_ = std::make_unique<dds::Subscriber<dds::HuntStatusTopic>>(participant, scenario_.vessels.size(), options);
+    primary_assignments_ =
+        std::make_unique<dds::Subscriber<dds::AssignmentTopic>>(participant, scenario_.vessels.size(), options);
+  }
+
+  /// The primary is the participant of the first hunt status received (a standby writes
+  /// nothing before it takes over); it is there while one of its writers is matched.
+  bool primaryPresent() const {
+    const auto owner = primary_->owner();
+    return owner && primary_->present(*owner);
+  }
+
+  void takePrimarySamples() {
+    const double now = steadySeconds();
+    for (auto& received : primary_status_->takeAllWithWriters()) {
+      if (primary_->check(dds::participantOf(received.writer)) != dds::ParticipantBinding::Verdict::kOwner) continue;
+      standby_.primaryStatus(received.sample, now);
+    }
+    for (auto& received : primary_assignments_->takeAllWithWriters()) {
+      if (primary_->check(dds::participantOf(received.writer)) != dds::ParticipantBinding::Verdict::kOwner) continue;
+      standby_.primaryAssignment(received.sample);
+    }
+  }
+
+  /// TickClientOptions::interrupt: wakes a standby waiting for a tick that, with the
+  /// primary gone, no agent can let the world reach.
+  bool primaryGoneWhileWaiting() {
+    if (in_charge_ || !primary_status_) return false;
+    takePrimarySamples();
+    return !client_.behind() && standby_.shouldTakeOver(primaryPresent(), client_.finished());
+  }
+
+  void takeOver() {
+    const double detected = steadySeconds();
+    in_charge_ = true;
+    const auto primary = primary_->owner();
+    std::cout << "coordinator: standby taking over at tick " << (last_output_ ? last_output_->status.tick() : 0)
+              << ": the primary " << (primary ? dds::describeParticipant(*primary) : std::string("?"))
+              << " has gone (in step: " << (standby_.inStep() ? "yes" : "no") << ", " << standby_.mismatches()
+              << " mismatch(es) in " << standby_.comparedTicks() << " compared tick(s))" << std::endl;
+    openAssignmentLog();
+    // The primary may have died before publishing the current tick, or part of it: the
+    // agents wait for it. A repeat of what it did publish is the same data.
+    if (last_output_) {
+      publish(*last_output_);
+      const double now = steadySeconds();
+      standby_.tookOver(last_output_->status.tick(), last_output_->sim_time_s, now, detected, wallClockSeconds());
+      standby_.published(last_output_->status.tick(), now);
+    } else {
+      standby_.tookOver(0, 0.0, detected, detected, wallClockSeconds());
+    }
+    writeStandbyReport();
+  }
+
+  void reportStandby() {
+    takePrimarySamples();
+    std::cout << "usv-standby: took_over=" << (standby_.tookOver() ? 1 : 0) << " in_step=" << (standby_.inStep() ? 1 : 0)
+              << " compared_ticks=" << standby_.comparedTicks()
+              << " compared_assignments=" << standby_.comparedAssignments() << " mismatches=" << standby_.mismatches()
+              << " longest_gap_ticks=" << standby_.longestGapTicks() << " longest_gap_wall_s=" << standby_.longestGapWall_s()
+              << std::endl;
+    writeStandbyReport();
+  }
+
+  void writeStandbyReport() {
+    if (!out_dir_.empty()) node::writeFileAtomically(out_dir_ + "/standby.json", standby_.toJson());
+  }
+
+  static double steadySeconds() {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+  }
+  static double wallClockSeconds() {
+    return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+  }
+
+  void openAssignmentLog() {
+    if (out_dir_.empty()) return;
+    // A coordinator restarted mid-run, or a standby taking over, carries the log on.
+    const std::string path = out_dir_ + "/assignments.csv";
+    const bool resumed = std::ifstream(path).peek() != std::ifstream::traits_type::eof();
+    assignment_log_.open(path, std::ios::app);
+    if (!assignment_log_) throw std::runtime_error("cannot write " + path);
+    if (!resumed) assignment_log_ << "tick,sim_time_s,epoch,phase,vessel_id,slot,point_x_m,point_y_m\n";
+  }
+
+  static node::TickClientOptions clientOptions(const scenario::Scenario& s, bool standby,
+                                               std::function<bool()> interrupt) {
     node::TickClientOptions o;
     for (const auto& v : s.vessels) o.vessel_ids.push_back(v.id);
     o.lock_step = s.simulation.mode == scenario::TimeMode::kLockStep;
     o.last_tick = node::lastPossibleTick(s);
+    if (standby) {
+      o.every_tick = true;
+      o.interrupt = std::move(interrupt);
+    }
     return o;
   }
 
@@ -127,7 +258,7 @@ class CoordinatorNode {
     return plan_.ok() ? plan_.path.length() / v : 3.0 * straight / v + 60.0;
   }
 
-  void publishFor(std::uint64_t tick) {
+  TickOutput compute(std::uint64_t tick) {
     const msg::TargetState& t = client_.fleet().target();
     hunt::TargetSnapshot target;
     target.position_m = {t.x_m(), t.y_m()};
@@ -141,28 +272,18 @@ class CoordinatorNode {
         active.push_back({id, {s->x_m(), s->y_m()}});
       }
     }
-    const double sim_time_s = static_cast<double>(t.sim_time_ns()) * 1e-9;
-    const hunt::CoordinatorOutput out = strategy_->update(sim_time_s, target, active);
+    TickOutput result;
+    result.sim_time_s = static_cast<double>(t.sim_time_ns()) * 1e-9;
+    result.active = active.size();
+    result.hunt = strategy_->update(result.sim_time_s, target, active);
+    const hunt::CoordinatorOutput& out = result.hunt;
     for (const hunt::SlotAssignment& a : out.assignments) {
-      assignments_.write(node::toMessage(a, out.phase, out.epoch, tick));
+      result.assignments.push_back(node::toMessage(a, out.phase, out.epoch, tick));
     }
-    if (out.epoch != last_epoch_ || out.phase != last_phase_) {
-      std::cout << "coordinator: t=" << sim_time_s << " s phase " << hunt::toString(out.phase) << " epoch "
-                << out.epoch << " (" << active.size() << " vessel(s)):";
-      for (const auto& a : out.assignments) std::cout << " " << a.vessel_id << "->slot " << a.slot;
-      std::cout << std::endl;
-      if (assignment_log_) {
-        for (const auto& a : out.assignments) {
-          assignment_log_ << tick << "," << sim_time_s << "," << out.epoch << "," << hunt::toString(out.phase) << ","
-                          << a.vessel_id << "," << a.slot << "," << a.point.position_m.x << "," << a.point.position_m.y
-                          << "\n";
-        }
-        assignment_log_.flush();
-      }
-      last_epoch_ = out.epoch;
-      last_phase_ = out.phase;
-    }
-    msg::HuntStatus status;
+    result.changed = out.epoch != last_epoch_ || out.phase != last_phase_;
+    last_epoch_ = out.epoch;
+    last_phase_ = out.phase;
+    msg::HuntStatus& status = result.status;
     status.tick(tick);
     status.phase(node::toMessage(out.phase));
     status.epoch(out.epoch);
@@ -173,10 +294,40 @@ class CoordinatorNode {
     centre.y_m(out.formation_centre_m.y);
     status.formation_centre(centre);
     status.assigned_vessels(static_cast<std::uint16_t>(out.assignments.size()));
-    hunt_status_.write(status);
+    return result;
+  }
+
+  void publish(const TickOutput& result) {
+    const std::uint64_t tick = result.status.tick();
+    for (const msg::Assignment& a : result.assignments) assignments_.write(a);
+    const hunt::CoordinatorOutput& out = result.hunt;
+    if (result.changed) {
+      std::cout << "coordinator: t=" << result.sim_time_s << " s phase " << hunt::toString(out.phase) << " epoch "
+                << out.epoch << " (" << result.active << " vessel(s)):";
+      for (const auto& a : out.assignments) std::cout << " " << a.vessel_id << "->slot " << a.slot;
+      std::cout << std::endl;
+      if (assignment_log_) {
+        for (const auto& a : out.assignments) {
+          assignment_log_ << tick << "," << result.sim_time_s << "," << out.epoch << "," << hunt::toString(out.phase)
+                          << "," << a.vessel_id << "," << a.slot << "," << a.point.position_m.x << ","
+                          << a.point.position_m.y << "\n";
+        }
+        assignment_log_.flush();
+      }
+    }
+    hunt_status_.write(result.status);
+    if (standby_.tookOver()) standby_.published(tick, steadySeconds());
   }
 
   const scenario::Scenario& scenario_;
+  const std::string out_dir_;
+  bool in_charge_;
+  // Standby: whose samples are the primary's, and whether it is still there.
+  std::shared_ptr<dds::ParticipantBinding> primary_ = std::make_shared<dds::ParticipantBinding>(false);
+  std::unique_ptr<dds::Subscriber<dds::HuntStatusTopic>> primary_status_;
+  std::unique_ptr<dds::Subscriber<dds::AssignmentTopic>> primary_assignments_;
+  node::StandbyTracker standby_;
+  std::optional<TickOutput> last_output_;
   node::TickClient client_;
   dds::Publisher<dds::AssignmentTopic> assignments_;
   dds::Publisher<dds::HuntStatusTopic> hunt_status_;
@@ -200,13 +351,17 @@ int runCoordinator(int argc, char** argv) {
                           "ring; re-solves the assignment (Hungarian) when the fleet or the phase changes.");
     cli.option("scenario", "FILE", "scenario YAML (see docs/scenario.md)")
         .option("out", "DIR", "run folder for assignments.csv (none when empty)", "")
+        .flag("standby",
+              "hot standby: compute every tick in the shadow of the coordinator in charge (start it\n"
+              "with the run), compare with what that one publishes, and take over when it has gone;\n"
+              "writes DIR/standby.json (docs/deploy.md, \"Hot-standby coordinator\")")
         .epilogue("reads:   usv/fleet_state\n"
                   "writes:  usv/assignment, usv/hunt_status\n\n" +
                   dds::ddsFlagsHelp());
     if (!cli.parse(args)) return 0;
     const scenario::Scenario scenario = scenario::loadScenario(cli.text("scenario"));
     dds::Participant participant(node::forTimeMode(dds_options, scenario.simulation.mode), "usv_coordinator");
-    CoordinatorNode coordinator(scenario, participant, cli.text("out"));
+    CoordinatorNode coordinator(scenario, participant, cli.text("out"), cli.has("standby"));
     const int status = coordinator.run();
     node::exitIfTeardownHangs(status);
     return status;

@@ -15,7 +15,7 @@ usage() {
 usage: deploy/run.sh SCENARIO [--out DIR] [--force] [--domain N] [--timeout SECONDS]
                      [--host-network] [--external ID[,ID...]] [--no-record]
                      [--view] [--view-port N] [--view-linger SECONDS]
-                     [--progress-interval SECONDS]
+                     [--progress-interval SECONDS] [--standby-coordinator]
 
 Starts usv_recorder, usv_world, usv_coordinator and one usv_agent per vessel of SCENARIO, prints the
 world's progress (sim time, phase, distances), watches every process, and stops them all when
@@ -44,6 +44,10 @@ with the same arguments (up to 3 times); a recorder that dies ends the run.
                      (default: until Ctrl-C)
   --progress-interval SECONDS
                      wall time between the world's progress lines (default: 1)
+  --standby-coordinator
+                     also start a hot-standby usv_coordinator (--standby): it computes the
+                     same hunt in the shadow and takes over when the coordinator dies,
+                     which is then not restarted (docs/deploy.md, "Hot-standby coordinator")
   --help             this text
 
 Exit codes:
@@ -87,6 +91,7 @@ progress_interval=1
 view=0
 view_port=8765
 view_linger=""
+standby_coordinator=0
 original_args=("$@")
 bad_input() { echo "run.sh: $*" >&2; exit "$EXIT_BAD_INPUT"; }
 while (($#)); do
@@ -106,6 +111,7 @@ while (($#)); do
     --progress-interval) progress_interval=${2:?--progress-interval needs seconds}; shift 2 ;;
     --progress-interval=*) progress_interval=${1#*=}; shift ;;
     --view) view=1; shift ;;
+    --standby-coordinator) standby_coordinator=1; shift ;;
     --view-port) view_port=${2:?--view-port needs a number}; shift 2 ;;
     --view-port=*) view_port=${1#*=}; shift ;;
     --view-linger) view_linger=${2:?--view-linger needs seconds}; shift 2 ;;
@@ -402,6 +408,11 @@ start world "$bin_dir/usv_world" --scenario "$scenario" --out "$out_dir" --progr
 # A small stagger: many participants created at the same instant contend for SHM locks.
 sleep 0.05
 start coordinator "$bin_dir/usv_coordinator" --scenario "$scenario" --out "$out_dir"
+if ((standby_coordinator)); then
+  # With the run: a standby must compute every tick from tick 0 on to be in step.
+  sleep 0.05
+  start standby_coordinator "$bin_dir/usv_coordinator" --scenario "$scenario" --out "$out_dir" --standby
+fi
 for id in $vessel_ids; do
   [[ -z "${is_external[$id]:-}" ]] || continue
   sleep 0.05
@@ -413,6 +424,7 @@ tail -n +1 -F "$out_dir/world.log" --pid="${pid_of[world]}" 2>/dev/null | sed -u
 tail_pid=$!
 
 readonly max_coordinator_restarts=3
+standby_running() { ((standby_coordinator)) && [[ -z "${exit_of[standby_coordinator]:-}" ]]; }
 world_has_result() { [[ -f "$out_dir/result.json" ]]; }  # removed at the start: this run's
 sleep "$wall_timeout" & timer_pid=$!
 ended_by=""
@@ -437,6 +449,11 @@ while [[ -z "$ended_by" ]]; do
         # 0: it saw the run finish before the world exited; 3: it saw the world vanish; after
         # the world's result a crash changes nothing of the run (the verdict still counts it).
         ((ended_status == 0)) || fault coordinator "$ended_status" "none: the run had ended or the world vanished"
+      elif standby_running; then
+        # The standby takes over (docs/deploy.md, "Hot-standby coordinator"); the verdict
+        # reads its standby.json.
+        echo "run.sh: usv_coordinator ended ($ended_status); the standby coordinator takes over" >&2
+        fault coordinator "$ended_status" "taken over by the standby"
       elif ((restarts[coordinator] < max_coordinator_restarts)); then
         restarts[coordinator]=$((restarts[coordinator] + 1))
         echo "run.sh: usv_coordinator ended ($ended_status); restarting it (${restarts[coordinator]} of $max_coordinator_restarts)" >&2
@@ -449,6 +466,13 @@ while [[ -z "$ended_by" ]]; do
         echo "run.sh: usv_coordinator ended ($ended_status) after $max_coordinator_restarts restarts; stopping the run" >&2
         fault coordinator "$ended_status" "run stopped: no restart left"
         ended_by=coordinator-gone
+      fi ;;
+    standby_coordinator)
+      ended_early[standby_coordinator]=1
+      if ((ended_status != 0 && ended_status != 3)) && ! world_has_result; then
+        # Not restarted: a standby started mid-run would not be in step (docs/deploy.md).
+        echo "run.sh: the standby usv_coordinator ended during the run ($ended_status); not restarted" >&2
+        fault standby_coordinator "$ended_status" "none: not restarted"
       fi ;;
     recorder)
       ended_early[recorder]=1

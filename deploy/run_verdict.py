@@ -115,6 +115,37 @@ def read_faults(path, out_dir):
     return faults
 
 
+def read_takeover(out_dir, procs):
+    """The standby coordinator's standby.json (docs/deploy.md, "Hot-standby coordinator"),
+    summed up for result.json's "coordinator_takeover"; None without a standby."""
+    if "standby_coordinator" not in procs:
+        return None
+    try:
+        with open(os.path.join(out_dir, "standby.json")) as f:
+            s = json.load(f)
+    except (OSError, ValueError):
+        return {"took_over": False, "seamless": False, "why_not_seamless": "no readable standby.json"}
+    summary = {"took_over": s["took_over"], "seamless": s["seamless"], "in_step": s["in_step"],
+               "compared_ticks": s["compared_ticks"], "mismatches": s["mismatches"],
+               "longest_assignment_gap_ticks": s["longest_assignment_gap"]["ticks"],
+               "longest_assignment_gap_wall_s": round(s["longest_assignment_gap"]["wall_s"], 3)}
+    if s["took_over"]:
+        t = s["takeover"]
+        summary.update({"tick": t["tick"], "sim_time_s": t["sim_time_s"], "wall_time_s": t["wall_clock_s"],
+                        "primary_gone_seen_after_s": round(t["primary_gone_seen_after_s"], 3)})
+    why = []
+    if not s["in_step"]:
+        why.append(f"the standby was not in step (first tick {s['first_tick']}, {s['skipped_ticks']} skipped)")
+    if s["mismatches"]:
+        why.append(f"{s['mismatches']} output(s) differed from the primary's, first at tick {s['first_mismatch_tick']}")
+    if s["longest_assignment_gap"]["ticks"] > 1:
+        why.append(f"{s['longest_assignment_gap']['ticks'] - 1} tick(s) without an assignment")
+    summary["why_not_seamless"] = "; ".join(why) if s["took_over"] else "no take-over"
+    if s["seamless"] or not s["took_over"]:
+        summary.pop("why_not_seamless")
+    return summary
+
+
 def verdict(a):
     procs = read_processes(a.processes)
     faults = read_faults(a.faults, a.out)
@@ -169,6 +200,9 @@ def verdict(a):
                                            f"a completed result ({outcome})"))
 
     world_died = world is not None and world["stopped_by"] is None and world["exit_code"] not in (0, 3)
+    takeover = read_takeover(a.out, procs)
+    if takeover is not None:
+        result["coordinator_takeover"] = takeover
     for label, p in procs.items():
         if label in ("world", "viewer"):
             continue
@@ -185,6 +219,12 @@ def verdict(a):
             reasons.append((EXIT_DATA_LOST, f"usv_recorder {what}"))
         elif p["exit_code"] == WORLD_VANISHED and world_died:
             continue  # a consequence of the world's death, already the reason
+        elif label == "coordinator" and takeover is not None and takeover["took_over"]:
+            # The standby computed the same hunt and took over: the run is the undisturbed
+            # one when nothing differed and no tick went without an assignment.
+            if not takeover["seamless"]:
+                reasons.append((EXIT_PROCESS_DIED, f"usv_coordinator ended with {describe_exit(p['exit_code'])}; "
+                                                   f"the standby took over, not seamlessly: {takeover['why_not_seamless']}"))
         else:
             when = "during the run" if p["ended_early"] else "after the run"
             reasons.append((EXIT_PROCESS_DIED, f"{label} ended {when} with {describe_exit(p['exit_code'])}, "

@@ -28,6 +28,7 @@ const char* toString(TickWait wait) {
     case TickWait::kFinished: return "finished";
     case TickWait::kWorldGone: return "world gone";
     case TickWait::kStopped: return "stopped";
+    case TickWait::kInterrupted: return "interrupted";
   }
   return "?";
 }
@@ -47,6 +48,9 @@ TickClient::TickClient(dds::Participant& participant, TickClientOptions options)
 
   dds::ReaderOptions fleet_options = latest_only;
   fleet_options.queue_limit = 16;  // taken at every wake; the newest tick is what counts
+  // every_tick: each tick is computed in turn, and the world does not wait for this
+  // process: room for every tick of the run rather than dropping one.
+  if (options_.every_tick) fleet_options.queue_limit = options_.last_tick ? *options_.last_tick + 2 : 65536;
   fleet_options.on_writer_matched = [gone = gone_fleet_writers_](const dds::WriterId& writer, bool matched) {
     if (matched) return;
     const std::lock_guard<std::mutex> lock(gone->mutex);
@@ -123,6 +127,14 @@ bool TickClient::takeFleet() {
       }
       continue;
     }
+    if (options_.every_tick && options_.lock_step) {
+      const msg::FleetState* newest = queued_fleet_.empty() ? (have_fleet_ ? &fleet_ : nullptr) : &queued_fleet_.back();
+      if (newest == nullptr || s.tick() > newest->tick() || (s.status().finished() && !newest->status().finished())) {
+        queued_fleet_.push_back(s);
+        changed = true;
+      }
+      continue;
+    }
     // Ticks only go forward; the final status is kept whatever its tick.
     if (!have_fleet_ || s.tick() > fleet_.tick() || (s.status().finished() && !fleet_.status().finished())) {
       fleet_ = s;
@@ -133,6 +145,16 @@ bool TickClient::takeFleet() {
   }
   if (fleet_reader_->matchedPublishers() > 0 || have_fleet_) world_seen_ = true;
   return changed;
+}
+
+bool TickClient::nextQueued(std::uint64_t min_tick) {
+  // One tick at a time: the caller computes each of them before asking for the next.
+  if (queued_fleet_.empty() || (have_fleet_ && fleet_.tick() >= min_tick)) return false;
+  fleet_ = std::move(queued_fleet_.front());
+  queued_fleet_.pop_front();
+  have_fleet_ = true;
+  fresh_fleet_ = true;
+  return true;
 }
 
 void TickClient::adoptAssignment(const msg::Assignment& a) {
@@ -245,11 +267,15 @@ TickWait TickClient::waitForTick(std::uint64_t min_tick) {
     worldWriterGone();
     takeAssignments();
     if (map_reader_) takeMaps();  // a map arriving later is counted, never taken
+    nextQueued(min_tick);
     if (complete(min_tick)) {
       fresh_fleet_ = false;
       return TickWait::kReady;
     }
+    // Queued ticks first: the final status and the world's exit come after them.
+    if (!queued_fleet_.empty()) continue;
     if (const auto end = endOfRun()) return *end;
+    if (options_.interrupt && options_.interrupt()) return TickWait::kInterrupted;
     if (!wake_->waitChange(seen, next_keep_alive_)) {
       keepAlive();
       next_keep_alive_ = dds::WakeSignal::Clock::now() + options_.keep_alive_period;

@@ -8,6 +8,8 @@
 
 #include <chrono>
 #include <cstdint>
+#include <deque>
+#include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -58,6 +60,13 @@ struct TickClientOptions {
   std::optional<std::uint64_t> last_tick;
   /// How often the last answer is repeated while waiting (docs/topics.md section 6.3).
   std::chrono::milliseconds keep_alive_period{250};
+  /// Lock-step: return every fleet state in tick order, one per waitForTick, instead of
+  /// the newest (a hot-standby coordinator, which is not waited for by the world and must
+  /// still compute every tick the primary computes).
+  bool every_tick = false;
+  /// Checked at every wake of waitForTick: true makes it return kInterrupted (the
+  /// standby coordinator waking when the primary has gone, while no tick comes).
+  std::function<bool()> interrupt;
 };
 
 enum class TickWait {
@@ -65,6 +74,7 @@ enum class TickWait {
   kFinished,   ///< the world published its final status
   kWorldGone,  ///< the world's writer went away without a final status
   kStopped,    ///< SIGINT/SIGTERM
+  kInterrupted,  ///< TickClientOptions::interrupt said so
 };
 const char* toString(TickWait wait);
 
@@ -95,6 +105,8 @@ class TickClient {
   /// Waits until every reader has acknowledged the commands sent so far.
   bool waitForAcknowledgments(std::chrono::milliseconds timeout);
   bool haveFleet() const { return have_fleet_; }
+  /// every_tick: fleet states taken but not yet returned (this process is behind the world).
+  bool behind() const { return !queued_fleet_.empty(); }
 
   /// The signal every reader of this client notifies (a process may hang more readers
   /// or writers on it).
@@ -140,6 +152,9 @@ class TickClient {
 
   msg::FleetState fleet_;
   bool have_fleet_ = false;
+  /// every_tick: fleet states taken but not yet returned, in tick order.
+  std::deque<msg::FleetState> queued_fleet_;
+  bool nextQueued(std::uint64_t min_tick);
   bool fresh_fleet_ = false;  // real time: a fleet state not yet returned by waitForTick
   std::optional<dds::WriterId> world_writer_;
   bool world_seen_ = false;
