@@ -36,6 +36,7 @@ usv_system_test(multihost_loss30 900)
 # Faults and run.sh's exit codes (issue 9): each on a short scenario variant.
 usv_system_test(world_killed 300)
 usv_system_test(coordinator_killed 420)
+usv_system_test(standby_takeover 600)
 usv_system_test(recorder_killed 300)
 usv_system_test(exit_codes 300)
 usv_system_test(out_in_use 300)

@@ -116,9 +116,11 @@ TEST(StandbyTracker, AGapOfTicksIsNotSeamless) {
   t.ownTick(0, statusOf(0), {});
   t.primaryStatus(statusOf(0), 1.0);
   t.ownTick(1, statusOf(1), {});
+  t.primaryStatus(statusOf(1), 1.1);
   t.ownTick(2, statusOf(2), {});
-  t.tookOver(2, 0.1, 3.0, 3.0, 1e9);
-  t.published(2, 3.0);  // tick 1 was never published by anyone
+  t.ownTick(3, statusOf(3), {});
+  t.tookOver(3, 0.15, 3.0, 3.0, 1e9);
+  t.published(3, 3.0);  // tick 2 was never published by anyone
   EXPECT_EQ(t.longestGapTicks(), 2u);
   EXPECT_FALSE(t.seamless());
 }

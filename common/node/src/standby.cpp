@@ -79,7 +79,8 @@ void StandbyTracker::forgetOlderThan(std::uint64_t tick) {
 
 void StandbyTracker::noteCoordinatorTick(std::uint64_t tick, double wall_s) {
   if (last_coordinator_tick_ && tick <= last_coordinator_tick_->first) return;  // a repeat
-  if (last_coordinator_tick_) {
+  // From tick 1 on: tick 0 waits until every process of the run has joined.
+  if (last_coordinator_tick_ && last_coordinator_tick_->first >= 1) {
     const std::uint64_t gap = tick - last_coordinator_tick_->first;
     const double wall_gap = wall_s - last_coordinator_tick_->second;
     if (gap > longest_gap_ticks_) longest_gap_ticks_ = gap;

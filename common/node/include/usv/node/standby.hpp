@@ -49,7 +49,8 @@ class StandbyTracker {
   std::uint64_t mismatches() const { return mismatches_; }
   std::optional<std::uint64_t> firstMismatchTick() const { return first_mismatch_tick_; }
   /// Longest step between consecutive coordinator ticks (the primary's hunt statuses as
-  /// received, then the standby's own publications): in ticks, and in wall seconds.
+  /// received, then the standby's own publications), from tick 1 on (tick 0 waits for
+  /// every process to join): in ticks, and in wall seconds.
   std::uint64_t longestGapTicks() const { return longest_gap_ticks_; }
   double longestGapWall_s() const { return longest_gap_wall_s_; }
   /// In step, nothing differed, no coordinator tick was skipped, and it took over.
