@@ -60,7 +60,13 @@ class CoordinatorNode {
         if (in_charge_) {
           publish(out);
         } else {
+          const bool was_in_step = ticks == 0 || standby_.inStep();
           standby_.ownTick(out.status.tick(), out.status, out.assignments);
+          if (was_in_step && !standby_.inStep()) {
+            std::cerr << "coordinator: standby not in step with the primary (first tick " << *standby_.firstTick()
+                      << ", " << standby_.skippedTicks() << " tick(s) skipped): start it with the run; a take-over "
+                      << "will pick the hunt up like a restarted coordinator\n";
+          }
         }
         last_output_ = std::move(out);
         next_tick = client_.tick() + 1;

@@ -23,6 +23,7 @@ endfunction()
 usv_component_gtest(dds_component_test SOURCES dds_component_test.cpp LIBS usv::dds)
 # TickClient takes each topic from its owner only (issue 11 item 5).
 usv_component_gtest(tick_client_trust_test SOURCES tick_client_trust_test.cpp LIBS usv::node usv::dds)
+usv_component_gtest(tick_client_every_tick_test SOURCES tick_client_every_tick_test.cpp LIBS usv::node usv::dds)
 
 # The shipped participant profiles, each in its own isolated run, given as a user gives it.
 add_executable(dds_profile_test dds_profile_test.cpp)
