@@ -31,6 +31,7 @@ usv_system_test(multihost 300)
 usv_system_test(multihost_discovery_server 300)
 usv_system_test(stray_command 600)
 usv_system_test(lockstep_under_load 900)
+usv_system_test(lost_and_back 400)
 usv_system_test(multihost_loss10 900)
 usv_system_test(multihost_loss30 900)
 # Faults and run.sh's exit codes (issue 9): each on a short scenario variant.

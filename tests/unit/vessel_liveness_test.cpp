@@ -107,12 +107,29 @@ TEST(VesselLiveness, ASilentVesselThatAnswersAgainIsReadmitted) {
   gate.onTickPublished(0.0);
   EXPECT_EQ(ids(gate.takeNewlyLost(10.0, 1)), (std::vector<std::uint16_t>{1}));
   EXPECT_TRUE(gate.complete(1));  // lost: not waited for
-  // SIGCONT: it repeats its old answer, then answers the current tick.
+  // SIGCONT: it repeats its old answer. Tick 3 went out with the vessel lost (no point for
+  // it), so it is waited for again from tick 4 on.
   EXPECT_EQ(gate.onCommand(1, 0, writer(1), 3, 11.0), CommandVerdict::kRepeat);
   EXPECT_EQ(gate.takeReadmitted(), (std::vector<std::uint16_t>{1}));
-  EXPECT_FALSE(gate.complete(3));
-  EXPECT_EQ(gate.onCommand(1, 3, writer(1), 3, 11.1), CommandVerdict::kAnswer);
   EXPECT_TRUE(gate.complete(3));
+  EXPECT_FALSE(gate.complete(4));
+  gate.onTickPublished(12.0);
+  EXPECT_TRUE(gate.takeNewlyLost(13.0, 4).empty());
+  EXPECT_EQ(gate.onCommand(1, 4, writer(1), 4, 13.1), CommandVerdict::kAnswer);
+  EXPECT_TRUE(gate.complete(4));
+}
+
+TEST(VesselLiveness, AVesselReadmittedWithinTheTickItWasLostInStillOwesThatTick) {
+  VesselLiveness gate({1}, true, 5.0);
+  gate.onCommand(1, 0, writer(1), 0, 0.0);
+  gate.onTickPublished(0.0);
+  EXPECT_EQ(ids(gate.takeNewlyLost(10.0, 1)), (std::vector<std::uint16_t>{1}));
+  // Tick 1 had gone out with the vessel active (it has a point): its answer is awaited.
+  EXPECT_EQ(gate.onCommand(1, 0, writer(1), 1, 11.0), CommandVerdict::kRepeat);
+  EXPECT_EQ(gate.takeReadmitted(), (std::vector<std::uint16_t>{1}));
+  EXPECT_FALSE(gate.complete(1));
+  EXPECT_EQ(gate.onCommand(1, 1, writer(1), 1, 11.1), CommandVerdict::kAnswer);
+  EXPECT_TRUE(gate.complete(1));
 }
 
 TEST(VesselLiveness, ARestartedAgentTakesOverOnceTheOldOneIsGone) {

@@ -21,10 +21,13 @@ VesselLiveness::VesselLiveness(const std::vector<std::uint16_t>& vessel_ids, boo
   for (std::uint16_t id : vessel_ids) vessels_[id];
 }
 
-void VesselLiveness::readmit(std::uint16_t id, Vessel& v) {
+void VesselLiveness::readmit(std::uint16_t id, Vessel& v, std::uint64_t current_tick) {
   if (!v.lost || v.retired) return;
   v.lost = false;
   v.reported = false;
+  // A tick published after the loss went out with the vessel lost: the coordinator gave it
+  // no point, so its agent cannot answer that tick. It owes answers from the next one.
+  if (current_tick > v.lost_at_tick) v.owes_from = current_tick + 1;
   readmitted_.push_back(id);
 }
 
@@ -44,7 +47,7 @@ CommandVerdict VesselLiveness::onCommand(std::uint16_t vessel_id, std::uint64_t 
   }
   v.owner_dead = false;
   v.last_heard_s = now_s;
-  readmit(vessel_id, v);
+  readmit(vessel_id, v, current_tick);
   if (!lock_step_) return CommandVerdict::kAnswer;
   if (tick < current_tick || (v.last_tick && *v.last_tick >= tick)) return CommandVerdict::kRepeat;
   v.last_tick = tick;
@@ -75,12 +78,14 @@ std::vector<LostVessel> VesselLiveness::takeNewlyLost(double now_s, std::uint64_
       reason = "liveliness";
     } else {
       // A vessel nobody has answered for yet is judged at start-up ("never joined").
-      const bool owes = v.owner && (!lock_step_ || !v.last_tick || *v.last_tick < current_tick);
+      const bool owes = v.owner && (!lock_step_ || ((!v.last_tick || *v.last_tick < current_tick) &&
+                                                     current_tick >= v.owes_from));
       const double since = lock_step_ ? std::max(v.last_heard_s, tick_published_s_) : v.last_heard_s;
       if (owes && now_s - since > silence_timeout_s_) reason = "silent";
     }
     if (reason.empty()) continue;
     v.lost = true;
+    v.lost_at_tick = current_tick;
     v.reported = true;
     pending_lost_.push_back({id, reason});
   }
@@ -110,7 +115,7 @@ void VesselLiveness::markRetired(std::uint16_t vessel_id) {
 std::vector<std::uint16_t> VesselLiveness::waitingFor(std::uint64_t tick) const {
   std::vector<std::uint16_t> waiting;
   for (const auto& [id, v] : vessels_) {
-    if (!v.lost && !v.retired && (!v.last_tick || *v.last_tick < tick)) waiting.push_back(id);
+    if (!v.lost && !v.retired && tick >= v.owes_from && (!v.last_tick || *v.last_tick < tick)) waiting.push_back(id);
   }
   return waiting;
 }

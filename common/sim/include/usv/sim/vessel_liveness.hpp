@@ -14,7 +14,9 @@
 // A writer's liveliness never decides anything in lock-step: the sim clock stands still
 // while the world waits, so waiting costs no result and a false "lost" would change it.
 // A lost vessel whose writer (the old owner, or any writer once the owner is gone)
-// answers again is re-admitted.
+// answers again is re-admitted; in lock-step, if the current tick was published after the
+// loss (with the vessel lost, so the coordinator gave it no point), it owes answers from
+// the next tick on.
 
 #include <array>
 #include <cstdint>
@@ -86,8 +88,10 @@ class VesselLiveness {
     bool lost = false;
     bool retired = false;
     bool reported = false;  // its loss was handed out by takeNewlyLost
+    std::uint64_t lost_at_tick = 0;  // the tick being waited for when it was lost
+    std::uint64_t owes_from = 0;     // lock-step: the first tick it must answer (after a re-admission)
   };
-  void readmit(std::uint16_t id, Vessel& v);
+  void readmit(std::uint16_t id, Vessel& v, std::uint64_t current_tick);
 
   bool lock_step_;
   double silence_timeout_s_;
