@@ -202,7 +202,8 @@ int runAgent(int argc, char** argv) {
     if (scenario.findVessel(id) == nullptr) {
       throw node::UsageError("usv_agent: --id " + std::to_string(id) + " is not a vessel of " + scenario.source_file);
     }
-    dds::Participant participant(node::forTimeMode(dds_options, scenario.simulation.mode),
+    dds::Participant participant(node::forTimeMode(dds::withDefaultIdentity(dds_options, "agent-" + std::to_string(id)),
+                                                     scenario.simulation.mode),
                                  "usv_agent_" + std::to_string(id));
     AgentNode agent(scenario, id, participant);
     const int status = agent.run();

@@ -205,7 +205,8 @@ int runCoordinator(int argc, char** argv) {
                   dds::ddsFlagsHelp());
     if (!cli.parse(args)) return 0;
     const scenario::Scenario scenario = scenario::loadScenario(cli.text("scenario"));
-    dds::Participant participant(node::forTimeMode(dds_options, scenario.simulation.mode), "usv_coordinator");
+    dds::Participant participant(node::forTimeMode(dds::withDefaultIdentity(dds_options, "coordinator"), scenario.simulation.mode),
+                                 "usv_coordinator");
     CoordinatorNode coordinator(scenario, participant, cli.text("out"));
     const int status = coordinator.run();
     node::exitIfTeardownHangs(status);

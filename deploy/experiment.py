@@ -82,6 +82,10 @@ def parse_args():
                    help="least distance from a USV's random start to the target, m (default 200)")
     p.add_argument("--max-start-distance", type=float, default=400.0,
                    help="largest distance from a USV's random start to the target, m (default 400)")
+    p.add_argument("--secure", action="store_true",
+                   help="every run with DDS-Security (run.sh --secure); one PKI for all runs, "
+                        "in --pki DIR or OUT/pki (docs/security.md)")
+    p.add_argument("--pki", default=None, help="with --secure: the PKI folder (default OUT/pki)")
     p.add_argument("--jobs", type=int, default=1, help="runs at once (default 1; each run is 2 + N processes)")
     again = p.add_mutually_exclusive_group()
     again.add_argument("--resume", action="store_true",
@@ -149,12 +153,16 @@ def trial_scenario(base, trial, seed, n, args, bin_dir, folder):
     sys.exit(f"experiment: no free-water start positions found for trial {trial} after 200 draws")
 
 
+# run.sh flags every trial gets (--secure --pki DIR), set by main().
+EXTRA_RUN_ARGS = []
+
+
 def run_one(scenario_path, run_dir, bin_dir):
     env = dict(os.environ)
     env["BUILD_DIR"] = os.path.dirname(bin_dir)
     with open(run_dir + ".out", "w") as log:
         # Its own session: a Ctrl-C meant for the experiment reaches the runs only through it.
-        return subprocess.Popen([RUN_SH, scenario_path, "--out", run_dir],
+        return subprocess.Popen([RUN_SH, scenario_path, "--out", run_dir] + EXTRA_RUN_ARGS,
                                 stdout=log, stderr=subprocess.STDOUT, env=env, start_new_session=True)
 
 
@@ -347,6 +355,10 @@ def main():
     args.seed = base.get("seed", 0) if args.seed is None else args.seed
     args.usvs = len(base["vessels"]) if args.usvs is None else args.usvs
     prepare_out(args)
+    if args.pki and not args.secure:
+        sys.exit("experiment: --pki goes with --secure")
+    if args.secure:
+        EXTRA_RUN_ARGS.extend(["--secure", "--pki", os.path.abspath(args.pki or os.path.join(args.out, "pki"))])
     scenario_dir = os.path.join(args.out, "scenarios")
     done_dir = os.path.join(args.out, "done")
 

@@ -15,7 +15,7 @@ usage() {
 usage: deploy/run.sh SCENARIO [--out DIR] [--force] [--domain N] [--timeout SECONDS]
                      [--host-network] [--external ID[,ID...]] [--no-record]
                      [--view] [--view-port N] [--view-linger SECONDS]
-                     [--progress-interval SECONDS]
+                     [--progress-interval SECONDS] [--secure [--pki DIR]]
 
 Starts usv_recorder, usv_world, usv_coordinator and one usv_agent per vessel of SCENARIO, prints the
 world's progress (sim time, phase, distances), watches every process, and stops them all when
@@ -44,6 +44,11 @@ with the same arguments (up to 3 times); a recorder that dies ends the run.
                      (default: until Ctrl-C)
   --progress-interval SECONDS
                      wall time between the world's progress lines (default: 1)
+  --secure           DDS-Security (deploy/profiles/secure.xml): every process authenticated by
+                     its certificate, its permissions least-privilege, every topic encrypted;
+                     the PKI is made on first use (deploy/pki.sh) in --pki DIR or else in the
+                     run folder's pki/ (docs/security.md)
+  --pki DIR          with --secure: the PKI folder to use (made or completed if needed)
   --help             this text
 
 Exit codes:
@@ -87,6 +92,8 @@ progress_interval=1
 view=0
 view_port=8765
 view_linger=""
+secure=0
+pki_dir=""
 original_args=("$@")
 bad_input() { echo "run.sh: $*" >&2; exit "$EXIT_BAD_INPUT"; }
 while (($#)); do
@@ -106,6 +113,9 @@ while (($#)); do
     --progress-interval) progress_interval=${2:?--progress-interval needs seconds}; shift 2 ;;
     --progress-interval=*) progress_interval=${1#*=}; shift ;;
     --view) view=1; shift ;;
+    --secure) secure=1; shift ;;
+    --pki) pki_dir=${2:?--pki needs a folder}; shift 2 ;;
+    --pki=*) pki_dir=${1#*=}; shift ;;
     --view-port) view_port=${2:?--view-port needs a number}; shift 2 ;;
     --view-port=*) view_port=${1#*=}; shift ;;
     --view-linger) view_linger=${2:?--view-linger needs seconds}; shift 2 ;;
@@ -124,6 +134,7 @@ done
 [[ "$view_port" =~ ^[0-9]+$ && "$view_port" -ge 1 && "$view_port" -le 65535 ]] || bad_input "--view-port must be 1..65535, got '$view_port'"
 [[ -z "$view_linger" || "$view_linger" =~ ^[0-9]+(\.[0-9]+)?$ ]] || bad_input "--view-linger must be seconds >= 0, got '$view_linger'"
 [[ -z "$view_linger" ]] || ((view)) || bad_input "--view-linger goes with --view"
+[[ -z "$pki_dir" ]] || ((secure)) || bad_input "--pki goes with --secure"
 ((view == 0 || record)) || bad_input "--view shows the run log: it cannot go with --no-record"
 for b in usv_world usv_coordinator usv_agent usv_scenario usv_recorder usv_viewer; do
   [[ -x "$bin_dir/$b" ]] || bad_input "$bin_dir/$b not found; run deploy/setup.sh first"
@@ -242,6 +253,15 @@ if ((isolate)); then
 fi
 
 export USV_DDS_DOMAIN=$domain
+if ((secure)); then
+  # Every process finds its identity in the PKI by its role (world, agent-N, ...).
+  pki_dir=${pki_dir:-$out_dir/pki}
+  "$deploy_dir/pki.sh" --out "$pki_dir" --scenario "$scenario" >"$out_dir/pki.log" 2>&1 ||
+    bad_input "cannot make the PKI in $pki_dir: $(tail -1 "$out_dir/pki.log")"
+  export USV_DDS_PROFILE=$deploy_dir/profiles/secure.xml
+  export USV_PKI_DIR=$(cd "$pki_dir" && pwd)
+  unset USV_PKI_IDENTITY
+fi
 run_started=$SECONDS
 
 # Host PIDs: isolated.sh passes an open descriptor of the host's /proc (USV_HOST_PROC_FD);

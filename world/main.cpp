@@ -39,7 +39,8 @@ int runWorld(int argc, char** argv) {
     options.progress_interval_s = cli.number("progress-interval", 0.0, 3600.0);
     std::filesystem::create_directories(options.out_dir);
 
-    dds::Participant participant(node::forTimeMode(dds_options, scenario.simulation.mode), "usv_world");
+    dds::Participant participant(node::forTimeMode(dds::withDefaultIdentity(dds_options, "world"), scenario.simulation.mode),
+                                 "usv_world");
     world::WorldNode node(scenario, participant, options);
     const int status = node.run();
     node::exitIfTeardownHangs(status);

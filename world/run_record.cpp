@@ -79,6 +79,14 @@ std::string resultJson(const sim::WorldSimulator& world, const RunSummary& summa
     j.field("count", static_cast<unsigned long long>(f.count)).endObject();
   }
   j.endArray();
+  j.key("unentitled_commands").beginArray();
+  for (const auto& f : summary.unentitled_commands) {
+    j.beginObject().field("vessel_id", static_cast<unsigned>(f.vessel_id));
+    j.field("entitled_vessel", static_cast<unsigned>(f.entitled_vessel)).field("writer", f.writer);
+    j.field("count", static_cast<unsigned long long>(f.count)).endObject();
+  }
+  j.endArray();
+  j.field("security", summary.security);
   j.field("unknown_vessel_commands", static_cast<unsigned long long>(summary.unknown_vessel_commands));
   // Wall-clock figures: they differ between runs of the same seed, everything else may not.
   j.key("timing").beginObject();

@@ -22,6 +22,15 @@ struct Readmission {
 };
 
 /// Commands refused because another writer than the vessel's owner sent them.
+/// Secure runs: commands for vessel_id sent by a writer in another vessel's partition
+/// (entitled_vessel: the only vessel its identity may command).
+struct UnentitledCommands {
+  std::uint16_t vessel_id = 0;
+  std::uint16_t entitled_vessel = 0;
+  std::string writer;  // GUID of the writer
+  std::uint64_t count = 0;
+};
+
 struct ForeignCommands {
   std::uint16_t vessel_id = 0;
   std::string writer;  // GUID of the writer
@@ -46,6 +55,8 @@ struct RunSummary {
   std::vector<PhaseChange> phase_changes;
   std::vector<Readmission> readmitted;
   std::vector<ForeignCommands> foreign_commands;
+  std::vector<UnentitledCommands> unentitled_commands;  // secure runs only
+  std::string security = "none";                         // "dds-security" with secure.xml
   std::uint64_t unknown_vessel_commands = 0;  // commands for ids outside the scenario
   std::uint64_t late_commands = 0;            // lock-step: repeats of answered ticks
   TimingSummary tick_wall;                    // wall time between two published ticks

@@ -62,43 +62,22 @@ WorldNode::WorldNode(const scenario::Scenario& scenario, dds::Participant& parti
                        o.keep_every_sample = lock_step_;
                        return o;
                      }()),
-      commands_(participant, scenario.vessels.size(),
-                [&] {
-                  dds::ReaderOptions o;
-                  o.queue_limit = 4096;
-                  o.wake = wake_;
-                  // Room for commands that arrive after a lost one until it is repaired
-                  // (KEEP_LAST 1 stalled lock-step runs under UDP loss; topics.md section 3).
-                  o.keep_every_sample = lock_step_;
-                  auto events = writer_events_;
-                  o.on_writer_matched = [events](const dds::WriterId& writer, bool matched) {
-                    if (matched) return;
-                    const std::lock_guard<std::mutex> lock(events->mutex);
-                    events->gone.push_back(writer);
-                  };
-                  o.on_liveliness_changed = [events](const dds::LivelinessEvent& event) {
-                    if (event.alive) return;
-                    const std::lock_guard<std::mutex> lock(events->mutex);
-                    events->liveliness_lost.push_back(event.writer);
-                  };
-                  std::vector<std::uint16_t> ids = vesselIds(scenario);
-                  // Samples for other ids never take a slot of the reader's history (a
-                  // flood of invented ids would take its instances and lock real vessels
-                  // out): refused by the filter before they are stored, counted.
-                  o.content_filter = dds::kVesselSetFilterExpression;
-                  o.content_filter_parameters = dds::vesselSetParameters(ids);
-                  // A second guard, naming the id, should a sample pass the filter.
-                  o.accept_key = [ids, events](dds::InstanceKey key) {
-                    if (std::find(ids.begin(), ids.end(), key) != ids.end()) return true;
-                    const std::lock_guard<std::mutex> lock(events->mutex);
-                    events->unknown_ids.push_back(key);
-                    return false;
-                  };
-                  return o;
-                }()),
       trajectory_(options_.out_dir + "/trajectory.csv"),
       distances_(options_.out_dir + "/distances.csv", 0.5),
       tick_timing_(options_.out_dir + "/tick_timing.csv", std::ios::trunc) {
+  if (participant.secure()) {
+    for (std::uint16_t id : vesselIds(scenario)) {
+      dds::ReaderOptions o = commandReaderOptions(participant);
+      o.partition = dds::vesselCommandPartition(id);
+      command_sources_.push_back(
+          {std::make_unique<dds::Subscriber<dds::VesselCommandTopic>>(participant, scenario.vessels.size(), o), id});
+    }
+  } else {
+    command_sources_.push_back({std::make_unique<dds::Subscriber<dds::VesselCommandTopic>>(
+                                    participant, scenario.vessels.size(), commandReaderOptions(participant)),
+                                std::nullopt});
+  }
+  summary_.security = participant.secure() ? "dds-security" : "none";
   node::wakeOnStop(wake_);
   if (!tick_timing_) throw std::runtime_error("cannot write " + options_.out_dir + "/tick_timing.csv");
   tick_timing_ << "tick,wall_s,tick_wall_s\n";
@@ -106,6 +85,40 @@ WorldNode::WorldNode(const scenario::Scenario& scenario, dds::Participant& parti
   summary_.scenario_file = scenario.source_file;
   summary_.seed = scenario.seed;
   summary_.time_mode = scenario::toString(scenario.simulation.mode);
+}
+
+dds::ReaderOptions WorldNode::commandReaderOptions(dds::Participant&) const {
+  dds::ReaderOptions o;
+  o.queue_limit = 4096;
+  o.wake = wake_;
+  // Room for commands that arrive after a lost one until it is repaired
+  // (KEEP_LAST 1 stalled lock-step runs under UDP loss; topics.md section 3).
+  o.keep_every_sample = lock_step_;
+  auto events = writer_events_;
+  o.on_writer_matched = [events](const dds::WriterId& writer, bool matched) {
+    if (matched) return;
+    const std::lock_guard<std::mutex> lock(events->mutex);
+    events->gone.push_back(writer);
+  };
+  o.on_liveliness_changed = [events](const dds::LivelinessEvent& event) {
+    if (event.alive) return;
+    const std::lock_guard<std::mutex> lock(events->mutex);
+    events->liveliness_lost.push_back(event.writer);
+  };
+  std::vector<std::uint16_t> ids = vesselIds(scenario_);
+  // Samples for other ids never take a slot of the reader's history (a
+  // flood of invented ids would take its instances and lock real vessels
+  // out): refused by the filter before they are stored, counted.
+  o.content_filter = dds::kVesselSetFilterExpression;
+  o.content_filter_parameters = dds::vesselSetParameters(ids);
+  // A second guard, naming the id, should a sample pass the filter.
+  o.accept_key = [ids, events](dds::InstanceKey key) {
+    if (std::find(ids.begin(), ids.end(), key) != ids.end()) return true;
+    const std::lock_guard<std::mutex> lock(events->mutex);
+    events->unknown_ids.push_back(key);
+    return false;
+  };
+  return o;
 }
 
 double WorldNode::wallSeconds() const { return steadySeconds() - start_wall_s_; }
@@ -160,8 +173,10 @@ void WorldNode::takeCommands() {
     unknown_ids.swap(writer_events_->unknown_ids);
   }
   // Refused by the reader's id filter before they were stored: counted, and named like
-  // those the accept_key guard catches.
-  for (std::uint16_t id : commands_.takeVesselSetRefusedIds()) {
+  // those the accept_key guard catches. The filter's counts are per process and type, so
+  // every command reader of this process reports them all: read them from the first.
+  dds::Subscriber<dds::VesselCommandTopic>& first_reader = *command_sources_.front().reader;
+  for (std::uint16_t id : first_reader.takeVesselSetRefusedIds()) {
     if (summary_.unknown_vessel_commands + 1 <= 100) {
       std::cerr << "world: rejected command at tick " << world_.tick() << ": unknown vessel id " << id << "\n";
     }
@@ -169,7 +184,7 @@ void WorldNode::takeCommands() {
     world_.countRejectedCommand();
     ++filtered_commands_seen_;
   }
-  const std::uint64_t filtered = commands_.vesselSetRefusals();  // read after: it never falls behind the ids
+  const std::uint64_t filtered = first_reader.vesselSetRefusals();  // read after: it never falls behind the ids
   for (; filtered_commands_seen_ < filtered; ++filtered_commands_seen_) {  // beyond the named ones
     ++summary_.unknown_vessel_commands;
     world_.countRejectedCommand();
@@ -181,7 +196,26 @@ void WorldNode::takeCommands() {
       std::cerr << "world: rejected command at tick " << world_.tick() << ": unknown vessel id " << id << "\n";
     }
   }
-  for (const auto& received : commands_.takeAllWithWriters()) {
+  std::vector<dds::Received<msg::VesselCommand>> received_commands;
+  for (CommandSource& source : command_sources_) {
+    for (auto& received : source.reader->takeAllWithWriters()) {
+      const std::uint16_t id = received.sample.vessel_id();
+      if (source.entitled && id != *source.entitled) {
+        // Secure run: a writer entitled to vessel N (its identity may write in N's
+        // partition only) sent a command for vessel M. Refused, counted, named.
+        world_.countRejectedCommand();
+        const std::string writer = dds::describeWriter(received.writer);
+        if (unentitled_commands_[{id, *source.entitled, writer}]++ == 0) {
+          std::cerr << "world: refused command for vessel " << id << " from writer " << writer
+                    << ": it came through vessel " << *source.entitled
+                    << "'s partition, whose identity may command that vessel only\n";
+        }
+        continue;
+      }
+      received_commands.push_back(std::move(received));
+    }
+  }
+  for (const auto& received : received_commands) {
     const msg::VesselCommand& m = received.sample;
     const sim::CommandVerdict verdict =
         liveness_.onCommand(m.vessel_id(), m.tick(), keyOf(received.writer), world_.tick(), now);
@@ -439,6 +473,9 @@ int WorldNode::run() {
   tick_timing_.flush();
   summary_.wall_time_s = wallSeconds();
   for (const auto& [key, count] : foreign_commands_) summary_.foreign_commands.push_back({key.first, key.second, count});
+  for (const auto& [key, count] : unentitled_commands_) {
+    summary_.unentitled_commands.push_back({std::get<0>(key), std::get<1>(key), std::get<2>(key), count});
+  }
   summary_.tick_wall = summarise(tick_wall_s_);
   summary_.tick_lateness = summarise(tick_lateness_s_);
   node::writeFileAtomically(options_.out_dir + "/result.json", resultJson(world_, summary_));
@@ -449,7 +486,12 @@ int WorldNode::run() {
             << sim::countByKind(world_.collisions()).strategy() << " of them the USVs' own; " << summary_.late_commands
             << " repeated command(s); result in " << options_.out_dir << "/result.json" << std::endl;
   std::cout << "usv-stats: samples_received="
-            << commands_.counters().samples_received + hunt_statuses_.counters().samples_received << std::endl;
+            << [this] {
+                 std::uint64_t received = hunt_statuses_.counters().samples_received;
+                 for (const CommandSource& source : command_sources_) received += source.reader->counters().samples_received;
+                 return received;
+               }()
+            << std::endl;
   // Let every reader get the final status before the participant goes away.
   fleet_states_.waitForAcknowledgments(milliseconds(2000));
   run_statuses_.waitForAcknowledgments(milliseconds(2000));

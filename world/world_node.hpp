@@ -7,6 +7,7 @@
 #include <memory>
 #include <mutex>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "run_record.hpp"
@@ -75,13 +76,24 @@ class WorldNode {
   dds::Publisher<dds::FleetStateTopic> fleet_states_;
   dds::Publisher<dds::ObstacleMapTopic> obstacle_map_;
   dds::Subscriber<dds::HuntStatusTopic> hunt_statuses_;
-  dds::Subscriber<dds::VesselCommandTopic> commands_;
+  /// One command reader: in the plain profile the only one, in the default partition; in
+  /// a secure run one per vessel, in that vessel's partition, where access control lets
+  /// only the vessel's own agent/bridge identity write (entitled: the vessel it may command).
+  struct CommandSource {
+    std::unique_ptr<dds::Subscriber<dds::VesselCommandTopic>> reader;
+    std::optional<std::uint16_t> entitled;
+  };
+  dds::ReaderOptions commandReaderOptions(dds::Participant& participant) const;
+  std::vector<CommandSource> command_sources_;
   TrajectoryWriter trajectory_;
   DistanceWriter distances_;
   std::ofstream tick_timing_;
   RunSummary summary_;
   msg::FleetState fleet_message_;
   std::map<std::pair<std::uint16_t, std::string>, std::uint64_t> foreign_commands_;
+  /// Secure runs: commands for vessel M that came through vessel N's partition, by
+  /// (M, N, writer).
+  std::map<std::tuple<std::uint16_t, std::uint16_t, std::string>, std::uint64_t> unentitled_commands_;
   /// Commands refused by the reader's id filter so far, as already counted.
   std::uint64_t filtered_commands_seen_ = 0;
   std::vector<double> tick_wall_s_;

@@ -126,6 +126,8 @@ struct ProbeConfig {
   std::map<std::uint64_t, BadKind> bad;
   /// Stranger mode: write one command for the vessel at this tick, then leave.
   std::optional<std::uint64_t> stray_at_tick;
+  /// Secure runs: write in this vessel's command partition instead of --id's.
+  std::optional<std::uint16_t> partition_of;
 };
 
 class BridgeProbe {
@@ -180,6 +182,7 @@ class BridgeProbe {
     o.own_vessel = config.id;
     o.wait_for_assignment = false;  // the probe steers by itself
     o.last_tick = config.last_tick;
+    o.command_partition_vessel = config.partition_of;
     return o;
   }
 
@@ -280,6 +283,8 @@ int runProbe(int argc, char** argv) {
         .option("max-wall-s", "S", "give up (exit 1) if the run has not finished after this wall time", "600")
         .option("stray-at", "TICK", "be a stranger: write one command for --id once tick TICK is published, "
                                     "then exit (the world must refuse it: the vessel has its own writer)")
+        .option("partition-of", "N", "secure runs: write in vessel N's command partition (default: --id's); "
+                                     "with identity agent-N the world must refuse commands for --id")
         .epilogue("bad commands: nan-surge (surge NaN), inf-yaw-rate (mode 0, yaw rate +inf), surge-above-max\n"
                   "(max_surge_mps + 1, or 1000 m/s without --scenario), negative-surge (-1 m/s),\n"
                   "heading-out-of-range (mode 1, 4 rad), unknown-mode (mode 7), unknown-vessel (id 999,\n"
@@ -295,6 +300,7 @@ int runProbe(int argc, char** argv) {
     config.stand_off_m = cli.number("stand-off", 0.0, 1e6);
     config.max_wall_s = cli.number("max-wall-s", 1.0, 86400.0);
     if (const auto bad = cli.maybeText("bad")) config.bad = parseBadList(*bad);
+    if (cli.has("partition-of")) config.partition_of = static_cast<std::uint16_t>(cli.integer("partition-of", 1, 65535));
     if (cli.has("stray-at")) config.stray_at_tick = static_cast<std::uint64_t>(cli.integer("stray-at", 0, 1L << 40));
     if (const auto file = cli.maybeText("scenario")) {
       const scenario::Scenario scenario = scenario::loadScenario(*file);
@@ -318,7 +324,9 @@ int runProbe(int argc, char** argv) {
     }
     // Like a bridge on another DDS implementation, the probe's writers do not filter for the
     // readers: its unknown-vessel command must reach the world's own filter.
-    dds::DdsOptions options = node::forTimeMode(dds_options, scenario::TimeMode::kLockStep);
+    // Secure runs: the identity of a boat's bridge (deploy/pki.sh makes bridge-N per vessel).
+    dds::DdsOptions options = node::forTimeMode(
+        dds::withDefaultIdentity(dds_options, "bridge-" + std::to_string(config.id)), scenario::TimeMode::kLockStep);
     options.writer_side_filters = false;
     dds::Participant participant(options, "usv_bridge_probe_" + std::to_string(config.id));
     BridgeProbe probe(config, participant);

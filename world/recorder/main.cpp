@@ -173,6 +173,10 @@ class Recorder {
         binding->noteWriterMatched(dds::participantOf(writer), matched);
       };
     }
+    // Secure runs: each vessel's commands are in its own partition; one reader takes them all.
+    if (std::is_same_v<Topic, dds::VesselCommandTopic> && participant.secure()) {
+      reader_options.partition = dds::kAllVesselCommandPartitions;
+    }
     channel.reader = std::make_unique<dds::Subscriber<Topic>>(participant, options_.fleet_size, reader_options);
   }
 
@@ -408,8 +412,9 @@ int runRecorder(int argc, char** argv) {
     }
     log.commit();
 
+    const dds::DdsOptions recorder_options = dds::withDefaultIdentity(dds_options, "recorder");
     dds::Participant participant(
-        scenario ? node::forTimeMode(dds_options, scenario->simulation.mode) : dds_options, "usv_recorder");
+        scenario ? node::forTimeMode(recorder_options, scenario->simulation.mode) : recorder_options, "usv_recorder");
     Recorder recorder(participant, log, options);
     std::cout << "recorder: recording every topic into " << options.log_path << std::endl;
     const int status = recorder.run();

@@ -11,6 +11,11 @@ constexpr const char* kProfileFlag = "--dds-profile";
 constexpr const char* kDomainFlag = "--domain";
 constexpr const char* kProfileEnv = "USV_DDS_PROFILE";
 constexpr const char* kDomainEnv = "USV_DDS_DOMAIN";
+constexpr const char* kSecureFlag = "--secure";
+constexpr const char* kPkiFlag = "--pki";
+constexpr const char* kPkiIdentityFlag = "--pki-identity";
+constexpr const char* kPkiEnv = "USV_PKI_DIR";
+constexpr const char* kPkiIdentityEnv = "USV_PKI_IDENTITY";
 
 int parseDomainId(const std::string& text, const std::string& origin) {
   const std::string expectation =
@@ -46,6 +51,19 @@ bool matchFlag(const std::vector<std::string>& args, std::size_t& i, const std::
 
 std::string defaultProfileFile() { return USV_DEFAULT_DDS_PROFILE; }
 
+std::string secureProfileFile() {
+  const std::string plain = defaultProfileFile();
+  const auto slash = plain.find_last_of('/');
+  return (slash == std::string::npos ? std::string() : plain.substr(0, slash + 1)) + "secure.xml";
+}
+
+DdsOptions withDefaultIdentity(DdsOptions options, const std::string& role_identity) {
+  if (options.pki_identity.empty()) options.pki_identity = role_identity;
+  return options;
+}
+
+std::string vesselCommandPartition(unsigned id) { return "vessel_" + std::to_string(id); }
+
 DdsOptions ddsOptionsFromEnvironment() {
   DdsOptions options;
   options.profile_file = defaultProfileFile();
@@ -55,6 +73,10 @@ DdsOptions ddsOptionsFromEnvironment() {
   }
   if (const char* domain = std::getenv(kDomainEnv); domain != nullptr && *domain != '\0') {
     options.domain_id = parseDomainId(domain, std::string("environment variable ") + kDomainEnv);
+  }
+  if (const char* pki = std::getenv(kPkiEnv); pki != nullptr && *pki != '\0') options.pki_dir = pki;
+  if (const char* name = std::getenv(kPkiIdentityEnv); name != nullptr && *name != '\0') {
+    options.pki_identity = name;
   }
   return options;
 }
@@ -71,6 +93,15 @@ DdsOptions takeDdsFlags(std::vector<std::string>& args) {
       options.profile_source = kProfileFlag;
     } else if (i > 0 && matchFlag(args, i, kDomainFlag, value)) {
       options.domain_id = parseDomainId(value, kDomainFlag);
+    } else if (i > 0 && args[i] == kSecureFlag) {
+      options.profile_file = secureProfileFile();
+      options.profile_source = kSecureFlag;
+    } else if (i > 0 && matchFlag(args, i, kPkiFlag, value)) {
+      if (value.empty()) throw std::invalid_argument(std::string(kPkiFlag) + ": empty folder name");
+      options.pki_dir = value;
+    } else if (i > 0 && matchFlag(args, i, kPkiIdentityFlag, value)) {
+      if (value.empty()) throw std::invalid_argument(std::string(kPkiIdentityFlag) + ": empty identity name");
+      options.pki_identity = value;
     } else {
       rest.push_back(args[i]);
     }
@@ -100,12 +131,19 @@ std::string ddsFlagsHelp() {
          "                      Other profiles: multihost.xml, discovery_server.xml.\n"
          "  --domain N          DDS domain id 0.." + std::to_string(kMaxDomainId) +
          " (env USV_DDS_DOMAIN; default 0). Only\n"
-         "                      processes on the same domain see each other.\n";
+         "                      processes on the same domain see each other.\n"
+         "  --secure            DDS-Security: same as --dds-profile " + secureProfileFile() + "\n"
+         "  --pki DIR           PKI folder of deploy/pki.sh for a secure profile (env\n"
+         "                      USV_PKI_DIR)\n"
+         "  --pki-identity NAME this process's identity in the PKI (env USV_PKI_IDENTITY;\n"
+         "                      default: the program's role, e.g. world, agent-3, tool)\n";
 }
 
 std::string describe(const DdsOptions& options) {
-  return "DDS profile '" + options.participant_profile + "' from " + options.profile_file +
-         " (" + options.profile_source + "), domain " + std::to_string(options.domain_id);
+  std::string text = "DDS profile '" + options.participant_profile + "' from " + options.profile_file +
+                     " (" + options.profile_source + "), domain " + std::to_string(options.domain_id);
+  if (!options.pki_dir.empty()) text += ", PKI " + options.pki_dir + " identity '" + options.pki_identity + "'";
+  return text;
 }
 
 int losslessDepth(std::size_t fleet_size) {

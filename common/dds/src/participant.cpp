@@ -82,7 +82,60 @@ eprosima::fastrtps::Duration_t toDuration(double seconds) {
   return eprosima::fastrtps::Duration_t(whole, static_cast<std::uint32_t>((seconds - whole) * 1e9));
 }
 
+constexpr const char* kAuthPluginProperty = "dds.sec.auth.plugin";
+
+// The profile names the security plugins (secure.xml); the files of this process's
+// identity are per process, so they are set here from --pki / --pki-identity.
+bool addSecurityFiles(fdds::DomainParticipantQos& qos, const DdsOptions& options,
+                      const std::string& profile_file) {
+  auto& properties = qos.properties().properties();
+  const bool secure = std::any_of(properties.begin(), properties.end(),
+                                  [](const auto& p) { return p.name() == kAuthPluginProperty; });
+  if (!secure) return false;
+  const std::string why = "DDS profile '" + profile_file + "' turns DDS-Security on";
+  if (options.pki_dir.empty()) {
+    throw DdsError(why + " but no PKI folder is given (--pki DIR or USV_PKI_DIR; make one with deploy/pki.sh)");
+  }
+  if (options.pki_identity.empty()) {
+    throw DdsError(why + " but no identity is given (--pki-identity NAME or USV_PKI_IDENTITY)");
+  }
+  const PkiFiles files = pkiFiles(options.pki_dir, options.pki_identity);
+  const std::pair<const char*, const std::string*> wanted[] = {
+      {"dds.sec.auth.builtin.PKI-DH.identity_ca", &files.identity_ca},
+      {"dds.sec.auth.builtin.PKI-DH.identity_certificate", &files.identity_certificate},
+      {"dds.sec.auth.builtin.PKI-DH.private_key", &files.private_key},
+      {"dds.sec.access.builtin.Access-Permissions.permissions_ca", &files.permissions_ca},
+      {"dds.sec.access.builtin.Access-Permissions.governance", &files.governance},
+      {"dds.sec.access.builtin.Access-Permissions.permissions", &files.permissions},
+  };
+  for (const auto& [name, path] : wanted) {
+    std::error_code error;
+    if (!std::filesystem::is_regular_file(*path, error)) {
+      throw DdsError(why + ": PKI file '" + *path + "' of identity '" + options.pki_identity +
+                     "' does not exist (PKI folder " + options.pki_dir +
+                     "; add the identity with deploy/pki.sh)");
+    }
+    // Fast DDS takes file URIs only in the form file:///absolute/path.
+    properties.emplace_back(name, "file://" + *path);
+  }
+  return true;
+}
+
 }  // namespace
+
+PkiFiles pkiFiles(const std::string& pki_dir, const std::string& name) {
+  std::error_code error;
+  const std::filesystem::path dir = std::filesystem::absolute(pki_dir, error).lexically_normal();
+  const std::filesystem::path own = dir / "identities" / name;
+  PkiFiles files;
+  files.identity_ca = (dir / "identity_ca.pem").string();
+  files.permissions_ca = (dir / "permissions_ca.pem").string();
+  files.governance = (dir / "governance.p7s").string();
+  files.identity_certificate = (own / "cert.pem").string();
+  files.private_key = (own / "key.pem").string();
+  files.permissions = (own / "permissions.p7s").string();
+  return files;
+}
 
 LoadedProfiles loadProfiles(const DdsOptions& options) {
   if (options.profile_file.empty()) {
@@ -151,6 +204,7 @@ ParticipantCore::ParticipantCore(const DdsOptions& options, const std::string& n
                    profiles_.participant_file + "'");
   }
   if (!name.empty()) qos.name(name);
+  secure_ = addSecurityFiles(qos, options, profiles_.participant_file);
   auto& discovery = qos.wire_protocol().builtin.discovery_config;
   if (options.participant_lease_s > 0) discovery.leaseDuration = toDuration(options.participant_lease_s);
   if (options.lease_announcement_s > 0) {
@@ -160,7 +214,11 @@ ParticipantCore::ParticipantCore(const DdsOptions& options, const std::string& n
   if (participant_ == nullptr) {
     throw DdsError("cannot create a DDS participant on domain " + std::to_string(options.domain_id) +
                    " from profile '" + options.participant_profile + "' of '" +
-                   profiles_.participant_file + "' (Fast DDS logged the reason above)");
+                   profiles_.participant_file + "'" +
+                   (secure_ ? " with identity '" + options.pki_identity + "' of " + options.pki_dir +
+                                  " (certificate, key or signed permissions refused?)"
+                            : std::string()) +
+                   " (Fast DDS logged the reason above)");
   }
   registerVesselFilter(*participant_);
   publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);

@@ -11,6 +11,7 @@
 #include <mutex>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "usv/dds/json.hpp"
@@ -121,6 +122,10 @@ int echo(dds::Participant& participant, const EchoOptions& options) {
       std::cout << livelinessJson(event) << "\n" << std::flush;
     };
   }
+  // Secure runs: each vessel's commands are in its own partition; one reader takes them all.
+  if (std::is_same_v<Topic, dds::VesselCommandTopic> && participant.secure()) {
+    reader_options.partition = dds::kAllVesselCommandPartitions;
+  }
   dds::Subscriber<Topic> subscriber(participant, options.fleet, reader_options);
   const auto start = std::chrono::steady_clock::now();
   long printed = 0;
@@ -187,7 +192,7 @@ int run(int argc, char** argv) {
   std::signal(SIGINT, requestStop);
   std::signal(SIGTERM, requestStop);
   try {
-    dds::Participant participant(dds_options, "usv_topic");
+    dds::Participant participant(dds::withDefaultIdentity(dds_options, "tool"), "usv_topic");
     int status = -1;
     dds::forEachTopic([&](auto topic) {
       using Topic = decltype(topic);

@@ -64,7 +64,12 @@ TickClient::TickClient(dds::Participant& participant, TickClientOptions options)
       coordinator->noteWriterMatched(dds::participantOf(writer), matched);
     };
     assignment_reader_ = std::make_unique<dds::Subscriber<dds::AssignmentTopic>>(participant, fleet_size, own_only);
-    command_writer_ = std::make_unique<dds::Publisher<dds::VesselCommandTopic>>(participant, fleet_size, wake_);
+    // Secure runs: the writer lives in its vessel's partition, the only one this
+    // identity may publish commands in (deploy/pki.sh; the world reads each vessel there).
+    const std::string partition =
+        participant.secure() ? dds::vesselCommandPartition(options_.command_partition_vessel.value_or(own)) : "";
+    command_writer_ =
+        std::make_unique<dds::Publisher<dds::VesselCommandTopic>>(participant, fleet_size, wake_, partition);
   }
   if (options_.want_map) {
     dds::ReaderOptions map_options = latest_only;

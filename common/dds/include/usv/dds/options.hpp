@@ -4,6 +4,10 @@
 //   1. command-line flags  --dds-profile FILE  and  --domain N
 //   2. environment         USV_DDS_PROFILE     and  USV_DDS_DOMAIN
 //   3. defaults            deploy/profiles/localhost.xml of the source tree, domain 0
+// --secure is short for --dds-profile deploy/profiles/secure.xml. A profile that turns on
+// DDS-Security (secure.xml) also needs a PKI folder made by deploy/pki.sh (--pki DIR, env
+// USV_PKI_DIR) and the name of this process's identity in it (--pki-identity NAME, env
+// USV_PKI_IDENTITY; each program defaults it from its role, e.g. agent-3; docs/security.md).
 
 #include <cstddef>
 #include <string>
@@ -42,7 +46,26 @@ struct DdsOptions {
   /// must reach the readers' own filters (usv_forge, usv_bridge_probe) sets false to send
   /// everything, as another DDS implementation would.
   bool writer_side_filters = true;
+  /// PKI folder made by deploy/pki.sh (identity and permissions CAs, governance, one
+  /// folder per identity); used only when the profile turns DDS-Security on.
+  std::string pki_dir;
+  /// Name of this process's identity in pki_dir (identities/NAME/); empty: the program's
+  /// role default (withDefaultIdentity).
+  std::string pki_identity;
 };
+
+/// The secure profile (DDS-Security), deploy/profiles/secure.xml of the source tree.
+std::string secureProfileFile();
+
+/// `options` with pki_identity set to `role_identity` when neither --pki-identity nor
+/// USV_PKI_IDENTITY named one (e.g. "world", "agent-3", "tool").
+DdsOptions withDefaultIdentity(DdsOptions options, const std::string& role_identity);
+
+/// The DDS partition of vessel `id`'s command writers in a secure run ("vessel_<id>"): only
+/// identity agent-<id> / bridge-<id> may publish there (deploy/pki.sh's permissions).
+std::string vesselCommandPartition(unsigned id);
+/// Partition pattern a reader of every vessel's commands uses in a secure run.
+inline constexpr const char* kAllVesselCommandPartitions = "vessel_*";
 
 /// Samples per instance a lossless writer or reader holds: before write() waits for
 /// acknowledgments, kLosslessDepthPerVessel x fleet size, at least kLosslessDepth. Measured
@@ -64,7 +87,8 @@ std::string defaultProfileFile();
 /// Throws std::invalid_argument for a malformed USV_DDS_DOMAIN.
 DdsOptions ddsOptionsFromEnvironment();
 
-/// Removes --dds-profile FILE, --dds-profile=FILE, --domain N and --domain=N from the
+/// Removes --dds-profile FILE, --secure, --pki DIR, --pki-identity NAME (and their =VALUE
+/// forms), --domain N and --domain=N from the
 /// arguments (args[0], the program name, is left alone) and returns the options, with
 /// the environment and defaults filling what the flags do not give. The other arguments
 /// keep their order for the process's own parser. Throws std::invalid_argument naming

@@ -45,6 +45,14 @@ inline constexpr const char* kTopicsQosFileName = "topics_qos.xml";
 /// file per participant profile name (a second, different file is refused).
 LoadedProfiles loadProfiles(const DdsOptions& options);
 
+/// Files of one identity in a PKI folder made by deploy/pki.sh.
+struct PkiFiles {
+  std::string identity_ca, identity_certificate, private_key;
+  std::string permissions_ca, governance, permissions;
+};
+/// The PKI files of identity `name` in `pki_dir` (absolute paths; not checked).
+PkiFiles pkiFiles(const std::string& pki_dir, const std::string& name);
+
 namespace detail {
 
 /// The Fast DDS entities of one participant, shared by the participant handle and every
@@ -61,6 +69,9 @@ class ParticipantCore {
   eprosima::fastdds::dds::Subscriber& subscriber() { return *subscriber_; }
   const DdsOptions& options() const { return options_; }
   const LoadedProfiles& profiles() const { return profiles_; }
+  /// The profile turned DDS-Security on (secure.xml): authenticated, access-controlled,
+  /// encrypted; command writers then live in per-vessel partitions.
+  bool secure() const { return secure_; }
 
   /// The topic of that name, created (and its type registered) on first use. `make_type`
   /// allocates the generated type support; ownership passes to Fast DDS.
@@ -75,6 +86,7 @@ class ParticipantCore {
  private:
   DdsOptions options_;
   LoadedProfiles profiles_;
+  bool secure_ = false;
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
@@ -94,6 +106,7 @@ class Participant {
   const DdsOptions& options() const { return core_->options(); }
   const LoadedProfiles& profiles() const { return core_->profiles(); }
   int domainId() const { return options().domain_id; }
+  bool secure() const { return core_->secure(); }
   eprosima::fastdds::dds::DomainParticipant& native() { return core_->participant(); }
 
   std::shared_ptr<detail::ParticipantCore> core() const { return core_; }

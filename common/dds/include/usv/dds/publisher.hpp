@@ -85,13 +85,19 @@ class Publisher {
   /// instances of keyed topics (ignored for unkeyed ones). Throws DdsError or
   /// std::invalid_argument.
   /// `wake`, if given, is notified whenever a reader matches or goes away.
-  Publisher(Participant& participant, std::size_t fleet_size, std::shared_ptr<WakeSignal> wake = nullptr)
+  /// `partition`, if not empty, puts the writer in that DDS partition (e.g. a vessel's
+  /// command partition in a secure run, vesselCommandPartition): it then matches only
+  /// readers of that partition.
+  Publisher(Participant& participant, std::size_t fleet_size, std::shared_ptr<WakeSignal> wake = nullptr,
+            const std::string& partition = {})
       : core_(participant.core()),
         monitor_(std::make_unique<detail::WriterMonitor>(std::move(wake))) {
     auto& topic = core_->topic(Topic::kName, &makeType);
-    writer_ = detail::createWriter(
-        *core_, topic, writerQos(*core_, Topic::kWriterProfile, Topic::kKeyed, fleet_size),
-        *monitor_);
+    auto qos = writerQos(*core_, Topic::kWriterProfile, Topic::kKeyed, fleet_size);
+    // Fast DDS 2.9 endpoint partitions: the "partitions" property (';'-separated), checked
+    // by access control like the publisher's partition QoS.
+    if (!partition.empty()) qos.properties().properties().emplace_back("partitions", partition);
+    writer_ = detail::createWriter(*core_, topic, qos, *monitor_);
   }
 
   ~Publisher() { detail::deleteWriter(*core_, writer_); }

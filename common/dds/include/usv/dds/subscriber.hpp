@@ -96,6 +96,9 @@ struct ReaderOptions {
   /// so an agent gets its own assignment, not the whole fleet's.
   std::string content_filter;
   std::vector<std::string> content_filter_parameters;
+  /// DDS partition (or pattern, e.g. kAllVesselCommandPartitions) of the reader; empty: the
+  /// default partition. Secure runs put each vessel's command writers in its own partition.
+  std::string partition;
 };
 
 namespace detail {
@@ -173,10 +176,9 @@ class Subscriber {
       topic = &core_->filteredTopic(Topic::kName, options.content_filter, options.content_filter_parameters);
     }
     const bool keep_every_sample = listener_->keepsEverySample();
-    reader_ = detail::createReader(
-        *core_, *topic,
-        readerQos(*core_, Topic::kReaderProfile, Topic::kKeyed, fleet_size, keep_every_sample),
-        *listener_);
+    auto qos = readerQos(*core_, Topic::kReaderProfile, Topic::kKeyed, fleet_size, keep_every_sample);
+    if (!options.partition.empty()) qos.properties().properties().emplace_back("partitions", options.partition);
+    reader_ = detail::createReader(*core_, *topic, qos, *listener_);
   }
 
   ~Subscriber() { detail::deleteReader(*core_, reader_); }

@@ -48,6 +48,10 @@ struct TickClientOptions {
   bool lock_step = true;
   /// The vessel this process answers for (an agent, a bridge); none for the coordinator.
   std::optional<std::uint16_t> own_vessel;
+  /// Secure runs: the vessel whose command partition the command writer uses (its
+  /// identity's permissions must allow it); none: own_vessel's. A test sets another to
+  /// show that the world refuses a command for own_vessel from that partition.
+  std::optional<std::uint16_t> command_partition_vessel;
   /// Lock-step: a tick is complete only once the own vessel's assignment of that tick is
   /// here too (agents); bridges that steer by themselves set false.
   bool wait_for_assignment = false;
