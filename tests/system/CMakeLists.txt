@@ -45,3 +45,8 @@ usv_system_test(experiment_collisions 120)
 usv_system_test(run_verdict 60)
 usv_system_test(multihost_realtime_loss10 600)
 usv_system_test(forged_writes 600)
+# DDS-Security (issue 11 tests a-d; docs/security.md).
+usv_system_test(secure_hunt 900)
+usv_system_test(secure_strangers 600)
+usv_system_test(secure_authority 600)
+usv_system_test(secure_capture 300)
