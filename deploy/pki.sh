@@ -108,6 +108,12 @@ sign() {  # sign XML P7S: S/MIME, signed by the permissions CA (what Fast DDS ve
 }
 
 # --- governance -------------------------------------------------------------------------
+# rtps_protection_kind NONE: every submessage (metadata) and payload (data) of every topic
+# and of discovery and liveliness is still encrypted, but not the RTPS message as a whole
+# again. Measured: with ENCRYPT, Fast DDS 2.9.1 (built with statistics, as Debian's is)
+# aborts in add_statistics_submessage ("msg->max_size >= msg->length +
+# statistics_submessage_length") once a message fills its buffer: the world died at tick
+# 315 of the default hunt. docs/security.md.
 if [[ ! -f "$out/governance.p7s" ]]; then
   cat >"$out/governance.xml" <<'XML'
 <?xml version="1.0" encoding="UTF-8"?>
@@ -119,7 +125,7 @@ if [[ ! -f "$out/governance.p7s" ]]; then
       <enable_join_access_control>true</enable_join_access_control>
       <discovery_protection_kind>ENCRYPT</discovery_protection_kind>
       <liveliness_protection_kind>ENCRYPT</liveliness_protection_kind>
-      <rtps_protection_kind>ENCRYPT</rtps_protection_kind>
+      <rtps_protection_kind>NONE</rtps_protection_kind>
       <topic_access_rules>
         <topic_rule>
           <topic_expression>*</topic_expression>

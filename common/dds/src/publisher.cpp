@@ -81,8 +81,11 @@ fdds::DataWriter* createWriter(ParticipantCore& core, fdds::Topic& topic,
   fdds::DataWriter* writer =
       core.publisher().create_datawriter(&topic, qos, &monitor, fdds::StatusMask::all());
   if (writer == nullptr) {
-    throw DdsError("cannot create the data writer of topic '" + topic.get_name() +
-                   "' (inconsistent QoS? Fast DDS logged the reason above)");
+    throw DdsError("cannot create the data writer of topic '" + topic.get_name() + "' (" +
+                   (core.secure() ? "not granted by the permissions of identity '" + core.options().pki_identity +
+                                        "', or inconsistent QoS? "
+                                  : std::string("inconsistent QoS? ")) +
+                   "Fast DDS logged the reason above)");
   }
   return writer;
 }

@@ -124,8 +124,11 @@ fdds::DataReader* createReader(ParticipantCore& core, fdds::TopicDescription& to
   fdds::DataReader* reader =
       core.subscriber().create_datareader(&topic, qos, &monitor, fdds::StatusMask::all());
   if (reader == nullptr) {
-    throw DdsError("cannot create the data reader of topic '" + topic.get_name() +
-                   "' (inconsistent QoS? Fast DDS logged the reason above)");
+    throw DdsError("cannot create the data reader of topic '" + topic.get_name() + "' (" +
+                   (core.secure() ? "not granted by the permissions of identity '" + core.options().pki_identity +
+                                        "', or inconsistent QoS? "
+                                  : std::string("inconsistent QoS? ")) +
+                   "Fast DDS logged the reason above)");
   }
   return reader;
 }
