@@ -98,7 +98,9 @@ read -r secure_status secure_packets secure_hits < <(capture secure)
 grep -q "$canary" "$scratch/map_secure.jsonl" || fail "secure: the map read has no scenario name"
 ((secure_packets > 20)) || fail "secure: only $secure_packets packets captured"
 ((secure_hits == 0)) || fail "secure: the scenario name is in clear in the capture ($secure_hits hit(s))"
-for island in north_island west_island usv/obstacle_map; do
+# (Topic names do show: each participant presents its signed permissions document, which
+# lists the topics it may use, in clear in the authentication handshake.)
+for island in north_island west_island east_reef; do
   ! grep -q -a -F "$island" "$scratch/secure.pcap" || fail "secure: '$island' is in clear in the capture"
 done
-pass "over the veth: plain $plain_packets packets, scenario name in clear ($plain_hits hit(s)); secure $secure_packets packets, no scenario name, island or topic name in clear, map delivered"
+pass "over the veth: plain $plain_packets packets, scenario name in clear ($plain_hits hit(s)); secure $secure_packets packets, no scenario name or island name in clear, map delivered"
