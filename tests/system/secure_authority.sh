@@ -26,7 +26,7 @@ kill_at_exit "$launcher"
 
 # The revocation candidate reads the run first (it can), so that its refusal later is the
 # revocation's doing.
-timeout -k 5 120 "$bin_dir/usv_topic" "${secure[@]}" --pki-identity bridge-3 echo usv/fleet_state --count 1 --timeout 100 \
+timeout -k 5 120 "$bin_dir/usv_topic" "${secure[@]}" --pki-identity bridge-3 echo usv/run_status --count 1 --timeout 100 \
   >"$scratch/before_revoke.jsonl" 2>"$scratch/before_revoke.err" || fail "bridge-3 could not read before its revocation: $(tail -3 "$scratch/before_revoke.err")"
 
 stray_status=0
@@ -49,7 +49,7 @@ others_before=$(cd "$pki" && find . -type f ! -path './identities/bridge-3/*' ! 
 others_after=$(cd "$pki" && find . -type f ! -path './identities/bridge-3/*' ! -name .lock -exec sha256sum {} + | sort)
 [[ "$others_before" == "$others_after" ]] || fail "pki.sh --revoke bridge-3 changed other files: $(diff <(echo "$others_before") <(echo "$others_after"))"
 revoked_status=0
-timeout -k 5 60 "$bin_dir/usv_topic" "${secure[@]}" --pki-identity bridge-3 echo usv/fleet_state --count 1 --timeout 15 \
+timeout -k 5 60 "$bin_dir/usv_topic" "${secure[@]}" --pki-identity bridge-3 echo usv/run_status --count 1 --timeout 15 \
   >"$scratch/revoked.jsonl" 2>"$scratch/revoked.err" || revoked_status=$?
 ((revoked_status == 2)) || fail "revoked bridge-3: usv_topic exited $revoked_status, expected 2 (refused): $(tail -3 "$scratch/revoked.err")"
 [[ ! -s "$scratch/revoked.jsonl" ]] || fail "revoked bridge-3 read samples"
