@@ -40,7 +40,7 @@ canary=plaintext-canary-7f3a9c
 scenario=$scratch/canary.yaml
 scenario_variant "$source_dir/deploy/scenarios/default.yaml" "$scenario" "s['name'] = '$canary'"
 pki=$scratch/pki
-"$source_dir/deploy/pki.sh" --out "$pki" --scenario "$scenario" >/dev/null || fail "pki.sh failed"
+"$source_dir/deploy/pki.sh" --out "$pki" >/dev/null || fail "pki.sh failed"  # world and tool are enough
 
 # secure_udp.xml for each side: its own veth address instead of 127.0.0.1, the peer's as
 # initial peer; "plain" also without the security plugins.
