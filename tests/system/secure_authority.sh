@@ -52,7 +52,8 @@ revoked_status=0
 timeout -k 5 60 "$bin_dir/usv_topic" "${secure[@]}" --pki-identity bridge-3 echo usv/run_status --count 1 --timeout 15 \
   >"$scratch/revoked.jsonl" 2>"$scratch/revoked.err" || revoked_status=$?
 ((revoked_status == 2)) || fail "revoked bridge-3: usv_topic exited $revoked_status, expected 2 (refused): $(tail -3 "$scratch/revoked.err")"
-[[ ! -s "$scratch/revoked.jsonl" ]] || fail "revoked bridge-3 read samples"
+# (Fast DDS logs its refusal on stdout too: a sample is a JSON line.)
+! grep -q "^{" "$scratch/revoked.jsonl" || fail "revoked bridge-3 read samples"
 
 launcher_status=0
 wait "$launcher" || launcher_status=$?

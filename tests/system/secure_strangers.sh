@@ -48,11 +48,12 @@ launcher_status=0
 statuses=()
 for pid in "${readers[@]}"; do s=0; wait "$pid" || s=$?; statuses+=("$s"); done
 ((statuses[2] == 0)) || fail "the fleet's own tool identity read nothing (exit ${statuses[2]}): $(tail -3 "$scratch/read_own.err")"
-[[ -s "$scratch/read_own.jsonl" ]] || fail "the fleet's own reader printed no sample"
+grep -q "^{" "$scratch/read_own.jsonl" || fail "the fleet's own reader printed no sample"
 for i in 0 1; do
   who=$([[ $i == 0 ]] && echo plain || echo other)
   ((statuses[i] == 1)) || fail "the $who reader exited ${statuses[i]}, expected 1 (timeout with 0 samples): $(tail -3 "$scratch/read_$who.err")"
-  [[ ! -s "$scratch/read_$who.jsonl" ]] || fail "the $who reader read $(wc -l <"$scratch/read_$who.jsonl") sample(s)"
+  # (Fast DDS may log on stdout too: a sample is a JSON line.)
+  ! grep -q "^{" "$scratch/read_$who.jsonl" || fail "the $who reader read $(grep -c "^{" "$scratch/read_$who.jsonl") sample(s)"
 done
 wait "$forger" || true
 wait "$other_probe" || true
