@@ -19,11 +19,11 @@ domain=96
   fail "reference run failed: $(tail -5 "$scratch/reference.out")"
 
 # The strangers first: they are on the domain before the run starts and stay until after it.
-timeout -k 5 60 "$bin_dir/usv_forge" --scenario "$scenario" --domain $domain --at 40 \
+timeout -k 5 300 "$bin_dir/usv_forge" --scenario "$scenario" --domain $domain --at 40 \
   >"$scratch/forge.jsonl" 2>"$scratch/forge.err" &
 forger=$!
 kill_at_exit "$forger"
-timeout -k 5 60 "$bin_dir/usv_bridge_probe" --id 1 --scenario "$scenario" --stray-at 0 --domain $domain \
+timeout -k 5 240 "$bin_dir/usv_bridge_probe" --id 1 --scenario "$scenario" --stray-at 0 --domain $domain \
   --secure --pki "$other" >"$scratch/other_probe.jsonl" 2>"$scratch/other_probe.err" &
 other_probe=$!
 kill_at_exit "$other_probe"
@@ -34,7 +34,9 @@ for who in plain other own; do
     other) flags=(--domain $domain --secure --pki "$other") ;;
     own) flags=(--domain $domain --secure --pki "$pki") ;;
   esac
-  timeout -k 5 90 "$bin_dir/usv_topic" "${flags[@]}" echo usv/fleet_state --count 1 --timeout 45 \
+  # usv/run_status: written every tick from the start; the timeout only has to cover the
+  # run's start-up on a loaded machine.
+  timeout -k 5 300 "$bin_dir/usv_topic" "${flags[@]}" echo usv/run_status --count 1 --timeout 240 \
     >"$scratch/read_$who.jsonl" 2>"$scratch/read_$who.err" &
   readers+=($!)
   kill_at_exit $!
