@@ -100,3 +100,32 @@ TEST_F(DdsFlags, HelpTextNamesFlagsAndEnvironment) {
     EXPECT_NE(help.find(word), std::string::npos) << word;
   }
 }
+
+// DDS-Security flags (docs/security.md).
+TEST_F(DdsFlags, SecureSelectsTheSecureProfileAndPkiFlagsAreTaken) {
+  unsetenv("USV_PKI_DIR");
+  unsetenv("USV_PKI_IDENTITY");
+  std::vector<std::string> args{"prog", "--secure", "--pki", "/tmp/p", "--pki-identity=agent-2", "x"};
+  const DdsOptions options = takeDdsFlags(args);
+  EXPECT_EQ(options.profile_file, usv::dds::secureProfileFile());
+  EXPECT_NE(options.profile_file.find("deploy/profiles/secure.xml"), std::string::npos);
+  EXPECT_EQ(options.profile_source, "--secure");
+  EXPECT_EQ(options.pki_dir, "/tmp/p");
+  EXPECT_EQ(options.pki_identity, "agent-2");
+  EXPECT_EQ(args, (std::vector<std::string>{"prog", "x"}));
+  // A role default does not override an identity given.
+  EXPECT_EQ(usv::dds::withDefaultIdentity(options, "world").pki_identity, "agent-2");
+}
+
+TEST_F(DdsFlags, PkiFromTheEnvironmentAndTheRoleDefault) {
+  setenv("USV_PKI_DIR", "/tmp/q", 1);
+  unsetenv("USV_PKI_IDENTITY");
+  std::vector<std::string> args{"prog"};
+  const DdsOptions options = usv::dds::withDefaultIdentity(takeDdsFlags(args), "world");
+  EXPECT_EQ(options.pki_dir, "/tmp/q");
+  EXPECT_EQ(options.pki_identity, "world");
+  EXPECT_EQ(usv::dds::vesselCommandPartition(7), "vessel_7");
+  unsetenv("USV_PKI_DIR");
+  std::vector<std::string> empty{"prog", "--pki-identity", ""};
+  EXPECT_THROW(takeDdsFlags(empty), std::invalid_argument);
+}
