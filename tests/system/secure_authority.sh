@@ -19,15 +19,19 @@ secure=(--secure --pki "$pki" --domain 94)
 "$run_sh" "$scenario" --out "$scratch/reference" --domain 93 --timeout 300 >"$scratch/reference.out" 2>&1 ||
   fail "reference run failed: $(tail -5 "$scratch/reference.out")"
 
+# The revocation candidate reads the run first (it can), so that its refusal later is the
+# revocation's doing. Started before the run: on a loaded machine a late joiner's handshakes
+# with every process of a running secure run can take long.
+timeout -k 5 300 "$bin_dir/usv_topic" "${secure[@]}" --pki-identity bridge-3 echo usv/run_status --count 1 --timeout 280 \
+  >"$scratch/before_revoke.jsonl" 2>"$scratch/before_revoke.err" &
+before_revoke=$!
+kill_at_exit "$before_revoke"
 run_dir=$scratch/run
 "$run_sh" "$scenario" --out "$run_dir" --timeout 300 "${secure[@]}" >"$scratch/run.out" 2>&1 &
 launcher=$!
 kill_at_exit "$launcher"
-
-# The revocation candidate reads the run first (it can), so that its refusal later is the
-# revocation's doing.
-timeout -k 5 120 "$bin_dir/usv_topic" "${secure[@]}" --pki-identity bridge-3 echo usv/run_status --count 1 --timeout 100 \
-  >"$scratch/before_revoke.jsonl" 2>"$scratch/before_revoke.err" || fail "bridge-3 could not read before its revocation: $(tail -3 "$scratch/before_revoke.err")"
+wait "$before_revoke" || fail "bridge-3 could not read before its revocation: $(tail -3 "$scratch/before_revoke.err")"
+grep -q "^{" "$scratch/before_revoke.jsonl" || fail "bridge-3 read no sample before its revocation"
 
 stray_status=0
 timeout -k 5 200 "$bin_dir/usv_bridge_probe" --id 1 --partition-of 2 --scenario "$scenario" --stray-at 100 \
