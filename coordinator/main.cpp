@@ -366,10 +366,14 @@ int runCoordinator(int argc, char** argv) {
                   dds::ddsFlagsHelp());
     if (!cli.parse(args)) return 0;
     const scenario::Scenario scenario = scenario::loadScenario(cli.text("scenario"));
-    dds::Participant participant(node::forTimeMode(dds_options, scenario.simulation.mode), "usv_coordinator");
+    const bool standby = cli.has("standby");
+    dds::Participant participant(
+        node::forTimeMode(dds::withDefaultIdentity(dds_options, standby ? "standby-coordinator" : "coordinator"),
+                          scenario.simulation.mode),
+        "usv_coordinator");
     int status = 0;
     {
-      CoordinatorNode coordinator(scenario, participant, cli.text("out"), cli.has("standby"));
+      CoordinatorNode coordinator(scenario, participant, cli.text("out"), standby);
       status = coordinator.run();
     }  // assignments.csv is closed here
     node::endProcessWithoutDdsTeardown(status);

@@ -16,7 +16,7 @@ usage: deploy/run.sh SCENARIO [--out DIR] [--force] [--domain N] [--timeout SECO
                      [--host-network] [--external ID[,ID...]] [--no-record]
                      [--view] [--view-port N] [--view-linger SECONDS]
                      [--progress-interval SECONDS] [--discovery auto|simple|server]
-                     [--standby-coordinator]
+                     [--standby-coordinator] [--secure [--pki DIR]]
 
 Starts usv_recorder, usv_world, usv_coordinator and one usv_agent per vessel of SCENARIO, prints the
 world's progress (sim time, phase, distances), watches every process, and stops them all when
@@ -56,6 +56,11 @@ with the same arguments (up to 3 times); a recorder that dies ends the run.
                      also start a hot-standby usv_coordinator (--standby): it computes the
                      same hunt in the shadow and takes over when the coordinator dies,
                      which is then not restarted (docs/deploy.md, "Hot-standby coordinator")
+  --secure           DDS-Security (deploy/profiles/secure.xml): every process authenticated by
+                     its certificate, its permissions least-privilege, every topic encrypted;
+                     the PKI is made on first use (deploy/pki.sh) in --pki DIR or else in the
+                     run folder's pki/ (docs/security.md)
+  --pki DIR          with --secure: the PKI folder to use (made or completed if needed)
   --help             this text
 
 Exit codes:
@@ -104,6 +109,8 @@ discovery=auto
 # (measured: docs/deploy.md, "Many vessels").
 discovery_server_from_vessels=24
 standby_coordinator=0
+secure=0
+pki_dir=""
 original_args=("$@")
 bad_input() { echo "run.sh: $*" >&2; exit "$EXIT_BAD_INPUT"; }
 while (($#)); do
@@ -124,6 +131,9 @@ while (($#)); do
     --progress-interval=*) progress_interval=${1#*=}; shift ;;
     --view) view=1; shift ;;
     --standby-coordinator) standby_coordinator=1; shift ;;
+    --secure) secure=1; shift ;;
+    --pki) pki_dir=${2:?--pki needs a folder}; shift 2 ;;
+    --pki=*) pki_dir=${1#*=}; shift ;;
     --view-port) view_port=${2:?--view-port needs a number}; shift 2 ;;
     --view-port=*) view_port=${1#*=}; shift ;;
     --view-linger) view_linger=${2:?--view-linger needs seconds}; shift 2 ;;
@@ -145,6 +155,8 @@ done
 [[ -z "$view_linger" || "$view_linger" =~ ^[0-9]+(\.[0-9]+)?$ ]] || bad_input "--view-linger must be seconds >= 0, got '$view_linger'"
 [[ -z "$view_linger" ]] || ((view)) || bad_input "--view-linger goes with --view"
 [[ "$discovery" =~ ^(auto|simple|server)$ ]] || bad_input "--discovery must be auto, simple or server, got '$discovery'"
+[[ -z "$pki_dir" ]] || ((secure)) || bad_input "--pki goes with --secure"
+[[ "$discovery" != server ]] || ((secure == 0)) || bad_input "--discovery server cannot go with --secure (the secure profile has no discovery-server variant)"
 ((view == 0 || record)) || bad_input "--view shows the run log: it cannot go with --no-record"
 for b in usv_world usv_coordinator usv_agent usv_scenario usv_recorder usv_viewer; do
   [[ -x "$bin_dir/$b" ]] || bad_input "$bin_dir/$b not found; run deploy/setup.sh first"
@@ -270,6 +282,15 @@ if ((isolate)); then
 fi
 
 export USV_DDS_DOMAIN=$domain
+if ((secure)); then
+  # Every process finds its identity in the PKI by its role (world, agent-N, ...).
+  pki_dir=${pki_dir:-$out_dir/pki}
+  "$deploy_dir/pki.sh" --out "$pki_dir" --scenario "$scenario" >"$out_dir/pki.log" 2>&1 ||
+    bad_input "cannot make the PKI in $pki_dir: $(tail -1 "$out_dir/pki.log")"
+  export USV_DDS_PROFILE=$deploy_dir/profiles/secure.xml
+  export USV_PKI_DIR=$(cd "$pki_dir" && pwd)
+  unset USV_PKI_IDENTITY
+fi
 run_started=$SECONDS
 
 # Host PIDs: isolated.sh passes an open descriptor of the host's /proc (USV_HOST_PROC_FD);

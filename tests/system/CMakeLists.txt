@@ -56,3 +56,8 @@ if(TARGET usv_cyclone_reader)
 endif()
 # Islands from a GeoJSON chart (issue 12 item 2).
 usv_system_test(geojson_scenario 900)
+# DDS-Security (issue 11 tests a-d; docs/security.md).
+usv_system_test(secure_hunt 900)
+usv_system_test(secure_strangers 900)
+usv_system_test(secure_authority 900)
+usv_system_test(secure_capture 600)
