@@ -32,3 +32,6 @@ set_tests_properties(unit.repository_hygiene PROPERTIES LABELS unit SKIP_RETURN_
 # result.json of the world (world/run_record.cpp), built here without the world's DDS node.
 usv_gtest(run_record_test LABEL unit SOURCES run_record_test.cpp ${PROJECT_SOURCE_DIR}/world/run_record.cpp LIBS usv::node)
 target_include_directories(run_record_test PRIVATE ${PROJECT_SOURCE_DIR}/world)
+
+# NMEA 0183 sentences of the real-boat bridge (common/nmea).
+usv_gtest(nmea_test LABEL unit SOURCES nmea_test.cpp LIBS usv::nmea)
