@@ -105,7 +105,8 @@ ParseResult parse(std::string_view line);
 /// Sentences, each framed with checksum and CR LF. `talker` is two letters ("GP", "II").
 std::string toSentence(const Gga& m, std::string_view talker = "GP");
 std::string toSentence(const Rmc& m, std::string_view talker = "GP");
-std::string toSentence(const Hdt& m, std::string_view talker = "HE");
+// HDT from a GNSS compass: talker GP (gpsd 3.22 does not read the gyro talker HE).
+std::string toSentence(const Hdt& m, std::string_view talker = "GP");
 std::string toSentence(const Hsc& m, std::string_view talker = "II");
 std::string toSentence(const SpeedOrder& m);
 
