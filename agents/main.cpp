@@ -3,13 +3,11 @@
 #include <iostream>
 #include <memory>
 
-#include "planner_path_source.hpp"
+#include "vessel_guidance.hpp"
 #include "usv/dds/obstacle_convert.hpp"
 #include "usv/dds/options.hpp"
 #include "usv/dds/participant.hpp"
 #include "usv/dds/publisher.hpp"
-#include "usv/guidance/apf_follower.hpp"
-#include "usv/guidance/formation_follower.hpp"
 #include "usv/node/cli.hpp"
 #include "usv/node/convert.hpp"
 #include "usv/node/process.hpp"
@@ -22,18 +20,6 @@ namespace {
 
 
 constexpr std::size_t kMaxPublishedWaypoints = 2048;  // PlannedPath.waypoints bound
-
-guidance::FollowerConfig followerConfig(const scenario::Scenario& s) {
-  guidance::FollowerConfig c;
-  c.cruise_speed_mps = s.cruise_speed_mps;
-  c.limits = s.vessel_limits;
-  c.turning_radius_m = s.planner.turning_radius_m;
-  c.look_ahead_m = std::max(2.0 * s.planner.resolution_m, 1.2 * s.planner.turning_radius_m);
-  c.station_radius_m = 3.0 * s.planner.turning_radius_m;
-  c.heading_gain_per_s = s.vessel_limits.heading_gain_per_s;
-  c.min_separation_m = s.hunt.min_vessel_separation_m;
-  return c;
-}
 
 class AgentNode {
  public:
@@ -57,7 +43,7 @@ class AgentNode {
         next_tick = client_.tick() + 1;
       }
     }
-    std::cout << "agent " << id_ << ": " << node::toString(wait) << "; " << (follower_ ? follower_->plansMade() : 0)
+    std::cout << "agent " << id_ << ": " << node::toString(wait) << "; " << (guidance_ ? guidance_->plansMade() : 0)
               << " plan(s), " << commands_sent_ << " command(s)" << std::endl;
     std::cout << "usv-stats: samples_received=" << client_.samplesReceived() << std::endl;
     if (const std::string refused = client_.refusalSummary(); !refused.empty()) {
@@ -67,7 +53,7 @@ class AgentNode {
       std::cerr << "agent " << id_ << ": the world left without a final status; stopping\n";
       return 3;
     }
-    if (!follower_ && wait != node::TickWait::kStopped) {
+    if (!guidance_ && wait != node::TickWait::kStopped) {
       std::cerr << "agent " << id_ << ": the run ended before the obstacle map arrived\n";
       return 1;
     }
@@ -87,47 +73,26 @@ class AgentNode {
   }
 
   void buildPlanner(const dds::ObstacleMapData& map) {
-    planning_world_ = std::make_unique<collision::CollisionWorld>(map.planning_obstacles);
-    planner_ = makePathSource(scenario_, map);
-    follower_ = std::make_unique<guidance::FormationFollower>(followerConfig(scenario_), *planner_, *planning_world_);
-    if (scenario_.hunt.strategy == scenario::Strategy::kApf) {
-      const scenario::ApfConfig& a = scenario_.hunt.apf;
-      apf_ = std::make_unique<guidance::ApfFollower>(
-          guidance::ApfParams{a.attraction_gain_per_s, a.obstacle_influence_m, a.obstacle_gain_mps, a.vessel_gain_mps},
-          followerConfig(scenario_), *planning_world_);
-    }
+    guidance_ = std::make_unique<VesselGuidance>(scenario_, map);
     std::cout << "agent " << id_ << ": map '" << map.scenario_name << "' with " << map.planning_obstacles.size()
               << " planning obstacle(s)" << std::endl;
   }
 
   void answer(std::uint64_t tick) {
     const msg::VesselState* own = client_.vessel(id_);
-    guidance::FollowerOutput out = follower_->idle();
+    guidance::FollowerOutput out = guidance_->idle();
     const bool in_hunt = own != nullptr && (own->status() == msg::VESSEL_ACTIVE || own->status() == msg::VESSEL_WAITING);
     // Nothing may escape a control tick: a planning failure stops the vessel, logged.
     if (in_hunt) {
       try {
       if (const auto& assignment = client_.assignment()) {
-        guidance::FollowerInput input;
-        input.sim_time_s = static_cast<double>(own->sim_time_ns()) * 1e-9;
-        input.own = node::vesselStateFromMessage(*own);
-        input.point_m = {assignment->point().x_m(), assignment->point().y_m()};
-        input.point_velocity_mps = {assignment->point_vx_mps(), assignment->point_vy_mps()};
-        for (const msg::VesselState& state : client_.fleet().vessels()) {
-          if (state.vessel_id() == id_) continue;
-          const dynamics::VesselState s = node::vesselStateFromMessage(state);
-          input.neighbours.push_back({s.position_m, s.velocity_mps()});
-        }
-        const dynamics::VesselState target = node::targetStateFromMessage(client_.fleet().target());
-        input.neighbours.push_back({target.position_m, target.velocity_mps()});
-        // Every formation of the approaching method is centred on the target.
-        input.formation_centre = guidance::Neighbour{target.position_m, target.velocity_mps()};
-        out = apf_ ? apf_->update(input) : follower_->update(input);
+        out = guidance_->steer(id_, node::vesselStateFromMessage(*own), static_cast<double>(own->sim_time_ns()) * 1e-9,
+                               *assignment, client_.fleet());
         if (out.replanned) publishPath(tick, assignment->epoch());
       }
     } catch (const std::exception& e) {
       std::cerr << "agent " << id_ << ": tick " << tick << ": " << e.what() << "; holding still\n";
-      out = follower_->idle();
+      out = guidance_->idle();
     }
     }
     client_.answer(node::toMessage(id_, tick, out.command));
@@ -135,7 +100,7 @@ class AgentNode {
   }
 
   void publishPath(std::uint64_t tick, std::uint32_t epoch) {
-    const guidance::PlannedPath& path = follower_->path();
+    const guidance::PlannedPath& path = guidance_->path();
     msg::PlannedPath m;
     m.vessel_id(id_);
     m.tick(tick);
@@ -175,10 +140,7 @@ class AgentNode {
   std::uint16_t id_;
   node::TickClient client_;
   dds::Publisher<dds::PlannedPathTopic> paths_;
-  std::unique_ptr<collision::CollisionWorld> planning_world_;
-  std::unique_ptr<guidance::PathSource> planner_;
-  std::unique_ptr<guidance::FormationFollower> follower_;
-  std::unique_ptr<guidance::ApfFollower> apf_;  // the apf baseline steers by the field alone
+  std::unique_ptr<VesselGuidance> guidance_;
   std::uint64_t commands_sent_ = 0;
 };
 

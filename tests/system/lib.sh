@@ -62,3 +62,64 @@ wait_for_sim_time() {
 pid_in_run() {  # pid_in_run RUN_DIR LABEL: the newest PID run.sh started for LABEL (pids.txt)
   awk -v l="$2" '$1 == l { p = $2 } END { print p }' "$1/pids.txt"
 }
+
+# ---- the real-boat chain (docs/bridges.md): boat in a box -> gpsd -> usv_gpsd_bridge -------
+# Every port is on 127.0.0.1 inside the test's own network namespace.
+
+wait_for_file() {  # wait_for_file PATH PID WHAT: until PATH exists; fails if PID ends first
+  while [[ ! -e "$1" ]]; do
+    kill -0 "$2" 2>/dev/null || fail "$3 ended before $1 appeared"
+    sleep 0.05
+  done
+}
+
+wait_for_line() {  # wait_for_line FILE PATTERN PID WHAT: until FILE has a line matching PATTERN
+  while ! grep -qE -- "$2" "$1" 2>/dev/null; do
+    kill -0 "$3" 2>/dev/null || fail "$4 ended before printing '$2' (log $1)"
+    sleep 0.1
+  done
+}
+
+# start_boat_box SCENARIO ID ORIGIN ORDERS_PORT NAME [FLAGS...]: usv_boat_box for vessel ID,
+# its GNSS pty linked at $scratch/NAME.gps, orders on udp 127.0.0.1:ORDERS_PORT, its log
+# $scratch/NAME.log and report $scratch/NAME.json (written when it is stopped). Sets boat_pid.
+start_boat_box() {
+  local scenario=$1 id=$2 origin=$3 port=$4 name=$5
+  shift 5
+  "$bin_dir/usv_boat_box" --scenario "$scenario" --id "$id" --origin "$origin" --gps-link "$scratch/$name.gps" \
+    --orders "udp:$port" --report "$scratch/$name.json" "$@" >"$scratch/$name.log" 2>&1 &
+  boat_pid=$!
+  kill_at_exit "$boat_pid"
+  wait_for_file "$scratch/$name.gps" "$boat_pid" "usv_boat_box"
+}
+
+# start_gpsd GPS_LINK PORT NAME: a real gpsd reading the pty, listening on 127.0.0.1:PORT only
+# (gpsd without -G), read-only on the device (-b), its control socket in the scratch folder.
+# Sets gpsd_pid.
+start_gpsd() {
+  local device
+  device=$(readlink -f "$1")
+  gpsd -N -n -b -S "$2" -F "$scratch/$3.sock" "$device" >"$scratch/$3.log" 2>&1 &
+  gpsd_pid=$!
+  kill_at_exit "$gpsd_pid"
+}
+
+# start_gpsd_bridge SCENARIO ID GPSD_PORT ORDERS_PORT DOMAIN NAME [FLAGS...]: usv_gpsd_bridge,
+# log $scratch/NAME.log, latency and counters $scratch/NAME.json. Sets bridge_pid.
+start_gpsd_bridge() {
+  local scenario=$1 id=$2 gpsd_port=$3 orders_port=$4 domain=$5 name=$6
+  shift 6
+  "$bin_dir/usv_gpsd_bridge" --scenario "$scenario" --id "$id" --gpsd "127.0.0.1:$gpsd_port" \
+    --autopilot "udp:$orders_port" --domain "$domain" --latency-json "$scratch/$name.json" "$@" \
+    >"$scratch/$name.log" 2>&1 &
+  bridge_pid=$!
+  kill_at_exit "$bridge_pid"
+}
+
+# stop_and_wait PID: SIGTERM, then the exit status (0 when it exited cleanly on it).
+stop_and_wait() {
+  kill -TERM "$1" 2>/dev/null || true
+  local status=0
+  wait "$1" || status=$?
+  return "$status"
+}

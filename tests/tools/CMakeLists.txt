@@ -7,3 +7,7 @@ target_link_libraries(usv_bridge_probe PRIVATE usv::node usv::dds usv::scenario)
 # once (tests/system/forged_writes.sh).
 usv_executable(usv_forge forge.cpp)
 target_link_libraries(usv_forge PRIVATE usv::node usv::dds usv::scenario)
+# usv_boat_box: plays one real boat (NMEA orders in, GGA/RMC/HDT out into a pty read by a
+# real gpsd), for the tests of usv_gpsd_bridge (tests/system/gpsd_*.sh, docs/bridges.md).
+usv_executable(usv_boat_box boat_box.cpp)
+target_link_libraries(usv_boat_box PRIVATE usv::node usv::nmea usv::geo usv::dynamics usv::scenario)

@@ -17,7 +17,7 @@
 #include <optional>
 #include <vector>
 
-#include "serial_line.hpp"
+#include "usv/nmea/line.hpp"
 #include "usv/dynamics/vessel_model.hpp"
 #include "usv/geo/local_frame.hpp"
 #include "usv/nmea/nmea.hpp"
@@ -41,7 +41,7 @@ struct BoatConfig {
   std::uint16_t id = 0;
   geo::GeoPoint origin;
   std::string gps_link;
-  boat::LineSpec orders;
+  nmea::LineSpec orders;
   double fix_rate_hz = 5.0;
   double lost_link_s = 3.0;
   std::optional<double> lose_fix_after_s;
@@ -68,14 +68,14 @@ class BoatBox {
     state_.position_m = spec->start_m;
     state_.heading_rad = spec->start_heading_rad;
     hold_heading_rad_ = spec->start_heading_rad;
-    if (config.orders.kind == boat::LineSpec::Kind::kUdp) {
-      orders_fd_ = boat::bindUdpLoopback(config.orders.port);
+    if (config.orders.kind == nmea::LineSpec::Kind::kUdp) {
+      orders_fd_ = nmea::bindUdpLoopback(config.orders.port);
       udp_ = true;
-    } else if (config.orders.kind == boat::LineSpec::Kind::kPty) {
-      orders_pty_ = std::make_unique<boat::PseudoTerminal>(config.orders.path);
+    } else if (config.orders.kind == nmea::LineSpec::Kind::kPty) {
+      orders_pty_ = std::make_unique<nmea::PseudoTerminal>(config.orders.path);
       orders_fd_ = orders_pty_->fd();
     } else {
-      orders_fd_ = boat::openRawDevice(config.orders.path);
+      orders_fd_ = nmea::openRawDevice(config.orders.path);
     }
     std::cout << "boat box: vessel " << config.id << " GNSS line " << config.gps_link << " -> " << gps_.slavePath()
               << ", orders on " << describe(config.orders) << ", lost-link rule " << config.lost_link_s << " s"
@@ -145,11 +145,11 @@ class BoatBox {
   }
 
  private:
-  static std::string describe(const boat::LineSpec& s) {
+  static std::string describe(const nmea::LineSpec& s) {
     switch (s.kind) {
-      case boat::LineSpec::Kind::kUdp: return "udp 127.0.0.1:" + std::to_string(s.port);
-      case boat::LineSpec::Kind::kPty: return "pty " + s.path;
-      case boat::LineSpec::Kind::kDevice: return s.path;
+      case nmea::LineSpec::Kind::kUdp: return "udp 127.0.0.1:" + std::to_string(s.port);
+      case nmea::LineSpec::Kind::kPty: return "pty " + s.path;
+      case nmea::LineSpec::Kind::kDevice: return s.path;
     }
     return "?";
   }
@@ -192,7 +192,7 @@ class BoatBox {
     } else if (const auto* order = std::get_if<nmea::SpeedOrder>(&m)) {
       last_order_ = Clock::now();
       if (order->fix_utc) {
-        double latency_s = boat::utcNow().seconds_of_day - order->fix_utc->seconds_of_day;
+        double latency_s = nmea::utcNow().seconds_of_day - order->fix_utc->seconds_of_day;
         if (latency_s < -43200.0) latency_s += 86400.0;  // the order crossed midnight
         latency_.samples_s.push_back(latency_s);
       }
@@ -223,7 +223,7 @@ class BoatBox {
   }
 
   void writeFix() {
-    const boat::UtcNow now = boat::utcNow();
+    const nmea::UtcNow now = nmea::utcNow();
     const geo::GeoPoint p = frame_.toGeodetic(state_.position_m);
     nmea::Gga gga;
     gga.utc = {now.seconds_of_day};
@@ -243,7 +243,7 @@ class BoatBox {
     rmc.date = {now.day, now.month, now.year};
     std::string burst = nmea::toSentence(rmc) + nmea::toSentence(gga);
     if (fix_ok_) burst += nmea::toSentence(nmea::Hdt{nmea::headingDegFromYaw(state_.heading_rad)});
-    if (boat::writeAll(gps_.fd(), burst)) {
+    if (nmea::writeAll(gps_.fd(), burst)) {
       ++fixes_written_;
       if (!fix_ok_) ++no_fix_written_;
     }
@@ -251,7 +251,7 @@ class BoatBox {
 
   void writeBadNmea() {
     bad_sent_ = true;
-    const boat::UtcNow now = boat::utcNow();
+    const nmea::UtcNow now = nmea::utcNow();
     const geo::GeoPoint p = frame_.toGeodetic(state_.position_m);
     nmea::Gga g;
     g.utc = {now.seconds_of_day};
@@ -271,7 +271,7 @@ class BoatBox {
     bad.push_back(nmea::frame("HEHDT,400.0,T"));                               // heading 400
     bad.push_back("$GP\x01\x02garbage,,,*ZZ\r\n");                             // line noise
     for (const std::string& s : bad) {
-      if (boat::writeAll(gps_.fd(), s)) ++bad_written_;
+      if (nmea::writeAll(gps_.fd(), s)) ++bad_written_;
     }
     std::cout << "boat box: wrote " << bad_written_ << " bad sentences into the GNSS line" << std::endl;
   }
@@ -303,8 +303,8 @@ class BoatBox {
 
   const BoatConfig& config_;
   geo::LocalFrame frame_;
-  boat::PseudoTerminal gps_;
-  std::unique_ptr<boat::PseudoTerminal> orders_pty_;
+  nmea::PseudoTerminal gps_;
+  std::unique_ptr<nmea::PseudoTerminal> orders_pty_;
   int orders_fd_ = -1;
   bool udp_ = false;
   nmea::StreamReader reader_;
@@ -341,7 +341,7 @@ int runBoatBox(int argc, char** argv) {
         .option("id", "N", "vessel id in the scenario")
         .option("gps-link", "PATH", "where to link the GNSS pty (gpsd reads this path)")
         .option("orders", "LINE", "autopilot line: udp:PORT (127.0.0.1), pty:LINK, or a device path")
-        .option("origin", "LAT,LON", "WGS84 origin of the local frame (default: the scenario's map.origin)")
+        .option("origin", "LAT,LON", "WGS84 origin of the local frame (the scenario's map.origin)")
         .option("fix-rate-hz", "HZ", "fixes per second", "5")
         .option("lost-link-s", "S", "stop by itself when no order came for S seconds", "3")
         .option("lose-fix-after", "S", "lose the fix S seconds after the start (GGA quality 0, RMC V)")
@@ -367,14 +367,12 @@ int runBoatBox(int argc, char** argv) {
       if (!lat_ok || *end != '\0' || !geo::geoPointProblem(config.origin).empty()) {
         throw node::UsageError("usv_boat_box: --origin '" + *origin + "' is not LAT,LON in degrees (lat [-90, 90], lon [-180, 180])");
       }
-    } else if (config.scenario.map.origin) {
-      config.origin = *config.scenario.map.origin;
     } else {
-      throw node::UsageError("usv_boat_box: " + config.scenario.source_file + " has no map.origin; give --origin LAT,LON");
+      throw node::UsageError("usv_boat_box: give --origin LAT,LON (the scenario's map.origin)");
     }
     config.gps_link = cli.text("gps-link");
     try {
-      config.orders = boat::parseLineSpec(cli.text("orders"), "--orders");
+      config.orders = nmea::parseLineSpec(cli.text("orders"), "--orders");
     } catch (const std::invalid_argument& e) {
       throw node::UsageError(std::string("usv_boat_box: ") + e.what());
     }

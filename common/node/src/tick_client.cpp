@@ -274,6 +274,17 @@ TickWait TickClient::waitForMap() {
   }
 }
 
+TickWait TickClient::takeArrived(bool* fresh_fleet) {
+  takeFleet();
+  worldWriterGone();
+  takeAssignments();
+  if (map_reader_) takeMaps();
+  *fresh_fleet = fresh_fleet_;
+  fresh_fleet_ = false;
+  if (const auto end = endOfRun()) return *end;
+  return TickWait::kReady;
+}
+
 bool TickClient::answer(const msg::VesselCommand& command) {
   if (!command_writer_) return false;
   last_answer_ = command;

@@ -78,6 +78,11 @@ class TickClient {
   TickWait waitForTick(std::uint64_t min_tick);
   /// Blocks until the world's obstacle map arrives (want_map).
   TickWait waitForMap();
+  /// Takes whatever has arrived, without blocking, for a process that waits on wake() in
+  /// its own loop (a bridge that also waits for its boat's sensors). kReady while the run
+  /// goes on, `*fresh_fleet` telling whether a fleet state newer than the last one taken
+  /// came; otherwise how the run ended.
+  TickWait takeArrived(bool* fresh_fleet);
 
   const msg::FleetState& fleet() const { return fleet_; }
   std::uint64_t tick() const { return fleet_.tick(); }

@@ -1,12 +1,12 @@
 #pragma once
-// The byte lines of the boat in a box and the gpsd bridge: a pseudo-terminal made under a
+// The byte lines NMEA travels on (the boat in a box, the gpsd bridge): a pseudo-terminal made under a
 // stable name (a symlink to /dev/pts/N, what a real boat's USB serial adapter would be),
 // a serial device or pty opened raw, and UDP on 127.0.0.1.
 
 #include <cstdint>
 #include <string>
 
-namespace usv::boat {
+namespace usv::nmea {
 
 /// Where NMEA orders travel: "udp:PORT" (127.0.0.1), "pty:LINK" (a pty made here and
 /// linked at LINK; the boat box side) or a device path ("/dev/ttyUSB0", a pty's path).
@@ -60,4 +60,4 @@ struct UtcNow {
 };
 UtcNow utcNow();
 
-}  // namespace usv::boat
+}  // namespace usv::nmea

@@ -1,4 +1,4 @@
-#include "serial_line.hpp"
+#include "usv/nmea/line.hpp"
 
 #include <arpa/inet.h>
 #include <fcntl.h>
@@ -13,7 +13,7 @@
 #include <ctime>
 #include <stdexcept>
 
-namespace usv::boat {
+namespace usv::nmea {
 namespace {
 
 std::runtime_error systemError(const std::string& what) { return std::runtime_error(what + ": " + std::strerror(errno)); }
@@ -127,7 +127,7 @@ UtcNow utcNow() {
   tm parts{};
   gmtime_r(&ts.tv_sec, &parts);
   UtcNow now;
-  now.seconds_of_day = parts.tm_hour * 3600.0 + parts.tm_min * 60.0 + parts.tm_sec + ts.tv_nsec * 1e-9;
+  now.seconds_of_day = parts.tm_hour * 3600.0 + parts.tm_min * 60.0 + parts.tm_sec + static_cast<double>(ts.tv_nsec) * 1e-9;
   now.day = parts.tm_mday;
   now.month = parts.tm_mon + 1;
   now.year = parts.tm_year + 1900;
@@ -135,4 +135,4 @@ UtcNow utcNow() {
   return now;
 }
 
-}  // namespace usv::boat
+}  // namespace usv::nmea

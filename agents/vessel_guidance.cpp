@@ -1,0 +1,53 @@
+#include "vessel_guidance.hpp"
+
+#include <algorithm>
+
+#include "planner_path_source.hpp"
+#include "usv/node/convert.hpp"
+
+namespace usv {
+
+guidance::FollowerConfig followerConfig(const scenario::Scenario& s) {
+  guidance::FollowerConfig c;
+  c.cruise_speed_mps = s.cruise_speed_mps;
+  c.limits = s.vessel_limits;
+  c.turning_radius_m = s.planner.turning_radius_m;
+  c.look_ahead_m = std::max(2.0 * s.planner.resolution_m, 1.2 * s.planner.turning_radius_m);
+  c.station_radius_m = 3.0 * s.planner.turning_radius_m;
+  c.heading_gain_per_s = s.vessel_limits.heading_gain_per_s;
+  c.min_separation_m = s.hunt.min_vessel_separation_m;
+  return c;
+}
+
+VesselGuidance::VesselGuidance(const scenario::Scenario& scenario, const dds::ObstacleMapData& map)
+    : planning_world_(std::make_unique<collision::CollisionWorld>(map.planning_obstacles)),
+      planner_(makePathSource(scenario, map)),
+      follower_(std::make_unique<guidance::FormationFollower>(followerConfig(scenario), *planner_, *planning_world_)) {
+  if (scenario.hunt.strategy == scenario::Strategy::kApf) {
+    const scenario::ApfConfig& a = scenario.hunt.apf;
+    apf_ = std::make_unique<guidance::ApfFollower>(
+        guidance::ApfParams{a.attraction_gain_per_s, a.obstacle_influence_m, a.obstacle_gain_mps, a.vessel_gain_mps},
+        followerConfig(scenario), *planning_world_);
+  }
+}
+
+guidance::FollowerOutput VesselGuidance::steer(std::uint16_t own_id, const dynamics::VesselState& own, double time_s,
+                                               const msg::Assignment& assignment, const msg::FleetState& fleet) {
+  guidance::FollowerInput input;
+  input.sim_time_s = time_s;
+  input.own = own;
+  input.point_m = {assignment.point().x_m(), assignment.point().y_m()};
+  input.point_velocity_mps = {assignment.point_vx_mps(), assignment.point_vy_mps()};
+  for (const msg::VesselState& state : fleet.vessels()) {
+    if (state.vessel_id() == own_id) continue;
+    const dynamics::VesselState s = node::vesselStateFromMessage(state);
+    input.neighbours.push_back({s.position_m, s.velocity_mps()});
+  }
+  const dynamics::VesselState target = node::targetStateFromMessage(fleet.target());
+  input.neighbours.push_back({target.position_m, target.velocity_mps()});
+  // Every formation of the approaching method is centred on the target.
+  input.formation_centre = guidance::Neighbour{target.position_m, target.velocity_mps()};
+  return apf_ ? apf_->update(input) : follower_->update(input);
+}
+
+}  // namespace usv
