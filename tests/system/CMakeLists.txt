@@ -45,3 +45,8 @@ usv_system_test(experiment_collisions 120)
 usv_system_test(run_verdict 60)
 usv_system_test(multihost_realtime_loss10 600)
 usv_system_test(forged_writes 600)
+# Real boats in the loop (issue 12): the boat in a box behind a real gpsd, usv_gpsd_bridge.
+usv_system_test(gpsd_hunt 420)
+usv_system_test(gpsd_bridge_killed 360)
+usv_system_test(gpsd_fix_lost 300)
+usv_system_test(gpsd_bad_nmea 300)
