@@ -341,7 +341,7 @@ int runBoatBox(int argc, char** argv) {
         .option("id", "N", "vessel id in the scenario")
         .option("gps-link", "PATH", "where to link the GNSS pty (gpsd reads this path)")
         .option("orders", "LINE", "autopilot line: udp:PORT (127.0.0.1), pty:LINK, or a device path")
-        .option("origin", "LAT,LON", "WGS84 origin of the local frame (the scenario's map.origin)")
+        .option("origin", "LAT,LON", "WGS84 origin of the local frame (default: the scenario's map.origin)")
         .option("fix-rate-hz", "HZ", "fixes per second", "5")
         .option("lost-link-s", "S", "stop by itself when no order came for S seconds", "3")
         .option("lose-fix-after", "S", "lose the fix S seconds after the start (GGA quality 0, RMC V)")
@@ -367,8 +367,10 @@ int runBoatBox(int argc, char** argv) {
       if (!lat_ok || *end != '\0' || !geo::geoPointProblem(config.origin).empty()) {
         throw node::UsageError("usv_boat_box: --origin '" + *origin + "' is not LAT,LON in degrees (lat [-90, 90], lon [-180, 180])");
       }
+    } else if (config.scenario.map.origin) {
+      config.origin = *config.scenario.map.origin;
     } else {
-      throw node::UsageError("usv_boat_box: give --origin LAT,LON (the scenario's map.origin)");
+      throw node::UsageError("usv_boat_box: " + config.scenario.source_file + " has no map.origin; give --origin LAT,LON");
     }
     config.gps_link = cli.text("gps-link");
     try {

@@ -273,6 +273,12 @@ class Recorder {
       if (world_) drainWorldTopic(channel, now);
     } else if constexpr (ownerOf<Topic>() == Owner::kCoordinator) {
       if (world_) drainCoordinatorTopic(channel, now);
+    } else if constexpr (std::is_same_v<Topic, dds::VesselReportTopic>) {
+      // A report has no tick: it is stamped with the world's newest one at receipt.
+      for (const auto& sample : channel.reader->takeAll()) {
+        log_.add(recorder::toRow(sample, last_status_tick_.value_or(0)), now);
+        ++samples_received_;
+      }
     } else {
       for (const auto& sample : channel.reader->takeAll()) record(sample, now);
     }

@@ -108,4 +108,24 @@ record::ObstacleMapRow toRow(const msg::ObstacleMap& m) {
   return r;
 }
 
+record::VesselReportRow toRow(const msg::VesselReport& m, std::uint64_t tick) {
+  record::VesselReportRow r;
+  r.tick = tick;
+  r.vessel_id = m.vessel_id();
+  r.measurement_time_ns = m.measurement_time_ns();
+  r.fix_quality = static_cast<int>(m.fix_quality());
+  r.position_frame = static_cast<int>(m.position_frame());
+  r.x_m = m.x_m();
+  r.y_m = m.y_m();
+  r.lat_deg = m.lat_deg();
+  r.lon_deg = m.lon_deg();
+  r.horizontal_accuracy_m = m.horizontal_accuracy_m();
+  r.heading_rad = m.heading_rad();
+  r.course_rad = m.course_rad();
+  r.speed_mps = m.speed_mps();
+  r.yaw_rate_valid = m.yaw_rate_valid();
+  r.yaw_rate_radps = m.yaw_rate_radps();
+  return r;
+}
+
 }  // namespace usv::recorder

@@ -15,5 +15,7 @@ record::PlannedPathRow toRow(const msg::PlannedPath& m);
 record::AssignmentRow toRow(const msg::Assignment& m);
 record::HuntStatusRow toRow(const msg::HuntStatus& m);
 record::ObstacleMapRow toRow(const msg::ObstacleMap& m);
+/// `tick`: the world's newest tick at receipt (a report carries none).
+record::VesselReportRow toRow(const msg::VesselReport& m, std::uint64_t tick);
 
 }  // namespace usv::recorder

@@ -45,6 +45,11 @@ CREATE TABLE hunt_status (@STAMP, phase INTEGER NOT NULL, epoch INTEGER NOT NULL
                           formation_radius_m REAL, formation_centre_x_m REAL, formation_centre_y_m REAL,
                           assigned_vessels INTEGER NOT NULL);
 CREATE INDEX hunt_status_sim_time ON hunt_status (sim_time_ns);
+CREATE TABLE vessel_report (@STAMP, vessel_id INTEGER NOT NULL, measurement_time_ns INTEGER NOT NULL,
+                            fix_quality INTEGER NOT NULL, position_frame INTEGER NOT NULL, x_m REAL, y_m REAL,
+                            lat_deg REAL, lon_deg REAL, horizontal_accuracy_m REAL, heading_rad REAL,
+                            course_rad REAL, speed_mps REAL, yaw_rate_valid INTEGER NOT NULL, yaw_rate_radps REAL);
+CREATE INDEX vessel_report_sim_time ON vessel_report (sim_time_ns);
 CREATE TABLE obstacle_map (seq INTEGER PRIMARY KEY, recv_wall_ns INTEGER NOT NULL, sim_time_ns INTEGER,
                            scenario_name TEXT NOT NULL, bounds_min_x_m REAL, bounds_min_y_m REAL,
                            bounds_max_x_m REAL, bounds_max_y_m REAL, expansion_coefficient REAL,
@@ -73,6 +78,7 @@ constexpr TopicEntry kTopics[] = {
     {"usv/planned_path", "planned_path", "usv::msg::PlannedPath"},
     {"usv/assignment", "assignment", "usv::msg::Assignment"},
     {"usv/hunt_status", "hunt_status", "usv::msg::HuntStatus"},
+    {"usv/vessel_report", "vessel_report", "usv::msg::VesselReport"},
 };
 
 struct EnumEntry {
@@ -91,6 +97,9 @@ const EnumEntry kEnums[] = {
     {"PlanStatus",
      {"PLAN_NONE", "PLAN_FOUND", "PLAN_START_BLOCKED", "PLAN_GOAL_BLOCKED", "PLAN_UNREACHABLE",
       "PLAN_BUDGET_EXHAUSTED", "PLAN_DIRECT"}},
+    {"FixQuality",
+     {"FIX_NONE", "FIX_GNSS", "FIX_DGNSS", "FIX_RTK_FLOAT", "FIX_RTK_FIXED", "FIX_DEAD_RECKONING", "FIX_SIMULATED"}},
+    {"PositionFrame", {"POSITION_LOCAL", "POSITION_WGS84"}},
 };
 
 std::string schemaSql() {
@@ -120,7 +129,7 @@ std::vector<std::string> topicTables() {
 std::vector<std::string> allTables() {
   return {"meta",          "topics",     "enum_names",         "vessel_state", "target_state",
           "run_status",    "vessel_command", "planned_path",   "planned_path_point", "assignment",
-          "hunt_status",   "obstacle_map",   "obstacle",       "obstacle_vertex"};
+          "hunt_status",   "obstacle_map",   "obstacle",       "obstacle_vertex",   "vessel_report"};
 }
 
 // ---- writer ---------------------------------------------------------------------------
@@ -138,9 +147,11 @@ struct LogWriter::Statements {
         hunt_status(db, "INSERT INTO hunt_status VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"),
         obstacle_map(db, "INSERT INTO obstacle_map VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"),
         obstacle(db, "INSERT INTO obstacle VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)"),
-        obstacle_vertex(db, "INSERT INTO obstacle_vertex VALUES (?, ?, ?, ?, ?, ?)") {}
+        obstacle_vertex(db, "INSERT INTO obstacle_vertex VALUES (?, ?, ?, ?, ?, ?)"),
+        vessel_report(db, "INSERT INTO vessel_report VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)") {}
   Statement meta, vessel_state, target_state, run_status, vessel_command, planned_path, planned_path_point,
       assignment, hunt_status, obstacle_map, obstacle, obstacle_vertex;
+  Statement vessel_report;
 };
 
 LogWriter::LogWriter(const std::string& path) : db_(path, Database::Mode::kCreate) {
@@ -305,11 +316,22 @@ void LogWriter::add(const ObstacleMapRow& r, std::int64_t recv_wall_ns) {
   counted("obstacle_map");
 }
 
+void LogWriter::add(const VesselReportRow& r, std::int64_t recv_wall_ns) {
+  begin();
+  statements_->vessel_report.bind(1, nextSeq()).bind(2, recv_wall_ns).bind(3, simTimeOf(r.tick)).bind(4, asInt(r.tick))
+      .bind(5, static_cast<std::int64_t>(r.vessel_id)).bind(6, r.measurement_time_ns)
+      .bind(7, static_cast<std::int64_t>(r.fix_quality)).bind(8, static_cast<std::int64_t>(r.position_frame))
+      .bind(9, r.x_m).bind(10, r.y_m).bind(11, r.lat_deg).bind(12, r.lon_deg).bind(13, r.horizontal_accuracy_m)
+      .bind(14, r.heading_rad).bind(15, r.course_rad).bind(16, r.speed_mps)
+      .bind(17, static_cast<std::int64_t>(r.yaw_rate_valid)).bind(18, r.yaw_rate_radps).run();
+  counted("vessel_report");
+}
+
 void LogWriter::finish() {
   if (finished_) return;
   begin();
   if (step_ns_) {
-    for (const char* table : {"vessel_command", "planned_path", "assignment", "hunt_status"}) {
+    for (const char* table : {"vessel_command", "planned_path", "assignment", "hunt_status", "vessel_report"}) {
       db_.execute(std::string("UPDATE ") + table + " SET sim_time_ns = tick * " + std::to_string(*step_ns_) +
                   " WHERE sim_time_ns IS NULL");
     }

@@ -129,7 +129,7 @@ using AllTopics = std::tuple<VesselStateTopic, TargetStateTopic, ObstacleMapTopi
 /// per-vessel states, the target state and the run status recorded already.
 using RecordedTopics = std::tuple<VesselStateTopic, TargetStateTopic, ObstacleMapTopic, RunStatusTopic,
                                   VesselCommandTopic, PlannedPathTopic, AssignmentTopic,
-                                  HuntStatusTopic>;
+                                  HuntStatusTopic, VesselReportTopic>;
 
 /// Calls fn(Traits{}) for every topic of AllTopics.
 template <class Fn>

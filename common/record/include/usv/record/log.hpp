@@ -49,6 +49,7 @@ class LogWriter {
   void add(const AssignmentRow& row, std::int64_t recv_wall_ns);
   void add(const HuntStatusRow& row, std::int64_t recv_wall_ns);
   void add(const ObstacleMapRow& row, std::int64_t recv_wall_ns);
+  void add(const VesselReportRow& row, std::int64_t recv_wall_ns);
 
   /// Commits the open transaction, if any: readers see the rows from now on.
   void commit();

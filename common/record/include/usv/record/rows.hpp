@@ -103,6 +103,26 @@ struct HuntStatusRow {
   std::uint16_t assigned_vessels = 0;
 };
 
+/// usv/vessel_report (a real boat's bridge). The report has no tick of its own: `tick` is
+/// the world's newest run status tick when the recorder received it.
+struct VesselReportRow {
+  std::uint64_t tick = 0;
+  std::uint16_t vessel_id = 0;
+  std::int64_t measurement_time_ns = 0;
+  int fix_quality = 0;     // msg::FixQuality
+  int position_frame = 0;  // msg::PositionFrame
+  double x_m = 0.0;
+  double y_m = 0.0;
+  double lat_deg = 0.0;
+  double lon_deg = 0.0;
+  double horizontal_accuracy_m = 0.0;
+  double heading_rad = 0.0;
+  double course_rad = 0.0;
+  double speed_mps = 0.0;
+  bool yaw_rate_valid = false;
+  double yaw_rate_radps = 0.0;
+};
+
 /// One msg::ObstacleShape, as received (not validated: the log keeps what was sent).
 struct ShapeRow {
   std::string name;
