@@ -306,6 +306,13 @@ class GpsdBridge {
       std::cout << "gpsd bridge: fix regained" << std::endl;
     }
     last_fix_ = f.received;
+    // gpsd sends one TPV per sentence of a fix (RMC, then GGA, same time): the first one
+    // is the fix; a report must never repeat a measurement time (the world refuses it).
+    if (last_fix_time_ns_ && f.time_ns <= *last_fix_time_ns_) {
+      ++repeated_fixes_;
+      return;
+    }
+    last_fix_time_ns_ = f.time_ns;
     ++fixes_;
     if (!frame_) return;  // no map yet: nowhere to place the fix
     // Heading: the compass (ATT) while it is fresh; else the course over ground when moving.
@@ -461,7 +468,8 @@ class GpsdBridge {
 
   void summary() const {
     std::cout << "gpsd bridge: gpsd TPV " << tpv_ << ", ATT " << att_ << "; fixes " << fixes_ << " (" << fixes_without_fix_
-              << " without a fix, " << fixes_without_heading_ << " without a heading); reports " << reports_sent_
+              << " without a fix, " << fixes_without_heading_ << " without a heading, " << repeated_fixes_
+              << " repeated TPVs of a fix already taken); reports " << reports_sent_
               << "; orders " << orders_sent_ << "; stop orders " << stop_orders_sent_ << "; send failures "
               << send_failures_ << std::endl;
     std::cout << "gpsd bridge: stops by reason:";
@@ -502,6 +510,8 @@ class GpsdBridge {
   std::unique_ptr<VesselGuidance> guidance_;
   Clock::time_point last_fleet_, last_assignment_, last_fix_, last_stop_sent_;
   std::optional<std::uint64_t> last_assignment_tick_;
+  std::optional<std::int64_t> last_fix_time_ns_;
+  std::uint64_t repeated_fixes_ = 0;
   bool fix_lost_ = false;
   bool stopped_ = false;
   std::string stop_reason_;

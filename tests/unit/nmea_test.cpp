@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "usv/nmea/line.hpp"
 #include "usv/nmea/nmea.hpp"
 
 using namespace usv;
@@ -188,4 +189,20 @@ TEST(Nmea, DatagramWithoutFinalLineFeedIsParsed) {
   EXPECT_EQ(reader.feedDatagram(datagram).size(), 2u);
   EXPECT_EQ(reader.feedDatagram("$IIHSC,45.0,T,,M*").size(), 0u);  // truncated checksum
   EXPECT_EQ(reader.counters().rejectedOf(Rejection::kNoChecksum), 1u);
+}
+
+TEST(NmeaLine, LineSpecsAndTheirErrors) {
+  const nmea::LineSpec udp = nmea::parseLineSpec("udp:29480", "--orders");
+  EXPECT_EQ(udp.kind, nmea::LineSpec::Kind::kUdp);
+  EXPECT_EQ(udp.port, 29480);
+  EXPECT_EQ(nmea::parseLineSpec("pty:/tmp/boat.orders", "--orders").kind, nmea::LineSpec::Kind::kPty);
+  EXPECT_EQ(nmea::parseLineSpec("/dev/ttyUSB1", "--autopilot").path, "/dev/ttyUSB1");
+  for (const char* bad : {"udp:0", "udp:70000", "udp:12x", "udp:", "pty:", "ttyUSB1", ""}) {
+    try {
+      nmea::parseLineSpec(bad, "--autopilot");
+      ADD_FAILURE() << bad << " accepted";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("--autopilot"), std::string::npos) << e.what();
+    }
+  }
 }
