@@ -47,6 +47,9 @@ print(db.execute("select count(*) from vessel_report where vessel_id = 2").fetch
 PY
 ) || fail "run.db has no vessel_report table"
 ((reports > 100)) || fail "run.db holds $reports reports of vessel 2, expected more than 100"
+# The world accepted them all: the bridge never sends a report it must refuse.
+expect_json "$result" 'r["external_vessels"]["rejected_reports"]["total"]' 0
+expect_json "$result" 'r["external_vessels"]["vessels"][0]["accepted_reports"] > 100' True
 
 # The chain's own counters: every order parsed by the boat box, none refused; the bridge
 # stopped the boat when the hunt ended.
