@@ -129,11 +129,14 @@ class GpsdReader {
       std::cout << "gpsd bridge: connected to gpsd at " << config_.gpsd_host << ":" << config_.gpsd_port << std::endl;
       while (!stop_ && !node::stopRequested()) {
         if (!gps_waiting(&data, 200000)) continue;  // 0.2 s: the longest a stop waits for this thread
-        if (gps_read(&data, nullptr, 0) < 0) {
+        // The raw JSON line of this read names its class (gps_data() and the set mask
+        // were seen to mislead: most TPVs went uncounted).
+        char message[4096] = {};
+        if (gps_read(&data, message, sizeof message - 1) < 0) {
           std::cerr << "gpsd bridge: lost the connection to gpsd\n";
           break;
         }
-        take(data);
+        take(data, message);
       }
       gps_stream(&data, WATCH_DISABLE, nullptr);
       gps_close(&data);
@@ -145,8 +148,7 @@ class GpsdReader {
     }
   }
 
-  void take(const gps_data_t& data) {
-    const char* json = gps_data(&data);
+  void take(const gps_data_t& data, const char* json) {
     const bool is_tpv = json != nullptr && std::strstr(json, "\"class\":\"TPV\"") != nullptr;
     const bool is_att = json != nullptr && std::strstr(json, "\"class\":\"ATT\"") != nullptr;
     const Clock::time_point now = Clock::now();

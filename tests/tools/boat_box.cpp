@@ -241,9 +241,10 @@ class BoatBox {
     rmc.speed_knots = std::hypot(v.x, v.y) * kKnotsPerMps;
     rmc.course_deg = nmea::headingDegFromYaw(std::atan2(v.y, v.x));
     rmc.date = {now.day, now.month, now.year};
-    // The heading first: gpsd reports it (ATT) before the fix of the same instant (TPV).
-    std::string burst = fix_ok_ ? nmea::toSentence(nmea::Hdt{nmea::headingDegFromYaw(state_.heading_rad)}) : "";
-    burst += nmea::toSentence(rmc) + nmea::toSentence(gga);
+    // RMC first: gpsd 3.22 takes it as the start of a reporting cycle. With HDT first it
+    // was seen to report about one TPV a second and no ATT at 10 Hz.
+    std::string burst = nmea::toSentence(rmc) + nmea::toSentence(gga);
+    if (fix_ok_) burst += nmea::toSentence(nmea::Hdt{nmea::headingDegFromYaw(state_.heading_rad)});
     if (nmea::writeAll(gps_.fd(), burst)) {
       ++fixes_written_;
       if (!fix_ok_) ++no_fix_written_;
