@@ -31,6 +31,7 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 constexpr double kStep_s = 0.05;          // physics step of the boat, s
+constexpr std::int64_t kStepNs = 50000000;  // the same, ns
 constexpr double kKnotsPerMps = 3600.0 / 1852.0;
 
 volatile sig_atomic_t g_toggle_fix = 0;
@@ -88,6 +89,7 @@ class BoatBox {
     Clock::time_point next_fix = start;
     Clock::time_point next_progress = start + std::chrono::seconds(1);
     last_order_ = start;
+    start_unix_ns_ = nmea::utcNow().unix_ns;
     const auto fix_period = std::chrono::duration<double>(1.0 / config_.fix_rate_hz);
     while (!node::stopRequested()) {
       const Clock::time_point now = Clock::now();
@@ -112,6 +114,7 @@ class BoatBox {
         c.surge_mps = stopped_ ? 0.0 : std::min(speed_order_mps_, config_.scenario.vessel_limits.max_surge_mps);
         c.heading_rad = hold_heading_rad_;
         state_ = dynamics::step(state_, c, config_.scenario.vessel_limits, kStep_s);
+        ++steps_;
         next_step += std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(kStep_s));
       }
       if (now >= next_fix) {
@@ -223,7 +226,10 @@ class BoatBox {
   }
 
   void writeFix() {
-    const nmea::UtcNow now = nmea::utcNow();
+    // The fix is stamped with the model's own time (start + steps), not the time of writing:
+    // a boat box that fell behind on a loaded machine and catches up must not look as if it
+    // jumped (the world refuses such reports).
+    const nmea::UtcNow now = nmea::utcAt(start_unix_ns_ + static_cast<std::int64_t>(steps_) * kStepNs);
     const geo::GeoPoint p = frame_.toGeodetic(state_.position_m);
     nmea::Gga gga;
     gga.utc = {now.seconds_of_day};
@@ -319,6 +325,8 @@ class BoatBox {
   bool fix_lost_once_ = false;
   bool bad_sent_ = false;
   Clock::time_point last_order_;
+  std::int64_t start_unix_ns_ = 0;
+  std::uint64_t steps_ = 0;
   std::uint64_t stop_orders_ = 0;
   std::uint64_t lost_link_stops_ = 0;
   std::uint64_t orders_underway_ = 0;

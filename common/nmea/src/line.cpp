@@ -124,6 +124,13 @@ bool writeAll(int fd, const std::string& bytes) {
 UtcNow utcNow() {
   timespec ts{};
   clock_gettime(CLOCK_REALTIME, &ts);
+  return utcAt(static_cast<std::int64_t>(ts.tv_sec) * 1000000000LL + ts.tv_nsec);
+}
+
+UtcNow utcAt(std::int64_t unix_ns) {
+  timespec ts{};
+  ts.tv_sec = static_cast<time_t>(unix_ns / 1000000000LL);
+  ts.tv_nsec = static_cast<long>(unix_ns % 1000000000LL);
   tm parts{};
   gmtime_r(&ts.tv_sec, &parts);
   UtcNow now;

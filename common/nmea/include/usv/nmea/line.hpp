@@ -59,5 +59,7 @@ struct UtcNow {
   std::int64_t unix_ns = 0;
 };
 UtcNow utcNow();
+/// The same for a given time, ns since 1970-01-01 UTC.
+UtcNow utcAt(std::int64_t unix_ns);
 
 }  // namespace usv::nmea
