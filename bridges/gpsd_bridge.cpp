@@ -401,6 +401,7 @@ class GpsdBridge {
     if (send(orders)) {
       ++orders_sent_;
       recordLatency(f.time_ns);
+      processing_s_.push_back(std::chrono::duration<double>(Clock::now() - f.received).count());
       if (stopped_) std::cout << "gpsd bridge: following the assignment again" << std::endl;
       stopped_ = false;
       stop_reason_.clear();
@@ -480,7 +481,9 @@ class GpsdBridge {
     if (!latency_s_.empty()) {
       std::cout << "gpsd bridge: fix-to-order latency over " << latency_s_.size() << " orders: median "
                 << quantile(latency_s_, 0.5) * 1e3 << " ms, p95 " << quantile(latency_s_, 0.95) * 1e3 << " ms, max "
-                << quantile(latency_s_, 1.0) * 1e3 << " ms" << std::endl;
+                << quantile(latency_s_, 1.0) * 1e3 << " ms; TPV received -> order out: median "
+                << quantile(processing_s_, 0.5) * 1e3 << " ms, p95 " << quantile(processing_s_, 0.95) * 1e3 << " ms"
+                << std::endl;
     }
     if (const std::string refused = client_.refusalSummary(); !refused.empty()) {
       std::cout << "gpsd bridge: trust: " << refused << std::endl;
@@ -494,6 +497,8 @@ class GpsdBridge {
         << "  \"vessel_id\": " << config_.id << ",\n  \"orders\": " << latency_s_.size() << ",\n  \"median_ms\": "
         << quantile(latency_s_, 0.5) * 1e3 << ",\n  \"p95_ms\": " << quantile(latency_s_, 0.95) * 1e3
         << ",\n  \"max_ms\": " << quantile(latency_s_, 1.0) * 1e3 << ",\n  \"min_ms\": " << quantile(latency_s_, 0.0) * 1e3
+        << ",\n  \"bridge_only_median_ms\": " << quantile(processing_s_, 0.5) * 1e3
+        << ",\n  \"bridge_only_p95_ms\": " << quantile(processing_s_, 0.95) * 1e3
         << ",\n  \"fixes\": " << fixes_ << ",\n  \"reports\": " << reports_sent_ << ",\n  \"stop_orders\": " << stop_orders_sent_
         << ",\n  \"stops_by_reason\": {";
     bool first = true;
@@ -521,6 +526,7 @@ class GpsdBridge {
   std::uint64_t fixes_ = 0, fixes_without_fix_ = 0, fixes_without_heading_ = 0, reports_sent_ = 0, orders_sent_ = 0,
                 stop_orders_sent_ = 0, send_failures_ = 0, tpv_ = 0, att_ = 0;
   std::vector<double> latency_s_;
+  std::vector<double> processing_s_;  // TPV received from libgps -> order sent: the bridge alone
 };
 
 int runBridge(int argc, char** argv) {

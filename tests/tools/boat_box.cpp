@@ -85,7 +85,9 @@ class BoatBox {
 
   int run() {
     const Clock::time_point start = Clock::now();
-    Clock::time_point next_step = start;
+    // A step is integrated once its interval has passed, so a fix's time (start + steps x
+    // step) is never ahead of the wall clock.
+    Clock::time_point next_step = start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(kStep_s));
     Clock::time_point next_fix = start;
     Clock::time_point next_progress = start + std::chrono::seconds(1);
     last_order_ = start;
