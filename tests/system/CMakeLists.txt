@@ -61,3 +61,8 @@ usv_system_test(secure_hunt 900)
 usv_system_test(secure_strangers 900)
 usv_system_test(secure_authority 900)
 usv_system_test(secure_capture 600)
+# Real boats in the loop (issue 12): the boat in a box behind a real gpsd, usv_gpsd_bridge.
+usv_system_test(gpsd_hunt 420)
+usv_system_test(gpsd_bridge_killed 360)
+usv_system_test(gpsd_fix_lost 300)
+usv_system_test(gpsd_bad_nmea 300)

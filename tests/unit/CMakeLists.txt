@@ -36,3 +36,6 @@ set_tests_properties(unit.repository_hygiene PROPERTIES LABELS unit SKIP_RETURN_
 usv_gtest(run_record_test LABEL unit SOURCES run_record_test.cpp ${PROJECT_SOURCE_DIR}/world/run_record.cpp LIBS usv::node)
 target_include_directories(run_record_test PRIVATE ${PROJECT_SOURCE_DIR}/world)
 usv_gtest(standby_test LABEL unit SOURCES standby_test.cpp LIBS usv::node)
+
+# NMEA 0183 sentences of the real-boat bridge (common/nmea).
+usv_gtest(nmea_test LABEL unit SOURCES nmea_test.cpp LIBS usv::nmea)
