@@ -1,5 +1,6 @@
 // usv_agent: one USV. Plans to its assigned virtual structure point and steers there.
 #include <chrono>
+#include <cmath>
 #include <iostream>
 #include <memory>
 
@@ -32,6 +33,8 @@ guidance::FollowerConfig followerConfig(const scenario::Scenario& s) {
   c.station_radius_m = 3.0 * s.planner.turning_radius_m;
   c.heading_gain_per_s = s.vessel_limits.heading_gain_per_s;
   c.min_separation_m = s.hunt.min_vessel_separation_m;
+  c.hull_radius_m = 0.5 * std::hypot(s.vessel_limits.length_m, s.vessel_limits.beam_m);
+  c.control_step_s = s.simulation.step_s;
   return c;
 }
 
@@ -116,7 +119,9 @@ class AgentNode {
         for (const msg::VesselState& state : client_.fleet().vessels()) {
           if (state.vessel_id() == id_) continue;
           const dynamics::VesselState s = node::vesselStateFromMessage(state);
-          input.neighbours.push_back({s.position_m, s.velocity_mps()});
+          // A lost or collided USV is stopped and steers no more: this one avoids it alone.
+          const bool steers = state.status() == msg::VESSEL_ACTIVE || state.status() == msg::VESSEL_WAITING;
+          input.neighbours.push_back({s.position_m, s.velocity_mps(), true, steers});
         }
         const dynamics::VesselState target = node::targetStateFromMessage(client_.fleet().target());
         input.neighbours.push_back({target.position_m, target.velocity_mps()});

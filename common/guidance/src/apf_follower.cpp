@@ -39,9 +39,13 @@ geom::Vec2 ApfFollower::fieldVelocity(const FollowerInput& input) const {
 FollowerOutput ApfFollower::update(const FollowerInput& input) const {
   FollowerOutput out;
   out.mode = FollowerMode::kStation;
-  const geom::Vec2 v = fieldVelocity(input);
-  const double speed = std::min(geom::norm(v), config_.limits.max_surge_mps);
-  const double heading = speed > 0.2 ? geom::headingOf(v) : input.own.heading_rad;
+  const geom::Vec2 field = fieldVelocity(input);
+  // The field's repulsion keeps no floor between USVs: the same reciprocal avoidance as
+  // the formation follower does.
+  const geom::Vec2 v = avoidVessels(config_, input, field, planning_obstacles_);
+  const HeadingSpeed hs = headingAndSpeed(config_, input.own, field, v);
+  const double speed = hs.speed_mps;
+  const double heading = hs.heading_rad;
   out.command.mode = dynamics::VesselCommand::Mode::kYawRate;
   const double error = geom::angleDifference(heading, input.own.heading_rad);
   out.command.yaw_rate_radps = std::clamp(config_.heading_gain_per_s * error, -config_.limits.max_yaw_rate_radps,

@@ -4,10 +4,71 @@
 #include <cmath>
 #include <limits>
 
+#include "usv/guidance/orca.hpp"
+
 namespace usv::guidance {
 namespace {
 constexpr double kSameVelocity_mps = 0.5;
+constexpr double kStandstill_mps = 0.2;  // below this speed the heading is not the velocity's
 }  // namespace
+
+geom::Vec2 avoidVessels(const FollowerConfig& config, const FollowerInput& input, geom::Vec2 preferred,
+                        const collision::CollisionWorld& planning_obstacles) {
+  if (!config.reciprocal_avoidance) return preferred;
+  guidance::OrcaParams params;
+  params.combined_radius_m = config.min_separation_m + 2.0 * config.hull_radius_m;
+  params.time_horizon_s = config.avoidance_horizon_s;
+  params.step_s = config.control_step_s;
+  const geom::Vec2 own_position = input.own.position_m;
+  const geom::Vec2 own_velocity = input.own.velocity_mps();
+  VelocityChoice choice;
+  choice.max_speed_mps = config.limits.max_surge_mps;
+  for (const Neighbour& n : input.neighbours) {
+    if (!n.usv) continue;
+    // Only a USV that could come within the combined radius over the horizon matters.
+    const double reach = params.combined_radius_m +
+                         (config.limits.max_surge_mps + geom::norm(n.velocity_mps)) * params.time_horizon_s;
+    if (geom::distance(n.position_m, own_position) > reach) continue;
+    const OrcaNeighbour other{n.position_m, n.velocity_mps, n.reciprocates};
+    choice.soft.push_back(orcaHalfPlane(own_position, own_velocity, other, n.reciprocates ? 0.5 : 1.0, params));
+  }
+  if (choice.soft.empty()) return preferred;
+
+  choice.hard = headingSector(input.own.heading_rad, config.limits.max_yaw_rate_radps * config.avoidance_turn_s);
+  if (planning_obstacles.size() > 0) {
+    const double d = planning_obstacles.distance(own_position);
+    const double look_ahead_s = std::max(config.obstacle_look_ahead_s, 1e-3);
+    if (d < config.limits.max_surge_mps * look_ahead_s + config.obstacle_clearance_m) {
+      // Away from the nearest expanded obstacle: the distance field's gradient.
+      const double h = 0.5;
+      const geom::Vec2 away = geom::normalized(
+          geom::Vec2{planning_obstacles.distance(own_position + geom::Vec2{h, 0}) - planning_obstacles.distance(own_position - geom::Vec2{h, 0}),
+                     planning_obstacles.distance(own_position + geom::Vec2{0, h}) - planning_obstacles.distance(own_position - geom::Vec2{0, h})});
+      if (away != geom::Vec2{}) {
+        // Approach speed allowed: what stops short of the clearance within the look-ahead,
+        // or the preferred velocity's own (the avoidance never pushes closer than the plan).
+        const double allowed = std::max(0.0, d - config.obstacle_clearance_m) / look_ahead_s;
+        const double least_outward = std::min(-allowed, geom::dot(preferred, away));
+        choice.hard.push_back(HalfPlane{away * least_outward, away});
+      }
+    }
+  }
+  return chooseVelocity(choice, preferred);
+}
+
+HeadingSpeed headingAndSpeed(const FollowerConfig& config, const dynamics::VesselState& own, geom::Vec2 preferred,
+                             geom::Vec2 chosen) {
+  HeadingSpeed out;
+  out.speed_mps = std::min(geom::norm(chosen), config.limits.max_surge_mps);
+  if (out.speed_mps > kStandstill_mps) {
+    out.heading_rad = geom::headingOf(chosen);
+  } else if (chosen != preferred && geom::norm(preferred) > kStandstill_mps) {
+    out.heading_rad = geom::headingOf(preferred);
+  } else {
+    out.heading_rad = own.heading_rad;
+  }
+  return out;
+}
 
 const char* toString(PathStatus status) {
   switch (status) {
@@ -187,10 +248,9 @@ FollowerOutput FormationFollower::update(const FollowerInput& input) {
     desired_velocity = geom::normalized(aim - input.own.position_m) * config_.cruise_speed_mps;
   }
   desired_velocity += separationVelocity(input);
-
-  const double speed = std::min(geom::norm(desired_velocity), config_.limits.max_surge_mps);
-  const double heading = speed > 0.2 ? geom::headingOf(desired_velocity) : input.own.heading_rad;
-  out.command = steer(input.own, heading, speed);
+  const geom::Vec2 chosen = avoidVessels(config_, input, desired_velocity, planning_obstacles_);
+  const HeadingSpeed hs = headingAndSpeed(config_, input.own, desired_velocity, chosen);
+  out.command = steer(input.own, hs.heading_rad, hs.speed_mps);
   return out;
 }
 

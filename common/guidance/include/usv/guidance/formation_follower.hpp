@@ -31,11 +31,20 @@ struct FollowerConfig {
   double orbit_tangential_gain_per_s = 0.4;  // tangential speed per metre of arc to the slot, 1/s
   double obstacle_look_ahead_s = 3.0;  // direct tracking must keep this much of its course clear, s
   double obstacle_clearance_m = 0.0;   // direct tracking needs a line clear of planning shapes by this
+  // Reciprocal collision avoidance between USVs (ORCA, orca.hpp): the hulls' centres are
+  // kept min_separation_m + 2 hull_radius_m apart over the horizon.
+  bool reciprocal_avoidance = true;
+  double hull_radius_m = 3.25;          // circle round the hull (half its diagonal), m
+  double avoidance_horizon_s = 5.0;     // ORCA time horizon, s
+  double avoidance_turn_s = 1.0;        // velocities within max_yaw_rate x this of the heading, s
+  double control_step_s = 0.05;         // the agent's control step (the world's tick), s
 };
 
 struct Neighbour {
   geom::Vec2 position_m;
   geom::Vec2 velocity_mps;
+  bool usv = false;           // another USV: avoided reciprocally (ORCA); else only repelled
+  bool reciprocates = true;   // the USV steers (active); false: it will not move aside
 };
 
 struct FollowerInput {
@@ -57,6 +66,26 @@ struct FollowerOutput {
   FollowerMode mode = FollowerMode::kIdle;
   bool replanned = false;            // a new path was planned on this update
 };
+
+/// `preferred` changed as little as possible so that the vessel keeps its separation from
+/// every other USV near enough to matter (ORCA half-planes, each USV taking half of the
+/// avoidance, all of it against one that does not steer), within its own velocity set: at
+/// most max_surge, no reverse, headings within max_yaw_rate x avoidance_turn_s of its
+/// own, and no faster approach to an expanded (planning) obstacle than the preferred
+/// velocity's or than stops short of it within obstacle_look_ahead_s. Returns `preferred`
+/// unchanged when no USV is near.
+geom::Vec2 avoidVessels(const FollowerConfig& config, const FollowerInput& input, geom::Vec2 preferred,
+                        const collision::CollisionWorld& planning_obstacles);
+
+/// Heading and speed to command for `chosen` (the avoidance's velocity): its own heading,
+/// or while it is (nearly) a standstill the preferred velocity's, so that a vessel stopped
+/// by the avoidance still turns towards where it wants to go.
+struct HeadingSpeed {
+  double heading_rad = 0.0;
+  double speed_mps = 0.0;
+};
+HeadingSpeed headingAndSpeed(const FollowerConfig& config, const dynamics::VesselState& own, geom::Vec2 preferred,
+                             geom::Vec2 chosen);
 
 class FormationFollower {
  public:
