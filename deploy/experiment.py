@@ -200,6 +200,9 @@ def row_of(trial, strategy, scenario, run_dir, r, valid, reasons, attempts, exit
         "strategy_collisions": sum(kinds[k] for k in STRATEGY_KINDS),
         **{column(k): kinds[k] for k in COLLISION_KINDS},
         "min_usv_target_m": r.get("min_vessel_target_distance_m"), "min_usv_usv_m": r.get("min_vessel_vessel_distance_m"),
+        # The pair of USVs that came nearest and when (result.json "least_vessel_separation").
+        "least_usv_usv_pair": "-".join(str(i) for i in (r.get("least_vessel_separation") or {}).get("vessel_ids", [])),
+        "least_usv_usv_time_s": (r.get("least_vessel_separation") or {}).get("sim_time_s"),
         "total_path_length_m": round(sum(v.get("path_length_m", 0.0) for v in vessels), 2),
         "lost_vessels": len(r.get("lost_vessels", [])), "attempts": attempts, "exit_code": exit_code,
         "invalid_reasons": "; ".join(reasons) if not valid else "", "run_dir": os.path.relpath(run_dir),
@@ -254,8 +257,28 @@ def summarise(rows, strategies):
             "min_usv_target_m": round(min(finite("min_usv_target_m")), 2) if finite("min_usv_target_m") else None,
             "min_usv_usv_m": round(min(finite("min_usv_usv_m")), 2) if finite("min_usv_usv_m") else None,
             "mean_total_path_length_m": round(statistics.mean(finite("total_path_length_m")), 1) if mine else None,
+            "least_usv_usv": least_separation(mine),
         }
     return summary
+
+
+def least_separation(rows):
+    """The valid trial whose two USVs came nearest (hull to hull), with the pair and the time."""
+    known = [r for r in rows if r.get("min_usv_usv_m") is not None]
+    if not known:
+        return None
+    r = min(known, key=lambda r: (r["min_usv_usv_m"], r["trial"]))
+    return {"distance_m": round(r["min_usv_usv_m"], 2), "trial": r["trial"],
+            "vessels": r.get("least_usv_usv_pair") or None, "sim_time_s": r.get("least_usv_usv_time_s")}
+
+
+def separation_floor_m(scenario_path):
+    """Half of the scenario's hunt.min_vessel_separation_m (12 m when it does not set it)."""
+    try:
+        hunt = (load_yaml(scenario_path) or {}).get("hunt") or {}
+        return 0.5 * float(hunt.get("min_vessel_separation_m", 12.0))
+    except (SystemExit, TypeError, ValueError, AttributeError):
+        return None
 
 
 def markdown(summary, args, wall_s):
@@ -280,6 +303,21 @@ def markdown(summary, args, wall_s):
              "| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     for s, row in summary.items():
         lines.append("| " + " | ".join([s] + [fmt(k, row[k]) for k in keys]) + " |")
+    floor = separation_floor_m(args.scenario)
+    lines += ["", "Least USV-USV hull distance over the valid trials"
+              + (f" (the floor is half of min_vessel_separation_m: {floor:g} m)" if floor is not None else "") + ":"]
+    for s, row in summary.items():
+        least = row.get("least_usv_usv")
+        if not least:
+            lines.append(f"- {s}: -")
+            continue
+        where = f"trial {least['trial']}"
+        if least.get("vessels"):
+            where += f", USVs {least['vessels']}"
+        if least.get("sim_time_s") is not None:
+            where += f", t = {least['sim_time_s']:g} s"
+        held = "" if floor is None else (" (floor held)" if least["distance_m"] >= floor else " (UNDER the floor)")
+        lines.append(f"- {s}: {least['distance_m']} m ({where}){held}")
     common = next(iter(summary.values()))["trials_all_captured"] if summary else 0
     invalid = sum(row["invalid"] for row in summary.values())
     reruns = sum(row["reruns"] for row in summary.values())

@@ -46,6 +46,17 @@ std::string resultJson(const sim::WorldSimulator& world, const RunSummary& summa
   }
   j.field("min_vessel_target_distance_m", min_target);
   j.field("min_vessel_vessel_distance_m", min_between);
+  // The same least USV-USV hull distance, with the pair and the (first) time it happened.
+  const sim::LeastSeparation& least = world.leastVesselSeparation();
+  j.field("least_vessel_separation_m", least.distance_m);
+  j.key("least_vessel_separation");
+  if (std::isfinite(least.distance_m)) {
+    j.beginObject().field("distance_m", least.distance_m).field("sim_time_s", least.sim_time_s);
+    j.key("vessel_ids").beginArray().value(static_cast<unsigned>(least.vessel_a)).value(static_cast<unsigned>(least.vessel_b)).endArray();
+    j.endObject();
+  } else {
+    j.null();
+  }
 
   j.key("collision_events").beginArray();
   for (const sim::CollisionEvent& e : world.collisions()) {

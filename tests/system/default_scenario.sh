@@ -18,6 +18,7 @@ expect_json "$result" 'r["capture_time_s"] is not None and 0 < r["capture_time_s
 expect_json "$result" 'set(["outcome","capture_time_s","sim_time_s","wall_time_s","collisions","strategy_collisions","collisions_by_kind","seed","vessels"]) <= set(r.keys())' True
 expect_json "$result" 'sorted(r["collisions_by_kind"])' "['target-obstacle', 'vessel-obstacle', 'vessel-target', 'vessel-vessel']"
 expect_json "$result" 'r["strategy_collisions"]' 0
+expect_separation_floor "$result" "$source_dir/deploy/scenarios/default.yaml"
 all_exited_zero "$run_dir"
 for f in world.log coordinator.log agent_1.log agent_2.log agent_3.log trajectory.csv processes.json; do
   [[ -s "$run_dir/$f" ]] || fail "run folder lacks $f"

@@ -14,6 +14,12 @@ expect_json "$out/summary.json" 'all(s["trials"] == 2 for s in r["strategies"].v
 expect_json "$out/summary.json" 'all(s["invalid"] == 0 and s["valid_trials"] == 2 for s in r["strategies"].values())' True
 expect_json "$out/summary.json" 'len({s["trials_all_captured"] for s in r["strategies"].values()})' 1
 grep -q "| paper | 2 |" "$out/summary.md" || fail "summary.md lacks the paper row"
+# Every run of every strategy kept the separation floor, and the least distance is reported.
+for result in "$out"/trials/*/result.json; do
+  [[ $result == *.invalid-* ]] || expect_separation_floor "$result" "$scenario" >/dev/null
+done
+grep -q "least_usv_usv_pair" "$out/trials.csv" || fail "trials.csv lacks the least-separation pair"
+grep -q "Least USV-USV hull distance" "$out/summary.md" || fail "summary.md lacks the least separation"
 # The same trial gives every strategy the same start positions.
 python3 - "$out" <<'PY' || fail "strategies of one trial did not share their start positions"
 import sys, yaml

@@ -8,5 +8,6 @@ result=$run_dir/result.json
 expect_json "$result" 'r["outcome"]' captured
 expect_json "$result" 'r["collisions"]' 0
 expect_json "$result" '"encircle" in [p["phase"] for p in r["phase_changes"]]' True
+expect_separation_floor "$result" "$source_dir/deploy/scenarios/paper_hunt_escape.yaml"
 all_exited_zero "$run_dir"
 pass "escaping target captured at $(json "$result" 'r["capture_time_s"]') s"

@@ -7,6 +7,7 @@ run_dir=$scratch/straight
 result=$run_dir/result.json
 expect_json "$result" 'r["outcome"]' captured
 expect_json "$result" 'r["collisions"]' 0
+expect_separation_floor "$result" "$source_dir/deploy/scenarios/paper_hunt_straight.yaml"
 expect_json "$result" '[p["phase"] for p in r["phase_changes"]][:3]' "['pre_form', 'encircle', 'capture']"
 all_exited_zero "$run_dir"
 [[ $(wc -l <"$run_dir/distances.csv") -gt 10 ]] || fail "distances.csv is empty"

@@ -62,3 +62,17 @@ wait_for_sim_time() {
 pid_in_run() {  # pid_in_run RUN_DIR LABEL: the newest PID run.sh started for LABEL (pids.txt)
   awk -v l="$2" '$1 == l { p = $2 } END { print p }' "$1/pids.txt"
 }
+
+# expect_separation_floor RESULT_JSON SCENARIO_YAML: no two USV hulls of the run came
+# closer than half of the scenario's hunt.min_vessel_separation_m (12 m when unset).
+expect_separation_floor() {
+  python3 - "$1" "$2" <<'PY' || fail "$1: USVs came closer than half of min_vessel_separation_m"
+import json, sys, yaml
+r = json.load(open(sys.argv[1]))
+floor = 0.5 * float(((yaml.safe_load(open(sys.argv[2])) or {}).get("hunt") or {}).get("min_vessel_separation_m", 12.0))
+least = r["least_vessel_separation_m"]
+vv = r["collisions_by_kind"]["vessel-vessel"]
+print(f"least USV-USV hull distance {least} m (floor {floor} m), vessel-vessel collisions {vv}")
+sys.exit(0 if vv == 0 and (least is None or least >= floor) else 1)
+PY
+}

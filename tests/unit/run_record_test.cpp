@@ -94,3 +94,40 @@ simulation: {step_s: 0.05, time_limit_s: 60}
   EXPECT_NE(lost.find("\"id\":1,"), std::string::npos) << lost;
   EXPECT_NE(lost.find("\"reason\":\"silent\",\"times_lost\":2,\"status\":\"lost\""), std::string::npos) << lost;
 }
+
+TEST(RunRecord, LeastVesselSeparationNamesThePairAndTheTime) {
+  // Vessels 1 and 2 sail towards each other (closest at contact); vessel 3 stays far away.
+  const auto s = scenario::parseScenario(R"(
+name: least
+map:
+  bounds: {min: [-300, -300], max: [300, 300]}
+vessels:
+  - {id: 1, start: [-200, 200]}
+  - {id: 2, start: [-150, 200], heading_deg: 180}
+  - {id: 3, start: [200, -200]}
+target:
+  start: [0, 0]
+  heading_deg: 0
+  route: [[200, 0]]
+simulation: {step_s: 0.05, time_limit_s: 60}
+)",
+                                         "least.yaml");
+  sim::WorldSimulator world(s);
+  world.applyCommand(1, ahead(5.0));
+  world.applyCommand(2, ahead(5.0));
+  world.applyCommand(3, ahead(0.0));
+  for (int i = 0; i < 200; ++i) world.step();
+  const sim::LeastSeparation& least = world.leastVesselSeparation();
+  EXPECT_EQ(least.vessel_a, 1);
+  EXPECT_EQ(least.vessel_b, 2);
+  EXPECT_LT(least.distance_m, 0.5);
+  // 50 m between centres, 44 m hull to hull, closed at up to 10 m/s after the surge lag.
+  EXPECT_GT(least.sim_time_s, 4.0);
+  EXPECT_LT(least.sim_time_s, 10.0);
+  world::RunSummary summary;
+  summary.scenario_name = "least";
+  summary.time_mode = "lockstep";
+  const std::string json = compact(world::resultJson(world, summary));
+  EXPECT_NE(json.find("\"least_vessel_separation\":{\"distance_m\":"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"vessel_ids\":[1,2]}"), std::string::npos) << json;
+}

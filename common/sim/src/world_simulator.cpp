@@ -82,6 +82,7 @@ WorldSimulator::WorldSimulator(const scenario::Scenario& scenario)
   target_.position_m = scenario.target.start_m;
   target_.heading_rad = scenario.target.start_heading_rad;
   target_.surge_mps = scenario.target.speed_mps;
+  least_separation_.distance_m = kInf;
   updateClearances();
 }
 
@@ -200,6 +201,7 @@ void WorldSimulator::updateClearances() {
       const double d = collision::CollisionWorld::hullDistance(poseOf(v.state), vessel_hull_, poseOf(w.state), vessel_hull_);
       v.min_vessel_distance_m = std::min(v.min_vessel_distance_m, d);
       w.min_vessel_distance_m = std::min(w.min_vessel_distance_m, d);
+      if (d < least_separation_.distance_m) least_separation_ = {d, v.id, w.id, simTime_s()};
     }
   }
 }

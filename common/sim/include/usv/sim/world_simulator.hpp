@@ -75,6 +75,14 @@ struct VesselLoss {
   VesselStatus final_status = VesselStatus::kLost;  // kActive once re-admitted
 };
 
+/// The two USV hulls that came nearest each other over the run, and when (first time).
+struct LeastSeparation {
+  double distance_m = 0.0;  // hull to hull; infinity with fewer than two USVs
+  std::uint16_t vessel_a = 0;
+  std::uint16_t vessel_b = 0;
+  double sim_time_s = 0.0;
+};
+
 class WorldSimulator {
  public:
   explicit WorldSimulator(const scenario::Scenario& scenario);
@@ -116,6 +124,8 @@ class WorldSimulator {
   std::size_t countWithStatus(VesselStatus status) const;
   /// Smallest USV-target hull distance at the current tick (infinity with no USV).
   double currentMinTargetDistance_m() const { return current_min_target_distance_m_; }
+  /// Least USV-USV hull distance so far (every vessel, whatever its status), with the pair.
+  const LeastSeparation& leastVesselSeparation() const { return least_separation_; }
   const collision::CollisionWorld& trueObstacles() const { return true_world_; }
 
  private:
@@ -142,6 +152,7 @@ class WorldSimulator {
   std::vector<CollisionEvent> collisions_;
   std::uint32_t rejected_commands_ = 0;
   double current_min_target_distance_m_ = 0.0;
+  LeastSeparation least_separation_;
 };
 
 }  // namespace usv::sim
