@@ -163,8 +163,10 @@ struct Boat {
 
 // Every boat follows its own still point with its own follower; the world steps them.
 // Returns the least centre-to-centre distance over the run.
-double sail(std::vector<Boat>& boats, double seconds, const collision::CollisionWorld& obstacles, bool apf = false) {
+double sail(std::vector<Boat>& boats, double seconds, const collision::CollisionWorld& obstacles, bool apf = false,
+            bool avoidance = true) {
   guidance::FollowerConfig config;
+  config.reciprocal_avoidance = avoidance;
   StraightLine planner;
   std::vector<guidance::FormationFollower> followers;
   std::vector<guidance::ApfFollower> fields;
@@ -232,6 +234,21 @@ TEST(OrcaFollower, ThreeVesselsCrossingThroughOnePointKeepTheFloor) {
     boats[i].goal = geom::unitVector(bearing + geom::kPi) * 200.0;
   }
   EXPECT_GE(sail(boats, 60.0, open_water), centreFloor());
+}
+
+TEST(OrcaFollower, WithoutItTheCrossingVesselsComeUnderTheFloor) {
+  // The same crossing with only the old repulsion: the floor is not kept (so the test
+  // above can fail).
+  collision::CollisionWorld open_water{{}};
+  std::vector<Boat> boats(3);
+  for (int i = 0; i < 3; ++i) {
+    const double bearing = 2.0 * geom::kPi * i / 3.0;
+    boats[i].state.position_m = geom::unitVector(bearing) * 200.0;
+    boats[i].state.heading_rad = bearing + geom::kPi;
+    boats[i].state.surge_mps = 12.0;
+    boats[i].goal = geom::unitVector(bearing + geom::kPi) * 200.0;
+  }
+  EXPECT_LT(sail(boats, 60.0, open_water, false, false), centreFloor());
 }
 
 TEST(OrcaFollower, TheApfBaselineKeepsTheFloorToo) {
