@@ -1,5 +1,6 @@
 // usv_agent: one USV. Plans to its assigned virtual structure point and steers there.
 #include <chrono>
+#include <cmath>
 #include <iostream>
 #include <memory>
 

@@ -1,6 +1,7 @@
 #include "vessel_guidance.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "planner_path_source.hpp"
 #include "usv/node/convert.hpp"
@@ -16,6 +17,8 @@ guidance::FollowerConfig followerConfig(const scenario::Scenario& s) {
   c.station_radius_m = 3.0 * s.planner.turning_radius_m;
   c.heading_gain_per_s = s.vessel_limits.heading_gain_per_s;
   c.min_separation_m = s.hunt.min_vessel_separation_m;
+  c.hull_radius_m = 0.5 * std::hypot(s.vessel_limits.length_m, s.vessel_limits.beam_m);
+  c.control_step_s = s.simulation.step_s;
   return c;
 }
 
@@ -41,7 +44,9 @@ guidance::FollowerOutput VesselGuidance::steer(std::uint16_t own_id, const dynam
   for (const msg::VesselState& state : fleet.vessels()) {
     if (state.vessel_id() == own_id) continue;
     const dynamics::VesselState s = node::vesselStateFromMessage(state);
-    input.neighbours.push_back({s.position_m, s.velocity_mps()});
+    // A lost or collided USV is stopped and steers no more: this one avoids it alone.
+    const bool steers = state.status() == msg::VESSEL_ACTIVE || state.status() == msg::VESSEL_WAITING;
+    input.neighbours.push_back({s.position_m, s.velocity_mps(), true, steers});
   }
   const dynamics::VesselState target = node::targetStateFromMessage(fleet.target());
   input.neighbours.push_back({target.position_m, target.velocity_mps()});
