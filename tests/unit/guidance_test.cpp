@@ -3,6 +3,8 @@
 #include <cmath>
 
 #include "usv/dynamics/vessel_model.hpp"
+#include "usv/dynamics/current_field.hpp"
+#include "usv/guidance/current_compensation.hpp"
 #include "usv/guidance/formation_follower.hpp"
 
 using namespace usv;
@@ -106,4 +108,58 @@ TEST(FormationFollower, GoesRoundTheTargetToASlotAheadOfIt) {
   }
   EXPECT_LT(geom::distance(loop.own.position_m, target + Vec2{35, 0}), 6.0);
   EXPECT_GT(closest, loop.config.min_separation_m);  // it went round, not through
+}
+
+// Steering in a current (issue 13).
+TEST(CurrentCompensation, ThroughWaterPlusCurrentRunsAlongTheWantedCourse) {
+  const Vec2 current{0.0, 3.0};
+  const Vec2 within = guidance::throughWater({10.0, 0.0}, current, 15.0);
+  EXPECT_NEAR(within.x, 10.0, 1e-12);
+  EXPECT_NEAR(within.y, -3.0, 1e-12);  // bow up-current: the crab angle
+  // Beyond the speed limit: full speed, the course over ground still east.
+  const Vec2 fast = guidance::throughWater({15.0, 0.0}, current, 15.0);
+  EXPECT_NEAR(geom::norm(fast), 15.0, 1e-9);
+  EXPECT_NEAR((fast + current).y, 0.0, 1e-9);
+  EXPECT_GT((fast + current).x, 14.0);
+  // A current too strong across the course: all the hull has, against the drift.
+  const Vec2 swept = guidance::throughWater({1.0, 0.0}, {0.0, 5.0}, 2.0);
+  EXPECT_NEAR(swept.x, 0.0, 1e-12);
+  EXPECT_NEAR(swept.y, -2.0, 1e-12);
+  // No current: unchanged, bit for bit.
+  const Vec2 same = guidance::throughWater({3.25, -1.5}, {0.0, 0.0}, 15.0);
+  EXPECT_EQ(same.x, 3.25);
+  EXPECT_EQ(same.y, -1.5);
+}
+
+namespace {
+/// Largest distance off the straight line y = 0 while the vessel sails from x = 100 to
+/// x = 500 towards a point at (600, 0), in a 3 m/s current to the north; the follower
+/// knows the current or not.
+double crossTrackInCurrent(bool follower_knows_current) {
+  const dynamics::CurrentField current(dynamics::currentFromSet(3.0, 0.0), {});
+  guidance::FollowerConfig config;
+  if (follower_knows_current) config.current = current;
+  StraightLine planner;
+  collision::CollisionWorld open_water{{}};
+  guidance::FormationFollower follower{config, planner, open_water};
+  dynamics::VesselState own;
+  double worst = 0.0;
+  for (double t = 0.0; t < 60.0 && own.position_m.x < 500.0; t += 0.05) {
+    guidance::FollowerInput in{t, own, {600, 0}, {0, 0}, {}, std::nullopt};
+    const guidance::FollowerOutput out = follower.update(in);
+    for (int k = 0; k < 5; ++k) own = dynamics::stepInCurrent(own, out.command, config.limits, 0.01, current);
+    if (own.position_m.x > 100.0) worst = std::max(worst, std::abs(own.position_m.y));
+  }
+  EXPECT_GE(own.position_m.x, 500.0);
+  return worst;
+}
+}  // namespace
+
+TEST(CurrentCompensation, CrabAngleHoldsAStraightCourseOverGroundInACrossCurrent) {
+  const double with_crab = crossTrackInCurrent(true);
+  const double without = crossTrackInCurrent(false);
+  EXPECT_LT(with_crab, 0.5) << "cross-track error with the crab angle";
+  // Without it line-of-sight guidance only settles beside the line (look-ahead x tan(crab)).
+  EXPECT_GT(without, 2.0);
+  EXPECT_LT(with_crab, 0.25 * without);
 }

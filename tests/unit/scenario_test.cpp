@@ -365,3 +365,45 @@ TEST(ScenarioBounds, NestedAliasesAreCheckedInLinearTime) {
   const std::string e = errorOf(std::string(kMinimal) + bomb);
   EXPECT_TRUE(mentions(e, "'junk' is not a known setting")) << e;
 }
+
+// environment.current (issue 13): a uniform set-and-drift plus Lamb-Oseen vortices.
+TEST(ScenarioEnvironment, NoEnvironmentIsStillWater) {
+  const scenario::Scenario s = scenario::parseScenario(kMinimal, "test.yaml");
+  EXPECT_TRUE(s.environment.current.none());
+}
+
+TEST(ScenarioEnvironment, CurrentDirectionIsWhereTheWaterFlowsToClockwiseFromNorth) {
+  const scenario::Scenario s = scenario::parseScenario(
+      std::string(kMinimal) + "environment:\n  current: {speed_mps: 2, direction_deg: 90}\n", "test.yaml");
+  const geom::Vec2 c = s.environment.current.at({10, 10});
+  EXPECT_NEAR(c.x, 2.0, 1e-12);  // flows to the east
+  EXPECT_NEAR(c.y, 0.0, 1e-12);
+}
+
+TEST(ScenarioEnvironment, BadCurrentValuesAreNamedWithTheirRange) {
+  std::string e = errorOf(std::string(kMinimal) + "environment:\n  current: {speed_mps: 12}\n");
+  EXPECT_NE(e.find("'environment.current.speed_mps'"), std::string::npos) << e;
+  EXPECT_NE(e.find("allowed [0, 10]"), std::string::npos) << e;
+  e = errorOf(std::string(kMinimal) + "environment:\n  current: {speed: 1}\n");
+  EXPECT_NE(e.find("'environment.current.speed'"), std::string::npos) << e;
+  e = errorOf(std::string(kMinimal) +
+              "environment:\n  current:\n    vortices:\n      - {centre: [0, 0], core_radius_m: 10, circulation_m2ps: 5000}\n");
+  EXPECT_NE(e.find("'environment.current.vortices[0].circulation_m2ps'"), std::string::npos) << e;
+  EXPECT_NE(e.find("peak speed"), std::string::npos) << e;
+  e = errorOf(std::string(kMinimal) + "environment:\n  current:\n    vortices:\n      - {centre: [0, 0], circulation_m2ps: 50}\n");
+  EXPECT_NE(e.find("'environment.current.vortices[0].core_radius_m'"), std::string::npos) << e;
+}
+
+TEST(ScenarioTarget, OpenWaterEvaderAndItsHorizon) {
+  const std::string open_water = withLine("  route: [[60, 60]]\n", "  behaviour: open_water\n  open_water_horizon_s: 12\n");
+  const scenario::Scenario s = scenario::parseScenario(open_water, "test.yaml");
+  EXPECT_EQ(s.target.behaviour, scenario::TargetBehaviour::kOpenWater);
+  EXPECT_DOUBLE_EQ(s.target.open_water_horizon_s, 12.0);
+  EXPECT_STREQ(scenario::toString(s.target.behaviour), "open_water");
+  std::string e = errorOf(withLine("  route: [[60, 60]]\n", "  behaviour: escape\n  open_water_horizon_s: 12\n"));
+  EXPECT_NE(e.find("'target.open_water_horizon_s'"), std::string::npos) << e;
+  e = errorOf(withLine("  route: [[60, 60]]\n", "  behaviour: open_water\n  open_water_horizon_s: 0\n"));
+  EXPECT_NE(e.find("allowed (0, 600]"), std::string::npos) << e;
+  e = errorOf(withLine("  route: [[60, 60]]\n", "  behaviour: fastest\n"));
+  EXPECT_NE(e.find("open_water"), std::string::npos) << e;  // the error lists the choices
+}

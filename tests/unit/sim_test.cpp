@@ -241,3 +241,99 @@ TEST(WorldSimulator, SameCommandsGiveTheSameRun) {
   EXPECT_EQ(a.findVessel(1)->state.position_m, b.findVessel(1)->state.position_m);
   EXPECT_EQ(a.target().position_m, b.target().position_m);
 }
+
+// The open-water evader (issue 13).
+namespace {
+scenario::Scenario openWaterScenario(const std::string& vessels, const std::string& extra = "") {
+  return scenario::parseScenario(R"(
+name: open_water
+map:
+  bounds: {min: [-300, -300], max: [300, 300]}
+  safety_margin_m: 1.0
+  obstacles:
+    - {name: north_wall, polygon: [[-150, 40], [150, 40], [150, 120], [-150, 120]]}
+vessels:
+)" + vessels + R"(
+target:
+  start: [0, 0]
+  heading_deg: 0
+  behaviour: open_water
+  detection_range_m: 250
+simulation: {step_s: 0.05, time_limit_s: 120}
+)" + extra,
+                                 "open_water.yaml");
+}
+}  // namespace
+
+TEST(OpenWaterEvader, TurnsAwayFromAUsvAheadTowardsTheOpenSide) {
+  // Heading east at a USV 70 m ahead; an island wall 40 m to the north.
+  const auto s = openWaterScenario("  - {id: 1, start: [70, 0], heading_deg: 180}\n");
+  sim::TargetController controller(s.target, s.map, s.vessel_limits.max_surge_mps);
+  dynamics::VesselState target;
+  target.heading_rad = 0.0;
+  target.surge_mps = s.target.speed_mps;
+  bool evading = false;
+  const dynamics::VesselCommand c = controller.decide(target, {{70, 0}}, &evading);
+  EXPECT_TRUE(evading);
+  const geom::Vec2 u = geom::unitVector(c.heading_rad);
+  EXPECT_LT(geom::dot(u, {1, 0}), 0.0) << "heading " << c.heading_rad << " still closes on the USV";
+  EXPECT_LT(u.y, -0.3) << "heading " << c.heading_rad << " not towards the open water to the south";
+  // The same USV behind it: no reason to turn round, it keeps going away from it.
+  bool behind_evading = false;
+  const dynamics::VesselCommand away = controller.decide(target, {{-70, 0}}, &behind_evading);
+  EXPECT_TRUE(behind_evading);
+  EXPECT_GT(geom::dot(geom::unitVector(away.heading_rad), {1, 0}), 0.5);
+}
+
+TEST(OpenWaterEvader, StaysWithinItsTurnRateAndSpeedAndRepeatsExactly) {
+  const std::string fleet =
+      "  - {id: 1, start: [120, 0], heading_deg: 180}\n  - {id: 2, start: [-100, -120], heading_deg: 45}\n"
+      "  - {id: 3, start: [-120, 100], heading_deg: -45}\n";
+  const auto s = openWaterScenario(fleet);
+  auto run = [&](std::vector<geom::Vec2>* track) {
+    sim::WorldSimulator world(s);
+    const double limit = s.target.limits.max_yaw_rate_radps;
+    double previous_heading = world.target().heading_rad;
+    int evading_ticks = 0;
+    for (int i = 0; i < 1200 && world.outcome() == sim::Outcome::kRunning; ++i) {
+      // The USVs sweep in turns, so that the threat keeps moving.
+      for (std::uint16_t id = 1; id <= 3; ++id) world.applyCommand(id, ahead(9.0, 0.15));
+      world.step();
+      const dynamics::VesselState& t = world.target();
+      EXPECT_LE(std::abs(t.yaw_rate_radps), limit + 1e-12) << "tick " << i;
+      EXPECT_LE(std::abs(geom::angleDifference(t.heading_rad, previous_heading)), limit * s.simulation.step_s + 1e-9);
+      EXPECT_LE(t.surge_mps, s.target.speed_mps + 1e-12);
+      previous_heading = t.heading_rad;
+      evading_ticks += world.targetEvading() ? 1 : 0;
+      track->push_back(t.position_m);
+    }
+    EXPECT_GT(evading_ticks, 0);
+  };
+  std::vector<geom::Vec2> first, second;
+  run(&first);
+  run(&second);
+  ASSERT_EQ(first.size(), second.size());
+  for (std::size_t i = 0; i < first.size(); ++i) {
+    EXPECT_EQ(first[i].x, second[i].x);
+    EXPECT_EQ(first[i].y, second[i].y);
+  }
+}
+
+// Ocean current in the world (issue 13).
+TEST(WorldCurrent, HullsWithoutThrustDriftWithTheCurrentAndStillWaterKeepsThemPut) {
+  const std::string fleet = "  - {id: 1, start: [-100, -100]}\n  - {id: 2, start: [-100, 100]}\n";
+  const auto still = openWaterScenario(fleet);
+  const auto flowing = openWaterScenario(fleet, "environment:\n  current: {speed_mps: 1.0, direction_deg: 180}\n");
+  sim::WorldSimulator calm(still), drifting(flowing);
+  for (int i = 0; i < 200; ++i) {  // 10 s, no command: the vessels wait with zero thrust
+    calm.step();
+    drifting.step();
+  }
+  EXPECT_EQ(calm.findVessel(1)->state.position_m.x, -100.0);
+  EXPECT_EQ(calm.findVessel(1)->state.position_m.y, -100.0);
+  EXPECT_NEAR(drifting.findVessel(1)->state.position_m.x, -100.0, 1e-9);
+  EXPECT_NEAR(drifting.findVessel(1)->state.position_m.y, -110.0, 1e-6);  // 10 s at 1 m/s to the south
+  EXPECT_NEAR(drifting.findVessel(2)->state.position_m.y, 90.0, 1e-6);
+  // The target is carried too: its track differs from the one in still water by the drift.
+  EXPECT_NE(calm.target().position_m.y, drifting.target().position_m.y);
+}

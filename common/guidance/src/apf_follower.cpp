@@ -1,5 +1,7 @@
 #include "usv/guidance/apf_follower.hpp"
 
+#include "usv/guidance/current_compensation.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -39,7 +41,8 @@ geom::Vec2 ApfFollower::fieldVelocity(const FollowerInput& input) const {
 FollowerOutput ApfFollower::update(const FollowerInput& input) const {
   FollowerOutput out;
   out.mode = FollowerMode::kStation;
-  const geom::Vec2 v = fieldVelocity(input);
+  // The field is a velocity over ground; the hull sails it through the current.
+  const geom::Vec2 v = throughWater(fieldVelocity(input), config_.current.at(input.own.position_m), config_.limits.max_surge_mps);
   const double speed = std::min(geom::norm(v), config_.limits.max_surge_mps);
   const double heading = speed > 0.2 ? geom::headingOf(v) : input.own.heading_rad;
   out.command.mode = dynamics::VesselCommand::Mode::kYawRate;

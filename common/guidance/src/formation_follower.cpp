@@ -1,5 +1,7 @@
 #include "usv/guidance/formation_follower.hpp"
 
+#include "usv/guidance/current_compensation.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -187,6 +189,7 @@ FollowerOutput FormationFollower::update(const FollowerInput& input) {
     desired_velocity = geom::normalized(aim - input.own.position_m) * config_.cruise_speed_mps;
   }
   desired_velocity += separationVelocity(input);
+  desired_velocity = throughWater(desired_velocity, config_.current.at(input.own.position_m), config_.limits.max_surge_mps);
 
   const double speed = std::min(geom::norm(desired_velocity), config_.limits.max_surge_mps);
   const double heading = speed > 0.2 ? geom::headingOf(desired_velocity) : input.own.heading_rad;

@@ -123,8 +123,10 @@ TargetSpec parseTarget(const MapReader& r) {
   if (t.speed_mps > t.limits.max_surge_mps) {
     r.fail("speed_mps", "must not exceed target.limits.max_surge_mps");
   }
-  const std::string behaviour = r.choice("behaviour", {"route", "escape"}, "route");
-  t.behaviour = behaviour == "route" ? TargetBehaviour::kRoute : TargetBehaviour::kEscape;
+  const std::string behaviour = r.choice("behaviour", {"route", "escape", "open_water"}, "route");
+  t.behaviour = behaviour == "route"    ? TargetBehaviour::kRoute
+                : behaviour == "escape" ? TargetBehaviour::kEscape
+                                        : TargetBehaviour::kOpenWater;
   if (t.behaviour == TargetBehaviour::kRoute) {
     t.route_m = r.points("route", 1);  // not sent over DDS: no IDL bound
   } else if (r.has("route")) {
@@ -133,6 +135,11 @@ TargetSpec parseTarget(const MapReader& r) {
   t.loop_route = r.boolean("loop_route", false);
   t.waypoint_radius_m = r.number("waypoint_radius_m", Range::aboveUpTo(0.0, kMaxTolerance_m), t.waypoint_radius_m);
   t.detection_range_m = r.number("detection_range_m", Range::aboveUpTo(0.0, kMaxHuntLength_m), t.detection_range_m);
+  if (t.behaviour == TargetBehaviour::kOpenWater) {
+    t.open_water_horizon_s = r.number("open_water_horizon_s", Range::aboveUpTo(0.0, 600.0), t.open_water_horizon_s);
+  } else if (r.has("open_water_horizon_s")) {
+    r.fail("open_water_horizon_s", "only an 'open_water' target scores headings ahead; remove it or set behaviour: open_water");
+  }
   return t;
 }
 
@@ -338,6 +345,39 @@ void checkBoundaryMargin(const MapReader& sim_reader, const MapReader& target_re
   }
 }
 
+// Currents: the strongest tidal races run at about 5 m/s; 10 m/s leaves room and refuses typos.
+constexpr double kMaxCurrent_mps = 10.0;
+constexpr std::size_t kMaxVortices = 16;
+
+/// environment: {current: {speed_mps, direction_deg, vortices: [{centre, core_radius_m,
+/// circulation_m2ps}]}}; direction_deg is where the water flows TO, clockwise from north.
+EnvironmentConfig parseEnvironment(const MapReader& r) {
+  EnvironmentConfig e;
+  const MapReader c = r.optionalMap("current");
+  const double speed = c.number("speed_mps", Range::closed(0.0, kMaxCurrent_mps), 0.0);
+  const double direction = c.number("direction_deg", Range::closed(-360.0, 360.0), 0.0);
+  std::vector<dynamics::Vortex> vortices;
+  c.forEach("vortices", false, kMaxVortices, "at most " + std::to_string(kMaxVortices) + " vortices",
+            [&](const MapReader& v, std::size_t) {
+    dynamics::Vortex w;
+    w.centre_m = v.point("centre");
+    w.core_radius_m = v.number("core_radius_m", Range::aboveUpTo(0.0, kMaxHuntLength_m));
+    w.circulation_m2ps = v.number("circulation_m2ps", Range::closed(-1.0e7, 1.0e7));
+    v.rejectUnknownKeys();
+    if (w.peakSpeed_mps() > kMaxCurrent_mps) {
+      std::ostringstream out;
+      out << w.circulation_m2ps << " m^2/s gives a peak speed of " << w.peakSpeed_mps() << " m/s at core_radius_m = "
+          << w.core_radius_m << " m (0.63817 |Gamma| / (2 pi rc)); allowed: a peak speed in [0, " << kMaxCurrent_mps
+          << "] m/s, i.e. |circulation_m2ps| <= " << std::abs(w.circulation_m2ps) * kMaxCurrent_mps / w.peakSpeed_mps();
+      v.fail("circulation_m2ps", out.str());
+    }
+    vortices.push_back(w);
+  });
+  c.rejectUnknownKeys();
+  e.current = dynamics::CurrentField(dynamics::currentFromSet(speed, direction), std::move(vortices));
+  return e;
+}
+
 Scenario parseDocument(const YAML::Node& root, const std::string& origin) {
   const MapReader top(root, origin, "");
   Scenario s;
@@ -411,6 +451,10 @@ Scenario parseDocument(const YAML::Node& root, const std::string& origin) {
   s.hunt = parseHunt(hunt, s);
   hunt.rejectUnknownKeys();
 
+  const MapReader environment = top.optionalMap("environment");
+  s.environment = parseEnvironment(environment);
+  environment.rejectUnknownKeys();
+
   top.rejectUnknownKeys();
   return s;
 }
@@ -445,7 +489,12 @@ Scenario loadScenario(const std::string& path) {
 }
 
 const char* toString(TargetBehaviour behaviour) {
-  return behaviour == TargetBehaviour::kRoute ? "route" : "escape";
+  switch (behaviour) {
+    case TargetBehaviour::kRoute: return "route";
+    case TargetBehaviour::kEscape: return "escape";
+    case TargetBehaviour::kOpenWater: return "open_water";
+  }
+  return "route";
 }
 const char* toString(TimeMode mode) { return mode == TimeMode::kLockStep ? "lockstep" : "realtime"; }
 const char* toString(Strategy strategy) {

@@ -64,7 +64,7 @@ WorldSimulator::WorldSimulator(const scenario::Scenario& scenario)
       true_world_(scenario.map.true_obstacles),
       vessel_hull_{scenario.vessel_limits.length_m, scenario.vessel_limits.beam_m},
       target_hull_{scenario.target.limits.length_m, scenario.target.limits.beam_m},
-      target_controller_(scenario.target, scenario.map),
+      target_controller_(scenario.target, scenario.map, scenario.vessel_limits.max_surge_mps),
       capture_(hunt::CaptureCriterion{scenario.hunt.capture_radius_m, scenario.hunt.capture_tolerance_m,
                                       scenario.hunt.max_angular_gap_deg * geom::kPi / 180.0,
                                       scenario.hunt.capture_hold_s}) {
@@ -171,10 +171,18 @@ void WorldSimulator::step() {
     // Collided and lost vessels drift to a stop under the all-stop command.
     const dynamics::VesselCommand command = v.status == VesselStatus::kActive ? v.command : dynamics::VesselCommand{};
     const geom::Vec2 before = v.state.position_m;
-    for (int i = 0; i < substeps_; ++i) v.state = dynamics::step(v.state, command, scenario_.vessel_limits, dt);
+    // A collided hull is aground or wrecked: it stays where it hit. Every other hull, lost
+    // ones too, is carried by the current.
+    const dynamics::CurrentField& water = v.status == VesselStatus::kCollided ? still_water_ : scenario_.environment.current;
+    for (int i = 0; i < substeps_; ++i) {
+      v.state = dynamics::stepInCurrent(v.state, command, scenario_.vessel_limits, dt, water);
+    }
     v.path_length_m += geom::distance(before, v.state.position_m);
   }
-  for (int i = 0; i < substeps_; ++i) target_ = dynamics::step(target_, target_command, scenario_.target.limits, dt);
+  const dynamics::CurrentField& target_water = target_collided_ ? still_water_ : scenario_.environment.current;
+  for (int i = 0; i < substeps_; ++i) {
+    target_ = dynamics::stepInCurrent(target_, target_command, scenario_.target.limits, dt, target_water);
+  }
   ++tick_;
 
   updateClearances();

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "usv/collision/collision_world.hpp"
+#include "usv/dynamics/current_field.hpp"
 #include "usv/dynamics/vessel_model.hpp"
 #include "usv/guidance/path_source.hpp"
 
@@ -31,6 +32,9 @@ struct FollowerConfig {
   double orbit_tangential_gain_per_s = 0.4;  // tangential speed per metre of arc to the slot, 1/s
   double obstacle_look_ahead_s = 3.0;  // direct tracking must keep this much of its course clear, s
   double obstacle_clearance_m = 0.0;   // direct tracking needs a line clear of planning shapes by this
+  /// The water's current (scenario environment.current): desired velocities are over
+  /// ground, and the hull steers through the water with the crab angle that holds them.
+  dynamics::CurrentField current;
 };
 
 struct Neighbour {

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "usv/dynamics/current_field.hpp"
 #include "usv/dynamics/vessel_model.hpp"
 #include "usv/geometry/obstacle.hpp"
 #include "usv/planner/planner_config.hpp"
@@ -33,7 +34,9 @@ struct VesselSpec {
   double start_heading_rad = 0.0;
 };
 
-enum class TargetBehaviour { kRoute, kEscape };
+/// kOpenWater: the stronger evader (issue 13): of the headings it can turn to, the one whose
+/// straight run keeps the most time ahead of every detected USV in open water.
+enum class TargetBehaviour { kRoute, kEscape, kOpenWater };
 
 struct TargetSpec {
   geom::Vec2 start_m;
@@ -45,6 +48,7 @@ struct TargetSpec {
   bool loop_route = false;                  // start over after the last waypoint
   double waypoint_radius_m = 10.0;          // a waypoint counts as reached within this, m
   double detection_range_m = 80.0;          // kEscape: USVs nearer than this are evaded, m
+  double open_water_horizon_s = 30.0;       // kOpenWater: how far ahead each heading is scored, s
 };
 
 enum class TimeMode { kLockStep, kRealTime };
@@ -105,6 +109,12 @@ struct HuntConfig {
   double reassign_period_s = 2.0;          // the coordinator re-solves the assignment this often, s
 };
 
+/// The water itself (docs/scenario.md, environment): the current every hull and the target
+/// drift with; agents and the coordinator read it from the same scenario file.
+struct EnvironmentConfig {
+  dynamics::CurrentField current;  // none by default
+};
+
 struct Scenario {
   std::string source_file;
   std::string name;
@@ -117,6 +127,7 @@ struct Scenario {
   TargetSpec target;
   SimulationConfig simulation;
   HuntConfig hunt;
+  EnvironmentConfig environment;
 
   const VesselSpec* findVessel(std::uint16_t id) const;
 };

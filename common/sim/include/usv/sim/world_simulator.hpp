@@ -135,6 +135,7 @@ class WorldSimulator {
   std::vector<SimVessel> vessels_;
   dynamics::VesselState target_;
   TargetController target_controller_;
+  dynamics::CurrentField still_water_;  // for hulls held where they collided
   bool target_evading_ = false;
   bool target_collided_ = false;
   hunt::CaptureMonitor capture_;
