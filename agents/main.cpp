@@ -32,6 +32,7 @@ guidance::FollowerConfig followerConfig(const scenario::Scenario& s) {
   c.station_radius_m = 3.0 * s.planner.turning_radius_m;
   c.heading_gain_per_s = s.vessel_limits.heading_gain_per_s;
   c.min_separation_m = s.hunt.min_vessel_separation_m;
+  c.current = s.environment.current;
   return c;
 }
 
@@ -75,6 +76,13 @@ class AgentNode {
   }
 
  private:
+  /// The states on the bus carry velocities through the water (docs/topics.md); the
+  /// follower works over ground: add the scenario's current at the hull.
+  geom::Vec2 overGround(const dynamics::VesselState& s) const {
+    const dynamics::CurrentField& current = scenario_.environment.current;
+    return current.none() ? s.velocity_mps() : s.velocity_mps() + current.at(s.position_m);
+  }
+
   static node::TickClientOptions clientOptions(const scenario::Scenario& s, std::uint16_t id) {
     node::TickClientOptions o;
     for (const auto& v : s.vessels) o.vessel_ids.push_back(v.id);
@@ -116,12 +124,12 @@ class AgentNode {
         for (const msg::VesselState& state : client_.fleet().vessels()) {
           if (state.vessel_id() == id_) continue;
           const dynamics::VesselState s = node::vesselStateFromMessage(state);
-          input.neighbours.push_back({s.position_m, s.velocity_mps()});
+          input.neighbours.push_back({s.position_m, overGround(s)});
         }
         const dynamics::VesselState target = node::targetStateFromMessage(client_.fleet().target());
-        input.neighbours.push_back({target.position_m, target.velocity_mps()});
+        input.neighbours.push_back({target.position_m, overGround(target)});
         // Every formation of the approaching method is centred on the target.
-        input.formation_centre = guidance::Neighbour{target.position_m, target.velocity_mps()};
+        input.formation_centre = guidance::Neighbour{target.position_m, overGround(target)};
         out = apf_ ? apf_->update(input) : follower_->update(input);
         if (out.replanned) publishPath(tick, assignment->epoch());
       }

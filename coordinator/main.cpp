@@ -24,6 +24,9 @@ namespace {
 
 using std::chrono::milliseconds;
 
+constexpr double kMinCourseSpeed_mps = 0.1;  // slower over ground, a course is not being held
+constexpr double kUnsailableLeg_s = 60.0;    // cost of a path leg the current does not let a hull sail
+
 class CoordinatorNode {
  public:
   CoordinatorNode(const scenario::Scenario& scenario, dds::Participant& participant, const std::string& out_dir)
@@ -124,7 +127,20 @@ class CoordinatorNode {
     request.method = planner::Method::kAStar;  // the length is what counts here
     planner_->plan(request, plan_);
     // Unplannable slots (inside an island, out of the map) cost as a long detour.
+    // In a current the hull holds each leg's course with a crab angle, at that leg's ground speed.
+    if (plan_.ok() && !scenario_.environment.current.none()) return timeOverGround(plan_.path, v);
     return plan_.ok() ? plan_.path.length() / v : 3.0 * straight / v + 60.0;
+  }
+
+  double timeOverGround(const planner::SampledPath& path, double speed_mps) const {
+    const std::vector<geom::Vec2>& p = path.points();
+    double time_s = 0.0;
+    for (std::size_t i = 0; i + 1 < p.size(); ++i) {
+      const double g = dynamics::groundSpeedAlong(scenario_.environment.current, p[i], p[i + 1], speed_mps);
+      // A leg the current does not let the hull sail costs as a long detour.
+      time_s += g > kMinCourseSpeed_mps ? geom::distance(p[i], p[i + 1]) / g : kUnsailableLeg_s;
+    }
+    return time_s;
   }
 
   void publishFor(std::uint64_t tick) {
@@ -133,6 +149,12 @@ class CoordinatorNode {
     target.position_m = {t.x_m(), t.y_m()};
     target.heading_rad = t.heading_rad();
     target.velocity_mps = node::targetStateFromMessage(t).velocity_mps();
+    if (const dynamics::CurrentField& current = scenario_.environment.current; !current.none()) {
+      // The bus carries the velocity through the water; the hunt predicts the target's track
+      // over ground, so its snapshot takes the velocity and the course over ground.
+      target.velocity_mps += current.at(target.position_m);
+      if (geom::norm(target.velocity_mps) > kMinCourseSpeed_mps) target.heading_rad = geom::headingOf(target.velocity_mps);
+    }
     std::vector<hunt::VesselSnapshot> active;
     for (std::uint16_t id : ids_) {
       const msg::VesselState* s = client_.vessel(id);

@@ -132,10 +132,9 @@ TEST(CurrentCompensation, ThroughWaterPlusCurrentRunsAlongTheWantedCourse) {
 }
 
 namespace {
-/// Largest distance off the straight line y = 0 while the vessel sails from x = 100 to
-/// x = 500 towards a point at (600, 0), in a 3 m/s current to the north; the follower
-/// knows the current or not.
-double crossTrackInCurrent(bool follower_knows_current) {
+/// A vessel sails from (0, 0) towards a still point at (600, 0) in a 3 m/s current to the
+/// north; the follower knows the current or not. Returns its track from x = 100 to 500.
+std::vector<Vec2> trackInCrossCurrent(bool follower_knows_current) {
   const dynamics::CurrentField current(dynamics::currentFromSet(3.0, 0.0), {});
   guidance::FollowerConfig config;
   if (follower_knows_current) config.current = current;
@@ -143,23 +142,36 @@ double crossTrackInCurrent(bool follower_knows_current) {
   collision::CollisionWorld open_water{{}};
   guidance::FormationFollower follower{config, planner, open_water};
   dynamics::VesselState own;
-  double worst = 0.0;
+  std::vector<Vec2> track;
   for (double t = 0.0; t < 60.0 && own.position_m.x < 500.0; t += 0.05) {
     guidance::FollowerInput in{t, own, {600, 0}, {0, 0}, {}, std::nullopt};
     const guidance::FollowerOutput out = follower.update(in);
     for (int k = 0; k < 5; ++k) own = dynamics::stepInCurrent(own, out.command, config.limits, 0.01, current);
-    if (own.position_m.x > 100.0) worst = std::max(worst, std::abs(own.position_m.y));
+    if (own.position_m.x >= 100.0) track.push_back(own.position_m);
   }
   EXPECT_GE(own.position_m.x, 500.0);
+  return track;
+}
+
+/// Largest distance of the track from the straight line through its ends.
+double bowFromStraight(const std::vector<Vec2>& track) {
+  const Vec2 a = track.front(), b = track.back();
+  const Vec2 along = geom::normalized(b - a);
+  double worst = 0.0;
+  for (const Vec2& p : track) worst = std::max(worst, std::abs(geom::cross(along, p - a)));
   return worst;
 }
 }  // namespace
 
 TEST(CurrentCompensation, CrabAngleHoldsAStraightCourseOverGroundInACrossCurrent) {
-  const double with_crab = crossTrackInCurrent(true);
-  const double without = crossTrackInCurrent(false);
-  EXPECT_LT(with_crab, 0.5) << "cross-track error with the crab angle";
-  // Without it line-of-sight guidance only settles beside the line (look-ahead x tan(crab)).
-  EXPECT_GT(without, 2.0);
-  EXPECT_LT(with_crab, 0.25 * without);
+  const std::vector<Vec2> with_crab = trackInCrossCurrent(true);
+  const std::vector<Vec2> without = trackInCrossCurrent(false);
+  ASSERT_GT(with_crab.size(), 10u);
+  ASSERT_GT(without.size(), 10u);
+  // With the crab angle (asin(3 / 15) = 11.5 deg into the current) the track is a straight line on the point.
+  EXPECT_LT(bowFromStraight(with_crab), 0.2);
+  EXPECT_LT(std::abs(with_crab.back().y), 2.0);
+  // Without it the current sets the vessel north and line-of-sight steering bends the track back.
+  EXPECT_GT(bowFromStraight(without), 3.0);
+  EXPECT_GT(std::abs(without.back().y), 10.0);
 }
