@@ -126,9 +126,9 @@ class CoordinatorNode {
     request.goal = to;
     request.method = planner::Method::kAStar;  // the length is what counts here
     planner_->plan(request, plan_);
-    // Unplannable slots (inside an island, out of the map) cost as a long detour.
     // In a current the hull holds each leg's course with a crab angle, at that leg's ground speed.
     if (plan_.ok() && !scenario_.environment.current.none()) return timeOverGround(plan_.path, v);
+    // Unplannable slots (inside an island, out of the map) cost as a long detour.
     return plan_.ok() ? plan_.path.length() / v : 3.0 * straight / v + 60.0;
   }
 
