@@ -62,6 +62,13 @@ class AgentNode {
   }
 
  private:
+  /// The states on the bus carry velocities through the water (docs/topics.md); the
+  /// follower works over ground: add the scenario's current at the hull.
+  geom::Vec2 overGround(const dynamics::VesselState& s) const {
+    const dynamics::CurrentField& current = scenario_.environment.current;
+    return current.none() ? s.velocity_mps() : s.velocity_mps() + current.at(s.position_m);
+  }
+
   static node::TickClientOptions clientOptions(const scenario::Scenario& s, std::uint16_t id) {
     node::TickClientOptions o;
     for (const auto& v : s.vessels) o.vessel_ids.push_back(v.id);

@@ -19,11 +19,13 @@ guidance::FollowerConfig followerConfig(const scenario::Scenario& s) {
   c.min_separation_m = s.hunt.min_vessel_separation_m;
   c.hull_radius_m = 0.5 * std::hypot(s.vessel_limits.length_m, s.vessel_limits.beam_m);
   c.control_step_s = s.simulation.step_s;
+  c.current = s.environment.current;
   return c;
 }
 
 VesselGuidance::VesselGuidance(const scenario::Scenario& scenario, const dds::ObstacleMapData& map)
-    : planning_world_(std::make_unique<collision::CollisionWorld>(map.planning_obstacles)),
+    : current_(scenario.environment.current),
+      planning_world_(std::make_unique<collision::CollisionWorld>(map.planning_obstacles)),
       planner_(makePathSource(scenario, map)),
       follower_(std::make_unique<guidance::FormationFollower>(followerConfig(scenario), *planner_, *planning_world_)) {
   if (scenario.hunt.strategy == scenario::Strategy::kApf) {
@@ -32,6 +34,10 @@ VesselGuidance::VesselGuidance(const scenario::Scenario& scenario, const dds::Ob
         guidance::ApfParams{a.attraction_gain_per_s, a.obstacle_influence_m, a.obstacle_gain_mps, a.vessel_gain_mps},
         followerConfig(scenario), *planning_world_);
   }
+}
+
+geom::Vec2 VesselGuidance::overGround(const dynamics::VesselState& s) const {
+  return current_.none() ? s.velocity_mps() : s.velocity_mps() + current_.at(s.position_m);
 }
 
 guidance::FollowerOutput VesselGuidance::steer(std::uint16_t own_id, const dynamics::VesselState& own, double time_s,
@@ -46,12 +52,12 @@ guidance::FollowerOutput VesselGuidance::steer(std::uint16_t own_id, const dynam
     const dynamics::VesselState s = node::vesselStateFromMessage(state);
     // A lost or collided USV is stopped and steers no more: this one avoids it alone.
     const bool steers = state.status() == msg::VESSEL_ACTIVE || state.status() == msg::VESSEL_WAITING;
-    input.neighbours.push_back({s.position_m, s.velocity_mps(), true, steers});
+    input.neighbours.push_back({s.position_m, overGround(s), true, steers});
   }
   const dynamics::VesselState target = node::targetStateFromMessage(fleet.target());
-  input.neighbours.push_back({target.position_m, target.velocity_mps()});
+  input.neighbours.push_back({target.position_m, overGround(target)});
   // Every formation of the approaching method is centred on the target.
-  input.formation_centre = guidance::Neighbour{target.position_m, target.velocity_mps()};
+  input.formation_centre = guidance::Neighbour{target.position_m, overGround(target)};
   return apf_ ? apf_->update(input) : follower_->update(input);
 }
 

@@ -36,6 +36,11 @@ class VesselGuidance {
   std::uint32_t plansMade() const { return follower_->plansMade(); }
 
  private:
+  /// The states on the bus carry velocities through the water (docs/topics.md); the
+  /// follower works over ground: the scenario's current at the hull is added.
+  geom::Vec2 overGround(const dynamics::VesselState& s) const;
+
+  dynamics::CurrentField current_;
   std::unique_ptr<collision::CollisionWorld> planning_world_;
   std::unique_ptr<guidance::PathSource> planner_;
   std::unique_ptr<guidance::FormationFollower> follower_;

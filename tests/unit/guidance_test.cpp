@@ -3,6 +3,8 @@
 #include <cmath>
 
 #include "usv/dynamics/vessel_model.hpp"
+#include "usv/dynamics/current_field.hpp"
+#include "usv/guidance/current_compensation.hpp"
 #include "usv/guidance/formation_follower.hpp"
 
 using namespace usv;
@@ -106,4 +108,70 @@ TEST(FormationFollower, GoesRoundTheTargetToASlotAheadOfIt) {
   }
   EXPECT_LT(geom::distance(loop.own.position_m, target + Vec2{35, 0}), 6.0);
   EXPECT_GT(closest, loop.config.min_separation_m);  // it went round, not through
+}
+
+// Steering in a current (issue 13).
+TEST(CurrentCompensation, ThroughWaterPlusCurrentRunsAlongTheWantedCourse) {
+  const Vec2 current{0.0, 3.0};
+  const Vec2 within = guidance::throughWater({10.0, 0.0}, current, 15.0);
+  EXPECT_NEAR(within.x, 10.0, 1e-12);
+  EXPECT_NEAR(within.y, -3.0, 1e-12);  // bow up-current: the crab angle
+  // Beyond the speed limit: full speed, the course over ground still east.
+  const Vec2 fast = guidance::throughWater({15.0, 0.0}, current, 15.0);
+  EXPECT_NEAR(geom::norm(fast), 15.0, 1e-9);
+  EXPECT_NEAR((fast + current).y, 0.0, 1e-9);
+  EXPECT_GT((fast + current).x, 14.0);
+  // A current too strong across the course: all the hull has, against the drift.
+  const Vec2 swept = guidance::throughWater({1.0, 0.0}, {0.0, 5.0}, 2.0);
+  EXPECT_NEAR(swept.x, 0.0, 1e-12);
+  EXPECT_NEAR(swept.y, -2.0, 1e-12);
+  // No current: unchanged, bit for bit.
+  const Vec2 same = guidance::throughWater({3.25, -1.5}, {0.0, 0.0}, 15.0);
+  EXPECT_EQ(same.x, 3.25);
+  EXPECT_EQ(same.y, -1.5);
+}
+
+namespace {
+/// A vessel sails from (0, 0) towards a still point at (600, 0) in a 3 m/s current to the
+/// north; the follower knows the current or not. Returns its track from x = 100 to 500.
+std::vector<Vec2> trackInCrossCurrent(bool follower_knows_current) {
+  const dynamics::CurrentField current(dynamics::currentFromSet(3.0, 0.0), {});
+  guidance::FollowerConfig config;
+  if (follower_knows_current) config.current = current;
+  StraightLine planner;
+  collision::CollisionWorld open_water{{}};
+  guidance::FormationFollower follower{config, planner, open_water};
+  dynamics::VesselState own;
+  std::vector<Vec2> track;
+  for (double t = 0.0; t < 60.0 && own.position_m.x < 500.0; t += 0.05) {
+    guidance::FollowerInput in{t, own, {600, 0}, {0, 0}, {}, std::nullopt};
+    const guidance::FollowerOutput out = follower.update(in);
+    for (int k = 0; k < 5; ++k) own = dynamics::stepInCurrent(own, out.command, config.limits, 0.01, current);
+    if (own.position_m.x >= 100.0) track.push_back(own.position_m);
+  }
+  EXPECT_GE(own.position_m.x, 500.0);
+  return track;
+}
+
+/// Largest distance of the track from the straight line through its ends.
+double bowFromStraight(const std::vector<Vec2>& track) {
+  const Vec2 a = track.front(), b = track.back();
+  const Vec2 along = geom::normalized(b - a);
+  double worst = 0.0;
+  for (const Vec2& p : track) worst = std::max(worst, std::abs(geom::cross(along, p - a)));
+  return worst;
+}
+}  // namespace
+
+TEST(CurrentCompensation, CrabAngleHoldsAStraightCourseOverGroundInACrossCurrent) {
+  const std::vector<Vec2> with_crab = trackInCrossCurrent(true);
+  const std::vector<Vec2> without = trackInCrossCurrent(false);
+  ASSERT_GT(with_crab.size(), 10u);
+  ASSERT_GT(without.size(), 10u);
+  // With the crab angle (asin(3 / 15) = 11.5 deg into the current) the track is a straight line on the point.
+  EXPECT_LT(bowFromStraight(with_crab), 0.2);
+  EXPECT_LT(std::abs(with_crab.back().y), 2.0);
+  // Without it the current sets the vessel north and line-of-sight steering bends the track back.
+  EXPECT_GT(bowFromStraight(without), 3.0);
+  EXPECT_GT(std::abs(without.back().y), 10.0);
 }

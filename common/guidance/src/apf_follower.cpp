@@ -1,5 +1,7 @@
 #include "usv/guidance/apf_follower.hpp"
 
+#include "usv/guidance/current_compensation.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -41,9 +43,13 @@ FollowerOutput ApfFollower::update(const FollowerInput& input) const {
   out.mode = FollowerMode::kStation;
   const geom::Vec2 field = fieldVelocity(input);
   // The field's repulsion keeps no floor between USVs: the same reciprocal avoidance as
-  // the formation follower does.
+  // the formation follower does. Both are velocities over ground; the hull sails them
+  // through the current.
   const geom::Vec2 v = avoidVessels(config_, input, field, planning_obstacles_);
-  const HeadingSpeed hs = headingAndSpeed(config_, input.own, field, v);
+  const geom::Vec2 current = config_.current.at(input.own.position_m);
+  const double max_surge = config_.limits.max_surge_mps;
+  const HeadingSpeed hs = headingAndSpeed(config_, input.own, throughWater(field, current, max_surge),
+                                          throughWater(v, current, max_surge));
   const double speed = hs.speed_mps;
   const double heading = hs.heading_rad;
   out.command.mode = dynamics::VesselCommand::Mode::kYawRate;

@@ -1,5 +1,7 @@
 #include "usv/guidance/formation_follower.hpp"
 
+#include "usv/guidance/current_compensation.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -248,8 +250,13 @@ FollowerOutput FormationFollower::update(const FollowerInput& input) {
     desired_velocity = geom::normalized(aim - input.own.position_m) * config_.cruise_speed_mps;
   }
   desired_velocity += separationVelocity(input);
+  // ORCA works over ground (the neighbours' velocities are); the hull sails the chosen
+  // velocity through the current.
   const geom::Vec2 chosen = avoidVessels(config_, input, desired_velocity, planning_obstacles_);
-  const HeadingSpeed hs = headingAndSpeed(config_, input.own, desired_velocity, chosen);
+  const geom::Vec2 current = config_.current.at(input.own.position_m);
+  const double max_surge = config_.limits.max_surge_mps;
+  const HeadingSpeed hs = headingAndSpeed(config_, input.own, throughWater(desired_velocity, current, max_surge),
+                                          throughWater(chosen, current, max_surge));
   out.command = steer(input.own, hs.heading_rad, hs.speed_mps);
   return out;
 }

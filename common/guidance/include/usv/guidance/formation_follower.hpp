@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "usv/collision/collision_world.hpp"
+#include "usv/dynamics/current_field.hpp"
 #include "usv/dynamics/vessel_model.hpp"
 #include "usv/guidance/path_source.hpp"
 
@@ -38,6 +39,9 @@ struct FollowerConfig {
   double avoidance_horizon_s = 5.0;     // ORCA time horizon, s
   double avoidance_turn_s = 1.0;        // velocities within max_yaw_rate x this of the heading, s
   double control_step_s = 0.05;         // the agent's control step (the world's tick), s
+  /// The water's current (scenario environment.current): desired velocities are over
+  /// ground, and the hull steers through the water with the crab angle that holds them.
+  dynamics::CurrentField current;
 };
 
 struct Neighbour {
