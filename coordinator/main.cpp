@@ -103,6 +103,10 @@ class CoordinatorNode {
     p.block_min_s = h.block_min_s;
     p.block_max_s = h.block_max_s;
     p.bounds = scenario_.map.bounds;
+    p.expanded_obstacles = scenario_.map.planning_obstacles;
+    p.slot_separation_m = h.min_vessel_separation_m;
+    // Land as the world's capture test sees it (the target's half-beam plus the safety margin).
+    p.shore = {scenario_.map.true_obstacles, 0.5 * scenario_.target.limits.beam_m + scenario_.map.safety_margin_m};
     // Time to a slot along the planner's path; the same planner as the agents', planning
     // to completion so that lock-step runs repeat exactly.
     planner::PlannerOptions options;

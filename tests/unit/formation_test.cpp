@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <set>
 
 #include "usv/hunt/capture.hpp"
 #include "usv/hunt/formation.hpp"
@@ -167,4 +168,161 @@ TEST(Interception, TimeToMeetAMovingSlot) {
   EXPECT_NEAR(hunt::interceptTime({0, 0}, 15.0, {{30, 40}, {0, 0}}), 50.0 / 15.0, 1e-9);
   // Faster than the vessel and running away: never.
   EXPECT_GT(hunt::interceptTime({0, 0}, 5.0, {{100, 0}, {10, 0}}), 1e5);
+}
+
+// Circles beside land and interception when behind (docs/paper-mapping.md).
+namespace {
+// A true island west shore at x = 10 (y -60..60), and its planner expansion.
+geom::Obstacle trueIsland() { return geom::Obstacle("island", geom::Polygon({{10, -60}, {80, -60}, {80, 60}, {10, 60}})); }
+bool onWater(Vec2 p, const std::vector<geom::Obstacle>& expanded) {
+  for (const auto& o : expanded) {
+    if (o.contains(p)) return false;
+  }
+  return true;
+}
+}  // namespace
+
+TEST(ShoreAwareCircle, PointsShareTheOpenArcAndNoneIsOnLand) {
+  const std::vector<geom::Obstacle> expanded = geom::expandForPlanning(std::vector<geom::Obstacle>{trueIsland()}, 1.5, 3.0);
+  const hunt::Shore shore{{trueIsland()}, 4.25};
+  const hunt::TargetSnapshot target{{0, 0}, 0.0, {0, 0}};
+  // The plain circle puts point 0 straight ahead, on the island.
+  const auto plain = hunt::circlePoints(target, 3, 36.0);
+  EXPECT_FALSE(onWater(plain[0].position_m, expanded));
+  const auto closed = hunt::shoreClosedHeadings(target.position_m, shore, 50.0);
+  const auto points = hunt::shoreAwareCirclePoints(target, 3, 36.0, closed);
+  ASSERT_EQ(points.size(), 3u);
+  std::vector<Vec2> directions;
+  for (const auto& p : points) {
+    EXPECT_NEAR(geom::distance(p.position_m, target.position_m), 36.0, 1e-9);
+    EXPECT_LT(p.position_m.x, 0.0) << "on the open (west) side";
+    directions.push_back(p.position_m);
+  }
+  for (const double h : closed) directions.push_back(target.position_m + geom::unitVector(h));
+  // Open arc about 194 degrees shared by 3 points: gaps of about 48.5 degrees.
+  EXPECT_LT(hunt::largestAngularGap(target.position_m, directions), 50.0 * geom::kPi / 180.0);
+  // With no land the paper's circle, unchanged.
+  const auto open_water = hunt::shoreAwareCirclePoints(target, 3, 36.0, {});
+  for (std::size_t i = 0; i < 3; ++i) EXPECT_EQ(open_water[i].position_m, plain[i].position_m);
+}
+
+TEST(ShoreAwareCircle, SlotsOnLandMoveToTheNearestWaterAndOthersStay) {
+  const std::vector<geom::Obstacle> expanded = geom::expandForPlanning(std::vector<geom::Obstacle>{trueIsland()}, 1.5, 3.0);
+  const geom::Aabb bounds{{-500, -500}, {500, 500}};
+  const hunt::TargetSnapshot target{{-30, 0}, 0.0, {0, 0}};
+  const auto plain = hunt::circlePoints(target, 4, 60.0);
+  const auto moved = hunt::keepSlotsOffLand(plain, target.position_m, expanded, bounds, 12.0);
+  ASSERT_EQ(moved.size(), plain.size());
+  for (std::size_t i = 0; i < moved.size(); ++i) {
+    EXPECT_TRUE(hunt::slotOnWater(moved[i].position_m, expanded, bounds)) << "slot " << i;
+    if (hunt::slotOnWater(plain[i].position_m, expanded, bounds)) {
+      EXPECT_EQ(moved[i].position_m, plain[i].position_m);
+    }
+    for (std::size_t j = 0; j < i; ++j) EXPECT_GE(geom::distance(moved[i].position_m, moved[j].position_m), 12.0);
+  }
+  EXPECT_NE(moved[0].position_m, plain[0].position_m) << "the slot ahead lay on the island";
+  // Off the map counts as land too.
+  const auto edge = hunt::keepSlotsOffLand({{{-520, 0}, {}}}, {-480, 0}, {}, bounds, 12.0);
+  EXPECT_TRUE(bounds.contains(edge[0].position_m));
+}
+
+TEST(PaperCoordinator, NoSlotIsEverGivenInsideAnExpandedObstacle) {
+  // A target running north along the island's shore and then stopping there; three USVs
+  // about it. In every phase no slot lies inside the expanded island.
+  hunt::PaperSettings settings;
+  settings.bounds = {{-1000, -1000}, {1000, 1000}};
+  settings.expanded_obstacles = geom::expandForPlanning(std::vector<geom::Obstacle>{trueIsland()}, 1.5, 3.0);
+  settings.shore = {{trueIsland()}, 4.25};
+  hunt::PaperCoordinator coordinator(settings, nullptr);
+  std::vector<hunt::VesselSnapshot> vessels{{1, {-200, -100}}, {2, {-250, 50}}, {3, {-150, 200}}};
+  std::set<hunt::Phase> phases;
+  for (int i = 0; i < 1200; ++i) {
+    const double t = i * 0.05;
+    const Vec2 target = i < 200 ? Vec2{-5, -50 + 0.5 * i} : Vec2{-5, 50};
+    const Vec2 velocity = i < 200 ? Vec2{0, 10} : Vec2{0, 0};
+    // The USVs close in on the target (a crude follower: a tenth of the way each step).
+    const auto out = coordinator.update(t, {target, geom::kPi / 2, velocity}, vessels);
+    phases.insert(out.phase);
+    for (const auto& a : out.assignments) {
+      ASSERT_TRUE(onWater(a.point.position_m, settings.expanded_obstacles))
+          << "t " << t << " phase " << hunt::toString(out.phase) << " slot at " << a.point.position_m.x << ", "
+          << a.point.position_m.y;
+      for (auto& v : vessels) {
+        if (v.id == a.vessel_id) v.position_m += (a.point.position_m - v.position_m) * 0.1;
+      }
+    }
+  }
+  EXPECT_TRUE(phases.count(hunt::Phase::kCapture) || phases.count(hunt::Phase::kBlock)) << "the hunt reached the capture circle";
+}
+
+namespace {
+// A target fleeing east at 13 m/s from the origin; the boundary at x = 800 (61.5 s).
+std::vector<hunt::PredictedPoint> eastAt13() {
+  std::vector<hunt::PredictedPoint> path;
+  for (double t = 0.0; t < 800.0 / 13.0; t += 0.5) path.push_back({t, {13.0 * t, 0.0}});
+  return path;
+}
+const hunt::TargetSnapshot kFleeingEast{{0, 0}, 0.0, {13, 0}};
+}  // namespace
+
+TEST(Interception, BlocksWithTheVesselThatCanGetAheadAndChasesWithTheRest) {
+  // Two USVs 250-300 m behind cannot catch a 13 m/s target before the boundary (closing at
+  // 2 m/s); the third, 300 m off its path ahead, can be on it first.
+  const std::vector<Vec2> vessels{{-300, 0}, {-250, 60}, {250, 300}};
+  const auto plan = hunt::planInterception(vessels, kFleeingEast, eastAt13(), 800.0 / 13.0, 15.0, 36.0, 3.0);
+  ASSERT_GT(plan.blockers, 0);
+  ASSERT_EQ(plan.slots.size(), 3u);
+  EXPECT_TRUE(plan.is_blocker[2]) << "the vessel ahead blocks";
+  EXPECT_FALSE(plan.is_blocker[0]) << "the vessel straight behind chases";
+  EXPECT_LT(plan.capture_s, 800.0 / 13.0);
+  EXPECT_GE(plan.capture_s, plan.block_time_s);
+  // Blockers' slots are still, on the water ahead of the target and reached in time.
+  for (std::size_t i = 0; i < 3; ++i) {
+    if (!plan.is_blocker[i]) {
+      EXPECT_EQ(plan.slots[i].velocity_mps, kFleeingEast.velocity_mps);
+      continue;
+    }
+    EXPECT_DOUBLE_EQ(geom::norm(plan.slots[i].velocity_mps), 0.0);
+    EXPECT_GT(plan.slots[i].position_m.x, 0.0);
+    EXPECT_LE(geom::distance(vessels[i], plan.slots[i].position_m) / 15.0 + 3.0, plan.block_time_s + 1e-9);
+  }
+  // The choice is by predicted capture time: no block at any sampled point is sooner, and
+  // the chase cannot capture before the boundary at all.
+  const auto chase_only = hunt::planInterception(vessels, kFleeingEast, {}, 800.0 / 13.0, 15.0, 36.0, 3.0);
+  EXPECT_EQ(chase_only.blockers, 0);
+  EXPECT_TRUE(std::isinf(chase_only.capture_s));
+}
+
+TEST(Interception, ChasesWhenTheChaseIsSooner) {
+  // USVs already close about the target: the chase captures in seconds, no block is sooner.
+  const std::vector<Vec2> vessels{{60, 40}, {60, -40}, {-30, 0}};
+  const auto plan = hunt::planInterception(vessels, kFleeingEast, eastAt13(), 800.0 / 13.0, 15.0, 36.0, 3.0);
+  EXPECT_EQ(plan.blockers, 0);
+  EXPECT_LT(plan.capture_s, 30.0);
+  for (const auto& s : plan.slots) EXPECT_NEAR(geom::distance(s.position_m, kFleeingEast.position_m), 36.0, 1e-9);
+}
+
+TEST(Interception, NoPlanWhenNobodyCanGetAheadOrCatchUp) {
+  // All far behind: no block can be laid in time and the chase ends at the boundary.
+  const std::vector<Vec2> vessels{{-400, 0}, {-450, 50}, {-450, -50}};
+  const auto plan = hunt::planInterception(vessels, kFleeingEast, eastAt13(), 800.0 / 13.0, 15.0, 36.0, 3.0);
+  EXPECT_EQ(plan.blockers, 0);
+  EXPECT_TRUE(std::isinf(plan.capture_s));
+}
+
+TEST(PaperCoordinator, BehindTheTargetItInterceptsInsteadOfSkippingToTheCircle) {
+  hunt::PaperSettings settings;
+  settings.bounds = {{-800, -800}, {800, 800}};
+  hunt::PaperCoordinator coordinator(settings, nullptr);
+  const std::vector<hunt::VesselSnapshot> vessels{{1, {-300, 0}}, {2, {-250, 60}}, {3, {250, 300}}};
+  hunt::CoordinatorOutput out;
+  for (int i = 0; i < 10; ++i) out = coordinator.update(i * 0.05, {{0.65 * i, 0}, 0.0, {13, 0}}, vessels);
+  EXPECT_EQ(out.phase, hunt::Phase::kPreForm) << "the U cannot be laid, but a block can";
+  EXPECT_TRUE(coordinator.intercepting());
+  ASSERT_EQ(out.assignments.size(), 3u);
+  const auto& blocker = out.assignments[2];
+  EXPECT_EQ(blocker.vessel_id, 3);
+  EXPECT_DOUBLE_EQ(geom::norm(blocker.point.velocity_mps), 0.0);
+  EXPECT_GT(blocker.point.position_m.x, 100.0) << "laid ahead on the target's path";
+  EXPECT_LT(std::abs(blocker.point.position_m.y), 40.0);
 }

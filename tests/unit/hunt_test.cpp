@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <optional>
 #include <random>
 
 #include "usv/hunt/approach.hpp"
@@ -116,4 +117,77 @@ TEST(ApproachCoordinator, AssignsByLeastDistanceAndReassignsWhenAVesselDrops) {
   ASSERT_EQ(out.assignments.size(), 2u);
   EXPECT_NE(out.assignments[0].slot, out.assignments[1].slot);
   EXPECT_NEAR(geom::distance(out.assignments[0].point.position_m, out.assignments[1].point.position_m), 60.0, 1e-9);
+}
+
+// Capture that knows the shore (docs/paper-mapping.md, "Capture near land").
+namespace {
+// An island whose west shore runs along x = 10 from y = -60 to 60, and east to x = 80.
+hunt::Shore islandEastOfTheOrigin() {
+  return {{geom::Obstacle("island", geom::Polygon({{10, -60}, {80, -60}, {80, 60}, {10, 60}}))}, 4.25};
+}
+const hunt::CaptureCriterion kCriterion{35.0, 15.0, 150.0 * geom::kPi / 180.0, 3.0};
+}  // namespace
+
+TEST(ShoreCapture, WithNoLandNearItIsThePapersHullCriterion) {
+  // Land 400 m away: every configuration of USVs decides as the paper's criterion does.
+  const hunt::Shore far{{geom::Obstacle("far", geom::Circle{{400, 0}, 30})}, 4.25};
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> range(10.0, 60.0), bearing(0.0, 2.0 * geom::kPi);
+  int captures = 0;
+  for (int trial = 0; trial < 500; ++trial) {
+    std::vector<Vec2> vessels(2 + trial % 3);
+    for (Vec2& v : vessels) v = geom::unitVector(bearing(rng)) * range(rng);
+    const auto paper = hunt::evaluateEncirclement({0, 0}, vessels, kCriterion);
+    const auto shore = hunt::evaluateEncirclement({0, 0}, vessels, kCriterion, far);
+    EXPECT_FALSE(shore.shore_in_reach);
+    EXPECT_EQ(shore.holds(), paper.holds()) << "trial " << trial;
+    EXPECT_DOUBLE_EQ(shore.largest_gap_rad, paper.largest_gap_rad);
+    captures += paper.holds() ? 1 : 0;
+  }
+  EXPECT_GT(captures, 20) << "the sample must hold captures as well as misses";
+}
+
+TEST(ShoreCapture, LandClosesTheHeadingsItsRaysReach) {
+  const auto closed = hunt::shoreClosedHeadings({0, 0}, islandEastOfTheOrigin(), 50.0);
+  // Reached within 50 m: shore at 10 - 4.25 = 5.75 m, so |heading| < acos(5.75 / 50) = 83.4 deg.
+  ASSERT_FALSE(closed.empty());
+  for (const double h : closed) {
+    const double deg = geom::angleDifference(h, 0.0) * 180.0 / geom::kPi;
+    EXPECT_LT(std::abs(deg), 84.0);
+  }
+  EXPECT_NEAR(static_cast<double>(closed.size()), 2 * 83 + 1, 2.0);
+  EXPECT_TRUE(hunt::shoreClosedHeadings({-200, 0}, islandEastOfTheOrigin(), 50.0).empty());
+}
+
+TEST(ShoreCapture, TwoUsvsAndAnIslandCapture) {
+  const hunt::Shore island = islandEastOfTheOrigin();
+  // Two USVs on the open side, at 135 and 225 degrees: gaps 52, 90, 52 degrees.
+  const std::vector<Vec2> two{{-30, 30}, {-30, -30}};
+  EXPECT_FALSE(hunt::evaluateEncirclement({0, 0}, two, kCriterion).holds()) << "two USVs alone never capture";
+  const auto e = hunt::evaluateEncirclement({0, 0}, two, kCriterion, island);
+  EXPECT_TRUE(e.shore_in_reach);
+  EXPECT_EQ(e.usvs_within_radius, 2);
+  EXPECT_NEAR(e.largest_gap_rad * 180.0 / geom::kPi, 90.0, 1.5);
+  EXPECT_TRUE(e.holds());
+  hunt::CaptureMonitor monitor(kCriterion, island);
+  std::optional<double> captured;
+  for (int i = 0; i <= 80 && !captured; ++i) captured = monitor.update(i * 0.05, {0, 0}, two);
+  ASSERT_TRUE(captured.has_value());
+  EXPECT_NEAR(*captured, 3.0, 1e-9);
+}
+
+TEST(ShoreCapture, LandDoesNotCloseTheOpenSide) {
+  const hunt::Shore island = islandEastOfTheOrigin();
+  // Both USVs north (90 and 117 degrees): the 160 degrees from there round to the island's
+  // south end (277 degrees) stay open.
+  EXPECT_FALSE(hunt::evaluateEncirclement({0, 0}, {{0, 45}, {-20, 40}}, kCriterion, island).holds());
+  // One USV with the island is not enough, wherever it is.
+  EXPECT_FALSE(hunt::evaluateEncirclement({0, 0}, {{-40, 0}}, kCriterion, island).holds());
+  // Two USVs on the open side but one beyond the radius: only one closes.
+  EXPECT_FALSE(hunt::evaluateEncirclement({0, 0}, {{-30, 30}, {-80, -80}}, kCriterion, island).holds());
+  // A target touching the shore is not shut in by the land behind it.
+  const auto aground = hunt::evaluateEncirclement({7, 0}, {{-20, 30}}, kCriterion, island);
+  EXPECT_TRUE(aground.shore_in_reach);
+  EXPECT_FALSE(aground.holds());
+  EXPECT_LT(aground.shore_closed_share, 0.6);
 }

@@ -4,8 +4,12 @@
 #include <cmath>
 
 namespace usv::hunt {
+namespace {
+constexpr double kRayStart_m = 1.0;  // rays start this far out from the target
+}  // namespace
 
 bool Encirclement::holds() const {
+  if (shore_in_reach) return escape_closed;
   return all_within_radius && target_inside_hull;
 }
 
@@ -30,6 +34,34 @@ bool insideConvexHull(geom::Vec2 p, const std::vector<geom::Vec2>& points) {
   return largestAngularGap(p, points) <= geom::kPi;
 }
 
+std::vector<double> shoreClosedHeadings(geom::Vec2 target, const Shore& shore, double horizon_m, int samples) {
+  std::vector<const geom::Obstacle*> near;
+  double nearest_m = 1e300;
+  for (const geom::Obstacle& o : shore.obstacles) {
+    const double d = o.distanceTo(target);
+    if (d <= horizon_m + shore.clearance_m) near.push_back(&o);
+    nearest_m = std::min(nearest_m, d);
+  }
+  std::vector<double> closed;
+  if (near.empty() || samples < 1 || horizon_m <= kRayStart_m) return closed;
+  // A target already nearer the land than its clearance (run aground, or hugging the
+  // shore) is shut in only where the ray comes nearer still: the directions that lead
+  // away from the land it touches stay open.
+  const double land_within_m = std::min(shore.clearance_m, std::max(0.0, nearest_m - kRayStart_m / 2.0));
+  for (int k = 0; k < samples; ++k) {
+    const double heading = 2.0 * geom::kPi * k / samples;
+    const geom::Vec2 direction = geom::unitVector(heading);
+    const geom::Segment ray{target + direction * kRayStart_m, target + direction * horizon_m};
+    for (const geom::Obstacle* o : near) {
+      if (o->distanceTo(ray) <= land_within_m) {
+        closed.push_back(heading);
+        break;
+      }
+    }
+  }
+  return closed;
+}
+
 Encirclement evaluateEncirclement(geom::Vec2 target, const std::vector<geom::Vec2>& vessels,
                                   const CaptureCriterion& criterion) {
   Encirclement e;
@@ -41,10 +73,31 @@ Encirclement evaluateEncirclement(geom::Vec2 target, const std::vector<geom::Vec
   return e;
 }
 
+Encirclement evaluateEncirclement(geom::Vec2 target, const std::vector<geom::Vec2>& vessels,
+                                  const CaptureCriterion& criterion, const Shore& shore) {
+  Encirclement e = evaluateEncirclement(target, vessels, criterion);
+  const double horizon_m = criterion.capture_radius_m + criterion.tolerance_m;
+  const std::vector<double> closed = shoreClosedHeadings(target, shore, horizon_m);
+  if (closed.empty()) return e;
+  e.shore_in_reach = true;
+  e.shore_closed_share = static_cast<double>(closed.size()) / 360.0;
+  // Closed directions: every land heading, and the bearing of every USV within the radius.
+  std::vector<geom::Vec2> directions;
+  for (const double heading : closed) directions.push_back(target + geom::unitVector(heading));
+  for (const geom::Vec2& v : vessels) {
+    if (geom::distance(v, target) > horizon_m) continue;
+    ++e.usvs_within_radius;
+    directions.push_back(v);
+  }
+  e.largest_gap_rad = largestAngularGap(target, directions);
+  e.escape_closed = e.usvs_within_radius >= 2 && e.largest_gap_rad <= criterion.max_angular_gap_rad;
+  return e;
+}
+
 std::optional<double> CaptureMonitor::update(double sim_time_s, geom::Vec2 target,
                                              const std::vector<geom::Vec2>& vessels) {
   if (capture_time_s_) return capture_time_s_;
-  last_ = evaluateEncirclement(target, vessels, criterion_);
+  last_ = evaluateEncirclement(target, vessels, criterion_, shore_);
   if (!last_.holds()) {
     holding_since_s_.reset();
     return std::nullopt;

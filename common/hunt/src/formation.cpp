@@ -1,6 +1,8 @@
 #include "usv/hunt/formation.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 
 namespace usv::hunt {
@@ -75,6 +77,83 @@ std::vector<VirtualPoint> blockSlots(const TargetSnapshot& target, int n, double
     const double sign = i % 2 == 0 ? 1.0 : -1.0;  // (-1)^i
     const double angle = escape_heading_rad + sign * ((i + 1) / 2) * step_rad;
     slots.push_back({target.position_m + geom::unitVector(angle) * radius_m, target.velocity_mps});
+  }
+  return slots;
+}
+
+}  // namespace usv::hunt
+
+namespace usv::hunt {
+
+std::vector<VirtualPoint> shoreAwareCirclePoints(const TargetSnapshot& target, int n, double radius_m,
+                                                 const std::vector<double>& closed_headings_rad) {
+  if (closed_headings_rad.empty()) return circlePoints(target, n, radius_m);
+  if (n < 1) throw std::invalid_argument("shoreAwareCirclePoints: n must be >= 1");
+  std::vector<double> closed;
+  for (const double h : closed_headings_rad) {
+    const double wrapped = std::fmod(h, 2.0 * geom::kPi);
+    closed.push_back(wrapped < 0.0 ? wrapped + 2.0 * geom::kPi : wrapped);
+  }
+  std::sort(closed.begin(), closed.end());
+  // The widest open arc runs from closed[k] counter-clockwise to the next closed heading.
+  double widest = closed.front() + 2.0 * geom::kPi - closed.back();
+  double start = closed.back();
+  for (std::size_t i = 1; i < closed.size(); ++i) {
+    if (closed[i] - closed[i - 1] > widest) {
+      widest = closed[i] - closed[i - 1];
+      start = closed[i - 1];
+    }
+  }
+  std::vector<VirtualPoint> points;
+  for (int i = 0; i < n; ++i) {
+    const double angle = start + widest * (i + 1) / (n + 1);
+    points.push_back({target.position_m + geom::unitVector(angle) * radius_m, target.velocity_mps});
+  }
+  return points;
+}
+
+bool slotOnWater(geom::Vec2 p, const std::vector<geom::Obstacle>& expanded, const geom::Aabb& bounds) {
+  if (!bounds.contains(p)) return false;
+  for (const geom::Obstacle& o : expanded) {
+    if (o.contains(p)) return false;
+  }
+  return true;
+}
+
+std::vector<VirtualPoint> keepSlotsOffLand(std::vector<VirtualPoint> slots, geom::Vec2 centre,
+                                           const std::vector<geom::Obstacle>& expanded, const geom::Aabb& bounds,
+                                           double separation_m) {
+  std::vector<geom::Vec2> placed;
+  for (const VirtualPoint& s : slots) {
+    if (slotOnWater(s.position_m, expanded, bounds)) placed.push_back(s.position_m);
+  }
+  constexpr double kStep_rad = 3.0 * geom::kPi / 180.0;
+  for (VirtualPoint& slot : slots) {
+    if (slotOnWater(slot.position_m, expanded, bounds)) continue;
+    const geom::Vec2 offset = slot.position_m - centre;
+    const double radius = std::max(geom::norm(offset), 5.0);
+    const double angle = geom::headingOf(offset);
+    std::optional<geom::Vec2> best, best_crowded;
+    double best_d = 1e300, best_crowded_d = 1e300;
+    for (const double scale : {1.0, 0.8, 1.2, 0.6, 1.4, 0.4, 1.6, 2.0, 3.0, 4.0}) {
+      for (int k = 0; k <= 60; ++k) {
+        for (const double sign : {1.0, -1.0}) {
+          const geom::Vec2 p = centre + geom::unitVector(angle + sign * k * kStep_rad) * (radius * scale);
+          if (!slotOnWater(p, expanded, bounds)) continue;
+          const double d = geom::distance(p, slot.position_m);
+          bool crowded = false;
+          for (const geom::Vec2& q : placed) crowded = crowded || geom::distance(p, q) < separation_m;
+          if (!crowded && d < best_d) best_d = d, best = p;
+          if (d < best_crowded_d) best_crowded_d = d, best_crowded = p;
+        }
+      }
+      if (best) break;  // the nearest circle with room wins
+    }
+    if (!best) best = best_crowded;
+    if (best) {
+      slot.position_m = *best;
+      placed.push_back(*best);
+    }
   }
   return slots;
 }

@@ -33,11 +33,92 @@ double interceptTime(geom::Vec2 from, double speed_mps, const VirtualPoint& slot
   return best;
 }
 
+InterceptPlan planInterception(const std::vector<geom::Vec2>& vessels, const TargetSnapshot& target,
+                               const std::vector<PredictedPoint>& path, double time_to_boundary_s,
+                               double v_ship_mps, double radius_m, double margin_s, double block_gain,
+                               double sample_step_s) {
+  const int n = static_cast<int>(vessels.size());
+  InterceptPlan best;
+  if (n == 0) return best;
+  const auto n_size = static_cast<std::size_t>(n);
+  // The chase: the capture circle about the moving target.
+  {
+    const std::vector<VirtualPoint> circle = circlePoints(target, n, radius_m);
+    std::vector<std::vector<double>> cost(n_size, std::vector<double>(n_size));
+    for (std::size_t i = 0; i < n_size; ++i) {
+      for (std::size_t j = 0; j < n_size; ++j) cost[i][j] = interceptTime(vessels[i], v_ship_mps, circle[j]);
+    }
+    const std::vector<int> slot = solveAssignment(cost);
+    best.block_centre_m = target.position_m;
+    best.is_blocker.assign(n_size, false);
+    double slowest = 0.0;
+    for (std::size_t i = 0; i < n_size; ++i) {
+      best.slots.push_back(circle[static_cast<std::size_t>(slot[i])]);
+      slowest = std::max(slowest, cost[i][static_cast<std::size_t>(slot[i])]);
+    }
+    if (slowest < time_to_boundary_s && slowest < kUnreachable_s) best.capture_s = slowest;
+  }
+  if (n < 2 || path.size() < 2 || !(sample_step_s > 0.0)) return best;
+  const double chase_s = best.capture_s;
+  // A block must be sooner than this (and than the best block so far).
+  double bar_s = std::isinf(chase_s) ? chase_s : (1.0 - block_gain) * chase_s;
+  double next_sample_s = sample_step_s;
+  for (std::size_t k = 1; k < path.size(); ++k) {
+    if (path[k].time_s < next_sample_s - 1e-9) continue;
+    next_sample_s = path[k].time_s + sample_step_s;
+    const double t = path[k].time_s;
+    if (t >= time_to_boundary_s || t >= bar_s) break;  // later blocks cannot be sooner
+    const geom::Vec2 centre = path[k].position_m;
+    const geom::Vec2 along = centre - path[k - 1].position_m;
+    const double direction = geom::norm(along) > 1e-6 ? geom::headingOf(along) : target.heading_rad;
+    const std::vector<VirtualPoint> circle = circlePoints({centre, direction, {}}, n, radius_m);
+    // The circle's points from the front (along the path) backwards.
+    std::vector<std::size_t> front_first(n_size);
+    for (std::size_t j = 0; j < n_size; ++j) front_first[j] = j;
+    std::stable_sort(front_first.begin(), front_first.end(), [&](std::size_t a, std::size_t b) {
+      return std::cos(2.0 * geom::kPi * a / n) > std::cos(2.0 * geom::kPi * b / n) + 1e-9;
+    });
+    for (int blockers = 1; blockers < n; ++blockers) {
+      std::vector<bool> still(n_size, false);
+      for (int j = 0; j < blockers; ++j) still[front_first[static_cast<std::size_t>(j)]] = true;
+      // A blocker's cost is its time to its still point, out of reach if not there by
+      // t - margin; a chaser's, its time to its point behind the blocked target.
+      std::vector<std::vector<double>> cost(n_size, std::vector<double>(n_size));
+      for (std::size_t i = 0; i < n_size; ++i) {
+        for (std::size_t j = 0; j < n_size; ++j) {
+          const double travel_s = geom::distance(vessels[i], circle[j].position_m) / v_ship_mps;
+          cost[i][j] = still[j] && travel_s + margin_s > t ? kUnreachable_s : travel_s;
+        }
+      }
+      const std::vector<int> slot = solveAssignment(cost);
+      double capture_s = t;
+      for (std::size_t i = 0; i < n_size; ++i) capture_s = std::max(capture_s, cost[i][static_cast<std::size_t>(slot[i])]);
+      if (capture_s >= kUnreachable_s || capture_s >= time_to_boundary_s || capture_s >= bar_s - 1e-9) continue;
+      bar_s = capture_s;
+      best.blockers = blockers;
+      best.capture_s = capture_s;
+      best.block_time_s = t;
+      best.block_centre_m = centre;
+      best.slots.clear();
+      best.is_blocker.assign(n_size, false);
+      for (std::size_t i = 0; i < n_size; ++i) {
+        const auto j = static_cast<std::size_t>(slot[i]);
+        best.is_blocker[i] = still[j];
+        // Still on the water for a blocker; for a chaser the same offset about the target now.
+        best.slots.push_back(still[j] ? VirtualPoint{circle[j].position_m, {}}
+                                      : VirtualPoint{target.position_m + (circle[j].position_m - centre), target.velocity_mps});
+      }
+    }
+  }
+  return best;
+}
+
 PaperCoordinator::PaperCoordinator(PaperSettings settings, TravelTime travel_time)
     : settings_(settings), travel_time_(std::move(travel_time)) {}
 
 void PaperCoordinator::enter(Phase phase, double now_s) {
   if (phase == Phase::kPreForm) u_slots_.clear();
+  if (phase != Phase::kPreForm) intercepting_ = false;
   phase_ = phase;
   phase_since_s_ = now_s;
   settled_since_s_ = -1.0;
@@ -50,10 +131,13 @@ std::vector<VirtualPoint> PaperCoordinator::slotsFor(double now_s, const TargetS
   switch (phase_) {
     case Phase::kPreForm: {
       auto path = predictor_.predict(settings_.prediction_horizon_s, settings_.prediction_step_s);
+      if (intercepting_ && intercept_.slots.size() == vessels.size() && now_s - u_planned_s_ < settings_.reassign_period_s) {
+        return interceptSlots(target);
+      }
       // The U stays where it was laid while the target's predicted path still runs into
       // its vertex; it is laid anew when the fleet changes or the target changes course.
-      if (u_slots_.size() == vessels.size() && now_s - u_planned_s_ < settings_.reassign_period_s) return u_slots_;
-      if (u_slots_.size() == vessels.size()) {
+      if (!intercepting_ && u_slots_.size() == vessels.size()) {
+        if (now_s - u_planned_s_ < settings_.reassign_period_s) return u_slots_;
         double miss = 1e300;
         for (const PredictedPoint& p : path) miss = std::min(miss, geom::distance(p.position_m, u_vertex_));
         u_planned_s_ = now_s;
@@ -64,14 +148,32 @@ std::vector<VirtualPoint> PaperCoordinator::slotsFor(double now_s, const TargetS
       const auto outside = std::find_if(path.begin(), path.end(), [this](const PredictedPoint& p) {
         return !settings_.bounds.contains(p.position_m);
       });
+      const double to_boundary_s = outside == path.end() ? std::numeric_limits<double>::infinity() : outside->time_s;
       if (outside != path.begin()) path.erase(outside, path.end());
       layAmbush(target, vessels, path);
+      intercepting_ = false;
+      if (!ambush_feasible_) {
+        // Behind: the plan of least predicted capture time; the chase is ENCIRCLE.
+        intercept_ = planInterception(positionsOf(vessels), target, path, to_boundary_s, settings_.v_ship_mps,
+                                      settings_.capture_radius_m, settings_.intercept_margin_s,
+                                      settings_.intercept_block_gain);
+        intercept_target_m_ = target.position_m;
+        intercepting_ = intercept_.blockers > 0;
+        if (intercepting_) return interceptSlots(target);
+      }
+      u_slots_ = offLand(u_slots_, target.position_m);
       return u_slots_;
     }
-    case Phase::kEncircle: return circlePoints(steadied(target), n, settings_.encircle_radius_m);
-    case Phase::kBlock: return blockSlots(target, n, settings_.capture_radius_m, block_heading_rad_, settings_.block_step_rad);
+    case Phase::kEncircle:
+      return circleOnWater(steadied(target), n, settings_.encircle_radius_m,
+                           settings_.encircle_radius_m + settings_.ring_tolerance_m);
+    case Phase::kBlock:
+      return offLand(blockSlots(target, n, settings_.capture_radius_m, block_heading_rad_, settings_.block_step_rad),
+                     target.position_m);
     case Phase::kCapture:
-    default: return circlePoints(steadied(target), n, settings_.capture_radius_m);
+    default:
+      return circleOnWater(steadied(target), n, settings_.capture_radius_m,
+                           settings_.capture_radius_m + settings_.ring_tolerance_m);
   }
 }
 
@@ -103,6 +205,28 @@ void PaperCoordinator::assign(double now_s, const std::vector<VesselSnapshot>& v
   slot_of_vessel_.clear();
   for (std::size_t i = 0; i < vessels.size(); ++i) slot_of_vessel_[vessels[i].id] = best[i];
   ++epoch_;
+}
+
+std::vector<VirtualPoint> PaperCoordinator::offLand(std::vector<VirtualPoint> slots, geom::Vec2 centre) const {
+  return keepSlotsOffLand(std::move(slots), centre, settings_.expanded_obstacles, settings_.bounds,
+                          settings_.slot_separation_m);
+}
+
+std::vector<VirtualPoint> PaperCoordinator::circleOnWater(const TargetSnapshot& target, int n, double radius_m,
+                                                          double horizon_m) const {
+  const std::vector<double> closed = shoreClosedHeadings(target.position_m, settings_.shore, horizon_m);
+  return offLand(shoreAwareCirclePoints(target, n, radius_m, closed), target.position_m);
+}
+
+std::vector<VirtualPoint> PaperCoordinator::interceptSlots(const TargetSnapshot& target) const {
+  std::vector<VirtualPoint> slots;
+  for (std::size_t i = 0; i < intercept_.slots.size(); ++i) {
+    slots.push_back(intercept_.is_blocker[i]
+                        ? intercept_.slots[i]
+                        : VirtualPoint{intercept_.slots[i].position_m + (target.position_m - intercept_target_m_),
+                                       target.velocity_mps});
+  }
+  return offLand(std::move(slots), target.position_m);
 }
 
 TargetSnapshot PaperCoordinator::steadied(const TargetSnapshot& target) const {
@@ -232,7 +356,22 @@ CoordinatorOutput PaperCoordinator::update(double now_s, const TargetSnapshot& t
   for (const auto& entry : slot_of_vessel_) fleet_changed = fleet_changed || ids.count(entry.first) == 0;
 
   std::vector<VirtualPoint> slots = slotsFor(now_s, target, vessels);
-  assign(now_s, vessels, slots, phase_ == Phase::kPreForm, fleet_changed);
+  if (phase_ == Phase::kPreForm && intercepting_) {
+    // The interception plan gives each vessel its own slot (slot i to vessel i).
+    bool changed = fleet_changed;
+    for (std::size_t i = 0; i < vessels.size(); ++i) {
+      const auto it = slot_of_vessel_.find(vessels[i].id);
+      changed = changed || it == slot_of_vessel_.end() || it->second != static_cast<int>(i);
+    }
+    if (changed) {
+      slot_of_vessel_.clear();
+      for (std::size_t i = 0; i < vessels.size(); ++i) slot_of_vessel_[vessels[i].id] = static_cast<int>(i);
+      ++epoch_;
+      last_solve_s_ = now_s;
+    }
+  } else {
+    assign(now_s, vessels, slots, phase_ == Phase::kPreForm, fleet_changed);
+  }
 
   auto switchTo = [&](Phase next) {
     enter(next, now_s);
@@ -276,7 +415,7 @@ CoordinatorOutput PaperCoordinator::update(double now_s, const TargetSnapshot& t
       // USV cannot reach the target's path before the target): close in on the target.
       // The target is in the U once it has come level with its outermost slots.
       const bool target_in_u = ambush_feasible_ && u_frame_.toLocal(target.position_m).y <= u_entry_y_;
-      if (!ambush_feasible_ || target_in_u || settled(everyoneWithin(vessels, slots, settings_.slot_tolerance_m)) ||
+      if ((!ambush_feasible_ && !intercepting_) || target_in_u || settled(everyoneWithin(vessels, slots, settings_.slot_tolerance_m)) ||
           nearest <= settings_.encircle_trigger_m || now_s - phase_since_s_ >= settings_.pre_form_limit_s) {
         switchTo(Phase::kEncircle);
       }
@@ -287,7 +426,10 @@ CoordinatorOutput PaperCoordinator::update(double now_s, const TargetSnapshot& t
       // Or the target is about to reach the boundary, or would reach it before the wide
       // circle could form: narrow at once, a USV close by turns it away better than one
       // on the wide circle.
-      if (settled(everyoneOnCircle(target, vessels, settings_.encircle_radius_m)) || for_the_boundary ||
+      // Beside land the slots may lie off the circle: on them counts as on it.
+      if (settled(everyoneOnCircle(target, vessels, settings_.encircle_radius_m) ||
+                  everyoneWithin(vessels, slots, settings_.ring_tolerance_m)) ||
+          for_the_boundary ||
           !timeToFormRing(vessels, slots, predictedTimeToBoundary())) {
         // Same slot angles on the smaller circle: the assignment carries over.
         enter(Phase::kCapture, now_s);

@@ -67,7 +67,10 @@ WorldSimulator::WorldSimulator(const scenario::Scenario& scenario)
       target_controller_(scenario.target, scenario.map),
       capture_(hunt::CaptureCriterion{scenario.hunt.capture_radius_m, scenario.hunt.capture_tolerance_m,
                                       scenario.hunt.max_angular_gap_deg * geom::kPi / 180.0,
-                                      scenario.hunt.capture_hold_s}) {
+                                      scenario.hunt.capture_hold_s},
+               // Land as the target meets it: its hull's half-beam plus the map's safety margin.
+               hunt::Shore{scenario.map.true_obstacles,
+                           0.5 * scenario.target.limits.beam_m + scenario.map.safety_margin_m}) {
   for (const scenario::VesselSpec& spec : scenario.vessels) {
     SimVessel v;
     v.id = spec.id;

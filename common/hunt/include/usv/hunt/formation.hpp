@@ -5,6 +5,7 @@
 
 #include <vector>
 
+#include "usv/geometry/obstacle.hpp"
 #include "usv/hunt/approach.hpp"
 
 namespace usv::hunt {
@@ -59,5 +60,31 @@ double eq18Factor(double v_goal_mps, double w_goal_radps, const std::vector<doub
 /// circle of radius_m about the target (slot 0 straight along the escape heading).
 std::vector<VirtualPoint> blockSlots(const TargetSnapshot& target, int n, double radius_m, double escape_heading_rad,
                                      double step_rad);
+
+}  // namespace usv::hunt
+
+namespace usv::hunt {
+
+/// The capture/encircling circle beside land (docs/paper-mapping.md, "Capture near land"):
+/// with no closed heading, circlePoints (point 0 straight ahead). Otherwise the n points
+/// share the widest arc of open headings between closed ones (`closed_headings_rad`, e.g.
+/// from shoreClosedHeadings), evenly, with a gap of arc / (n + 1) to the land on each side:
+/// the land is the rest of the ring, and no point is spent on it.
+std::vector<VirtualPoint> shoreAwareCirclePoints(const TargetSnapshot& target, int n, double radius_m,
+                                                 const std::vector<double>& closed_headings_rad);
+
+/// Where a slot may be given: inside `bounds` and outside every (expanded) obstacle.
+bool slotOnWater(geom::Vec2 p, const std::vector<geom::Obstacle>& expanded, const geom::Aabb& bounds);
+
+/// Every slot that lies in an expanded obstacle or off the map is moved to the nearest
+/// free point: first along its own circle about `centre` (3 degree steps, either way),
+/// then on circles 20 %, 40 %, ... nearer to and farther from the centre, at least
+/// separation_m from the slots already placed. Slots on water are kept as they are.
+/// A slot with no free point within four times its radius keeps the nearest free point
+/// found without the separation (the slots are never left on land unless no water lies
+/// that near at all).
+std::vector<VirtualPoint> keepSlotsOffLand(std::vector<VirtualPoint> slots, geom::Vec2 centre,
+                                           const std::vector<geom::Obstacle>& expanded, const geom::Aabb& bounds,
+                                           double separation_m);
 
 }  // namespace usv::hunt

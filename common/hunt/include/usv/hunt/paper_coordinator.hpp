@@ -10,12 +10,22 @@
 //             escape heading; back to the ring once it has turned away.
 // Slots go to vessels by optimal assignment (Hungarian); in PRE_FORM the cost is the
 // time to reach the slot along the planner's path (supplied by the caller).
+//
+// Interception when behind (docs/paper-mapping.md): when the U cannot be laid in time,
+// PRE_FORM holds an interception plan instead, chosen by its predicted capture time among
+// the chase (every USV on the capture circle about the target) and the blocks (the USVs
+// that can get there first laid still on the front of the capture circle about a point of
+// the target's predicted path, the rest chasing). The chase means ENCIRCLE at once, as before.
+// Land (docs/paper-mapping.md, "Capture near land"): the circles share the open water
+// about the target, and no slot is given inside an expanded obstacle or off the map.
 
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <map>
 #include <vector>
 
+#include "usv/hunt/capture.hpp"
 #include "usv/hunt/coordinator.hpp"
 #include "usv/hunt/formation.hpp"
 #include "usv/geometry/polygon.hpp"
@@ -57,7 +67,48 @@ struct PaperSettings {
   double boundary_alert_m = 150.0;
   /// The target escapes at the boundary: its predicted path ends there.
   geom::Aabb bounds{{-1e9, -1e9}, {1e9, 1e9}};
+  /// No slot is ever given inside one of these (the planner's expanded obstacles).
+  std::vector<geom::Obstacle> expanded_obstacles;
+  /// Land as the target meets it: the headings it closes are left out of the circles.
+  Shore shore;
+  /// Slots moved off land keep at least this from each other, m.
+  double slot_separation_m = 12.0;
+  /// Interception: a blocker must be on its still slot this long before the target
+  /// reaches the block's centre, s.
+  double intercept_margin_s = 3.0;
+  /// A block is taken over the chase only when predicted this share sooner.
+  double intercept_block_gain = 0.15;
 };
+
+/// A plan for a hunt that cannot lay the U in time (docs/paper-mapping.md).
+struct InterceptPlan {
+  int blockers = 0;  // 0: the chase
+  /// Predicted time from now to the capture circle closed about the target, s; infinity
+  /// when the target reaches the boundary first.
+  double capture_s = std::numeric_limits<double>::infinity();
+  double block_time_s = 0.0;  // when the target reaches the block's centre, s from now
+  geom::Vec2 block_centre_m;  // a point of the predicted path
+  /// slots[i] is vessel i's: blockers' slots are still, the chasers' move with the target.
+  std::vector<VirtualPoint> slots;
+  std::vector<bool> is_blocker;
+};
+
+/// The plan of least predicted capture time among the chase and, for every point of the
+/// path (every sample_step_s) and every number of blockers 1 .. n - 1, the block there.
+/// Chase: the capture circle (radius_m) about the moving target, each vessel's time its
+/// intercept time of its slot; capture at the slowest. Block at path point P (time t): the
+/// capture circle about P, point 0 along the path's direction; its `blockers` points
+/// nearest that direction are laid still, given to vessels that reach them by t - margin_s
+/// at v_ship in a straight line; the others are chased as offsets from the moving target;
+/// capture at max(t, slowest chaser). A plan whose capture comes after
+/// time_to_boundary_s is not taken; with none left, the chase. A block replaces the chase
+/// only when it is predicted `block_gain` sooner (a share: the straight-line times flatter a
+/// block raced for far ahead); among blocks ties go to the earlier point, then the fewer
+/// blockers.
+InterceptPlan planInterception(const std::vector<geom::Vec2>& vessels, const TargetSnapshot& target,
+                               const std::vector<PredictedPoint>& path, double time_to_boundary_s,
+                               double v_ship_mps, double radius_m, double margin_s, double block_gain = 0.15,
+                               double sample_step_s = 1.0);
 
 /// Time for a vessel at `from` sailing at speed_mps to meet the (moving) slot, s; a very
 /// large number when the slot outruns it.
@@ -77,6 +128,9 @@ class PaperCoordinator final : public HuntStrategy {
   /// The interception points and their mean from the last PRE_FORM update (for viewers).
   const std::vector<geom::Vec2>& interceptionPoints() const { return interception_points_; }
   geom::Vec2 pMid() const { return p_mid_; }
+  /// The interception plan PRE_FORM holds while the U cannot be laid in time.
+  const InterceptPlan& interceptPlan() const { return intercept_; }
+  bool intercepting() const { return intercepting_; }
 
  private:
   void enter(Phase phase, double now_s);
@@ -120,6 +174,14 @@ class PaperCoordinator final : public HuntStrategy {
   TargetFrame u_frame_;          // the frame the U was laid in
   double u_entry_y_ = 0.0;       // local y of the U's outermost slots
   bool ambush_feasible_ = true;  // every USV can be on the predicted path before the target
+  bool intercepting_ = false;    // PRE_FORM holds an interception plan, not the U
+  InterceptPlan intercept_;
+  geom::Vec2 intercept_target_m_;  // where the target was when the plan was made
+  /// The plan's slots now: the chasers' offsets carried along with the target.
+  std::vector<VirtualPoint> interceptSlots(const TargetSnapshot& target) const;
+  /// The capture/encircling circle on the water about the target (shore-aware).
+  std::vector<VirtualPoint> circleOnWater(const TargetSnapshot& target, int n, double radius_m, double horizon_m) const;
+  std::vector<VirtualPoint> offLand(std::vector<VirtualPoint> slots, geom::Vec2 centre) const;
 };
 
 }  // namespace usv::hunt
