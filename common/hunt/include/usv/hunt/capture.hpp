@@ -1,5 +1,5 @@
 #pragma once
-// The capture criterion (docs/hunt.md): the target is captured when, continuously for
+// The capture criterion (docs/scenario.md, Outcomes): the target is captured when, continuously for
 // hold_s seconds, (1) every active USV is within capture_radius + tolerance of the target,
 // (2) the target lies inside the convex hull of the USVs, and (3) seen from the target no
 // angular gap between consecutive USVs exceeds max_gap. A single USV can never capture.
