@@ -19,6 +19,7 @@ target_compile_definitions(movingai_test PRIVATE USV_MOVINGAI_DIR="${PROJECT_SOU
 usv_gtest(formation_test LABEL unit SOURCES formation_test.cpp LIBS usv::hunt)
 usv_gtest(smoother_test LABEL unit SOURCES smoother_test.cpp LIBS usv::planner)
 usv_gtest(planner_test LABEL unit SOURCES planner_test.cpp LIBS usv::planner usv::scenario)
+usv_gtest(plan_stages_test LABEL unit SOURCES plan_stages_test.cpp LIBS usv::planner)
 target_compile_definitions(planner_test PRIVATE USV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 usv_gtest(dds_json_test LABEL unit SOURCES dds_json_test.cpp LIBS usv::dds)
 usv_gtest(record_test LABEL unit SOURCES record_test.cpp LIBS usv::record)

@@ -350,7 +350,7 @@ TEST(Planner, BudgetIsNeverExceededByMoreThanOneStep) {
     return clock;
   };
   Planner p(m.bounds, m.truth, m.planning, smallConfig(), o);
-  std::set<std::string> stages;
+  std::set<PlanStage> stages;
   int found = 0;
   for (const double heading : {0.25 * geom::kPi, -0.75 * geom::kPi}) {
     for (int budget = 1; budget <= 60; ++budget) {  // a whole plan takes about 25 readings
@@ -366,7 +366,7 @@ TEST(Planner, BudgetIsNeverExceededByMoreThanOneStep) {
       if (r.metrics.budget_hit) {
         stages.insert(r.metrics.budget_stage);
         // The reading that found the deadline passed, then the stage time and the total.
-        EXPECT_LE(readings_after_deadline, 3) << "budget " << budget << " stage " << r.metrics.budget_stage;
+        EXPECT_LE(readings_after_deadline, 3) << "budget " << budget << " stage " << toString(r.metrics.budget_stage);
         EXPECT_LE(r.metrics.time.total_ms, budget + 3.0);
         if (r.status != PlanStatus::kFound) {
           EXPECT_EQ(r.status, PlanStatus::kBudgetExhausted) << r.message;
@@ -382,7 +382,7 @@ TEST(Planner, BudgetIsNeverExceededByMoreThanOneStep) {
   }
   EXPECT_GT(found, 0);
   // The sweep ends queries in the search and in later stages.
-  EXPECT_TRUE(stages.count("search"));
+  EXPECT_TRUE(stages.count(PlanStage::kSearch));
   EXPECT_GE(stages.size(), 3u);
 }
 

@@ -58,7 +58,7 @@ TEST(Smoother, CaseOneFreeSquareCutsTheCorner) {
   const ExactClearance oracle(std::vector<geom::Obstacle>{});
   EXPECT_EQ(classifyCorner(kP, kT, kN, oracle, kRs), CornerCase::kCutCorner);
   const SmoothResult r = smoothPath({kP, kT, kN}, std::nullopt, oracle, config());
-  ASSERT_TRUE(r.ok) << r.failure;
+  ASSERT_TRUE(r.ok()) << r.failure;
   ASSERT_EQ(r.corners.size(), 1u);
   EXPECT_EQ(r.corners[0].corner_case, CornerCase::kCutCorner);
   EXPECT_EQ(r.corners[0].used, Construction::kFillet);
@@ -73,7 +73,7 @@ TEST(Smoother, CaseTwoObstacleBesideTheRunBeforeTurnsLate) {
   const ExactClearance oracle(std::vector<geom::Obstacle>{box("wall", {40, -20}, {98, -2}), kInnerIslet});
   EXPECT_EQ(classifyCorner(kP, kT, kN, oracle, kRs), CornerCase::kTurnLate);
   const SmoothResult r = smoothPath({kP, kT, kN}, std::nullopt, oracle, config());
-  ASSERT_TRUE(r.ok) << r.failure;
+  ASSERT_TRUE(r.ok()) << r.failure;
   ASSERT_EQ(r.corners.size(), 1u);
   EXPECT_EQ(r.corners[0].corner_case, CornerCase::kTurnLate);
   EXPECT_EQ(r.corners[0].used, Construction::kLate);
@@ -91,7 +91,7 @@ TEST(Smoother, CaseThreeObstacleBesideTheRunAfterTurnsEarly) {
   const ExactClearance oracle(std::vector<geom::Obstacle>{box("wall", {102, 2}, {120, 60}), kInnerIslet});
   EXPECT_EQ(classifyCorner(kP, kT, kN, oracle, kRs), CornerCase::kTurnEarly);
   const SmoothResult r = smoothPath({kP, kT, kN}, std::nullopt, oracle, config());
-  ASSERT_TRUE(r.ok) << r.failure;
+  ASSERT_TRUE(r.ok()) << r.failure;
   ASSERT_EQ(r.corners.size(), 1u);
   EXPECT_EQ(r.corners[0].corner_case, CornerCase::kTurnEarly);
   EXPECT_EQ(r.corners[0].used, Construction::kEarly);
@@ -107,7 +107,7 @@ TEST(Smoother, ObstacleAtTheCornerOnlyGoesAroundIt) {
   const ExactClearance oracle(std::vector<geom::Obstacle>{kInnerIslet});
   EXPECT_EQ(classifyCorner(kP, kT, kN, oracle, kRs), CornerCase::kAroundCorner);
   const SmoothResult r = smoothPath({kP, kT, kN}, std::nullopt, oracle, config());
-  ASSERT_TRUE(r.ok) << r.failure;
+  ASSERT_TRUE(r.ok()) << r.failure;
   EXPECT_EQ(r.corners[0].used, Construction::kAround);
   // Clearance forces the path outside the corner: longer than the polyline, but only a little.
   EXPECT_GT(r.path.length(), 200.0);
@@ -121,11 +121,11 @@ TEST(Smoother, PaperLiteralOrderUsesTheCaseConstructionFirst) {
   SmootherConfig c = config();
   c.prefer_fillet = false;
   const SmoothResult r = smoothPath({kP, kT, kN}, std::nullopt, oracle, c);
-  ASSERT_TRUE(r.ok);
+  ASSERT_TRUE(r.ok());
   EXPECT_EQ(r.corners[0].used, Construction::kLate);
   c.prefer_fillet = true;
   const SmoothResult shorter = smoothPath({kP, kT, kN}, std::nullopt, oracle, c);
-  ASSERT_TRUE(shorter.ok);
+  ASSERT_TRUE(shorter.ok());
   EXPECT_EQ(shorter.corners[0].used, Construction::kFillet);
   EXPECT_LT(shorter.path.length(), r.path.length());
 }
@@ -134,7 +134,7 @@ TEST(Smoother, FreeWaterZigZagIsNotLongerAndKeepsTheRadius) {
   const ExactClearance oracle(std::vector<geom::Obstacle>{});
   const std::vector<geom::Vec2> poly{{0, 0}, {60, 10}, {90, 70}, {160, 60}, {170, 140}, {100, 200}};
   const SmoothResult r = smoothPath(poly, std::nullopt, oracle, config());
-  ASSERT_TRUE(r.ok) << r.failure;
+  ASSERT_TRUE(r.ok()) << r.failure;
   EXPECT_LE(r.path.length(), polylineLength(poly));
   expectValid(r.path, oracle, poly.front(), poly.back());
 }
@@ -144,7 +144,7 @@ TEST(Smoother, TightCornersAreMergedIntoOneTurn) {
   const ExactClearance oracle(std::vector<geom::Obstacle>{});
   const std::vector<geom::Vec2> poly{{0, 0}, {50, 0}, {52.1213, 2.1213}, {52.1213, 60}};
   const SmoothResult r = smoothPath(poly, std::nullopt, oracle, config());
-  ASSERT_TRUE(r.ok) << r.failure;
+  ASSERT_TRUE(r.ok()) << r.failure;
   EXPECT_EQ(r.merged_corners, 1u);
   EXPECT_EQ(r.corners.size(), 1u);
   expectValid(r.path, oracle, poly.front(), poly.back());
@@ -155,7 +155,7 @@ TEST(Smoother, StartHeadingIsHonoured) {
   // Heading away from the goal: the path must leave along the heading and turn round.
   for (double heading : {geom::kPi, -geom::kPi / 2.0, 0.3}) {
     const SmoothResult r = smoothPath({{0, 0}, {200, 0}}, heading, oracle, config());
-    ASSERT_TRUE(r.ok) << r.failure;
+    ASSERT_TRUE(r.ok()) << r.failure;
     EXPECT_NEAR(geom::angleDifference(r.path.pieces().front().start_heading_rad, heading), 0.0, 1e-9);
     EXPECT_EQ(r.path.pieces().front().isArc(), true);
     expectValid(r.path, oracle, {0, 0}, {200, 0});
@@ -168,7 +168,7 @@ TEST(Smoother, FailsCleanlyWhereNoTurnFits) {
                                           box("inner", {-10, 4}, {46, 100})};
   const ExactClearance oracle(walls);
   const SmoothResult r = smoothPath({{0, 0}, {50, 0}, {50, 90}}, std::nullopt, oracle, config());
-  EXPECT_FALSE(r.ok);
+  EXPECT_FALSE(r.ok());
   EXPECT_TRUE(r.path.empty());
   EXPECT_FALSE(r.failure.empty());
 }
@@ -176,6 +176,6 @@ TEST(Smoother, FailsCleanlyWhereNoTurnFits) {
 TEST(Smoother, StopsWhenTheCallerSaysSo) {
   const ExactClearance oracle(std::vector<geom::Obstacle>{});
   const SmoothResult r = smoothPath({kP, kT, kN}, std::nullopt, oracle, config(), [] { return true; });
-  EXPECT_FALSE(r.ok);
-  EXPECT_EQ(r.failure, "budget");
+  EXPECT_FALSE(r.ok());
+  EXPECT_EQ(r.status, SmoothStatus::kBudgetExhausted);
 }

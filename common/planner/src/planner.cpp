@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "usv/planner/bspline.hpp"
+#include "usv/planner/plan_stages.hpp"
 #include "usv/planner/shared_grid.hpp"
 #include "usv/planner/simplify.hpp"
 
@@ -190,304 +191,171 @@ double Planner::turningRadius(std::optional<double> speed_mps) const {
   return r;
 }
 
-bool Planner::snapToFreeCell(geom::Vec2 p, Cell& cell) const {
-  const std::optional<Cell> c = grid_.cellOf(p);
-  if (!c) return false;
-  if (grid_.isFree(*c)) {
-    cell = *c;
-    return true;
+const char* toString(PlanStage stage) {
+  switch (stage) {
+    case PlanStage::kNone: return "";
+    case PlanStage::kStart: return "start";
+    case PlanStage::kSearch: return "search";
+    case PlanStage::kSimplify: return "simplify";
+    case PlanStage::kSmooth: return "smooth";
+    case PlanStage::kStartManoeuvre: return "start manoeuvre";
+    case PlanStage::kValidate: return "validate";
   }
+  return "unknown";
+}
+
+QueryClock::QueryClock(const std::function<double()>& now_ms, double budget_ms)
+    : now_ms_(now_ms), start_ms_(now_ms()), budget_ms_(budget_ms), deadline_ms_(start_ms_ + budget_ms) {}
+
+double QueryClock::lap() {
+  const double end = now();
+  const double ms = end - lap_end_ms_;
+  lap_end_ms_ = end;
+  return ms;
+}
+
+bool QueryClock::lapPastDeadline(PlanStage stage) {
+  if (lap_end_ms_ < deadline_ms_) return false;
+  noteHit(stage);
+  return true;
+}
+
+bool QueryClock::pastDeadline(PlanStage stage) {
+  if (now() < deadline_ms_) return false;
+  noteHit(stage);
+  return true;
+}
+
+void QueryClock::noteHit(PlanStage stage) {
+  if (hit_stage_ == PlanStage::kNone) hit_stage_ = stage;
+}
+
+std::function<bool()> QueryClock::stopAtDeadline() const {
+  return [this] { return now() >= deadline_ms_; };
+}
+
+std::string QueryClock::budgetMessage(const char* what) const {
+  std::ostringstream out;
+  out << what << " (budget " << budget_ms_ << " ms, hit in stage " << toString(hit_stage_) << ")";
+  return out.str();
+}
+
+std::optional<Cell> snapToFreeCell(const PlanningWorld& world, geom::Vec2 p) {
+  const OccupancyGrid& grid = world.grid;
+  const std::optional<Cell> c = grid.cellOf(p);
+  if (!c) return std::nullopt;
+  if (grid.isFree(*c)) return c;
   // The point is clear of the shapes but its cell touches one: take the nearest free cell
   // within three cells whose centre the point sees.
   double best = kInf;
+  Cell cell;
   for (int r = 1; r <= 3; ++r) {
     for (int dy = -r; dy <= r; ++dy) {
       for (int dx = -r; dx <= r; ++dx) {
         if (std::max(std::abs(dx), std::abs(dy)) != r) continue;
         const Cell q{c->x + dx, c->y + dy};
-        if (grid_.blocked(q)) continue;
-        const double d = geom::distance(grid_.centre(q), p);
-        if (d < best && planning_exact_->segmentClear({p, grid_.centre(q)}, config_.clearance_m)) {
+        if (grid.blocked(q)) continue;
+        const double d = geom::distance(grid.centre(q), p);
+        if (d < best && world.planning.segmentClear({p, grid.centre(q)}, world.config.clearance_m)) {
           best = d;
           cell = q;
         }
       }
     }
-    if (best < kInf) return true;
+    if (best < kInf) return cell;
   }
-  return false;
+  return std::nullopt;
 }
 
-PlanResult Planner::plan(const PlanRequest& request) {
-  PlanResult result;
-  plan(request, result);
-  return result;
-}
-
-void Planner::plan(const PlanRequest& request, PlanResult& result) {
-  const double t0 = now();
-  result.status = PlanStatus::kUnreachable;
-  result.method = request.method.value_or(config_.method);
-  result.message.clear();
-  result.path.clear();
-  result.curve = Path();
-  result.grid_path.clear();
-  result.polyline.clear();
-  result.corners.clear();
-  result.used_fallback = false;
-  result.metrics = PathMetrics();
-  const double budget = request.budget_ms.value_or(config_.budget_ms);
-  const double deadline = t0 + budget;
-  const double radius = turningRadius(request.speed_mps);
-  result.metrics.turning_radius_m = radius;
-  result.metrics.budget_ms = budget;
-  auto finish = [&](PlanStatus status, std::string message) {
-    result.status = status;
-    result.message = std::move(message);
-    result.metrics.time.total_ms = now() - t0;
-  };
-  // The time budget is checked at every search expansion and between stages, so a query
-  // ends at most one search step or one stage after its deadline, and says where.
-  auto noteBudgetHit = [&](const char* stage) {
-    if (result.metrics.budget_hit) return;
-    result.metrics.budget_hit = true;
-    result.metrics.budget_stage = stage;
-  };
-  auto deadlinePassed = [&](const char* stage) {
-    if (now() < deadline) return false;
-    noteBudgetHit(stage);
-    return true;
-  };
-  // Stage times from one clock reading per stage end (the previous end is the next start),
-  // and deadline checks on that same reading.
-  double t = 0.0;
-  auto lap = [&](double& stage_ms) {
-    const double end = now();
-    stage_ms = end - t;
-    t = end;
-  };
-  auto passedAtLap = [&](const char* stage) {
-    if (t < deadline) return false;
-    noteBudgetHit(stage);
-    return true;
-  };
-  auto budgetMessage = [&](const char* what) {
+EndpointCells checkEndpoints(const PlanningWorld& world, const PlanQuery& query) {
+  EndpointCells ends;
+  auto check = [&](geom::Vec2 p, const char* what, PlanStatus blocked, Cell& cell) {
     std::ostringstream out;
-    out << what << " (budget " << budget << " ms, hit in stage " << result.metrics.budget_stage << ")";
-    return out.str();
-  };
-
-  auto checkEnd = [&](geom::Vec2 p, const char* what, PlanStatus blocked, Cell& cell) -> bool {
-    std::ostringstream out;
-    if (!insideBounds(bounds_, p)) {
-      out << what << " " << formatPoint(p) << " is outside the map [" << bounds_.min.x << ", " << bounds_.max.x
-          << "] x [" << bounds_.min.y << ", " << bounds_.max.y << "]";
-      finish(blocked, out.str());
-      return false;
-    }
-    if (planning_exact_->distance(p) <= config_.clearance_m) {
+    const geom::Aabb& b = world.bounds;
+    if (!insideBounds(b, p)) {
+      out << what << " " << formatPoint(p) << " is outside the map [" << b.min.x << ", " << b.max.x << "] x ["
+          << b.min.y << ", " << b.max.y << "]";
+    } else if (world.planning.distance(p) <= world.config.clearance_m) {
       out << what << " " << formatPoint(p) << " is inside a planning (expanded) obstacle";
-      finish(blocked, out.str());
-      return false;
-    }
-    if (!snapToFreeCell(p, cell)) {
-      out << what << " " << formatPoint(p) << " has no free grid cell within 3 cells that it can see";
-      finish(blocked, out.str());
-      return false;
-    }
-    return true;
-  };
-  Cell start_cell;
-  Cell goal_cell;
-  if (!checkEnd(request.start, "start", PlanStatus::kStartBlocked, start_cell)) return;
-  if (!checkEnd(request.goal, "goal", PlanStatus::kGoalBlocked, goal_cell)) return;
-  if (!(budget > 0.0)) {
-    noteBudgetHit("start");
-    finish(PlanStatus::kBudgetExhausted, "zero time budget");
-    return;
-  }
-
-  // 1. Grid search.
-  SearchOptions so;
-  so.algorithm = config_.search;
-  so.heuristic = config_.heuristic;
-  so.limits.max_expansions = config_.max_expansions;
-  so.limits.should_stop = [this, deadline] { return now() >= deadline; };
-  so.limits.poll_every = 1;
-  t = now();
-  search_->search(start_cell, goal_cell, so, search_result_);
-  lap(result.metrics.time.search_ms);
-  result.metrics.nodes_expanded = search_result_.expanded;
-  switch (search_result_.status) {
-    case SearchStatus::kFound: break;
-    case SearchStatus::kStartBlocked: finish(PlanStatus::kStartBlocked, "start cell blocked"); return;
-    case SearchStatus::kGoalBlocked: finish(PlanStatus::kGoalBlocked, "goal cell blocked"); return;
-    case SearchStatus::kUnreachable: finish(PlanStatus::kUnreachable, "no grid path from start to goal"); return;
-    case SearchStatus::kBudgetExhausted:
-      noteBudgetHit("search");
-      finish(PlanStatus::kBudgetExhausted, budgetMessage("grid search ran out of budget"));
-      return;
-  }
-  if (passedAtLap("search")) {
-    finish(PlanStatus::kBudgetExhausted, budgetMessage("budget ran out with the grid search"));
-    return;
-  }
-  result.metrics.grid_path_cells = search_result_.cells.size();
-  result.grid_path.reserve(search_result_.cells.size() + 2);
-  result.grid_path.push_back(request.start);
-  for (const Cell& c : search_result_.cells) result.grid_path.push_back(grid_.centre(c));
-  result.grid_path.push_back(request.goal);
-
-  const ClearanceOracle& validator =
-      planning_fcl_ ? static_cast<const ClearanceOracle&>(*planning_fcl_) : *planning_exact_;
-
-  if (result.method == Method::kAStar) {
-    const std::vector<geom::Vec2> nodes = removeCollinear(result.grid_path);
-    result.path = SampledPath::fromPolyline(nodes, config_.sample_spacing_m);
-    lap(result.metrics.time.sample_ms);
-    result.polyline = nodes;
-    finish(PlanStatus::kFound, "");
-    computeMetrics(result, radius);
-    return;
-  }
-  if (result.method == Method::kBSpline) {
-    const std::vector<geom::Vec2> control = removeCollinear(result.grid_path);
-    BSplineCurve spline = bsplineThrough(control, config_.sample_spacing_m, 8);
-    lap(result.metrics.time.smooth_ms);
-    result.polyline = control;
-    result.path = std::move(spline.samples);
-    result.metrics.max_curvature = spline.max_curvature;
-    result.metrics.total_turning_deg = spline.total_turning_rad * kRadToDeg;
-    const double clearance = polylineClearance(result.path.points(), validator);
-    lap(result.metrics.time.validate_ms);
-    std::ostringstream note;
-    if (!(clearance > config_.clearance_m)) {
-      const double true_clearance = polylineClearance(result.path.points(), *true_exact_);
-      note << "B-spline touches or enters a planning (expanded) shape";
-      if (!(true_clearance > 0.0)) {
-        // How deep: the largest distance of a sample inside a true obstacle.
-        double depth = 0.0;
-        for (const geom::Vec2& q : result.path.points()) {
-          for (const geom::Obstacle& o : true_obstacles_) depth = std::max(depth, -signedDistance(o, q));
-        }
-        note << " and enters a true obstacle by up to " << depth << " m";
-      }
-    }
-    if (spline.max_curvature > 1.0 / radius + 1e-9) {
-      note << (note.tellp() > 0 ? "; " : "") << "B-spline curvature " << spline.max_curvature << " 1/m above 1/R = "
-           << 1.0 / radius;
-    }
-    finish(PlanStatus::kFound, note.str());
-    computeMetrics(result, radius);
-    return;
-  }
-
-  // 2. Simplification to the real turning points. Everything is built with 1 cm more
-  // clearance than is validated, so that FCL and the exact geometry never disagree about a
-  // path that grazes a shape.
-  const double build_clearance = config_.clearance_m + kBuildMargin_m;
-  SimplifyStats stats;
-  result.polyline = simplifyPath(result.grid_path, *planning_exact_, build_clearance, &stats);
-  tautenPath(result.polyline, *planning_exact_, build_clearance, config_.taut_passes, &stats);
-  lap(result.metrics.time.simplify_ms);
-  result.metrics.line_of_sight_checks = stats.line_of_sight_checks;
-  if (passedAtLap("simplify")) {
-    finish(PlanStatus::kBudgetExhausted, budgetMessage("budget ran out with the simplification"));
-    return;
-  }
-
-  // 3. Smoothing, with fallbacks: denser polylines (smaller turning steps).
-  SmootherConfig sc;
-  sc.turning_radius_m = radius;
-  sc.square_half_side_m = config_.smoothing_square_half_side_m;
-  sc.clearance_m = build_clearance;
-  auto stop = [this, deadline] { return now() >= deadline; };
-  SmoothResult smooth = smoothPath(result.polyline, request.start_heading_rad, *planning_exact_, sc, stop);
-  std::string fallback_note;
-  const double legs[] = {2.0 * radius, 0.5 * radius};
-  for (double max_leg : legs) {
-    if (smooth.ok || smooth.failure == "budget") break;
-    if (deadlinePassed("smooth")) {
-      smooth.failure = "budget";
-      break;
-    }
-    const std::string first_failure = smooth.failure;
-    std::vector<geom::Vec2> dense = simplifyPath(result.grid_path, *planning_exact_, build_clearance, &stats, max_leg);
-    tautenPath(dense, *planning_exact_, build_clearance, config_.taut_passes, &stats);
-    SmoothResult retry = smoothPath(dense, request.start_heading_rad, *planning_exact_, sc, stop);
-    std::ostringstream out;
-    out << "fallback: " << first_failure << "; re-planned with legs <= " << max_leg << " m";
-    fallback_note = out.str();
-    result.used_fallback = true;
-    if (retry.ok || retry.failure == "budget") {
-      smooth = std::move(retry);
-      result.polyline = std::move(dense);
+    } else if (const std::optional<Cell> free = snapToFreeCell(world, p)) {
+      cell = *free;
+      return true;
     } else {
-      smooth.failure = retry.failure;
+      out << what << " " << formatPoint(p) << " has no free grid cell within 3 cells that it can see";
     }
+    ends.failure = StageFailure{blocked, out.str()};
+    return false;
+  };
+  if (check(query.request.start, "start", PlanStatus::kStartBlocked, ends.start)) {
+    check(query.request.goal, "goal", PlanStatus::kGoalBlocked, ends.goal);
   }
-  if (!smooth.ok && smooth.failure != "budget" && request.start_heading_rad) {
-    // The path cannot leave the start along its heading: search for a start manoeuvre.
-    SmoothResult escaped;
-    std::string manoeuvre;
-    searchStartManoeuvre(request, goal_cell, radius, build_clearance, sc, so, deadline, stats, result.metrics, escaped,
-                         manoeuvre);
-    if (escaped.ok) {
-      fallback_note = "fallback: " + smooth.failure + "; " + manoeuvre;
-      result.used_fallback = true;
-      smooth = std::move(escaped);
-      result.polyline = smooth.polyline;
-    } else if (escaped.failure == "budget") {
-      smooth.failure = "budget";
-    } else if (!manoeuvre.empty()) {
-      smooth.failure += "; " + manoeuvre;
-    }
-  }
-  lap(result.metrics.time.smooth_ms);
-  if (!smooth.ok) {
-    std::ostringstream out;
-    if (smooth.failure == "budget") {
-      noteBudgetHit("smooth");
-      finish(PlanStatus::kBudgetExhausted, budgetMessage("smoothing ran out of budget"));
-      return;
-    }
-    out << "no feasible smooth path: " << smooth.failure << " [reproduce: start " << formatPoint(request.start)
-        << (request.start_heading_rad ? " heading_rad " + std::to_string(*request.start_heading_rad) : "")
-        << " goal " << formatPoint(request.goal) << " R " << radius << " Rs " << sc.square_half_side_m
-        << " resolution " << config_.resolution_m << "]";
-    finish(PlanStatus::kSmoothingFailed, out.str());
-    return;
-  }
-  result.curve = std::move(smooth.path);
-  result.corners = std::move(smooth.corners);
-  if (!smooth.polyline.empty()) result.polyline = std::move(smooth.polyline);
-  for (const CornerReport& c : result.corners) result.used_fallback = result.used_fallback || c.fallback;
+  return ends;
+}
 
-  if (passedAtLap("smooth")) {
-    finish(PlanStatus::kBudgetExhausted, budgetMessage("budget ran out with the smoothing"));
-    result.curve = Path();
-    result.corners.clear();
-    return;
+SearchOptions plannerSearchOptions(const PlanningWorld& world, const QueryClock& clock) {
+  SearchOptions so;
+  so.algorithm = world.config.search;
+  so.heuristic = world.config.heuristic;
+  so.limits.max_expansions = world.config.max_expansions;
+  so.limits.should_stop = clock.stopAtDeadline();
+  so.limits.poll_every = 1;
+  return so;
+}
+
+GridPath searchGridPath(const PlanningWorld& world, const PlanQuery& query, const EndpointCells& ends) {
+  GridPath path;
+  QueryClock& clock = query.clock;
+  if (!(clock.budgetMs() > 0.0)) {
+    clock.noteHit(PlanStage::kStart);
+    path.failure = StageFailure{PlanStatus::kBudgetExhausted, "zero time budget"};
+    return path;
   }
-
-  // 4. Validation of the whole path (FCL): G1, curvature, clearance.
-  const std::string invalid = validatePath(result.curve, validator, radius, config_.clearance_m);
-  lap(result.metrics.time.validate_ms);
-  if (!invalid.empty()) {
-    finish(PlanStatus::kSmoothingFailed, "smoothed path failed validation: " + invalid);
-    result.curve = Path();
-    return;
+  const SearchOptions so = plannerSearchOptions(world, clock);
+  clock.startLap();
+  world.search.search(ends.start, ends.goal, so, world.search_scratch);
+  path.ms = clock.lap();
+  const SearchResult& found = world.search_scratch;
+  path.nodes_expanded = found.expanded;
+  switch (found.status) {
+    case SearchStatus::kFound: break;
+    case SearchStatus::kStartBlocked:
+      path.failure = StageFailure{PlanStatus::kStartBlocked, "start cell blocked"};
+      return path;
+    case SearchStatus::kGoalBlocked:
+      path.failure = StageFailure{PlanStatus::kGoalBlocked, "goal cell blocked"};
+      return path;
+    case SearchStatus::kUnreachable:
+      path.failure = StageFailure{PlanStatus::kUnreachable, "no grid path from start to goal"};
+      return path;
+    case SearchStatus::kBudgetExhausted:
+      clock.noteHit(PlanStage::kSearch);
+      path.failure = StageFailure{PlanStatus::kBudgetExhausted, clock.budgetMessage("grid search ran out of budget")};
+      return path;
   }
+  if (clock.lapPastDeadline(PlanStage::kSearch)) {
+    path.failure = StageFailure{PlanStatus::kBudgetExhausted, clock.budgetMessage("budget ran out with the grid search")};
+    return path;
+  }
+  path.cells = found.cells.size();
+  path.points.reserve(found.cells.size() + 2);
+  path.points.push_back(query.request.start);
+  for (const Cell& c : found.cells) path.points.push_back(world.grid.centre(c));
+  path.points.push_back(query.request.goal);
+  return path;
+}
 
-  // A valid path finished by the validation past the deadline is still returned (only
-  // the sampling is left); the metrics say the budget was hit there.
-  passedAtLap("validate");
-
-  // 5. Samples.
-  result.path = SampledPath::fromPath(result.curve, config_.sample_spacing_m);
-  lap(result.metrics.time.sample_ms);
-  finish(PlanStatus::kFound, fallback_note);
-  computeMetrics(result, radius);
+SimplifiedPath simplifyGridPath(const PlanningWorld& world, const PlanQuery& query, const GridPath& grid_path) {
+  SimplifiedPath simplified;
+  SimplifyStats stats;
+  simplified.polyline = simplifyPath(grid_path.points, world.planning, query.build_clearance_m, &stats);
+  tautenPath(simplified.polyline, world.planning, query.build_clearance_m, world.config.taut_passes, &stats);
+  simplified.ms = query.clock.lap();
+  simplified.line_of_sight_checks = stats.line_of_sight_checks;
+  if (query.clock.lapPastDeadline(PlanStage::kSimplify)) {
+    simplified.failure =
+        StageFailure{PlanStatus::kBudgetExhausted, query.clock.budgetMessage("budget ran out with the simplification")};
+  }
+  return simplified;
 }
 
 namespace {
@@ -515,12 +383,12 @@ std::string describe(const StartManoeuvre& m) {
   return out.str();
 }
 
-}  // namespace
-
-void Planner::searchStartManoeuvre(const PlanRequest& request, Cell goal_cell, double radius, double build_clearance,
-                                   const SmootherConfig& sc, const SearchOptions& so, double deadline,
-                                   SimplifyStats& stats, PathMetrics& metrics, SmoothResult& out,
-                                   std::string& description) {
+// The start-manoeuvre fallback of smoothPolyline: `out.ok()` when a path was found,
+// kBudgetExhausted when the deadline passed before any; `description` says which
+// manoeuvre was used or why none. Adds the searches' expansions to `nodes_expanded`.
+void searchStartManoeuvre(const PlanningWorld& world, const PlanQuery& query, Cell goal_cell, const SmootherConfig& sc,
+                          SimplifyStats& stats, std::size_t& nodes_expanded, SmoothResult& out,
+                          std::string& description) {
   // Forward motions of curvature <= 1/R from the start pose: a straight of 0 to 3 R, an
   // arc of 30 to 330 degrees to either side, and a straight of 0 or R. The planner's own
   // pipeline (grid search, simplification, smoothing) continues from each end pose with
@@ -529,14 +397,17 @@ void Planner::searchStartManoeuvre(const PlanRequest& request, Cell goal_cell, d
   // to the goal) until the bound reaches the best path found, kMaxPlans plans were made
   // or the deadline passes. A blocked straight or arc blocks every longer one.
   constexpr int kMaxPlans = 24;
+  const PlanRequest& request = query.request;
+  const double radius = query.radius_m;
+  const double build_clearance = query.build_clearance_m;
   const double h0 = *request.start_heading_rad;
   const geom::Vec2 start = request.start;
-  const ClearanceOracle& oracle = *planning_exact_;
+  const ClearanceOracle& oracle = world.planning;
   std::vector<StartManoeuvre> candidates;
   const double first_straights[] = {0.0, 0.5 * radius, radius, 2.0 * radius, 3.0 * radius};
   const double last_straights[] = {0.0, radius};
   auto add = [&](double s0, double phi, double sigma, double s1, geom::Vec2 end, double end_heading) {
-    if (!insideBounds(bounds_, end)) return;
+    if (!insideBounds(world.bounds, end)) return;
     StartManoeuvre m;
     m.s0 = s0;
     m.phi = phi;
@@ -576,34 +447,31 @@ void Planner::searchStartManoeuvre(const PlanRequest& request, Cell goal_cell, d
   }
   std::stable_sort(candidates.begin(), candidates.end(),
                    [](const StartManoeuvre& a, const StartManoeuvre& b) { return a.bound < b.bound; });
-  auto stop = [this, deadline] { return now() >= deadline; };
+  const SearchOptions so = plannerSearchOptions(world, query.clock);
+  const auto stop = query.clock.stopAtDeadline();
   double best_total = kInf;
   const StartManoeuvre* best = nullptr;
   int plans = 0;
   for (const StartManoeuvre& m : candidates) {
     if (m.bound >= best_total || plans >= kMaxPlans) break;
-    if (now() >= deadline) {
-      if (!metrics.budget_hit) {
-        metrics.budget_hit = true;
-        metrics.budget_stage = "start manoeuvre";
-      }
-      if (!best) out.failure = "budget";
+    if (query.clock.pastDeadline(PlanStage::kStartManoeuvre)) {
+      if (!best) out.status = SmoothStatus::kBudgetExhausted;
       break;
     }
-    Cell from;
-    if (!snapToFreeCell(m.end, from)) continue;
-    search_->search(from, goal_cell, so, search_result_);
-    metrics.nodes_expanded += search_result_.expanded;
-    if (search_result_.status != SearchStatus::kFound) continue;
+    const std::optional<Cell> from = snapToFreeCell(world, m.end);
+    if (!from) continue;
+    world.search.search(*from, goal_cell, so, world.search_scratch);
+    nodes_expanded += world.search_scratch.expanded;
+    if (world.search_scratch.status != SearchStatus::kFound) continue;
     ++plans;
     std::vector<geom::Vec2> nodes{m.end};
-    for (const Cell& c : search_result_.cells) nodes.push_back(grid_.centre(c));
+    for (const Cell& c : world.search_scratch.cells) nodes.push_back(world.grid.centre(c));
     nodes.push_back(request.goal);
     std::vector<geom::Vec2> poly = simplifyPath(nodes, oracle, build_clearance, &stats);
-    tautenPath(poly, oracle, build_clearance, config_.taut_passes, &stats);
+    tautenPath(poly, oracle, build_clearance, world.config.taut_passes, &stats);
     if (poly.size() >= 2 && geom::distance(poly[0], poly[1]) <= 0.0) continue;
     SmoothResult retry = smoothPath(poly, m.end_heading, oracle, sc, stop);
-    if (!retry.ok) continue;
+    if (!retry.ok()) continue;
     const double total = m.length + retry.path.length();
     if (total < best_total) {
       best_total = total;
@@ -612,7 +480,7 @@ void Planner::searchStartManoeuvre(const PlanRequest& request, Cell goal_cell, d
     }
   }
   if (!best) {
-    if (out.failure.empty()) {
+    if (out.status != SmoothStatus::kBudgetExhausted) {
       std::ostringstream why;
       why << "no plan from any of " << candidates.size() << " start manoeuvres (" << plans << " tried)";
       description = why.str();
@@ -634,6 +502,275 @@ void Planner::searchStartManoeuvre(const PlanRequest& request, Cell goal_cell, d
   std::ostringstream what;
   what << describe(*best) << " then re-planned from there";
   description = what.str();
+}
+
+}  // namespace
+
+SmoothedPath smoothPolyline(const PlanningWorld& world, const PlanQuery& query, const EndpointCells& ends,
+                            const GridPath& grid_path, SimplifiedPath simplified) {
+  SmoothedPath out;
+  QueryClock& clock = query.clock;
+  const PlanRequest& request = query.request;
+  const double radius = query.radius_m;
+  SmootherConfig sc;
+  sc.turning_radius_m = radius;
+  sc.square_half_side_m = world.config.smoothing_square_half_side_m;
+  sc.clearance_m = query.build_clearance_m;
+  const auto stop = clock.stopAtDeadline();
+  out.polyline = std::move(simplified.polyline);
+  SmoothResult smooth = smoothPath(out.polyline, request.start_heading_rad, world.planning, sc, stop);
+  // Fallbacks: denser polylines (smaller turning steps), then a start manoeuvre.
+  SimplifyStats stats;  // of the retries (PathMetrics counts the first simplification)
+  const double legs[] = {2.0 * radius, 0.5 * radius};
+  for (double max_leg : legs) {
+    if (smooth.ok() || smooth.status == SmoothStatus::kBudgetExhausted) break;
+    if (clock.pastDeadline(PlanStage::kSmooth)) {
+      smooth.status = SmoothStatus::kBudgetExhausted;
+      break;
+    }
+    const std::string first_failure = smooth.failure;
+    std::vector<geom::Vec2> dense =
+        simplifyPath(grid_path.points, world.planning, query.build_clearance_m, &stats, max_leg);
+    tautenPath(dense, world.planning, query.build_clearance_m, world.config.taut_passes, &stats);
+    SmoothResult retry = smoothPath(dense, request.start_heading_rad, world.planning, sc, stop);
+    std::ostringstream note;
+    note << "fallback: " << first_failure << "; re-planned with legs <= " << max_leg << " m";
+    out.fallback_note = note.str();
+    out.used_fallback = true;
+    if (retry.ok() || retry.status == SmoothStatus::kBudgetExhausted) {
+      smooth = std::move(retry);
+      out.polyline = std::move(dense);
+    } else {
+      smooth.status = retry.status;
+      smooth.failure = retry.failure;
+    }
+  }
+  if (!smooth.ok() && smooth.status != SmoothStatus::kBudgetExhausted && request.start_heading_rad) {
+    // The path cannot leave the start along its heading: search for a start manoeuvre.
+    SmoothResult escaped;
+    std::string manoeuvre;
+    searchStartManoeuvre(world, query, ends.goal, sc, stats, out.nodes_expanded, escaped, manoeuvre);
+    if (escaped.ok()) {
+      out.fallback_note = "fallback: " + smooth.failure + "; " + manoeuvre;
+      out.used_fallback = true;
+      smooth = std::move(escaped);
+      out.polyline = smooth.polyline;
+    } else if (escaped.status == SmoothStatus::kBudgetExhausted) {
+      smooth.status = SmoothStatus::kBudgetExhausted;
+    } else if (!manoeuvre.empty()) {
+      smooth.failure += "; " + manoeuvre;
+    }
+  }
+  out.ms = clock.lap();
+  if (!smooth.ok()) {
+    if (smooth.status == SmoothStatus::kBudgetExhausted) {
+      clock.noteHit(PlanStage::kSmooth);
+      out.failure = StageFailure{PlanStatus::kBudgetExhausted, clock.budgetMessage("smoothing ran out of budget")};
+      return out;
+    }
+    std::ostringstream why;
+    why << "no feasible smooth path: " << smooth.failure << " [reproduce: start " << formatPoint(request.start)
+        << (request.start_heading_rad ? " heading_rad " + std::to_string(*request.start_heading_rad) : "")
+        << " goal " << formatPoint(request.goal) << " R " << radius << " Rs " << sc.square_half_side_m
+        << " resolution " << world.config.resolution_m << "]";
+    out.failure = StageFailure{PlanStatus::kSmoothingFailed, why.str()};
+    return out;
+  }
+  out.curve = std::move(smooth.path);
+  out.corners = std::move(smooth.corners);
+  if (!smooth.polyline.empty()) out.polyline = std::move(smooth.polyline);
+  for (const CornerReport& c : out.corners) out.used_fallback = out.used_fallback || c.fallback;
+  if (clock.lapPastDeadline(PlanStage::kSmooth)) {
+    out.failure = StageFailure{PlanStatus::kBudgetExhausted, clock.budgetMessage("budget ran out with the smoothing")};
+    out.curve = Path();
+    out.corners.clear();
+  }
+  return out;
+}
+
+ValidatedPath validateCurve(const PlanningWorld& world, const PlanQuery& query, Path curve) {
+  ValidatedPath validated;
+  const std::string invalid = validatePath(curve, world.validator, query.radius_m, world.config.clearance_m);
+  validated.ms = query.clock.lap();
+  if (!invalid.empty()) {
+    validated.failure = StageFailure{PlanStatus::kSmoothingFailed, "smoothed path failed validation: " + invalid};
+    return validated;
+  }
+  // A valid path finished past the deadline is still returned (only the sampling is
+  // left); the metrics say the budget was hit here.
+  query.clock.lapPastDeadline(PlanStage::kValidate);
+  validated.curve = std::move(curve);
+  return validated;
+}
+
+SampledOutput sampleCurve(const PlanningWorld& world, const PlanQuery& query, const Path& curve) {
+  SampledOutput sampled;
+  sampled.path = SampledPath::fromPath(curve, world.config.sample_spacing_m);
+  sampled.ms = query.clock.lap();
+  return sampled;
+}
+
+SampledOutput gridPathAsPolyline(const PlanningWorld& world, const PlanQuery& query, const GridPath& grid_path) {
+  SampledOutput out;
+  out.polyline = removeCollinear(grid_path.points);
+  out.path = SampledPath::fromPolyline(out.polyline, world.config.sample_spacing_m);
+  out.ms = query.clock.lap();
+  return out;
+}
+
+SampledOutput bsplineOfGridPath(const PlanningWorld& world, const PlanQuery& query, const GridPath& grid_path) {
+  SampledOutput out;
+  out.polyline = removeCollinear(grid_path.points);
+  BSplineCurve spline = bsplineThrough(out.polyline, world.config.sample_spacing_m, 8);
+  out.ms = query.clock.lap();
+  out.path = std::move(spline.samples);
+  out.max_curvature = spline.max_curvature;
+  out.total_turning_deg = spline.total_turning_rad * kRadToDeg;
+  const double clearance = polylineClearance(out.path.points(), world.validator);
+  out.validate_ms = query.clock.lap();
+  std::ostringstream note;
+  if (!(clearance > world.config.clearance_m)) {
+    const double true_clearance = polylineClearance(out.path.points(), world.truth);
+    note << "B-spline touches or enters a planning (expanded) shape";
+    if (!(true_clearance > 0.0)) {
+      // How deep: the largest distance of a sample inside a true obstacle.
+      double depth = 0.0;
+      for (const geom::Vec2& q : out.path.points()) {
+        for (const geom::Obstacle& o : world.true_obstacles) depth = std::max(depth, -signedDistance(o, q));
+      }
+      note << " and enters a true obstacle by up to " << depth << " m";
+    }
+  }
+  if (spline.max_curvature > 1.0 / query.radius_m + 1e-9) {
+    note << (note.tellp() > 0 ? "; " : "") << "B-spline curvature " << spline.max_curvature << " 1/m above 1/R = "
+         << 1.0 / query.radius_m;
+  }
+  out.note = note.str();
+  return out;
+}
+
+PlanResult Planner::plan(const PlanRequest& request) {
+  PlanResult result;
+  plan(request, result);
+  return result;
+}
+
+PlanningWorld Planner::planningWorld() {
+  const ClearanceOracle& validator =
+      planning_fcl_ ? static_cast<const ClearanceOracle&>(*planning_fcl_) : *planning_exact_;
+  return PlanningWorld{bounds_,           grid_,     *search_,         search_result_, *planning_exact_,
+                       validator,         *true_exact_, true_obstacles_, config_};
+}
+
+namespace {
+
+// What each stage's result leaves in the PlanResult (also when the stage failed: the
+// caller sees how far the query got).
+void record(PlanResult& result, const GridPath& grid_path) {
+  result.metrics.time.search_ms = grid_path.ms;
+  result.metrics.nodes_expanded = grid_path.nodes_expanded;
+  result.metrics.grid_path_cells = grid_path.cells;
+  result.grid_path.assign(grid_path.points.begin(), grid_path.points.end());
+}
+
+void record(PlanResult& result, const SimplifiedPath& simplified) {
+  result.metrics.time.simplify_ms = simplified.ms;
+  result.metrics.line_of_sight_checks = simplified.line_of_sight_checks;
+  result.polyline.assign(simplified.polyline.begin(), simplified.polyline.end());
+}
+
+void record(PlanResult& result, SmoothedPath& smoothed) {
+  result.metrics.time.smooth_ms = smoothed.ms;
+  result.metrics.nodes_expanded += smoothed.nodes_expanded;
+  result.polyline = std::move(smoothed.polyline);
+  result.used_fallback = smoothed.used_fallback;
+  result.curve = std::move(smoothed.curve);
+  result.corners = std::move(smoothed.corners);
+}
+
+void record(PlanResult& result, ValidatedPath& validated) {
+  result.metrics.time.validate_ms = validated.ms;
+  result.curve = std::move(validated.curve);
+}
+
+// Ends the query: status, message, total time and where the budget was hit.
+void endQuery(PlanResult& result, const QueryClock& clock, PlanStatus status, std::string message) {
+  result.status = status;
+  result.message = std::move(message);
+  result.metrics.time.total_ms = clock.now() - clock.startMs();
+  result.metrics.budget_hit = clock.hit();
+  result.metrics.budget_stage = clock.hitStage();
+}
+
+void endQuery(PlanResult& result, const QueryClock& clock, const StageResult& failed) {
+  endQuery(result, clock, failed.failure->status, failed.failure->message);
+}
+
+}  // namespace
+
+void Planner::plan(const PlanRequest& request, PlanResult& result) {
+  QueryClock clock(options_.now_ms, request.budget_ms.value_or(config_.budget_ms));
+  startResult(request, clock.budgetMs(), result);
+  const PlanningWorld world = planningWorld();
+  const PlanQuery query{request, result.metrics.turning_radius_m, config_.clearance_m + kBuildMargin_m, clock};
+
+  const EndpointCells ends = checkEndpoints(world, query);
+  if (!ends.ok()) return endQuery(result, clock, ends);
+  const GridPath grid_path = searchGridPath(world, query, ends);
+  record(result, grid_path);
+  if (!grid_path.ok()) return endQuery(result, clock, grid_path);
+
+  if (result.method == Method::kAStar) return endWithGridPath(result, clock, gridPathAsPolyline(world, query, grid_path));
+  if (result.method == Method::kBSpline) return endWithBSpline(result, clock, bsplineOfGridPath(world, query, grid_path));
+
+  SimplifiedPath simplified = simplifyGridPath(world, query, grid_path);
+  record(result, simplified);
+  if (!simplified.ok()) return endQuery(result, clock, simplified);
+  SmoothedPath smoothed = smoothPolyline(world, query, ends, grid_path, std::move(simplified));
+  record(result, smoothed);
+  if (!smoothed.ok()) return endQuery(result, clock, smoothed);
+  ValidatedPath validated = validateCurve(world, query, std::move(result.curve));
+  record(result, validated);
+  if (!validated.ok()) return endQuery(result, clock, validated);
+  SampledOutput sampled = sampleCurve(world, query, result.curve);
+  result.metrics.time.sample_ms = sampled.ms;
+  result.path = std::move(sampled.path);
+  endQuery(result, clock, PlanStatus::kFound, smoothed.fallback_note);
+  computeMetrics(result, query.radius_m);
+}
+
+void Planner::startResult(const PlanRequest& request, double budget_ms, PlanResult& result) const {
+  result.status = PlanStatus::kUnreachable;
+  result.method = request.method.value_or(config_.method);
+  result.message.clear();
+  result.path.clear();
+  result.curve = Path();
+  result.grid_path.clear();
+  result.polyline.clear();
+  result.corners.clear();
+  result.used_fallback = false;
+  result.metrics = PathMetrics();
+  result.metrics.turning_radius_m = turningRadius(request.speed_mps);
+  result.metrics.budget_ms = budget_ms;
+}
+
+void Planner::endWithGridPath(PlanResult& result, const QueryClock& clock, SampledOutput sampled) const {
+  result.metrics.time.sample_ms = sampled.ms;
+  result.path = std::move(sampled.path);
+  result.polyline = std::move(sampled.polyline);
+  endQuery(result, clock, PlanStatus::kFound, "");
+  computeMetrics(result, result.metrics.turning_radius_m);
+}
+
+void Planner::endWithBSpline(PlanResult& result, const QueryClock& clock, SampledOutput sampled) const {
+  result.metrics.time.smooth_ms = sampled.ms;
+  result.metrics.time.validate_ms = sampled.validate_ms;
+  result.polyline = std::move(sampled.polyline);
+  result.path = std::move(sampled.path);
+  result.metrics.max_curvature = sampled.max_curvature;
+  result.metrics.total_turning_deg = sampled.total_turning_deg;
+  endQuery(result, clock, PlanStatus::kFound, std::move(sampled.note));
+  computeMetrics(result, result.metrics.turning_radius_m);
 }
 
 void Planner::computeMetrics(PlanResult& result, double radius) const {

@@ -28,6 +28,18 @@ const char* toString(Construction c) {
   return "unknown";
 }
 
+const char* toString(SmoothStatus status) {
+  switch (status) {
+    case SmoothStatus::kNotRun: return "not_run";
+    case SmoothStatus::kSmoothed: return "smoothed";
+    case SmoothStatus::kBadInput: return "bad_input";
+    case SmoothStatus::kNoFeasibleTurn: return "no_feasible_turn";
+    case SmoothStatus::kCheckLimit: return "check_limit";
+    case SmoothStatus::kBudgetExhausted: return "budget_exhausted";
+  }
+  return "unknown";
+}
+
 namespace {
 
 constexpr double kPi = geom::kPi;
@@ -209,10 +221,12 @@ SmoothResult smoothPath(const std::vector<geom::Vec2>& polyline, std::optional<d
                         const std::function<bool()>& should_stop) {
   SmoothResult result;
   if (polyline.size() < 2) {
+    result.status = SmoothStatus::kBadInput;
     result.failure = "polyline needs at least two points";
     return result;
   }
   if (!(cfg.turning_radius_m > 0.0)) {
+    result.status = SmoothStatus::kBadInput;
     result.failure = "turning radius must be > 0";
     return result;
   }
@@ -222,6 +236,7 @@ SmoothResult smoothPath(const std::vector<geom::Vec2>& polyline, std::optional<d
     if (poly.empty() || geom::distance(poly.back(), p) > 1e-9) poly.push_back(p);
   }
   if (poly.size() < 2) {
+    result.status = SmoothStatus::kBadInput;
     result.failure = "start and goal coincide";
     return result;
   }
@@ -271,6 +286,7 @@ SmoothResult smoothPath(const std::vector<geom::Vec2>& polyline, std::optional<d
   std::size_t k = 0;
   bool ok = false;
   std::string failure;
+  SmoothStatus failed_with = SmoothStatus::kNoFeasibleTurn;
   while (true) {
     if (k == 0) {
       if (next[0] >= cands[0].size()) {
@@ -289,10 +305,12 @@ SmoothResult smoothPath(const std::vector<geom::Vec2>& polyline, std::optional<d
       break;
     }
     if (should_stop && should_stop()) {
-      failure = "budget";
+      failed_with = SmoothStatus::kBudgetExhausted;
+      failure = "ran out of time budget";
       break;
     }
     if (result.checks >= cfg.max_checks) {
+      failed_with = SmoothStatus::kCheckLimit;
       failure = "clearance-check budget used up";
       break;
     }
@@ -341,6 +359,7 @@ SmoothResult smoothPath(const std::vector<geom::Vec2>& polyline, std::optional<d
     --k;
   }
   if (!ok) {
+    result.status = failed_with;
     result.failure = failure;
     return result;
   }
@@ -365,6 +384,7 @@ SmoothResult smoothPath(const std::vector<geom::Vec2>& polyline, std::optional<d
     }
   }
   if (result.path.empty()) {
+    result.status = SmoothStatus::kNoFeasibleTurn;
     result.failure = "empty path";
     return result;
   }
@@ -384,7 +404,7 @@ SmoothResult smoothPath(const std::vector<geom::Vec2>& polyline, std::optional<d
     rep.fallback = !(first_choice && d.standoff == 0.0);
     result.corners.push_back(rep);
   }
-  result.ok = true;
+  result.status = SmoothStatus::kSmoothed;
   return result;
 }
 

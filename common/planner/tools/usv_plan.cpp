@@ -218,7 +218,7 @@ int main(int argc, char** argv) {
       << ", \"sample\": " << json(m.time.sample_ms) << "},\n";
     o << "  \"budget_ms\": " << json(m.budget_ms) << ",\n";
     o << "  \"budget_hit\": " << (m.budget_hit ? "true" : "false") << ",\n";
-    o << "  \"budget_stage\": " << (m.budget_hit ? jsonString(m.budget_stage) : std::string("null")) << ",\n";
+    o << "  \"budget_stage\": " << (m.budget_hit ? jsonString(planner::toString(m.budget_stage)) : std::string("null")) << ",\n";
     o << "  \"turning_radius_m\": " << json(m.turning_radius_m) << ",\n";
     o << "  \"collision_free\": " << (m.collision_free ? "true" : "false") << ",\n";
     o << "  \"curvature_ok\": " << (m.curvature_ok ? "true" : "false") << ",\n";
@@ -247,7 +247,7 @@ int main(int argc, char** argv) {
     std::cout << "status: " << planner::toString(result.status) << "\n";
     if (!result.message.empty()) std::cout << "message: " << result.message << "\n";
     if (m.budget_hit) {
-      std::cout << "budget: hit in stage " << m.budget_stage << " (budget " << m.budget_ms << " ms)\n";
+      std::cout << "budget: hit in stage " << planner::toString(m.budget_stage) << " (budget " << m.budget_ms << " ms)\n";
     }
     if (result.ok()) {
       std::cout << std::fixed << std::setprecision(2) << "method: " << planner::toString(result.method) << "\n"

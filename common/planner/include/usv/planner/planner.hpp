@@ -3,7 +3,7 @@
 // the collision worlds are built in the constructor, and plan() can then be called many
 // times per second (it reuses its search buffers). Not thread-safe: one Planner per thread.
 //
-// Pipeline of Method::kProposed: grid search (A* with jump-point pruning, optimal on the
+// Pipeline of Method::kProposed, one function a stage (plan_stages.hpp): grid search (A* with jump-point pruning, optimal on the
 // 8-connected grid) -> divide-and-conquer line-of-sight simplification (simplify.hpp)
 // -> Algorithm 1 smoothing into lines and arcs (smoother.hpp) -> validation of the whole
 // path with FCL (clearance from the planning shapes, curvature <= 1/R, G1) -> samples.
@@ -37,6 +37,16 @@ enum class PlanStatus {
 };
 const char* toString(PlanStatus status);
 const char* toString(Method method);
+
+/// The stage a query was in when its time budget ran out (PathMetrics::budget_stage).
+enum class PlanStage { kNone, kStart, kSearch, kSimplify, kSmooth, kStartManoeuvre, kValidate };
+/// "start", "search", "simplify", "smooth", "start manoeuvre", "validate"; kNone: "".
+const char* toString(PlanStage stage);
+
+// The stages of plan() and what they share (plan_stages.hpp).
+struct PlanningWorld;
+class QueryClock;
+struct SampledOutput;
 
 struct PlanRequest {
   geom::Vec2 start;                        // world frame, m
@@ -73,7 +83,7 @@ struct PathMetrics {
   StageTimes time;
   double budget_ms = 0.0;        // the query's time budget
   bool budget_hit = false;       // the deadline passed during the query (it ended there)
-  std::string budget_stage;      // where: start, search, simplify, smooth, start manoeuvre, validate
+  PlanStage budget_stage = PlanStage::kNone;  // where (kNone unless budget_hit)
 };
 
 struct PlanResult {
@@ -141,11 +151,11 @@ class Planner {
  private:
   double now() const;
   void buildGrid();
-  // The start-manoeuvre fallback (planner.cpp): `out.ok` when a path was found.
-  void searchStartManoeuvre(const PlanRequest& request, Cell goal_cell, double radius, double build_clearance,
-                            const SmootherConfig& sc, const SearchOptions& so, double deadline, SimplifyStats& stats,
-                            PathMetrics& metrics, SmoothResult& out, std::string& description);
-  bool snapToFreeCell(geom::Vec2 p, Cell& cell) const;
+  /// What the stages of plan() read: this planner's grid, searcher and oracles.
+  PlanningWorld planningWorld();
+  void startResult(const PlanRequest& request, double budget_ms, PlanResult& result) const;
+  void endWithGridPath(PlanResult& result, const QueryClock& clock, SampledOutput sampled) const;
+  void endWithBSpline(PlanResult& result, const QueryClock& clock, SampledOutput sampled) const;
   void computeMetrics(PlanResult& result, double radius) const;
 
   geom::Aabb bounds_;

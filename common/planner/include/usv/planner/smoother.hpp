@@ -68,14 +68,26 @@ struct CornerReport {
   bool fallback = false;                // neither the case's construction nor the preferred fillet
 };
 
+/// How smoothPath ended.
+enum class SmoothStatus {
+  kNotRun,           // no polyline was smoothed (the default)
+  kSmoothed,         // `path` is the smooth path
+  kBadInput,         // fewer than two distinct points, or R <= 0
+  kNoFeasibleTurn,   // no candidate construction works at some corner (failure says where)
+  kCheckLimit,       // max_checks clearance checks were used up
+  kBudgetExhausted,  // should_stop returned true
+};
+const char* toString(SmoothStatus status);
+
 struct SmoothResult {
-  bool ok = false;
+  SmoothStatus status = SmoothStatus::kNotRun;
+  bool ok() const { return status == SmoothStatus::kSmoothed; }
   Path path;
   std::vector<geom::Vec2> polyline;     // the turning points actually smoothed (after merging)
   std::vector<CornerReport> corners;
   std::size_t merged_corners = 0;
   std::size_t checks = 0;
-  std::string failure;                  // why not, when !ok
+  std::string failure;                  // why not, when !ok(), in words
 };
 
 /// Classifies the corner prev -> t -> next by the paper's squares (see the file comment).
@@ -85,7 +97,7 @@ CornerCase classifyCorner(geom::Vec2 prev, geom::Vec2 t, geom::Vec2 next, const 
 /// Smooths `polyline` (at least two points; consecutive points distinct). With a start
 /// heading the path leaves polyline[0] along it, turning with radius >= R. `should_stop`
 /// (optional) is polled between candidates; when it returns true the smoother fails with
-/// failure "budget".
+/// status kBudgetExhausted.
 SmoothResult smoothPath(const std::vector<geom::Vec2>& polyline, std::optional<double> start_heading_rad,
                         const ClearanceOracle& oracle, const SmootherConfig& config,
                         const std::function<bool()>& should_stop = {});
