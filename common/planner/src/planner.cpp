@@ -708,6 +708,9 @@ void endQuery(PlanResult& result, const QueryClock& clock, const StageResult& fa
 
 }  // namespace
 
+// The pipeline, one stage a line (plan_stages.hpp). Each stage's result is recorded in
+// `result` (a failed stage's partial output too: the caller sees how far the query got)
+// before its failure, if any, ends the query.
 void Planner::plan(const PlanRequest& request, PlanResult& result) {
   QueryClock clock(options_.now_ms, request.budget_ms.value_or(config_.budget_ms));
   startResult(request, clock.budgetMs(), result);
