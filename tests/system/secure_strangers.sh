@@ -47,13 +47,19 @@ launcher_status=0
 "$run_sh" "$scenario" --out "$run_dir" --domain $domain --timeout 300 --secure --pki "$pki" >"$scratch/run.out" 2>&1 ||
   launcher_status=$?
 ((launcher_status == 0)) || fail "run.sh exited $launcher_status: $(tail -5 "$scratch/run.out")"
+# The run is over: the strangers have had every sample of it to read; stop them (a
+# reader stopped before its --count exits 1, as on a timeout).
+own_status=0
+wait "${readers[2]}" || own_status=$?
+kill -TERM "${readers[0]}" "${readers[1]}" "$other_probe" "$forger" 2>/dev/null || true
 statuses=()
-for pid in "${readers[@]}"; do s=0; wait "$pid" || s=$?; statuses+=("$s"); done
+for pid in "${readers[0]}" "${readers[1]}"; do s=0; wait "$pid" || s=$?; statuses+=("$s"); done
+statuses+=("$own_status")
 ((statuses[2] == 0)) || fail "the fleet's own tool identity read nothing (exit ${statuses[2]}): $(tail -3 "$scratch/read_own.err")"
 grep -q "^{" "$scratch/read_own.jsonl" || fail "the fleet's own reader printed no sample"
 for i in 0 1; do
   who=$([[ $i == 0 ]] && echo plain || echo other)
-  ((statuses[i] == 1)) || fail "the $who reader exited ${statuses[i]}, expected 1 (timeout with 0 samples): $(tail -3 "$scratch/read_$who.err")"
+  ((statuses[i] == 1)) || fail "the $who reader exited ${statuses[i]}, expected 1 (stopped with 0 samples): $(tail -3 "$scratch/read_$who.err")"
   # (Fast DDS may log on stdout too: a sample is a JSON line.)
   ! grep -q "^{" "$scratch/read_$who.jsonl" || fail "the $who reader read $(grep -c "^{" "$scratch/read_$who.jsonl") sample(s)"
 done
