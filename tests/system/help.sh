@@ -11,7 +11,7 @@ for b in "$bin_dir"/*; do
   [[ $status -eq 2 ]] || fail "$(basename "$b") --no-such-flag exited $status, expected 2"
   count=$((count + 1))
 done
-for s in run.sh setup.sh isolated.sh test.sh; do
+for s in run.sh setup.sh isolated.sh test.sh experiment.sh pki.sh boat_in_a_box.sh; do
   out=$("$source_dir/deploy/$s" --help 2>&1) || fail "deploy/$s --help exited $?"
   grep -qi "usage\|$s" <<<"$out" || fail "deploy/$s --help says nothing useful: $out"
 done
