@@ -54,7 +54,7 @@ chain=$out/boat
 origin=$(python3 -c '
 import sys, yaml
 o = (yaml.safe_load(open(sys.argv[1])).get("map") or {}).get("origin")
-print(f"{o[\"lat_deg\"]},{o[\"lon_deg\"]}" if o else "")' "$scenario")
+print("%s,%s" % (o["lat_deg"], o["lon_deg"]) if o else "")' "$scenario")
 [[ -n "$origin" ]] || { echo "boat_in_a_box.sh: $scenario has no map.origin (a GNSS fix needs one)" >&2; exit 2; }
 
 pids=()
