@@ -193,17 +193,25 @@ def compare(name, received, recorded, final_tick=None, tick_of=None):
     got, want = collections.Counter(received), collections.Counter(recorded)
     only_received = got - want
     only_recorded = want - got
+    # The coordinator answers the final tick while both readers stop at the run's final
+    # status: its last sample may reach either one, both or neither.
     allowed = collections.Counter()
+    allowed_recorded = collections.Counter()
     if final_tick is not None and name in AFTER_FINAL_TICK_TOPICS:
         for t, n in only_received.items():
             if tick_of(t) == final_tick:
                 allowed[t] = n
         only_received -= allowed
+        for t, n in only_recorded.items():
+            if tick_of(t) == final_tick:
+                allowed_recorded[t] = n
+        only_recorded -= allowed_recorded
     report = {
         "received": sum(got.values()), "recorded": sum(want.values()),
         "matched": sum((got & want).values()),
         "only_received": sum(only_received.values()), "only_recorded": sum(only_recorded.values()),
         "final_tick_not_recorded": sum(allowed.values()),
+        "final_tick_not_received": sum(allowed_recorded.values()),
     }
     if only_received or only_recorded:
         report["examples_only_received"] = [repr(t)[:300] for t in list(only_received)[:3]]
