@@ -401,6 +401,7 @@ int runCoordinator(int argc, char** argv) {
     {
       CoordinatorNode coordinator(scenario, participant, cli.text("out"), standby);
       status = coordinator.run();
+      usv::node::exitIfTeardownHangs(status);  // the node's own teardown (its DDS writers) may hang on a lossy link
     }  // assignments.csv is closed here
     node::endProcessWithoutDdsTeardown(status);
   });

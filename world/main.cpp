@@ -45,6 +45,7 @@ int runWorld(int argc, char** argv) {
     {
       world::WorldNode node(scenario, participant, options);
       status = node.run();
+      usv::node::exitIfTeardownHangs(status);  // the node's own teardown (its DDS writers) may hang on a lossy link
     }  // its files are closed here
     node::endProcessWithoutDdsTeardown(status);
   });
