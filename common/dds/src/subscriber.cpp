@@ -26,6 +26,7 @@ void ReaderMonitor::on_subscription_matched(fdds::DataReader*,
   {
     std::lock_guard<std::mutex> lock(mutex_);
     matched_ = info.current_count > 0 ? static_cast<std::size_t>(info.current_count) : 0;
+    if (info.current_count_change < 0) reported_alive_.erase(info.last_publication_handle);
   }
   if (options_.on_writer_matched && info.current_count_change != 0) {
     options_.on_writer_matched(info.last_publication_handle, info.current_count_change > 0);
@@ -47,32 +48,60 @@ void ReaderMonitor::on_requested_deadline_missed(fdds::DataReader*,
   if (key != key_of_instance_.end()) counters_.deadline_missed_by_key[key->second] += status.total_count_change;
 }
 
+// Fast DDS 2.9.1 can miss a writer's "alive": BuiltinProtocols::addLocalReader matches
+// the new reader with known writers before it adds the reader to the WLP, so a sample in
+// that window makes the writer alive while no reader is listed to hear it, and later
+// samples change nothing. A sample is a MANUAL_BY_TOPIC writer's liveliness assertion,
+// so the first sample of a writer not reported alive reports it (reportWritersAliveBySample),
+// and Fast DDS's own "alive" for a writer already reported is not repeated.
 void ReaderMonitor::on_liveliness_changed(fdds::DataReader*,
                                           const fdds::LivelinessChangedStatus& status) {
   LivelinessEvent event;
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    counters_.alive_writers = status.alive_count;
-    counters_.not_alive_writers = status.not_alive_count;
-    event.writer = status.last_publication_handle;
-    event.alive_writers = status.alive_count;
-    event.not_alive_writers = status.not_alive_count;
-    const auto keys = keys_of_writer_.find(status.last_publication_handle);
-    if (keys != keys_of_writer_.end()) event.keys.assign(keys->second.begin(), keys->second.end());
     if (status.alive_count_change > 0) {
-      event.alive = true;
-      counters_.liveliness_alive += static_cast<std::uint64_t>(status.alive_count_change);
+      const auto reported = reported_alive_.find(status.last_publication_handle);
+      if (reported != reported_alive_.end() && reported->second) return;
+      event = livelinessEventLocked(status.last_publication_handle, true);
     } else if (status.alive_count_change < 0) {
       // Lease expired (not_alive_count grows) or the writer went away while alive.
-      event.alive = false;
-      counters_.liveliness_lost += static_cast<std::uint64_t>(-status.alive_count_change);
-      for (InstanceKey key : event.keys) ++counters_.liveliness_lost_by_key[key];
+      event = livelinessEventLocked(status.last_publication_handle, false);
     } else {
       return;  // a not-alive writer was removed: nothing became alive or died
     }
   }
   if (options_.on_liveliness_changed) options_.on_liveliness_changed(event);
   wake();
+}
+
+LivelinessEvent ReaderMonitor::livelinessEventLocked(const fdds::InstanceHandle_t& writer, bool alive) {
+  LivelinessEvent event;
+  event.alive = alive;
+  event.writer = writer;
+  reported_alive_[writer] = alive;
+  const auto keys = keys_of_writer_.find(writer);
+  if (keys != keys_of_writer_.end()) event.keys.assign(keys->second.begin(), keys->second.end());
+  if (alive) {
+    ++counters_.liveliness_alive;
+  } else {
+    ++counters_.liveliness_lost;
+    for (InstanceKey key : event.keys) ++counters_.liveliness_lost_by_key[key];
+  }
+  for (const auto& [other, other_alive] : reported_alive_) ++(other_alive ? event.alive_writers : event.not_alive_writers);
+  counters_.alive_writers = event.alive_writers;
+  counters_.not_alive_writers = event.not_alive_writers;
+  return event;
+}
+
+void ReaderMonitor::reportWritersAliveBySample() {
+  std::vector<LivelinessEvent> events;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (const auto& writer : alive_by_sample_) events.push_back(livelinessEventLocked(writer, true));
+    alive_by_sample_.clear();
+  }
+  if (!options_.on_liveliness_changed) return;
+  for (const LivelinessEvent& event : events) options_.on_liveliness_changed(event);
 }
 
 void ReaderMonitor::on_sample_rejected(fdds::DataReader*, const fdds::SampleRejectedStatus& status) {
@@ -117,6 +146,11 @@ void ReaderMonitor::noteSampleLocked(const fdds::SampleInfo& info, InstanceKey k
   ++counters_.samples_received;
   key_of_instance_[info.instance_handle] = key;
   keys_of_writer_[info.publication_handle].insert(key);
+  if (!options_.on_liveliness_changed) return;
+  const auto reported = reported_alive_.find(info.publication_handle);
+  if (reported != reported_alive_.end() && reported->second) return;
+  reported_alive_[info.publication_handle] = true;  // claimed now, reported after the lock
+  alive_by_sample_.push_back(info.publication_handle);
 }
 
 fdds::DataReader* createReader(ParticipantCore& core, fdds::TopicDescription& topic,

@@ -134,6 +134,9 @@ class ReaderMonitor : public eprosima::fastdds::dds::DataReaderListener {
   /// Book-keeping of one valid sample; call with mutex_ held.
   void noteSampleLocked(const eprosima::fastdds::dds::SampleInfo& info, InstanceKey key);
   void noteOverflowLocked() { ++counters_.queue_overflow; }
+  /// Reports, outside mutex_, the writers that noteSampleLocked() found alive by their
+  /// samples before Fast DDS said so (see on_liveliness_changed in subscriber.cpp).
+  void reportWritersAliveBySample();
   /// False (and counted) when ReaderOptions::accept_key refuses the key.
   bool acceptKeyLocked(InstanceKey key);
   std::size_t queueLimit() const { return options_.queue_limit; }
@@ -151,6 +154,10 @@ class ReaderMonitor : public eprosima::fastdds::dds::DataReaderListener {
   ReaderCounters counters_;
   std::map<eprosima::fastdds::dds::InstanceHandle_t, InstanceKey> key_of_instance_;
   std::map<eprosima::fastdds::dds::InstanceHandle_t, std::set<InstanceKey>> keys_of_writer_;
+  /// Liveliness as reported to options_.on_liveliness_changed: true alive, false lost.
+  std::map<eprosima::fastdds::dds::InstanceHandle_t, bool> reported_alive_;
+  std::vector<eprosima::fastdds::dds::InstanceHandle_t> alive_by_sample_;
+  LivelinessEvent livelinessEventLocked(const eprosima::fastdds::dds::InstanceHandle_t& writer, bool alive);
 };
 
 eprosima::fastdds::dds::DataReader* createReader(ParticipantCore& core,
@@ -253,6 +260,7 @@ class Subscriber {
         }
         queue_.push_back(Received<Sample>{std::move(sample), info.publication_handle});
       }
+      reportWritersAliveBySample();
       if (any) wake();
     }
 
