@@ -590,10 +590,13 @@ int runBridge(int argc, char** argv) {
     config.latency_json = cli.maybeText("latency-json").value_or("");
     dds::Participant participant(node::forTimeMode(dds_options, config.scenario.simulation.mode),
                                  "usv_gpsd_bridge_" + std::to_string(config.id));
-    GpsdBridge bridge(config, participant);
-    const int status = bridge.run();
-    node::exitIfTeardownHangs(status);
-    return status;
+    int status = 0;
+    {
+      GpsdBridge bridge(config, participant);
+      status = bridge.run();
+      node::exitIfTeardownHangs(status);
+    }
+    dds::endProcessWithoutTeardown(status);  // a bridge's orderly leave can abort its peers
   });
 }
 

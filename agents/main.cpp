@@ -44,6 +44,12 @@ class AgentNode {
         next_tick = client_.tick() + 1;
       }
     }
+    // The process leaves without a DDS teardown: readers still owed the last samples get
+    // them repaired first.
+    if (wait == node::TickWait::kFinished) {
+      client_.waitForAcknowledgments(std::chrono::milliseconds(2000));
+      paths_.waitForAcknowledgments(std::chrono::milliseconds(2000));
+    }
     std::cout << "agent " << id_ << ": " << node::toString(wait) << "; " << (guidance_ ? guidance_->plansMade() : 0)
               << " plan(s), " << commands_sent_ << " command(s)" << std::endl;
     std::cout << "usv-stats: samples_received=" << client_.samplesReceived() << std::endl;
@@ -51,7 +57,7 @@ class AgentNode {
       std::cout << "agent " << id_ << ": trust: " << refused << std::endl;
     }
     if (wait == node::TickWait::kWorldGone) {
-      std::cerr << "agent " << id_ << ": the world left without a final status; stopping\n";
+      std::cerr << "agent " << id_ << ": the world left without a final status; stopping: " << client_.worldGoneReason() << "\n";
       return 3;
     }
     if (!guidance_ && wait != node::TickWait::kStopped) {
@@ -176,7 +182,7 @@ int runAgent(int argc, char** argv) {
                                                      scenario.simulation.mode),
                                  "usv_agent_" + std::to_string(id));
     AgentNode agent(scenario, id, participant);
-    node::endProcessWithoutDdsTeardown(agent.run());
+    dds::endProcessWithoutTeardown(agent.run());
   });
 }
 

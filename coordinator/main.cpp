@@ -82,6 +82,12 @@ class CoordinatorNode {
         }
       }
     }
+    // The process leaves without a DDS teardown: a reader still owed the last ticks (a
+    // bridge on a lossy link, another vendor's reader) gets them repaired first.
+    if (in_charge_ && wait == node::TickWait::kFinished) {
+      assignments_.waitForAcknowledgments(std::chrono::milliseconds(2000));
+      hunt_status_.waitForAcknowledgments(std::chrono::milliseconds(2000));
+    }
     std::cout << "coordinator: " << node::toString(wait) << " after tick " << (next_tick == 0 ? 0 : next_tick - 1)
               << " (" << ticks << " tick(s) processed), epoch " << last_epoch_ << std::endl;
     std::cout << "usv-stats: samples_received=" << client_.samplesReceived() << std::endl;
@@ -90,7 +96,7 @@ class CoordinatorNode {
     }
     if (primary_status_) reportStandby();
     if (wait == node::TickWait::kWorldGone) {
-      std::cerr << "coordinator: the world left without a final status; stopping\n";
+      std::cerr << "coordinator: the world left without a final status; stopping: " << client_.worldGoneReason() << "\n";
       return 3;
     }
     return 0;
@@ -403,7 +409,7 @@ int runCoordinator(int argc, char** argv) {
       status = coordinator.run();
       usv::node::exitIfTeardownHangs(status);  // the node's own teardown (its DDS writers) may hang on a lossy link
     }  // assignments.csv is closed here
-    node::endProcessWithoutDdsTeardown(status);
+    dds::endProcessWithoutTeardown(status);
   });
 }
 

@@ -47,7 +47,7 @@ int runWorld(int argc, char** argv) {
       status = node.run();
       usv::node::exitIfTeardownHangs(status);  // the node's own teardown (its DDS writers) may hang on a lossy link
     }  // its files are closed here
-    node::endProcessWithoutDdsTeardown(status);
+    dds::endProcessWithoutTeardown(status);
   });
 }
 }  // namespace

@@ -135,8 +135,12 @@ void expectContract(dds::Participant& participant, std::size_t fleet) {
   const auto reliability = report ? fdds::BEST_EFFORT_RELIABILITY_QOS : fdds::RELIABLE_RELIABILITY_QOS;
   EXPECT_EQ(w.reliability().kind, reliability);
   EXPECT_EQ(r.reliability().kind, reliability);
+  const bool map = std::string(Topic::kName) == "usv/obstacle_map";
+  // Real-time state and command writers keep a second of samples for reliable repair.
+  const std::int32_t writer_depth = map || report ? 1 : dds::kRealTimeWriterDepth;
   EXPECT_EQ(w.history().kind, fdds::KEEP_LAST_HISTORY_QOS);
-  EXPECT_EQ(w.history().depth, 1);
+  EXPECT_EQ(w.history().depth, writer_depth);
+  EXPECT_EQ(w.resource_limits().max_samples_per_instance, writer_depth);
   EXPECT_EQ(r.history().kind, fdds::KEEP_LAST_HISTORY_QOS);
   EXPECT_EQ(r.history().depth, 1);
   const auto durability =
@@ -174,6 +178,19 @@ TEST(QosContract, EveryTopicGetsTheDocumentedQosAndFleetSizedLimits) {
   EXPECT_EQ(qos.transport().user_transports.size(), 2u);
   constexpr std::size_t kFleet = 30;
   dds::forEachTopic([&](auto topic) { expectContract<decltype(topic)>(participant, kFleet); });
+}
+
+TEST(QosContract, LockStepWritersKeepEverySampleUntilAcknowledged) {
+  dds::DdsOptions options = localhostOptions();
+  options.lossless_writers = true;
+  dds::Participant participant(options, "qos-check");
+  constexpr std::size_t kFleet = 12;
+  dds::Publisher<dds::VesselStateTopic> states(participant, kFleet);
+  EXPECT_EQ(states.native().get_qos().history().kind, fdds::KEEP_ALL_HISTORY_QOS);
+  EXPECT_EQ(states.native().get_qos().resource_limits().max_samples_per_instance, dds::losslessDepth(kFleet));
+  dds::Publisher<dds::ObstacleMapTopic> map(participant, kFleet);  // one sample, no ticks
+  EXPECT_EQ(map.native().get_qos().history().kind, fdds::KEEP_LAST_HISTORY_QOS);
+  EXPECT_EQ(map.native().get_qos().history().depth, 1);
 }
 
 TEST(QosContract, KeyedTopicsRefuseAFleetOfZero) {

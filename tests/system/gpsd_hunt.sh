@@ -27,22 +27,12 @@ wait "$bridge_pid" || bridge_status=$?
 boat_status=0
 stop_and_wait "$boat_pid" || boat_status=$?
 stop_and_wait "$gpsd_pid" || true
-# A real-time run does not wait for a starved recorder: its writers keep one sample per
-# instance, so a recorder that falls behind by a tick loses it, and run.sh says so (exit 6,
-# "usv_recorder lost data"). That is the run log's limit in real time, not the boat
-# chain's: accepted here when it is the only reason, and printed.
-recorder_note=""
-if ((launcher_status == 6)) &&
-   [[ $(json "$run_dir/result.json" 'r["invalid_reasons"]') == "['usv_recorder lost data (exit code 3)']" ]]; then
-  recorder_note="; the recorder lost samples of $(grep -o 'lost [0-9]*' "$run_dir/recorder.log" | awk '{n += $2} END {print n}') state/assignment writes (real time, exit 6)"
-  launcher_status=0
-fi
 ((launcher_status == 0)) || fail "run.sh exited $launcher_status: $(tail -5 "$scratch/run.out")"
 ((bridge_status == 0)) || fail "usv_gpsd_bridge exited $bridge_status: $(tail -5 "$scratch/bridge.log")"
 ((boat_status == 0)) || fail "usv_boat_box exited $boat_status: $(tail -5 "$scratch/boat.log")"
 
 result=$run_dir/result.json
-if [[ -n "$recorder_note" ]]; then all_exited_zero "$run_dir" recorder; else all_exited_zero "$run_dir"; fi
+all_exited_zero "$run_dir"
 expect_json "$result" 'r["outcome"]' captured
 expect_json "$result" 'r["strategy_collisions"]' 0
 expect_json "$result" 'len(r["lost_vessels"])' 0
@@ -76,4 +66,4 @@ cp "$bridge" "${BUILD_DIR:-$source_dir/build}/gpsd_bridge_latency.json"
 latency=$(json "$bridge" '"median %.1f ms, p95 %.1f ms, max %.1f ms over %d orders" % (r["median_ms"], r["p95_ms"], r["max_ms"], r["orders"])')
 echo "fix-to-order latency through usv_gpsd_bridge: $latency (saved in ${BUILD_DIR:-build}/gpsd_bridge_latency.json)"
 echo "boat box: fix written -> order back: $(json "$boat" '"median %.1f ms, p95 %.1f ms" % (r["fix_to_order_latency"]["median_ms"], r["fix_to_order_latency"]["p95_ms"])')"
-pass "captured at $(json "$result" 'r["capture_time_s"]') s with vessel 2 a boat in a box behind gpsd; $reports reports in run.db, $(json "$boat" 'r["orders_accepted"]') orders$recorder_note"
+pass "captured at $(json "$result" 'r["capture_time_s"]') s with vessel 2 a boat in a box behind gpsd; $reports reports in run.db, $(json "$boat" 'r["orders_accepted"]') orders"

@@ -329,8 +329,13 @@ int runProbe(int argc, char** argv) {
         dds::withDefaultIdentity(dds_options, "bridge-" + std::to_string(config.id)), scenario::TimeMode::kLockStep);
     options.writer_side_filters = false;
     dds::Participant participant(options, "usv_bridge_probe_" + std::to_string(config.id));
-    BridgeProbe probe(config, participant);
-    return probe.run();
+    int status = 0;
+    {
+      BridgeProbe probe(config, participant);
+      status = probe.run();
+      node::exitIfTeardownHangs(status);
+    }
+    dds::endProcessWithoutTeardown(status);  // a bridge's orderly leave can abort its peers
   });
 }
 

@@ -424,7 +424,7 @@ int runRecorder(int argc, char** argv) {
     Recorder recorder(participant, log, options);
     std::cout << "recorder: recording every topic into " << options.log_path << std::endl;
     const int status = recorder.run();
-    node::endProcessWithoutDdsTeardown(status);  // the log is committed
+    dds::endProcessWithoutTeardown(status);  // the log is committed
   });
 }
 

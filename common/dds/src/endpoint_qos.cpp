@@ -59,6 +59,8 @@ fdds::DataWriterQos writerQos(detail::ParticipantCore& core, const std::string& 
   if (core.options().lossless_writers && carries_ticks) {
     qos.history().kind = fdds::KEEP_ALL_HISTORY_QOS;
     qos.resource_limits().max_samples_per_instance = losslessDepth(fleet_size);
+  } else if (carries_ticks && qos.history().kind == fdds::KEEP_LAST_HISTORY_QOS) {
+    qos.history().depth = std::max(qos.history().depth, kRealTimeWriterDepth);
   }
   apply(sizeResources(keyed, fleet_size, qos.history(), qos.resource_limits()), qos.resource_limits());
   // Writer-side content filtering (an agent's own assignment): one filter per reader.

@@ -1,6 +1,7 @@
 #include "usv/dds/participant.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <map>
@@ -276,5 +277,10 @@ fdds::ContentFilteredTopic& ParticipantCore::filteredTopic(const std::string& to
 
 Participant::Participant(const DdsOptions& options, const std::string& name)
     : core_(std::make_shared<detail::ParticipantCore>(options, name)) {}
+
+void endProcessWithoutTeardown(int status) {
+  std::fflush(nullptr);
+  std::_Exit(status);
+}
 
 }  // namespace usv::dds

@@ -200,9 +200,9 @@ int run(int argc, char** argv) {
     });
     if (status < 0) {
       std::cerr << "usv_topic: unknown topic '" << options.topic << "' (see usv_topic list)\n";
-      return 2;
+      status = 2;
     }
-    return status;
+    dds::endProcessWithoutTeardown(status);  // an orderly leave can abort the run's processes
   } catch (const std::exception& error) {
     std::cerr << "usv_topic: " << error.what() << "\n";
     return 2;

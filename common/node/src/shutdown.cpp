@@ -73,9 +73,4 @@ void exitIfTeardownHangs(int status, std::chrono::seconds limit) {
   }).detach();
 }
 
-void endProcessWithoutDdsTeardown(int status) {
-  std::fflush(nullptr);
-  std::_Exit(status);
-}
-
 }  // namespace usv::node

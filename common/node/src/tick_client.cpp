@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <iostream>
 
 #include "usv/dds/vessel_filter.hpp"
@@ -51,10 +52,17 @@ TickClient::TickClient(dds::Participant& participant, TickClientOptions options)
   // every_tick: each tick is computed in turn, and the world does not wait for this
   // process: room for every tick of the run rather than dropping one.
   if (options_.every_tick) fleet_options.queue_limit = options_.last_tick ? *options_.last_tick + 2 : 65536;
-  fleet_options.on_writer_matched = [gone = gone_fleet_writers_](const dds::WriterId& writer, bool matched) {
-    if (matched) return;
+  fleet_options.on_writer_matched = [gone = gone_fleet_writers_, start = dds::WakeSignal::Clock::now()](
+                                         const dds::WriterId& writer, bool matched) {
     const std::lock_guard<std::mutex> lock(gone->mutex);
-    gone->writers.push_back(writer);
+    if (gone->history.size() < 600) {
+      const double after_s = std::chrono::duration<double>(dds::WakeSignal::Clock::now() - start).count();
+      char event[96];
+      std::snprintf(event, sizeof event, "%s%s at %.2f s; ", matched ? "matched " : "unmatched ",
+                    dds::describeWriter(writer).c_str(), after_s);
+      gone->history += event;
+    }
+    if (!matched) gone->writers.push_back(writer);
   };
   fleet_reader_ = std::make_unique<dds::Subscriber<dds::FleetStateTopic>>(participant, fleet_size, fleet_options);
   if (options_.own_vessel) {
@@ -100,6 +108,14 @@ bool TickClient::worldWriterGone() {
     if (world_writer_ && w == *world_writer_) world_writer_gone_ = true;
   }
   return world_writer_gone_;
+}
+
+std::string TickClient::worldGoneReason() const {
+  std::string reason = world_writer_gone_ ? "the world's usv/fleet_state writer went away"
+                                          : "no usv/fleet_state writer is matched any more";
+  reason += " (fleet states taken: " + std::to_string(fleet_reader_->counters().samples_received) + "; ";
+  const std::lock_guard<std::mutex> lock(gone_fleet_writers_->mutex);
+  return reason + gone_fleet_writers_->history + "since this process joined)";
 }
 
 bool TickClient::plausibleFleet(const msg::FleetState& s) const {

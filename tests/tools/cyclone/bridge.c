@@ -404,7 +404,10 @@ int main(int argc, char **argv) {
   b.last_write_ns = usv_cy_now_ns();
 
   const int status = run(&b);
-  /* Deleting the writer tells the world at once that this vessel's owner has gone. */
-  dds_delete(b.participant);
-  return status;
+  /* Deleting the writer tells the world at once that this vessel's owner has gone. The
+     participant is left to the OS: an orderly participant leave can abort a Fast DDS 2.9.1
+     peer (docs/topics.md, "Leaving a run"). */
+  dds_delete(b.command_writer);
+  fflush(NULL);
+  _Exit(status);
 }

@@ -437,6 +437,7 @@ int main(int argc, char **argv) {
   fflush(out);
   if (out != stdout) fclose(out);
   print_summary(&s, ended);
-  dds_delete(participant);
-  return status;
+  /* No orderly participant leave: it can abort a Fast DDS 2.9.1 peer (docs/topics.md). */
+  fflush(NULL);
+  _Exit(status);
 }

@@ -75,6 +75,11 @@ inline constexpr const char* kAllVesselCommandPartitions = "vessel_*";
 inline constexpr int kLosslessDepth = 128;
 inline constexpr int kLosslessDepthPerVessel = 20;
 int losslessDepth(std::size_t fleet_size);
+/// Samples per instance a real-time state or command writer keeps (KEEP_LAST): what a
+/// reliable reader can still get repaired once it missed a send. At 1 the next tick's
+/// write replaced a sample before a busy recorder had it (gpsd_hunt, 4 of ~1800 samples
+/// lost): 20 covers a second at the 20 Hz step the scenarios use. Writers never wait.
+inline constexpr int kRealTimeWriterDepth = 20;
 /// Samples per instance a reader that keeps every sample may hold. Costs nothing while the
 /// listener drains it; it only has to outlast a burst (a late joiner's backlog of up to
 /// losslessDepth samples of every instance, plus what arrives meanwhile).

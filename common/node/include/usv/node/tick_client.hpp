@@ -137,6 +137,9 @@ class TickClient {
   /// One line naming what was refused ("" when nothing), for the process's log.
   std::string refusalSummary() const;
   /// Every sample refused by the rules above ("who is trusted", docs/topics.md 6.9).
+  /// Why waitForTick() returned kWorldGone, with the fleet writers' match history: for
+  /// the log of a process that ends because of it.
+  std::string worldGoneReason() const;
   std::uint64_t refusedSamples() const {
     return foreign_fleet_samples_ + implausible_fleet_samples_ + foreign_maps_ + refused_assignments_;
   }
@@ -173,6 +176,7 @@ class TickClient {
   struct GoneWriters {
     std::mutex mutex;
     std::vector<dds::WriterId> writers;
+    std::string history;  ///< matches and unmatches with their times, for worldGoneReason()
   };
   std::shared_ptr<GoneWriters> gone_fleet_writers_ = std::make_shared<GoneWriters>();
   bool world_writer_gone_ = false;
