@@ -7,7 +7,7 @@ source "$(dirname "$0")/lib.sh"
 source "$(dirname "$0")/gpsd_scenario.sh"
 domain=62
 run_dir=$scratch/run
-make_gpsd_scenario "$scratch/real.yaml" 60
+make_gpsd_scenario "$scratch/real.yaml" 40
 
 "$run_sh" "$scratch/real.yaml" --out "$run_dir" --domain "$domain" --external 2 --timeout 300 \
   --progress-interval 0.1 >"$scratch/run.out" 2>&1 &
