@@ -27,9 +27,9 @@
 #include "usv/geo/local_frame.hpp"
 #include "usv/nmea/line.hpp"
 #include "usv/nmea/nmea.hpp"
-#include "usv/node/cli.hpp"
+#include "usv/cli/command_line.hpp"
 #include "usv/node/convert.hpp"
-#include "usv/node/process.hpp"
+#include "usv/cli/process.hpp"
 #include "usv/node/shutdown.hpp"
 #include "usv/node/tick_client.hpp"
 #include "usv/scenario/scenario.hpp"
@@ -111,7 +111,7 @@ class GpsdReader {
 
  private:
   void run() {
-    while (!stop_ && !node::stopRequested()) {
+    while (!stop_ && !cli::stopRequested()) {
       gps_data_t data{};
       if (gps_open(config_.gpsd_host.c_str(), config_.gpsd_port.c_str(), &data) != 0) {
         if (!warned_) std::cerr << "gpsd bridge: cannot reach gpsd at " << config_.gpsd_host << ":" << config_.gpsd_port
@@ -127,7 +127,7 @@ class GpsdReader {
         feed_.connected = true;
       }
       std::cout << "gpsd bridge: connected to gpsd at " << config_.gpsd_host << ":" << config_.gpsd_port << std::endl;
-      while (!stop_ && !node::stopRequested()) {
+      while (!stop_ && !cli::stopRequested()) {
         if (!gps_waiting(&data, 200000)) continue;  // 0.2 s: the longest a stop waits for this thread
         // The raw JSON line of this read names its class (gps_data() and the set mask
         // were seen to mislead: most TPVs went uncounted).
@@ -183,7 +183,7 @@ class GpsdReader {
 
   void waitOrStop(std::chrono::milliseconds total) {
     const auto until = Clock::now() + total;
-    while (!stop_ && !node::stopRequested() && Clock::now() < until) {
+    while (!stop_ && !cli::stopRequested() && Clock::now() < until) {
       wake_->waitChange(wake_->generation(), std::min(until, Clock::now() + std::chrono::milliseconds(200)));
     }
   }
@@ -530,11 +530,11 @@ class GpsdBridge {
 };
 
 int runBridge(int argc, char** argv) {
-  node::installStopHandlers();
-  return node::runProcess("usv_gpsd_bridge", [&] {
-    std::vector<std::string> args = node::toArgs(argc, argv);
+  cli::installStopHandlers();
+  return cli::runProcess("usv_gpsd_bridge", [&] {
+    std::vector<std::string> args = cli::toArgs(argc, argv);
     const dds::DdsOptions dds_options = dds::takeDdsFlags(args);
-    node::CommandLine cli("usv_gpsd_bridge",
+    cli::CommandLine cli("usv_gpsd_bridge",
                           "The bridge for one real boat: its fix and heading from gpsd (TPV, ATT) go out as\n"
                           "usv/vessel_report; it follows the vessel's assignment with the agents' planner and\n"
                           "formation follower and sends NMEA 0183 orders (HSC heading to steer + PUSVT speed)\n"
@@ -559,27 +559,27 @@ int runBridge(int argc, char** argv) {
     config.scenario = scenario::loadScenario(cli.text("scenario"));
     config.id = static_cast<std::uint16_t>(cli.integer("id", 1, 65535));
     if (config.scenario.findVessel(config.id) == nullptr) {
-      throw node::UsageError("usv_gpsd_bridge: --id " + std::to_string(config.id) + " is not a vessel of " +
+      throw cli::UsageError("usv_gpsd_bridge: --id " + std::to_string(config.id) + " is not a vessel of " +
                              config.scenario.source_file);
     }
     if (config.scenario.simulation.mode != scenario::TimeMode::kRealTime) {
-      throw node::UsageError("usv_gpsd_bridge: " + config.scenario.source_file +
+      throw cli::UsageError("usv_gpsd_bridge: " + config.scenario.source_file +
                              ": a real boat needs simulation.mode: realtime");
     }
     const std::string gpsd = cli.text("gpsd");
     const auto colon = gpsd.rfind(':');
     if (colon == std::string::npos || colon == 0 || colon + 1 == gpsd.size()) {
-      throw node::UsageError("usv_gpsd_bridge: --gpsd '" + gpsd + "' is not HOST:PORT");
+      throw cli::UsageError("usv_gpsd_bridge: --gpsd '" + gpsd + "' is not HOST:PORT");
     }
     config.gpsd_host = gpsd.substr(0, colon);
     config.gpsd_port = gpsd.substr(colon + 1);
     try {
       config.autopilot = nmea::parseLineSpec(cli.text("autopilot"), "--autopilot");
     } catch (const std::invalid_argument& e) {
-      throw node::UsageError(std::string("usv_gpsd_bridge: ") + e.what());
+      throw cli::UsageError(std::string("usv_gpsd_bridge: ") + e.what());
     }
     if (config.autopilot.kind == nmea::LineSpec::Kind::kPty) {
-      throw node::UsageError("usv_gpsd_bridge: --autopilot takes udp:PORT or a device path (the boat side makes the pty)");
+      throw cli::UsageError("usv_gpsd_bridge: --autopilot takes udp:PORT or a device path (the boat side makes the pty)");
     }
     config.state_timeout_s = cli.number("state-timeout-s", 0.1, 600.0);
     config.assignment_timeout_s = cli.number("assignment-timeout-s", 0.1, 600.0);

@@ -9,9 +9,9 @@
 #include "usv/dds/options.hpp"
 #include "usv/dds/participant.hpp"
 #include "usv/dds/publisher.hpp"
-#include "usv/node/cli.hpp"
+#include "usv/cli/command_line.hpp"
 #include "usv/node/convert.hpp"
-#include "usv/node/process.hpp"
+#include "usv/cli/process.hpp"
 #include "usv/node/shutdown.hpp"
 #include "usv/node/tick_client.hpp"
 #include "usv/scenario/scenario.hpp"
@@ -159,11 +159,11 @@ class AgentNode {
 };
 
 int runAgent(int argc, char** argv) {
-  node::installStopHandlers();
-  return node::runProcess("usv_agent", [&] {
-    std::vector<std::string> args = node::toArgs(argc, argv);
+  cli::installStopHandlers();
+  return cli::runProcess("usv_agent", [&] {
+    std::vector<std::string> args = cli::toArgs(argc, argv);
     const dds::DdsOptions dds_options = dds::takeDdsFlags(args);
-    node::CommandLine cli("usv_agent",
+    cli::CommandLine cli("usv_agent",
                           "One USV: plans a path (grid A* with the turning-radius smoother) to the virtual\n"
                           "structure point the coordinator assigns it, and steers along it within the\n"
                           "vessel's limits, keeping clear of the other USVs and the target.");
@@ -176,7 +176,7 @@ int runAgent(int argc, char** argv) {
     const scenario::Scenario scenario = scenario::loadScenario(cli.text("scenario"));
     const auto id = static_cast<std::uint16_t>(cli.integer("id", 1, 65535));
     if (scenario.findVessel(id) == nullptr) {
-      throw node::UsageError("usv_agent: --id " + std::to_string(id) + " is not a vessel of " + scenario.source_file);
+      throw cli::UsageError("usv_agent: --id " + std::to_string(id) + " is not a vessel of " + scenario.source_file);
     }
     dds::Participant participant(node::forTimeMode(dds::withDefaultIdentity(dds_options, "agent-" + std::to_string(id)),
                                                      scenario.simulation.mode),

@@ -14,9 +14,9 @@
 #include "usv/hunt/paper_coordinator.hpp"
 #include "usv/node/json.hpp"
 #include "usv/planner/planner.hpp"
-#include "usv/node/cli.hpp"
+#include "usv/cli/command_line.hpp"
 #include "usv/node/convert.hpp"
-#include "usv/node/process.hpp"
+#include "usv/cli/process.hpp"
 #include "usv/node/shutdown.hpp"
 #include "usv/node/standby.hpp"
 #include "usv/dds/participant_binding.hpp"
@@ -379,11 +379,11 @@ class CoordinatorNode {
 };
 
 int runCoordinator(int argc, char** argv) {
-  node::installStopHandlers();
-  return node::runProcess("usv_coordinator", [&] {
-    std::vector<std::string> args = node::toArgs(argc, argv);
+  cli::installStopHandlers();
+  return cli::runProcess("usv_coordinator", [&] {
+    std::vector<std::string> args = cli::toArgs(argc, argv);
     const dds::DdsOptions dds_options = dds::takeDdsFlags(args);
-    node::CommandLine cli("usv_coordinator",
+    cli::CommandLine cli("usv_coordinator",
                           "Assigns each active USV its virtual structure point every tick: the paper's hunt\n"
                           "(U-shaped ambush, encircling and capture circles, blocking fan) or a baseline's\n"
                           "ring; re-solves the assignment (Hungarian) when the fleet or the phase changes.");

@@ -4,8 +4,8 @@
 
 #include "usv/dds/options.hpp"
 #include "usv/dds/participant.hpp"
-#include "usv/node/cli.hpp"
-#include "usv/node/process.hpp"
+#include "usv/cli/command_line.hpp"
+#include "usv/cli/process.hpp"
 #include "usv/node/shutdown.hpp"
 #include "usv/node/tick_client.hpp"
 #include "usv/scenario/scenario.hpp"
@@ -15,11 +15,11 @@ namespace usv {
 namespace {
 // Inside namespace usv, `dds::` is ours; Fast DDS declares a global ::dds too.
 int runWorld(int argc, char** argv) {
-  node::installStopHandlers();
-  return node::runProcess("usv_world", [&] {
-    std::vector<std::string> args = node::toArgs(argc, argv);
+  cli::installStopHandlers();
+  return cli::runProcess("usv_world", [&] {
+    std::vector<std::string> args = cli::toArgs(argc, argv);
     const dds::DdsOptions dds_options = dds::takeDdsFlags(args);
-    node::CommandLine cli("usv_world",
+    cli::CommandLine cli("usv_world",
                           "Simulates every vessel and the target (3-DOF, Eq. 3), applies the agents' commands,\n"
                           "detects collisions on the true obstacle shapes and decides the run's outcome.\n"
                           "Lock-step mode: tick k+1 is simulated once every live agent has answered tick k.");

@@ -1,21 +1,21 @@
 // usv_scenario: checks a scenario file and prints what it holds (launchers use --vessel-ids).
 #include <iostream>
 
-#include "usv/node/cli.hpp"
-#include "usv/node/process.hpp"
+#include "usv/cli/command_line.hpp"
+#include "usv/cli/process.hpp"
 #include "usv/scenario/scenario.hpp"
 
 int main(int argc, char** argv) {
   using namespace usv;
-  return node::runProcess("usv_scenario", [&] {
-    node::CommandLine cli("usv_scenario",
+  return cli::runProcess("usv_scenario", [&] {
+    cli::CommandLine cli("usv_scenario",
                           "Loads a scenario strictly (as every process does) and prints a summary, or the\n"
                           "vessel ids only. Exit status 2 and a message naming the key when it is invalid.");
     cli.option("scenario", "FILE", "scenario YAML (see docs/scenario.md)")
         .flag("vessel-ids", "print only the vessel ids, space-separated")
         .flag("external-ids", "print only the ids of the vessels with source: external, space-separated")
         .flag("time-limit", "print only simulation.time_limit_s");
-    if (!cli.parse(node::toArgs(argc, argv))) return 0;
+    if (!cli.parse(cli::toArgs(argc, argv))) return 0;
     const scenario::Scenario s = scenario::loadScenario(cli.text("scenario"));
     if (cli.has("vessel-ids")) {
       for (std::size_t i = 0; i < s.vessels.size(); ++i) std::cout << (i ? " " : "") << s.vessels[i].id;

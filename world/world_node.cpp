@@ -495,7 +495,7 @@ bool WorldNode::startUp() {
   std::size_t still_waiting = liveness_.waitingFor(0).size();
   while (!liveness_.complete(0)) {
     const std::uint64_t seen = wake_->generation();
-    if (node::stopRequested()) return false;
+    if (cli::stopRequested()) return false;
     takeCommands();
     updateLiveness(false);
     noteHuntPhase();
@@ -519,13 +519,13 @@ bool WorldNode::startUp() {
 
 void WorldNode::runLockStep() {
   if (!startUp()) {
-    summary_.failure = node::stopRequested() ? "stopped before start" : "no agent joined within simulation.startup_timeout_s";
+    summary_.failure = cli::stopRequested() ? "stopped before start" : "no agent joined within simulation.startup_timeout_s";
     return;
   }
   std::cout << "world: " << liveness_.liveCount() << " agent(s) joined; lock-step run starts" << std::endl;
   liveness_.onTickPublished(steadySeconds());  // the wait for stragglers at start-up is not silence
   last_tick_wall_s_ = steadySeconds();
-  while (world_.outcome() == sim::Outcome::kRunning && !node::stopRequested()) {
+  while (world_.outcome() == sim::Outcome::kRunning && !cli::stopRequested()) {
     const std::uint64_t seen = wake_->generation();
     takeCommands();
     updateLiveness(true);
@@ -544,7 +544,7 @@ void WorldNode::runRealTime() {
   double next_step = steadySeconds();
   double next_publish = next_step;
   last_tick_wall_s_ = next_step;
-  while (world_.outcome() == sim::Outcome::kRunning && !node::stopRequested() && !stop_requested_) {
+  while (world_.outcome() == sim::Outcome::kRunning && !cli::stopRequested() && !stop_requested_) {
     const std::uint64_t seen = wake_->generation();
     takeCommands();
     takeReports();
@@ -590,7 +590,7 @@ int WorldNode::run() {
   else runRealTime();
 
   noteHuntPhase();
-  if (node::stopRequested() && world_.outcome() == sim::Outcome::kRunning && summary_.failure.empty()) {
+  if (cli::stopRequested() && world_.outcome() == sim::Outcome::kRunning && summary_.failure.empty()) {
     summary_.failure = "stopped by a signal";
   }
   if (stop_requested_ && world_.outcome() == sim::Outcome::kRunning && summary_.failure.empty()) {

@@ -5,7 +5,7 @@
 find_package(ompl QUIET)
 
 usv_executable(planner_bench planner_bench.cpp)
-target_link_libraries(planner_bench PRIVATE usv::planner usv::scenario)
+target_link_libraries(planner_bench PRIVATE usv::planner usv::scenario usv::cli)
 target_compile_definitions(planner_bench PRIVATE USV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # Memory of the planner on a generated 5 km chart: peak RSS of usv_plan, PSS of N

@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "usv/cli/command_line.hpp"
 #include "usv/planner/planner.hpp"
 #include "usv/planner/svg.hpp"
 #include "usv/planner/visibility_graph.hpp"
@@ -97,71 +98,52 @@ std::string point(Vec2 p) {
   return out.str();
 }
 
-constexpr const char* kUsage = R"(usage: planner_bench [--scenarios DIR] [--repeats N] [--json FILE] [--markdown FILE]
-                     [--ompl-budgets S,S,...] [--no-ompl] [--svg-dir DIR]
-
-Runs every Table 3 query (and the Scene 1 query of Sec. 5.1) on deploy/scenarios/
-paper_scene{1,2}.yaml at 1 m cells: proposed, A* + B-spline, plain A*, OMPL RRTConnect +
-simplification and Informed RRT* (Dubins space of radius R; default budgets 0.1, 1, 5 s),
-and the visibility-graph lower bound. Medians over N repeats (default 5). Prints the
-Markdown table and the JSON; --json / --markdown also write them to files.
-Reads and writes no DDS topics.)";
+constexpr const char* kSummary =
+    "Runs every Table 3 query (and the Scene 1 query of Sec. 5.1) on deploy/scenarios/\n"
+    "paper_scene{1,2}.yaml at 1 m cells: proposed, A* + B-spline, plain A*, OMPL RRTConnect +\n"
+    "simplification and Informed RRT* (Dubins space of radius R), and the visibility-graph\n"
+    "lower bound. Medians over the repeats. Prints the Markdown table and the JSON;\n"
+    "--json / --markdown also write them to files. Reads and writes no DDS topics.";
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string scenario_dir = USV_SOURCE_DIR "/deploy/scenarios";
+  usv::cli::CommandLine cli("planner_bench", kSummary);
+  cli.option("scenarios", "DIR", "folder of paper_scene1.yaml and paper_scene2.yaml", USV_SOURCE_DIR "/deploy/scenarios")
+      .option("repeats", "N", "runs per query and method; medians are reported", "5")
+      .option("json", "FILE", "also write the JSON here")
+      .option("markdown", "FILE", "also write the Markdown table here")
+      .option("svg-dir", "DIR", "draw every query's paths as SVG in this folder")
+      .option("ompl-budgets", "S,S,...", "OMPL planning budgets in seconds, each in (0, 600]", "0.1,1,5")
+      .flag("no-ompl", "leave the OMPL baselines out");
+  std::string scenario_dir;
   int repeats = 5;
   std::string json_file;
   std::string md_file;
   std::string svg_dir;
-  std::vector<double> ompl_budgets{0.1, 1.0, 5.0};
-  bool use_ompl = true;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) {
-        std::cerr << "planner_bench: error: " << arg << " needs a value\n";
-        std::exit(2);
+  std::vector<double> ompl_budgets;
+  [[maybe_unused]] bool use_ompl = true;  // read only in builds with OMPL
+  try {
+    if (!cli.parse(usv::cli::toArgs(argc, argv))) return 0;
+    scenario_dir = cli.text("scenarios");
+    repeats = static_cast<int>(cli.integer("repeats", 1, 1000));
+    json_file = cli.maybeText("json").value_or("");
+    md_file = cli.maybeText("markdown").value_or("");
+    svg_dir = cli.maybeText("svg-dir").value_or("");
+    use_ompl = !cli.has("no-ompl");
+    std::stringstream in(cli.text("ompl-budgets"));
+    std::string item;
+    while (std::getline(in, item, ',')) {
+      char* end = nullptr;
+      const double budget_s = std::strtod(item.c_str(), &end);
+      if (end == item.c_str() || *end != '\0' || !(budget_s > 0.0) || budget_s > 600.0) {
+        throw usv::cli::UsageError("planner_bench: --ompl-budgets takes seconds in (0, 600], got '" + item + "'");
       }
-      return argv[++i];
-    };
-    if (arg == "--help" || arg == "-h") {
-      std::cout << kUsage << "\n";
-      return 0;
-    } else if (arg == "--scenarios") {
-      scenario_dir = value();
-    } else if (arg == "--repeats") {
-      repeats = std::atoi(value().c_str());
-      if (repeats < 1 || repeats > 1000) {
-        std::cerr << "planner_bench: error: --repeats must be in [1, 1000]\n";
-        return 2;
-      }
-    } else if (arg == "--json") {
-      json_file = value();
-    } else if (arg == "--markdown") {
-      md_file = value();
-    } else if (arg == "--svg-dir") {
-      svg_dir = value();
-    } else if (arg == "--no-ompl") {
-      use_ompl = false;
-    } else if (arg == "--ompl-budgets") {
-      ompl_budgets.clear();
-      std::stringstream in(value());
-      std::string item;
-      while (std::getline(in, item, ',')) {
-        char* end = nullptr;
-        const double s = std::strtod(item.c_str(), &end);
-        if (end == item.c_str() || *end != '\0' || !(s > 0.0) || s > 600.0) {
-          std::cerr << "planner_bench: error: --ompl-budgets takes seconds in (0, 600], got '" << item << "'\n";
-          return 2;
-        }
-        ompl_budgets.push_back(s);
-      }
-    } else {
-      std::cerr << "planner_bench: error: unknown argument '" << arg << "'\n" << kUsage << "\n";
-      return 2;
+      ompl_budgets.push_back(budget_s);
     }
+  } catch (const usv::cli::UsageError& e) {
+    std::cerr << e.what() << "\n";
+    return 2;
   }
 #ifndef USV_HAVE_OMPL
   use_ompl = false;

@@ -21,9 +21,9 @@
 #include "usv/dynamics/vessel_model.hpp"
 #include "usv/geo/local_frame.hpp"
 #include "usv/nmea/nmea.hpp"
-#include "usv/node/cli.hpp"
-#include "usv/node/process.hpp"
-#include "usv/node/shutdown.hpp"
+#include "usv/cli/command_line.hpp"
+#include "usv/cli/process.hpp"
+#include "usv/cli/stop_signal.hpp"
 #include "usv/scenario/scenario.hpp"
 
 namespace usv {
@@ -93,7 +93,7 @@ class BoatBox {
     last_order_ = start;
     start_unix_ns_ = nmea::utcNow().unix_ns;
     const auto fix_period = std::chrono::duration<double>(1.0 / config_.fix_rate_hz);
-    while (!node::stopRequested()) {
+    while (!cli::stopRequested()) {
       const Clock::time_point now = Clock::now();
       const double elapsed_s = std::chrono::duration<double>(now - start).count();
       if (elapsed_s > config_.max_wall_s) {
@@ -341,12 +341,12 @@ class BoatBox {
 };
 
 int runBoatBox(int argc, char** argv) {
-  node::installStopHandlers();
+  cli::installStopHandlers();
   struct sigaction usr1 {};
   usr1.sa_handler = onUsr1;
   sigaction(SIGUSR1, &usr1, nullptr);
-  return node::runProcess("usv_boat_box", [&] {
-    node::CommandLine cli("usv_boat_box",
+  return cli::runProcess("usv_boat_box", [&] {
+    cli::CommandLine cli("usv_boat_box",
                           "Plays one real boat for tests: reads NMEA steering orders (HSC + PUSVT), moves with\n"
                           "the 3-DOF vessel model in wall time, writes GGA/RMC/HDT into a pty for gpsd.");
     cli.option("scenario", "FILE", "scenario YAML: the vessel's start pose and limits, the map origin")
@@ -362,12 +362,12 @@ int runBoatBox(int argc, char** argv) {
         .option("report", "FILE", "JSON written at exit: orders, refusals, stops, fix-to-order latency")
         .epilogue("SIGUSR1 toggles the fix (lost / regained). SIGINT/SIGTERM end the run.\n"
                   "No DDS: the boat box only speaks NMEA, as a real boat does.");
-    if (!cli.parse(node::toArgs(argc, argv))) return 0;
+    if (!cli.parse(cli::toArgs(argc, argv))) return 0;
     BoatConfig config;
     config.scenario = scenario::loadScenario(cli.text("scenario"));
     config.id = static_cast<std::uint16_t>(cli.integer("id", 1, 65535));
     if (config.scenario.findVessel(config.id) == nullptr) {
-      throw node::UsageError("usv_boat_box: --id " + std::to_string(config.id) + " is not a vessel of " +
+      throw cli::UsageError("usv_boat_box: --id " + std::to_string(config.id) + " is not a vessel of " +
                              config.scenario.source_file);
     }
     if (const auto origin = cli.maybeText("origin")) {
@@ -377,18 +377,18 @@ int runBoatBox(int argc, char** argv) {
       const bool lat_ok = comma != std::string::npos && *end == '\0';
       config.origin.lon_deg = std::strtod(origin->substr(comma == std::string::npos ? 0 : comma + 1).c_str(), &end);
       if (!lat_ok || *end != '\0' || !geo::geoPointProblem(config.origin).empty()) {
-        throw node::UsageError("usv_boat_box: --origin '" + *origin + "' is not LAT,LON in degrees (lat [-90, 90], lon [-180, 180])");
+        throw cli::UsageError("usv_boat_box: --origin '" + *origin + "' is not LAT,LON in degrees (lat [-90, 90], lon [-180, 180])");
       }
     } else if (config.scenario.map.origin) {
       config.origin = *config.scenario.map.origin;
     } else {
-      throw node::UsageError("usv_boat_box: " + config.scenario.source_file + " has no map.origin; give --origin LAT,LON");
+      throw cli::UsageError("usv_boat_box: " + config.scenario.source_file + " has no map.origin; give --origin LAT,LON");
     }
     config.gps_link = cli.text("gps-link");
     try {
       config.orders = nmea::parseLineSpec(cli.text("orders"), "--orders");
     } catch (const std::invalid_argument& e) {
-      throw node::UsageError(std::string("usv_boat_box: ") + e.what());
+      throw cli::UsageError(std::string("usv_boat_box: ") + e.what());
     }
     config.fix_rate_hz = cli.number("fix-rate-hz", 0.5, 50.0);
     config.lost_link_s = cli.number("lost-link-s", 0.2, 600.0);

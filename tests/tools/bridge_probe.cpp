@@ -18,8 +18,8 @@
 #include "usv/dds/options.hpp"
 #include "usv/dds/participant.hpp"
 #include "usv/dds/publisher.hpp"
-#include "usv/node/cli.hpp"
-#include "usv/node/process.hpp"
+#include "usv/cli/command_line.hpp"
+#include "usv/cli/process.hpp"
 #include "usv/node/shutdown.hpp"
 #include "usv/node/tick_client.hpp"
 #include "usv/scenario/scenario.hpp"
@@ -93,7 +93,7 @@ std::map<std::uint64_t, BadKind> parseBadList(const std::string& text) {
   while (std::getline(items, item, ',')) {
     const auto at = item.find('@');
     if (at == std::string::npos) {
-      throw node::UsageError("usv_bridge_probe: --bad item '" + item + "' is not KIND@TICK");
+      throw cli::UsageError("usv_bridge_probe: --bad item '" + item + "' is not KIND@TICK");
     }
     const std::string name = item.substr(0, at);
     const std::string tick_text = item.substr(at + 1);
@@ -101,16 +101,16 @@ std::map<std::uint64_t, BadKind> parseBadList(const std::string& text) {
     for (const auto& k : kBadKindNames) {
       if (name == k.name) kind = k.kind;
     }
-    if (!kind) throw node::UsageError("usv_bridge_probe: unknown bad command '" + name + "' (one of: " + kindList() + ")");
+    if (!kind) throw cli::UsageError("usv_bridge_probe: unknown bad command '" + name + "' (one of: " + kindList() + ")");
     if (tick_text.empty() || tick_text.find_first_not_of("0123456789") != std::string::npos || tick_text.size() > 18) {
-      throw node::UsageError("usv_bridge_probe: --bad item '" + item + "': tick must be a whole number >= 0");
+      throw cli::UsageError("usv_bridge_probe: --bad item '" + item + "': tick must be a whole number >= 0");
     }
     const std::uint64_t tick = std::stoull(tick_text);
     if (!plan.emplace(tick, *kind).second) {
-      throw node::UsageError("usv_bridge_probe: --bad: two bad commands at tick " + tick_text + " (one per tick)");
+      throw cli::UsageError("usv_bridge_probe: --bad: two bad commands at tick " + tick_text + " (one per tick)");
     }
   }
-  if (plan.empty()) throw node::UsageError("usv_bridge_probe: --bad needs at least one KIND@TICK");
+  if (plan.empty()) throw cli::UsageError("usv_bridge_probe: --bad needs at least one KIND@TICK");
   return plan;
 }
 
@@ -265,11 +265,11 @@ class BridgeProbe {
 };
 
 int runProbe(int argc, char** argv) {
-  node::installStopHandlers();
-  return node::runProcess("usv_bridge_probe", [&] {
-    std::vector<std::string> args = node::toArgs(argc, argv);
+  cli::installStopHandlers();
+  return cli::runProcess("usv_bridge_probe", [&] {
+    std::vector<std::string> args = cli::toArgs(argc, argv);
     const dds::DdsOptions dds_options = dds::takeDdsFlags(args);
-    node::CommandLine cli("usv_bridge_probe",
+    cli::CommandLine cli("usv_bridge_probe",
                           "A test bridge: plays vessel --id in lock-step like an agent (answers its VesselState\n"
                           "of tick k with a VesselCommand of tick k, asserts liveliness while waiting, exits\n"
                           "on RunStatus.finished), steering at --speed towards the target, and sends the bad\n"
@@ -305,21 +305,21 @@ int runProbe(int argc, char** argv) {
     if (const auto file = cli.maybeText("scenario")) {
       const scenario::Scenario scenario = scenario::loadScenario(*file);
       if (scenario.findVessel(config.id) == nullptr) {
-        throw node::UsageError("usv_bridge_probe: --id " + std::to_string(config.id) + " is not a vessel of " + *file);
+        throw cli::UsageError("usv_bridge_probe: --id " + std::to_string(config.id) + " is not a vessel of " + *file);
       }
       if (scenario.findVessel(kUnknownVesselId) != nullptr) {
-        throw node::UsageError("usv_bridge_probe: " + *file + " has a vessel " + std::to_string(kUnknownVesselId) +
+        throw cli::UsageError("usv_bridge_probe: " + *file + " has a vessel " + std::to_string(kUnknownVesselId) +
                                ", the id unknown-vessel commands use");
       }
       if (scenario.simulation.mode != scenario::TimeMode::kLockStep) {
-        throw node::UsageError("usv_bridge_probe: " + *file + " is not a lock-step scenario");
+        throw cli::UsageError("usv_bridge_probe: " + *file + " is not a lock-step scenario");
       }
       config.fleet_size = scenario.vessels.size();
       for (const auto& v : scenario.vessels) config.vessel_ids.push_back(v.id);
       config.max_surge_mps = scenario.vessel_limits.max_surge_mps;
       config.last_tick = node::lastPossibleTick(scenario);
       if (config.speed_mps > *config.max_surge_mps) {
-        throw node::UsageError("usv_bridge_probe: --speed is above the scenario's max_surge_mps");
+        throw cli::UsageError("usv_bridge_probe: --speed is above the scenario's max_surge_mps");
       }
     }
     // Like a bridge on another DDS implementation, the probe's writers do not filter for the

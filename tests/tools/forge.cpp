@@ -19,8 +19,8 @@
 #include "usv/dds/options.hpp"
 #include "usv/dds/participant.hpp"
 #include "usv/dds/publisher.hpp"
-#include "usv/node/cli.hpp"
-#include "usv/node/process.hpp"
+#include "usv/cli/command_line.hpp"
+#include "usv/cli/process.hpp"
 #include "usv/node/shutdown.hpp"
 #include "usv/node/tick_client.hpp"
 #include "usv/scenario/scenario.hpp"
@@ -233,11 +233,11 @@ class Forger {
 };
 
 int runForge(int argc, char** argv) {
-  node::installStopHandlers();
-  return node::runProcess("usv_forge", [&] {
-    std::vector<std::string> args = node::toArgs(argc, argv);
+  cli::installStopHandlers();
+  return cli::runProcess("usv_forge", [&] {
+    std::vector<std::string> args = cli::toArgs(argc, argv);
     const dds::DdsOptions dds_options = dds::takeDdsFlags(args);
-    node::CommandLine cli("usv_forge",
+    cli::CommandLine cli("usv_forge",
                           "A stranger on the domain (tests/system/forged_writes.sh): writes every forgery the\n"
                           "plain profiles must shrug off, once. At start an obstacle map without\n"
                           "islands; once the world has published tick --at: RunStatus and FleetState with\n"
@@ -264,10 +264,10 @@ int runForge(int argc, char** argv) {
     const std::string file = cli.text("scenario");
     const scenario::Scenario scenario = scenario::loadScenario(file);
     if (scenario.simulation.mode != scenario::TimeMode::kLockStep) {
-      throw node::UsageError("usv_forge: " + file + " is not a lock-step scenario");
+      throw cli::UsageError("usv_forge: " + file + " is not a lock-step scenario");
     }
     if (scenario.findVessel(config.victim) == nullptr) {
-      throw node::UsageError("usv_forge: --victim " + std::to_string(config.victim) + " is not a vessel of " + file);
+      throw cli::UsageError("usv_forge: --victim " + std::to_string(config.victim) + " is not a vessel of " + file);
     }
     // A stranger sends everything: no writer-side filtering for our filtering readers.
     dds::DdsOptions options = node::forTimeMode(dds_options, scenario::TimeMode::kLockStep);

@@ -22,7 +22,9 @@ constexpr const char* kCartConvert = "/usr/bin/CartConvert";
 
 /// Runs CartConvert on `input` lines and returns its output lines (three numbers each).
 std::vector<std::array<double, 3>> cartConvert(const std::string& arguments, const std::string& input) {
-  const std::string input_file = ::testing::TempDir() + "cartconvert_input.txt";
+  // One file per test: ctest -j runs this binary's tests as parallel processes.
+  const std::string input_file = ::testing::TempDir() + "cartconvert_input_" +
+                                 ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".txt";
   std::ofstream(input_file) << input;
   const std::string command = std::string(kCartConvert) + " " + arguments + " --input-file " + input_file;
   FILE* pipe = popen(command.c_str(), "r");

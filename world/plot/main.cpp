@@ -9,8 +9,8 @@
 #include <sstream>
 
 #include "run_data.hpp"
-#include "usv/node/cli.hpp"
-#include "usv/node/process.hpp"
+#include "usv/cli/command_line.hpp"
+#include "usv/cli/process.hpp"
 #include "usv/plot/figures.hpp"
 
 namespace usv {
@@ -28,7 +28,7 @@ std::vector<double> parseTimes(const std::string& text) {
     char* end = nullptr;
     const double t = std::strtod(item.c_str(), &end);
     if (item.empty() || *end != '\0' || !std::isfinite(t) || t < 0) {
-      throw node::UsageError("usv_plot: --at takes sim times in seconds, e.g. 20,40,60; got '" + item + "'");
+      throw cli::UsageError("usv_plot: --at takes sim times in seconds, e.g. 20,40,60; got '" + item + "'");
     }
     times.push_back(t);
   }
@@ -94,7 +94,7 @@ Crop parseCrop(const std::string& text) {
     v.push_back(x);
   }
   if (!numbers || v.size() != 4 || !(v[2] > v[0]) || !(v[3] > v[1])) {
-    throw node::UsageError("usv_plot: --crop takes auto, map or x0,y0,x1,y1 in metres with x1 > x0 and y1 > y0; got '" +
+    throw cli::UsageError("usv_plot: --crop takes auto, map or x0,y0,x1,y1 in metres with x1 > x0 and y1 > y0; got '" +
                            text + "'");
   }
   return {Crop::Kind::kBox, geom::Aabb{{v[0], v[1]}, {v[2], v[3]}}};
@@ -278,15 +278,15 @@ std::string distanceChart(const plot_tool::RunData& run, bool euclidean, bool ph
 }
 
 int runPlot(int argc, char** argv) {
-  return node::runProcess("usv_plot", [&] {
-    std::vector<std::string> args = node::toArgs(argc, argv);
+  return cli::runProcess("usv_plot", [&] {
+    std::vector<std::string> args = cli::toArgs(argc, argv);
     // RUN_DIR may come first, as in `usv_plot runs/default-...`.
     std::optional<std::string> run_dir;
     if (args.size() > 1 && args[1].rfind("--", 0) != 0) {
       run_dir = args[1];
       args.erase(args.begin() + 1);
     }
-    node::CommandLine cli("usv_plot",
+    cli::CommandLine cli("usv_plot",
                           "usv_plot RUN_DIR [flags]: the paper's figures of a run, at paper column width:\n"
                           "  trajectory.svg          map with true and expanded obstacles and every track (Fig. 21)\n"
                           "  distance.svg            each USV's distance to the target, Eq. 25 (Fig. 20 / 22 / 25)\n"
@@ -308,7 +308,7 @@ int runPlot(int argc, char** argv) {
         .flag("no-phases", "no phase bands behind the distance curves");
     if (!cli.parse(args)) return 0;
     if (const auto flag_dir = cli.maybeText("run")) run_dir = flag_dir;
-    if (!run_dir) throw node::UsageError("usv_plot: give the run folder: usv_plot RUN_DIR (see --help)");
+    if (!run_dir) throw cli::UsageError("usv_plot: give the run folder: usv_plot RUN_DIR (see --help)");
     const std::string out_dir = cli.maybeText("out").value_or(*run_dir);
     const double width_mm = cli.number("width-mm", 40.0, 500.0);
     const double dpi = cli.number("dpi", 30.0, 2400.0);
@@ -322,7 +322,7 @@ int runPlot(int argc, char** argv) {
       if (t > end_s + 1e-9) {
         std::ostringstream why;
         why << "usv_plot: --at " << t << " s is after the end of the run (" << end_s << " s, " << run.source << ")";
-        throw node::UsageError(why.str());
+        throw cli::UsageError(why.str());
       }
     }
     fs::create_directories(out_dir);

@@ -2,8 +2,8 @@
 #include <iostream>
 #include <sstream>
 
-#include "usv/node/cli.hpp"
-#include "usv/node/process.hpp"
+#include "usv/cli/command_line.hpp"
+#include "usv/cli/process.hpp"
 #include "usv/record/csv_export.hpp"
 
 namespace usv {
@@ -19,15 +19,15 @@ std::vector<std::string> splitList(const std::string& text) {
 }
 
 int runExport(int argc, char** argv) {
-  return node::runProcess("usv_record_csv", [&] {
-    node::CommandLine cli("usv_record_csv",
+  return cli::runProcess("usv_record_csv", [&] {
+    cli::CommandLine cli("usv_record_csv",
                           "Exports a run log written by usv_recorder to CSV: <out>/<table>.csv for every table\n"
                           "(header of column names; schema in docs/recording.md).");
     cli.option("db", "FILE", "the run log, e.g. runs/<run>/run.db")
         .option("out", "DIR", "folder for the CSV files (created)")
         .option("tables", "LIST", "comma-separated tables to export (default: all)")
         .flag("list", "print the tables of the schema and exit");
-    if (!cli.parse(node::toArgs(argc, argv))) return 0;
+    if (!cli.parse(cli::toArgs(argc, argv))) return 0;
     if (cli.has("list")) {
       for (const std::string& t : record::allTables()) std::cout << t << "\n";
       return 0;

@@ -23,8 +23,8 @@
 #include "usv/dds/subscriber.hpp"
 #include "usv/dds/topics.hpp"
 #include "usv/dds/vessel_filter.hpp"
-#include "usv/node/cli.hpp"
-#include "usv/node/process.hpp"
+#include "usv/cli/command_line.hpp"
+#include "usv/cli/process.hpp"
 #include "usv/node/shutdown.hpp"
 #include "usv/node/tick_client.hpp"
 #include "usv/record/log.hpp"
@@ -115,7 +115,7 @@ class Recorder {
     bool world_seen = false;
     bool world_gone = false;
     auto& status_reader = *std::get<Channel<dds::RunStatusTopic>>(channels_).reader;
-    while (!node::stopRequested()) {
+    while (!cli::stopRequested()) {
       const std::uint64_t seen = wake_->generation();
       drainAll();
       const auto now = Clock::now();
@@ -371,11 +371,11 @@ std::string readFile(const std::string& path) {
 }
 
 int runRecorder(int argc, char** argv) {
-  node::installStopHandlers();
-  return node::runProcess("usv_recorder", [&] {
-    std::vector<std::string> args = node::toArgs(argc, argv);
+  cli::installStopHandlers();
+  return cli::runProcess("usv_recorder", [&] {
+    std::vector<std::string> args = cli::toArgs(argc, argv);
     const dds::DdsOptions dds_options = dds::takeDdsFlags(args);
-    node::CommandLine cli("usv_recorder",
+    cli::CommandLine cli("usv_recorder",
                           "Records every topic of the run into an SQLite log (one table per topic, indexed by\n"
                           "sim time; docs/recording.md). Exits after the world's final run status, when the\n"
                           "world has gone, or on SIGINT/SIGTERM, with everything received committed: 0 when\n"

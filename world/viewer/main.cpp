@@ -7,9 +7,9 @@
 #include <thread>
 
 #include "run_feed.hpp"
-#include "usv/node/cli.hpp"
-#include "usv/node/process.hpp"
-#include "usv/node/shutdown.hpp"
+#include "usv/cli/command_line.hpp"
+#include "usv/cli/process.hpp"
+#include "usv/cli/stop_signal.hpp"
 #include "usv/record/log.hpp"
 #include "viewer_server.hpp"
 
@@ -19,9 +19,9 @@ namespace {
 using std::chrono::milliseconds;
 
 int runViewer(int argc, char** argv) {
-  node::installStopHandlers();
-  return node::runProcess("usv_viewer", [&] {
-    node::CommandLine cli("usv_viewer",
+  cli::installStopHandlers();
+  return cli::runProcess("usv_viewer", [&] {
+    cli::CommandLine cli("usv_viewer",
                           "Serves a page on 127.0.0.1 that shows a hunt: the map with true and expanded\n"
                           "obstacles, vessels and target with headings and trails, planned paths, virtual\n"
                           "points, the U-array and circles, the phase, sim time and speed-up, and each USV's\n"
@@ -36,14 +36,14 @@ int runViewer(int argc, char** argv) {
         .option("exit-after-end", "SECONDS", "exit this long after the run has ended (default: serve until stopped)")
         .epilogue("Open http://127.0.0.1:PORT/ in a browser. The page is plain HTML/JS served by this process.\n"
                   "Reads the run log only (docs/recording.md); no DDS. docs/viewer.md has the HTTP API.\n");
-    if (!cli.parse(node::toArgs(argc, argv))) return 0;
+    if (!cli.parse(cli::toArgs(argc, argv))) return 0;
     viewer::FeedOptions options;
     if (const auto db = cli.maybeText("db")) {
       options.log_path = *db;
     } else if (const auto run = cli.maybeText("run")) {
       options.log_path = (std::filesystem::path(*run) / record::kLogFileName).string();
     } else {
-      throw node::UsageError("usv_viewer: give --run DIR or --db FILE (see --help)");
+      throw cli::UsageError("usv_viewer: give --run DIR or --db FILE (see --help)");
     }
     const int port = static_cast<int>(cli.integer("port", 0, 65535));
     options.frame_period_ns = static_cast<std::int64_t>(cli.number("frame-period", 0.0, 60.0) * 1e9);
@@ -88,7 +88,7 @@ int runViewer(int argc, char** argv) {
               << std::endl;
 
     std::optional<std::chrono::steady_clock::time_point> ended_at;
-    while (!node::stopRequested()) {
+    while (!cli::stopRequested()) {
       std::this_thread::sleep_for(milliseconds(100));
       if (!exit_after_end) continue;
       if (feed.ended() && !ended_at) ended_at = std::chrono::steady_clock::now();

@@ -14,6 +14,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "usv/cli/command_line.hpp"
 #include "usv/dds/json.hpp"
 #include "usv/dds/participant.hpp"
 #include "usv/dds/subscriber.hpp"
@@ -28,14 +29,14 @@ void requestStop(int) { g_stop = true; }
 std::string usage() {
   std::string text =
       "usage: usv_topic [DDS options] list\n"
-      "       usv_topic [DDS options] echo TOPIC [--count N] [--timeout S] [--fleet N]\n"
+      "       usv_topic [DDS options] echo TOPIC [--count N] [--timeout S] [--fleet N] [--liveliness]\n"
       "\n"
       "list   prints every topic: name, type, key and QoS profiles.\n"
       "echo   subscribes to TOPIC and prints each sample as one JSON line on stdout.\n"
       "       A late joiner gets the current samples of transient-local topics (states,\n"
       "       status, assignments, paths, the obstacle map); commands are volatile.\n"
-      "  --count N    exit after N samples (default: run until interrupted)\n"
-      "  --timeout S  give up after S seconds (default: no limit)\n"
+      "  --count N    exit after N samples (default 0: run until interrupted)\n"
+      "  --timeout S  give up after S seconds (default 0: no limit)\n"
       "  --fleet N    instances to accept on keyed topics (default 64)\n"
       "  --liveliness also print a line {\"liveliness\":\"alive\"|\"lost\",...} whenever a\n"
       "               writer of TOPIC becomes alive or stops being alive (usv/vessel_command:\n"
@@ -60,43 +61,30 @@ struct EchoOptions {
   bool liveliness = false;
 };
 
-long parseCount(const std::string& flag, const std::string& text, long minimum) {
-  char* end = nullptr;
-  const long value = std::strtol(text.c_str(), &end, 10);
-  if (text.empty() || *end != '\0' || value < minimum) {
-    throw std::invalid_argument(flag + ": '" + text + "' is not an integer >= " + std::to_string(minimum));
-  }
-  return value;
+// `echo TOPIC [flags]`: TOPIC first, then the flags of echoFlags().
+cli::CommandLine echoFlags() {
+  cli::CommandLine flags("usv_topic echo", "");
+  flags.option("count", "N", "exit after N samples", "0")
+      .option("timeout", "S", "give up after S seconds", "0")
+      .option("fleet", "N", "instances to accept on keyed topics", "64")
+      .flag("liveliness", "also print the writers' liveliness changes");
+  return flags;
 }
 
 EchoOptions parseEcho(const std::vector<std::string>& args) {
+  if (args.empty() || args.front().rfind("--", 0) == 0) throw cli::UsageError("usv_topic: echo: which TOPIC? (first, before the flags)");
   EchoOptions options;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& arg = args[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= args.size()) throw std::invalid_argument(arg + ": missing value");
-      return args[++i];
-    };
-    if (arg == "--count") {
-      options.count = parseCount(arg, value(), 1);
-    } else if (arg == "--timeout") {
-      const std::string text = value();
-      char* end = nullptr;
-      options.timeout_s = std::strtod(text.c_str(), &end);
-      if (text.empty() || *end != '\0' || !(options.timeout_s > 0.0)) {
-        throw std::invalid_argument("--timeout: '" + text + "' is not a number of seconds > 0");
-      }
-    } else if (arg == "--liveliness") {
-      options.liveliness = true;
-    } else if (arg == "--fleet") {
-      options.fleet = static_cast<std::size_t>(parseCount(arg, value(), 1));
-    } else if (options.topic.empty() && arg.rfind("--", 0) != 0) {
-      options.topic = arg;
-    } else {
-      throw std::invalid_argument("unexpected argument '" + arg + "'");
-    }
-  }
-  if (options.topic.empty()) throw std::invalid_argument("echo: which TOPIC?");
+  options.topic = args.front();
+  cli::CommandLine flags = echoFlags();
+  std::vector<std::string> rest{"usv_topic echo"};
+  rest.insert(rest.end(), args.begin() + 1, args.end());
+  flags.parse(rest);
+  const long count = flags.integer("count", 0, 1L << 40);
+  options.count = count == 0 ? -1 : count;
+  const double timeout_s = flags.number("timeout", 0.0, 1e7);
+  options.timeout_s = timeout_s == 0.0 ? -1.0 : timeout_s;
+  options.fleet = static_cast<std::size_t>(flags.integer("fleet", 1, static_cast<long>(dds::kMaxFleetSize)));
+  options.liveliness = flags.has("liveliness");
   return options;
 }
 
@@ -185,8 +173,8 @@ int run(int argc, char** argv) {
   EchoOptions options;
   try {
     options = parseEcho(args);
-  } catch (const std::invalid_argument& error) {
-    std::cerr << "usv_topic: " << error.what() << "\n\n" << usage();
+  } catch (const cli::UsageError& error) {
+    std::cerr << error.what() << "\n\n" << usage();
     return 2;
   }
   std::signal(SIGINT, requestStop);

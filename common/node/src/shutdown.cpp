@@ -1,10 +1,6 @@
 #include "usv/node/shutdown.hpp"
 
-#include <semaphore.h>
-
 #include <algorithm>
-#include <atomic>
-#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <mutex>
@@ -13,16 +9,8 @@
 
 namespace usv::node {
 namespace {
-std::atomic<bool> g_stop{false};
-// sem_post is async-signal-safe: the handler posts, a thread notifies the waiters.
-sem_t g_stop_posted;
 std::mutex g_waiters_mutex;
 std::vector<std::weak_ptr<dds::WakeSignal>> g_waiters;
-
-extern "C" void onStopSignal(int) {
-  g_stop.store(true);
-  sem_post(&g_stop_posted);
-}
 
 void wakeWaiters() {
   const std::lock_guard<std::mutex> lock(g_waiters_mutex);
@@ -32,28 +20,9 @@ void wakeWaiters() {
 }
 }  // namespace
 
-void installStopHandlers() {
-  static std::once_flag once;
-  std::call_once(once, [] {
-    sem_init(&g_stop_posted, 0, 0);
-    std::thread([] {
-      for (;;) {
-        while (sem_wait(&g_stop_posted) != 0) {
-        }
-        wakeWaiters();
-      }
-    }).detach();
-  });
-  struct sigaction action {};
-  action.sa_handler = onStopSignal;
-  sigemptyset(&action.sa_mask);
-  sigaction(SIGINT, &action, nullptr);
-  sigaction(SIGTERM, &action, nullptr);
-}
-
-bool stopRequested() { return g_stop.load(); }
-
 void wakeOnStop(const std::shared_ptr<dds::WakeSignal>& signal) {
+  static std::once_flag once;
+  std::call_once(once, [] { cli::onStopRequested(wakeWaiters); });
   {
     const std::lock_guard<std::mutex> lock(g_waiters_mutex);
     g_waiters.erase(std::remove_if(g_waiters.begin(), g_waiters.end(),
@@ -61,7 +30,7 @@ void wakeOnStop(const std::shared_ptr<dds::WakeSignal>& signal) {
                     g_waiters.end());
     g_waiters.push_back(signal);
   }
-  if (stopRequested()) signal->notify();
+  if (cli::stopRequested()) signal->notify();
 }
 
 void exitIfTeardownHangs(int status, std::chrono::seconds limit) {

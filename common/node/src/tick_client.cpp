@@ -268,7 +268,7 @@ bool TickClient::complete(std::uint64_t min_tick) const {
 }
 
 std::optional<TickWait> TickClient::endOfRun() const {
-  if (stopRequested()) return TickWait::kStopped;
+  if (cli::stopRequested()) return TickWait::kStopped;
   if (have_fleet_ && fleet_.status().finished()) return TickWait::kFinished;
   if (world_seen_ && fleet_reader_->matchedPublishers() == 0) return TickWait::kWorldGone;
   if (world_writer_gone_) return TickWait::kWorldGone;  // a stranger's writer may still be matched

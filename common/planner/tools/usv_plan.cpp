@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "usv/cli/command_line.hpp"
 #include "usv/planner/planner.hpp"
 #include "usv/planner/svg.hpp"
 #include "usv/scenario/scenario.hpp"
@@ -21,27 +22,20 @@ namespace {
 using usv::geom::Vec2;
 namespace planner = usv::planner;
 
-constexpr const char* kUsage = R"(usage: usv_plan --scenario FILE --start X,Y[,HEADING_DEG] --goal X,Y
-                [--method proposed|bspline|astar] [--json] [--svg FILE]
+constexpr const char* kSummary =
+    "Plans a path on the scenario's map (the planning shapes: Eq. 4 expansion plus the safety\n"
+    "margin) with the planner of Sec. 4.1 of Chen et al. (Sensors 2023) or a baseline.";
 
-Plans a path on the scenario's map (the planning shapes: Eq. 4 expansion plus the safety
-margin) with the planner of Sec. 4.1 of Chen et al. (Sensors 2023) or a baseline.
-
-  --scenario FILE   scenario YAML (map, planner section, vessel limits)
-  --start X,Y[,H]   start position in metres (x east, y north), optional heading in
-                    degrees counter-clockwise from east, in [-360, 360]
-  --goal X,Y        goal position in metres
-  --method M        proposed (A* + simplification + Algorithm 1 smoothing, default: the
-                    scenario's), bspline (A* + cubic B-spline), astar (the grid path)
-  --json            print status, metrics and the path (every <= sample_spacing_m) as JSON;
-                    budget_hit / budget_stage say whether and where the time budget
-                    (planner.budget_ms) ended or marked the query
-  --svg FILE        draw obstacles (true and expanded), grid path, simplified polyline
-                    and final path, with axes in metres and a legend
-  --help            this text
-
-Reads and writes no DDS topics. Exit status: 0 path found, 1 no path (status printed),
-2 bad arguments or scenario.)";
+constexpr const char* kEpilogue =
+    "--method: proposed is A* + simplification + Algorithm 1 smoothing, bspline A* + cubic\n"
+    "B-spline, astar the grid path.\n"
+    "--start heading: degrees counter-clockwise from east, in [-360, 360]; x east, y north.\n"
+    "--json prints status, metrics and the path (every <= sample_spacing_m); budget_hit /\n"
+    "budget_stage say whether and where the time budget (planner.budget_ms) ended or marked\n"
+    "the query. --svg draws obstacles (true and expanded), grid path, simplified polyline and\n"
+    "final path, with axes in metres and a legend.\n\n"
+    "Reads and writes no DDS topics. Exit status: 0 path found, 1 no path (status printed),\n"
+    "2 bad arguments or scenario.\n";
 
 [[noreturn]] void usageError(const std::string& message) {
   std::cerr << "usv_plan: error: " << message << "\n(run usv_plan --help for usage)\n";
@@ -89,40 +83,32 @@ std::string jsonString(const std::string& s) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  usv::cli::CommandLine cli("usv_plan", kSummary);
+  cli.option("scenario", "FILE", "scenario YAML (map, planner section, vessel limits)")
+      .option("start", "X,Y[,HEADING_DEG]", "start position in metres, optional heading")
+      .option("goal", "X,Y", "goal position in metres")
+      .option("method", "M", "proposed, bspline or astar (default: the scenario's)")
+      .flag("json", "print status, metrics and the path as JSON")
+      .option("svg", "FILE", "draw the query as SVG")
+      .epilogue(kEpilogue);
   std::string scenario_file;
   std::optional<std::string> start_text;
   std::optional<std::string> goal_text;
   std::optional<std::string> method_text;
   std::optional<std::string> svg_file;
   bool as_json = false;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    auto value = [&](const char* flag) -> std::string {
-      if (i + 1 >= argc) usageError(std::string(flag) + " needs a value");
-      return argv[++i];
-    };
-    if (arg == "--help" || arg == "-h") {
-      std::cout << kUsage << "\n";
-      return 0;
-    } else if (arg == "--scenario") {
-      scenario_file = value("--scenario");
-    } else if (arg == "--start") {
-      start_text = value("--start");
-    } else if (arg == "--goal") {
-      goal_text = value("--goal");
-    } else if (arg == "--method") {
-      method_text = value("--method");
-    } else if (arg == "--svg") {
-      svg_file = value("--svg");
-    } else if (arg == "--json") {
-      as_json = true;
-    } else {
-      usageError("unknown argument '" + arg + "'");
-    }
+  try {
+    if (!cli.parse(usv::cli::toArgs(argc, argv))) return 0;
+    scenario_file = cli.text("scenario");
+    start_text = cli.text("start");
+    goal_text = cli.text("goal");
+    method_text = cli.maybeText("method");
+    svg_file = cli.maybeText("svg");
+    as_json = cli.has("json");
+  } catch (const usv::cli::UsageError& e) {
+    std::cerr << e.what() << "\n";
+    return 2;
   }
-  if (scenario_file.empty()) usageError("--scenario FILE is required");
-  if (!start_text) usageError("--start X,Y[,HEADING_DEG] is required");
-  if (!goal_text) usageError("--goal X,Y is required");
 
   usv::scenario::Scenario scenario;
   try {

@@ -1,17 +1,15 @@
 #pragma once
-// SIGINT / SIGTERM ask the process to stop: stopRequested() turns true and every wake
-// signal registered with wakeOnStop is notified, so a thread blocked on one wakes and ends
-// cleanly.
+// Stopping a DDS process: wake signals notified on SIGINT / SIGTERM (usv/cli/stop_signal.hpp
+// holds the flag and the handlers), and a watchdog over the DDS teardown.
 
 #include <chrono>
 #include <memory>
 
+#include "usv/cli/stop_signal.hpp"
 #include "usv/dds/wake_signal.hpp"
 
 namespace usv::node {
 
-void installStopHandlers();
-bool stopRequested();
 /// Notifies `signal` when a stop is requested (at once if it already was). Kept until
 /// the signal is destroyed.
 void wakeOnStop(const std::shared_ptr<dds::WakeSignal>& signal);

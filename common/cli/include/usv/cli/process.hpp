@@ -5,8 +5,8 @@
 
 #include <functional>
 
-namespace usv::node {
+namespace usv::cli {
 
 int runProcess(const char* program, const std::function<int()>& body);
 
-}  // namespace usv::node
+}  // namespace usv::cli

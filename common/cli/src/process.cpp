@@ -1,12 +1,12 @@
-#include "usv/node/process.hpp"
+#include "usv/cli/process.hpp"
 
 #include <iostream>
 #include <stdexcept>
 
-#include "usv/node/cli.hpp"
+#include "usv/cli/command_line.hpp"
 #include "usv/scenario/scenario.hpp"
 
-namespace usv::node {
+namespace usv::cli {
 
 int runProcess(const char* program, const std::function<int()>& body) {
   try {
@@ -26,4 +26,4 @@ int runProcess(const char* program, const std::function<int()>& body) {
   }
 }
 
-}  // namespace usv::node
+}  // namespace usv::cli

@@ -1,4 +1,4 @@
-#include "usv/node/cli.hpp"
+#include "usv/cli/command_line.hpp"
 
 #include <cerrno>
 #include <cmath>
@@ -6,7 +6,7 @@
 #include <iostream>
 #include <sstream>
 
-namespace usv::node {
+namespace usv::cli {
 
 CommandLine::CommandLine(std::string program, std::string summary)
     : program_(std::move(program)), summary_(std::move(summary)) {
@@ -119,4 +119,4 @@ std::string CommandLine::help() const {
 
 std::vector<std::string> toArgs(int argc, char** argv) { return std::vector<std::string>(argv, argv + argc); }
 
-}  // namespace usv::node
+}  // namespace usv::cli

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-namespace usv::node {
+namespace usv::cli {
 
 class UsageError : public std::runtime_error {
  public:
@@ -55,4 +55,4 @@ class CommandLine {
 
 std::vector<std::string> toArgs(int argc, char** argv);
 
-}  // namespace usv::node
+}  // namespace usv::cli
