@@ -347,6 +347,20 @@ launch() {  # launch LABEL: (re)starts LABEL's command, its output appended to L
   echo "$label $!" >>"$out_dir/pids.txt"
 }
 
+# A process that replaces a killed one must not use shared memory: Fast DDS 2.9.1 gives it
+# the killed one's SHM port while its peers keep writing into the old port they mapped, so
+# it would receive nothing (deploy/profiles/localhost_udp.xml). Its peers reach it by UDP.
+relaunch_without_shared_memory() {  # relaunch_without_shared_memory LABEL LOG_LINE
+  local profile=${USV_DDS_PROFILE:-$deploy_dir/profiles/localhost.xml}
+  local without_shm=${profile%.xml}_udp.xml
+  case "$(basename "$profile")" in
+    localhost.xml | secure.xml | discovery_server.xml) ;;
+    *) without_shm=$profile ;;  # multihost.xml has no SHM; a user's own profile is theirs
+  esac
+  echo "$2 (DDS profile $without_shm)" >>"$out_dir/$1.log"
+  USV_DDS_PROFILE=$without_shm launch "$1"
+}
+
 start() {  # start LABEL BINARY ARGS...
   local label=$1; shift
   command_of[$label]=$(printf '%q ' "$@")
@@ -525,8 +539,7 @@ while [[ -z "$ended_by" ]]; do
         restarts[coordinator]=$((restarts[coordinator] + 1))
         echo "run.sh: usv_coordinator ended ($ended_status); restarting it (${restarts[coordinator]} of $max_coordinator_restarts)" >&2
         fault coordinator "$ended_status" "restarted (${restarts[coordinator]} of $max_coordinator_restarts)"
-        echo "run.sh: restart ${restarts[coordinator]} after $ended_status" >>"$out_dir/coordinator.log"
-        launch coordinator
+        relaunch_without_shared_memory coordinator "run.sh: restart ${restarts[coordinator]} after $ended_status"
         find_host_pids
       else
         signal_all TERM

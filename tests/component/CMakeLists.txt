@@ -65,6 +65,12 @@ add_test(NAME component.usv_topic_echo
           $<TARGET_FILE:usv_topic> $<TARGET_FILE:sample_writer>)
 set_tests_properties(component.usv_topic_echo PROPERTIES LABELS component TIMEOUT 120)
 
+# A reader that replaces a killed one receives (localhost_udp.xml, what run.sh restarts with).
+add_test(NAME component.profile.replaced_reader
+  COMMAND ${USV_ISOLATED} ${CMAKE_CURRENT_SOURCE_DIR}/replaced_reader_test.sh
+          $<TARGET_FILE:usv_topic> $<TARGET_FILE:sample_writer> ${USV_PROFILES})
+set_tests_properties(component.profile.replaced_reader PROPERTIES LABELS component TIMEOUT 300)
+
 # 22 processes on the localhost profile all discover each other (maxInitialPeersRange).
 add_test(NAME component.profile.localhost_22_processes
   COMMAND ${USV_ISOLATED} ${CMAKE_CURRENT_SOURCE_DIR}/many_processes_test.sh

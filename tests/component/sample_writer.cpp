@@ -56,7 +56,7 @@ int main(int argc, char** argv) {
       using Topic = decltype(traits);
       if (topic == Topic::kName) status = usv::publish<Topic>(participant, instances, hold);
     });
-    usv::dds::endProcessWithoutTeardown(status);
+    return status;
   } catch (const std::exception& error) {
     std::cerr << "sample_writer: " << error.what() << "\n";
     return 2;

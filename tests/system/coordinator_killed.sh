@@ -16,6 +16,9 @@ wait "$launcher" || status=$?
 [[ $status -eq 4 ]] || fail "run.sh exited $status after the coordinator was killed, expected 4: $(tail -3 "$scratch/run.out")"
 [[ "$(pid_in_run "$run_dir" coordinator)" != "$first" ]] || fail "the coordinator was not started again (pids.txt)"
 grep -q "restart 1 after 137" "$run_dir/coordinator.log" || fail "coordinator.log does not mark the restart"
+# The replacement must not take the killed one's shared-memory port (docs/topics.md).
+grep -q "restart 1 after 137 (DDS profile .*/localhost_udp.xml)" "$run_dir/coordinator.log" ||
+  fail "the coordinator was not restarted on UDP only: $(grep restart "$run_dir/coordinator.log")"
 result=$run_dir/result.json
 expect_json "$result" 'r["outcome"] in ("captured", "escaped", "timeout")' True
 expect_json "$result" 'r["valid"]' False

@@ -190,7 +190,10 @@ int run(int argc, char** argv) {
       std::cerr << "usv_topic: unknown topic '" << options.topic << "' (see usv_topic list)\n";
       status = 2;
     }
-    dds::endProcessWithoutTeardown(status);  // an orderly leave can abort the run's processes
+    // An orderly leave, unlike the run's processes: a tool run again at once must not take
+    // over the shared-memory port of a participant its peers have not yet dropped (the
+    // next one would be deaf: deploy/profiles/localhost_udp.xml).
+    return status;
   } catch (const std::exception& error) {
     std::cerr << "usv_topic: " << error.what() << "\n";
     return 2;

@@ -35,6 +35,9 @@ class DdsError : public std::runtime_error {
 /// participants leaving together at the end of a run, on a loaded machine, hit that race
 /// and turn a good run into a crash. A participant that leaves silently triggers no such
 /// removal in its peers: they are ending too, or see its lease run out.
+/// The price: until the peers' lease runs out, the next participant on this host may take
+/// the silent one's shared-memory port and receive nothing (deploy/profiles/localhost_udp.xml):
+/// fine at the end of a run; a process that is replaced mid-run must restart on UDP only.
 [[noreturn]] void endProcessWithoutTeardown(int status);
 
 /// What loadProfiles() read.
