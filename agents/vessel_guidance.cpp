@@ -28,11 +28,8 @@ VesselGuidance::VesselGuidance(const scenario::Scenario& scenario, const dds::Ob
       planning_world_(std::make_unique<collision::CollisionWorld>(map.planning_obstacles)),
       planner_(makePathSource(scenario, map)),
       follower_(std::make_unique<guidance::FormationFollower>(followerConfig(scenario), *planner_, *planning_world_)) {
-  if (scenario.hunt.strategy == scenario::Strategy::kApf) {
-    const scenario::ApfConfig& a = scenario.hunt.apf;
-    apf_ = std::make_unique<guidance::ApfFollower>(
-        guidance::ApfParams{a.attraction_gain_per_s, a.obstacle_influence_m, a.obstacle_gain_mps, a.vessel_gain_mps},
-        followerConfig(scenario), *planning_world_);
+  if (scenario.hunt.strategy == hunt::Strategy::kApf) {
+    apf_ = std::make_unique<guidance::ApfFollower>(scenario.apf, followerConfig(scenario), *planning_world_);
   }
 }
 

@@ -1,4 +1,5 @@
 # DDS-free libraries: the algorithms live here; processes are thin shells around them.
+add_subdirectory(settings)
 add_subdirectory(geometry)
 add_subdirectory(geo)
 add_subdirectory(plot)

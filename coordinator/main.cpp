@@ -224,33 +224,17 @@ class CoordinatorNode {
   }
 
   std::unique_ptr<hunt::HuntStrategy> makeStrategy() {
-    const scenario::HuntConfig& h = scenario_.hunt;
-    if (h.strategy != scenario::Strategy::kPaper) {
+    const hunt::HuntSettings& h = scenario_.hunt;
+    if (h.strategy != hunt::Strategy::kPaper) {
       // The baselines share the approaching method's points; apf differs in how agents steer.
-      return std::make_unique<hunt::ApproachCoordinator>(hunt::ApproachSettings{h.capture_radius_m, h.reassign_period_s, 0.1});
+      return std::make_unique<hunt::ApproachCoordinator>(
+          hunt::ApproachSettings{h.capture_radius_m, h.reassign_period_s, h.reassign_gain});
     }
     hunt::PaperSettings p;
-    p.u_array = {h.u_array.a_m, h.u_array.b_m, h.u_array.eta, h.u_array.lambda_m};
+    static_cast<hunt::HuntSettings&>(p) = h;
     p.v_ship_mps = scenario_.cruise_speed_mps;
-    p.encircle_radius_m = h.encircle_radius_m;
-    p.capture_radius_m = h.capture_radius_m;
-    p.slot_tolerance_m = h.slot_tolerance_m;
-    p.ring_tolerance_m = h.ring_tolerance_m;
-    p.settle_s = h.settle_s;
-    p.encircle_trigger_m = h.encircle_trigger_m;
-    p.ambush_margin_s = h.ambush_margin_s;
-    p.ring_margin_s = h.ring_margin_s;
-    p.boundary_alert_m = h.boundary_alert_m;
-    p.pre_form_limit_s = h.pre_form_limit_s;
-    p.prediction_horizon_s = h.prediction_horizon_s;
-    p.reassign_period_s = h.reassign_period_s;
-    p.block_gap_rad = h.block_gap_deg * geom::kPi / 180.0;
-    p.block_step_rad = h.block_step_deg * geom::kPi / 180.0;
-    p.block_min_s = h.block_min_s;
-    p.block_max_s = h.block_max_s;
     p.bounds = scenario_.map.bounds;
     p.expanded_obstacles = scenario_.map.planning_obstacles;
-    p.slot_separation_m = h.min_vessel_separation_m;
     // Land as the world's capture test sees it (the target's half-beam plus the safety margin).
     p.shore = {scenario_.map.true_obstacles, 0.5 * scenario_.target.limits.beam_m + scenario_.map.safety_margin_m};
     // Time to a slot along the planner's path; the same planner as the agents', planning
@@ -325,7 +309,7 @@ class CoordinatorNode {
     status.tick(tick);
     status.phase(node::toMessage(out.phase));
     status.epoch(out.epoch);
-    status.strategy(scenario::toString(scenario_.hunt.strategy));
+    status.strategy(hunt::toString(scenario_.hunt.strategy));
     status.formation_radius_m(out.formation_radius_m);
     msg::Point2 centre;
     centre.x_m(out.formation_centre_m.x);

@@ -49,7 +49,9 @@ int main(int argc, char** argv) {
               << "  target: " << scenario::toString(s.target.behaviour) << " at " << s.target.speed_mps << " m/s\n"
               << "  simulation: " << scenario::toString(s.simulation.mode) << ", step " << s.simulation.step_s
               << " s, limit " << s.simulation.time_limit_s << " s\n"
-              << "  hunt: " << scenario::toString(s.hunt.strategy) << ", Rc = " << s.hunt.capture_radius_m << " m\n";
+              << "  hunt settings (docs/scenario.md; defaults derived at load filled in):\n";
+    settings::printSettings(std::cout, "hunt", hunt::huntSettingsFields(), s.hunt);
+    settings::printSettings(std::cout, "hunt.apf", guidance::apfParamsFields(), s.apf);
     return 0;
   });
 }

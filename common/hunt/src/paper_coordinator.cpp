@@ -209,7 +209,7 @@ void PaperCoordinator::assign(double now_s, const std::vector<VesselSnapshot>& v
 
 std::vector<VirtualPoint> PaperCoordinator::offLand(std::vector<VirtualPoint> slots, geom::Vec2 centre) const {
   return keepSlotsOffLand(std::move(slots), centre, settings_.expanded_obstacles, settings_.bounds,
-                          settings_.slot_separation_m);
+                          settings_.min_vessel_separation_m);
 }
 
 std::vector<VirtualPoint> PaperCoordinator::circleOnWater(const TargetSnapshot& target, int n, double radius_m,

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -30,7 +31,6 @@ constexpr double kMaxHullLength_m = 500.0;       // the largest ships are ~460 m
 constexpr double kMaxHullBeam_m = 100.0;
 constexpr double kMaxHuntLength_m = 1.0e5;       // radii, ranges, trigger distances: 100 km
 constexpr double kMaxTolerance_m = 1.0e4;
-constexpr double kMaxHuntDuration_s = 3600.0;
 constexpr double kMaxResolution_m = 50.0;        // coarsest planner grid cell
 
 /// The GeoJSON path as written, resolved against the scenario file's directory.
@@ -202,62 +202,65 @@ SimulationConfig parseSimulation(const MapReader& r) {
   return s;
 }
 
-HuntConfig parseHunt(const MapReader& r, const Scenario& s) {
-  HuntConfig h;
-  const std::string strategy = r.choice("strategy", {"paper", "approaching", "apf"}, "paper");
-  h.strategy = strategy == "paper" ? Strategy::kPaper : strategy == "approaching" ? Strategy::kApproaching : Strategy::kApf;
+/// Reads the settings of `fields` that the file gives into `into` (the others keep the
+/// struct's value) and returns the keys given. Each value is checked against its range as
+/// it is read; a key "m.k" is k of the nested mapping m (one level), whose unknown keys
+/// are refused.
+template <class Settings>
+std::set<std::string> readFields(const MapReader& section, const settings::FieldTable<Settings>& fields,
+                                 Settings& into) {
+  std::set<std::string> given;
+  std::map<std::string, MapReader> nested;
+  for (const settings::Field<Settings>& f : fields) {
+    const std::string key = f.key;
+    const std::size_t dot = key.find('.');
+    const MapReader* reader = &section;
+    if (dot != std::string::npos) {
+      const std::string mapping = key.substr(0, dot);
+      auto it = nested.find(mapping);
+      if (it == nested.end()) it = nested.emplace(mapping, section.optionalMap(mapping)).first;
+      reader = &it->second;
+    }
+    const std::string leaf = dot == std::string::npos ? key : key.substr(dot + 1);
+    if (!reader->has(leaf)) continue;
+    given.insert(key);
+    if (f.isChoice()) {
+      const std::vector<std::string> names(f.choices.begin(), f.choices.end());
+      const std::string name = reader->choice(leaf, names, names.front());
+      f.set_choice(into, static_cast<std::size_t>(std::find(names.begin(), names.end(), name) - names.begin()));
+    } else {
+      f.number(into) = f.toStruct(reader->number(leaf, f.range));
+    }
+  }
+  for (const auto& [mapping, reader] : nested) reader.rejectUnknownKeys();
+  return given;
+}
 
-  const MapReader u = r.optionalMap("u_array");
-  h.u_array.a_m = u.number("a_m", Range::aboveUpTo(0.0, kMaxTolerance_m), h.u_array.a_m);
-  h.u_array.b_m = u.number("b_m", Range::aboveUpTo(0.0, kMaxHuntLength_m), h.u_array.b_m);
-  h.u_array.eta = u.number("eta", Range::aboveUpTo(0.0, 1000.0), h.u_array.eta);
-  h.u_array.lambda_m = u.number("lambda_m", Range::aboveUpTo(0.0, kMaxTolerance_m), h.u_array.lambda_m);
-  u.rejectUnknownKeys();
-  // Eq. 15's condition, read for y = x^2 / a - b: the U keeps lambda from the target.
-  const double a = h.u_array.a_m, lambda = h.u_array.lambda_m;
-  double smallest_b = lambda * lambda / a + a / 4.0;
-  if (smallest_b < a / 2.0) smallest_b = lambda;
-  if (h.u_array.b_m < smallest_b - 1e-9) {
+/// The `hunt:` section: the table's settings, the defaults derived from the fleet and the
+/// target, and the conditions between settings.
+hunt::HuntSettings parseHunt(const MapReader& r, const Scenario& s) {
+  hunt::HuntSettings h;
+  const std::set<std::string> given = readFields(r, hunt::huntSettingsFields(), h);
+  const auto defaulted = [&](const char* key) { return given.count(key) == 0; };
+
+  if (!hunt::lambdaConditionHolds(h.u_array)) {
+    const double a = h.u_array.a_m, lambda = h.u_array.lambda_m;
     std::ostringstream out;
     out << h.u_array.b_m << " violates the lambda condition of Eq. 15 (the U must keep lambda_m = " << lambda
-        << " m from the target): allowed [" << smallest_b << ", +inf) for a_m = " << a;
-    u.fail("b_m", out.str());
+        << " m from the target): allowed [" << hunt::smallestAllowedB(a, lambda) << ", +inf) for a_m = " << a;
+    r.optionalMap("u_array").fail("b_m", out.str());
   }
 
-  h.min_vessel_separation_m = r.number("min_vessel_separation_m", Range::closed(0.0, 1000.0), h.min_vessel_separation_m);
   // Eq. 18 gives a number without unit; radius_scale_m turns it into Rv.
-  h.radius_scale_m = r.number("radius_scale_m", Range::aboveUpTo(0.0, kMaxTolerance_m), s.planner.turning_radius_m);
+  if (defaulted("radius_scale_m")) h.radius_scale_m = s.planner.turning_radius_m;
   const std::vector<double> ship_speeds(s.vessels.size(), s.cruise_speed_mps);
   const std::vector<double> ship_yaw_rates(s.vessels.size(), s.vessel_limits.max_yaw_rate_radps);
   const double eq18 = hunt::eq18Factor(s.target.speed_mps, s.target.limits.max_yaw_rate_radps, ship_speeds, ship_yaw_rates);
   // The capture circle must leave room between hull and target; the defaults never go
   // below it (Eq. 18 gives small rings for one or two vessels).
   const double safe = h.min_vessel_separation_m + 0.5 * (s.vessel_limits.length_m + s.target.limits.length_m);
-  h.encircle_radius_m = r.number("encircle_radius_m", Range::aboveUpTo(0.0, kMaxHuntLength_m), std::max(eq18 * h.radius_scale_m, 2.5 * safe));
-  h.capture_radius_m = r.number("capture_radius_m", Range::aboveUpTo(0.0, kMaxHuntLength_m), std::max(0.6 * h.encircle_radius_m, 1.5 * safe));
-  h.capture_tolerance_m = r.number("capture_tolerance_m", Range::closed(0.0, kMaxTolerance_m), h.capture_tolerance_m);
-  h.capture_hold_s = r.number("capture_hold_s", Range::closed(0.0, kMaxHuntDuration_s), h.capture_hold_s);
-  h.max_angular_gap_deg = r.number("max_angular_gap_deg", Range::closed(1.0, 359.0), h.max_angular_gap_deg);
-  h.reassign_period_s = r.number("reassign_period_s", Range::aboveUpTo(0.0, kMaxHuntDuration_s), h.reassign_period_s);
-  h.slot_tolerance_m = r.number("slot_tolerance_m", Range::aboveUpTo(0.0, kMaxTolerance_m), h.slot_tolerance_m);
-  h.ring_tolerance_m = r.number("ring_tolerance_m", Range::aboveUpTo(0.0, kMaxTolerance_m), h.ring_tolerance_m);
-  h.settle_s = r.number("settle_s", Range::closed(0.0, kMaxHuntDuration_s), h.settle_s);
-  h.encircle_trigger_m = r.number("encircle_trigger_m", Range::closed(0.0, kMaxHuntLength_m), h.encircle_trigger_m);
-  h.ambush_margin_s = r.number("ambush_margin_s", Range::closed(0.0, 600.0), h.ambush_margin_s);
-  h.ring_margin_s = r.number("ring_margin_s", Range::closed(0.0, 600.0), h.ring_margin_s);
-  h.boundary_alert_m = r.number("boundary_alert_m", Range::closed(0.0, kMaxHuntLength_m), h.boundary_alert_m);
-  h.pre_form_limit_s = r.number("pre_form_limit_s", Range::aboveUpTo(0.0, 86400.0), h.pre_form_limit_s);
-  h.prediction_horizon_s = r.number("prediction_horizon_s", Range::closed(1.0, 3600.0), h.prediction_horizon_s);
-  h.block_gap_deg = r.number("block_gap_deg", Range::closed(1.0, 359.0), h.block_gap_deg);
-  h.block_step_deg = r.number("block_step_deg", Range::closed(0.1, 90.0), h.block_step_deg);
-  h.block_min_s = r.number("block_min_s", Range::closed(0.0, kMaxHuntDuration_s), h.block_min_s);
-  h.block_max_s = r.number("block_max_s", Range::closed(0.0, kMaxHuntDuration_s), h.block_max_s);
-  const MapReader apf = r.optionalMap("apf");
-  h.apf.attraction_gain_per_s = apf.number("attraction_gain_per_s", Range::aboveUpTo(0.0, 100.0), h.apf.attraction_gain_per_s);
-  h.apf.obstacle_influence_m = apf.number("obstacle_influence_m", Range::aboveUpTo(0.0, kMaxTolerance_m), h.apf.obstacle_influence_m);
-  h.apf.obstacle_gain_mps = apf.number("obstacle_gain_mps", Range::closed(0.0, 1000.0), h.apf.obstacle_gain_mps);
-  h.apf.vessel_gain_mps = apf.number("vessel_gain_mps", Range::closed(0.0, 1000.0), h.apf.vessel_gain_mps);
-  apf.rejectUnknownKeys();
+  if (defaulted("encircle_radius_m")) h.encircle_radius_m = std::max(eq18 * h.radius_scale_m, 2.5 * safe);
+  if (defaulted("capture_radius_m")) h.capture_radius_m = std::max(0.6 * h.encircle_radius_m, 1.5 * safe);
 
   if (h.capture_radius_m >= h.encircle_radius_m) {
     r.fail("capture_radius_m", "must be smaller than hunt.encircle_radius_m (the circle narrows)");
@@ -519,6 +522,9 @@ Scenario parseDocument(const YAML::Node& root, const std::string& origin) {
 
   const MapReader hunt = top.optionalMap("hunt");
   s.hunt = parseHunt(hunt, s);
+  const MapReader apf = hunt.optionalMap("apf");
+  readFields(apf, guidance::apfParamsFields(), s.apf);
+  apf.rejectUnknownKeys();
   hunt.rejectUnknownKeys();
 
   const MapReader environment = top.optionalMap("environment");
@@ -570,13 +576,4 @@ const char* toString(TimeMode mode) { return mode == TimeMode::kLockStep ? "lock
 const char* toString(VesselSource source) {
   return source == VesselSource::kSimulated ? "simulated" : "external";
 }
-const char* toString(Strategy strategy) {
-  switch (strategy) {
-    case Strategy::kPaper: return "paper";
-    case Strategy::kApproaching: return "approaching";
-    case Strategy::kApf: return "apf";
-  }
-  return "paper";
-}
-
 }  // namespace usv::scenario

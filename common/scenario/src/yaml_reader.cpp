@@ -9,23 +9,6 @@
 
 namespace usv::scenario::detail {
 
-bool Range::contains(double v) const {
-  const bool above_min = min_inclusive ? v >= min : v > min;
-  const bool below_max = max_inclusive ? v <= max : v < max;
-  return above_min && below_max;
-}
-
-std::string Range::describe() const {
-  std::ostringstream out;
-  out.precision(12);  // 1000000, not 1e+06
-  out << (min_inclusive ? "[" : "(");
-  if (std::isinf(min)) out << "-inf"; else out << min;
-  out << ", ";
-  if (std::isinf(max)) out << "+inf"; else out << max;
-  out << (max_inclusive && !std::isinf(max) ? "]" : ")");
-  return out.str();
-}
-
 MapReader::MapReader(YAML::Node node, std::string origin, std::string path)
     : node_(std::move(node)), origin_(std::move(origin)), path_(std::move(path)) {
   if (node_ && !node_.IsNull() && !node_.IsMap()) {

@@ -14,24 +14,11 @@
 
 #include "usv/geometry/vec2.hpp"
 #include "usv/scenario/scenario.hpp"
+#include "usv/settings/field_table.hpp"
 
 namespace usv::scenario::detail {
 
-struct Range {
-  double min = -std::numeric_limits<double>::infinity();
-  double max = std::numeric_limits<double>::infinity();
-  bool min_inclusive = true;
-  bool max_inclusive = true;
-
-  static Range atLeast(double v) { return {v, std::numeric_limits<double>::infinity(), true, true}; }
-  static Range above(double v) { return {v, std::numeric_limits<double>::infinity(), false, true}; }
-  static Range closed(double lo, double hi) { return {lo, hi, true, true}; }
-  /// (lo, hi]: a positive quantity with a sane upper end.
-  static Range aboveUpTo(double lo, double hi) { return {lo, hi, false, true}; }
-  static Range any() { return {}; }
-  bool contains(double v) const;
-  std::string describe() const;
-};
+using Range = settings::Range;
 
 class MapReader {
  public:

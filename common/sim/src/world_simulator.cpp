@@ -66,7 +66,7 @@ WorldSimulator::WorldSimulator(const scenario::Scenario& scenario)
       target_hull_{scenario.target.limits.length_m, scenario.target.limits.beam_m},
       target_controller_(scenario.target, scenario.map, scenario.vessel_limits.max_surge_mps),
       capture_(hunt::CaptureCriterion{scenario.hunt.capture_radius_m, scenario.hunt.capture_tolerance_m,
-                                      scenario.hunt.max_angular_gap_deg * geom::kPi / 180.0,
+                                      scenario.hunt.max_angular_gap_rad,
                                       scenario.hunt.capture_hold_s},
                // Land as the target meets it: its hull's half-beam plus the map's safety margin.
                hunt::Shore{scenario.map.true_obstacles,

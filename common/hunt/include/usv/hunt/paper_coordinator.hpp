@@ -28,56 +28,21 @@
 #include "usv/hunt/capture.hpp"
 #include "usv/hunt/coordinator.hpp"
 #include "usv/hunt/formation.hpp"
+#include "usv/hunt/hunt_settings.hpp"
 #include "usv/geometry/polygon.hpp"
 #include "usv/hunt/prediction.hpp"
 
 namespace usv::hunt {
 
-struct PaperSettings {
-  UArrayParams u_array;
+/// The hunt's settings (hunt_settings.hpp) and what the coordinator knows of the run.
+struct PaperSettings : HuntSettings {
   double v_ship_mps = 15.0;              // the USVs' speed in Eq. 13 and 16
-  double encircle_radius_m = 60.0;       // Rv
-  double capture_radius_m = 36.0;        // Rc
-  double slot_tolerance_m = 20.0;        // "holds its slot": within this of the U slot, m
-  double ring_tolerance_m = 15.0;        // "circle formed": within this of the ring slot, m
-  double settle_s = 0.5;                 // a formation must hold this long before the next phase
-  double pre_form_limit_s = 120.0;       // give up waiting for the U after this, s
-  double prediction_horizon_s = 90.0;
-  double prediction_step_s = 0.5;
-  double reassign_period_s = 2.0;
-  double reassign_gain = 0.1;            // a new assignment must cut the cost by this share
-  double block_gap_rad = 150.0 * geom::kPi / 180.0;  // a gap this wide on the target's heading triggers BLOCK
-  double block_step_rad = geom::kPi / 12.0;           // 15 degrees between fan points (Eq. 26)
-  double block_min_s = 2.0;
-  double block_max_s = 8.0;
-  /// ENCIRCLE starts once the target comes this near a USV (it has run into the ambush), m.
-  double encircle_trigger_m = 120.0;
-  /// The U is laid anew when the target's predicted path misses its vertex by more, m.
-  double relay_tolerance_m = 30.0;
-  /// A slot counts as reachable in time if the USV can be there this much before the target
-  /// (straight line at v_ship), s. Measured: 0 s captures as often as 5 s, and sooner.
-  double ambush_margin_s = 0.0;
-  /// The wide circle is only worth forming if every USV can be on it this long before the
-  /// target, on its predicted path, reaches the boundary; otherwise the circle narrows to Rc
-  /// at once (a fleeing target is only turned by a USV close ahead of it). Large, because
-  /// the straight-line intercept time is optimistic for a slot on the far side of the target, s.
-  double ring_margin_s = 30.0;
-  /// BLOCK also when the target, with two USVs or more at hand, heads for the boundary
-  /// this near (along its heading), m.
-  double boundary_alert_m = 150.0;
   /// The target escapes at the boundary: its predicted path ends there.
   geom::Aabb bounds{{-1e9, -1e9}, {1e9, 1e9}};
   /// No slot is ever given inside one of these (the planner's expanded obstacles).
   std::vector<geom::Obstacle> expanded_obstacles;
   /// Land as the target meets it: the headings it closes are left out of the circles.
   Shore shore;
-  /// Slots moved off land keep at least this from each other, m.
-  double slot_separation_m = 12.0;
-  /// Interception: a blocker must be on its still slot this long before the target
-  /// reaches the block's centre, s.
-  double intercept_margin_s = 3.0;
-  /// A block is taken over the chase only when predicted this share sooner.
-  double intercept_block_gain = 0.15;
 };
 
 /// A plan for a hunt that cannot lay the U in time (docs/paper-mapping.md).

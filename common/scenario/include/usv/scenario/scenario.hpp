@@ -13,6 +13,8 @@
 #include "usv/dynamics/vessel_model.hpp"
 #include "usv/geo/local_frame.hpp"
 #include "usv/geometry/obstacle.hpp"
+#include "usv/guidance/apf_params.hpp"
+#include "usv/hunt/hunt_settings.hpp"
 #include "usv/planner/planner_config.hpp"
 
 namespace usv::scenario {
@@ -90,50 +92,6 @@ struct SimulationConfig {
   double boundary_margin_m = 5.0;          // the target escapes within this of the boundary, m
 };
 
-enum class Strategy { kPaper, kApproaching, kApf };
-
-struct UArrayConfig {
-  double a_m = 20.0;        // width factor a (Table 1), m
-  double b_m = 190.0;       // distance factor b (Table 1), m
-  double eta = 8.0;         // compaction factor of Eq. 16
-  double lambda_m = 50.0;   // least distance from the U to the target, m
-};
-
-struct ApfConfig {
-  double attraction_gain_per_s = 0.3;   // speed towards the ring point per metre of error, 1/s
-  double obstacle_influence_m = 40.0;   // obstacles repel within this distance, m
-  double obstacle_gain_mps = 15.0;      // repulsion speed at contact, m/s
-  double vessel_gain_mps = 10.0;        // repulsion from other hulls at contact, m/s
-};
-
-struct HuntConfig {
-  Strategy strategy = Strategy::kPaper;
-  UArrayConfig u_array;
-  /// Length that scales Eq. 18's number into Rv (docs/paper-mapping.md), m.
-  double radius_scale_m = 15.0;
-  double encircle_radius_m = 60.0;         // Rv, m (default: Eq. 18 x radius_scale_m)
-  double capture_radius_m = 35.0;          // Rc, m (default: 0.6 Rv)
-  double slot_tolerance_m = 20.0;          // a USV holds its U slot within this, m
-  double ring_tolerance_m = 15.0;          // a USV holds its ring slot within this, m
-  double settle_s = 0.5;                   // a formation must hold this long, s
-  double encircle_trigger_m = 120.0;       // PRE_FORM ends once the target comes this near a USV, m
-  double ambush_margin_s = 0.0;            // a U slot must be reachable this long before the target, s
-  double ring_margin_s = 30.0;             // the wide circle is formed only with this much time to spare, s
-  double boundary_alert_m = 150.0;         // BLOCK when the target heads for the boundary this near, m
-  double pre_form_limit_s = 120.0;         // PRE_FORM gives up after this, s
-  double prediction_horizon_s = 90.0;      // target path prediction horizon, s
-  double block_gap_deg = 150.0;            // a gap this wide ahead of the target triggers BLOCK, deg
-  double block_step_deg = 15.0;            // fan spacing of Eq. 26, deg
-  double block_min_s = 2.0;
-  double block_max_s = 8.0;
-  ApfConfig apf;
-  double capture_tolerance_m = 15.0;       // a USV within Rc + this counts as on the circle, m
-  double capture_hold_s = 3.0;             // the capture condition must hold this long, s
-  double max_angular_gap_deg = 150.0;      // largest gap between USVs seen from the target, deg
-  double min_vessel_separation_m = 12.0;   // agents keep at least this from other hulls, m
-  double reassign_period_s = 2.0;          // the coordinator re-solves the assignment this often, s
-};
-
 /// The water itself (docs/scenario.md, environment): the current every hull and the target
 /// drift with; agents and the coordinator read it from the same scenario file.
 struct EnvironmentConfig {
@@ -151,7 +109,10 @@ struct Scenario {
   std::vector<VesselSpec> vessels;
   TargetSpec target;
   SimulationConfig simulation;
-  HuntConfig hunt;
+  /// The `hunt:` section (hunt::huntSettingsFields()); angles in radians, the defaults
+  /// derived from the fleet and the target filled in at load.
+  hunt::HuntSettings hunt;
+  guidance::ApfParams apf;  // the `hunt.apf:` section (guidance::apfParamsFields())
   ExternalConfig external;
   EnvironmentConfig environment;
 
@@ -165,7 +126,6 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& origin);
 
 const char* toString(TargetBehaviour behaviour);
 const char* toString(TimeMode mode);
-const char* toString(Strategy strategy);
 const char* toString(VesselSource source);
 
 }  // namespace usv::scenario

@@ -1,0 +1,132 @@
+#pragma once
+// The field table of a library's settings struct: for every setting a scenario file may
+// give, its key as written in the YAML, its unit, its allowed range, one doc line and where
+// it lives in the struct. The default is the struct's own (a default-constructed struct),
+// so each setting is declared once: its field in the struct, its row in the table. The
+// scenario loader reads and checks the settings from the table, usv_scenario prints them,
+// and a unit test holds docs/scenario.md's settings table to it.
+
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <ostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace usv::settings {
+
+/// An interval of allowed values, as the loader's messages and the docs write it.
+struct Range {
+  double min = -std::numeric_limits<double>::infinity();
+  double max = std::numeric_limits<double>::infinity();
+  bool min_inclusive = true;
+  bool max_inclusive = true;
+
+  static Range atLeast(double v) { return {v, std::numeric_limits<double>::infinity(), true, true}; }
+  static Range above(double v) { return {v, std::numeric_limits<double>::infinity(), false, true}; }
+  static Range closed(double lo, double hi) { return {lo, hi, true, true}; }
+  /// (lo, hi]: a positive quantity with a sane upper end.
+  static Range aboveUpTo(double lo, double hi) { return {lo, hi, false, true}; }
+  static Range any() { return {}; }
+
+  bool contains(double v) const {
+    const bool above_min = min_inclusive ? v >= min : v > min;
+    const bool below_max = max_inclusive ? v <= max : v < max;
+    return above_min && below_max;
+  }
+  /// "(0, 10000]", "[1, +inf)".
+  std::string describe() const {
+    std::ostringstream out;
+    out.precision(12);  // 1000000, not 1e+06
+    out << (min_inclusive ? "[" : "(");
+    if (std::isinf(min)) out << "-inf"; else out << min;
+    out << ", ";
+    if (std::isinf(max)) out << "+inf"; else out << max;
+    out << (max_inclusive && !std::isinf(max) ? "]" : ")");
+    return out.str();
+  }
+};
+
+/// How a value in the file becomes the struct's: the files speak degrees (keys ending in
+/// _deg), the code radians, converted once, at load.
+enum class Conversion { kNone, kDegreesToRadians };
+
+/// A number as docs/scenario.md and usv_scenario write it: 12 significant digits, so that
+/// a default stored in radians reads back as the degrees it was written in.
+inline std::string formatNumber(double v) {
+  std::ostringstream out;
+  out.precision(12);
+  out << v;
+  return out.str();
+}
+
+/// One setting of the struct Settings.
+template <class Settings>
+struct Field {
+  /// The key inside the settings' section of the file; "u_array.a_m" is a_m in the nested
+  /// mapping u_array.
+  const char* key = "";
+  const char* unit = "";  // as docs/scenario.md writes it ("m", "s", "deg", "1/s"); "" for none
+  const char* doc = "";   // one line: what the setting does
+  /// A number: its place in the struct and its range (in the file's unit).
+  double& (*number)(Settings&) = nullptr;
+  Range range;
+  Conversion conversion = Conversion::kNone;
+  /// A choice among names: the names, in the order of the enum's values, and the access.
+  std::vector<const char*> choices;
+  std::size_t (*get_choice)(const Settings&) = nullptr;
+  void (*set_choice)(Settings&, std::size_t) = nullptr;
+  /// A condition beyond `range` that the loader checks once every setting is read (Eq. 15's
+  /// bound, an order between two settings); docs/scenario.md writes it after the range.
+  const char* range_note = nullptr;
+  /// The default is derived at load from other settings when the file does not give one:
+  /// how, as docs/scenario.md writes it (the struct's own default is then not used).
+  const char* derived_default = nullptr;
+
+  bool isChoice() const { return !choices.empty(); }
+
+  /// The file's value as the struct holds it.
+  double toStruct(double file_value) const {
+    return conversion == Conversion::kDegreesToRadians ? file_value * kPi / 180.0 : file_value;
+  }
+  double toFile(double struct_value) const {
+    return conversion == Conversion::kDegreesToRadians ? struct_value * 180.0 / kPi : struct_value;
+  }
+
+  /// The value in `s`, in the file's unit (a choice by its name).
+  std::string valueText(const Settings& s) const {
+    if (isChoice()) return choices.at(get_choice(s));
+    return formatNumber(toFile(number(const_cast<Settings&>(s))));  // read only
+  }
+  /// The allowed values as docs/scenario.md's range column writes them.
+  std::string rangeText() const {
+    std::string text;
+    if (isChoice()) {
+      for (const char* name : choices) text += (text.empty() ? "" : ", ") + std::string(name);
+    } else {
+      text = range.describe();
+    }
+    return range_note ? text + ", " + range_note : text;
+  }
+  /// The default as docs/scenario.md's default column writes it.
+  std::string defaultText() const { return derived_default ? std::string(derived_default) : valueText(Settings{}); }
+
+ private:
+  static constexpr double kPi = 3.14159265358979323846;
+};
+
+template <class Settings>
+using FieldTable = std::vector<Field<Settings>>;
+
+/// One line per setting, "  section.key = value unit  # doc".
+template <class Settings>
+void printSettings(std::ostream& out, const std::string& section, const FieldTable<Settings>& fields,
+                   const Settings& s) {
+  for (const Field<Settings>& f : fields) {
+    out << "  " << section << "." << f.key << " = " << f.valueText(s) << (*f.unit ? " " : "") << f.unit << "  # "
+        << f.doc << "\n";
+  }
+}
+
+}  // namespace usv::settings
