@@ -1,0 +1,140 @@
+// The settings tables of the libraries (hunt::huntSettingsFields, guidance::apfParamsFields)
+// are what the scenario loader reads: docs/scenario.md's rows must say the same key, unit,
+// range and default, and the loader must refuse every out-of-range value naming the key.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "usv/guidance/apf_params.hpp"
+#include "usv/hunt/hunt_settings.hpp"
+#include "usv/scenario/scenario.hpp"
+
+namespace usv {
+namespace {
+
+std::string trim(const std::string& s) {
+  const std::size_t first = s.find_first_not_of(' ');
+  if (first == std::string::npos) return "";
+  return s.substr(first, s.find_last_not_of(' ') - first + 1);
+}
+
+/// docs/scenario.md's settings rows by key ("hunt.u_array.a_m"): unit, range, default.
+std::map<std::string, std::vector<std::string>> documentedRows() {
+  std::ifstream in(std::string(USV_SOURCE_DIR) + "/docs/scenario.md");
+  EXPECT_TRUE(in) << "cannot read docs/scenario.md";
+  std::map<std::string, std::vector<std::string>> rows;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind("| `", 0) != 0) continue;
+    std::vector<std::string> cells;
+    std::stringstream cells_in(line.substr(1));
+    std::string cell;
+    while (std::getline(cells_in, cell, '|')) cells.push_back(trim(cell));
+    if (cells.size() < 5) continue;
+    const std::string& key = cells[0];
+    if (key.size() < 2 || key.back() != '`') continue;
+    rows[key.substr(1, key.size() - 2)] = {cells[1], cells[2], cells[3]};
+  }
+  return rows;
+}
+
+template <class Settings>
+void expectDocumented(const std::string& section, const settings::FieldTable<Settings>& fields,
+                      std::map<std::string, std::vector<std::string>>& rows) {
+  for (const settings::Field<Settings>& f : fields) {
+    const std::string key = section + "." + f.key;
+    const std::vector<std::string> expected = {f.unit, f.rangeText(), f.defaultText()};
+    const std::string expected_row = "| `" + key + "` | " + expected[0] + " | " + expected[1] + " | " + expected[2] + " |";
+    const auto row = rows.find(key);
+    if (row == rows.end()) {
+      ADD_FAILURE() << "docs/scenario.md has no row for " << key << "; its table says: " << expected_row;
+      continue;
+    }
+    EXPECT_EQ(row->second, expected) << "docs/scenario.md's row of " << key << " disagrees with its table, which says: "
+                                     << expected_row;
+    rows.erase(row);
+  }
+}
+
+TEST(SettingsDoc, HuntRowsOfTheDocsAreTheTables) {
+  std::map<std::string, std::vector<std::string>> rows = documentedRows();
+  ASSERT_FALSE(rows.empty()) << "no settings rows found in docs/scenario.md";
+  expectDocumented("hunt", hunt::huntSettingsFields(), rows);
+  expectDocumented("hunt.apf", guidance::apfParamsFields(), rows);
+  // What is left under hunt. is documented but read by no table: the loader would refuse it.
+  for (const auto& [key, cells] : rows) {
+    EXPECT_NE(key.rfind("hunt.", 0), 0u) << "docs/scenario.md documents " << key << ", which no settings table holds";
+  }
+}
+
+TEST(SettingsDoc, DegreesAreRadiansInTheStructs) {
+  for (const auto& f : hunt::huntSettingsFields()) {
+    const std::string key = f.key;
+    const bool degrees = key.size() > 4 && key.compare(key.size() - 4, 4, "_deg") == 0;
+    EXPECT_EQ(degrees, f.conversion == settings::Conversion::kDegreesToRadians) << key;
+    EXPECT_EQ(degrees, std::string(f.unit) == "deg") << key;
+  }
+}
+
+const char* kBase =
+    "name: t\n"
+    "map: {bounds: {min: [-450, -450], max: [450, 450]}}\n"
+    "vessels: [{id: 1, start: [-100, 0]}, {id: 2, start: [0, -100]}, {id: 3, start: [100, 0]}]\n"
+    "target: {start: [0, 100], behaviour: escape}\n";
+
+/// "hunt: {u_array: {a_m: VALUE}}\n" for the key "hunt.u_array.a_m".
+std::string yamlSetting(const std::string& key, const std::string& value) {
+  const std::size_t dot = key.find('.');
+  if (dot == std::string::npos) return key + ": " + value;
+  return key.substr(0, dot) + ": {" + yamlSetting(key.substr(dot + 1), value) + "}";
+}
+
+template <class Settings>
+void expectRangesRefused(const std::string& section, const settings::FieldTable<Settings>& fields) {
+  for (const settings::Field<Settings>& f : fields) {
+    if (f.isChoice()) continue;
+    const std::string key = section + "." + f.key;
+    const std::string yaml = std::string(kBase) + yamlSetting(key, "1e300") + "\n";
+    try {
+      scenario::parseScenario(yaml, "x.yaml");
+      ADD_FAILURE() << key << ": 1e300 was accepted";
+    } catch (const scenario::ScenarioError& e) {
+      const std::string message = e.what();
+      EXPECT_NE(message.find("x.yaml:"), std::string::npos) << message;
+      EXPECT_NE(message.find("key '" + key + "'"), std::string::npos) << message;
+      EXPECT_NE(message.find("allowed " + f.range.describe()), std::string::npos) << message;
+    }
+  }
+}
+
+TEST(SettingsDoc, TheLoaderRefusesEveryOutOfRangeValueNamingKeyAndRange) {
+  expectRangesRefused("hunt", hunt::huntSettingsFields());
+  expectRangesRefused("hunt.apf", guidance::apfParamsFields());
+}
+
+TEST(SettingsDoc, TheLoaderReadsEveryTableSettingInTheFilesUnit) {
+  // Every setting given at its default (in the file's unit) reads back as the default.
+  for (const auto& f : hunt::huntSettingsFields()) {
+    if (f.isChoice() || f.derived_default) continue;
+    const std::string key = std::string("hunt.") + f.key;
+    const hunt::HuntSettings defaults;
+    const scenario::Scenario s =
+        scenario::parseScenario(std::string(kBase) + yamlSetting(key, f.valueText(defaults)) + "\n", "x.yaml");
+    EXPECT_NEAR(f.number(const_cast<hunt::HuntSettings&>(s.hunt)), f.number(const_cast<hunt::HuntSettings&>(defaults)),
+                1e-12)
+        << key;
+  }
+  const scenario::Scenario apf = scenario::parseScenario(
+      std::string(kBase) + "hunt: {strategy: apf, apf: {vessel_gain_mps: 7}}\n", "x.yaml");
+  EXPECT_EQ(apf.hunt.strategy, hunt::Strategy::kApf);
+  EXPECT_EQ(apf.apf.vessel_gain_mps, 7.0);
+  EXPECT_NEAR(scenario::parseScenario(std::string(kBase) + "hunt: {block_step_deg: 30}\n", "x.yaml").hunt.block_step_rad,
+              geom::kPi / 6.0, 1e-15);
+}
+
+}  // namespace
+}  // namespace usv
