@@ -42,7 +42,9 @@ struct HuntSettings {
   double block_max_s = 8.0;                // longest BLOCK, s
   /// ENCIRCLE starts once the target comes this near a USV (it has run into the ambush), m.
   double encircle_trigger_m = 120.0;
-  /// The U is laid anew when the target's predicted path misses its vertex by more, m.
+  /// The U is laid anew when the target's predicted path misses its vertex by more, m:
+  /// smaller follows a weaving target's every turn (the USVs chase a moving ambush),
+  /// larger holds the U where it was laid (the target may pass it by).
   double relay_tolerance_m = 30.0;
   /// A slot counts as reachable in time if the USV can be there this much before the target
   /// (straight line at v_ship), s. Measured: 0 s captures as often as 5 s, and sooner.
