@@ -1,5 +1,6 @@
 # DDS-free libraries: the algorithms live here; processes are thin shells around them.
 add_subdirectory(geometry)
+add_subdirectory(json)
 add_subdirectory(geo)
 add_subdirectory(plot)
 add_subdirectory(scenario)

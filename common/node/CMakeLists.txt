@@ -2,4 +2,4 @@
 # tick-synchronised view of the world over DDS.
 usv_library(usv_node usv::node src/cli.cpp src/shutdown.cpp src/convert.cpp src/tick_client.cpp src/json.cpp src/process.cpp src/standby.cpp)
 target_include_directories(usv_node PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(usv_node PUBLIC usv::dds usv::sim usv::hunt usv::dynamics usv::scenario)
+target_link_libraries(usv_node PUBLIC usv::json usv::dds usv::sim usv::hunt usv::dynamics usv::scenario)

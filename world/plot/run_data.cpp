@@ -91,9 +91,9 @@ RunData fromLog(const fs::path& log_path, double sample_period_s) {
       if (a.phase == phase) slots.push_back(&a);  // a lost vessel's last slot is of an older phase
     }
     std::sort(slots.begin(), slots.end(), [](const auto* a, const auto* b) { return a->slot < b->slot; });
-    for (const auto* a : slots) moment.slot_points.push_back({a->point_x_m, a->point_y_m});
+    for (const auto* a : slots) moment.slot_points.push_back({a->point.x_m, a->point.y_m});
     if (f.hunt && f.hunt->formation_radius_m > 0.0) {
-      moment.circle_centre = geom::Vec2{f.hunt->formation_centre_x_m, f.hunt->formation_centre_y_m};
+      moment.circle_centre = geom::Vec2{f.hunt->formation_centre.x_m, f.hunt->formation_centre.y_m};
       moment.circle_radius_m = f.hunt->formation_radius_m;
     }
     run.hunt.push_back(std::move(moment));
@@ -105,7 +105,7 @@ RunData fromLog(const fs::path& log_path, double sample_period_s) {
     if (last.status->capture_time_s >= 0.0) run.capture_time_s = last.status->capture_time_s;
   }
   if (last.hunt && last.hunt->formation_radius_m > 0.0) {
-    run.final_circle_centre = geom::Vec2{last.hunt->formation_centre_x_m, last.hunt->formation_centre_y_m};
+    run.final_circle_centre = geom::Vec2{last.hunt->formation_centre.x_m, last.hunt->formation_centre.y_m};
     run.final_circle_radius_m = last.hunt->formation_radius_m;
   }
   return run;

@@ -17,7 +17,7 @@ add_custom_command(
 
 usv_library(usv_viewer_feed usv::viewer_feed STATIC run_feed.cpp)
 target_include_directories(usv_viewer_feed PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(usv_viewer_feed PUBLIC usv::record Threads::Threads)
+target_link_libraries(usv_viewer_feed PUBLIC usv::record usv::json Threads::Threads)
 
 usv_executable(usv_viewer main.cpp viewer_server.cpp ${CMAKE_CURRENT_BINARY_DIR}/web_assets.cpp)
 target_include_directories(usv_viewer PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,62 +1,20 @@
 #include "run_feed.hpp"
 
-#include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <map>
+
+#include "usv/json/writer.hpp"
 
 namespace usv::viewer {
 namespace {
 
 // Compact JSON for the page: numbers rounded to what a screen can show, non-finite
 // numbers as null (JSON has no NaN).
-class Json {
- public:
-  Json& raw(const std::string& text) {
-    out_ += text;
-    return *this;
-  }
-  Json& number(double v, int decimals) {
-    if (!std::isfinite(v)) return raw("null");
-    char buffer[48];
-    std::snprintf(buffer, sizeof buffer, "%.*f", decimals, v);
-    return raw(buffer);
-  }
-  Json& integer(long long v) { return raw(std::to_string(v)); }
-  Json& text(const std::string& s) {
-    out_ += '"';
-    for (char c : s) {
-      switch (c) {
-        case '"': out_ += "\\\""; break;
-        case '\\': out_ += "\\\\"; break;
-        case '\n': out_ += "\\n"; break;
-        case '\r': out_ += "\\r"; break;
-        case '\t': out_ += "\\t"; break;
-        default:
-          if (static_cast<unsigned char>(c) < 0x20) {
-            char buffer[8];
-            std::snprintf(buffer, sizeof buffer, "\\u%04x", static_cast<unsigned>(c));
-            out_ += buffer;
-          } else {
-            out_ += c;
-          }
-      }
-    }
-    out_ += '"';
-    return *this;
-  }
-  Json& boolean(bool b) { return raw(b ? "true" : "false"); }
-  Json& key(const char* name) {
-    out_ += '"';
-    out_ += name;
-    out_ += "\":";
-    return *this;
-  }
-  const std::string& str() const { return out_; }
+json::Writer compact() { return json::Writer(json::Layout::kCompact); }
 
- private:
-  std::string out_;
-};
+void point(json::Writer& j, double x_m, double y_m, int decimals) {
+  j.beginArray().fixed(x_m, decimals).fixed(y_m, decimals).endArray();
+}
 
 std::string joinArray(const std::vector<std::string>& items, std::size_t from, std::size_t max) {
   std::string out = "[";
@@ -68,15 +26,12 @@ std::string joinArray(const std::vector<std::string>& items, std::size_t from, s
   return out + "]";
 }
 
-void shapeJson(Json& j, const record::ShapeRow& s) {
-  j.raw("{").key("name").text(s.name).raw(",").key("circle").boolean(s.is_circle);
-  j.raw(",").key("c").raw("[").number(s.centre.x_m, 2).raw(",").number(s.centre.y_m, 2).raw("]");
-  j.raw(",").key("r").number(s.radius_m, 2).raw(",").key("infl").number(s.inflation_m, 2).raw(",").key("v").raw("[");
-  for (std::size_t i = 0; i < s.vertices.size(); ++i) {
-    if (i) j.raw(",");
-    j.raw("[").number(s.vertices[i].x_m, 2).raw(",").number(s.vertices[i].y_m, 2).raw("]");
-  }
-  j.raw("]}");
+void shapeJson(json::Writer& j, const record::ShapeRow& s) {
+  j.beginObject().field("name", s.name).field("circle", s.is_circle);
+  point(j.key("c"), s.centre.x_m, s.centre.y_m, 2);
+  j.key("r").fixed(s.radius_m, 2).key("infl").fixed(s.inflation_m, 2).key("v").beginArray();
+  for (const record::PointRow& v : s.vertices) point(j, v.x_m, v.y_m, 2);
+  j.endArray().endObject();
 }
 
 constexpr double kNsPerS = 1e9;
@@ -85,90 +40,77 @@ constexpr std::size_t kMaxPathPoints = 300;
 }  // namespace
 
 std::string frameJson(const record::Frame& f, std::int64_t wall_start_ns) {
-  Json j;
-  j.raw("{").key("tick").integer(static_cast<long long>(f.tick));
-  j.raw(",").key("t").number(static_cast<double>(f.sim_time_ns) / kNsPerS, 3);
-  j.raw(",").key("wall").number(static_cast<double>(f.recv_wall_ns - wall_start_ns) / kNsPerS, 3);
-  j.raw(",").key("target");
+  json::Writer j = compact();
+  j.beginObject().field("tick", static_cast<long long>(f.tick));
+  j.key("t").fixed(static_cast<double>(f.sim_time_ns) / kNsPerS, 3);
+  j.key("wall").fixed(static_cast<double>(f.recv_wall_ns - wall_start_ns) / kNsPerS, 3);
+  j.key("target");
   if (f.target) {
-    j.raw("{").key("x").number(f.target->x_m, 2).raw(",").key("y").number(f.target->y_m, 2);
-    j.raw(",").key("h").number(f.target->heading_rad, 3).raw(",").key("u").number(f.target->surge_mps, 2);
-    j.raw(",").key("ev").boolean(f.target->evading).raw("}");
+    j.beginObject().key("x").fixed(f.target->x_m, 2).key("y").fixed(f.target->y_m, 2);
+    j.key("h").fixed(f.target->heading_rad, 3).key("u").fixed(f.target->surge_mps, 2);
+    j.field("ev", f.target->evading).endObject();
   } else {
-    j.raw("null");
+    j.null();
   }
-  j.raw(",").key("vessels").raw("[");
-  for (std::size_t i = 0; i < f.vessels.size(); ++i) {
-    const record::VesselStateRow& v = f.vessels[i];
-    if (i) j.raw(",");
-    j.raw("{").key("id").integer(v.vessel_id).raw(",").key("x").number(v.x_m, 2).raw(",").key("y").number(v.y_m, 2);
-    j.raw(",").key("h").number(v.heading_rad, 3).raw(",").key("u").number(v.surge_mps, 2);
-    j.raw(",").key("s").integer(v.status).raw("}");
+  j.key("vessels").beginArray();
+  for (const record::VesselStateRow& v : f.vessels) {
+    j.beginObject().field("id", v.vessel_id).key("x").fixed(v.x_m, 2).key("y").fixed(v.y_m, 2);
+    j.key("h").fixed(v.heading_rad, 3).key("u").fixed(v.surge_mps, 2);
+    j.field("s", v.status).endObject();
   }
-  j.raw("],").key("points").raw("[");
-  for (std::size_t i = 0; i < f.assignments.size(); ++i) {
-    const record::AssignmentRow& a = f.assignments[i];
-    if (i) j.raw(",");
-    j.raw("{").key("id").integer(a.vessel_id).raw(",").key("slot").integer(a.slot);
-    j.raw(",").key("x").number(a.point_x_m, 2).raw(",").key("y").number(a.point_y_m, 2).raw("}");
+  j.endArray().key("points").beginArray();
+  for (const record::AssignmentRow& a : f.assignments) {
+    j.beginObject().field("id", a.vessel_id).field("slot", a.slot);
+    j.key("x").fixed(a.point.x_m, 2).key("y").fixed(a.point.y_m, 2).endObject();
   }
-  j.raw("],").key("hunt");
+  j.endArray().key("hunt");
   if (f.hunt) {
-    j.raw("{").key("phase").integer(f.hunt->phase).raw(",").key("epoch").integer(f.hunt->epoch);
-    j.raw(",").key("r").number(f.hunt->formation_radius_m, 2).raw(",").key("cx").number(f.hunt->formation_centre_x_m, 2);
-    j.raw(",").key("cy").number(f.hunt->formation_centre_y_m, 2).raw(",").key("strategy").text(f.hunt->strategy).raw("}");
+    j.beginObject().field("phase", f.hunt->phase).field("epoch", f.hunt->epoch);
+    j.key("r").fixed(f.hunt->formation_radius_m, 2).key("cx").fixed(f.hunt->formation_centre.x_m, 2);
+    j.key("cy").fixed(f.hunt->formation_centre.y_m, 2).field("strategy", f.hunt->strategy).endObject();
   } else {
-    j.raw("null");
+    j.null();
   }
-  j.raw(",").key("status");
+  j.key("status");
   if (f.status) {
-    j.raw("{").key("outcome").integer(f.status->outcome).raw(",").key("collisions").integer(f.status->collisions);
-    j.raw(",").key("active").integer(f.status->active_vessels).raw(",").key("lost").integer(f.status->lost_vessels);
-    j.raw(",").key("dmin").number(f.status->min_vessel_target_distance_m, 2);
-    j.raw(",").key("capture").number(f.status->capture_time_s, 2).raw(",").key("finished").boolean(f.status->finished);
-    j.raw("}");
+    j.beginObject().field("outcome", f.status->outcome).field("collisions", f.status->collisions);
+    j.field("active", f.status->active_vessels).field("lost", f.status->lost_vessels);
+    j.key("dmin").fixed(f.status->min_vessel_target_distance_m, 2);
+    j.key("capture").fixed(f.status->capture_time_s, 2).field("finished", f.status->finished);
+    j.endObject();
   } else {
-    j.raw("null");
+    j.null();
   }
-  j.raw("}");
+  j.endObject();
   return j.str();
 }
 
 std::string pathJson(const record::PathChange& c) {
-  Json j;
-  j.raw("{").key("t").number(static_cast<double>(c.sim_time_ns) / kNsPerS, 3);
-  j.raw(",").key("id").integer(c.path.vessel_id).raw(",").key("tick").integer(static_cast<long long>(c.path.tick));
-  j.raw(",").key("status").integer(c.path.status).raw(",").key("len").number(c.path.length_m, 1).raw(",").key("pts").raw("[");
+  json::Writer j = compact();
+  j.beginObject().key("t").fixed(static_cast<double>(c.sim_time_ns) / kNsPerS, 3);
+  j.field("id", c.path.vessel_id).field("tick", static_cast<long long>(c.path.tick));
+  j.field("status", c.path.status).key("len").fixed(c.path.length_m, 1).key("pts").beginArray();
   // A screen needs no more than a few hundred points per path; keep the last one exact.
   const std::vector<record::PointRow>& points = c.path.waypoints;
   const std::size_t stride = points.size() / kMaxPathPoints + 1;
-  bool first = true;
   for (std::size_t i = 0; i < points.size(); i += stride) {
-    if (!first) j.raw(",");
-    first = false;
     const std::size_t at = i + stride >= points.size() ? points.size() - 1 : i;
-    j.raw("[").number(points[at].x_m, 1).raw(",").number(points[at].y_m, 1).raw("]");
+    point(j, points[at].x_m, points[at].y_m, 1);
   }
-  j.raw("]}");
+  j.endArray().endObject();
   return j.str();
 }
 
 std::string mapJson(const record::ObstacleMapRow& m) {
-  Json j;
-  j.raw("{").key("name").text(m.scenario_name).raw(",").key("bounds").raw("[").number(m.bounds_min.x_m, 2);
-  j.raw(",").number(m.bounds_min.y_m, 2).raw(",").number(m.bounds_max.x_m, 2).raw(",").number(m.bounds_max.y_m, 2);
-  j.raw("],").key("E").number(m.expansion_coefficient, 3).raw(",").key("margin").number(m.safety_margin_m, 2);
-  j.raw(",").key("true").raw("[");
-  for (std::size_t i = 0; i < m.true_obstacles.size(); ++i) {
-    if (i) j.raw(",");
-    shapeJson(j, m.true_obstacles[i]);
-  }
-  j.raw("],").key("planning").raw("[");
-  for (std::size_t i = 0; i < m.planning_obstacles.size(); ++i) {
-    if (i) j.raw(",");
-    shapeJson(j, m.planning_obstacles[i]);
-  }
-  j.raw("]}");
+  json::Writer j = compact();
+  j.beginObject().field("name", m.scenario_name).key("bounds").beginArray().fixed(m.bounds_min.x_m, 2);
+  j.fixed(m.bounds_min.y_m, 2).fixed(m.bounds_max.x_m, 2).fixed(m.bounds_max.y_m, 2);
+  j.endArray().key("E").fixed(m.expansion_coefficient, 3).key("margin").fixed(m.safety_margin_m, 2);
+  j.key("true").beginArray();
+  for (const record::ShapeRow& s : m.true_obstacles) shapeJson(j, s);
+  j.endArray().key("planning").beginArray();
+  for (const record::ShapeRow& s : m.planning_obstacles) shapeJson(j, s);
+  j.endArray().endObject();
   return j.str();
 }
 
@@ -305,13 +247,13 @@ bool RunFeed::waitForNews(const FeedCursor& c, std::chrono::milliseconds timeout
 
 std::string RunFeed::describeJson() const {
   const std::lock_guard<std::mutex> lock(mutex_);
-  Json j;
-  j.raw("{").key("log").text(options_.log_path).raw(",").key("scenario").text(scenario_);
-  j.raw(",").key("mode").text(!opened_ || live_ ? "live" : "replay").raw(",").key("finished").boolean(ended_);
-  j.raw(",").key("error").text(error_).raw(",").key("frames").integer(static_cast<long long>(frames_.size()));
-  j.raw(",").key("paths").integer(static_cast<long long>(paths_.size()));
-  j.raw(",").key("step_s").number(static_cast<double>(step_ns_) / kNsPerS, 4);
-  j.raw(",").key("frame_period_s").number(static_cast<double>(options_.frame_period_ns) / kNsPerS, 4).raw("}");
+  json::Writer j = compact();
+  j.beginObject().field("log", options_.log_path).field("scenario", scenario_);
+  j.field("mode", !opened_ || live_ ? "live" : "replay").field("finished", ended_);
+  j.field("error", error_).field("frames", static_cast<long long>(frames_.size()));
+  j.field("paths", static_cast<long long>(paths_.size()));
+  j.key("step_s").fixed(static_cast<double>(step_ns_) / kNsPerS, 4);
+  j.key("frame_period_s").fixed(static_cast<double>(options_.frame_period_ns) / kNsPerS, 4).endObject();
   return j.str();
 }
 

@@ -3,6 +3,8 @@
 #include <chrono>
 #include <thread>
 
+#include "row_columns.hpp"
+
 namespace usv::record {
 namespace {
 
@@ -10,46 +12,21 @@ namespace {
 constexpr const char* kStampColumns =
     "seq INTEGER PRIMARY KEY, recv_wall_ns INTEGER NOT NULL, sim_time_ns INTEGER, tick INTEGER NOT NULL";
 
-constexpr const char* kSchema = R"sql(
+constexpr const char* kSchemaHead = R"sql(
 CREATE TABLE meta (key TEXT PRIMARY KEY, value TEXT NOT NULL);
 CREATE TABLE topics (topic TEXT PRIMARY KEY, table_name TEXT NOT NULL, idl_type TEXT NOT NULL,
                      samples INTEGER NOT NULL DEFAULT 0);
 CREATE TABLE enum_names (enum TEXT NOT NULL, value INTEGER NOT NULL, name TEXT NOT NULL,
                          PRIMARY KEY (enum, value));
-CREATE TABLE vessel_state (@STAMP, vessel_id INTEGER NOT NULL, x_m REAL, y_m REAL, heading_rad REAL,
-                           surge_mps REAL, sway_mps REAL, yaw_rate_radps REAL, status INTEGER NOT NULL);
-CREATE INDEX vessel_state_sim_time ON vessel_state (sim_time_ns);
-CREATE INDEX vessel_state_vessel ON vessel_state (vessel_id, tick);
-CREATE TABLE target_state (@STAMP, x_m REAL, y_m REAL, heading_rad REAL, surge_mps REAL, sway_mps REAL,
-                           yaw_rate_radps REAL, behaviour INTEGER NOT NULL, evading INTEGER NOT NULL);
-CREATE INDEX target_state_sim_time ON target_state (sim_time_ns);
-CREATE TABLE run_status (@STAMP, outcome INTEGER NOT NULL, capture_time_s REAL, collisions INTEGER NOT NULL,
-                         active_vessels INTEGER NOT NULL, lost_vessels INTEGER NOT NULL,
-                         rejected_commands INTEGER NOT NULL, min_vessel_target_distance_m REAL,
-                         finished INTEGER NOT NULL);
-CREATE INDEX run_status_sim_time ON run_status (sim_time_ns);
-CREATE TABLE vessel_command (@STAMP, vessel_id INTEGER NOT NULL, mode INTEGER NOT NULL, surge_mps REAL,
-                             yaw_rate_radps REAL, heading_rad REAL);
-CREATE INDEX vessel_command_sim_time ON vessel_command (sim_time_ns);
-CREATE TABLE planned_path (@STAMP, vessel_id INTEGER NOT NULL, assignment_epoch INTEGER NOT NULL,
-                           status INTEGER NOT NULL, length_m REAL, waypoint_count INTEGER NOT NULL);
-CREATE INDEX planned_path_sim_time ON planned_path (sim_time_ns);
+)sql";
+
+constexpr const char* kPlannedPathPointSchema = R"sql(
 CREATE TABLE planned_path_point (path_seq INTEGER NOT NULL REFERENCES planned_path (seq),
                                  point_index INTEGER NOT NULL, x_m REAL, y_m REAL,
                                  PRIMARY KEY (path_seq, point_index)) WITHOUT ROWID;
-CREATE TABLE assignment (@STAMP, vessel_id INTEGER NOT NULL, epoch INTEGER NOT NULL, phase INTEGER NOT NULL,
-                         slot INTEGER NOT NULL, point_x_m REAL, point_y_m REAL, point_vx_mps REAL,
-                         point_vy_mps REAL, arrival_speed_mps REAL);
-CREATE INDEX assignment_sim_time ON assignment (sim_time_ns);
-CREATE TABLE hunt_status (@STAMP, phase INTEGER NOT NULL, epoch INTEGER NOT NULL, strategy TEXT NOT NULL,
-                          formation_radius_m REAL, formation_centre_x_m REAL, formation_centre_y_m REAL,
-                          assigned_vessels INTEGER NOT NULL);
-CREATE INDEX hunt_status_sim_time ON hunt_status (sim_time_ns);
-CREATE TABLE vessel_report (@STAMP, vessel_id INTEGER NOT NULL, measurement_time_ns INTEGER NOT NULL,
-                            fix_quality INTEGER NOT NULL, position_frame INTEGER NOT NULL, x_m REAL, y_m REAL,
-                            lat_deg REAL, lon_deg REAL, horizontal_accuracy_m REAL, heading_rad REAL,
-                            course_rad REAL, speed_mps REAL, yaw_rate_valid INTEGER NOT NULL, yaw_rate_radps REAL);
-CREATE INDEX vessel_report_sim_time ON vessel_report (sim_time_ns);
+)sql";
+
+constexpr const char* kObstacleMapSchema = R"sql(
 CREATE TABLE obstacle_map (seq INTEGER PRIMARY KEY, recv_wall_ns INTEGER NOT NULL, sim_time_ns INTEGER,
                            scenario_name TEXT NOT NULL, bounds_min_x_m REAL, bounds_min_y_m REAL,
                            bounds_max_x_m REAL, bounds_max_y_m REAL, expansion_coefficient REAL,
@@ -62,6 +39,25 @@ CREATE TABLE obstacle_vertex (map_seq INTEGER NOT NULL, list TEXT NOT NULL, obst
                               vertex_index INTEGER NOT NULL, x_m REAL, y_m REAL,
                               PRIMARY KEY (map_seq, list, obstacle_index, vertex_index)) WITHOUT ROWID;
 )sql";
+
+// planned_path ends with the number of its points (the points are in planned_path_point).
+constexpr const char* kWaypointCountColumn = "waypoint_count INTEGER NOT NULL";
+
+// A topic table: the stamps, then the row's columns (row_columns.hpp), indexed by sim time.
+template <class Row>
+std::string topicTableSql(const std::string& table, const std::string& extra_column = "") {
+  return "CREATE TABLE " + table + " (" + kStampColumns + ", " + columns::definitions<Row>() +
+         (extra_column.empty() ? "" : ", " + extra_column) + ");\nCREATE INDEX " + table + "_sim_time ON " + table +
+         " (sim_time_ns);\n";
+}
+
+/// INSERT INTO table VALUES (?, ..., ?) for the stamps, the row's columns and `extra` more.
+template <class Row>
+std::string insertSql(const std::string& table, std::size_t extra = 0) {
+  std::string sql = "INSERT INTO " + table + " VALUES (?, ?, ?, ?";
+  for (std::size_t i = 0; i < columns::of<Row>().size() + extra; ++i) sql += ", ?";
+  return sql + ")";
+}
 
 struct TopicEntry {
   const char* topic;
@@ -103,12 +99,13 @@ const EnumEntry kEnums[] = {
 };
 
 std::string schemaSql() {
-  std::string sql = kSchema;
-  const std::string marker = "@STAMP";
-  for (std::size_t at = sql.find(marker); at != std::string::npos; at = sql.find(marker, at)) {
-    sql.replace(at, marker.size(), kStampColumns);
-  }
-  return sql;
+  return std::string(kSchemaHead) + topicTableSql<VesselStateRow>("vessel_state") +
+         "CREATE INDEX vessel_state_vessel ON vessel_state (vessel_id, tick);\n" +
+         topicTableSql<TargetStateRow>("target_state") + topicTableSql<RunStatusRow>("run_status") +
+         topicTableSql<VesselCommandRow>("vessel_command") +
+         topicTableSql<PlannedPathRow>("planned_path", kWaypointCountColumn) + kPlannedPathPointSchema +
+         topicTableSql<AssignmentRow>("assignment") + topicTableSql<HuntStatusRow>("hunt_status") +
+         topicTableSql<VesselReportRow>("vessel_report") + kObstacleMapSchema;
 }
 
 std::int64_t wallNowNs() {
@@ -117,6 +114,15 @@ std::int64_t wallNowNs() {
 }
 
 std::int64_t asInt(std::uint64_t v) { return static_cast<std::int64_t>(v); }
+
+// Binds a topic row: seq, receive time, sim time, tick, then its columns. Returns the next
+// free parameter.
+template <class Row>
+int bindTopicRow(Statement& s, std::int64_t seq, std::int64_t recv_wall_ns, std::optional<std::int64_t> sim_time_ns,
+                 const Row& r) {
+  s.bind(1, seq).bind(2, recv_wall_ns).bind(3, sim_time_ns).bind(4, asInt(r.tick));
+  return columns::bind(s, 5, r);
+}
 
 }  // namespace
 
@@ -137,18 +143,18 @@ std::vector<std::string> allTables() {
 struct LogWriter::Statements {
   explicit Statements(Database& db)
       : meta(db, "INSERT OR REPLACE INTO meta (key, value) VALUES (?, ?)"),
-        vessel_state(db, "INSERT INTO vessel_state VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"),
-        target_state(db, "INSERT INTO target_state VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"),
-        run_status(db, "INSERT INTO run_status VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"),
-        vessel_command(db, "INSERT INTO vessel_command VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)"),
-        planned_path(db, "INSERT INTO planned_path VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)"),
+        vessel_state(db, insertSql<VesselStateRow>("vessel_state")),
+        target_state(db, insertSql<TargetStateRow>("target_state")),
+        run_status(db, insertSql<RunStatusRow>("run_status")),
+        vessel_command(db, insertSql<VesselCommandRow>("vessel_command")),
+        planned_path(db, insertSql<PlannedPathRow>("planned_path", 1)),
         planned_path_point(db, "INSERT INTO planned_path_point VALUES (?, ?, ?, ?)"),
-        assignment(db, "INSERT INTO assignment VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"),
-        hunt_status(db, "INSERT INTO hunt_status VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"),
+        assignment(db, insertSql<AssignmentRow>("assignment")),
+        hunt_status(db, insertSql<HuntStatusRow>("hunt_status")),
         obstacle_map(db, "INSERT INTO obstacle_map VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"),
         obstacle(db, "INSERT INTO obstacle VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)"),
         obstacle_vertex(db, "INSERT INTO obstacle_vertex VALUES (?, ?, ?, ?, ?, ?)"),
-        vessel_report(db, "INSERT INTO vessel_report VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)") {}
+        vessel_report(db, insertSql<VesselReportRow>("vessel_report")) {}
   Statement meta, vessel_state, target_state, run_status, vessel_command, planned_path, planned_path_point,
       assignment, hunt_status, obstacle_map, obstacle, obstacle_vertex;
   Statement vessel_report;
@@ -224,49 +230,39 @@ std::optional<std::int64_t> LogWriter::simTimeOf(std::uint64_t tick) const {
 void LogWriter::add(const VesselStateRow& r, std::int64_t recv_wall_ns) {
   begin();
   learnStep(r.sim_time_ns, r.tick);
-  statements_->vessel_state.bind(1, nextSeq()).bind(2, recv_wall_ns).bind(3, r.sim_time_ns).bind(4, asInt(r.tick))
-      .bind(5, static_cast<std::int64_t>(r.vessel_id)).bind(6, r.x_m).bind(7, r.y_m).bind(8, r.heading_rad)
-      .bind(9, r.surge_mps).bind(10, r.sway_mps).bind(11, r.yaw_rate_radps).bind(12, static_cast<std::int64_t>(r.status))
-      .run();
+  bindTopicRow(statements_->vessel_state, nextSeq(), recv_wall_ns, r.sim_time_ns, r);
+  statements_->vessel_state.run();
   counted("vessel_state");
 }
 
 void LogWriter::add(const TargetStateRow& r, std::int64_t recv_wall_ns) {
   begin();
   learnStep(r.sim_time_ns, r.tick);
-  statements_->target_state.bind(1, nextSeq()).bind(2, recv_wall_ns).bind(3, r.sim_time_ns).bind(4, asInt(r.tick))
-      .bind(5, r.x_m).bind(6, r.y_m).bind(7, r.heading_rad).bind(8, r.surge_mps).bind(9, r.sway_mps)
-      .bind(10, r.yaw_rate_radps).bind(11, static_cast<std::int64_t>(r.behaviour))
-      .bind(12, static_cast<std::int64_t>(r.evading)).run();
+  bindTopicRow(statements_->target_state, nextSeq(), recv_wall_ns, r.sim_time_ns, r);
+  statements_->target_state.run();
   counted("target_state");
 }
 
 void LogWriter::add(const RunStatusRow& r, std::int64_t recv_wall_ns) {
   begin();
   learnStep(r.sim_time_ns, r.tick);
-  statements_->run_status.bind(1, nextSeq()).bind(2, recv_wall_ns).bind(3, r.sim_time_ns).bind(4, asInt(r.tick))
-      .bind(5, static_cast<std::int64_t>(r.outcome)).bind(6, r.capture_time_s)
-      .bind(7, static_cast<std::int64_t>(r.collisions)).bind(8, static_cast<std::int64_t>(r.active_vessels))
-      .bind(9, static_cast<std::int64_t>(r.lost_vessels)).bind(10, static_cast<std::int64_t>(r.rejected_commands))
-      .bind(11, r.min_vessel_target_distance_m).bind(12, static_cast<std::int64_t>(r.finished)).run();
+  bindTopicRow(statements_->run_status, nextSeq(), recv_wall_ns, r.sim_time_ns, r);
+  statements_->run_status.run();
   counted("run_status");
 }
 
 void LogWriter::add(const VesselCommandRow& r, std::int64_t recv_wall_ns) {
   begin();
-  statements_->vessel_command.bind(1, nextSeq()).bind(2, recv_wall_ns).bind(3, simTimeOf(r.tick)).bind(4, asInt(r.tick))
-      .bind(5, static_cast<std::int64_t>(r.vessel_id)).bind(6, static_cast<std::int64_t>(r.mode)).bind(7, r.surge_mps)
-      .bind(8, r.yaw_rate_radps).bind(9, r.heading_rad).run();
+  bindTopicRow(statements_->vessel_command, nextSeq(), recv_wall_ns, simTimeOf(r.tick), r);
+  statements_->vessel_command.run();
   counted("vessel_command");
 }
 
 void LogWriter::add(const PlannedPathRow& r, std::int64_t recv_wall_ns) {
   begin();
   const std::int64_t seq = nextSeq();
-  statements_->planned_path.bind(1, seq).bind(2, recv_wall_ns).bind(3, simTimeOf(r.tick)).bind(4, asInt(r.tick))
-      .bind(5, static_cast<std::int64_t>(r.vessel_id)).bind(6, static_cast<std::int64_t>(r.assignment_epoch))
-      .bind(7, static_cast<std::int64_t>(r.status)).bind(8, r.length_m)
-      .bind(9, static_cast<std::int64_t>(r.waypoints.size())).run();
+  const int waypoint_count_at = bindTopicRow(statements_->planned_path, seq, recv_wall_ns, simTimeOf(r.tick), r);
+  statements_->planned_path.bind(waypoint_count_at, static_cast<std::int64_t>(r.waypoints.size())).run();
   for (std::size_t i = 0; i < r.waypoints.size(); ++i) {
     statements_->planned_path_point.bind(1, seq).bind(2, static_cast<std::int64_t>(i)).bind(3, r.waypoints[i].x_m)
         .bind(4, r.waypoints[i].y_m).run();
@@ -276,19 +272,15 @@ void LogWriter::add(const PlannedPathRow& r, std::int64_t recv_wall_ns) {
 
 void LogWriter::add(const AssignmentRow& r, std::int64_t recv_wall_ns) {
   begin();
-  statements_->assignment.bind(1, nextSeq()).bind(2, recv_wall_ns).bind(3, simTimeOf(r.tick)).bind(4, asInt(r.tick))
-      .bind(5, static_cast<std::int64_t>(r.vessel_id)).bind(6, static_cast<std::int64_t>(r.epoch))
-      .bind(7, static_cast<std::int64_t>(r.phase)).bind(8, static_cast<std::int64_t>(r.slot)).bind(9, r.point_x_m)
-      .bind(10, r.point_y_m).bind(11, r.point_vx_mps).bind(12, r.point_vy_mps).bind(13, r.arrival_speed_mps).run();
+  bindTopicRow(statements_->assignment, nextSeq(), recv_wall_ns, simTimeOf(r.tick), r);
+  statements_->assignment.run();
   counted("assignment");
 }
 
 void LogWriter::add(const HuntStatusRow& r, std::int64_t recv_wall_ns) {
   begin();
-  statements_->hunt_status.bind(1, nextSeq()).bind(2, recv_wall_ns).bind(3, simTimeOf(r.tick)).bind(4, asInt(r.tick))
-      .bind(5, static_cast<std::int64_t>(r.phase)).bind(6, static_cast<std::int64_t>(r.epoch)).bind(7, r.strategy)
-      .bind(8, r.formation_radius_m).bind(9, r.formation_centre_x_m).bind(10, r.formation_centre_y_m)
-      .bind(11, static_cast<std::int64_t>(r.assigned_vessels)).run();
+  bindTopicRow(statements_->hunt_status, nextSeq(), recv_wall_ns, simTimeOf(r.tick), r);
+  statements_->hunt_status.run();
   counted("hunt_status");
 }
 
@@ -318,12 +310,8 @@ void LogWriter::add(const ObstacleMapRow& r, std::int64_t recv_wall_ns) {
 
 void LogWriter::add(const VesselReportRow& r, std::int64_t recv_wall_ns) {
   begin();
-  statements_->vessel_report.bind(1, nextSeq()).bind(2, recv_wall_ns).bind(3, simTimeOf(r.tick)).bind(4, asInt(r.tick))
-      .bind(5, static_cast<std::int64_t>(r.vessel_id)).bind(6, r.measurement_time_ns)
-      .bind(7, static_cast<std::int64_t>(r.fix_quality)).bind(8, static_cast<std::int64_t>(r.position_frame))
-      .bind(9, r.x_m).bind(10, r.y_m).bind(11, r.lat_deg).bind(12, r.lon_deg).bind(13, r.horizontal_accuracy_m)
-      .bind(14, r.heading_rad).bind(15, r.course_rad).bind(16, r.speed_mps)
-      .bind(17, static_cast<std::int64_t>(r.yaw_rate_valid)).bind(18, r.yaw_rate_radps).run();
+  bindTopicRow(statements_->vessel_report, nextSeq(), recv_wall_ns, simTimeOf(r.tick), r);
+  statements_->vessel_report.run();
   counted("vessel_report");
 }
 

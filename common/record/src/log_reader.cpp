@@ -1,24 +1,16 @@
-#include <functional>
+#include <cstring>
 
+#include "row_columns.hpp"
 #include "usv/record/log.hpp"
 
 namespace usv::record {
 namespace {
 
-template <class T>
-T narrow(std::int64_t v) {
-  return static_cast<T>(v);
-}
-
-std::uint64_t unsignedOf(std::int64_t v) { return static_cast<std::uint64_t>(v); }
-
-// Reads rows of `table` after `after_seq`: the stamp columns first, then `columns`,
-// decoded from column 4 on by `decode`.
+// Reads the rows of `table` after `after_seq`: the stamp columns, then the row's columns
+// (row_columns.hpp). A row with a sim_time_ns field of its own gets the stamp's.
 template <class Row>
-std::vector<Logged<Row>> readRows(Database& db, const std::string& table, const std::string& columns,
-                                  std::int64_t after_seq, std::int64_t limit,
-                                  const std::function<void(const Statement&, Row&)>& decode) {
-  Statement s(db, "SELECT seq, recv_wall_ns, sim_time_ns, tick, " + columns + " FROM " + table +
+std::vector<Logged<Row>> readRows(Database& db, const std::string& table, std::int64_t after_seq, std::int64_t limit) {
+  Statement s(db, "SELECT seq, recv_wall_ns, sim_time_ns, tick, " + columns::names<Row>() + " FROM " + table +
                       " WHERE seq > ? ORDER BY seq LIMIT ?");
   s.bind(1, after_seq).bind(2, limit);
   std::vector<Logged<Row>> rows;
@@ -27,7 +19,14 @@ std::vector<Logged<Row>> readRows(Database& db, const std::string& table, const 
     r.seq = s.integer(0);
     r.recv_wall_ns = s.integer(1);
     r.sim_time_ns = s.maybeInteger(2);
-    decode(s, r.row);
+    visitFields(r.row, [&](const char* name, auto& v) {
+      using T = std::decay_t<decltype(v)>;
+      if constexpr (std::is_integral_v<T>) {
+        if (std::strcmp(name, "sim_time_ns") == 0) v = static_cast<T>(s.integer(2));
+        if (std::strcmp(name, "tick") == 0) v = static_cast<T>(s.integer(3));
+      }
+    });
+    columns::decode(s, 4, r.row);
     rows.push_back(std::move(r));
   }
   return rows;
@@ -59,79 +58,23 @@ std::map<std::string, std::string> LogReader::meta() {
 }
 
 std::vector<Logged<VesselStateRow>> LogReader::vesselStates(std::int64_t after_seq, std::int64_t limit) {
-  return readRows<VesselStateRow>(
-      db_, "vessel_state", "vessel_id, x_m, y_m, heading_rad, surge_mps, sway_mps, yaw_rate_radps, status", after_seq,
-      limit, [](const Statement& s, VesselStateRow& r) {
-        r.sim_time_ns = s.integer(2);
-        r.tick = unsignedOf(s.integer(3));
-        r.vessel_id = narrow<std::uint16_t>(s.integer(4));
-        r.x_m = s.real(5);
-        r.y_m = s.real(6);
-        r.heading_rad = s.real(7);
-        r.surge_mps = s.real(8);
-        r.sway_mps = s.real(9);
-        r.yaw_rate_radps = s.real(10);
-        r.status = narrow<int>(s.integer(11));
-      });
+  return readRows<VesselStateRow>(db_, "vessel_state", after_seq, limit);
 }
 
 std::vector<Logged<TargetStateRow>> LogReader::targetStates(std::int64_t after_seq, std::int64_t limit) {
-  return readRows<TargetStateRow>(
-      db_, "target_state", "x_m, y_m, heading_rad, surge_mps, sway_mps, yaw_rate_radps, behaviour, evading", after_seq,
-      limit, [](const Statement& s, TargetStateRow& r) {
-        r.sim_time_ns = s.integer(2);
-        r.tick = unsignedOf(s.integer(3));
-        r.x_m = s.real(4);
-        r.y_m = s.real(5);
-        r.heading_rad = s.real(6);
-        r.surge_mps = s.real(7);
-        r.sway_mps = s.real(8);
-        r.yaw_rate_radps = s.real(9);
-        r.behaviour = narrow<int>(s.integer(10));
-        r.evading = s.integer(11) != 0;
-      });
+  return readRows<TargetStateRow>(db_, "target_state", after_seq, limit);
 }
 
 std::vector<Logged<RunStatusRow>> LogReader::runStatuses(std::int64_t after_seq, std::int64_t limit) {
-  return readRows<RunStatusRow>(
-      db_, "run_status",
-      "outcome, capture_time_s, collisions, active_vessels, lost_vessels, rejected_commands, "
-      "min_vessel_target_distance_m, finished",
-      after_seq, limit, [](const Statement& s, RunStatusRow& r) {
-        r.sim_time_ns = s.integer(2);
-        r.tick = unsignedOf(s.integer(3));
-        r.outcome = narrow<int>(s.integer(4));
-        r.capture_time_s = s.real(5);
-        r.collisions = narrow<std::uint32_t>(s.integer(6));
-        r.active_vessels = narrow<std::uint16_t>(s.integer(7));
-        r.lost_vessels = narrow<std::uint16_t>(s.integer(8));
-        r.rejected_commands = narrow<std::uint32_t>(s.integer(9));
-        r.min_vessel_target_distance_m = s.real(10);
-        r.finished = s.integer(11) != 0;
-      });
+  return readRows<RunStatusRow>(db_, "run_status", after_seq, limit);
 }
 
 std::vector<Logged<VesselCommandRow>> LogReader::vesselCommands(std::int64_t after_seq, std::int64_t limit) {
-  return readRows<VesselCommandRow>(db_, "vessel_command", "vessel_id, mode, surge_mps, yaw_rate_radps, heading_rad",
-                                    after_seq, limit, [](const Statement& s, VesselCommandRow& r) {
-                                      r.tick = unsignedOf(s.integer(3));
-                                      r.vessel_id = narrow<std::uint16_t>(s.integer(4));
-                                      r.mode = narrow<int>(s.integer(5));
-                                      r.surge_mps = s.real(6);
-                                      r.yaw_rate_radps = s.real(7);
-                                      r.heading_rad = s.real(8);
-                                    });
+  return readRows<VesselCommandRow>(db_, "vessel_command", after_seq, limit);
 }
 
 std::vector<Logged<PlannedPathRow>> LogReader::plannedPaths(std::int64_t after_seq, std::int64_t limit) {
-  auto paths = readRows<PlannedPathRow>(db_, "planned_path", "vessel_id, assignment_epoch, status, length_m", after_seq,
-                                        limit, [](const Statement& s, PlannedPathRow& r) {
-                                          r.tick = unsignedOf(s.integer(3));
-                                          r.vessel_id = narrow<std::uint16_t>(s.integer(4));
-                                          r.assignment_epoch = narrow<std::uint32_t>(s.integer(5));
-                                          r.status = narrow<int>(s.integer(6));
-                                          r.length_m = s.real(7);
-                                        });
+  auto paths = readRows<PlannedPathRow>(db_, "planned_path", after_seq, limit);
   if (paths.empty()) return paths;
   // One query for the points of every path read, in order; matched by path_seq.
   Statement points(db_, "SELECT path_seq, x_m, y_m FROM planned_path_point WHERE path_seq BETWEEN ? AND ? "
@@ -148,37 +91,11 @@ std::vector<Logged<PlannedPathRow>> LogReader::plannedPaths(std::int64_t after_s
 }
 
 std::vector<Logged<AssignmentRow>> LogReader::assignments(std::int64_t after_seq, std::int64_t limit) {
-  return readRows<AssignmentRow>(
-      db_, "assignment",
-      "vessel_id, epoch, phase, slot, point_x_m, point_y_m, point_vx_mps, point_vy_mps, arrival_speed_mps", after_seq,
-      limit, [](const Statement& s, AssignmentRow& r) {
-        r.tick = unsignedOf(s.integer(3));
-        r.vessel_id = narrow<std::uint16_t>(s.integer(4));
-        r.epoch = narrow<std::uint32_t>(s.integer(5));
-        r.phase = narrow<int>(s.integer(6));
-        r.slot = narrow<std::uint16_t>(s.integer(7));
-        r.point_x_m = s.real(8);
-        r.point_y_m = s.real(9);
-        r.point_vx_mps = s.real(10);
-        r.point_vy_mps = s.real(11);
-        r.arrival_speed_mps = s.real(12);
-      });
+  return readRows<AssignmentRow>(db_, "assignment", after_seq, limit);
 }
 
 std::vector<Logged<HuntStatusRow>> LogReader::huntStatuses(std::int64_t after_seq, std::int64_t limit) {
-  return readRows<HuntStatusRow>(
-      db_, "hunt_status",
-      "phase, epoch, strategy, formation_radius_m, formation_centre_x_m, formation_centre_y_m, assigned_vessels",
-      after_seq, limit, [](const Statement& s, HuntStatusRow& r) {
-        r.tick = unsignedOf(s.integer(3));
-        r.phase = narrow<int>(s.integer(4));
-        r.epoch = narrow<std::uint32_t>(s.integer(5));
-        r.strategy = s.text(6);
-        r.formation_radius_m = s.real(7);
-        r.formation_centre_x_m = s.real(8);
-        r.formation_centre_y_m = s.real(9);
-        r.assigned_vessels = narrow<std::uint16_t>(s.integer(10));
-      });
+  return readRows<HuntStatusRow>(db_, "hunt_status", after_seq, limit);
 }
 
 std::vector<ShapeRow> LogReader::shapes(std::int64_t map_seq, const std::string& list) {

@@ -1,7 +1,8 @@
 #pragma once
 // The rows of the run log: one struct per topic of idl/usv.idl, field for field, in plain
 // C++ types so that this library needs no DDS. Enumerations keep their IDL ordinal values
-// (the log's enum_names table spells them). docs/recording.md describes every column.
+// (the log's enum_names table spells them). docs/recording.md describes every column;
+// row_fields.hpp lists every row's fields (the columns are derived from it).
 
 #include <cstdint>
 #include <optional>
@@ -84,8 +85,7 @@ struct AssignmentRow {
   std::uint32_t epoch = 0;
   int phase = 0;  // msg::HuntPhase
   std::uint16_t slot = 0;
-  double point_x_m = 0.0;
-  double point_y_m = 0.0;
+  PointRow point;
   double point_vx_mps = 0.0;
   double point_vy_mps = 0.0;
   double arrival_speed_mps = 0.0;
@@ -98,8 +98,7 @@ struct HuntStatusRow {
   std::uint32_t epoch = 0;
   std::string strategy;
   double formation_radius_m = 0.0;
-  double formation_centre_x_m = 0.0;
-  double formation_centre_y_m = 0.0;
+  PointRow formation_centre;
   std::uint16_t assigned_vessels = 0;
 };
 
