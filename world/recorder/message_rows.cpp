@@ -1,5 +1,8 @@
 #include "message_rows.hpp"
 
+#include "usv/dds/topic_fields.hpp"
+#include "usv/record/row_fields.hpp"
+
 namespace usv::recorder {
 namespace {
 
@@ -25,75 +28,26 @@ record::ShapeRow shape(const msg::ObstacleShape& s) {
 
 }  // namespace
 
-record::VesselStateRow toRow(const msg::VesselState& m) {
-  record::VesselStateRow r;
-  r.sim_time_ns = m.sim_time_ns();
-  r.tick = m.tick();
-  r.vessel_id = m.vessel_id();
-  r.x_m = m.x_m();
-  r.y_m = m.y_m();
-  r.heading_rad = m.heading_rad();
-  r.surge_mps = m.surge_mps();
-  r.sway_mps = m.sway_mps();
-  r.yaw_rate_radps = m.yaw_rate_radps();
-  r.status = static_cast<int>(m.status());
+// Field by field, as the two field lists pair them (usv/dds/topic_fields.hpp,
+// usv/record/row_fields.hpp).
+template <class Row, class Msg>
+Row rowOf(const Msg& m) {
+  Row r;
+  dds::copyFields(m, r);
   return r;
 }
 
-record::TargetStateRow toRow(const msg::TargetState& m) {
-  record::TargetStateRow r;
-  r.sim_time_ns = m.sim_time_ns();
-  r.tick = m.tick();
-  r.x_m = m.x_m();
-  r.y_m = m.y_m();
-  r.heading_rad = m.heading_rad();
-  r.surge_mps = m.surge_mps();
-  r.sway_mps = m.sway_mps();
-  r.yaw_rate_radps = m.yaw_rate_radps();
-  r.behaviour = static_cast<int>(m.behaviour());
-  r.evading = m.evading();
-  return r;
-}
-
-record::RunStatusRow toRow(const msg::RunStatus& m) {
-  record::RunStatusRow r;
-  r.sim_time_ns = m.sim_time_ns();
-  r.tick = m.tick();
-  r.outcome = static_cast<int>(m.outcome());
-  r.capture_time_s = m.capture_time_s();
-  r.collisions = m.collisions();
-  r.active_vessels = m.active_vessels();
-  r.lost_vessels = m.lost_vessels();
-  r.rejected_commands = m.rejected_commands();
-  r.min_vessel_target_distance_m = m.min_vessel_target_distance_m();
-  r.finished = m.finished();
-  return r;
-}
-
-record::VesselCommandRow toRow(const msg::VesselCommand& m) {
-  return {m.tick(), m.vessel_id(), static_cast<int>(m.mode()), m.surge_mps(), m.yaw_rate_radps(), m.heading_rad()};
-}
+record::VesselStateRow toRow(const msg::VesselState& m) { return rowOf<record::VesselStateRow>(m); }
+record::TargetStateRow toRow(const msg::TargetState& m) { return rowOf<record::TargetStateRow>(m); }
+record::RunStatusRow toRow(const msg::RunStatus& m) { return rowOf<record::RunStatusRow>(m); }
+record::VesselCommandRow toRow(const msg::VesselCommand& m) { return rowOf<record::VesselCommandRow>(m); }
+record::AssignmentRow toRow(const msg::Assignment& m) { return rowOf<record::AssignmentRow>(m); }
+record::HuntStatusRow toRow(const msg::HuntStatus& m) { return rowOf<record::HuntStatusRow>(m); }
 
 record::PlannedPathRow toRow(const msg::PlannedPath& m) {
-  return {m.tick(), m.vessel_id(), m.assignment_epoch(), static_cast<int>(m.status()), m.length_m(),
-          points(m.waypoints())};
-}
-
-record::AssignmentRow toRow(const msg::Assignment& m) {
-  return {m.tick(),          m.vessel_id(),      m.epoch(),          static_cast<int>(m.phase()),
-          m.slot(),          m.point().x_m(),    m.point().y_m(),    m.point_vx_mps(),
-          m.point_vy_mps(),  m.arrival_speed_mps()};
-}
-
-record::HuntStatusRow toRow(const msg::HuntStatus& m) {
-  return {m.tick(),
-          static_cast<int>(m.phase()),
-          m.epoch(),
-          m.strategy().c_str(),
-          m.formation_radius_m(),
-          m.formation_centre().x_m(),
-          m.formation_centre().y_m(),
-          m.assigned_vessels()};
+  record::PlannedPathRow r = rowOf<record::PlannedPathRow>(m);
+  r.waypoints = points(m.waypoints());
+  return r;
 }
 
 record::ObstacleMapRow toRow(const msg::ObstacleMap& m) {
@@ -109,22 +63,8 @@ record::ObstacleMapRow toRow(const msg::ObstacleMap& m) {
 }
 
 record::VesselReportRow toRow(const msg::VesselReport& m, std::uint64_t tick) {
-  record::VesselReportRow r;
+  record::VesselReportRow r = rowOf<record::VesselReportRow>(m);
   r.tick = tick;
-  r.vessel_id = m.vessel_id();
-  r.measurement_time_ns = m.measurement_time_ns();
-  r.fix_quality = static_cast<int>(m.fix_quality());
-  r.position_frame = static_cast<int>(m.position_frame());
-  r.x_m = m.x_m();
-  r.y_m = m.y_m();
-  r.lat_deg = m.lat_deg();
-  r.lon_deg = m.lon_deg();
-  r.horizontal_accuracy_m = m.horizontal_accuracy_m();
-  r.heading_rad = m.heading_rad();
-  r.course_rad = m.course_rad();
-  r.speed_mps = m.speed_mps();
-  r.yaw_rate_valid = m.yaw_rate_valid();
-  r.yaw_rate_radps = m.yaw_rate_radps();
   return r;
 }
 

@@ -1,5 +1,6 @@
 #pragma once
-// One-line JSON text of every topic type, for tools and logs (usv_topic echo). Enums are
+// One-line JSON text of every topic type, for tools and logs (usv_topic echo), derived
+// from the field lists of usv/dds/topic_fields.hpp. Enums are
 // written by name (their number when unknown); non-finite doubles as the strings "NaN",
 // "Infinity" and "-Infinity", so that a bad value from a bridge stays visible.
 
@@ -8,9 +9,6 @@
 #include "usv/idl/usv.h"
 
 namespace usv::dds {
-
-/// The text with JSON string escapes (quotes, backslashes, control characters), unquoted.
-std::string jsonEscape(const std::string& text);
 
 std::string toJson(const msg::Point2& point);
 std::string toJson(const msg::VesselState& state);
