@@ -49,33 +49,24 @@ Writer& Writer::raw(const std::string& text) {
   return *this;
 }
 
-Writer& Writer::beginObject() {
-  raw("{");
+Writer& Writer::open(const char* bracket) {
+  raw(bracket);
   first_in_scope_.push_back(true);
   return *this;
 }
 
-Writer& Writer::endObject() {
+Writer& Writer::close(const char* bracket) {
   const bool empty = first_in_scope_.back();
   first_in_scope_.pop_back();
   if (!empty) newline();
-  out_ += "}";
+  out_ += bracket;
   return *this;
 }
 
-Writer& Writer::beginArray() {
-  raw("[");
-  first_in_scope_.push_back(true);
-  return *this;
-}
-
-Writer& Writer::endArray() {
-  const bool empty = first_in_scope_.back();
-  first_in_scope_.pop_back();
-  if (!empty) newline();
-  out_ += "]";
-  return *this;
-}
+Writer& Writer::beginObject() { return open("{"); }
+Writer& Writer::endObject() { return close("}"); }
+Writer& Writer::beginArray() { return open("["); }
+Writer& Writer::endArray() { return close("]"); }
 
 Writer& Writer::key(const std::string& name) {
   raw("\"" + escape(name) + (layout_ == Layout::kPretty ? "\": " : "\":"));

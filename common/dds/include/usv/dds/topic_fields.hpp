@@ -25,6 +25,17 @@ void visitFields(const Msg& message, Visit&& f) {
   MessageFields<Msg>::visit(message, f);
 }
 
+// The motion fields that vessel and target states share, in their order.
+template <class State, class F>
+void visitMotion(const State& m, F& f) {
+  f("x_m", m.x_m());
+  f("y_m", m.y_m());
+  f("heading_rad", m.heading_rad());
+  f("surge_mps", m.surge_mps());
+  f("sway_mps", m.sway_mps());
+  f("yaw_rate_radps", m.yaw_rate_radps());
+}
+
 template <>
 struct MessageFields<msg::Point2> {
   template <class F>
@@ -51,12 +62,7 @@ struct MessageFields<msg::VesselState> {
     f("vessel_id", m.vessel_id());
     f("sim_time_ns", m.sim_time_ns());
     f("tick", m.tick());
-    f("x_m", m.x_m());
-    f("y_m", m.y_m());
-    f("heading_rad", m.heading_rad());
-    f("surge_mps", m.surge_mps());
-    f("sway_mps", m.sway_mps());
-    f("yaw_rate_radps", m.yaw_rate_radps());
+    visitMotion(m, f);
     f("status", m.status());
   }
 };
@@ -67,12 +73,7 @@ struct MessageFields<msg::TargetState> {
   static void visit(const msg::TargetState& m, F& f) {
     f("sim_time_ns", m.sim_time_ns());
     f("tick", m.tick());
-    f("x_m", m.x_m());
-    f("y_m", m.y_m());
-    f("heading_rad", m.heading_rad());
-    f("surge_mps", m.surge_mps());
-    f("sway_mps", m.sway_mps());
-    f("yaw_rate_radps", m.yaw_rate_radps());
+    visitMotion(m, f);
     f("behaviour", m.behaviour());
     f("evading", m.evading());
   }

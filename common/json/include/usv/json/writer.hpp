@@ -52,6 +52,8 @@ class Writer {
   void separate();
   void newline();
   Writer& raw(const std::string& text);
+  Writer& open(const char* bracket);
+  Writer& close(const char* bracket);
   Layout layout_;
   std::string out_;
   std::vector<bool> first_in_scope_;

@@ -24,6 +24,17 @@ void visitFields(Row& row, Visit&& f) {
   RowFields<std::remove_const_t<Row>>::visit(row, f);
 }
 
+// The motion fields that vessel and target states share, in their order.
+template <class State, class F>
+void visitMotion(State& r, F& f) {
+  f("x_m", r.x_m);
+  f("y_m", r.y_m);
+  f("heading_rad", r.heading_rad);
+  f("surge_mps", r.surge_mps);
+  f("sway_mps", r.sway_mps);
+  f("yaw_rate_radps", r.yaw_rate_radps);
+}
+
 template <>
 struct RowFields<PointRow> {
   template <class R, class F>
@@ -40,12 +51,7 @@ struct RowFields<VesselStateRow> {
     f("vessel_id", r.vessel_id);
     f("sim_time_ns", r.sim_time_ns);
     f("tick", r.tick);
-    f("x_m", r.x_m);
-    f("y_m", r.y_m);
-    f("heading_rad", r.heading_rad);
-    f("surge_mps", r.surge_mps);
-    f("sway_mps", r.sway_mps);
-    f("yaw_rate_radps", r.yaw_rate_radps);
+    visitMotion(r, f);
     f("status", r.status);
   }
 };
@@ -56,12 +62,7 @@ struct RowFields<TargetStateRow> {
   static void visit(R& r, F& f) {
     f("sim_time_ns", r.sim_time_ns);
     f("tick", r.tick);
-    f("x_m", r.x_m);
-    f("y_m", r.y_m);
-    f("heading_rad", r.heading_rad);
-    f("surge_mps", r.surge_mps);
-    f("sway_mps", r.sway_mps);
-    f("yaw_rate_radps", r.yaw_rate_radps);
+    visitMotion(r, f);
     f("behaviour", r.behaviour);
     f("evading", r.evading);
   }
