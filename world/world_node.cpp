@@ -7,9 +7,11 @@
 #include <iostream>
 
 #include "usv/dds/obstacle_convert.hpp"
+#include "usv/dds/topic_fields.hpp"
 #include "usv/node/convert.hpp"
 #include "usv/node/json.hpp"
 #include "usv/node/shutdown.hpp"
+#include "usv/record/row_fields.hpp"
 
 namespace usv::world {
 namespace {
@@ -41,20 +43,7 @@ std::vector<std::uint16_t> simulatedVesselIds(const scenario::Scenario& s) {
 
 sim::VesselReportData fromMessage(const msg::VesselReport& m) {
   sim::VesselReportData r;
-  r.vessel_id = m.vessel_id();
-  r.measurement_time_ns = m.measurement_time_ns();
-  r.fix_quality = static_cast<std::uint32_t>(m.fix_quality());
-  r.position_frame = static_cast<std::uint32_t>(m.position_frame());
-  r.x_m = m.x_m();
-  r.y_m = m.y_m();
-  r.lat_deg = m.lat_deg();
-  r.lon_deg = m.lon_deg();
-  r.horizontal_accuracy_m = m.horizontal_accuracy_m();
-  r.heading_rad = m.heading_rad();
-  r.course_rad = m.course_rad();
-  r.speed_mps = m.speed_mps();
-  r.yaw_rate_valid = m.yaw_rate_valid();
-  r.yaw_rate_radps = m.yaw_rate_radps();
+  dds::copyFields(m, r);  // as the field lists pair them (usv/dds/topic_fields.hpp)
   return r;
 }
 

@@ -24,6 +24,8 @@ usv_gtest(plan_stages_test LABEL unit SOURCES plan_stages_test.cpp LIBS usv::pla
 target_compile_definitions(planner_test PRIVATE USV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 usv_gtest(dds_json_test LABEL unit SOURCES dds_json_test.cpp LIBS usv::dds)
 usv_gtest(record_test LABEL unit SOURCES record_test.cpp LIBS usv::record)
+usv_gtest(topic_fields_test LABEL unit SOURCES topic_fields_test.cpp LIBS usv::dds usv::record)
+target_compile_definitions(topic_fields_test PRIVATE USV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 usv_gtest(plot_test LABEL unit SOURCES plot_test.cpp LIBS usv::plot)
 usv_gtest(shutdown_test LABEL unit SOURCES shutdown_test.cpp LIBS usv::node)
 # Geodetic frame against GeographicLib's CartConvert; measured vessels (issue 12).

@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <type_traits>
+
+#include "usv/record/row_fields.hpp"
 
 namespace usv::sim {
 namespace {
@@ -13,11 +16,11 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kMaxHorizontalAccuracy_m = 1000.0;
 
 bool finite(const VesselReportData& r) {
-  for (double v : {r.x_m, r.y_m, r.lat_deg, r.lon_deg, r.horizontal_accuracy_m, r.heading_rad, r.course_rad,
-                   r.speed_mps, r.yaw_rate_radps}) {
-    if (!std::isfinite(v)) return false;
-  }
-  return true;
+  bool all_finite = true;
+  record::visitFields(r, [&](const char*, const auto& value) {
+    if constexpr (std::is_floating_point_v<std::decay_t<decltype(value)>>) all_finite = all_finite && std::isfinite(value);
+  });
+  return all_finite;
 }
 
 bool isAngle(double a) { return a >= -kPi && a <= kPi; }

@@ -102,14 +102,16 @@ struct HuntStatusRow {
   std::uint16_t assigned_vessels = 0;
 };
 
-/// usv/vessel_report (a real boat's bridge). The report has no tick of its own: `tick` is
-/// the world's newest run status tick when the recorder received it.
+/// usv/vessel_report (a real boat's bridge); also what the world judges (sim::ExternalReports).
+/// Enums as their raw 32-bit values, so that a value outside the IDL enum is seen (and
+/// refused) as such. The report has no tick of its own: `tick` is the world's newest run
+/// status tick when the recorder received it.
 struct VesselReportRow {
   std::uint64_t tick = 0;
   std::uint16_t vessel_id = 0;
-  std::int64_t measurement_time_ns = 0;
-  int fix_quality = 0;     // msg::FixQuality
-  int position_frame = 0;  // msg::PositionFrame
+  std::int64_t measurement_time_ns = 0;  // ns since 1970-01-01 UTC
+  std::uint32_t fix_quality = 0;         // msg::FixQuality: 0 none .. 6 simulated
+  std::uint32_t position_frame = 0;      // msg::PositionFrame: 0 local, 1 WGS84
   double x_m = 0.0;
   double y_m = 0.0;
   double lat_deg = 0.0;

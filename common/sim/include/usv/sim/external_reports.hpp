@@ -13,26 +13,13 @@
 
 #include "usv/dynamics/vessel_model.hpp"
 #include "usv/geo/local_frame.hpp"
+#include "usv/record/rows.hpp"
 #include "usv/scenario/scenario.hpp"
 
 namespace usv::sim {
 
-/// The fields of usv::msg::VesselReport; enums as their raw 32-bit values so that a value
-/// outside the IDL enum is seen (and refused) as such.
-struct VesselReportData {
-  std::uint16_t vessel_id = 0;
-  std::int64_t measurement_time_ns = 0;  // ns since 1970-01-01 UTC
-  std::uint32_t fix_quality = 0;         // FixQuality: 0 none .. 6 simulated
-  std::uint32_t position_frame = 0;      // PositionFrame: 0 local, 1 WGS84
-  double x_m = 0.0, y_m = 0.0;
-  double lat_deg = 0.0, lon_deg = 0.0;
-  double horizontal_accuracy_m = 0.0;
-  double heading_rad = 0.0;
-  double course_rad = 0.0;
-  double speed_mps = 0.0;
-  bool yaw_rate_valid = false;
-  double yaw_rate_radps = 0.0;
-};
+/// The plain twin of usv::msg::VesselReport, as the run log keeps it (its `tick` unused here).
+using VesselReportData = record::VesselReportRow;
 
 inline constexpr std::uint32_t kFixNone = 0;
 inline constexpr std::uint32_t kFixQualityCount = 7;
