@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <thread>
+#include <type_traits>
 
 #include "row_columns.hpp"
 
@@ -115,14 +116,12 @@ std::int64_t wallNowNs() {
 
 std::int64_t asInt(std::uint64_t v) { return static_cast<std::int64_t>(v); }
 
-// Binds a topic row: seq, receive time, sim time, tick, then its columns. Returns the next
-// free parameter.
+// Vessel states, target states and run statuses carry their sim time; other rows get it
+// from their tick.
+template <class Row, class = void>
+struct HasOwnSimTime : std::false_type {};
 template <class Row>
-int bindTopicRow(Statement& s, std::int64_t seq, std::int64_t recv_wall_ns, std::optional<std::int64_t> sim_time_ns,
-                 const Row& r) {
-  s.bind(1, seq).bind(2, recv_wall_ns).bind(3, sim_time_ns).bind(4, asInt(r.tick));
-  return columns::bind(s, 5, r);
-}
+struct HasOwnSimTime<Row, std::void_t<decltype(Row::sim_time_ns)>> : std::true_type {};
 
 }  // namespace
 
@@ -227,61 +226,57 @@ std::optional<std::int64_t> LogWriter::simTimeOf(std::uint64_t tick) const {
   return asInt(tick) * *step_ns_;
 }
 
-void LogWriter::add(const VesselStateRow& r, std::int64_t recv_wall_ns) {
+template <class Row>
+int LogWriter::addTopicRow(Statement& statement, const char* table, const Row& r, std::int64_t recv_wall_ns,
+                           bool more_to_bind) {
   begin();
-  learnStep(r.sim_time_ns, r.tick);
-  bindTopicRow(statements_->vessel_state, nextSeq(), recv_wall_ns, r.sim_time_ns, r);
-  statements_->vessel_state.run();
-  counted("vessel_state");
+  std::optional<std::int64_t> sim_time_ns;
+  if constexpr (HasOwnSimTime<Row>::value) {
+    learnStep(r.sim_time_ns, r.tick);
+    sim_time_ns = r.sim_time_ns;
+  } else {
+    sim_time_ns = simTimeOf(r.tick);
+  }
+  statement.bind(1, nextSeq()).bind(2, recv_wall_ns).bind(3, sim_time_ns).bind(4, asInt(r.tick));
+  const int next = columns::bind(statement, 5, r);
+  if (!more_to_bind) statement.run();
+  counted(table);
+  return next;
+}
+
+void LogWriter::add(const VesselStateRow& r, std::int64_t recv_wall_ns) {
+  addTopicRow(statements_->vessel_state, "vessel_state", r, recv_wall_ns);
 }
 
 void LogWriter::add(const TargetStateRow& r, std::int64_t recv_wall_ns) {
-  begin();
-  learnStep(r.sim_time_ns, r.tick);
-  bindTopicRow(statements_->target_state, nextSeq(), recv_wall_ns, r.sim_time_ns, r);
-  statements_->target_state.run();
-  counted("target_state");
+  addTopicRow(statements_->target_state, "target_state", r, recv_wall_ns);
 }
 
 void LogWriter::add(const RunStatusRow& r, std::int64_t recv_wall_ns) {
-  begin();
-  learnStep(r.sim_time_ns, r.tick);
-  bindTopicRow(statements_->run_status, nextSeq(), recv_wall_ns, r.sim_time_ns, r);
-  statements_->run_status.run();
-  counted("run_status");
+  addTopicRow(statements_->run_status, "run_status", r, recv_wall_ns);
 }
 
 void LogWriter::add(const VesselCommandRow& r, std::int64_t recv_wall_ns) {
-  begin();
-  bindTopicRow(statements_->vessel_command, nextSeq(), recv_wall_ns, simTimeOf(r.tick), r);
-  statements_->vessel_command.run();
-  counted("vessel_command");
+  addTopicRow(statements_->vessel_command, "vessel_command", r, recv_wall_ns);
 }
 
 void LogWriter::add(const PlannedPathRow& r, std::int64_t recv_wall_ns) {
-  begin();
-  const std::int64_t seq = nextSeq();
-  const int waypoint_count_at = bindTopicRow(statements_->planned_path, seq, recv_wall_ns, simTimeOf(r.tick), r);
-  statements_->planned_path.bind(waypoint_count_at, static_cast<std::int64_t>(r.waypoints.size())).run();
+  Statement& path = statements_->planned_path;
+  const int waypoint_count_at = addTopicRow(path, "planned_path", r, recv_wall_ns, true);
+  path.bind(waypoint_count_at, static_cast<std::int64_t>(r.waypoints.size())).run();
+  const std::int64_t path_seq = seq_;  // the one the path row just took
   for (std::size_t i = 0; i < r.waypoints.size(); ++i) {
-    statements_->planned_path_point.bind(1, seq).bind(2, static_cast<std::int64_t>(i)).bind(3, r.waypoints[i].x_m)
+    statements_->planned_path_point.bind(1, path_seq).bind(2, static_cast<std::int64_t>(i)).bind(3, r.waypoints[i].x_m)
         .bind(4, r.waypoints[i].y_m).run();
   }
-  counted("planned_path");
 }
 
 void LogWriter::add(const AssignmentRow& r, std::int64_t recv_wall_ns) {
-  begin();
-  bindTopicRow(statements_->assignment, nextSeq(), recv_wall_ns, simTimeOf(r.tick), r);
-  statements_->assignment.run();
-  counted("assignment");
+  addTopicRow(statements_->assignment, "assignment", r, recv_wall_ns);
 }
 
 void LogWriter::add(const HuntStatusRow& r, std::int64_t recv_wall_ns) {
-  begin();
-  bindTopicRow(statements_->hunt_status, nextSeq(), recv_wall_ns, simTimeOf(r.tick), r);
-  statements_->hunt_status.run();
-  counted("hunt_status");
+  addTopicRow(statements_->hunt_status, "hunt_status", r, recv_wall_ns);
 }
 
 void LogWriter::add(const ObstacleMapRow& r, std::int64_t recv_wall_ns) {
@@ -309,10 +304,7 @@ void LogWriter::add(const ObstacleMapRow& r, std::int64_t recv_wall_ns) {
 }
 
 void LogWriter::add(const VesselReportRow& r, std::int64_t recv_wall_ns) {
-  begin();
-  bindTopicRow(statements_->vessel_report, nextSeq(), recv_wall_ns, simTimeOf(r.tick), r);
-  statements_->vessel_report.run();
-  counted("vessel_report");
+  addTopicRow(statements_->vessel_report, "vessel_report", r, recv_wall_ns);
 }
 
 void LogWriter::finish() {

@@ -68,6 +68,11 @@ class LogWriter {
   void learnStep(std::int64_t sim_time_ns, std::uint64_t tick);
   std::int64_t nextSeq() { return ++seq_; }
   void counted(const char* table);
+  /// Binds and inserts a topic row; returns the next free parameter of `statement`
+  /// (planned_path binds its waypoint count there), run unless `more_to_bind`.
+  template <class Row>
+  int addTopicRow(Statement& statement, const char* table, const Row& row, std::int64_t recv_wall_ns,
+                  bool more_to_bind = false);
 
   Database db_;
   std::unique_ptr<Statements> statements_;
