@@ -16,4 +16,4 @@ target_include_directories(usv_planner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/includ
 target_link_libraries(usv_planner PUBLIC usv::geometry PRIVATE usv::collision usv::plot)
 
 usv_executable(usv_plan tools/usv_plan.cpp)
-target_link_libraries(usv_plan PRIVATE usv::planner usv::scenario)
+target_link_libraries(usv_plan PRIVATE usv::planner usv::scenario usv::json)

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "usv/json/writer.hpp"
 #include "usv/planner/planner.hpp"
 #include "usv/planner/svg.hpp"
 #include "usv/scenario/scenario.hpp"
@@ -71,20 +72,7 @@ std::string json(double v) {
   return out.str();
 }
 
-std::string jsonString(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      out += ' ';
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
-}
+std::string jsonString(const std::string& s) { return "\"" + usv::json::escape(s) + "\""; }
 
 }  // namespace
 
