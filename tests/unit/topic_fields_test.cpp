@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "usv/dds/topic_fields.hpp"
+#include "usv/record/enum_names.hpp"
 #include "usv/record/row_fields.hpp"
 
 namespace usv {
@@ -35,6 +36,25 @@ std::vector<std::string> idlFields(const std::string& type) {
     line = line.substr(0, line.find("//"));
     std::smatch m;
     if (std::regex_search(line, m, field)) names.push_back(m[1]);
+  }
+  return names;
+}
+
+/// The value names of `enum <type>` in idl/usv.idl, in order.
+std::vector<std::string> idlEnumValues(const std::string& type) {
+  const std::string idl = readFile(std::string(USV_SOURCE_DIR) + "/idl/usv.idl");
+  const std::size_t start = idl.find("enum " + type + " {");
+  if (start == std::string::npos) return {};
+  const std::size_t end = idl.find("};", start);
+  std::istringstream body(idl.substr(start, end - start));
+  std::vector<std::string> names;
+  const std::regex value(R"((\w+))");
+  std::string line;
+  std::getline(body, line);  // the enum line
+  while (std::getline(body, line)) {
+    line = line.substr(0, line.find("//"));
+    std::smatch m;
+    if (std::regex_search(line, m, value)) names.push_back(m[1]);
   }
   return names;
 }
@@ -71,6 +91,14 @@ TEST(TopicFields, EveryTypeListsTheFieldsOfItsIdlStructInOrder) {
   expectListedAsInIdl<msg::HuntStatus>("HuntStatus");
   expectListedAsInIdl<msg::FleetState>("FleetState");
   expectListedAsInIdl<msg::VesselReport>("VesselReport");
+}
+
+TEST(TopicFields, EnumNamesAreThoseOfTheIdl) {
+  for (const record::IdlEnum& e : record::kIdlEnums) {
+    const std::vector<std::string> in_idl = idlEnumValues(e.name);
+    ASSERT_FALSE(in_idl.empty()) << "no enum " << e.name << " in idl/usv.idl";
+    EXPECT_EQ(std::vector<std::string>(e.values.begin(), e.values.end()), in_idl) << e.name;
+  }
 }
 
 TEST(TopicFields, MessagesCopyIntoTheirRowsFieldForField) {

@@ -5,6 +5,7 @@
 
 #include "usv/dds/topic_fields.hpp"
 #include "usv/json/writer.hpp"
+#include "usv/record/enum_names.hpp"
 
 namespace usv::dds {
 
@@ -19,28 +20,14 @@ void enumName(json::Writer& j, std::uint32_t value, const std::vector<const char
   }
 }
 
-void put(json::Writer& j, msg::VesselStatus v) {
-  enumName(j, v, {"VESSEL_ACTIVE", "VESSEL_COLLIDED", "VESSEL_LOST", "VESSEL_WAITING"});
-}
-void put(json::Writer& j, msg::HuntPhase v) {
-  enumName(j, v, {"PHASE_IDLE", "PHASE_APPROACH", "PHASE_PRE_FORM", "PHASE_ENCIRCLE",
-                      "PHASE_CAPTURE", "PHASE_BLOCK", "PHASE_DONE"});
-}
-void put(json::Writer& j, msg::RunOutcome v) {
-  enumName(j, v, {"OUTCOME_RUNNING", "OUTCOME_CAPTURED", "OUTCOME_ESCAPED", "OUTCOME_TIMEOUT",
-                      "OUTCOME_FAILED"});
-}
-void put(json::Writer& j, msg::TargetBehaviour v) { enumName(j, v, {"TARGET_ROUTE", "TARGET_ESCAPE"}); }
-void put(json::Writer& j, msg::CommandMode v) { enumName(j, v, {"COMMAND_YAW_RATE", "COMMAND_HEADING"}); }
-void put(json::Writer& j, msg::PlanStatus v) {
-  enumName(j, v, {"PLAN_NONE", "PLAN_FOUND", "PLAN_START_BLOCKED", "PLAN_GOAL_BLOCKED",
-                      "PLAN_UNREACHABLE", "PLAN_BUDGET_EXHAUSTED", "PLAN_DIRECT"});
-}
-void put(json::Writer& j, msg::FixQuality v) {
-  enumName(j, v, {"FIX_NONE", "FIX_GNSS", "FIX_DGNSS", "FIX_RTK_FLOAT", "FIX_RTK_FIXED",
-                      "FIX_DEAD_RECKONING", "FIX_SIMULATED"});
-}
-void put(json::Writer& j, msg::PositionFrame v) { enumName(j, v, {"POSITION_LOCAL", "POSITION_WGS84"}); }
+void put(json::Writer& j, msg::VesselStatus v) { enumName(j, v, record::kVesselStatusNames); }
+void put(json::Writer& j, msg::HuntPhase v) { enumName(j, v, record::kHuntPhaseNames); }
+void put(json::Writer& j, msg::RunOutcome v) { enumName(j, v, record::kRunOutcomeNames); }
+void put(json::Writer& j, msg::TargetBehaviour v) { enumName(j, v, record::kTargetBehaviourNames); }
+void put(json::Writer& j, msg::CommandMode v) { enumName(j, v, record::kCommandModeNames); }
+void put(json::Writer& j, msg::PlanStatus v) { enumName(j, v, record::kPlanStatusNames); }
+void put(json::Writer& j, msg::FixQuality v) { enumName(j, v, record::kFixQualityNames); }
+void put(json::Writer& j, msg::PositionFrame v) { enumName(j, v, record::kPositionFrameNames); }
 
 template <class T>
 void put(json::Writer& j, const std::vector<T>& items);

@@ -5,6 +5,7 @@
 #include <type_traits>
 
 #include "row_columns.hpp"
+#include "usv/record/enum_names.hpp"
 
 namespace usv::record {
 namespace {
@@ -78,27 +79,6 @@ constexpr TopicEntry kTopics[] = {
     {"usv/vessel_report", "vessel_report", "usv::msg::VesselReport"},
 };
 
-struct EnumEntry {
-  const char* name;
-  std::vector<const char*> values;
-};
-
-// The IDL enumerations, by ordinal (idl/usv.idl).
-const EnumEntry kEnums[] = {
-    {"VesselStatus", {"VESSEL_ACTIVE", "VESSEL_COLLIDED", "VESSEL_LOST", "VESSEL_WAITING"}},
-    {"HuntPhase",
-     {"PHASE_IDLE", "PHASE_APPROACH", "PHASE_PRE_FORM", "PHASE_ENCIRCLE", "PHASE_CAPTURE", "PHASE_BLOCK", "PHASE_DONE"}},
-    {"RunOutcome", {"OUTCOME_RUNNING", "OUTCOME_CAPTURED", "OUTCOME_ESCAPED", "OUTCOME_TIMEOUT", "OUTCOME_FAILED"}},
-    {"TargetBehaviour", {"TARGET_ROUTE", "TARGET_ESCAPE"}},
-    {"CommandMode", {"COMMAND_YAW_RATE", "COMMAND_HEADING"}},
-    {"PlanStatus",
-     {"PLAN_NONE", "PLAN_FOUND", "PLAN_START_BLOCKED", "PLAN_GOAL_BLOCKED", "PLAN_UNREACHABLE",
-      "PLAN_BUDGET_EXHAUSTED", "PLAN_DIRECT"}},
-    {"FixQuality",
-     {"FIX_NONE", "FIX_GNSS", "FIX_DGNSS", "FIX_RTK_FLOAT", "FIX_RTK_FIXED", "FIX_DEAD_RECKONING", "FIX_SIMULATED"}},
-    {"PositionFrame", {"POSITION_LOCAL", "POSITION_WGS84"}},
-};
-
 std::string schemaSql() {
   return std::string(kSchemaHead) + topicTableSql<VesselStateRow>("vessel_state") +
          "CREATE INDEX vessel_state_vessel ON vessel_state (vessel_id, tick);\n" +
@@ -169,7 +149,7 @@ LogWriter::LogWriter(const std::string& path) : db_(path, Database::Mode::kCreat
     Statement topic(db_, "INSERT INTO topics (topic, table_name, idl_type) VALUES (?, ?, ?)");
     for (const TopicEntry& e : kTopics) topic.bind(1, std::string(e.topic)).bind(2, std::string(e.table)).bind(3, std::string(e.idl_type)).run();
     Statement name(db_, "INSERT INTO enum_names VALUES (?, ?, ?)");
-    for (const EnumEntry& e : kEnums) {
+    for (const IdlEnum& e : kIdlEnums) {
       for (std::size_t i = 0; i < e.values.size(); ++i) {
         name.bind(1, std::string(e.name)).bind(2, static_cast<std::int64_t>(i)).bind(3, std::string(e.values[i])).run();
       }
