@@ -146,15 +146,42 @@ TEST(TopicFields, MessagesCopyIntoTheirRowsFieldForField) {
   EXPECT_EQ(report_row.yaw_rate_radps, 0.125);
   EXPECT_EQ(report_row.tick, 42u);
 
+  msg::PlannedPath path;
+  path.waypoints({msg::Point2{}, msg::Point2{}});
+  path.waypoints()[1].x_m(3.0);
+  record::PlannedPathRow path_row;
+  dds::copyFields(path, path_row);
+  ASSERT_EQ(path_row.waypoints.size(), 2u);
+  EXPECT_EQ(path_row.waypoints[1].x_m, 3.0);
+
+  msg::ObstacleShape shape;
+  shape.name("reef");
+  shape.vertices({msg::Point2{}});
+  shape.vertices()[0].y_m(-2.0);
+  shape.inflation_m(1.5);
+  msg::ObstacleMap map;
+  map.scenario_name("bay");
+  map.bounds_max().x_m(450.0);
+  map.planning_obstacles({shape});
+  map.origin().valid(true);  // not logged: the row ends before it
+  record::ObstacleMapRow map_row;
+  dds::copyFields(map, map_row);
+  EXPECT_EQ(map_row.scenario_name, "bay");
+  EXPECT_EQ(map_row.bounds_max.x_m, 450.0);
+  EXPECT_TRUE(map_row.true_obstacles.empty());
+  ASSERT_EQ(map_row.planning_obstacles.size(), 1u);
+  EXPECT_EQ(map_row.planning_obstacles[0].name, "reef");
+  EXPECT_EQ(map_row.planning_obstacles[0].inflation_m, 1.5);
+  ASSERT_EQ(map_row.planning_obstacles[0].vertices.size(), 1u);
+  EXPECT_EQ(map_row.planning_obstacles[0].vertices[0].y_m, -2.0);
+
   // The other rows pair up too (a disagreement throws).
   record::TargetStateRow target_row;
   record::RunStatusRow status_row;
   record::VesselCommandRow command_row;
-  record::PlannedPathRow path_row;
   EXPECT_NO_THROW(dds::copyFields(msg::TargetState{}, target_row));
   EXPECT_NO_THROW(dds::copyFields(msg::RunStatus{}, status_row));
   EXPECT_NO_THROW(dds::copyFields(msg::VesselCommand{}, command_row));
-  EXPECT_NO_THROW(dds::copyFields(msg::PlannedPath{}, path_row));
 }
 
 struct Misnamed {

@@ -22,25 +22,32 @@ CREATE TABLE enum_names (enum TEXT NOT NULL, value INTEGER NOT NULL, name TEXT N
                          PRIMARY KEY (enum, value));
 )sql";
 
-constexpr const char* kPlannedPathPointSchema = R"sql(
-CREATE TABLE planned_path_point (path_seq INTEGER NOT NULL REFERENCES planned_path (seq),
-                                 point_index INTEGER NOT NULL, x_m REAL, y_m REAL,
-                                 PRIMARY KEY (path_seq, point_index)) WITHOUT ROWID;
-)sql";
+// The child tables of the lists: a path's points, a map's obstacles and their vertices.
+std::string childTableSql(const char* table, const std::string& key_columns, const std::string& value_columns,
+                          const std::string& primary_key) {
+  return std::string("CREATE TABLE ") + table + " (" + key_columns + ", " + value_columns + ", PRIMARY KEY (" +
+         primary_key + ")) WITHOUT ROWID;\n";
+}
 
-constexpr const char* kObstacleMapSchema = R"sql(
-CREATE TABLE obstacle_map (seq INTEGER PRIMARY KEY, recv_wall_ns INTEGER NOT NULL, sim_time_ns INTEGER,
-                           scenario_name TEXT NOT NULL, bounds_min_x_m REAL, bounds_min_y_m REAL,
-                           bounds_max_x_m REAL, bounds_max_y_m REAL, expansion_coefficient REAL,
-                           safety_margin_m REAL);
-CREATE TABLE obstacle (map_seq INTEGER NOT NULL REFERENCES obstacle_map (seq), list TEXT NOT NULL,
-                       obstacle_index INTEGER NOT NULL, name TEXT NOT NULL, is_circle INTEGER NOT NULL,
-                       centre_x_m REAL, centre_y_m REAL, radius_m REAL, inflation_m REAL,
-                       PRIMARY KEY (map_seq, list, obstacle_index)) WITHOUT ROWID;
-CREATE TABLE obstacle_vertex (map_seq INTEGER NOT NULL, list TEXT NOT NULL, obstacle_index INTEGER NOT NULL,
-                              vertex_index INTEGER NOT NULL, x_m REAL, y_m REAL,
-                              PRIMARY KEY (map_seq, list, obstacle_index, vertex_index)) WITHOUT ROWID;
-)sql";
+std::string plannedPathPointSql() {
+  return childTableSql("planned_path_point",
+                       "path_seq INTEGER NOT NULL REFERENCES planned_path (seq), point_index INTEGER NOT NULL",
+                        columns::definitions<PointRow>(), "path_seq, point_index");
+}
+
+// obstacle_map has no tick: the map is sent once, at start-up.
+std::string obstacleMapSql() {
+  return "CREATE TABLE obstacle_map (seq INTEGER PRIMARY KEY, recv_wall_ns INTEGER NOT NULL, sim_time_ns INTEGER, " +
+         columns::definitions<ObstacleMapRow>() + ");\n" +
+         childTableSql("obstacle",
+                        "map_seq INTEGER NOT NULL REFERENCES obstacle_map (seq), list TEXT NOT NULL, "
+                        "obstacle_index INTEGER NOT NULL",
+                        columns::definitions<ShapeRow>(), "map_seq, list, obstacle_index") +
+         childTableSql("obstacle_vertex",
+                        "map_seq INTEGER NOT NULL, list TEXT NOT NULL, obstacle_index INTEGER NOT NULL, "
+                        "vertex_index INTEGER NOT NULL",
+                        columns::definitions<PointRow>(), "map_seq, list, obstacle_index, vertex_index");
+}
 
 // planned_path ends with the number of its points (the points are in planned_path_point).
 constexpr const char* kWaypointCountColumn = "waypoint_count INTEGER NOT NULL";
@@ -53,12 +60,17 @@ std::string topicTableSql(const std::string& table, const std::string& extra_col
          " (sim_time_ns);\n";
 }
 
-/// INSERT INTO table VALUES (?, ..., ?) for the stamps, the row's columns and `extra` more.
-template <class Row>
-std::string insertSql(const std::string& table, std::size_t extra = 0) {
-  std::string sql = "INSERT INTO " + table + " VALUES (?, ?, ?, ?";
-  for (std::size_t i = 0; i < columns::of<Row>().size() + extra; ++i) sql += ", ?";
+/// INSERT INTO table VALUES (?, ..., ?) with `parameters` parameters.
+std::string insertSql(const std::string& table, std::size_t parameters) {
+  std::string sql = "INSERT INTO " + table + " VALUES (?";
+  for (std::size_t i = 1; i < parameters; ++i) sql += ", ?";
   return sql + ")";
+}
+
+/// The same for a topic table: the four stamps, the row's columns and `extra` more.
+template <class Row>
+std::string topicInsertSql(const std::string& table, std::size_t extra = 0) {
+  return insertSql(table, 4 + columns::of<Row>().size() + extra);
 }
 
 struct TopicEntry {
@@ -84,9 +96,9 @@ std::string schemaSql() {
          "CREATE INDEX vessel_state_vessel ON vessel_state (vessel_id, tick);\n" +
          topicTableSql<TargetStateRow>("target_state") + topicTableSql<RunStatusRow>("run_status") +
          topicTableSql<VesselCommandRow>("vessel_command") +
-         topicTableSql<PlannedPathRow>("planned_path", kWaypointCountColumn) + kPlannedPathPointSchema +
+         topicTableSql<PlannedPathRow>("planned_path", kWaypointCountColumn) + plannedPathPointSql() +
          topicTableSql<AssignmentRow>("assignment") + topicTableSql<HuntStatusRow>("hunt_status") +
-         topicTableSql<VesselReportRow>("vessel_report") + kObstacleMapSchema;
+         topicTableSql<VesselReportRow>("vessel_report") + obstacleMapSql();
 }
 
 std::int64_t wallNowNs() {
@@ -122,18 +134,18 @@ std::vector<std::string> allTables() {
 struct LogWriter::Statements {
   explicit Statements(Database& db)
       : meta(db, "INSERT OR REPLACE INTO meta (key, value) VALUES (?, ?)"),
-        vessel_state(db, insertSql<VesselStateRow>("vessel_state")),
-        target_state(db, insertSql<TargetStateRow>("target_state")),
-        run_status(db, insertSql<RunStatusRow>("run_status")),
-        vessel_command(db, insertSql<VesselCommandRow>("vessel_command")),
-        planned_path(db, insertSql<PlannedPathRow>("planned_path", 1)),
-        planned_path_point(db, "INSERT INTO planned_path_point VALUES (?, ?, ?, ?)"),
-        assignment(db, insertSql<AssignmentRow>("assignment")),
-        hunt_status(db, insertSql<HuntStatusRow>("hunt_status")),
-        obstacle_map(db, "INSERT INTO obstacle_map VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"),
-        obstacle(db, "INSERT INTO obstacle VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)"),
-        obstacle_vertex(db, "INSERT INTO obstacle_vertex VALUES (?, ?, ?, ?, ?, ?)"),
-        vessel_report(db, insertSql<VesselReportRow>("vessel_report")) {}
+        vessel_state(db, topicInsertSql<VesselStateRow>("vessel_state")),
+        target_state(db, topicInsertSql<TargetStateRow>("target_state")),
+        run_status(db, topicInsertSql<RunStatusRow>("run_status")),
+        vessel_command(db, topicInsertSql<VesselCommandRow>("vessel_command")),
+        planned_path(db, topicInsertSql<PlannedPathRow>("planned_path", 1)),
+        planned_path_point(db, insertSql("planned_path_point", 2 + columns::of<PointRow>().size())),
+        assignment(db, topicInsertSql<AssignmentRow>("assignment")),
+        hunt_status(db, topicInsertSql<HuntStatusRow>("hunt_status")),
+        obstacle_map(db, insertSql("obstacle_map", 3 + columns::of<ObstacleMapRow>().size())),
+        obstacle(db, insertSql("obstacle", 3 + columns::of<ShapeRow>().size())),
+        obstacle_vertex(db, insertSql("obstacle_vertex", 4 + columns::of<PointRow>().size())),
+        vessel_report(db, topicInsertSql<VesselReportRow>("vessel_report")) {}
   Statement meta, vessel_state, target_state, run_status, vessel_command, planned_path, planned_path_point,
       assignment, hunt_status, obstacle_map, obstacle, obstacle_vertex;
   Statement vessel_report;
@@ -262,16 +274,18 @@ void LogWriter::add(const HuntStatusRow& r, std::int64_t recv_wall_ns) {
 void LogWriter::add(const ObstacleMapRow& r, std::int64_t recv_wall_ns) {
   begin();
   const std::int64_t seq = nextSeq();
-  statements_->obstacle_map.bind(1, seq).bind(2, recv_wall_ns).bind(3, std::int64_t{0}).bind(4, r.scenario_name)
-      .bind(5, r.bounds_min.x_m).bind(6, r.bounds_min.y_m).bind(7, r.bounds_max.x_m).bind(8, r.bounds_max.y_m)
-      .bind(9, r.expansion_coefficient).bind(10, r.safety_margin_m).run();
+  Statement& map = statements_->obstacle_map;
+  map.bind(1, seq).bind(2, recv_wall_ns).bind(3, std::int64_t{0});
+  columns::bind(map, 4, r);
+  map.run();
   auto shapes = [&](const std::vector<ShapeRow>& list, const std::string& list_name) {
     for (std::size_t i = 0; i < list.size(); ++i) {
       const ShapeRow& s = list[i];
       const auto index = static_cast<std::int64_t>(i);
-      statements_->obstacle.bind(1, seq).bind(2, list_name).bind(3, index).bind(4, s.name)
-          .bind(5, static_cast<std::int64_t>(s.is_circle)).bind(6, s.centre.x_m).bind(7, s.centre.y_m)
-          .bind(8, s.radius_m).bind(9, s.inflation_m).run();
+      Statement& obstacle = statements_->obstacle;
+      obstacle.bind(1, seq).bind(2, list_name).bind(3, index);
+      columns::bind(obstacle, 4, s);
+      obstacle.run();
       for (std::size_t v = 0; v < s.vertices.size(); ++v) {
         statements_->obstacle_vertex.bind(1, seq).bind(2, list_name).bind(3, index)
             .bind(4, static_cast<std::int64_t>(v)).bind(5, s.vertices[v].x_m).bind(6, s.vertices[v].y_m).run();

@@ -100,16 +100,12 @@ std::vector<Logged<HuntStatusRow>> LogReader::huntStatuses(std::int64_t after_se
 
 std::vector<ShapeRow> LogReader::shapes(std::int64_t map_seq, const std::string& list) {
   std::vector<ShapeRow> shapes;
-  Statement s(db_, "SELECT name, is_circle, centre_x_m, centre_y_m, radius_m, inflation_m FROM obstacle "
-                   "WHERE map_seq = ? AND list = ? ORDER BY obstacle_index");
+  Statement s(db_, "SELECT " + columns::names<ShapeRow>() +
+                       " FROM obstacle WHERE map_seq = ? AND list = ? ORDER BY obstacle_index");
   s.bind(1, map_seq).bind(2, list);
   while (s.step()) {
     ShapeRow shape;
-    shape.name = s.text(0);
-    shape.is_circle = s.integer(1) != 0;
-    shape.centre = {s.real(2), s.real(3)};
-    shape.radius_m = s.real(4);
-    shape.inflation_m = s.real(5);
+    columns::decode(s, 0, shape);
     shapes.push_back(std::move(shape));
   }
   Statement v(db_, "SELECT obstacle_index, x_m, y_m FROM obstacle_vertex WHERE map_seq = ? AND list = ? "
@@ -127,19 +123,14 @@ std::vector<ShapeRow> LogReader::shapes(std::int64_t map_seq, const std::string&
 }
 
 std::optional<Logged<ObstacleMapRow>> LogReader::obstacleMap() {
-  Statement s(db_, "SELECT seq, recv_wall_ns, sim_time_ns, scenario_name, bounds_min_x_m, bounds_min_y_m, "
-                   "bounds_max_x_m, bounds_max_y_m, expansion_coefficient, safety_margin_m FROM obstacle_map "
-                   "ORDER BY seq DESC LIMIT 1");
+  Statement s(db_, "SELECT seq, recv_wall_ns, sim_time_ns, " + columns::names<ObstacleMapRow>() +
+                       " FROM obstacle_map ORDER BY seq DESC LIMIT 1");
   if (!s.step()) return std::nullopt;
   Logged<ObstacleMapRow> map;
   map.seq = s.integer(0);
   map.recv_wall_ns = s.integer(1);
   map.sim_time_ns = s.maybeInteger(2);
-  map.row.scenario_name = s.text(3);
-  map.row.bounds_min = {s.real(4), s.real(5)};
-  map.row.bounds_max = {s.real(6), s.real(7)};
-  map.row.expansion_coefficient = s.real(8);
-  map.row.safety_margin_m = s.real(9);
+  columns::decode(s, 3, map.row);
   map.row.true_obstacles = shapes(map.seq, "true");
   map.row.planning_obstacles = shapes(map.seq, "planning");
   return map;

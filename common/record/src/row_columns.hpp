@@ -1,7 +1,8 @@
 #pragma once
 // The run-log columns of a row, derived from its field list (usv/record/row_fields.hpp):
-// every field but the stamps (sim_time_ns and tick lead every topic table), a PointRow
-// field as the two columns <name>_x_m, <name>_y_m. Integers, enums and booleans are
+// every field but the stamps (sim_time_ns and tick lead every topic table) and the lists
+// (a std::vector field is a child table of its own), a PointRow field as the two columns
+// <name>_x_m, <name>_y_m. Integers, enums and booleans are
 // INTEGER NOT NULL, doubles REAL (NULL allowed), text TEXT NOT NULL.
 
 #include <cstdint>
@@ -15,6 +16,11 @@
 
 namespace usv::record::columns {
 
+template <class T>
+struct IsList : std::false_type {};
+template <class T>
+struct IsList<std::vector<T>> : std::true_type {};
+
 inline bool isStamp(const char* name) { return std::strcmp(name, "sim_time_ns") == 0 || std::strcmp(name, "tick") == 0; }
 
 struct Column {
@@ -24,7 +30,9 @@ struct Column {
 
 template <class T>
 void describe(std::vector<Column>& out, const std::string& name, const T&) {
-  if constexpr (std::is_same_v<T, PointRow>) {
+  if constexpr (IsList<T>::value) {
+    return;
+  } else if constexpr (std::is_same_v<T, PointRow>) {
     out.push_back({name + "_x_m", "REAL"});
     out.push_back({name + "_y_m", "REAL"});
   } else if constexpr (std::is_same_v<T, double>) {
@@ -70,7 +78,9 @@ int bind(Statement& s, int at, const Row& row) {
   visitFields(row, [&](const char* name, const auto& v) {
     using T = std::decay_t<decltype(v)>;
     if (isStamp(name)) return;
-    if constexpr (std::is_same_v<T, PointRow>) {
+    if constexpr (IsList<T>::value) {
+      return;
+    } else if constexpr (std::is_same_v<T, PointRow>) {
       s.bind(at++, v.x_m);
       s.bind(at++, v.y_m);
     } else if constexpr (std::is_same_v<T, double> || std::is_same_v<T, std::string>) {
@@ -88,7 +98,9 @@ int decode(const Statement& s, int at, Row& row) {
   visitFields(row, [&](const char* name, auto& v) {
     using T = std::decay_t<decltype(v)>;
     if (isStamp(name)) return;
-    if constexpr (std::is_same_v<T, PointRow>) {
+    if constexpr (IsList<T>::value) {
+      return;
+    } else if constexpr (std::is_same_v<T, PointRow>) {
       v.x_m = s.real(at++);
       v.y_m = s.real(at++);
     } else if constexpr (std::is_same_v<T, double>) {

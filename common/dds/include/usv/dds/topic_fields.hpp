@@ -224,6 +224,11 @@ template <class T>
 struct HasFields<T, std::void_t<decltype(sizeof(MessageFields<T>))>> : std::true_type {};
 
 template <class T>
+struct IsList : std::false_type {};
+template <class T>
+struct IsList<std::vector<T>> : std::true_type {};
+
+template <class T>
 struct IsBoundedString : std::false_type {};
 template <std::size_t N>
 struct IsBoundedString<eprosima::fastrtps::fixed_string<N>> : std::true_type {};
@@ -236,7 +241,12 @@ void copyValue(Target& target, const Value& value) {
     target = value.to_string();
   } else if constexpr (std::is_arithmetic_v<Target> && (std::is_arithmetic_v<Value> || std::is_enum_v<Value>)) {
     target = static_cast<Target>(value);
-  } else if constexpr (std::is_class_v<Target> && !std::is_same_v<Target, std::string> && HasFields<Value>::value) {
+  } else if constexpr (IsList<Target>::value && IsList<Value>::value) {
+    target.clear();
+    target.reserve(value.size());
+    for (const auto& item : value) copyValue(target.emplace_back(), item);
+  } else if constexpr (std::is_class_v<Target> && !std::is_same_v<Target, std::string> && !IsList<Target>::value &&
+                       HasFields<Value>::value) {
     copyFields(value, target);  // a nested struct (a point) into its plain twin
   } else {
     throw std::logic_error("a field of the message and of its plain struct have different kinds");

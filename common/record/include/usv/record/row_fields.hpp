@@ -7,7 +7,8 @@
 // checks that the two agree).
 //
 // RowFields<Row>::visit(row, f) calls f(name, member) for every field; a PointRow member
-// is one field (its columns are <name>_x_m, <name>_y_m).
+// is one field (its columns are <name>_x_m, <name>_y_m), a list one field (its rows are in
+// a child table).
 
 #include <type_traits>
 
@@ -108,6 +109,37 @@ struct RowFields<PlannedPathRow> {
     f("assignment_epoch", r.assignment_epoch);
     f("status", r.status);
     f("length_m", r.length_m);
+    f("waypoints", r.waypoints);
+  }
+};
+
+/// The vertices are not columns: the log keeps them in obstacle_vertex.
+template <>
+struct RowFields<ShapeRow> {
+  template <class R, class F>
+  static void visit(R& r, F& f) {
+    f("name", r.name);
+    f("is_circle", r.is_circle);
+    f("vertices", r.vertices);
+    f("centre", r.centre);
+    f("radius_m", r.radius_m);
+    f("inflation_m", r.inflation_m);
+  }
+};
+
+/// The obstacle lists are not columns: the log keeps them in obstacle. The map's origin
+/// (the message's last field) is not logged.
+template <>
+struct RowFields<ObstacleMapRow> {
+  template <class R, class F>
+  static void visit(R& r, F& f) {
+    f("scenario_name", r.scenario_name);
+    f("bounds_min", r.bounds_min);
+    f("bounds_max", r.bounds_max);
+    f("expansion_coefficient", r.expansion_coefficient);
+    f("safety_margin_m", r.safety_margin_m);
+    f("true_obstacles", r.true_obstacles);
+    f("planning_obstacles", r.planning_obstacles);
   }
 };
 
