@@ -21,40 +21,22 @@ std::string readFile(const std::string& path) {
   return text.str();
 }
 
-/// The field names of `struct <type>` in idl/usv.idl, in order.
-std::vector<std::string> idlFields(const std::string& type) {
+/// The names declared in `<keyword> <type> { ... };` of idl/usv.idl, in order: the last
+/// word before ';' of a struct's field, the first word of an enum's value.
+std::vector<std::string> idlNames(const std::string& keyword, const std::string& type) {
   const std::string idl = readFile(std::string(USV_SOURCE_DIR) + "/idl/usv.idl");
-  const std::size_t start = idl.find("struct " + type + " {");
+  const std::size_t start = idl.find(keyword + " " + type + " {");
   if (start == std::string::npos) return {};
   const std::size_t end = idl.find("};", start);
   std::istringstream body(idl.substr(start, end - start));
+  const std::regex name(keyword == "struct" ? R"(\s(\w+);)" : R"((\w+))");
   std::vector<std::string> names;
-  const std::regex field(R"(\s(\w+);)");
   std::string line;
-  std::getline(body, line);  // the struct line
+  std::getline(body, line);  // the line that opens the block
   while (std::getline(body, line)) {
     line = line.substr(0, line.find("//"));
     std::smatch m;
-    if (std::regex_search(line, m, field)) names.push_back(m[1]);
-  }
-  return names;
-}
-
-/// The value names of `enum <type>` in idl/usv.idl, in order.
-std::vector<std::string> idlEnumValues(const std::string& type) {
-  const std::string idl = readFile(std::string(USV_SOURCE_DIR) + "/idl/usv.idl");
-  const std::size_t start = idl.find("enum " + type + " {");
-  if (start == std::string::npos) return {};
-  const std::size_t end = idl.find("};", start);
-  std::istringstream body(idl.substr(start, end - start));
-  std::vector<std::string> names;
-  const std::regex value(R"((\w+))");
-  std::string line;
-  std::getline(body, line);  // the enum line
-  while (std::getline(body, line)) {
-    line = line.substr(0, line.find("//"));
-    std::smatch m;
-    if (std::regex_search(line, m, value)) names.push_back(m[1]);
+    if (std::regex_search(line, m, name)) names.push_back(m[1]);
   }
   return names;
 }
@@ -68,7 +50,7 @@ std::vector<std::string> listed() {
 
 template <class Msg>
 void expectListedAsInIdl(const std::string& type) {
-  const std::vector<std::string> in_idl = idlFields(type);
+  const std::vector<std::string> in_idl = idlNames("struct", type);
   ASSERT_FALSE(in_idl.empty()) << "no struct " << type << " in idl/usv.idl";
   EXPECT_EQ(listed<Msg>(), in_idl) << "usv/dds/topic_fields.hpp lists " << type << " unlike idl/usv.idl";
   const std::string doc = readFile(std::string(USV_SOURCE_DIR) + "/docs/topics.md");
@@ -95,7 +77,7 @@ TEST(TopicFields, EveryTypeListsTheFieldsOfItsIdlStructInOrder) {
 
 TEST(TopicFields, EnumNamesAreThoseOfTheIdl) {
   for (const record::IdlEnum& e : record::kIdlEnums) {
-    const std::vector<std::string> in_idl = idlEnumValues(e.name);
+    const std::vector<std::string> in_idl = idlNames("enum", e.name);
     ASSERT_FALSE(in_idl.empty()) << "no enum " << e.name << " in idl/usv.idl";
     EXPECT_EQ(std::vector<std::string>(e.values.begin(), e.values.end()), in_idl) << e.name;
   }
