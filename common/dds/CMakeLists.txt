@@ -11,7 +11,7 @@ usv_library(usv_dds usv::dds
   src/vessel_filter.cpp
 )
 target_include_directories(usv_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(usv_dds PUBLIC usv::topics usv::json usv::record usv::geometry usv::geo fastrtps fastcdr Threads::Threads)
+target_link_libraries(usv_dds PUBLIC usv::topics usv::json usv::record_rows usv::geometry usv::geo fastrtps fastcdr Threads::Threads)
 target_compile_definitions(usv_dds PRIVATE
   USV_DEFAULT_DDS_PROFILE="${PROJECT_SOURCE_DIR}/deploy/profiles/localhost.xml")
 
