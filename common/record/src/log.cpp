@@ -2,6 +2,10 @@
 
 #include <chrono>
 #include <thread>
+#include <type_traits>
+
+#include "row_columns.hpp"
+#include "usv/record/enum_names.hpp"
 
 namespace usv::record {
 namespace {
@@ -10,58 +14,64 @@ namespace {
 constexpr const char* kStampColumns =
     "seq INTEGER PRIMARY KEY, recv_wall_ns INTEGER NOT NULL, sim_time_ns INTEGER, tick INTEGER NOT NULL";
 
-constexpr const char* kSchema = R"sql(
+constexpr const char* kSchemaHead = R"sql(
 CREATE TABLE meta (key TEXT PRIMARY KEY, value TEXT NOT NULL);
 CREATE TABLE topics (topic TEXT PRIMARY KEY, table_name TEXT NOT NULL, idl_type TEXT NOT NULL,
                      samples INTEGER NOT NULL DEFAULT 0);
 CREATE TABLE enum_names (enum TEXT NOT NULL, value INTEGER NOT NULL, name TEXT NOT NULL,
                          PRIMARY KEY (enum, value));
-CREATE TABLE vessel_state (@STAMP, vessel_id INTEGER NOT NULL, x_m REAL, y_m REAL, heading_rad REAL,
-                           surge_mps REAL, sway_mps REAL, yaw_rate_radps REAL, status INTEGER NOT NULL);
-CREATE INDEX vessel_state_sim_time ON vessel_state (sim_time_ns);
-CREATE INDEX vessel_state_vessel ON vessel_state (vessel_id, tick);
-CREATE TABLE target_state (@STAMP, x_m REAL, y_m REAL, heading_rad REAL, surge_mps REAL, sway_mps REAL,
-                           yaw_rate_radps REAL, behaviour INTEGER NOT NULL, evading INTEGER NOT NULL);
-CREATE INDEX target_state_sim_time ON target_state (sim_time_ns);
-CREATE TABLE run_status (@STAMP, outcome INTEGER NOT NULL, capture_time_s REAL, collisions INTEGER NOT NULL,
-                         active_vessels INTEGER NOT NULL, lost_vessels INTEGER NOT NULL,
-                         rejected_commands INTEGER NOT NULL, min_vessel_target_distance_m REAL,
-                         finished INTEGER NOT NULL);
-CREATE INDEX run_status_sim_time ON run_status (sim_time_ns);
-CREATE TABLE vessel_command (@STAMP, vessel_id INTEGER NOT NULL, mode INTEGER NOT NULL, surge_mps REAL,
-                             yaw_rate_radps REAL, heading_rad REAL);
-CREATE INDEX vessel_command_sim_time ON vessel_command (sim_time_ns);
-CREATE TABLE planned_path (@STAMP, vessel_id INTEGER NOT NULL, assignment_epoch INTEGER NOT NULL,
-                           status INTEGER NOT NULL, length_m REAL, waypoint_count INTEGER NOT NULL);
-CREATE INDEX planned_path_sim_time ON planned_path (sim_time_ns);
-CREATE TABLE planned_path_point (path_seq INTEGER NOT NULL REFERENCES planned_path (seq),
-                                 point_index INTEGER NOT NULL, x_m REAL, y_m REAL,
-                                 PRIMARY KEY (path_seq, point_index)) WITHOUT ROWID;
-CREATE TABLE assignment (@STAMP, vessel_id INTEGER NOT NULL, epoch INTEGER NOT NULL, phase INTEGER NOT NULL,
-                         slot INTEGER NOT NULL, point_x_m REAL, point_y_m REAL, point_vx_mps REAL,
-                         point_vy_mps REAL, arrival_speed_mps REAL);
-CREATE INDEX assignment_sim_time ON assignment (sim_time_ns);
-CREATE TABLE hunt_status (@STAMP, phase INTEGER NOT NULL, epoch INTEGER NOT NULL, strategy TEXT NOT NULL,
-                          formation_radius_m REAL, formation_centre_x_m REAL, formation_centre_y_m REAL,
-                          assigned_vessels INTEGER NOT NULL);
-CREATE INDEX hunt_status_sim_time ON hunt_status (sim_time_ns);
-CREATE TABLE vessel_report (@STAMP, vessel_id INTEGER NOT NULL, measurement_time_ns INTEGER NOT NULL,
-                            fix_quality INTEGER NOT NULL, position_frame INTEGER NOT NULL, x_m REAL, y_m REAL,
-                            lat_deg REAL, lon_deg REAL, horizontal_accuracy_m REAL, heading_rad REAL,
-                            course_rad REAL, speed_mps REAL, yaw_rate_valid INTEGER NOT NULL, yaw_rate_radps REAL);
-CREATE INDEX vessel_report_sim_time ON vessel_report (sim_time_ns);
-CREATE TABLE obstacle_map (seq INTEGER PRIMARY KEY, recv_wall_ns INTEGER NOT NULL, sim_time_ns INTEGER,
-                           scenario_name TEXT NOT NULL, bounds_min_x_m REAL, bounds_min_y_m REAL,
-                           bounds_max_x_m REAL, bounds_max_y_m REAL, expansion_coefficient REAL,
-                           safety_margin_m REAL);
-CREATE TABLE obstacle (map_seq INTEGER NOT NULL REFERENCES obstacle_map (seq), list TEXT NOT NULL,
-                       obstacle_index INTEGER NOT NULL, name TEXT NOT NULL, is_circle INTEGER NOT NULL,
-                       centre_x_m REAL, centre_y_m REAL, radius_m REAL, inflation_m REAL,
-                       PRIMARY KEY (map_seq, list, obstacle_index)) WITHOUT ROWID;
-CREATE TABLE obstacle_vertex (map_seq INTEGER NOT NULL, list TEXT NOT NULL, obstacle_index INTEGER NOT NULL,
-                              vertex_index INTEGER NOT NULL, x_m REAL, y_m REAL,
-                              PRIMARY KEY (map_seq, list, obstacle_index, vertex_index)) WITHOUT ROWID;
 )sql";
+
+// The child tables of the lists: a path's points, a map's obstacles and their vertices.
+std::string childTableSql(const char* table, const std::string& key_columns, const std::string& value_columns,
+                          const std::string& primary_key) {
+  return std::string("CREATE TABLE ") + table + " (" + key_columns + ", " + value_columns + ", PRIMARY KEY (" +
+         primary_key + ")) WITHOUT ROWID;\n";
+}
+
+std::string plannedPathPointSql() {
+  return childTableSql("planned_path_point",
+                       "path_seq INTEGER NOT NULL REFERENCES planned_path (seq), point_index INTEGER NOT NULL",
+                        columns::definitions<PointRow>(), "path_seq, point_index");
+}
+
+// obstacle_map has no tick: the map is sent once, at start-up.
+std::string obstacleMapSql() {
+  return "CREATE TABLE obstacle_map (seq INTEGER PRIMARY KEY, recv_wall_ns INTEGER NOT NULL, sim_time_ns INTEGER, " +
+         columns::definitions<ObstacleMapRow>() + ");\n" +
+         childTableSql("obstacle",
+                        "map_seq INTEGER NOT NULL REFERENCES obstacle_map (seq), list TEXT NOT NULL, "
+                        "obstacle_index INTEGER NOT NULL",
+                        columns::definitions<ShapeRow>(), "map_seq, list, obstacle_index") +
+         childTableSql("obstacle_vertex",
+                        "map_seq INTEGER NOT NULL, list TEXT NOT NULL, obstacle_index INTEGER NOT NULL, "
+                        "vertex_index INTEGER NOT NULL",
+                        columns::definitions<PointRow>(), "map_seq, list, obstacle_index, vertex_index");
+}
+
+// planned_path ends with the number of its points (the points are in planned_path_point).
+constexpr const char* kWaypointCountColumn = "waypoint_count INTEGER NOT NULL";
+
+// A topic table: the stamps, then the row's columns (row_columns.hpp), indexed by sim time.
+template <class Row>
+std::string topicTableSql(const std::string& table, const std::string& extra_column = "") {
+  return "CREATE TABLE " + table + " (" + kStampColumns + ", " + columns::definitions<Row>() +
+         (extra_column.empty() ? "" : ", " + extra_column) + ");\nCREATE INDEX " + table + "_sim_time ON " + table +
+         " (sim_time_ns);\n";
+}
+
+/// INSERT INTO table VALUES (?, ..., ?) with `parameters` parameters.
+std::string insertSql(const std::string& table, std::size_t parameters) {
+  std::string sql = "INSERT INTO " + table + " VALUES (?";
+  for (std::size_t i = 1; i < parameters; ++i) sql += ", ?";
+  return sql + ")";
+}
+
+/// The same for a topic table: the four stamps, the row's columns and `extra` more.
+template <class Row>
+std::string topicInsertSql(const std::string& table, std::size_t extra = 0) {
+  return insertSql(table, 4 + columns::of<Row>().size() + extra);
+}
 
 struct TopicEntry {
   const char* topic;
@@ -81,34 +91,14 @@ constexpr TopicEntry kTopics[] = {
     {"usv/vessel_report", "vessel_report", "usv::msg::VesselReport"},
 };
 
-struct EnumEntry {
-  const char* name;
-  std::vector<const char*> values;
-};
-
-// The IDL enumerations, by ordinal (idl/usv.idl).
-const EnumEntry kEnums[] = {
-    {"VesselStatus", {"VESSEL_ACTIVE", "VESSEL_COLLIDED", "VESSEL_LOST", "VESSEL_WAITING"}},
-    {"HuntPhase",
-     {"PHASE_IDLE", "PHASE_APPROACH", "PHASE_PRE_FORM", "PHASE_ENCIRCLE", "PHASE_CAPTURE", "PHASE_BLOCK", "PHASE_DONE"}},
-    {"RunOutcome", {"OUTCOME_RUNNING", "OUTCOME_CAPTURED", "OUTCOME_ESCAPED", "OUTCOME_TIMEOUT", "OUTCOME_FAILED"}},
-    {"TargetBehaviour", {"TARGET_ROUTE", "TARGET_ESCAPE"}},
-    {"CommandMode", {"COMMAND_YAW_RATE", "COMMAND_HEADING"}},
-    {"PlanStatus",
-     {"PLAN_NONE", "PLAN_FOUND", "PLAN_START_BLOCKED", "PLAN_GOAL_BLOCKED", "PLAN_UNREACHABLE",
-      "PLAN_BUDGET_EXHAUSTED", "PLAN_DIRECT"}},
-    {"FixQuality",
-     {"FIX_NONE", "FIX_GNSS", "FIX_DGNSS", "FIX_RTK_FLOAT", "FIX_RTK_FIXED", "FIX_DEAD_RECKONING", "FIX_SIMULATED"}},
-    {"PositionFrame", {"POSITION_LOCAL", "POSITION_WGS84"}},
-};
-
 std::string schemaSql() {
-  std::string sql = kSchema;
-  const std::string marker = "@STAMP";
-  for (std::size_t at = sql.find(marker); at != std::string::npos; at = sql.find(marker, at)) {
-    sql.replace(at, marker.size(), kStampColumns);
-  }
-  return sql;
+  return std::string(kSchemaHead) + topicTableSql<VesselStateRow>("vessel_state") +
+         "CREATE INDEX vessel_state_vessel ON vessel_state (vessel_id, tick);\n" +
+         topicTableSql<TargetStateRow>("target_state") + topicTableSql<RunStatusRow>("run_status") +
+         topicTableSql<VesselCommandRow>("vessel_command") +
+         topicTableSql<PlannedPathRow>("planned_path", kWaypointCountColumn) + plannedPathPointSql() +
+         topicTableSql<AssignmentRow>("assignment") + topicTableSql<HuntStatusRow>("hunt_status") +
+         topicTableSql<VesselReportRow>("vessel_report") + obstacleMapSql();
 }
 
 std::int64_t wallNowNs() {
@@ -117,6 +107,13 @@ std::int64_t wallNowNs() {
 }
 
 std::int64_t asInt(std::uint64_t v) { return static_cast<std::int64_t>(v); }
+
+// Vessel states, target states and run statuses carry their sim time; other rows get it
+// from their tick.
+template <class Row, class = void>
+struct HasOwnSimTime : std::false_type {};
+template <class Row>
+struct HasOwnSimTime<Row, std::void_t<decltype(Row::sim_time_ns)>> : std::true_type {};
 
 }  // namespace
 
@@ -137,18 +134,18 @@ std::vector<std::string> allTables() {
 struct LogWriter::Statements {
   explicit Statements(Database& db)
       : meta(db, "INSERT OR REPLACE INTO meta (key, value) VALUES (?, ?)"),
-        vessel_state(db, "INSERT INTO vessel_state VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"),
-        target_state(db, "INSERT INTO target_state VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"),
-        run_status(db, "INSERT INTO run_status VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"),
-        vessel_command(db, "INSERT INTO vessel_command VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)"),
-        planned_path(db, "INSERT INTO planned_path VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)"),
-        planned_path_point(db, "INSERT INTO planned_path_point VALUES (?, ?, ?, ?)"),
-        assignment(db, "INSERT INTO assignment VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"),
-        hunt_status(db, "INSERT INTO hunt_status VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"),
-        obstacle_map(db, "INSERT INTO obstacle_map VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"),
-        obstacle(db, "INSERT INTO obstacle VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)"),
-        obstacle_vertex(db, "INSERT INTO obstacle_vertex VALUES (?, ?, ?, ?, ?, ?)"),
-        vessel_report(db, "INSERT INTO vessel_report VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)") {}
+        vessel_state(db, topicInsertSql<VesselStateRow>("vessel_state")),
+        target_state(db, topicInsertSql<TargetStateRow>("target_state")),
+        run_status(db, topicInsertSql<RunStatusRow>("run_status")),
+        vessel_command(db, topicInsertSql<VesselCommandRow>("vessel_command")),
+        planned_path(db, topicInsertSql<PlannedPathRow>("planned_path", 1)),
+        planned_path_point(db, insertSql("planned_path_point", 2 + columns::of<PointRow>().size())),
+        assignment(db, topicInsertSql<AssignmentRow>("assignment")),
+        hunt_status(db, topicInsertSql<HuntStatusRow>("hunt_status")),
+        obstacle_map(db, insertSql("obstacle_map", 3 + columns::of<ObstacleMapRow>().size())),
+        obstacle(db, insertSql("obstacle", 3 + columns::of<ShapeRow>().size())),
+        obstacle_vertex(db, insertSql("obstacle_vertex", 4 + columns::of<PointRow>().size())),
+        vessel_report(db, topicInsertSql<VesselReportRow>("vessel_report")) {}
   Statement meta, vessel_state, target_state, run_status, vessel_command, planned_path, planned_path_point,
       assignment, hunt_status, obstacle_map, obstacle, obstacle_vertex;
   Statement vessel_report;
@@ -164,7 +161,7 @@ LogWriter::LogWriter(const std::string& path) : db_(path, Database::Mode::kCreat
     Statement topic(db_, "INSERT INTO topics (topic, table_name, idl_type) VALUES (?, ?, ?)");
     for (const TopicEntry& e : kTopics) topic.bind(1, std::string(e.topic)).bind(2, std::string(e.table)).bind(3, std::string(e.idl_type)).run();
     Statement name(db_, "INSERT INTO enum_names VALUES (?, ?, ?)");
-    for (const EnumEntry& e : kEnums) {
+    for (const IdlEnum& e : kIdlEnums) {
       for (std::size_t i = 0; i < e.values.size(); ++i) {
         name.bind(1, std::string(e.name)).bind(2, static_cast<std::int64_t>(i)).bind(3, std::string(e.values[i])).run();
       }
@@ -221,90 +218,74 @@ std::optional<std::int64_t> LogWriter::simTimeOf(std::uint64_t tick) const {
   return asInt(tick) * *step_ns_;
 }
 
-void LogWriter::add(const VesselStateRow& r, std::int64_t recv_wall_ns) {
+template <class Row>
+int LogWriter::addTopicRow(Statement& statement, const char* table, const Row& r, std::int64_t recv_wall_ns,
+                           bool more_to_bind) {
   begin();
-  learnStep(r.sim_time_ns, r.tick);
-  statements_->vessel_state.bind(1, nextSeq()).bind(2, recv_wall_ns).bind(3, r.sim_time_ns).bind(4, asInt(r.tick))
-      .bind(5, static_cast<std::int64_t>(r.vessel_id)).bind(6, r.x_m).bind(7, r.y_m).bind(8, r.heading_rad)
-      .bind(9, r.surge_mps).bind(10, r.sway_mps).bind(11, r.yaw_rate_radps).bind(12, static_cast<std::int64_t>(r.status))
-      .run();
-  counted("vessel_state");
+  std::optional<std::int64_t> sim_time_ns;
+  if constexpr (HasOwnSimTime<Row>::value) {
+    learnStep(r.sim_time_ns, r.tick);
+    sim_time_ns = r.sim_time_ns;
+  } else {
+    sim_time_ns = simTimeOf(r.tick);
+  }
+  statement.bind(1, nextSeq()).bind(2, recv_wall_ns).bind(3, sim_time_ns).bind(4, asInt(r.tick));
+  const int next = columns::bind(statement, 5, r);
+  if (!more_to_bind) statement.run();
+  counted(table);
+  return next;
+}
+
+void LogWriter::add(const VesselStateRow& r, std::int64_t recv_wall_ns) {
+  addTopicRow(statements_->vessel_state, "vessel_state", r, recv_wall_ns);
 }
 
 void LogWriter::add(const TargetStateRow& r, std::int64_t recv_wall_ns) {
-  begin();
-  learnStep(r.sim_time_ns, r.tick);
-  statements_->target_state.bind(1, nextSeq()).bind(2, recv_wall_ns).bind(3, r.sim_time_ns).bind(4, asInt(r.tick))
-      .bind(5, r.x_m).bind(6, r.y_m).bind(7, r.heading_rad).bind(8, r.surge_mps).bind(9, r.sway_mps)
-      .bind(10, r.yaw_rate_radps).bind(11, static_cast<std::int64_t>(r.behaviour))
-      .bind(12, static_cast<std::int64_t>(r.evading)).run();
-  counted("target_state");
+  addTopicRow(statements_->target_state, "target_state", r, recv_wall_ns);
 }
 
 void LogWriter::add(const RunStatusRow& r, std::int64_t recv_wall_ns) {
-  begin();
-  learnStep(r.sim_time_ns, r.tick);
-  statements_->run_status.bind(1, nextSeq()).bind(2, recv_wall_ns).bind(3, r.sim_time_ns).bind(4, asInt(r.tick))
-      .bind(5, static_cast<std::int64_t>(r.outcome)).bind(6, r.capture_time_s)
-      .bind(7, static_cast<std::int64_t>(r.collisions)).bind(8, static_cast<std::int64_t>(r.active_vessels))
-      .bind(9, static_cast<std::int64_t>(r.lost_vessels)).bind(10, static_cast<std::int64_t>(r.rejected_commands))
-      .bind(11, r.min_vessel_target_distance_m).bind(12, static_cast<std::int64_t>(r.finished)).run();
-  counted("run_status");
+  addTopicRow(statements_->run_status, "run_status", r, recv_wall_ns);
 }
 
 void LogWriter::add(const VesselCommandRow& r, std::int64_t recv_wall_ns) {
-  begin();
-  statements_->vessel_command.bind(1, nextSeq()).bind(2, recv_wall_ns).bind(3, simTimeOf(r.tick)).bind(4, asInt(r.tick))
-      .bind(5, static_cast<std::int64_t>(r.vessel_id)).bind(6, static_cast<std::int64_t>(r.mode)).bind(7, r.surge_mps)
-      .bind(8, r.yaw_rate_radps).bind(9, r.heading_rad).run();
-  counted("vessel_command");
+  addTopicRow(statements_->vessel_command, "vessel_command", r, recv_wall_ns);
 }
 
 void LogWriter::add(const PlannedPathRow& r, std::int64_t recv_wall_ns) {
-  begin();
-  const std::int64_t seq = nextSeq();
-  statements_->planned_path.bind(1, seq).bind(2, recv_wall_ns).bind(3, simTimeOf(r.tick)).bind(4, asInt(r.tick))
-      .bind(5, static_cast<std::int64_t>(r.vessel_id)).bind(6, static_cast<std::int64_t>(r.assignment_epoch))
-      .bind(7, static_cast<std::int64_t>(r.status)).bind(8, r.length_m)
-      .bind(9, static_cast<std::int64_t>(r.waypoints.size())).run();
+  Statement& path = statements_->planned_path;
+  const int waypoint_count_at = addTopicRow(path, "planned_path", r, recv_wall_ns, true);
+  path.bind(waypoint_count_at, static_cast<std::int64_t>(r.waypoints.size())).run();
+  const std::int64_t path_seq = seq_;  // the one the path row just took
   for (std::size_t i = 0; i < r.waypoints.size(); ++i) {
-    statements_->planned_path_point.bind(1, seq).bind(2, static_cast<std::int64_t>(i)).bind(3, r.waypoints[i].x_m)
+    statements_->planned_path_point.bind(1, path_seq).bind(2, static_cast<std::int64_t>(i)).bind(3, r.waypoints[i].x_m)
         .bind(4, r.waypoints[i].y_m).run();
   }
-  counted("planned_path");
 }
 
 void LogWriter::add(const AssignmentRow& r, std::int64_t recv_wall_ns) {
-  begin();
-  statements_->assignment.bind(1, nextSeq()).bind(2, recv_wall_ns).bind(3, simTimeOf(r.tick)).bind(4, asInt(r.tick))
-      .bind(5, static_cast<std::int64_t>(r.vessel_id)).bind(6, static_cast<std::int64_t>(r.epoch))
-      .bind(7, static_cast<std::int64_t>(r.phase)).bind(8, static_cast<std::int64_t>(r.slot)).bind(9, r.point_x_m)
-      .bind(10, r.point_y_m).bind(11, r.point_vx_mps).bind(12, r.point_vy_mps).bind(13, r.arrival_speed_mps).run();
-  counted("assignment");
+  addTopicRow(statements_->assignment, "assignment", r, recv_wall_ns);
 }
 
 void LogWriter::add(const HuntStatusRow& r, std::int64_t recv_wall_ns) {
-  begin();
-  statements_->hunt_status.bind(1, nextSeq()).bind(2, recv_wall_ns).bind(3, simTimeOf(r.tick)).bind(4, asInt(r.tick))
-      .bind(5, static_cast<std::int64_t>(r.phase)).bind(6, static_cast<std::int64_t>(r.epoch)).bind(7, r.strategy)
-      .bind(8, r.formation_radius_m).bind(9, r.formation_centre_x_m).bind(10, r.formation_centre_y_m)
-      .bind(11, static_cast<std::int64_t>(r.assigned_vessels)).run();
-  counted("hunt_status");
+  addTopicRow(statements_->hunt_status, "hunt_status", r, recv_wall_ns);
 }
 
 void LogWriter::add(const ObstacleMapRow& r, std::int64_t recv_wall_ns) {
   begin();
   const std::int64_t seq = nextSeq();
-  statements_->obstacle_map.bind(1, seq).bind(2, recv_wall_ns).bind(3, std::int64_t{0}).bind(4, r.scenario_name)
-      .bind(5, r.bounds_min.x_m).bind(6, r.bounds_min.y_m).bind(7, r.bounds_max.x_m).bind(8, r.bounds_max.y_m)
-      .bind(9, r.expansion_coefficient).bind(10, r.safety_margin_m).run();
+  Statement& map = statements_->obstacle_map;
+  map.bind(1, seq).bind(2, recv_wall_ns).bind(3, std::int64_t{0});
+  columns::bind(map, 4, r);
+  map.run();
   auto shapes = [&](const std::vector<ShapeRow>& list, const std::string& list_name) {
     for (std::size_t i = 0; i < list.size(); ++i) {
       const ShapeRow& s = list[i];
       const auto index = static_cast<std::int64_t>(i);
-      statements_->obstacle.bind(1, seq).bind(2, list_name).bind(3, index).bind(4, s.name)
-          .bind(5, static_cast<std::int64_t>(s.is_circle)).bind(6, s.centre.x_m).bind(7, s.centre.y_m)
-          .bind(8, s.radius_m).bind(9, s.inflation_m).run();
+      Statement& obstacle = statements_->obstacle;
+      obstacle.bind(1, seq).bind(2, list_name).bind(3, index);
+      columns::bind(obstacle, 4, s);
+      obstacle.run();
       for (std::size_t v = 0; v < s.vertices.size(); ++v) {
         statements_->obstacle_vertex.bind(1, seq).bind(2, list_name).bind(3, index)
             .bind(4, static_cast<std::int64_t>(v)).bind(5, s.vertices[v].x_m).bind(6, s.vertices[v].y_m).run();
@@ -317,14 +298,7 @@ void LogWriter::add(const ObstacleMapRow& r, std::int64_t recv_wall_ns) {
 }
 
 void LogWriter::add(const VesselReportRow& r, std::int64_t recv_wall_ns) {
-  begin();
-  statements_->vessel_report.bind(1, nextSeq()).bind(2, recv_wall_ns).bind(3, simTimeOf(r.tick)).bind(4, asInt(r.tick))
-      .bind(5, static_cast<std::int64_t>(r.vessel_id)).bind(6, r.measurement_time_ns)
-      .bind(7, static_cast<std::int64_t>(r.fix_quality)).bind(8, static_cast<std::int64_t>(r.position_frame))
-      .bind(9, r.x_m).bind(10, r.y_m).bind(11, r.lat_deg).bind(12, r.lon_deg).bind(13, r.horizontal_accuracy_m)
-      .bind(14, r.heading_rad).bind(15, r.course_rad).bind(16, r.speed_mps)
-      .bind(17, static_cast<std::int64_t>(r.yaw_rate_valid)).bind(18, r.yaw_rate_radps).run();
-  counted("vessel_report");
+  addTopicRow(statements_->vessel_report, "vessel_report", r, recv_wall_ns);
 }
 
 void LogWriter::finish() {

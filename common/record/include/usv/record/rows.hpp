@@ -1,7 +1,8 @@
 #pragma once
 // The rows of the run log: one struct per topic of idl/usv.idl, field for field, in plain
 // C++ types so that this library needs no DDS. Enumerations keep their IDL ordinal values
-// (the log's enum_names table spells them). docs/recording.md describes every column.
+// (the log's enum_names table spells them). docs/recording.md describes every column;
+// row_fields.hpp lists every row's fields (the columns are derived from it).
 
 #include <cstdint>
 #include <optional>
@@ -84,8 +85,7 @@ struct AssignmentRow {
   std::uint32_t epoch = 0;
   int phase = 0;  // msg::HuntPhase
   std::uint16_t slot = 0;
-  double point_x_m = 0.0;
-  double point_y_m = 0.0;
+  PointRow point;
   double point_vx_mps = 0.0;
   double point_vy_mps = 0.0;
   double arrival_speed_mps = 0.0;
@@ -98,19 +98,20 @@ struct HuntStatusRow {
   std::uint32_t epoch = 0;
   std::string strategy;
   double formation_radius_m = 0.0;
-  double formation_centre_x_m = 0.0;
-  double formation_centre_y_m = 0.0;
+  PointRow formation_centre;
   std::uint16_t assigned_vessels = 0;
 };
 
-/// usv/vessel_report (a real boat's bridge). The report has no tick of its own: `tick` is
-/// the world's newest run status tick when the recorder received it.
+/// usv/vessel_report (a real boat's bridge); also what the world judges (sim::ExternalReports).
+/// Enums as their raw 32-bit values, so that a value outside the IDL enum is seen (and
+/// refused) as such. The report has no tick of its own: `tick` is the world's newest run
+/// status tick when the recorder received it.
 struct VesselReportRow {
   std::uint64_t tick = 0;
   std::uint16_t vessel_id = 0;
-  std::int64_t measurement_time_ns = 0;
-  int fix_quality = 0;     // msg::FixQuality
-  int position_frame = 0;  // msg::PositionFrame
+  std::int64_t measurement_time_ns = 0;  // ns since 1970-01-01 UTC
+  std::uint32_t fix_quality = 0;         // msg::FixQuality: 0 none .. 6 simulated
+  std::uint32_t position_frame = 0;      // msg::PositionFrame: 0 local, 1 WGS84
   double x_m = 0.0;
   double y_m = 0.0;
   double lat_deg = 0.0;
