@@ -76,7 +76,7 @@ InterceptPlan planInterception(const std::vector<geom::Vec2>& vessels, const Tar
     std::vector<std::size_t> front_first(n_size);
     for (std::size_t j = 0; j < n_size; ++j) front_first[j] = j;
     std::stable_sort(front_first.begin(), front_first.end(), [&](std::size_t a, std::size_t b) {
-      return std::cos(2.0 * geom::kPi * a / n) > std::cos(2.0 * geom::kPi * b / n) + 1e-9;
+      return std::cos(2.0 * geom::kPi * static_cast<double>(a) / n) > std::cos(2.0 * geom::kPi * static_cast<double>(b) / n) + 1e-9;
     });
     for (int blockers = 1; blockers < n; ++blockers) {
       std::vector<bool> still(n_size, false);
