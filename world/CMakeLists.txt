@@ -1,8 +1,6 @@
-usv_executable(usv_world main.cpp world_node.cpp run_record.cpp)
-target_link_libraries(usv_world PRIVATE usv::node usv::sim usv::dds)
-usv_executable(usv_scenario_tool usv_scenario.cpp)
-set_target_properties(usv_scenario_tool PROPERTIES OUTPUT_NAME usv_scenario)
-target_link_libraries(usv_scenario_tool PRIVATE usv::cli usv::scenario)
+# simulator/: the world process itself. recorder/, viewer/, plot/: the run-log tools that
+# record a run into run.db and show, export and plot it afterwards.
+add_subdirectory(simulator)
 add_subdirectory(recorder)
 add_subdirectory(viewer)
 add_subdirectory(plot)

@@ -79,9 +79,9 @@ add_test(NAME component.profile.localhost_22_processes
 set_tests_properties(component.profile.localhost_22_processes PROPERTIES LABELS component TIMEOUT 120 RUN_SERIAL TRUE)
 
 # The world takes an external vessel's state from usv/vessel_report (issue 12): the world's
-# own node (world/world_node.cpp) against an in-process writer playing the boat's bridge.
+# own node (world/simulator/world_node.cpp) against an in-process writer playing the boat's bridge.
 find_package(nlohmann_json 3 REQUIRED)
 usv_component_gtest(vessel_report_test
-  SOURCES vessel_report_test.cpp ${PROJECT_SOURCE_DIR}/world/world_node.cpp ${PROJECT_SOURCE_DIR}/world/run_record.cpp
+  SOURCES vessel_report_test.cpp ${PROJECT_SOURCE_DIR}/world/simulator/world_node.cpp ${PROJECT_SOURCE_DIR}/world/simulator/run_record.cpp
   LIBS usv::node usv::sim usv::dds nlohmann_json::nlohmann_json)
-target_include_directories(vessel_report_test PRIVATE ${PROJECT_SOURCE_DIR}/world)
+target_include_directories(vessel_report_test PRIVATE ${PROJECT_SOURCE_DIR}/world/simulator)

@@ -1,6 +1,6 @@
 // The world and a measured vessel over real DDS in this process: an in-process writer plays
 // a boat's bridge and publishes usv/vessel_report for the external vessel of a real-time
-// run; the world (world/world_node.cpp, the code of usv_world) must republish the reports
+// run; the world (world/simulator/world_node.cpp, the code of usv_world) must republish the reports
 // in usv/vessel_state, refuse and count bad ones (NaN, a jump, time going backwards), mark
 // the vessel lost when the reports stop and take it back when they resume. Run by
 // deploy/isolated.sh (loopback-only network, private /dev/shm). Timeouts bound a failing

@@ -1,8 +1,5 @@
 # Programs the system tests drive, built into build/bin with the processes.
-# usv_bridge_probe: a test bridge that plays one vessel over DDS and sends chosen bad
-# commands (tests/system/bridge_commands.sh).
-usv_executable(usv_bridge_probe bridge_probe.cpp)
-target_link_libraries(usv_bridge_probe PRIVATE usv::node usv::dds usv::scenario)
+# (usv_bridge_probe, the reference bridge the system tests also drive, is in agents/.)
 # usv_forge: a stranger writing forged states, run status, map, commands and assignments
 # once (tests/system/forged_writes.sh).
 usv_executable(usv_forge forge.cpp)

@@ -39,9 +39,9 @@ usv_gtest(measured_vessels_test LABEL unit SOURCES measured_vessels_test.cpp LIB
 add_test(NAME unit.repository_hygiene COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/repository_hygiene.sh)
 set_tests_properties(unit.repository_hygiene PROPERTIES LABELS unit SKIP_RETURN_CODE 77)
 
-# result.json of the world (world/run_record.cpp), built here without the world's DDS node.
-usv_gtest(run_record_test LABEL unit SOURCES run_record_test.cpp ${PROJECT_SOURCE_DIR}/world/run_record.cpp LIBS usv::node)
-target_include_directories(run_record_test PRIVATE ${PROJECT_SOURCE_DIR}/world)
+# result.json of the world (world/simulator/run_record.cpp), built here without the world's DDS node.
+usv_gtest(run_record_test LABEL unit SOURCES run_record_test.cpp ${PROJECT_SOURCE_DIR}/world/simulator/run_record.cpp LIBS usv::node)
+target_include_directories(run_record_test PRIVATE ${PROJECT_SOURCE_DIR}/world/simulator)
 usv_gtest(standby_test LABEL unit SOURCES standby_test.cpp LIBS usv::node)
 
 # NMEA 0183 sentences of the real-boat bridge (common/nmea).

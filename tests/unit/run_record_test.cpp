@@ -1,4 +1,4 @@
-// result.json's bookkeeping (world/run_record.cpp), no DDS: collisions by kind, the
+// result.json's bookkeeping (world/simulator/run_record.cpp), no DDS: collisions by kind, the
 // strategy's own collisions, and one lost_vessels entry per vessel.
 #include <gtest/gtest.h>
 

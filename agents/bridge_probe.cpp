@@ -1,4 +1,4 @@
-// usv_bridge_probe: a test bridge. Plays one vessel in lock-step the way a bridge to a real
+// usv_bridge_probe: the reference bridge, and the bridge the system tests drive. Plays one vessel in lock-step the way a bridge to a real
 // boat would (docs/topics.md, sections 6 and 7), using nothing but the topic contract:
 // waits for its VesselState of tick k, answers with a VesselCommand of tick k, keeps its
 // command writer alive while waiting, and exits when RunStatus.finished arrives. On chosen
