@@ -42,14 +42,14 @@ constexpr double kSurgeAboveAnyLimit = 1000.0;
 
 /// The kinds of bad command, each breaking one rule of docs/topics.md section 7.
 enum class BadKind {
-  kNanSurge,            // surge NaN
-  kInfYawRate,          // mode 0, yaw rate +infinity
-  kSurgeAboveMax,       // surge above vessel_model.max_surge_mps
-  kNegativeSurge,       // surge -1 m/s
-  kHeadingOutOfRange,   // mode 1, heading 4 rad (> pi)
-  kUnknownMode,         // mode 7
-  kUnknownVessel,       // vessel id 999 (and the valid command for our own id)
-  kFutureTick,          // tick k + 5 (and the valid command for tick k)
+  kNanSurge,           // surge NaN
+  kInfYawRate,         // mode 0, yaw rate +infinity
+  kSurgeAboveMax,      // surge above vessel_model.max_surge_mps
+  kNegativeSurge,      // surge -1 m/s
+  kHeadingOutOfRange,  // mode 1, heading 4 rad (> pi)
+  kUnknownMode,        // mode 7
+  kUnknownVessel,      // vessel id 999 (and the valid command for our own id)
+  kFutureTick,         // tick k + 5 (and the valid command for tick k)
 };
 
 struct BadKindName {
@@ -101,7 +101,8 @@ std::map<std::uint64_t, BadKind> parseBadList(const std::string& text) {
     for (const auto& k : kBadKindNames) {
       if (name == k.name) kind = k.kind;
     }
-    if (!kind) throw cli::UsageError("usv_bridge_probe: unknown bad command '" + name + "' (one of: " + kindList() + ")");
+    if (!kind)
+      throw cli::UsageError("usv_bridge_probe: unknown bad command '" + name + "' (one of: " + kindList() + ")");
     if (tick_text.empty() || tick_text.find_first_not_of("0123456789") != std::string::npos || tick_text.size() > 18) {
       throw cli::UsageError("usv_bridge_probe: --bad item '" + item + "': tick must be a whole number >= 0");
     }
@@ -117,8 +118,8 @@ std::map<std::uint64_t, BadKind> parseBadList(const std::string& text) {
 struct ProbeConfig {
   std::uint16_t id = 0;
   std::size_t fleet_size = kDefaultFleetSize;
-  std::vector<std::uint16_t> vessel_ids;  // from the scenario, when given
-  std::optional<double> max_surge_mps;  // from the scenario, when given
+  std::vector<std::uint16_t> vessel_ids;   // from the scenario, when given
+  std::optional<double> max_surge_mps;     // from the scenario, when given
   std::optional<std::uint64_t> last_tick;  // from the scenario, when given
   double speed_mps = 5.0;
   double stand_off_m = 30.0;
@@ -270,29 +271,32 @@ int runProbe(int argc, char** argv) {
     std::vector<std::string> args = cli::toArgs(argc, argv);
     const dds::DdsOptions dds_options = dds::takeDdsFlags(args);
     cli::CommandLine cli("usv_bridge_probe",
-                          "A test bridge: plays vessel --id in lock-step like an agent (answers its VesselState\n"
-                          "of tick k with a VesselCommand of tick k, asserts liveliness while waiting, exits\n"
-                          "on RunStatus.finished), steering at --speed towards the target, and sends the bad\n"
-                          "commands of --bad at the ticks given. Prints every command sent as a JSON line,\n"
-                          "then a summary line.");
+                         "A test bridge: plays vessel --id in lock-step like an agent (answers its VesselState\n"
+                         "of tick k with a VesselCommand of tick k, asserts liveliness while waiting, exits\n"
+                         "on RunStatus.finished), steering at --speed towards the target, and sends the bad\n"
+                         "commands of --bad at the ticks given. Prints every command sent as a JSON line,\n"
+                         "then a summary line.");
     cli.option("id", "N", "vessel id to play (run.sh --external N starts no agent for it)")
         .option("scenario", "FILE", "scenario YAML (optional): checks --id, sizes the readers, limits")
         .option("bad", "KIND@TICK,...", "bad commands to send at these ticks, one per tick (kinds below)")
         .option("speed", "MPS", "surge of the valid commands", "5")
         .option("stand-off", "M", "stop when the target is this close", "30")
         .option("max-wall-s", "S", "give up (exit 1) if the run has not finished after this wall time", "600")
-        .option("stray-at", "TICK", "be a stranger: write one command for --id once tick TICK is published, "
-                                    "then exit (the world must refuse it: the vessel has its own writer)")
-        .option("partition-of", "N", "secure runs: write in vessel N's command partition (default: --id's); "
-                                     "with identity agent-N the world must refuse commands for --id")
-        .epilogue("bad commands: nan-surge (surge NaN), inf-yaw-rate (mode 0, yaw rate +inf), surge-above-max\n"
-                  "(max_surge_mps + 1, or 1000 m/s without --scenario), negative-surge (-1 m/s),\n"
-                  "heading-out-of-range (mode 1, 4 rad), unknown-mode (mode 7), unknown-vessel (id 999,\n"
-                  "followed by the valid answer), future-tick (tick k+5, followed by the valid answer).\n"
-                  "Each is rejected by the world and counted in RunStatus.rejected_commands.\n\n"
-                  "reads:   usv/fleet_state\n"
-                  "writes:  usv/vessel_command\n\n" +
-                  dds::ddsFlagsHelp());
+        .option("stray-at", "TICK",
+                "be a stranger: write one command for --id once tick TICK is published, "
+                "then exit (the world must refuse it: the vessel has its own writer)")
+        .option("partition-of", "N",
+                "secure runs: write in vessel N's command partition (default: --id's); "
+                "with identity agent-N the world must refuse commands for --id")
+        .epilogue(
+            "bad commands: nan-surge (surge NaN), inf-yaw-rate (mode 0, yaw rate +inf), surge-above-max\n"
+            "(max_surge_mps + 1, or 1000 m/s without --scenario), negative-surge (-1 m/s),\n"
+            "heading-out-of-range (mode 1, 4 rad), unknown-mode (mode 7), unknown-vessel (id 999,\n"
+            "followed by the valid answer), future-tick (tick k+5, followed by the valid answer).\n"
+            "Each is rejected by the world and counted in RunStatus.rejected_commands.\n\n"
+            "reads:   usv/fleet_state\n"
+            "writes:  usv/vessel_command\n\n" +
+            dds::ddsFlagsHelp());
     if (!cli.parse(args)) return 0;
     ProbeConfig config;
     config.id = static_cast<std::uint16_t>(cli.integer("id", 1, 65535));
@@ -300,7 +304,8 @@ int runProbe(int argc, char** argv) {
     config.stand_off_m = cli.number("stand-off", 0.0, 1e6);
     config.max_wall_s = cli.number("max-wall-s", 1.0, 86400.0);
     if (const auto bad = cli.maybeText("bad")) config.bad = parseBadList(*bad);
-    if (cli.has("partition-of")) config.partition_of = static_cast<std::uint16_t>(cli.integer("partition-of", 1, 65535));
+    if (cli.has("partition-of"))
+      config.partition_of = static_cast<std::uint16_t>(cli.integer("partition-of", 1, 65535));
     if (cli.has("stray-at")) config.stray_at_tick = static_cast<std::uint64_t>(cli.integer("stray-at", 0, 1L << 40));
     if (const auto file = cli.maybeText("scenario")) {
       const scenario::Scenario scenario = scenario::loadScenario(*file);
@@ -309,7 +314,7 @@ int runProbe(int argc, char** argv) {
       }
       if (scenario.findVessel(kUnknownVesselId) != nullptr) {
         throw cli::UsageError("usv_bridge_probe: " + *file + " has a vessel " + std::to_string(kUnknownVesselId) +
-                               ", the id unknown-vessel commands use");
+                              ", the id unknown-vessel commands use");
       }
       if (scenario.simulation.mode != scenario::TimeMode::kLockStep) {
         throw cli::UsageError("usv_bridge_probe: " + *file + " is not a lock-step scenario");

@@ -43,14 +43,14 @@ constexpr double kPi = 3.14159265358979323846;
 
 /// One gpsd report the control loop needs: a position fix (TPV) or a heading (ATT).
 struct GpsdFix {
-  bool have_fix = false;       // mode 2D/3D
-  int status = 0;              // gpsd fix.status (1 GPS, 2 DGPS, 3 RTK fixed, 4 RTK float, 5/6 DR, 8 simulated)
-  std::int64_t time_ns = 0;    // the fix's own UTC time, ns since 1970
+  bool have_fix = false;     // mode 2D/3D
+  int status = 0;            // gpsd fix.status (1 GPS, 2 DGPS, 3 RTK fixed, 4 RTK float, 5/6 DR, 8 simulated)
+  std::int64_t time_ns = 0;  // the fix's own UTC time, ns since 1970
   double lat_deg = 0.0;
   double lon_deg = 0.0;
-  double eph_m = 0.0;          // horizontal error estimate; 0 when gpsd gives none
+  double eph_m = 0.0;  // horizontal error estimate; 0 when gpsd gives none
   double speed_mps = 0.0;
-  double track_deg = 0.0;      // course over ground, true
+  double track_deg = 0.0;  // course over ground, true
   bool track_valid = false;
   Clock::time_point received;
 };
@@ -58,8 +58,8 @@ struct GpsdFix {
 /// What the gpsd thread hands to the control loop.
 struct GpsdFeed {
   std::mutex mutex;
-  std::vector<GpsdFix> fixes;                 // TPVs in arrival order, taken by the loop
-  std::optional<double> heading_deg;          // newest ATT heading (true)
+  std::vector<GpsdFix> fixes;         // TPVs in arrival order, taken by the loop
+  std::optional<double> heading_deg;  // newest ATT heading (true)
   Clock::time_point heading_received;
   bool connected = false;
   std::uint64_t tpv = 0, att = 0, other = 0, reconnects = 0;
@@ -114,8 +114,9 @@ class GpsdReader {
     while (!stop_ && !cli::stopRequested()) {
       gps_data_t data{};
       if (gps_open(config_.gpsd_host.c_str(), config_.gpsd_port.c_str(), &data) != 0) {
-        if (!warned_) std::cerr << "gpsd bridge: cannot reach gpsd at " << config_.gpsd_host << ":" << config_.gpsd_port
-                                << " (" << gps_errstr(errno) << "); retrying every second\n";
+        if (!warned_)
+          std::cerr << "gpsd bridge: cannot reach gpsd at " << config_.gpsd_host << ":" << config_.gpsd_port << " ("
+                    << gps_errstr(errno) << "); retrying every second\n";
         warned_ = true;
         waitOrStop(std::chrono::seconds(1));
         continue;
@@ -255,9 +256,10 @@ class GpsdBridge {
       }
       client_.wake()->waitChange(seen, std::min(next_progress, now + std::chrono::milliseconds(250)));
     }
-    if (end_reason.empty()) end_reason = ended == node::TickWait::kFinished ? "hunt-over"
-                                         : ended == node::TickWait::kWorldGone ? "world-gone"
-                                                                               : "bridge-stopped";
+    if (end_reason.empty())
+      end_reason = ended == node::TickWait::kFinished    ? "hunt-over"
+                   : ended == node::TickWait::kWorldGone ? "world-gone"
+                                                         : "bridge-stopped";
     sendStop(end_reason, std::nullopt, true);
     {
       const std::lock_guard<std::mutex> lock(gpsd.feed().mutex);
@@ -298,7 +300,8 @@ class GpsdBridge {
       ++fixes_without_fix_;
       if (!fix_lost_) {
         fix_lost_ = true;
-        std::cout << "gpsd bridge: gpsd reports no fix: stopping the boat, no reports until the fix is back" << std::endl;
+        std::cout << "gpsd bridge: gpsd reports no fix: stopping the boat, no reports until the fix is back"
+                  << std::endl;
       }
       sendStop("fix-lost", f.time_ns, false);
       return;
@@ -413,7 +416,8 @@ class GpsdBridge {
   void sendStop(const std::string& reason, std::optional<std::int64_t> fix_time_ns, bool final) {
     const Clock::time_point now = Clock::now();
     const bool changed = !stopped_ || reason != stop_reason_;
-    if (!changed && !final && std::chrono::duration<double>(now - last_stop_sent_).count() < config_.stop_repeat_s) return;
+    if (!changed && !final && std::chrono::duration<double>(now - last_stop_sent_).count() < config_.stop_repeat_s)
+      return;
     nmea::SpeedOrder stop;
     stop.stop = true;
     stop.reason = reason;
@@ -470,11 +474,11 @@ class GpsdBridge {
   }
 
   void summary() const {
-    std::cout << "gpsd bridge: gpsd TPV " << tpv_ << ", ATT " << att_ << "; fixes " << fixes_ << " (" << fixes_without_fix_
-              << " without a fix, " << fixes_without_heading_ << " without a heading, " << repeated_fixes_
-              << " repeated TPVs of a fix already taken); reports " << reports_sent_
-              << "; orders " << orders_sent_ << "; stop orders " << stop_orders_sent_ << "; send failures "
-              << send_failures_ << std::endl;
+    std::cout << "gpsd bridge: gpsd TPV " << tpv_ << ", ATT " << att_ << "; fixes " << fixes_ << " ("
+              << fixes_without_fix_ << " without a fix, " << fixes_without_heading_ << " without a heading, "
+              << repeated_fixes_ << " repeated TPVs of a fix already taken); reports " << reports_sent_ << "; orders "
+              << orders_sent_ << "; stop orders " << stop_orders_sent_ << "; send failures " << send_failures_
+              << std::endl;
     std::cout << "gpsd bridge: stops by reason:";
     for (const auto& [reason, n] : stops_by_reason_) std::cout << " " << reason << "=" << n;
     std::cout << std::endl;
@@ -494,12 +498,14 @@ class GpsdBridge {
     if (config_.latency_json.empty()) return;
     std::ofstream out(config_.latency_json);
     out << "{\n  \"what\": \"fix time (GNSS UTC) to the NMEA order leaving usv_gpsd_bridge\",\n"
-        << "  \"vessel_id\": " << config_.id << ",\n  \"orders\": " << latency_s_.size() << ",\n  \"median_ms\": "
-        << quantile(latency_s_, 0.5) * 1e3 << ",\n  \"p95_ms\": " << quantile(latency_s_, 0.95) * 1e3
-        << ",\n  \"max_ms\": " << quantile(latency_s_, 1.0) * 1e3 << ",\n  \"min_ms\": " << quantile(latency_s_, 0.0) * 1e3
+        << "  \"vessel_id\": " << config_.id << ",\n  \"orders\": " << latency_s_.size()
+        << ",\n  \"median_ms\": " << quantile(latency_s_, 0.5) * 1e3
+        << ",\n  \"p95_ms\": " << quantile(latency_s_, 0.95) * 1e3
+        << ",\n  \"max_ms\": " << quantile(latency_s_, 1.0) * 1e3
+        << ",\n  \"min_ms\": " << quantile(latency_s_, 0.0) * 1e3
         << ",\n  \"bridge_only_median_ms\": " << quantile(processing_s_, 0.5) * 1e3
-        << ",\n  \"bridge_only_p95_ms\": " << quantile(processing_s_, 0.95) * 1e3
-        << ",\n  \"fixes\": " << fixes_ << ",\n  \"reports\": " << reports_sent_ << ",\n  \"stop_orders\": " << stop_orders_sent_
+        << ",\n  \"bridge_only_p95_ms\": " << quantile(processing_s_, 0.95) * 1e3 << ",\n  \"fixes\": " << fixes_
+        << ",\n  \"reports\": " << reports_sent_ << ",\n  \"stop_orders\": " << stop_orders_sent_
         << ",\n  \"stops_by_reason\": {";
     bool first = true;
     for (const auto& [reason, n] : stops_by_reason_) {
@@ -535,11 +541,11 @@ int runBridge(int argc, char** argv) {
     std::vector<std::string> args = cli::toArgs(argc, argv);
     const dds::DdsOptions dds_options = dds::takeDdsFlags(args);
     cli::CommandLine cli("usv_gpsd_bridge",
-                          "The bridge for one real boat: its fix and heading from gpsd (TPV, ATT) go out as\n"
-                          "usv/vessel_report; it follows the vessel's assignment with the agents' planner and\n"
-                          "formation follower and sends NMEA 0183 orders (HSC heading to steer + PUSVT speed)\n"
-                          "to the autopilot. Stops the boat (PUSVT mode S) when the hunt ends, when states or\n"
-                          "assignments stop coming, when the fix is lost, or on SIGINT/SIGTERM.");
+                         "The bridge for one real boat: its fix and heading from gpsd (TPV, ATT) go out as\n"
+                         "usv/vessel_report; it follows the vessel's assignment with the agents' planner and\n"
+                         "formation follower and sends NMEA 0183 orders (HSC heading to steer + PUSVT speed)\n"
+                         "to the autopilot. Stops the boat (PUSVT mode S) when the hunt ends, when states or\n"
+                         "assignments stop coming, when the fix is lost, or on SIGINT/SIGTERM.");
     cli.option("scenario", "FILE", "scenario YAML (the vessel must be `source: external`)")
         .option("id", "N", "vessel id of the boat")
         .option("gpsd", "HOST:PORT", "gpsd to read", "127.0.0.1:2947")
@@ -551,20 +557,21 @@ int runBridge(int argc, char** argv) {
         .option("stop-repeat-s", "S", "repeat the stop order every S seconds while stopped", "1")
         .option("max-wall-s", "S", "end after S seconds of wall time", "3600")
         .option("latency-json", "FILE", "write the fix-to-order latency and the counters here at exit")
-        .epilogue("reads:   gpsd (TPV, ATT), usv/fleet_state, usv/assignment (its own), usv/obstacle_map\n"
-                  "writes:  usv/vessel_report; NMEA 0183 HSC + PUSVT to the autopilot\n\n" +
-                  dds::ddsFlagsHelp());
+        .epilogue(
+            "reads:   gpsd (TPV, ATT), usv/fleet_state, usv/assignment (its own), usv/obstacle_map\n"
+            "writes:  usv/vessel_report; NMEA 0183 HSC + PUSVT to the autopilot\n\n" +
+            dds::ddsFlagsHelp());
     if (!cli.parse(args)) return 0;
     BridgeConfig config;
     config.scenario = scenario::loadScenario(cli.text("scenario"));
     config.id = static_cast<std::uint16_t>(cli.integer("id", 1, 65535));
     if (config.scenario.findVessel(config.id) == nullptr) {
       throw cli::UsageError("usv_gpsd_bridge: --id " + std::to_string(config.id) + " is not a vessel of " +
-                             config.scenario.source_file);
+                            config.scenario.source_file);
     }
     if (config.scenario.simulation.mode != scenario::TimeMode::kRealTime) {
       throw cli::UsageError("usv_gpsd_bridge: " + config.scenario.source_file +
-                             ": a real boat needs simulation.mode: realtime");
+                            ": a real boat needs simulation.mode: realtime");
     }
     const std::string gpsd = cli.text("gpsd");
     const auto colon = gpsd.rfind(':');
@@ -579,7 +586,8 @@ int runBridge(int argc, char** argv) {
       throw cli::UsageError(std::string("usv_gpsd_bridge: ") + e.what());
     }
     if (config.autopilot.kind == nmea::LineSpec::Kind::kPty) {
-      throw cli::UsageError("usv_gpsd_bridge: --autopilot takes udp:PORT or a device path (the boat side makes the pty)");
+      throw cli::UsageError(
+          "usv_gpsd_bridge: --autopilot takes udp:PORT or a device path (the boat side makes the pty)");
     }
     config.state_timeout_s = cli.number("state-timeout-s", 0.1, 600.0);
     config.assignment_timeout_s = cli.number("assignment-timeout-s", 0.1, 600.0);

@@ -19,7 +19,6 @@
 namespace usv {
 namespace {
 
-
 constexpr std::size_t kMaxPublishedWaypoints = 2048;  // PlannedPath.waypoints bound
 
 class AgentNode {
@@ -57,7 +56,8 @@ class AgentNode {
       std::cout << "agent " << id_ << ": trust: " << refused << std::endl;
     }
     if (wait == node::TickWait::kWorldGone) {
-      std::cerr << "agent " << id_ << ": the world left without a final status; stopping: " << client_.worldGoneReason() << "\n";
+      std::cerr << "agent " << id_ << ": the world left without a final status; stopping: " << client_.worldGoneReason()
+                << "\n";
       return 3;
     }
     if (!guidance_ && wait != node::TickWait::kStopped) {
@@ -95,19 +95,20 @@ class AgentNode {
   void answer(std::uint64_t tick) {
     const msg::VesselState* own = client_.vessel(id_);
     guidance::FollowerOutput out = guidance_->idle();
-    const bool in_hunt = own != nullptr && (own->status() == msg::VESSEL_ACTIVE || own->status() == msg::VESSEL_WAITING);
+    const bool in_hunt =
+        own != nullptr && (own->status() == msg::VESSEL_ACTIVE || own->status() == msg::VESSEL_WAITING);
     // Nothing may escape a control tick: a planning failure stops the vessel, logged.
     if (in_hunt) {
       try {
-      if (const auto& assignment = client_.assignment()) {
-        out = guidance_->steer(id_, node::vesselStateFromMessage(*own), static_cast<double>(own->sim_time_ns()) * 1e-9,
-                               *assignment, client_.fleet());
-        if (out.replanned) publishPath(tick, assignment->epoch());
+        if (const auto& assignment = client_.assignment()) {
+          out = guidance_->steer(id_, node::vesselStateFromMessage(*own),
+                                 static_cast<double>(own->sim_time_ns()) * 1e-9, *assignment, client_.fleet());
+          if (out.replanned) publishPath(tick, assignment->epoch());
+        }
+      } catch (const std::exception& e) {
+        std::cerr << "agent " << id_ << ": tick " << tick << ": " << e.what() << "; holding still\n";
+        out = guidance_->idle();
       }
-    } catch (const std::exception& e) {
-      std::cerr << "agent " << id_ << ": tick " << tick << ": " << e.what() << "; holding still\n";
-      out = guidance_->idle();
-    }
     }
     client_.answer(node::toMessage(id_, tick, out.command));
     ++commands_sent_;
@@ -164,14 +165,15 @@ int runAgent(int argc, char** argv) {
     std::vector<std::string> args = cli::toArgs(argc, argv);
     const dds::DdsOptions dds_options = dds::takeDdsFlags(args);
     cli::CommandLine cli("usv_agent",
-                          "One USV: plans a path (grid A* with the turning-radius smoother) to the virtual\n"
-                          "structure point the coordinator assigns it, and steers along it within the\n"
-                          "vessel's limits, keeping clear of the other USVs and the target.");
+                         "One USV: plans a path (grid A* with the turning-radius smoother) to the virtual\n"
+                         "structure point the coordinator assigns it, and steers along it within the\n"
+                         "vessel's limits, keeping clear of the other USVs and the target.");
     cli.option("id", "N", "vessel id, as listed in the scenario")
         .option("scenario", "FILE", "scenario YAML (see docs/scenario.md)")
-        .epilogue("reads:   usv/fleet_state, usv/assignment (its own), usv/obstacle_map\n"
-                  "writes:  usv/vessel_command, usv/planned_path\n\n" +
-                  dds::ddsFlagsHelp());
+        .epilogue(
+            "reads:   usv/fleet_state, usv/assignment (its own), usv/obstacle_map\n"
+            "writes:  usv/vessel_command, usv/planned_path\n\n" +
+            dds::ddsFlagsHelp());
     if (!cli.parse(args)) return 0;
     const scenario::Scenario scenario = scenario::loadScenario(cli.text("scenario"));
     const auto id = static_cast<std::uint16_t>(cli.integer("id", 1, 65535));
@@ -179,7 +181,7 @@ int runAgent(int argc, char** argv) {
       throw cli::UsageError("usv_agent: --id " + std::to_string(id) + " is not a vessel of " + scenario.source_file);
     }
     dds::Participant participant(node::forTimeMode(dds::withDefaultIdentity(dds_options, "agent-" + std::to_string(id)),
-                                                     scenario.simulation.mode),
+                                                   scenario.simulation.mode),
                                  "usv_agent_" + std::to_string(id));
     AgentNode agent(scenario, id, participant);
     dds::endProcessWithoutTeardown(agent.run());

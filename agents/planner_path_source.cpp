@@ -31,9 +31,9 @@ std::optional<geom::Vec2> nearestFreePoint(const planner::OccupancyGrid& grid, g
   const auto cell = grid.cellOf(p);
   if (cell && grid.isFree(*cell)) return p;
   const int max_ring = static_cast<int>(std::ceil(max_distance_m / grid.resolution_m()));
-  const planner::Cell centre = cell.value_or(planner::Cell{
-      static_cast<int>(std::floor((p.x - grid.origin_m().x) / grid.resolution_m())),
-      static_cast<int>(std::floor((p.y - grid.origin_m().y) / grid.resolution_m()))});
+  const planner::Cell centre =
+      cell.value_or(planner::Cell{static_cast<int>(std::floor((p.x - grid.origin_m().x) / grid.resolution_m())),
+                                  static_cast<int>(std::floor((p.y - grid.origin_m().y) / grid.resolution_m()))});
   for (int ring = 1; ring <= max_ring; ++ring) {
     std::optional<geom::Vec2> best;
     double best_distance = 0.0;
@@ -109,7 +109,8 @@ class PlannerPathSource final : public guidance::PathSource {
 
 }  // namespace
 
-std::unique_ptr<guidance::PathSource> makePathSource(const scenario::Scenario& scenario, const dds::ObstacleMapData& map) {
+std::unique_ptr<guidance::PathSource> makePathSource(const scenario::Scenario& scenario,
+                                                     const dds::ObstacleMapData& map) {
   return std::make_unique<PlannerPathSource>(scenario, map);
 }
 

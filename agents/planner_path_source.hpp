@@ -10,6 +10,7 @@
 namespace usv {
 
 /// Planner for the map received over DDS, configured by the scenario's planner section.
-std::unique_ptr<guidance::PathSource> makePathSource(const scenario::Scenario& scenario, const dds::ObstacleMapData& map);
+std::unique_ptr<guidance::PathSource> makePathSource(const scenario::Scenario& scenario,
+                                                     const dds::ObstacleMapData& map);
 
 }  // namespace usv

@@ -96,7 +96,8 @@ class CoordinatorNode {
     }
     if (primary_status_) reportStandby();
     if (wait == node::TickWait::kWorldGone) {
-      std::cerr << "coordinator: the world left without a final status; stopping: " << client_.worldGoneReason() << "\n";
+      std::cerr << "coordinator: the world left without a final status; stopping: " << client_.worldGoneReason()
+                << "\n";
       return 3;
     }
     return 0;
@@ -125,7 +126,8 @@ class CoordinatorNode {
     options.on_writer_matched = [primary = primary_](const dds::WriterId& writer, bool matched) {
       primary->noteWriterMatched(dds::participantOf(writer), matched);
     };
-    primary_status_ = std::make_unique<dds::Subscriber<dds::HuntStatusTopic>>(participant, scenario_.vessels.size(), options);
+    primary_status_ =
+        std::make_unique<dds::Subscriber<dds::HuntStatusTopic>>(participant, scenario_.vessels.size(), options);
     primary_assignments_ =
         std::make_unique<dds::Subscriber<dds::AssignmentTopic>>(participant, scenario_.vessels.size(), options);
   }
@@ -181,11 +183,11 @@ class CoordinatorNode {
 
   void reportStandby() {
     takePrimarySamples();
-    std::cout << "usv-standby: took_over=" << (standby_.tookOver() ? 1 : 0) << " in_step=" << (standby_.inStep() ? 1 : 0)
-              << " compared_ticks=" << standby_.comparedTicks()
+    std::cout << "usv-standby: took_over=" << (standby_.tookOver() ? 1 : 0)
+              << " in_step=" << (standby_.inStep() ? 1 : 0) << " compared_ticks=" << standby_.comparedTicks()
               << " compared_assignments=" << standby_.comparedAssignments() << " mismatches=" << standby_.mismatches()
-              << " longest_gap_ticks=" << standby_.longestGapTicks() << " longest_gap_wall_s=" << standby_.longestGapWall_s()
-              << std::endl;
+              << " longest_gap_ticks=" << standby_.longestGapTicks()
+              << " longest_gap_wall_s=" << standby_.longestGapWall_s() << std::endl;
     writeStandbyReport();
   }
 
@@ -244,9 +246,8 @@ class CoordinatorNode {
     options.validate_with_fcl = false;
     planner_ = std::make_unique<planner::Planner>(scenario_.map.bounds, scenario_.map.true_obstacles,
                                                   scenario_.map.planning_obstacles, scenario_.planner, options);
-    return std::make_unique<hunt::PaperCoordinator>(p, [this](std::uint16_t, geom::Vec2 from, geom::Vec2 to) {
-      return travelTime(from, to);
-    });
+    return std::make_unique<hunt::PaperCoordinator>(
+        p, [this](std::uint16_t, geom::Vec2 from, geom::Vec2 to) { return travelTime(from, to); });
   }
 
   double travelTime(geom::Vec2 from, geom::Vec2 to) {
@@ -284,7 +285,8 @@ class CoordinatorNode {
       // The bus carries the velocity through the water; the hunt predicts the target's track
       // over ground, so its snapshot takes the velocity and the course over ground.
       target.velocity_mps += current.at(target.position_m);
-      if (geom::norm(target.velocity_mps) > kMinCourseSpeed_mps) target.heading_rad = geom::headingOf(target.velocity_mps);
+      if (geom::norm(target.velocity_mps) > kMinCourseSpeed_mps)
+        target.heading_rad = geom::headingOf(target.velocity_mps);
     }
     std::vector<hunt::VesselSnapshot> active;
     for (std::uint16_t id : ids_) {
@@ -368,18 +370,19 @@ int runCoordinator(int argc, char** argv) {
     std::vector<std::string> args = cli::toArgs(argc, argv);
     const dds::DdsOptions dds_options = dds::takeDdsFlags(args);
     cli::CommandLine cli("usv_coordinator",
-                          "Assigns each active USV its virtual structure point every tick: the paper's hunt\n"
-                          "(U-shaped ambush, encircling and capture circles, blocking fan) or a baseline's\n"
-                          "ring; re-solves the assignment (Hungarian) when the fleet or the phase changes.");
+                         "Assigns each active USV its virtual structure point every tick: the paper's hunt\n"
+                         "(U-shaped ambush, encircling and capture circles, blocking fan) or a baseline's\n"
+                         "ring; re-solves the assignment (Hungarian) when the fleet or the phase changes.");
     cli.option("scenario", "FILE", "scenario YAML (see docs/scenario.md)")
         .option("out", "DIR", "run folder for assignments.csv (none when empty)", "")
         .flag("standby",
               "hot standby: compute every tick in the shadow of the coordinator in charge (start it\n"
               "with the run), compare with what that one publishes, and take over when it has gone;\n"
               "writes DIR/standby.json (docs/deploy.md, \"Hot-standby coordinator\")")
-        .epilogue("reads:   usv/fleet_state\n"
-                  "writes:  usv/assignment, usv/hunt_status\n\n" +
-                  dds::ddsFlagsHelp());
+        .epilogue(
+            "reads:   usv/fleet_state\n"
+            "writes:  usv/assignment, usv/hunt_status\n\n" +
+            dds::ddsFlagsHelp());
     if (!cli.parse(args)) return 0;
     const scenario::Scenario scenario = scenario::loadScenario(cli.text("scenario"));
     const bool standby = cli.has("standby");
@@ -392,7 +395,7 @@ int runCoordinator(int argc, char** argv) {
       CoordinatorNode coordinator(scenario, participant, cli.text("out"), standby);
       status = coordinator.run();
       usv::node::exitIfTeardownHangs(status);  // the node's own teardown (its DDS writers) may hang on a lossy link
-    }  // assignments.csv is closed here
+    }                                          // assignments.csv is closed here
     dds::endProcessWithoutTeardown(status);
   });
 }

@@ -24,8 +24,8 @@ struct OmplProblem {
 };
 
 struct OmplRun {
-  bool solved = false;          // an exact solution was found
-  double time_ms = 0.0;         // setup + solve (+ simplification)
+  bool solved = false;   // an exact solution was found
+  double time_ms = 0.0;  // setup + solve (+ simplification)
   double length_m = 0.0;
   double turning_deg = 0.0;
   double max_curvature = 0.0;

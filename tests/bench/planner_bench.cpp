@@ -45,15 +45,15 @@ struct Query {
 struct Row {
   std::string method;
   int runs = 0;
-  int successes = 0;          // found and valid (clear of the planning shapes, curvature <= 1/R)
-  double time_ms = NAN;       // median
+  int successes = 0;     // found and valid (clear of the planning shapes, curvature <= 1/R)
+  double time_ms = NAN;  // median
   double time_search_ms = NAN, time_simplify_ms = NAN, time_smooth_ms = NAN, time_validate_ms = NAN;
-  double length_m = NAN;      // median
-  double ratio = NAN;         // length / lower bound
-  double turning_deg = NAN;   // median
-  double max_curvature = NAN; // max over runs
-  double min_clearance_m = NAN;      // min over runs (planning shapes)
-  double min_clearance_true_m = NAN; // min over runs (true obstacles)
+  double length_m = NAN;              // median
+  double ratio = NAN;                 // length / lower bound
+  double turning_deg = NAN;           // median
+  double max_curvature = NAN;         // max over runs
+  double min_clearance_m = NAN;       // min over runs (planning shapes)
+  double min_clearance_true_m = NAN;  // min over runs (true obstacles)
   bool collision_free = true;
   bool curvature_ok = true;
   double nodes_expanded = NAN;
@@ -109,7 +109,8 @@ constexpr const char* kSummary =
 
 int main(int argc, char** argv) {
   usv::cli::CommandLine cli("planner_bench", kSummary);
-  cli.option("scenarios", "DIR", "folder of paper_scene1.yaml and paper_scene2.yaml", USV_SOURCE_DIR "/deploy/scenarios")
+  cli.option("scenarios", "DIR", "folder of paper_scene1.yaml and paper_scene2.yaml",
+             USV_SOURCE_DIR "/deploy/scenarios")
       .option("repeats", "N", "runs per query and method; medians are reported", "5")
       .option("json", "FILE", "also write the JSON here")
       .option("markdown", "FILE", "also write the Markdown table here")
@@ -166,8 +167,24 @@ int main(int argc, char** argv) {
       {s1, {-55, -284}, {291, -49}},
       {s2, {181, -419}, {-84, 103}, 0.90211, 701.87774, 161.0 + 15.48 / 60.0, 0.66402, 678.60917, 87.0 + 6.83 / 60.0},
       {s2, {-94, -27}, {347, -451}, 0.97951, 725.15104, -1, 0.61845, 709.13587, 44.0 + 15.34 / 60.0},
-      {s2, {400, 400}, {-400, -400}, 1.24851, 1634.9875, 109.0 + 84.18 / 60.0, 0.75112, 1568.27831, 105.0 + 75.18 / 60.0},
-      {s2, {400, -400}, {-400, 400}, 1.190011, 1612.83788, 141.0 + 48.94 / 60.0, 0.74848, 1567.15489, 134.0 + 45.37 / 60.0},
+      {s2,
+       {400, 400},
+       {-400, -400},
+       1.24851,
+       1634.9875,
+       109.0 + 84.18 / 60.0,
+       0.75112,
+       1568.27831,
+       105.0 + 75.18 / 60.0},
+      {s2,
+       {400, -400},
+       {-400, 400},
+       1.190011,
+       1612.83788,
+       141.0 + 48.94 / 60.0,
+       0.74848,
+       1567.15489,
+       134.0 + 45.37 / 60.0},
   };
 
   std::vector<QueryResult> results;
@@ -218,7 +235,7 @@ int main(int argc, char** argv) {
     for (planner::Method method : {planner::Method::kProposed, planner::Method::kBSpline, planner::Method::kAStar}) {
       request.method = method;
       Row row;
-      row.method = method == planner::Method::kProposed ? "proposed (A* + simplification + Algorithm 1)"
+      row.method = method == planner::Method::kProposed  ? "proposed (A* + simplification + Algorithm 1)"
                    : method == planner::Method::kBSpline ? "A* + B-spline"
                                                          : "A* (grid path)";
       std::vector<double> t, ts, tsi, tsm, tv, len, turn, nodes;
@@ -239,10 +256,13 @@ int main(int argc, char** argv) {
         len.push_back(m.length_m);
         turn.push_back(m.total_turning_deg);
         nodes.push_back(static_cast<double>(m.nodes_expanded));
-        row.max_curvature = std::isnan(row.max_curvature) ? m.max_curvature : std::max(row.max_curvature, m.max_curvature);
-        row.min_clearance_m = std::isnan(row.min_clearance_m) ? m.min_clearance_m : std::min(row.min_clearance_m, m.min_clearance_m);
-        row.min_clearance_true_m = std::isnan(row.min_clearance_true_m) ? m.min_clearance_true_m
-                                                                         : std::min(row.min_clearance_true_m, m.min_clearance_true_m);
+        row.max_curvature =
+            std::isnan(row.max_curvature) ? m.max_curvature : std::max(row.max_curvature, m.max_curvature);
+        row.min_clearance_m =
+            std::isnan(row.min_clearance_m) ? m.min_clearance_m : std::min(row.min_clearance_m, m.min_clearance_m);
+        row.min_clearance_true_m = std::isnan(row.min_clearance_true_m)
+                                       ? m.min_clearance_true_m
+                                       : std::min(row.min_clearance_true_m, m.min_clearance_true_m);
         row.collision_free = row.collision_free && m.collision_free;
         row.curvature_ok = row.curvature_ok && m.curvature_ok;
         if (m.collision_free && m.curvature_ok) ++row.successes;
@@ -283,7 +303,8 @@ int main(int argc, char** argv) {
       std::vector<std::pair<std::string, std::pair<usv::bench::OmplPlanner, double>>> variants;
       variants.push_back({"OMPL RRTConnect + simplification", {usv::bench::OmplPlanner::kRRTConnectSimplified, 5.0}});
       for (double b : ompl_budgets) {
-        variants.push_back({"OMPL Informed RRT* (" + num(b, b < 1 ? 1 : 0) + " s)", {usv::bench::OmplPlanner::kInformedRRTStar, b}});
+        variants.push_back(
+            {"OMPL Informed RRT* (" + num(b, b < 1 ? 1 : 0) + " s)", {usv::bench::OmplPlanner::kInformedRRTStar, b}});
       }
       for (const auto& [name, how] : variants) {
         Row row;
@@ -300,10 +321,13 @@ int main(int argc, char** argv) {
           }
           len.push_back(run.length_m);
           turn.push_back(run.turning_deg);
-          row.max_curvature = std::isnan(row.max_curvature) ? run.max_curvature : std::max(row.max_curvature, run.max_curvature);
-          row.min_clearance_m = std::isnan(row.min_clearance_m) ? run.min_clearance_m : std::min(row.min_clearance_m, run.min_clearance_m);
-          row.min_clearance_true_m = std::isnan(row.min_clearance_true_m) ? run.min_clearance_true_m
-                                                                           : std::min(row.min_clearance_true_m, run.min_clearance_true_m);
+          row.max_curvature =
+              std::isnan(row.max_curvature) ? run.max_curvature : std::max(row.max_curvature, run.max_curvature);
+          row.min_clearance_m = std::isnan(row.min_clearance_m) ? run.min_clearance_m
+                                                                : std::min(row.min_clearance_m, run.min_clearance_m);
+          row.min_clearance_true_m = std::isnan(row.min_clearance_true_m)
+                                         ? run.min_clearance_true_m
+                                         : std::min(row.min_clearance_true_m, run.min_clearance_true_m);
           row.collision_free = row.collision_free && run.collision_free;
           if (run.collision_free) ++row.successes;
           if (!run.collision_free) {
@@ -345,29 +369,30 @@ int main(int argc, char** argv) {
     }
     results.push_back(std::move(qr));
   }
-  const double total_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - bench_t0).count();
+  const double total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - bench_t0).count();
 
   // Markdown, in the shape of Table 3.
   std::ostringstream md;
   md << "# Planner benchmark (Table 3 of Chen et al., rebuilt scenes)\n\n"
      << "1 m cells; R = turning radius; lower bound = Euclidean shortest path among the expanded obstacles "
         "(visibility graph); times are medians over "
-     << repeats << " runs of the whole pipeline (search, simplification, smoothing, validation); lengths and "
+     << repeats
+     << " runs of the whole pipeline (search, simplification, smoothing, validation); lengths and "
         "turning are medians; clearance is the minimum over runs; valid = found, clear of the expanded obstacles "
         "and curvature <= 1/R (successes / runs).\n\n";
-  md << "| Scene | Start | End | Algorithm | Planning time (ms) | Path length (m) | / lower bound | Total turning (deg) "
+  md << "| Scene | Start | End | Algorithm | Planning time (ms) | Path length (m) | / lower bound | Total turning "
+        "(deg) "
         "| Max curvature (1/m) | Min clearance exp. / true (m) | Valid |\n";
   md << "|---|---|---|---|---:|---:|---:|---:|---:|---:|---|\n";
   for (const QueryResult& qr : results) {
     md << "| " << qr.scene << " | " << point(qr.query.start) << " | " << point(qr.query.goal)
-       << " | *lower bound (visibility graph)*; straight line " << num(qr.straight_m) << " m; R = " << num(qr.turning_radius_m, 1)
-       << " m | | " << num(qr.lower_bound_m) << " | 1.0000 | | | | |\n";
+       << " | *lower bound (visibility graph)*; straight line " << num(qr.straight_m)
+       << " m; R = " << num(qr.turning_radius_m, 1) << " m | | " << num(qr.lower_bound_m) << " | 1.0000 | | | | |\n";
     for (const Row& row : qr.rows) {
-      md << "| | | | " << row.method << " | " << num(row.time_ms, row.time_ms < 100 ? 3 : 1) << " | " << num(row.length_m)
-         << " | " << num(row.ratio, 4) << " | " << num(row.turning_deg, 1) << " | " << num(row.max_curvature, 4)
-         << " | " << num(row.min_clearance_m, 3) << " / " << num(row.min_clearance_true_m) << " | " << row.successes << "/"
-         << row.runs << (row.note.empty() ? "" : " (" + row.note + ")") << " |\n";
+      md << "| | | | " << row.method << " | " << num(row.time_ms, row.time_ms < 100 ? 3 : 1) << " | "
+         << num(row.length_m) << " | " << num(row.ratio, 4) << " | " << num(row.turning_deg, 1) << " | "
+         << num(row.max_curvature, 4) << " | " << num(row.min_clearance_m, 3) << " / " << num(row.min_clearance_true_m)
+         << " | " << row.successes << "/" << row.runs << (row.note.empty() ? "" : " (" + row.note + ")") << " |\n";
     }
     if (qr.query.paper_proposed_m > 0) {
       md << "| | | | *paper: A* + B-spline* | " << num(qr.query.paper_bspline_s * 1000.0, 1) << " | "
@@ -378,7 +403,8 @@ int main(int argc, char** argv) {
   }
   // Targets on paper_scene2.
   md << "\n## Targets (paper_scene2, proposed)\n\n| Query | time <= 10 ms | length <= 1.02 x bound | curvature <= 1/R "
-        "| no collision | shorter than A* + B-spline | less turning than A* + B-spline |\n|---|---|---|---|---|---|---|\n";
+        "| no collision | shorter than A* + B-spline | less turning than A* + B-spline "
+        "|\n|---|---|---|---|---|---|---|\n";
   bool all_pass = true;
   for (const QueryResult& qr : results) {
     if (qr.scene != "paper_scene2") continue;
@@ -396,14 +422,14 @@ int main(int argc, char** argv) {
   md << "\nTotal benchmark time " << num(total_s, 1) << " s.\n";
 
   std::ostringstream js;
-  js << "{\n  \"repeats\": " << repeats << ",\n  \"total_time_s\": " << jnum(total_s) << ",\n  \"targets_met\": "
-     << (all_pass ? "true" : "false") << ",\n  \"queries\": [\n";
+  js << "{\n  \"repeats\": " << repeats << ",\n  \"total_time_s\": " << jnum(total_s)
+     << ",\n  \"targets_met\": " << (all_pass ? "true" : "false") << ",\n  \"queries\": [\n";
   for (std::size_t i = 0; i < results.size(); ++i) {
     const QueryResult& qr = results[i];
     js << "    {\"scene\": \"" << qr.scene << "\", \"start\": [" << qr.query.start.x << ", " << qr.query.start.y
-       << "], \"goal\": [" << qr.query.goal.x << ", " << qr.query.goal.y << "], \"straight_line_m\": " << jnum(qr.straight_m)
-       << ", \"lower_bound_m\": " << jnum(qr.lower_bound_m) << ", \"turning_radius_m\": " << jnum(qr.turning_radius_m)
-       << ",\n     \"methods\": [\n";
+       << "], \"goal\": [" << qr.query.goal.x << ", " << qr.query.goal.y
+       << "], \"straight_line_m\": " << jnum(qr.straight_m) << ", \"lower_bound_m\": " << jnum(qr.lower_bound_m)
+       << ", \"turning_radius_m\": " << jnum(qr.turning_radius_m) << ",\n     \"methods\": [\n";
     for (std::size_t k = 0; k < qr.rows.size(); ++k) {
       const Row& r = qr.rows[k];
       js << "       {\"method\": \"" << r.method << "\", \"runs\": " << r.runs << ", \"valid_runs\": " << r.successes
@@ -412,8 +438,9 @@ int main(int argc, char** argv) {
          << ", \"time_validate_ms\": " << jnum(r.time_validate_ms) << ", \"length_m\": " << jnum(r.length_m)
          << ", \"length_ratio\": " << jnum(r.ratio) << ", \"total_turning_deg\": " << jnum(r.turning_deg)
          << ", \"max_curvature\": " << jnum(r.max_curvature) << ", \"min_clearance_m\": " << jnum(r.min_clearance_m)
-         << ", \"min_clearance_true_m\": " << jnum(r.min_clearance_true_m) << ", \"collision_free\": "
-         << (r.collision_free ? "true" : "false") << ", \"curvature_ok\": " << (r.curvature_ok ? "true" : "false")
+         << ", \"min_clearance_true_m\": " << jnum(r.min_clearance_true_m)
+         << ", \"collision_free\": " << (r.collision_free ? "true" : "false")
+         << ", \"curvature_ok\": " << (r.curvature_ok ? "true" : "false")
          << ", \"nodes_expanded\": " << jnum(r.nodes_expanded) << "}" << (k + 1 < qr.rows.size() ? "," : "") << "\n";
     }
     js << "     ]}" << (i + 1 < results.size() ? "," : "") << "\n";

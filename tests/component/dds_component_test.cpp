@@ -143,8 +143,7 @@ void expectContract(dds::Participant& participant, std::size_t fleet) {
   EXPECT_EQ(w.resource_limits().max_samples_per_instance, writer_depth);
   EXPECT_EQ(r.history().kind, fdds::KEEP_LAST_HISTORY_QOS);
   EXPECT_EQ(r.history().depth, 1);
-  const auto durability =
-      command || report ? fdds::VOLATILE_DURABILITY_QOS : fdds::TRANSIENT_LOCAL_DURABILITY_QOS;
+  const auto durability = command || report ? fdds::VOLATILE_DURABILITY_QOS : fdds::TRANSIENT_LOCAL_DURABILITY_QOS;
   EXPECT_EQ(w.durability().kind, durability);
   EXPECT_EQ(r.durability().kind, durability);
   EXPECT_EQ(w.data_sharing().kind(), fdds::OFF);
@@ -172,8 +171,7 @@ TEST(QosContract, EveryTopicGetsTheDocumentedQosAndFleetSizedLimits) {
   dds::Participant participant(localhostOptions(), "qos-check");
   const fdds::DomainParticipantQos& qos = participant.native().get_qos();
   EXPECT_EQ(nanoseconds(qos.wire_protocol().builtin.discovery_config.leaseDuration), 1'000'000'000);
-  EXPECT_EQ(nanoseconds(qos.wire_protocol().builtin.discovery_config.leaseDuration_announcementperiod),
-            250'000'000);
+  EXPECT_EQ(nanoseconds(qos.wire_protocol().builtin.discovery_config.leaseDuration_announcementperiod), 250'000'000);
   EXPECT_FALSE(qos.transport().use_builtin_transports);
   EXPECT_EQ(qos.transport().user_transports.size(), 2u);
   constexpr std::size_t kFleet = 30;
@@ -342,8 +340,7 @@ dds::ObstacleMapData largeMap(std::size_t polygons, std::size_t vertices_per_pol
     }
     map.true_obstacles.emplace_back("island-" + std::to_string(i), geom::Polygon(std::move(ring)));
   }
-  map.planning_obstacles =
-      geom::expandForPlanning(map.true_obstacles, map.expansion_coefficient, map.safety_margin_m);
+  map.planning_obstacles = geom::expandForPlanning(map.true_obstacles, map.expansion_coefficient, map.safety_margin_m);
   return map;
 }
 
@@ -352,8 +349,8 @@ void expectLateJoinerGetsLargeMap(const dds::DdsOptions& options) {
   const dds::ObstacleMapData map = largeMap(kPolygons, 24);
   const msg::ObstacleMap message = dds::toMessage(map);
   msg::ObstacleMapPubSubType type_support;
-  std::cout << "obstacle map sample: " << type_support.getSerializedSizeProvider(
-                                               const_cast<msg::ObstacleMap*>(&message))() << " bytes\n";
+  std::cout << "obstacle map sample: "
+            << type_support.getSerializedSizeProvider(const_cast<msg::ObstacleMap*>(&message))() << " bytes\n";
 
   dds::Participant world(options, "world");
   dds::Publisher<dds::ObstacleMapTopic> publisher(world, 1);
@@ -374,13 +371,9 @@ void expectLateJoinerGetsLargeMap(const dds::DdsOptions& options) {
             map.true_obstacles[kPolygons - 1].polygon()->vertices());
 }
 
-TEST(ObstacleMap, LargeMapReachesALateJoinerOverSharedMemory) {
-  expectLateJoinerGetsLargeMap(localhostOptions());
-}
+TEST(ObstacleMap, LargeMapReachesALateJoinerOverSharedMemory) { expectLateJoinerGetsLargeMap(localhostOptions()); }
 
-TEST(ObstacleMap, LargeMapReachesALateJoinerAsUdpFragments) {
-  expectLateJoinerGetsLargeMap(udpOnlyOptions());
-}
+TEST(ObstacleMap, LargeMapReachesALateJoinerAsUdpFragments) { expectLateJoinerGetsLargeMap(udpOnlyOptions()); }
 
 // ---- liveliness of command writers ---------------------------------------------------------
 
@@ -403,8 +396,8 @@ class LivelinessRecorder {
   }
   std::size_t aliveEvents() const {
     std::lock_guard<std::mutex> lock(mutex_);
-    return static_cast<std::size_t>(std::count_if(events_.begin(), events_.end(),
-                                                  [](const auto& event) { return event.alive; }));
+    return static_cast<std::size_t>(
+        std::count_if(events_.begin(), events_.end(), [](const auto& event) { return event.alive; }));
   }
 
  private:
@@ -432,10 +425,12 @@ TEST(Liveliness, DeletingACommandWriterIsNoticedAsLivelinessLost) {
   ASSERT_TRUE(commands.waitForData(kDataTimeout));
   // Asserting while waiting: a starved test process must not let the 500 ms lease lapse
   // here, or the loss seen below would be the lease's, not the deletion's.
-  ASSERT_TRUE(eventually([&] {
-    publisher->assertLiveliness();
-    return commands.counters().alive_writers == 1;
-  }, kDataTimeout));
+  ASSERT_TRUE(eventually(
+      [&] {
+        publisher->assertLiveliness();
+        return commands.counters().alive_writers == 1;
+      },
+      kDataTimeout));
 
   publisher.reset();
   ASSERT_TRUE(eventually([&] { return recorder.sawLost(5); }, kDataTimeout));
@@ -503,7 +498,8 @@ std::vector<UdpSocket> udpSockets(const std::string& table) {
     fields >> slot >> local;
     const auto colon = local.find(':');
     if (colon == std::string::npos) continue;
-    sockets.push_back({local.substr(0, colon), static_cast<unsigned>(std::stoul(local.substr(colon + 1), nullptr, 16))});
+    sockets.push_back(
+        {local.substr(0, colon), static_cast<unsigned>(std::stoul(local.substr(colon + 1), nullptr, 16))});
   }
   return sockets;
 }
@@ -531,8 +527,7 @@ TEST(LocalhostProfile, BindsOnlyLoopbackAndJoinsNoMulticastGroup) {
   const auto sockets = udpSockets("/proc/net/udp");
   ASSERT_FALSE(sockets.empty()) << "no UDP socket at all: is this running in the namespace?";
   for (const UdpSocket& socket : sockets) {
-    EXPECT_EQ(socket.local_address, "0100007F") << "UDP socket on port " << socket.port
-                                                << " is not bound to 127.0.0.1";
+    EXPECT_EQ(socket.local_address, "0100007F") << "UDP socket on port " << socket.port << " is not bound to 127.0.0.1";
   }
   EXPECT_TRUE(udpSockets("/proc/net/udp6").empty()) << "an IPv6 UDP socket is open";
   for (const std::string& group : multicastGroups()) {
@@ -600,10 +595,10 @@ TEST(ProfileErrors, MissingParticipantProfileIsNamed) {
 TEST(ProfileErrors, MissingDataProfilesAreNamed) {
   dds::DdsOptions options = localhostOptions();
   options.participant_profile = "usv.test.lonely";
-  options.profile_file = writeFile(
-      "lonely.xml",
-      "<dds xmlns=\"http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles\"><profiles>"
-      "<participant profile_name=\"usv.test.lonely\"><rtps/></participant></profiles></dds>");
+  options.profile_file =
+      writeFile("lonely.xml",
+                "<dds xmlns=\"http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles\"><profiles>"
+                "<participant profile_name=\"usv.test.lonely\"><rtps/></participant></profiles></dds>");
   const std::string error = errorOf(options);
   EXPECT_NE(error.find("usv.state.writer"), std::string::npos) << error;
   EXPECT_NE(error.find("/dev/shm/topics_qos.xml"), std::string::npos) << error;

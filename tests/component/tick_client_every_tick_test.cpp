@@ -67,7 +67,9 @@ struct World {
   dds::Participant participant{localhostOptions(), "world"};
   dds::Publisher<dds::FleetStateTopic> fleet_states{participant, 1};
   // One instance, KEEP_LAST 1: each is acknowledged before the next replaces it.
-  bool write(const msg::FleetState& f) { return fleet_states.write(f) && fleet_states.waitForAcknowledgments(kMatchTimeout); }
+  bool write(const msg::FleetState& f) {
+    return fleet_states.write(f) && fleet_states.waitForAcknowledgments(kMatchTimeout);
+  }
 };
 
 TEST(TickClientEveryTick, ReturnsEveryTickInOrderWhereAPlainClientSkipsToTheNewest) {

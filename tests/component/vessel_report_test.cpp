@@ -118,8 +118,8 @@ class Boat {
 
 TEST(VesselReport, WorldRepublishesRefusesBadOnesAndLosesAndRegainsTheBoat) {
   const scenario::Scenario scenario = scenario::parseScenario(kScenario, "vessel_report_test.yaml");
-  const std::filesystem::path out = std::filesystem::temp_directory_path() /
-                                    ("vessel_report_test." + std::to_string(::getpid()));
+  const std::filesystem::path out =
+      std::filesystem::temp_directory_path() / ("vessel_report_test." + std::to_string(::getpid()));
   std::filesystem::create_directories(out);
 
   dds::Participant world_side(localhostOptions(), "world");
@@ -161,10 +161,20 @@ TEST(VesselReport, WorldRepublishesRefusesBadOnesAndLosesAndRegainsTheBoat) {
     boat.writer().write(backwards);
     boat.sail(200ms);
   }
-  EXPECT_TRUE(eventually([&] { const auto s = stateOf1(); return s && s->x_m() == boat.last().x_m(); }, kStateTimeout));
+  EXPECT_TRUE(eventually(
+      [&] {
+        const auto s = stateOf1();
+        return s && s->x_m() == boat.last().x_m();
+      },
+      kStateTimeout));
 
   // 3. Silence: stale after 1 s, lost after 2 s.
-  EXPECT_TRUE(eventually([&] { const auto s = stateOf1(); return s && s->status() == msg::VESSEL_LOST; }, kStateTimeout))
+  EXPECT_TRUE(eventually(
+      [&] {
+        const auto s = stateOf1();
+        return s && s->status() == msg::VESSEL_LOST;
+      },
+      kStateTimeout))
       << "vessel 1 was not lost when its reports stopped";
 
   // 4. Reports again (the boat sailed on meanwhile): active again, at the new position.

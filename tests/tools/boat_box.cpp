@@ -30,7 +30,7 @@ namespace usv {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-constexpr double kStep_s = 0.05;          // physics step of the boat, s
+constexpr double kStep_s = 0.05;            // physics step of the boat, s
 constexpr std::int64_t kStepNs = 50000000;  // the same, ns
 constexpr double kKnotsPerMps = 3600.0 / 1852.0;
 
@@ -63,8 +63,7 @@ struct Latency {
 
 class BoatBox {
  public:
-  explicit BoatBox(const BoatConfig& config)
-      : config_(config), frame_(config.origin), gps_(config.gps_link) {
+  explicit BoatBox(const BoatConfig& config) : config_(config), frame_(config.origin), gps_(config.gps_link) {
     const scenario::VesselSpec* spec = config.scenario.findVessel(config.id);
     state_.position_m = spec->start_m;
     state_.heading_rad = spec->start_heading_rad;
@@ -87,7 +86,8 @@ class BoatBox {
     const Clock::time_point start = Clock::now();
     // A step is integrated once its interval has passed, so a fix's time (start + steps x
     // step) is never ahead of the wall clock.
-    Clock::time_point next_step = start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(kStep_s));
+    Clock::time_point next_step =
+        start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(kStep_s));
     Clock::time_point next_fix = start;
     Clock::time_point next_progress = start + std::chrono::seconds(1);
     last_order_ = start;
@@ -128,7 +128,8 @@ class BoatBox {
         next_progress += std::chrono::seconds(1);
       }
       // Sleep until the next step, the next order or a signal, whichever comes first.
-      const auto wait = std::chrono::duration_cast<std::chrono::milliseconds>(std::min(next_step, next_fix) - Clock::now());
+      const auto wait =
+          std::chrono::duration_cast<std::chrono::milliseconds>(std::min(next_step, next_fix) - Clock::now());
       pollfd fds[2] = {{orders_fd_, POLLIN, 0}, {gps_.fd(), POLLIN, 0}};
       if (poll(fds, 2, static_cast<int>(std::max<long>(0, wait.count()))) > 0) {
         if (fds[0].revents & POLLIN) readOrders();
@@ -137,9 +138,9 @@ class BoatBox {
     }
     progress(std::chrono::duration<double>(Clock::now() - start).count());
     std::cout << "boat box: orders " << reader_.counters().summary() << std::endl;
-    std::cout << "boat box: stop orders " << stop_orders_ << ", lost-link stops " << lost_link_stops_ << ", fixes written "
-              << fixes_written_ << " (" << no_fix_written_ << " without a fix), bad sentences written " << bad_written_
-              << std::endl;
+    std::cout << "boat box: stop orders " << stop_orders_ << ", lost-link stops " << lost_link_stops_
+              << ", fixes written " << fixes_written_ << " (" << no_fix_written_
+              << " without a fix), bad sentences written " << bad_written_ << std::endl;
     if (!latency_.samples_s.empty()) {
       std::cout << "boat box: fix-to-order latency over " << latency_.samples_s.size() << " orders: median "
                 << latency_.quantile(0.5) * 1e3 << " ms, p95 " << latency_.quantile(0.95) * 1e3 << " ms" << std::endl;
@@ -203,7 +204,8 @@ class BoatBox {
       }
       if (order->stop) {
         if (!stopped_ || underway_) {
-          std::cout << "boat box: stop order (" << (order->reason.empty() ? "no reason" : order->reason) << ")" << std::endl;
+          std::cout << "boat box: stop order (" << (order->reason.empty() ? "no reason" : order->reason) << ")"
+                    << std::endl;
         }
         ++stop_orders_;
         last_stop_reason_ = order->reason;
@@ -274,12 +276,12 @@ class BoatBox {
     std::vector<std::string> bad;
     std::string wrong_sum = good;
     wrong_sum[wrong_sum.size() - 3] = wrong_sum[wrong_sum.size() - 3] == '0' ? '1' : '0';
-    bad.push_back(wrong_sum);                                                  // checksum error
-    bad.push_back(good.substr(0, good.size() / 2) + "\r\n");                   // truncated
+    bad.push_back(wrong_sum);                                                                  // checksum error
+    bad.push_back(good.substr(0, good.size() / 2) + "\r\n");                                   // truncated
     bad.push_back(nmea::frame("GPGGA,123519,9507.038,N,01131.000,E,8,12,0.8,0.0,M,0.0,M,,"));  // latitude 95
-    bad.push_back(nmea::frame("GPRMC,256199,A,4807.038,N,01131.000,E,5.0,84.4,151226,,,A"));  // hour 25
-    bad.push_back(nmea::frame("HEHDT,400.0,T"));                               // heading 400
-    bad.push_back("$GP\x01\x02garbage,,,*ZZ\r\n");                             // line noise
+    bad.push_back(nmea::frame("GPRMC,256199,A,4807.038,N,01131.000,E,5.0,84.4,151226,,,A"));   // hour 25
+    bad.push_back(nmea::frame("HEHDT,400.0,T"));                                               // heading 400
+    bad.push_back("$GP\x01\x02garbage,,,*ZZ\r\n");                                             // line noise
     for (const std::string& s : bad) {
       if (nmea::writeAll(gps_.fd(), s)) ++bad_written_;
     }
@@ -289,7 +291,10 @@ class BoatBox {
   void progress(double elapsed_s) {
     std::cout << "boat box: t=" << elapsed_s << " s x=" << state_.position_m.x << " y=" << state_.position_m.y
               << " heading=" << nmea::headingDegFromYaw(state_.heading_rad) << " deg speed=" << state_.surge_mps
-              << " m/s fix=" << (fix_ok_ ? "ok" : "lost") << " " << (stopped_ ? "stopped" : underway_ ? "underway" : "waiting")
+              << " m/s fix=" << (fix_ok_ ? "ok" : "lost") << " "
+              << (stopped_    ? "stopped"
+                  : underway_ ? "underway"
+                              : "waiting")
               << " orders=" << reader_.counters().accepted << std::endl;
   }
 
@@ -297,15 +302,17 @@ class BoatBox {
     if (config_.report_path.empty()) return;
     std::ofstream out(config_.report_path);
     const nmea::Counters& c = reader_.counters();
-    out << "{\n  \"vessel_id\": " << config_.id << ",\n  \"orders_accepted\": " << c.accepted << ",\n  \"orders_rejected\": {";
+    out << "{\n  \"vessel_id\": " << config_.id << ",\n  \"orders_accepted\": " << c.accepted
+        << ",\n  \"orders_rejected\": {";
     for (std::size_t i = 0; i < nmea::kRejectionKinds; ++i) {
       out << (i ? ", " : "") << "\"" << nmea::toString(static_cast<nmea::Rejection>(i)) << "\": " << c.rejected[i];
     }
     out << "},\n  \"stop_orders\": " << stop_orders_ << ",\n  \"last_stop_reason\": \"" << last_stop_reason_
-        << "\",\n  \"lost_link_stops\": " << lost_link_stops_ << ",\n  \"stopped_at_exit\": " << (stopped_ ? "true" : "false")
-        << ",\n  \"fixes_written\": " << fixes_written_ << ",\n  \"fixes_without_fix\": " << no_fix_written_
-        << ",\n  \"bad_sentences_written\": " << bad_written_ << ",\n  \"final_x_m\": " << state_.position_m.x
-        << ",\n  \"final_y_m\": " << state_.position_m.y << ",\n  \"final_speed_mps\": " << state_.surge_mps
+        << "\",\n  \"lost_link_stops\": " << lost_link_stops_
+        << ",\n  \"stopped_at_exit\": " << (stopped_ ? "true" : "false") << ",\n  \"fixes_written\": " << fixes_written_
+        << ",\n  \"fixes_without_fix\": " << no_fix_written_ << ",\n  \"bad_sentences_written\": " << bad_written_
+        << ",\n  \"final_x_m\": " << state_.position_m.x << ",\n  \"final_y_m\": " << state_.position_m.y
+        << ",\n  \"final_speed_mps\": " << state_.surge_mps
         << ",\n  \"fix_to_order_latency\": {\"orders\": " << latency_.samples_s.size()
         << ", \"median_ms\": " << latency_.quantile(0.5) * 1e3 << ", \"p95_ms\": " << latency_.quantile(0.95) * 1e3
         << ", \"max_ms\": " << latency_.quantile(1.0) * 1e3 << "}\n}\n";
@@ -347,8 +354,8 @@ int runBoatBox(int argc, char** argv) {
   sigaction(SIGUSR1, &usr1, nullptr);
   return cli::runProcess("usv_boat_box", [&] {
     cli::CommandLine cli("usv_boat_box",
-                          "Plays one real boat for tests: reads NMEA steering orders (HSC + PUSVT), moves with\n"
-                          "the 3-DOF vessel model in wall time, writes GGA/RMC/HDT into a pty for gpsd.");
+                         "Plays one real boat for tests: reads NMEA steering orders (HSC + PUSVT), moves with\n"
+                         "the 3-DOF vessel model in wall time, writes GGA/RMC/HDT into a pty for gpsd.");
     cli.option("scenario", "FILE", "scenario YAML: the vessel's start pose and limits, the map origin")
         .option("id", "N", "vessel id in the scenario")
         .option("gps-link", "PATH", "where to link the GNSS pty (gpsd reads this path)")
@@ -360,15 +367,16 @@ int runBoatBox(int argc, char** argv) {
         .option("bad-nmea-after", "S", "write one burst of bad sentences S seconds after the start")
         .option("max-wall-s", "S", "stop after S seconds of wall time", "3600")
         .option("report", "FILE", "JSON written at exit: orders, refusals, stops, fix-to-order latency")
-        .epilogue("SIGUSR1 toggles the fix (lost / regained). SIGINT/SIGTERM end the run.\n"
-                  "No DDS: the boat box only speaks NMEA, as a real boat does.");
+        .epilogue(
+            "SIGUSR1 toggles the fix (lost / regained). SIGINT/SIGTERM end the run.\n"
+            "No DDS: the boat box only speaks NMEA, as a real boat does.");
     if (!cli.parse(cli::toArgs(argc, argv))) return 0;
     BoatConfig config;
     config.scenario = scenario::loadScenario(cli.text("scenario"));
     config.id = static_cast<std::uint16_t>(cli.integer("id", 1, 65535));
     if (config.scenario.findVessel(config.id) == nullptr) {
       throw cli::UsageError("usv_boat_box: --id " + std::to_string(config.id) + " is not a vessel of " +
-                             config.scenario.source_file);
+                            config.scenario.source_file);
     }
     if (const auto origin = cli.maybeText("origin")) {
       const auto comma = origin->find(',');
@@ -377,12 +385,14 @@ int runBoatBox(int argc, char** argv) {
       const bool lat_ok = comma != std::string::npos && *end == '\0';
       config.origin.lon_deg = std::strtod(origin->substr(comma == std::string::npos ? 0 : comma + 1).c_str(), &end);
       if (!lat_ok || *end != '\0' || !geo::geoPointProblem(config.origin).empty()) {
-        throw cli::UsageError("usv_boat_box: --origin '" + *origin + "' is not LAT,LON in degrees (lat [-90, 90], lon [-180, 180])");
+        throw cli::UsageError("usv_boat_box: --origin '" + *origin +
+                              "' is not LAT,LON in degrees (lat [-90, 90], lon [-180, 180])");
       }
     } else if (config.scenario.map.origin) {
       config.origin = *config.scenario.map.origin;
     } else {
-      throw cli::UsageError("usv_boat_box: " + config.scenario.source_file + " has no map.origin; give --origin LAT,LON");
+      throw cli::UsageError("usv_boat_box: " + config.scenario.source_file +
+                            " has no map.origin; give --origin LAT,LON");
     }
     config.gps_link = cli.text("gps-link");
     try {

@@ -79,8 +79,8 @@ class Forger {
     forgeAssignments(tick);
     const bool acks = acknowledged();
     std::cout << "{\"summary\":true,\"at_tick\":" << tick << ",\"forgeries\":" << written_ << ",\"failed\":" << failed_
-              << ",\"readers_matched\":" << (matched ? "true" : "false") << ",\"acknowledged\":" << (acks ? "true" : "false")
-              << "}" << std::endl;
+              << ",\"readers_matched\":" << (matched ? "true" : "false")
+              << ",\"acknowledged\":" << (acks ? "true" : "false") << "}" << std::endl;
     // Stay until the run ends: a process that joins later (a restarted coordinator) still
     // gets the transient-local forgeries.
     const node::TickWait end = client_.waitForTick(~std::uint64_t{0});
@@ -101,14 +101,14 @@ class Forger {
         all = false;
       }
     };
-    wait(maps_, agents + 1, "usv/obstacle_map");            // agents, recorder
-    wait(fleet_states_, agents + 1, "usv/fleet_state");     // agents, coordinator
+    wait(maps_, agents + 1, "usv/obstacle_map");         // agents, recorder
+    wait(fleet_states_, agents + 1, "usv/fleet_state");  // agents, coordinator
     wait(far_fleet_states_, agents + 1, "usv/fleet_state");
-    wait(run_statuses_, 1, "usv/run_status");               // recorder
+    wait(run_statuses_, 1, "usv/run_status");  // recorder
     wait(far_run_statuses_, 1, "usv/run_status");
     wait(target_states_, 1, "usv/target_state");
     wait(vessel_states_, 1, "usv/vessel_state");
-    wait(commands_, 2, "usv/vessel_command");               // world, recorder
+    wait(commands_, 2, "usv/vessel_command");                             // world, recorder
     for (auto& w : assignments_) wait(*w, agents + 1, "usv/assignment");  // agents, recorder
     return all;
   }
@@ -238,24 +238,25 @@ int runForge(int argc, char** argv) {
     std::vector<std::string> args = cli::toArgs(argc, argv);
     const dds::DdsOptions dds_options = dds::takeDdsFlags(args);
     cli::CommandLine cli("usv_forge",
-                          "A stranger on the domain (tests/system/forged_writes.sh): writes every forgery the\n"
-                          "plain profiles must shrug off, once. At start an obstacle map without\n"
-                          "islands; once the world has published tick --at: RunStatus and FleetState with\n"
-                          "finished = true; TargetState, VesselState, RunStatus and FleetState with tick\n"
-                          "2^64-2; commands for --bogus-ids vessel ids outside the scenario (900 up); and\n"
-                          "Assignments sending vessel --victim to the map's north-east corner, stamped with\n"
-                          "the current tick, the next and 2^64-2. Prints one JSON line per forgery, then a\n"
-                          "summary (readers_matched: the run's readers (run.sh's processes) had matched first;\n"
-                          "acknowledged: every reader acked within 5 s). Stays until the run ends; exit 0\n"
-                          "when every forgery was written.");
+                         "A stranger on the domain (tests/system/forged_writes.sh): writes every forgery the\n"
+                         "plain profiles must shrug off, once. At start an obstacle map without\n"
+                         "islands; once the world has published tick --at: RunStatus and FleetState with\n"
+                         "finished = true; TargetState, VesselState, RunStatus and FleetState with tick\n"
+                         "2^64-2; commands for --bogus-ids vessel ids outside the scenario (900 up); and\n"
+                         "Assignments sending vessel --victim to the map's north-east corner, stamped with\n"
+                         "the current tick, the next and 2^64-2. Prints one JSON line per forgery, then a\n"
+                         "summary (readers_matched: the run's readers (run.sh's processes) had matched first;\n"
+                         "acknowledged: every reader acked within 5 s). Stays until the run ends; exit 0\n"
+                         "when every forgery was written.");
     cli.option("scenario", "FILE", "scenario YAML of the run (lock-step)")
         .option("at", "TICK", "forge once the world has published this tick", "40")
         .option("victim", "N", "vessel whose assignment is forged", "1")
         .option("bogus-ids", "N", "how many vessel ids outside the scenario to command", "8")
-        .epilogue("reads:   usv/fleet_state\n"
-                  "writes:  usv/obstacle_map, usv/run_status, usv/fleet_state, usv/target_state,\n"
-                  "         usv/vessel_state, usv/vessel_command, usv/assignment (all forged)\n\n" +
-                  dds::ddsFlagsHelp());
+        .epilogue(
+            "reads:   usv/fleet_state\n"
+            "writes:  usv/obstacle_map, usv/run_status, usv/fleet_state, usv/target_state,\n"
+            "         usv/vessel_state, usv/vessel_command, usv/assignment (all forged)\n\n" +
+            dds::ddsFlagsHelp());
     if (!cli.parse(args)) return 0;
     ForgeConfig config;
     config.at_tick = static_cast<std::uint64_t>(cli.integer("at", 0, 1L << 40));

@@ -25,8 +25,8 @@ TEST(CollisionWorld, PointDistancesAreExactAtRange) {
 }
 
 TEST(CollisionWorld, InflationIsSubtractedExactly) {
-  const collision::CollisionWorld world({geom::Obstacle("tri", triangle(), 2.0),
-                                         geom::Obstacle("buoy", geom::Circle{{20, 0}, 3.0}, 1.0)});
+  const collision::CollisionWorld world(
+      {geom::Obstacle("tri", triangle(), 2.0), geom::Obstacle("buoy", geom::Circle{{20, 0}, 3.0}, 1.0)});
   EXPECT_NEAR(world.distance(Vec2{-5, 1}), 3.0, 1e-4);
   EXPECT_DOUBLE_EQ(world.distance(Vec2{-1.5, 1}), 0.0);
   EXPECT_NEAR(world.distance(Vec2{20, 10}), 6.0, 1e-4);

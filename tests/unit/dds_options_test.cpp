@@ -35,8 +35,7 @@ TEST_F(DdsFlags, DefaultsAreTheLocalhostProfileAndDomainZero) {
 }
 
 TEST_F(DdsFlags, FlagsAreRemovedAndTheRestKeepsItsOrder) {
-  std::vector<std::string> args{"prog", "--vessel", "3", "--dds-profile", "a.xml",
-                                "--domain=7", "scenario.yaml"};
+  std::vector<std::string> args{"prog", "--vessel", "3", "--dds-profile", "a.xml", "--domain=7", "scenario.yaml"};
   const DdsOptions options = takeDdsFlags(args);
   EXPECT_EQ(options.profile_file, "a.xml");
   EXPECT_EQ(options.profile_source, "--dds-profile");
@@ -46,8 +45,13 @@ TEST_F(DdsFlags, FlagsAreRemovedAndTheRestKeepsItsOrder) {
 
 TEST_F(DdsFlags, ArgvIsCompactedInPlace) {
   std::string storage[] = {"prog", "--domain", "12", "x", "--dds-profile=b.xml", "y"};
-  char* argv[] = {storage[0].data(), storage[1].data(), storage[2].data(), storage[3].data(),
-                  storage[4].data(), storage[5].data(), nullptr};
+  char* argv[] = {storage[0].data(),
+                  storage[1].data(),
+                  storage[2].data(),
+                  storage[3].data(),
+                  storage[4].data(),
+                  storage[5].data(),
+                  nullptr};
   int argc = 6;
   const DdsOptions options = takeDdsFlags(argc, argv);
   EXPECT_EQ(options.domain_id, 12);

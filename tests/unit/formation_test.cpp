@@ -173,7 +173,9 @@ TEST(Interception, TimeToMeetAMovingSlot) {
 // Circles beside land and interception when behind (docs/paper-mapping.md).
 namespace {
 // A true island west shore at x = 10 (y -60..60), and its planner expansion.
-geom::Obstacle trueIsland() { return geom::Obstacle("island", geom::Polygon({{10, -60}, {80, -60}, {80, 60}, {10, 60}})); }
+geom::Obstacle trueIsland() {
+  return geom::Obstacle("island", geom::Polygon({{10, -60}, {80, -60}, {80, 60}, {10, 60}}));
+}
 bool onWater(Vec2 p, const std::vector<geom::Obstacle>& expanded) {
   for (const auto& o : expanded) {
     if (o.contains(p)) return false;
@@ -183,7 +185,8 @@ bool onWater(Vec2 p, const std::vector<geom::Obstacle>& expanded) {
 }  // namespace
 
 TEST(ShoreAwareCircle, PointsShareTheOpenArcAndNoneIsOnLand) {
-  const std::vector<geom::Obstacle> expanded = geom::expandForPlanning(std::vector<geom::Obstacle>{trueIsland()}, 1.5, 3.0);
+  const std::vector<geom::Obstacle> expanded =
+      geom::expandForPlanning(std::vector<geom::Obstacle>{trueIsland()}, 1.5, 3.0);
   const hunt::Shore shore{{trueIsland()}, 4.25};
   const hunt::TargetSnapshot target{{0, 0}, 0.0, {0, 0}};
   // The plain circle puts point 0 straight ahead, on the island.
@@ -207,7 +210,8 @@ TEST(ShoreAwareCircle, PointsShareTheOpenArcAndNoneIsOnLand) {
 }
 
 TEST(ShoreAwareCircle, SlotsOnLandMoveToTheNearestWaterAndOthersStay) {
-  const std::vector<geom::Obstacle> expanded = geom::expandForPlanning(std::vector<geom::Obstacle>{trueIsland()}, 1.5, 3.0);
+  const std::vector<geom::Obstacle> expanded =
+      geom::expandForPlanning(std::vector<geom::Obstacle>{trueIsland()}, 1.5, 3.0);
   const geom::Aabb bounds{{-500, -500}, {500, 500}};
   const hunt::TargetSnapshot target{{-30, 0}, 0.0, {0, 0}};
   const auto plain = hunt::circlePoints(target, 4, 60.0);
@@ -252,7 +256,8 @@ TEST(PaperCoordinator, NoSlotIsEverGivenInsideAnExpandedObstacle) {
       }
     }
   }
-  EXPECT_TRUE(phases.count(hunt::Phase::kCapture) || phases.count(hunt::Phase::kBlock)) << "the hunt reached the capture circle";
+  EXPECT_TRUE(phases.count(hunt::Phase::kCapture) || phases.count(hunt::Phase::kBlock))
+      << "the hunt reached the capture circle";
 }
 
 namespace {

@@ -20,7 +20,8 @@ namespace {
 OccupancyGrid fromRows(const std::vector<std::string>& rows) {
   OccupancyGrid g(static_cast<int>(rows.front().size()), static_cast<int>(rows.size()), 1.0, {0, 0});
   for (int y = 0; y < g.height(); ++y) {
-    for (int x = 0; x < g.width(); ++x) g.setBlocked({x, y}, rows[static_cast<std::size_t>(y)][static_cast<std::size_t>(x)] == '#');
+    for (int x = 0; x < g.width(); ++x)
+      g.setBlocked({x, y}, rows[static_cast<std::size_t>(y)][static_cast<std::size_t>(x)] == '#');
   }
   return g;
 }
@@ -161,8 +162,7 @@ TEST(Grid, ConservativeRasterisation) {
     }
   }
   // A polygon with inflation: the same invariant, checked against the exact distance.
-  const std::vector<geom::Obstacle> poly{
-      geom::Obstacle("p", geom::Polygon({{2, 2}, {7, 3}, {5, 8}, {4, 4}}), 0.7)};
+  const std::vector<geom::Obstacle> poly{geom::Obstacle("p", geom::Polygon({{2, 2}, {7, 3}, {5, 8}, {4, 4}}), 0.7)};
   const OccupancyGrid gp = OccupancyGrid::rasterise({{0, 0}, {10.3, 10}}, poly, 0.25);
   EXPECT_EQ(gp.width(), 42);  // the last column reaches past 10.3 m: blocked
   for (int y = 0; y < gp.height(); ++y) EXPECT_TRUE(gp.blocked({41, y}));
@@ -270,7 +270,7 @@ TEST(GridSearch, StraightRunsSkipQuietWordsExactly) {
   // obstacles and single cells at word edges (bits 0 and 63) where skipping could go wrong.
   OccupancyGrid g = randomGrid(3000, 200, 0.002, 4);
   for (int y = 10; y < 190; y += 37) {
-    g.setBlocked({62, y}, true);     // padded x 63: the last bit of word 0
+    g.setBlocked({62, y}, true);        // padded x 63: the last bit of word 0
     g.setBlocked({1023, y + 1}, true);  // padded x 1024: the first bit of word 16
     g.setBlocked({2047, y + 3}, true);
   }
@@ -341,9 +341,8 @@ namespace {
 struct TempDir {
   std::filesystem::path path;
   TempDir() {
-    path = std::filesystem::temp_directory_path() /
-           ("usv_grid_test_" + std::to_string(getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    path = std::filesystem::temp_directory_path() / ("usv_grid_test_" + std::to_string(getpid()) + "_" +
+                                                     ::testing::UnitTest::GetInstance()->current_test_info()->name());
     std::filesystem::remove_all(path);
   }
   ~TempDir() { std::filesystem::remove_all(path); }
@@ -440,11 +439,10 @@ TEST(SharedGrid, ConcurrentProcessesBuildItOnce) {
       // Exit status: 10 built, 11 mapped what another built, 1 wrong grid, 2 error.
       int code = 2;
       try {
-        const SharedGrid g = openSharedGrid(dir.path.string(), key,
-                                            [&] { return OccupancyGrid::rasterise(kMapBounds, shapes, 0.25); });
+        const SharedGrid g =
+            openSharedGrid(dir.path.string(), key, [&] { return OccupancyGrid::rasterise(kMapBounds, shapes, 0.25); });
         code = !sameCells(g.grid, expected) ? 1 : g.built ? 10 : 11;
-      } catch (...) {
-      }
+      } catch (...) {}
       _exit(code);
     }
     children.push_back(pid);

@@ -35,7 +35,8 @@ struct Loop {
   dynamics::VesselState own;
   double t = 0.0;
 
-  guidance::FollowerOutput run(double seconds, Vec2 point, Vec2 point_velocity, std::vector<guidance::Neighbour> others = {}) {
+  guidance::FollowerOutput run(double seconds, Vec2 point, Vec2 point_velocity,
+                               std::vector<guidance::Neighbour> others = {}) {
     guidance::FollowerOutput out;
     const double dt = 0.05;
     for (double end = t + seconds; t < end - 1e-9; t += dt) {

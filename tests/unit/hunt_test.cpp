@@ -21,7 +21,8 @@ TEST(Assignment, MatchesBruteForceOnRandomSmallCases) {
     const int rows = 1 + trial % 5;
     const int cols = rows + trial % 3;
     std::vector<std::vector<double>> cost(rows, std::vector<double>(cols));
-    for (auto& row : cost) for (double& c : row) c = cost_of(rng);
+    for (auto& row : cost)
+      for (double& c : row) c = cost_of(rng);
     const std::vector<int> got = hunt::solveAssignment(cost);
     // Every vessel a distinct slot.
     std::vector<int> sorted = got;

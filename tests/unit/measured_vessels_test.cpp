@@ -25,11 +25,13 @@ map:
   origin: {lat_deg: 59.33, lon_deg: 18.90}
 vessels:
   - {id: 1, start: [-50, -50]}
-  - {id: 2, start: [50, -50], source: )" + vessel2_source + R"(}
+  - {id: 2, start: [50, -50], source: )" +
+         vessel2_source + R"(}
 target:
   start: [50, 50]
   route: [[60, 60]]
-simulation: {mode: )" + mode + R"(}
+simulation: {mode: )" +
+         mode + R"(}
 )" + extra;
 }
 
@@ -67,9 +69,10 @@ TEST(MeasuredVesselScenario, LockStepWithAnExternalVesselIsRefusedNamingIt) {
 }
 
 TEST(MeasuredVesselScenario, BadKeysNameFieldAndRange) {
-  EXPECT_TRUE(contains(errorOf(scenarioText("realtime", "radio")), "vessels[1].source")) ;
+  EXPECT_TRUE(contains(errorOf(scenarioText("realtime", "radio")), "vessels[1].source"));
   EXPECT_TRUE(contains(errorOf(scenarioText("realtime", "radio")), "simulated, external"));
-  const std::string lost = errorOf(scenarioText("realtime", "external", "external: {stale_after_s: 4, lost_after_s: 3}\n"));
+  const std::string lost =
+      errorOf(scenarioText("realtime", "external", "external: {stale_after_s: 4, lost_after_s: 3}\n"));
   EXPECT_TRUE(contains(lost, "external.lost_after_s")) << lost;
   EXPECT_TRUE(contains(lost, "allowed (4, 3600]")) << lost;
   const std::string factor = errorOf(scenarioText("realtime", "external", "external: {max_speed_factor: 0.5}\n"));

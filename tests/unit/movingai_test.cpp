@@ -55,8 +55,8 @@ TEST_P(MovingAi, OptimalLengthsOnSampledRows) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Maps, MovingAi,
-                         ::testing::Values("8room_000.map", "AcrosstheCape.map", "Berlin_0_512.map",
-                                           "arena2.map", "maze512-1-0.map", "random512-10-0.map"),
+                         ::testing::Values("8room_000.map", "AcrosstheCape.map", "Berlin_0_512.map", "arena2.map",
+                                           "maze512-1-0.map", "random512-10-0.map"),
                          [](const ::testing::TestParamInfo<std::string>& param_info) {
                            std::string name = param_info.param.substr(0, param_info.param.find('.'));
                            for (char& c : name) {

@@ -114,10 +114,10 @@ TEST(Nmea, HeadingSentencesAndOrders) {
 }
 
 TEST(Nmea, AnglesBetweenNauticalAndProjectFrames) {
-  EXPECT_NEAR(nmea::headingDegFromYaw(0.0), 90.0, 1e-12);           // east
-  EXPECT_NEAR(nmea::headingDegFromYaw(M_PI / 2), 0.0, 1e-12);       // north
-  EXPECT_NEAR(nmea::headingDegFromYaw(-M_PI / 2), 180.0, 1e-12);    // south
-  EXPECT_NEAR(nmea::headingDegFromYaw(M_PI), 270.0, 1e-12);         // west
+  EXPECT_NEAR(nmea::headingDegFromYaw(0.0), 90.0, 1e-12);         // east
+  EXPECT_NEAR(nmea::headingDegFromYaw(M_PI / 2), 0.0, 1e-12);     // north
+  EXPECT_NEAR(nmea::headingDegFromYaw(-M_PI / 2), 180.0, 1e-12);  // south
+  EXPECT_NEAR(nmea::headingDegFromYaw(M_PI), 270.0, 1e-12);       // west
   for (const double yaw : {-3.0, -1.0, 0.0, 0.5, 3.1}) {
     EXPECT_NEAR(nmea::yawFromHeadingDeg(nmea::headingDegFromYaw(yaw)), yaw, 1e-12);
   }
@@ -161,7 +161,7 @@ TEST(Nmea, StreamReaderSplitsLinesAndCountsRefusals) {
   const std::string hdt = nmea::toSentence(nmea::Hdt{10.0});
   std::string stream = "noise" + gga.substr(0, 20) + gga;  // noise, a cut-off sentence, a whole one
   stream += "$GPGGA,123519,4807.038,N,01131.000,E,1,08,0.9,545.4,M,46.9,M,,*11\r\n";  // bad checksum
-  stream += std::string(200, 'x') + "\r\n";                                          // far too long
+  stream += std::string(200, 'x') + "\r\n";                                           // far too long
   stream += hdt;
   std::vector<nmea::Message> got;
   // Fed in small pieces, as a serial line delivers them.

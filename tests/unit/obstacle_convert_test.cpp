@@ -61,8 +61,7 @@ dds::ObstacleMapData smallMap() {
   map.expansion_coefficient = 0.2;
   map.safety_margin_m = 3.0;
   map.true_obstacles = {square("pier", {10, 10}, 5), geom::Obstacle("rock", geom::Circle{{-20, 0}, 4})};
-  map.planning_obstacles = geom::expandForPlanning(map.true_obstacles, map.expansion_coefficient,
-                                                   map.safety_margin_m);
+  map.planning_obstacles = geom::expandForPlanning(map.true_obstacles, map.expansion_coefficient, map.safety_margin_m);
   return map;
 }
 

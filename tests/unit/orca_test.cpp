@@ -132,7 +132,8 @@ TEST(VelocityProgram, NeverGivesAVelocityOutsideTheVesselsLimits) {
       const double bearing = heading + 0.7 * j - 0.7 + 0.01 * k;
       const Vec2 other_p = geom::unitVector(bearing) * (10.0 + 7.0 * j);
       const Vec2 other_v = geom::unitVector(bearing + geom::kPi) * 10.0;
-      choice.soft.push_back(guidance::orcaHalfPlane({0, 0}, own_v, {other_p, other_v, j != 1}, j != 1 ? 0.5 : 1.0, params()));
+      choice.soft.push_back(
+          guidance::orcaHalfPlane({0, 0}, own_v, {other_p, other_v, j != 1}, j != 1 ? 0.5 : 1.0, params()));
     }
     const Vec2 v = guidance::chooseVelocity(choice, geom::unitVector(heading + 2.0) * 15.0);
     EXPECT_LE(geom::norm(v), 15.0 + 1e-9) << k;

@@ -37,10 +37,9 @@ PlannerConfig smallConfig() {
 // A 200 m square with an island in the middle, and a walled pen (closed ring) in a corner.
 struct SmallMap {
   geom::Aabb bounds{{0, 0}, {200, 200}};
-  std::vector<geom::Obstacle> truth{
-      box("island", {80, 80}, {120, 120}),
-      box("pen_s", {150, 150}, {195, 153}), box("pen_n", {150, 192}, {195, 195}),
-      box("pen_w", {150, 150}, {153, 195}), box("pen_e", {192, 150}, {195, 195})};
+  std::vector<geom::Obstacle> truth{box("island", {80, 80}, {120, 120}), box("pen_s", {150, 150}, {195, 153}),
+                                    box("pen_n", {150, 192}, {195, 195}), box("pen_w", {150, 150}, {153, 195}),
+                                    box("pen_e", {192, 150}, {195, 195})};
   std::vector<geom::Obstacle> planning = geom::expandForPlanning(truth, 0.0, 2.0);
 };
 
@@ -250,8 +249,8 @@ TEST(Planner, StartHeadingsFailOnlyWhereNoForwardMotionIsPossible) {
   // Eq. 4 expansion (2 m margin): a start heading may make the query fail only when the
   // vessel cannot move forward from it at all.
   for (int scene : {1, 2}) {
-    usv::scenario::Scenario s = usv::scenario::loadScenario(std::string(USV_SOURCE_DIR) + "/deploy/scenarios/paper_scene" +
-                                                            std::to_string(scene) + ".yaml");
+    usv::scenario::Scenario s = usv::scenario::loadScenario(
+        std::string(USV_SOURCE_DIR) + "/deploy/scenarios/paper_scene" + std::to_string(scene) + ".yaml");
     const auto shapes = geom::expandForPlanning(s.map.true_obstacles, 0.0, 2.0);
     PlannerConfig c = s.planner;
     c.max_yaw_rate_radps = s.vessel_limits.max_yaw_rate_radps;
@@ -277,8 +276,8 @@ TEST(Planner, StartHeadingsFailOnlyWhereNoForwardMotionIsPossible) {
         continue;
       }
       ++failed;
-      EXPECT_FALSE(forwardMotionPossible(p.planningClearance(), q.start, *q.start_heading_rad, r.metrics.turning_radius_m,
-                                         r.metrics.turning_radius_m))
+      EXPECT_FALSE(forwardMotionPossible(p.planningClearance(), q.start, *q.start_heading_rad,
+                                         r.metrics.turning_radius_m, r.metrics.turning_radius_m))
           << "scene " << scene << ": " << toString(r.status) << ": " << r.message;
     }
     EXPECT_GT(found, 100);
@@ -317,8 +316,8 @@ TEST(Planner, StartManoeuvreLeavesAChannelBeforeTurning) {
 TEST(Planner, Issue14StartHeadingQueryIsPlanned) {
   // The query of issue 14 (item 3): no expansion, 2 m margin, R = 15 m.
   for (int scene : {1, 2}) {
-    usv::scenario::Scenario s = usv::scenario::loadScenario(std::string(USV_SOURCE_DIR) + "/deploy/scenarios/paper_scene" +
-                                                            std::to_string(scene) + ".yaml");
+    usv::scenario::Scenario s = usv::scenario::loadScenario(
+        std::string(USV_SOURCE_DIR) + "/deploy/scenarios/paper_scene" + std::to_string(scene) + ".yaml");
     const auto shapes = geom::expandForPlanning(s.map.true_obstacles, 0.0, 2.0);
     PlannerConfig c = s.planner;
     c.budget_ms = 1e6;
@@ -405,8 +404,8 @@ TEST(Planner, RepeatedQueriesAgree) {
 class PaperScene : public ::testing::TestWithParam<int> {};
 
 TEST_P(PaperScene, Table3QueriesGiveValidNearShortestPaths) {
-  const std::string file = std::string(USV_SOURCE_DIR) + "/deploy/scenarios/paper_scene" +
-                           std::to_string(GetParam()) + ".yaml";
+  const std::string file =
+      std::string(USV_SOURCE_DIR) + "/deploy/scenarios/paper_scene" + std::to_string(GetParam()) + ".yaml";
   const usv::scenario::Scenario s = usv::scenario::loadScenario(file);
   PlannerConfig c = s.planner;
   c.max_yaw_rate_radps = s.vessel_limits.max_yaw_rate_radps;
@@ -416,7 +415,8 @@ TEST_P(PaperScene, Table3QueriesGiveValidNearShortestPaths) {
   if (GetParam() == 1) {
     queries = {{{-55, -284}, {291, -49}}};
   } else {
-    queries = {{{181, -419}, {-84, 103}}, {{-94, -27}, {347, -451}}, {{400, 400}, {-400, -400}}, {{400, -400}, {-400, 400}}};
+    queries = {
+        {{181, -419}, {-84, 103}}, {{-94, -27}, {347, -451}}, {{400, 400}, {-400, -400}}, {{400, -400}, {-400, 400}}};
   }
   for (const auto& [a, b] : queries) {
     PlanRequest q;
@@ -506,13 +506,13 @@ TEST(VisibilityGraph, ZeroMarginPolygonsAreNotCrossedAlongTheirDiagonals) {
     ASSERT_TRUE(r.found);
     EXPECT_NEAR(r.length_m, 2.0 * std::sqrt(1000.0), 1e-9);
   }
-  EXPECT_FALSE(gs.visible({-10, -10}, {10, 10}));  // the diagonal, vertex to vertex
-  EXPECT_TRUE(gs.visible({-10, -10}, {10, -10}));  // an edge
+  EXPECT_FALSE(gs.visible({-10, -10}, {10, 10}));        // the diagonal, vertex to vertex
+  EXPECT_TRUE(gs.visible({-10, -10}, {10, -10}));        // an edge
   EXPECT_FALSE(gs.shortestPath({1, 1}, {30, 0}).found);  // start on the inside of a diagonal
   // An L: the straight line runs through its inner corner (5, 5); the optimum goes round
   // an arm's end, 2 sqrt(5^2 + 25^2).
-  const std::vector<geom::Obstacle> ell{geom::Obstacle(
-      "L", geom::Polygon({{0, 0}, {20, 0}, {20, 5}, {5, 5}, {5, 20}, {0, 20}}))};
+  const std::vector<geom::Obstacle> ell{
+      geom::Obstacle("L", geom::Polygon({{0, 0}, {20, 0}, {20, 5}, {5, 5}, {5, 20}, {0, 20}}))};
   const VisibilityGraph gl(ell, {{-50, -50}, {50, 50}});
   const VisibilityGraph::Result r = gl.shortestPath({25, 25}, {-5, -5});
   ASSERT_TRUE(r.found);
@@ -525,7 +525,8 @@ TEST(VisibilityGraph, ZeroMarginPolygonsAreNotCrossedAlongTheirDiagonals) {
 TEST(VisibilityGraph, ZeroMarginSceneBoundIsBelowEveryPlannedPath) {
   // paper_scene1 with no expansion and no margin: the planner's paths keep out of the
   // true shapes, so none may be shorter than the bound.
-  usv::scenario::Scenario s = usv::scenario::loadScenario(std::string(USV_SOURCE_DIR) + "/deploy/scenarios/paper_scene1.yaml");
+  usv::scenario::Scenario s =
+      usv::scenario::loadScenario(std::string(USV_SOURCE_DIR) + "/deploy/scenarios/paper_scene1.yaml");
   const auto shapes = geom::expandForPlanning(s.map.true_obstacles, 0.0, 0.0);
   PlannerConfig c = s.planner;
   c.method = Method::kAStar;

@@ -166,10 +166,12 @@ TEST(PlotTest, PanelsShowOneMomentEach) {
   for (int k = 0; k < 4; ++k) {
     MapPanel panel;
     panel.caption = "(" + std::string(1, static_cast<char>('a' + k)) + ") " + std::to_string(10 * (k + 1)) + " s";
-    panel.tracks.push_back({"track-usv-1", "USV 1", seriesColour(0), 0.8, "", false, {{-150, -80}, {-100 + 20.0 * k, 0}}});
+    panel.tracks.push_back(
+        {"track-usv-1", "USV 1", seriesColour(0), 0.8, "", false, {{-150, -80}, {-100 + 20.0 * k, 0}}});
     panel.markers.push_back({"", "", {-100 + 20.0 * k, 0}, seriesColour(0), 0.3, 2.4, ""});
     if (k < 2) {
-      panel.tracks.push_back({"", "U array (virtual points)", "#7d3c98", 0.6, "2 1", true, {{50, 60}, {0, 0}, {50, -60}}, 1.1});
+      panel.tracks.push_back(
+          {"", "U array (virtual points)", "#7d3c98", 0.6, "2 1", true, {{50, 60}, {0, 0}, {50, -60}}, 1.1});
     } else {
       panel.circles.push_back({{20, 0}, 60, "#7d3c98", "formation circle"});
     }

@@ -170,8 +170,9 @@ TEST_F(RecordTest, CsvExportHoldsEveryRow) {
   std::ifstream in(path("csv/vessel_state.csv"));
   std::string header;
   std::getline(in, header);
-  EXPECT_EQ(header, "seq,recv_wall_ns,sim_time_ns,tick,vessel_id,x_m,y_m,heading_rad,surge_mps,sway_mps,"
-                    "yaw_rate_radps,status");
+  EXPECT_EQ(header,
+            "seq,recv_wall_ns,sim_time_ns,tick,vessel_id,x_m,y_m,heading_rad,surge_mps,sway_mps,"
+            "yaw_rate_radps,status");
   std::string line;
   int rows = 0;
   std::string last;

@@ -22,7 +22,8 @@ std::string arrayOf(const std::string& json, const std::string& key) {
 
 // The JSON without its layout whitespace (and the spaces inside strings: none is compared).
 std::string compact(std::string json) {
-  json.erase(std::remove_if(json.begin(), json.end(), [](unsigned char c) { return std::isspace(c) != 0; }), json.end());
+  json.erase(std::remove_if(json.begin(), json.end(), [](unsigned char c) { return std::isspace(c) != 0; }),
+             json.end());
   return json;
 }
 
@@ -83,11 +84,13 @@ simulation: {step_s: 0.05, time_limit_s: 60}
             std::string::npos)
       << json;
   const std::string events = arrayOf(json, "collision_events");
-  EXPECT_NE(events.find("\"kind\":\"target-obstacle\",\"vessel_id\":0,\"other\":\"reef\",\"counts_against_strategy\":false"),
-            std::string::npos)
+  EXPECT_NE(
+      events.find("\"kind\":\"target-obstacle\",\"vessel_id\":0,\"other\":\"reef\",\"counts_against_strategy\":false"),
+      std::string::npos)
       << events;
-  EXPECT_NE(events.find("\"kind\":\"vessel-obstacle\",\"vessel_id\":2,\"other\":\"rock\",\"counts_against_strategy\":true"),
-            std::string::npos)
+  EXPECT_NE(
+      events.find("\"kind\":\"vessel-obstacle\",\"vessel_id\":2,\"other\":\"rock\",\"counts_against_strategy\":true"),
+      std::string::npos)
       << events;
   const std::string lost = arrayOf(json, "lost_vessels");
   EXPECT_EQ(occurrences(lost, "\"id\":"), 1u) << lost;

@@ -102,7 +102,8 @@ TEST(Scenario, TurningRadiusBelowUOverRIsRefused) {
 }
 
 TEST(Scenario, DuplicateVesselIdsAndBadChoicesAreRefused) {
-  EXPECT_NE(errorOf(withLine("  - {id: 1, start: [-50, -50]}", "  - {id: 1, start: [-50, -50]}\n  - {id: 1, start: [-60, -50]}"))
+  EXPECT_NE(errorOf(withLine("  - {id: 1, start: [-50, -50]}",
+                             "  - {id: 1, start: [-50, -50]}\n  - {id: 1, start: [-60, -50]}"))
                 .find("used by another vessel"),
             std::string::npos);
   const std::string e = errorOf(std::string(kMinimal) + "simulation: {mode: fast}\n");
@@ -212,8 +213,8 @@ TEST(ScenarioBounds, FleetUpToSixtyFourVessels) {
 
 TEST(ScenarioBounds, PlannerGridTooLargeForThePlannersIsRefused) {
   // 2 km x 2 km at 0.1 m cells: 4e8 cells.
-  const std::string big = withLine("bounds: {min: [-100, -100], max: [100, 100]}",
-                                   "bounds: {min: [-1000, -1000], max: [1000, 1000]}");
+  const std::string big =
+      withLine("bounds: {min: [-100, -100], max: [100, 100]}", "bounds: {min: [-1000, -1000], max: [1000, 1000]}");
   const std::string e = errorOf(big + "planner: {resolution_m: 0.1}\n");
   EXPECT_TRUE(mentions(e, "'planner.resolution_m'")) << e;
   EXPECT_TRUE(mentions(e, "20000 x 20000 = 400000000 cells")) << e;
@@ -226,8 +227,8 @@ TEST(ScenarioBounds, PlannerGridTooLargeForThePlannersIsRefused) {
   const std::string e_thin = errorOf(withLine("max: [100, 100]", "max: [100, -99.5]"));
   EXPECT_TRUE(mentions(e_thin, "'map.bounds': 200 m x 0.5 m is narrower than one planner cell")) << e_thin;
   // A map too large for any allowed resolution says so.
-  const std::string e_huge = errorOf(withLine("bounds: {min: [-100, -100], max: [100, 100]}",
-                                              "bounds: {min: [-1e6, -1e6], max: [1e6, 1e6]}"));
+  const std::string e_huge =
+      errorOf(withLine("bounds: {min: [-100, -100], max: [100, 100]}", "bounds: {min: [-1e6, -1e6], max: [1e6, 1e6]}"));
   EXPECT_TRUE(mentions(e_huge, "1600000000 cells even at the coarsest planner.resolution_m of 50 m")) << e_huge;
   // Exactly 2^27 cells (16384 x 8192 at 1 m) is still allowed, one more row is not.
   EXPECT_EQ(errorOf(withLine("bounds: {min: [-100, -100], max: [100, 100]}",
@@ -244,7 +245,8 @@ TEST(ScenarioBounds, EveryPhysicalQuantityHasASaneUpperEnd) {
       {"vessel_model: {length_m: 1e300}\n", "'vessel_model.length_m': 1e+300 is out of range; allowed [0.1, 500]"},
       {"vessel_model: {beam_m: 1e300}\n", "'vessel_model.beam_m'"},
       {"vessel_model: {beam_m: 1e-9}\n", "'vessel_model.beam_m': 1e-09 is out of range; allowed [0.1, 100]"},
-      {"vessel_model: {max_surge_mps: 1e300}\n", "'vessel_model.max_surge_mps': 1e+300 is out of range; allowed (0, 100]"},
+      {"vessel_model: {max_surge_mps: 1e300}\n",
+       "'vessel_model.max_surge_mps': 1e+300 is out of range; allowed (0, 100]"},
       {"vessel_model: {max_yaw_rate_radps: 1e300}\n", "'vessel_model.max_yaw_rate_radps'"},
       {"vessel_model: {surge_time_constant_s: 1e300}\n", "'vessel_model.surge_time_constant_s'"},
       {"vessel_model: {yaw_time_constant_s: 1e300}\n", "'vessel_model.yaw_time_constant_s'"},
@@ -319,8 +321,8 @@ TEST(ScenarioBounds, OverlappingHullsAtTheStartAreRefused) {
   std::string e = errorOf(withLine("  - {id: 1, start: [-50, -50]}\n", two));
   EXPECT_TRUE(mentions(e, "'vessels[1].start': the hull of vessel 2 overlaps the hull of vessel 1")) << e;
   // Side by side, 2 m apart centre to centre with a 2.5 m beam: the hulls overlap.
-  e = errorOf(withLine("  - {id: 1, start: [-50, -50]}\n",
-                       "  - {id: 1, start: [-50, -50]}\n  - {id: 2, start: [-50, -48]}\n"));
+  e = errorOf(
+      withLine("  - {id: 1, start: [-50, -50]}\n", "  - {id: 1, start: [-50, -50]}\n  - {id: 2, start: [-50, -48]}\n"));
   EXPECT_TRUE(mentions(e, "overlaps the hull of vessel 1")) << e;
   // 3 m apart: clear.
   EXPECT_EQ(errorOf(withLine("  - {id: 1, start: [-50, -50]}\n",
@@ -389,16 +391,19 @@ TEST(ScenarioEnvironment, BadCurrentValuesAreNamedWithTheirRange) {
   EXPECT_NE(e.find("allowed [0, 10]"), std::string::npos) << e;
   e = errorOf(std::string(kMinimal) + "environment:\n  current: {speed: 1}\n");
   EXPECT_NE(e.find("'environment.current.speed'"), std::string::npos) << e;
-  e = errorOf(std::string(kMinimal) +
-              "environment:\n  current:\n    vortices:\n      - {centre: [0, 0], core_radius_m: 10, circulation_m2ps: 5000}\n");
+  e = errorOf(
+      std::string(kMinimal) +
+      "environment:\n  current:\n    vortices:\n      - {centre: [0, 0], core_radius_m: 10, circulation_m2ps: 5000}\n");
   EXPECT_NE(e.find("'environment.current.vortices[0].circulation_m2ps'"), std::string::npos) << e;
   EXPECT_NE(e.find("peak speed"), std::string::npos) << e;
-  e = errorOf(std::string(kMinimal) + "environment:\n  current:\n    vortices:\n      - {centre: [0, 0], circulation_m2ps: 50}\n");
+  e = errorOf(std::string(kMinimal) +
+              "environment:\n  current:\n    vortices:\n      - {centre: [0, 0], circulation_m2ps: 50}\n");
   EXPECT_NE(e.find("'environment.current.vortices[0].core_radius_m'"), std::string::npos) << e;
 }
 
 TEST(ScenarioTarget, OpenWaterEvaderAndItsHorizon) {
-  const std::string open_water = withLine("  route: [[60, 60]]\n", "  behaviour: open_water\n  open_water_horizon_s: 12\n");
+  const std::string open_water =
+      withLine("  route: [[60, 60]]\n", "  behaviour: open_water\n  open_water_horizon_s: 12\n");
   const scenario::Scenario s = scenario::parseScenario(open_water, "test.yaml");
   EXPECT_EQ(s.target.behaviour, scenario::TargetBehaviour::kOpenWater);
   EXPECT_DOUBLE_EQ(s.target.open_water_horizon_s, 12.0);

@@ -48,14 +48,15 @@ void expectDocumented(const std::string& section, const settings::FieldTable<Set
   for (const settings::Field<Settings>& f : fields) {
     const std::string key = section + "." + f.key;
     const std::vector<std::string> expected = {f.unit, f.rangeText(), f.defaultText()};
-    const std::string expected_row = "| `" + key + "` | " + expected[0] + " | " + expected[1] + " | " + expected[2] + " |";
+    const std::string expected_row =
+        "| `" + key + "` | " + expected[0] + " | " + expected[1] + " | " + expected[2] + " |";
     const auto row = rows.find(key);
     if (row == rows.end()) {
       ADD_FAILURE() << "docs/scenario.md has no row for " << key << "; its table says: " << expected_row;
       continue;
     }
-    EXPECT_EQ(row->second, expected) << "docs/scenario.md's row of " << key << " disagrees with its table, which says: "
-                                     << expected_row;
+    EXPECT_EQ(row->second, expected) << "docs/scenario.md's row of " << key
+                                     << " disagrees with its table, which says: " << expected_row;
     rows.erase(row);
   }
 }
@@ -128,12 +129,13 @@ TEST(SettingsDoc, TheLoaderReadsEveryTableSettingInTheFilesUnit) {
                 1e-12)
         << key;
   }
-  const scenario::Scenario apf = scenario::parseScenario(
-      std::string(kBase) + "hunt: {strategy: apf, apf: {vessel_gain_mps: 7}}\n", "x.yaml");
+  const scenario::Scenario apf =
+      scenario::parseScenario(std::string(kBase) + "hunt: {strategy: apf, apf: {vessel_gain_mps: 7}}\n", "x.yaml");
   EXPECT_EQ(apf.hunt.strategy, hunt::Strategy::kApf);
   EXPECT_EQ(apf.apf.vessel_gain_mps, 7.0);
-  EXPECT_NEAR(scenario::parseScenario(std::string(kBase) + "hunt: {block_step_deg: 30}\n", "x.yaml").hunt.block_step_rad,
-              geom::kPi / 6.0, 1e-15);
+  EXPECT_NEAR(
+      scenario::parseScenario(std::string(kBase) + "hunt: {block_step_deg: 30}\n", "x.yaml").hunt.block_step_rad,
+      geom::kPi / 6.0, 1e-15);
 }
 
 }  // namespace

@@ -7,8 +7,9 @@
 using namespace usv;
 
 namespace {
-scenario::Scenario makeScenario(const std::string& extra_target = "  route: [[200, 0]]\n",
-                                const std::string& vessels = "  - {id: 1, start: [-100, -100]}\n  - {id: 2, start: [-100, 100]}\n") {
+scenario::Scenario makeScenario(
+    const std::string& extra_target = "  route: [[200, 0]]\n",
+    const std::string& vessels = "  - {id: 1, start: [-100, -100]}\n  - {id: 2, start: [-100, 100]}\n") {
   return scenario::parseScenario(R"(
 name: sim
 map:
@@ -59,7 +60,8 @@ TEST(WorldSimulator, VesselHittingAnIslandIsStoppedAndCounted) {
 }
 
 TEST(WorldSimulator, VesselVesselCollisionMarksBoth) {
-  const auto s = makeScenario("  route: [[200, 0]]\n", "  - {id: 1, start: [-200, 200]}\n  - {id: 2, start: [-150, 200], heading_deg: 180}\n");
+  const auto s = makeScenario("  route: [[200, 0]]\n",
+                              "  - {id: 1, start: [-200, 200]}\n  - {id: 2, start: [-150, 200], heading_deg: 180}\n");
   sim::WorldSimulator world(s);
   world.applyCommand(1, ahead(5.0));
   world.applyCommand(2, ahead(5.0));

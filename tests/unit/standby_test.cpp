@@ -30,7 +30,9 @@ msg::Assignment assignmentOf(std::uint64_t tick, std::uint16_t vessel, std::uint
   return a;
 }
 
-std::vector<msg::Assignment> twoVessels(std::uint64_t tick) { return {assignmentOf(tick, 1, 0), assignmentOf(tick, 2, 1)}; }
+std::vector<msg::Assignment> twoVessels(std::uint64_t tick) {
+  return {assignmentOf(tick, 1, 0), assignmentOf(tick, 2, 1)};
+}
 
 TEST(StandbyTracker, EqualOutputsCompareWhicheverSideComesFirst) {
   StandbyTracker t;

@@ -60,7 +60,7 @@ TEST(VesselLiveness, LockStepIgnoresLivelinessAndLosesAGoneProcess) {
   gate.onCommand(2, 0, writer(2), 0, 0.0);
   gate.onWriterLivelinessLost(writer(1));  // a starved writer missed its lease
   EXPECT_TRUE(gate.takeNewlyLost(1.0, 1).empty());
-  gate.onWriterGone(writer(2));            // its participant left
+  gate.onWriterGone(writer(2));  // its participant left
   const auto lost = gate.takeNewlyLost(1.0, 1);
   ASSERT_EQ(ids(lost), (std::vector<std::uint16_t>{2}));
   EXPECT_EQ(lost[0].reason, "process gone");

@@ -95,7 +95,7 @@ Crop parseCrop(const std::string& text) {
   }
   if (!numbers || v.size() != 4 || !(v[2] > v[0]) || !(v[3] > v[1])) {
     throw cli::UsageError("usv_plot: --crop takes auto, map or x0,y0,x1,y1 in metres with x1 > x0 and y1 > y0; got '" +
-                           text + "'");
+                          text + "'");
   }
   return {Crop::Kind::kBox, geom::Aabb{{v[0], v[1]}, {v[2], v[3]}}};
 }
@@ -125,9 +125,11 @@ std::string trajectoryMap(const plot_tool::RunData& run, double width_mm) {
   std::size_t index = 0;
   for (const auto& [id, points] : run.vessels) {
     const std::string colour = plot::seriesColour(index++);
-    map.tracks.push_back({"track-usv-" + std::to_string(id), "USV " + std::to_string(id), colour, 1.0, "", false, track(points)});
+    map.tracks.push_back(
+        {"track-usv-" + std::to_string(id), "USV " + std::to_string(id), colour, 1.0, "", false, track(points)});
   }
-  if (!run.target.empty()) map.tracks.push_back({"track-target", "target", plot::kTargetColour, 1.0, "3 1.5", false, track(run.target)});
+  if (!run.target.empty())
+    map.tracks.push_back({"track-target", "target", plot::kTargetColour, 1.0, "3 1.5", false, track(run.target)});
   // Starts as circles, ends as boats at their final heading.
   index = 0;
   bool first = true;
@@ -135,13 +137,14 @@ std::string trajectoryMap(const plot_tool::RunData& run, double width_mm) {
     const std::string colour = plot::seriesColour(index++);
     // One legend entry each for starts and ends, in a neutral colour.
     map.markers.push_back({"", first ? "start" : "", points.front().position, colour, std::nan(""), 2.2, "#aab7b8"});
-    map.markers.push_back({"", first ? "end (heading)" : "", points.back().position, colour, points.back().heading_rad,
-                           2.6, "#aab7b8"});
+    map.markers.push_back(
+        {"", first ? "end (heading)" : "", points.back().position, colour, points.back().heading_rad, 2.6, "#aab7b8"});
     first = false;
   }
   if (!run.target.empty()) {
     map.markers.push_back({"", "", run.target.front().position, plot::kTargetColour, std::nan(""), 2.2, ""});
-    map.markers.push_back({"", "", run.target.back().position, plot::kTargetColour, run.target.back().heading_rad, 2.8, ""});
+    map.markers.push_back(
+        {"", "", run.target.back().position, plot::kTargetColour, run.target.back().heading_rad, 2.8, ""});
   }
   if (run.final_circle_centre) {
     std::ostringstream legend;
@@ -217,17 +220,26 @@ std::string momentPanels(const plot_tool::RunData& run, const std::vector<double
       const std::string colour = plot::seriesColour(index++);
       panel.tracks.push_back({"track-usv-" + std::to_string(id), "USV " + std::to_string(id), colour, 0.8, "", false,
                               trackUntil(points, t)});
-      if (const auto* p = at(points, t)) panel.markers.push_back({"", "", p->position, colour, p->heading_rad, 2.4, ""});
+      if (const auto* p = at(points, t))
+        panel.markers.push_back({"", "", p->position, colour, p->heading_rad, 2.4, ""});
     }
     if (!run.target.empty()) {
-      panel.tracks.push_back({"track-target", "target", plot::kTargetColour, 0.8, "3 1.5", false, trackUntil(run.target, t)});
-      if (const auto* p = at(run.target, t)) panel.markers.push_back({"", "", p->position, plot::kTargetColour, p->heading_rad, 2.6, ""});
+      panel.tracks.push_back(
+          {"track-target", "target", plot::kTargetColour, 0.8, "3 1.5", false, trackUntil(run.target, t)});
+      if (const auto* p = at(run.target, t))
+        panel.markers.push_back({"", "", p->position, plot::kTargetColour, p->heading_rad, 2.6, ""});
     }
     if (hunt) {
       const bool pre_form = hunt->phase == kPreFormPhase;
       if (hunt->slot_points.size() > 1 && (pre_form || hunt->phase == kBlockPhase)) {
-        plot::Series slots{"", pre_form ? "U array (virtual points)" : "blocking fan (virtual points)", "#7d3c98", 0.6,
-                           "2 1", true, alongTheFormation(hunt->slot_points, at(run.target, t)), 1.1};
+        plot::Series slots{"",
+                           pre_form ? "U array (virtual points)" : "blocking fan (virtual points)",
+                           "#7d3c98",
+                           0.6,
+                           "2 1",
+                           true,
+                           alongTheFormation(hunt->slot_points, at(run.target, t)),
+                           1.1};
         panel.tracks.push_back(std::move(slots));
       }
       if (hunt->circle_centre && !pre_form) {
@@ -250,8 +262,13 @@ std::string distanceChart(const plot_tool::RunData& run, bool euclidean, bool ph
   chart.plot_height_mm = width_mm * 0.55;
   std::size_t index = 0;
   for (const auto& [id, points] : run.vessels) {
-    plot::Series s{"distance-usv-" + std::to_string(id), "USV " + std::to_string(id), plot::seriesColour(index++), 1.0,
-                   "", false, {}};
+    plot::Series s{"distance-usv-" + std::to_string(id),
+                   "USV " + std::to_string(id),
+                   plot::seriesColour(index++),
+                   1.0,
+                   "",
+                   false,
+                   {}};
     std::size_t j = 0;
     for (const auto& p : points) {
       // The target's state of the same time (both tracks are sampled alike).
@@ -287,22 +304,23 @@ int runPlot(int argc, char** argv) {
       args.erase(args.begin() + 1);
     }
     cli::CommandLine cli("usv_plot",
-                          "usv_plot RUN_DIR [flags]: the paper's figures of a run, at paper column width:\n"
-                          "  trajectory.svg          map with true and expanded obstacles and every track (Fig. 21)\n"
-                          "  distance.svg            each USV's distance to the target, Eq. 25 (Fig. 20 / 22 / 25)\n"
-                          "  distance_euclidean.svg  the same as Euclidean distance\n"
-                          "  trajectory_at.svg       with --at: one panel per moment (Fig. 24 a-d)\n"
-                          "and a PNG of each when rsvg-convert (librsvg2-bin) is installed. Reads RUN_DIR/run.db, or\n"
-                          "without it RUN_DIR/trajectory.csv and the run's scenario file (no phases then).");
+                         "usv_plot RUN_DIR [flags]: the paper's figures of a run, at paper column width:\n"
+                         "  trajectory.svg          map with true and expanded obstacles and every track (Fig. 21)\n"
+                         "  distance.svg            each USV's distance to the target, Eq. 25 (Fig. 20 / 22 / 25)\n"
+                         "  distance_euclidean.svg  the same as Euclidean distance\n"
+                         "  trajectory_at.svg       with --at: one panel per moment (Fig. 24 a-d)\n"
+                         "and a PNG of each when rsvg-convert (librsvg2-bin) is installed. Reads RUN_DIR/run.db, or\n"
+                         "without it RUN_DIR/trajectory.csv and the run's scenario file (no phases then).");
     cli.option("run", "DIR", "the run folder (instead of the first argument)")
         .option("out", "DIR", "folder for the figures (default: the run folder)")
         .option("scenario", "FILE", "scenario for the map when the run has no run.db (default: result.json's)")
         .option("width-mm", "MM", "figure width: 88 one column, 180 two columns", "88")
         .option("dpi", "N", "resolution of the PNG files", "300")
-        .option("at", "T1,T2,...", "also draw trajectory_at.svg: one panel per sim time, s, with every vessel and\n"
-                                   "the U array or circle of that moment (Fig. 24 a-d)")
-        .option("crop", "auto|map|X0,Y0,X1,Y1", "area of the --at panels: around the hunt, the whole map, or a box in m",
-                "auto")
+        .option("at", "T1,T2,...",
+                "also draw trajectory_at.svg: one panel per sim time, s, with every vessel and\n"
+                "the U array or circle of that moment (Fig. 24 a-d)")
+        .option("crop", "auto|map|X0,Y0,X1,Y1",
+                "area of the --at panels: around the hunt, the whole map, or a box in m", "auto")
         .option("sample", "SECONDS", "sim time between plotted points", "0.1")
         .flag("no-png", "write SVG only")
         .flag("no-phases", "no phase bands behind the distance curves");
@@ -316,8 +334,10 @@ int runPlot(int argc, char** argv) {
 
     const Crop crop = parseCrop(cli.text("crop"));
 
-    const plot_tool::RunData run = plot_tool::loadRun(*run_dir, cli.maybeText("scenario"), cli.number("sample", 0.0, 60.0));
-    const double end_s = run.vessels.empty() || run.vessels.begin()->second.empty() ? 0.0 : run.vessels.begin()->second.back().t_s;
+    const plot_tool::RunData run =
+        plot_tool::loadRun(*run_dir, cli.maybeText("scenario"), cli.number("sample", 0.0, 60.0));
+    const double end_s =
+        run.vessels.empty() || run.vessels.begin()->second.empty() ? 0.0 : run.vessels.begin()->second.back().t_s;
     for (double t : snapshots) {
       if (t > end_s + 1e-9) {
         std::ostringstream why;

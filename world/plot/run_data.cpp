@@ -15,13 +15,15 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr const char* kPhaseNames[] = {"idle", "approach", "pre-form (U-array)", "encircle", "capture", "block", "done"};
+constexpr const char* kPhaseNames[] = {"idle",  "approach", "pre-form (U-array)", "encircle", "capture",
+                                       "block", "done"};
 constexpr const char* kOutcomeNames[] = {"running", "captured", "escaped", "timeout", "failed"};
 
 // The recorded shapes as geometry; a malformed one is reported with its name.
 geom::Obstacle toObstacle(const record::ShapeRow& s, const std::string& list, const std::string& log) {
   try {
-    if (s.is_circle) return geom::Obstacle(s.name, geom::Circle{{s.centre.x_m, s.centre.y_m}, s.radius_m}, s.inflation_m);
+    if (s.is_circle)
+      return geom::Obstacle(s.name, geom::Circle{{s.centre.x_m, s.centre.y_m}, s.radius_m}, s.inflation_m);
     std::vector<geom::Vec2> vertices;
     for (const record::PointRow& v : s.vertices) vertices.push_back({v.x_m, v.y_m});
     return geom::Obstacle(s.name, geom::Polygon(std::move(vertices)), s.inflation_m);
@@ -83,7 +85,8 @@ RunData fromLog(const fs::path& log_path, double sample_period_s) {
     const bool last = i + 1 == timeline.frames.size();
     if (t + 1e-9 < next_sample_s && !last) continue;
     next_sample_s = t + sample_period_s;
-    for (const record::VesselStateRow& v : f.vessels) run.vessels[v.vessel_id].push_back({t, {v.x_m, v.y_m}, v.heading_rad});
+    for (const record::VesselStateRow& v : f.vessels)
+      run.vessels[v.vessel_id].push_back({t, {v.x_m, v.y_m}, v.heading_rad});
     if (f.target) run.target.push_back({t, {f.target->x_m, f.target->y_m}, f.target->heading_rad});
     HuntMoment moment{t, phase, {}, std::nullopt, 0.0};
     std::vector<const record::AssignmentRow*> slots;
@@ -120,7 +123,8 @@ RunData fromCsv(const fs::path& run_dir, const std::optional<std::string>& scena
   const std::string result = fs::exists(run_dir / "result.json") ? readAll(run_dir / "result.json") : "";
   std::string scenario_path = scenario_file.value_or(resultField(result, "scenario_file").value_or(""));
   if (scenario_path.empty()) {
-    throw std::runtime_error(run_dir.string() + ": no run.db, and no scenario to take the map from: give --scenario FILE");
+    throw std::runtime_error(run_dir.string() +
+                             ": no run.db, and no scenario to take the map from: give --scenario FILE");
   }
   const scenario::Scenario scenario = scenario::loadScenario(scenario_path);
   run.source = trajectory.string() + " and " + scenario_path;
@@ -158,8 +162,10 @@ RunData fromCsv(const fs::path& run_dir, const std::optional<std::string>& scena
     if (!std::isfinite(p.position.x) || !std::isfinite(p.position.y)) {
       throw std::runtime_error(trajectory.string() + ":" + std::to_string(line_number) + ": non-finite position");
     }
-    if (vessel == 0) run.target.push_back(p);
-    else run.vessels[static_cast<std::uint16_t>(vessel)].push_back(p);
+    if (vessel == 0)
+      run.target.push_back(p);
+    else
+      run.vessels[static_cast<std::uint16_t>(vessel)].push_back(p);
   }
   if (run.vessels.empty()) throw std::runtime_error(trajectory.string() + ": no vessel rows");
   return run;

@@ -36,7 +36,7 @@ struct HuntMoment {
 };
 
 struct RunData {
-  std::string source;         ///< what it was read from, for messages
+  std::string source;  ///< what it was read from, for messages
   std::string scenario_name;
   geom::Aabb bounds;
   std::vector<geom::Obstacle> true_obstacles;
@@ -46,7 +46,7 @@ struct RunData {
   std::vector<PhaseSpan> phases;  ///< at tick resolution; each to the next one's start
   std::vector<HuntMoment> hunt;   ///< sampled like the tracks; empty without run.db
   double step_s = 0.0;            ///< sim time of one tick; 0 when unknown
-  std::string outcome;        ///< "captured", ... ; empty when unknown
+  std::string outcome;            ///< "captured", ... ; empty when unknown
   std::optional<double> capture_time_s;
   std::optional<geom::Vec2> final_circle_centre;  ///< the last formation circle, if any
   double final_circle_radius_m = 0.0;
@@ -55,8 +55,7 @@ struct RunData {
 /// Reads RUN_DIR/run.db if present, else RUN_DIR/trajectory.csv with the scenario
 /// (`scenario_file`, or result.json's scenario_file). Throws std::runtime_error naming the
 /// file and the problem.
-RunData loadRun(const std::string& run_dir, const std::optional<std::string>& scenario_file,
-                double sample_period_s);
+RunData loadRun(const std::string& run_dir, const std::optional<std::string>& scenario_file, double sample_period_s);
 
 /// Name of a HuntPhase ordinal, as the viewer shows it.
 std::string phaseName(int phase);

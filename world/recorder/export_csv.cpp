@@ -21,8 +21,8 @@ std::vector<std::string> splitList(const std::string& text) {
 int runExport(int argc, char** argv) {
   return cli::runProcess("usv_record_csv", [&] {
     cli::CommandLine cli("usv_record_csv",
-                          "Exports a run log written by usv_recorder to CSV: <out>/<table>.csv for every table\n"
-                          "(header of column names; schema in docs/recording.md).");
+                         "Exports a run log written by usv_recorder to CSV: <out>/<table>.csv for every table\n"
+                         "(header of column names; schema in docs/recording.md).");
     cli.option("db", "FILE", "the run log, e.g. runs/<run>/run.db")
         .option("out", "DIR", "folder for the CSV files (created)")
         .option("tables", "LIST", "comma-separated tables to export (default: all)")

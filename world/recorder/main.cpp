@@ -146,8 +146,9 @@ class Recorder {
     const bool complete = writeReaderCounters();
     log_.finish();
     std::cout << "recorder: " << log_.rowsWritten() << " row(s) in " << options_.log_path
-              << (finished_ ? "" : world_gone ? " (the world left before the run finished)"
-                                              : " (stopped before the run finished)")
+              << (finished_    ? ""
+                  : world_gone ? " (the world left before the run finished)"
+                               : " (stopped before the run finished)")
               << std::endl;
     std::cout << "usv-stats: samples_received=" << samples_received_ << std::endl;
     return complete ? 0 : kExitDataLost;
@@ -266,7 +267,8 @@ class Recorder {
   // At the end: what is still held was never in charge, or beyond the world's last tick.
   template <class Topic>
   void refusePending(Channel<Topic>& channel) {
-    for (const auto& received : channel.pending) refuse(channel, received.writer, "never in charge, or a tick the world never reached");
+    for (const auto& received : channel.pending)
+      refuse(channel, received.writer, "never in charge, or a tick the world never reached");
     channel.pending.clear();
   }
 
@@ -327,11 +329,7 @@ class Recorder {
   // What the readers missed, if anything, so that a short log says why. True when nothing.
   bool writeReaderCounters() {
     std::ostringstream lost;
-    std::apply(
-        [&](auto&... channel) {
-          ((lost << counterText(channel)), ...);
-        },
-        channels_);
+    std::apply([&](auto&... channel) { ((lost << counterText(channel)), ...); }, channels_);
     if (missing_ticks_ > 0) lost << "usv/run_status: " << missing_ticks_ << " tick(s) missing; ";
     log_.setMeta("reader_losses", lost.str().empty() ? "none" : lost.str());
     if (!lost.str().empty()) std::cerr << "recorder: samples missed: " << lost.str() << std::endl;
@@ -376,20 +374,21 @@ int runRecorder(int argc, char** argv) {
     std::vector<std::string> args = cli::toArgs(argc, argv);
     const dds::DdsOptions dds_options = dds::takeDdsFlags(args);
     cli::CommandLine cli("usv_recorder",
-                          "Records every topic of the run into an SQLite log (one table per topic, indexed by\n"
-                          "sim time; docs/recording.md). Exits after the world's final run status, when the\n"
-                          "world has gone, or on SIGINT/SIGTERM, with everything received committed: 0 when\n"
-                          "no sample was missed, 3 when one was (reader counters; a missing lock-step tick).");
+                         "Records every topic of the run into an SQLite log (one table per topic, indexed by\n"
+                         "sim time; docs/recording.md). Exits after the world's final run status, when the\n"
+                         "world has gone, or on SIGINT/SIGTERM, with everything received committed: 0 when\n"
+                         "no sample was missed, 3 when one was (reader counters; a missing lock-step tick).");
     cli.option("out", "DIR", "run folder: the log is DIR/run.db", ".")
         .option("db", "FILE", "log file instead of DIR/run.db (must not exist)")
         .option("scenario", "FILE", "scenario YAML: sizes the readers for its fleet; its text is kept in the log")
         .option("max-vessels", "N", "fleet size to prepare for without --scenario", "64")
         .option("commit-interval", "MS", "longest time rows wait before they are committed", "100")
-        .epilogue("reads:   every topic: usv/vessel_state, usv/target_state, usv/obstacle_map, usv/run_status,\n"
-                  "         usv/vessel_command, usv/planned_path, usv/assignment, usv/hunt_status\n"
-                  "writes:  no topic\n"
-                  "export:  usv_record_csv --db RUN/run.db --out DIR\n\n" +
-                  dds::ddsFlagsHelp());
+        .epilogue(
+            "reads:   every topic: usv/vessel_state, usv/target_state, usv/obstacle_map, usv/run_status,\n"
+            "         usv/vessel_command, usv/planned_path, usv/assignment, usv/hunt_status\n"
+            "writes:  no topic\n"
+            "export:  usv_record_csv --db RUN/run.db --out DIR\n\n" +
+            dds::ddsFlagsHelp());
     if (!cli.parse(args)) return 0;
     RecorderOptions options;
     const std::string out_dir = cli.text("out");

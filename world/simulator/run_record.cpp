@@ -52,7 +52,11 @@ std::string resultJson(const sim::WorldSimulator& world, const RunSummary& summa
   j.key("least_vessel_separation");
   if (std::isfinite(least.distance_m)) {
     j.beginObject().field("distance_m", least.distance_m).field("sim_time_s", least.sim_time_s);
-    j.key("vessel_ids").beginArray().value(static_cast<unsigned>(least.vessel_a)).value(static_cast<unsigned>(least.vessel_b)).endArray();
+    j.key("vessel_ids")
+        .beginArray()
+        .value(static_cast<unsigned>(least.vessel_a))
+        .value(static_cast<unsigned>(least.vessel_b))
+        .endArray();
     j.endObject();
   } else {
     j.null();
@@ -62,7 +66,9 @@ std::string resultJson(const sim::WorldSimulator& world, const RunSummary& summa
   for (const sim::CollisionEvent& e : world.collisions()) {
     j.beginObject().field("sim_time_s", e.sim_time_s).field("kind", sim::toString(e.kind));
     j.field("vessel_id", static_cast<unsigned>(e.vessel_id)).field("other", e.other);
-    j.field("counts_against_strategy", sim::countsAgainstStrategy(e.kind)).field("while_lost", e.while_lost).endObject();
+    j.field("counts_against_strategy", sim::countsAgainstStrategy(e.kind))
+        .field("while_lost", e.while_lost)
+        .endObject();
   }
   j.endArray();
 
@@ -74,7 +80,10 @@ std::string resultJson(const sim::WorldSimulator& world, const RunSummary& summa
 
   j.key("lost_vessels").beginArray();
   for (const sim::VesselLoss& l : world.lostVessels()) {
-    j.beginObject().field("id", static_cast<unsigned>(l.id)).field("sim_time_s", l.first_lost_s).field("reason", l.reason);
+    j.beginObject()
+        .field("id", static_cast<unsigned>(l.id))
+        .field("sim_time_s", l.first_lost_s)
+        .field("reason", l.reason);
     j.field("times_lost", l.times_lost).field("status", sim::toString(l.final_status)).endObject();
   }
   j.endArray();
@@ -105,7 +114,8 @@ std::string resultJson(const sim::WorldSimulator& world, const RunSummary& summa
     j.key("rejected_reports").beginObject();
     j.field("total", static_cast<unsigned long long>(e.rejected_reports));
     j.key("by_reason").beginObject();
-    for (const auto& [reason, count] : e.rejected_by_reason) j.field(reason.c_str(), static_cast<unsigned long long>(count));
+    for (const auto& [reason, count] : e.rejected_by_reason)
+      j.field(reason.c_str(), static_cast<unsigned long long>(count));
     j.endObject().endObject();
     j.field("ignored_commands", static_cast<unsigned long long>(e.ignored_commands));
     j.key("vessels").beginArray();
@@ -174,8 +184,8 @@ void TrajectoryWriter::append(const sim::WorldSimulator& world) {
   char line[256];
   auto row = [&](unsigned id, const dynamics::VesselState& s, const char* status) {
     std::snprintf(line, sizeof line, "%llu,%.3f,%u,%.4f,%.4f,%.5f,%.4f,%.5f,%s\n",
-                  static_cast<unsigned long long>(world.tick()), world.simTime_s(), id, s.position_m.x,
-                  s.position_m.y, s.heading_rad, s.surge_mps, s.yaw_rate_radps, status);
+                  static_cast<unsigned long long>(world.tick()), world.simTime_s(), id, s.position_m.x, s.position_m.y,
+                  s.heading_rad, s.surge_mps, s.yaw_rate_radps, status);
     out_ << line;
   };
   row(0, world.target(), world.targetEvading() ? "evading" : "target");

@@ -67,13 +67,13 @@ struct RunSummary {
   std::vector<Readmission> readmitted;
   std::vector<ForeignCommands> foreign_commands;
   std::vector<UnentitledCommands> unentitled_commands;  // secure runs only
-  std::string security = "none";                         // "dds-security" with secure.xml
-  std::uint64_t unknown_vessel_commands = 0;  // commands for ids outside the scenario
-  std::uint64_t late_commands = 0;            // lock-step: repeats of answered ticks
-  TimingSummary tick_wall;                    // wall time between two published ticks
-  TimingSummary tick_lateness;                // real time: how late each step ran
-  std::uint64_t late_ticks = 0;               // real time: steps later than one step
-  std::string failure;  // why the run failed, when it did
+  std::string security = "none";                        // "dds-security" with secure.xml
+  std::uint64_t unknown_vessel_commands = 0;            // commands for ids outside the scenario
+  std::uint64_t late_commands = 0;                      // lock-step: repeats of answered ticks
+  TimingSummary tick_wall;                              // wall time between two published ticks
+  TimingSummary tick_lateness;                          // real time: how late each step ran
+  std::uint64_t late_ticks = 0;                         // real time: steps later than one step
+  std::string failure;                                  // why the run failed, when it did
   ExternalSummary external;
 };
 

@@ -9,8 +9,8 @@ int main(int argc, char** argv) {
   using namespace usv;
   return cli::runProcess("usv_scenario", [&] {
     cli::CommandLine cli("usv_scenario",
-                          "Loads a scenario strictly (as every process does) and prints a summary, or the\n"
-                          "vessel ids only. Exit status 2 and a message naming the key when it is invalid.");
+                         "Loads a scenario strictly (as every process does) and prints a summary, or the\n"
+                         "vessel ids only. Exit status 2 and a message naming the key when it is invalid.");
     cli.option("scenario", "FILE", "scenario YAML (see docs/scenario.md)")
         .flag("vessel-ids", "print only the vessel ids, space-separated")
         .flag("external-ids", "print only the ids of the vessels with source: external, space-separated")
@@ -38,11 +38,12 @@ int main(int argc, char** argv) {
     }
     std::cout << "scenario " << s.name << " (seed " << s.seed << ")\n"
               << "  map: " << s.map.true_obstacles.size() << " obstacle(s), bounds [" << s.map.bounds.min.x << ", "
-              << s.map.bounds.max.x << "] x [" << s.map.bounds.min.y << ", " << s.map.bounds.max.y << "] m, E = "
-              << s.map.expansion_coefficient << ", margin " << s.map.safety_margin_m << " m\n"
+              << s.map.bounds.max.x << "] x [" << s.map.bounds.min.y << ", " << s.map.bounds.max.y
+              << "] m, E = " << s.map.expansion_coefficient << ", margin " << s.map.safety_margin_m << " m\n"
               << "  map origin: "
-              << (s.map.origin ? std::to_string(s.map.origin->lat_deg) + " N, " + std::to_string(s.map.origin->lon_deg) + " E"
-                               : std::string("none (local map)"))
+              << (s.map.origin
+                      ? std::to_string(s.map.origin->lat_deg) + " N, " + std::to_string(s.map.origin->lon_deg) + " E"
+                      : std::string("none (local map)"))
               << (s.map.obstacles_geojson.empty() ? "" : ", islands from " + s.map.obstacles_geojson_path) << "\n"
               << "  vessels: " << s.vessels.size() << ", max " << s.vessel_limits.max_surge_mps << " m/s, "
               << s.vessel_limits.max_yaw_rate_radps << " rad/s, R = " << s.planner.turning_radius_m << " m\n"

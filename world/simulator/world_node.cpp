@@ -18,9 +18,7 @@ namespace {
 using std::chrono::milliseconds;
 using Clock = dds::WakeSignal::Clock;
 
-double steadySeconds() {
-  return std::chrono::duration<double>(Clock::now().time_since_epoch()).count();
-}
+double steadySeconds() { return std::chrono::duration<double>(Clock::now().time_since_epoch()).count(); }
 
 Clock::time_point steadyTimePoint(double seconds) {
   return Clock::time_point(std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds)));
@@ -188,8 +186,8 @@ void WorldNode::publishTick(bool finished) {
     vessels.push_back(node::toMessage(v, tick, time_ns));
     vessel_states_.write(vessels.back());
   }
-  fleet_message_.target(node::targetToMessage(world_.target(), scenario_.target.behaviour, world_.targetEvading(),
-                                              tick, time_ns));
+  fleet_message_.target(
+      node::targetToMessage(world_.target(), scenario_.target.behaviour, world_.targetEvading(), tick, time_ns));
   target_states_.write(fleet_message_.target());
   msg::RunStatus& status = fleet_message_.status();
   status.sim_time_ns(time_ns);
@@ -228,7 +226,7 @@ void WorldNode::takeCommands() {
     world_.countRejectedCommand();
     ++filtered_commands_seen_;
   }
-  const std::uint64_t filtered = first_reader.vesselSetRefusals();  // read after: it never falls behind the ids
+  const std::uint64_t filtered = first_reader.vesselSetRefusals();         // read after: it never falls behind the ids
   for (; filtered_commands_seen_ < filtered; ++filtered_commands_seen_) {  // beyond the named ones
     ++summary_.unknown_vessel_commands;
     world_.countRejectedCommand();
@@ -277,9 +275,7 @@ void WorldNode::takeCommands() {
       std::cout << "world: vessel " << id << " re-admitted at t=" << world_.simTime_s() << " s" << std::endl;
     }
     switch (verdict) {
-      case sim::CommandVerdict::kRepeat:
-        ++summary_.late_commands;
-        continue;
+      case sim::CommandVerdict::kRepeat: ++summary_.late_commands; continue;
       case sim::CommandVerdict::kUnknownVessel:
         ++summary_.unknown_vessel_commands;
         world_.countRejectedCommand();
@@ -298,8 +294,7 @@ void WorldNode::takeCommands() {
         }
         continue;
       }
-      case sim::CommandVerdict::kAnswer:
-        break;
+      case sim::CommandVerdict::kAnswer: break;
     }
     std::string why;
     const auto command = node::commandFromMessage(m);
@@ -358,9 +353,7 @@ void WorldNode::takeReports() {
         std::cout << "world: vessel " << e.vessel_id << " (external) reports again at t=" << world_.simTime_s() << " s"
                   << std::endl;
         break;
-      case sim::ReportEvent::Kind::kLost:
-        markLost(e.vessel_id, e.reason);
-        break;
+      case sim::ReportEvent::Kind::kLost: markLost(e.vessel_id, e.reason); break;
       case sim::ReportEvent::Kind::kBack: {
         const sim::SimVessel* v = world_.findVessel(e.vessel_id);
         if (v == nullptr || v->status != sim::VesselStatus::kLost) break;
@@ -469,8 +462,8 @@ bool WorldNode::coordinatorGoneTooLong() {
     return false;
   }
   if (now - *coordinator_gone_since_s_ <= scenario_.simulation.agent_silence_timeout_s) return false;
-  summary_.failure = "the coordinator was gone at tick " + std::to_string(world_.tick()) + " and none came back within " +
-                     "simulation.agent_silence_timeout_s";
+  summary_.failure = "the coordinator was gone at tick " + std::to_string(world_.tick()) +
+                     " and none came back within " + "simulation.agent_silence_timeout_s";
   return true;
 }
 
@@ -508,7 +501,8 @@ bool WorldNode::startUp() {
 
 void WorldNode::runLockStep() {
   if (!startUp()) {
-    summary_.failure = cli::stopRequested() ? "stopped before start" : "no agent joined within simulation.startup_timeout_s";
+    summary_.failure =
+        cli::stopRequested() ? "stopped before start" : "no agent joined within simulation.startup_timeout_s";
     return;
   }
   std::cout << "world: " << liveness_.liveCount() << " agent(s) joined; lock-step run starts" << std::endl;
@@ -575,8 +569,10 @@ int WorldNode::run() {
             << scenario::toString(scenario_.simulation.mode) << " mode, step " << scenario_.simulation.step_s
             << " s, limit " << scenario_.simulation.time_limit_s << " s" << std::endl;
 
-  if (lock_step_) runLockStep();
-  else runRealTime();
+  if (lock_step_)
+    runLockStep();
+  else
+    runRealTime();
 
   noteHuntPhase();
   if (cli::stopRequested() && world_.outcome() == sim::Outcome::kRunning && summary_.failure.empty()) {
@@ -597,7 +593,8 @@ int WorldNode::run() {
   summary_.external.rejected_reports = external_reports_.rejectedTotal();
   summary_.external.rejected_by_reason = external_reports_.rejectedByReason();
   summary_.external.vessels = external_reports_.counts();
-  for (const auto& [key, count] : foreign_commands_) summary_.foreign_commands.push_back({key.first, key.second, count});
+  for (const auto& [key, count] : foreign_commands_)
+    summary_.foreign_commands.push_back({key.first, key.second, count});
   for (const auto& [key, count] : unentitled_commands_) {
     summary_.unentitled_commands.push_back({std::get<0>(key), std::get<1>(key), std::get<2>(key), count});
   }
@@ -610,13 +607,11 @@ int WorldNode::run() {
   std::cout << "; " << world_.collisions().size() << " collision(s), "
             << sim::countByKind(world_.collisions()).strategy() << " of them the USVs' own; " << summary_.late_commands
             << " repeated command(s); result in " << options_.out_dir << "/result.json" << std::endl;
-  std::cout << "usv-stats: samples_received="
-            << [this] {
-                 std::uint64_t received = hunt_statuses_.counters().samples_received;
-                 for (const CommandSource& source : command_sources_) received += source.reader->counters().samples_received;
-                 return received;
-               }()
-            << std::endl;
+  std::cout << "usv-stats: samples_received=" << [this] {
+    std::uint64_t received = hunt_statuses_.counters().samples_received;
+    for (const CommandSource& source : command_sources_) received += source.reader->counters().samples_received;
+    return received;
+  }() << std::endl;
   // Let every reader get the final status before the participant goes away.
   fleet_states_.waitForAcknowledgments(milliseconds(2000));
   run_statuses_.waitForAcknowledgments(milliseconds(2000));

@@ -47,7 +47,7 @@ class WorldNode {
     std::mutex mutex;
     std::vector<dds::WriterId> gone;
     std::vector<dds::WriterId> liveliness_lost;
-    std::vector<std::uint16_t> unknown_ids;  // commands dropped for ids outside the scenario
+    std::vector<std::uint16_t> unknown_ids;         // commands dropped for ids outside the scenario
     std::vector<std::uint16_t> unknown_report_ids;  // reports dropped for ids outside the scenario
   };
 

@@ -22,11 +22,11 @@ int runViewer(int argc, char** argv) {
   cli::installStopHandlers();
   return cli::runProcess("usv_viewer", [&] {
     cli::CommandLine cli("usv_viewer",
-                          "Serves a page on 127.0.0.1 that shows a hunt: the map with true and expanded\n"
-                          "obstacles, vessels and target with headings and trails, planned paths, virtual\n"
-                          "points, the U-array and circles, the phase, sim time and speed-up, and each USV's\n"
-                          "distance to the target. Live while usv_recorder writes the run log, a replay\n"
-                          "(play, pause, speed, time slider) once the run has finished.");
+                         "Serves a page on 127.0.0.1 that shows a hunt: the map with true and expanded\n"
+                         "obstacles, vessels and target with headings and trails, planned paths, virtual\n"
+                         "points, the U-array and circles, the phase, sim time and speed-up, and each USV's\n"
+                         "distance to the target. Live while usv_recorder writes the run log, a replay\n"
+                         "(play, pause, speed, time slider) once the run has finished.");
     cli.option("run", "DIR", "run folder: shows DIR/run.db")
         .option("db", "FILE", "run log to show instead of --run DIR")
         .option("port", "N", "TCP port on 127.0.0.1 (0: any free port, printed)", "8765")
@@ -34,8 +34,9 @@ int runViewer(int argc, char** argv) {
         .option("wait", "SECONDS",
                 "wait this long for the log of a run that is starting (default: 60 with --exit-after-end, else none)")
         .option("exit-after-end", "SECONDS", "exit this long after the run has ended (default: serve until stopped)")
-        .epilogue("Open http://127.0.0.1:PORT/ in a browser. The page is plain HTML/JS served by this process.\n"
-                  "Reads the run log only (docs/recording.md); no DDS. docs/viewer.md has the HTTP API.\n");
+        .epilogue(
+            "Open http://127.0.0.1:PORT/ in a browser. The page is plain HTML/JS served by this process.\n"
+            "Reads the run log only (docs/recording.md); no DDS. docs/viewer.md has the HTTP API.\n");
     if (!cli.parse(cli::toArgs(argc, argv))) return 0;
     viewer::FeedOptions options;
     if (const auto db = cli.maybeText("db")) {

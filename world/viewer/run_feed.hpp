@@ -18,9 +18,9 @@ namespace usv::viewer {
 
 struct FeedOptions {
   std::string log_path;
-  std::int64_t frame_period_ns = 100'000'000;        ///< sim time between frames
-  std::chrono::milliseconds poll_interval{100};      ///< how often a growing log is read
-  std::chrono::milliseconds wait_for_log{60'000};    ///< how long to wait for the log to appear
+  std::int64_t frame_period_ns = 100'000'000;      ///< sim time between frames
+  std::chrono::milliseconds poll_interval{100};    ///< how often a growing log is read
+  std::chrono::milliseconds wait_for_log{60'000};  ///< how long to wait for the log to appear
 };
 
 /// What a stream has sent so far; news is anything beyond it.

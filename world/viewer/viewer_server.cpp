@@ -67,10 +67,10 @@ ViewerServer::ViewerServer(RunFeed& feed) : feed_(feed), impl_(std::make_unique<
     auto cursor = std::make_shared<FeedCursor>(cursorFrom(req.get_header_value("Last-Event-ID")));
     auto hello_sent = std::make_shared<bool>(false);
     res.set_header("Cache-Control", "no-cache");
-    res.set_chunked_content_provider(
-        "text/event-stream", [this, cursor, hello_sent](std::size_t, httplib::DataSink& sink) {
-          return streamStep(*cursor, *hello_sent, sink);
-        });
+    res.set_chunked_content_provider("text/event-stream",
+                                     [this, cursor, hello_sent](std::size_t, httplib::DataSink& sink) {
+                                       return streamStep(*cursor, *hello_sent, sink);
+                                     });
   });
 }
 

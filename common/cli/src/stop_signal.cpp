@@ -33,8 +33,7 @@ void installStopHandlers() {
     sem_init(&g_stop_posted, 0, 0);
     std::thread([] {
       for (;;) {
-        while (sem_wait(&g_stop_posted) != 0) {
-        }
+        while (sem_wait(&g_stop_posted) != 0) {}
         callListeners();
       }
     }).detach();

@@ -61,8 +61,8 @@ double aabbDistance(const geom::Aabb& a, const geom::Aabb& b) {
 }
 
 // Exact distance between two separated shapes, or 0 if they overlap.
-double shapeDistance(const fcl::CollisionGeometry<Real>* a, const Transform& ta,
-                     const fcl::CollisionGeometry<Real>* b, const Transform& tb) {
+double shapeDistance(const fcl::CollisionGeometry<Real>* a, const Transform& ta, const fcl::CollisionGeometry<Real>* b,
+                     const Transform& tb) {
   fcl::CollisionRequest<Real> collision_request;
   collision_request.gjk_solver_type = fcl::GST_INDEP;
   fcl::CollisionResult<Real> collision_result;
@@ -100,8 +100,7 @@ struct CollisionWorld::Impl {
     for (const Piece& piece : pieces) {
       const double inflation = obstacles[piece.obstacle_index].inflation_m();
       if (aabbDistance(piece.box, query_box) - inflation >= best) continue;
-      const double d =
-          std::max(0.0, shapeDistance(query, tq, piece.geometry.get(), piece.placement) - inflation);
+      const double d = std::max(0.0, shapeDistance(query, tq, piece.geometry.get(), piece.placement) - inflation);
       if (d < best) {
         best = d;
         best_index = piece.obstacle_index;
@@ -192,8 +191,7 @@ std::optional<std::size_t> CollisionWorld::hullCollision(const Pose2& pose, cons
   return std::nullopt;
 }
 
-double CollisionWorld::hullDistance(const Pose2& a, const Footprint& hull_a, const Pose2& b,
-                                    const Footprint& hull_b) {
+double CollisionWorld::hullDistance(const Pose2& a, const Footprint& hull_a, const Pose2& b, const Footprint& hull_b) {
   const fcl::Box<Real> box_a(hull_a.length_m, hull_a.beam_m, 1.0);
   const fcl::Box<Real> box_b(hull_b.length_m, hull_b.beam_m, 1.0);
   return shapeDistance(&box_a, planarTransform(a.position_m, a.heading_rad), &box_b,

@@ -28,27 +28,24 @@ void apply(const ResourceSizing& sizing, fdds::ResourceLimitsQosPolicy& limits) 
 
 }  // namespace
 
-ResourceSizing sizeResources(bool keyed, std::size_t fleet_size,
-                             const fdds::HistoryQosPolicy& history,
+ResourceSizing sizeResources(bool keyed, std::size_t fleet_size, const fdds::HistoryQosPolicy& history,
                              const fdds::ResourceLimitsQosPolicy& from_profile) {
   if (keyed && (fleet_size == 0 || fleet_size > kMaxFleetSize)) {
-    throw std::invalid_argument("fleet size " + std::to_string(fleet_size) +
-                                " is outside 1.." + std::to_string(kMaxFleetSize));
+    throw std::invalid_argument("fleet size " + std::to_string(fleet_size) + " is outside 1.." +
+                                std::to_string(kMaxFleetSize));
   }
   ResourceSizing sizing;
   sizing.max_instances = keyed ? fleet_size + kSpareInstances : 1;
-  sizing.max_samples_per_instance =
-      history.kind == fdds::KEEP_LAST_HISTORY_QOS
-          ? fromLimit(history.depth, 1)
-          : fromLimit(from_profile.max_samples_per_instance, 1);
+  sizing.max_samples_per_instance = history.kind == fdds::KEEP_LAST_HISTORY_QOS
+                                        ? fromLimit(history.depth, 1)
+                                        : fromLimit(from_profile.max_samples_per_instance, 1);
   sizing.max_samples = sizing.max_instances * sizing.max_samples_per_instance;
-  sizing.allocated_samples =
-      std::min(fromLimit(from_profile.allocated_samples, 1), sizing.max_samples);
+  sizing.allocated_samples = std::min(fromLimit(from_profile.allocated_samples, 1), sizing.max_samples);
   return sizing;
 }
 
-fdds::DataWriterQos writerQos(detail::ParticipantCore& core, const std::string& profile,
-                              bool keyed, std::size_t fleet_size) {
+fdds::DataWriterQos writerQos(detail::ParticipantCore& core, const std::string& profile, bool keyed,
+                              std::size_t fleet_size) {
   fdds::DataWriterQos qos;
   if (core.publisher().get_datawriter_qos_from_profile(profile, qos) != ReturnCode_t::RETCODE_OK) {
     throw DdsError("data writer profile '" + profile + "' is not defined (loaded from '" +
@@ -73,8 +70,8 @@ fdds::DataWriterQos writerQos(detail::ParticipantCore& core, const std::string& 
   return qos;
 }
 
-fdds::DataReaderQos readerQos(detail::ParticipantCore& core, const std::string& profile,
-                              bool keyed, std::size_t fleet_size, bool keep_every_sample) {
+fdds::DataReaderQos readerQos(detail::ParticipantCore& core, const std::string& profile, bool keyed,
+                              std::size_t fleet_size, bool keep_every_sample) {
   fdds::DataReaderQos qos;
   if (core.subscriber().get_datareader_qos_from_profile(profile, qos) != ReturnCode_t::RETCODE_OK) {
     throw DdsError("data reader profile '" + profile + "' is not defined (loaded from '" +

@@ -25,8 +25,7 @@ geom::Vec2 fromPoint(const msg::Point2& p) { return {p.x_m(), p.y_m()}; }
 void checkListSize(std::size_t size, const char* list) {
   if (size > kMaxObstaclesPerList) {
     fail(std::string("obstacle map: ") + list + " has " + std::to_string(size) +
-         " obstacles; the IDL bound (ObstacleMap." + list + ") is " +
-         std::to_string(kMaxObstaclesPerList));
+         " obstacles; the IDL bound (ObstacleMap." + list + ") is " + std::to_string(kMaxObstaclesPerList));
   }
 }
 
@@ -53,8 +52,7 @@ void checkOrigin(geo::GeoPoint origin) {
   if (!problem.empty()) fail("obstacle map: origin: " + problem);
 }
 
-std::vector<msg::ObstacleShape> toMessages(const std::vector<geom::Obstacle>& obstacles,
-                                           const char* list) {
+std::vector<msg::ObstacleShape> toMessages(const std::vector<geom::Obstacle>& obstacles, const char* list) {
   checkListSize(obstacles.size(), list);
   std::vector<msg::ObstacleShape> shapes;
   shapes.reserve(obstacles.size());
@@ -68,8 +66,7 @@ std::vector<msg::ObstacleShape> toMessages(const std::vector<geom::Obstacle>& ob
   return shapes;
 }
 
-std::vector<geom::Obstacle> fromMessages(const std::vector<msg::ObstacleShape>& shapes,
-                                         const char* list) {
+std::vector<geom::Obstacle> fromMessages(const std::vector<msg::ObstacleShape>& shapes, const char* list) {
   checkListSize(shapes.size(), list);
   std::vector<geom::Obstacle> obstacles;
   obstacles.reserve(shapes.size());
@@ -88,8 +85,8 @@ std::vector<geom::Obstacle> fromMessages(const std::vector<msg::ObstacleShape>& 
 msg::ObstacleShape toMessage(const geom::Obstacle& obstacle) {
   const std::string what = describeShape(obstacle.name());
   if (obstacle.name().size() > kMaxObstacleNameLength) {
-    fail(what + ": name of " + std::to_string(obstacle.name().size()) +
-         " characters exceeds the IDL bound of " + std::to_string(kMaxObstacleNameLength));
+    fail(what + ": name of " + std::to_string(obstacle.name().size()) + " characters exceeds the IDL bound of " +
+         std::to_string(kMaxObstacleNameLength));
   }
   msg::ObstacleShape shape;
   shape.name(obstacle.name());
@@ -149,8 +146,7 @@ geom::Obstacle fromMessage(const msg::ObstacleShape& shape) {
 }
 
 msg::ObstacleMap toMessage(const ObstacleMapData& map) {
-  checkMapScalars(map.scenario_name, map.bounds_min, map.bounds_max, map.expansion_coefficient,
-                  map.safety_margin_m);
+  checkMapScalars(map.scenario_name, map.bounds_min, map.bounds_max, map.expansion_coefficient, map.safety_margin_m);
   msg::ObstacleMap message;
   message.scenario_name(map.scenario_name);
   message.bounds_min(toPoint(map.bounds_min));
@@ -175,8 +171,7 @@ ObstacleMapData fromMessage(const msg::ObstacleMap& message) {
   map.bounds_max = fromPoint(message.bounds_max());
   map.expansion_coefficient = message.expansion_coefficient();
   map.safety_margin_m = message.safety_margin_m();
-  checkMapScalars(map.scenario_name, map.bounds_min, map.bounds_max, map.expansion_coefficient,
-                  map.safety_margin_m);
+  checkMapScalars(map.scenario_name, map.bounds_min, map.bounds_max, map.expansion_coefficient, map.safety_margin_m);
   map.true_obstacles = fromMessages(message.true_obstacles(), "true_obstacles");
   map.planning_obstacles = fromMessages(message.planning_obstacles(), "planning_obstacles");
   if (message.origin().valid()) {

@@ -18,8 +18,7 @@ constexpr const char* kPkiEnv = "USV_PKI_DIR";
 constexpr const char* kPkiIdentityEnv = "USV_PKI_IDENTITY";
 
 int parseDomainId(const std::string& text, const std::string& origin) {
-  const std::string expectation =
-      "expected an integer domain id in 0.." + std::to_string(kMaxDomainId);
+  const std::string expectation = "expected an integer domain id in 0.." + std::to_string(kMaxDomainId);
   if (text.empty()) throw std::invalid_argument(origin + ": empty value; " + expectation);
   char* end = nullptr;
   errno = 0;
@@ -31,16 +30,14 @@ int parseDomainId(const std::string& text, const std::string& origin) {
 }
 
 // Matches "--flag VALUE" and "--flag=VALUE" at args[i]; advances i past a separate value.
-bool matchFlag(const std::vector<std::string>& args, std::size_t& i, const std::string& flag,
-               std::string& value) {
+bool matchFlag(const std::vector<std::string>& args, std::size_t& i, const std::string& flag, std::string& value) {
   const std::string& arg = args[i];
   if (arg == flag) {
     if (i + 1 >= args.size()) throw std::invalid_argument(flag + ": missing value");
     value = args[++i];
     return true;
   }
-  if (arg.size() > flag.size() && arg.compare(0, flag.size(), flag) == 0 &&
-      arg[flag.size()] == '=') {
+  if (arg.size() > flag.size() && arg.compare(0, flag.size(), flag) == 0 && arg[flag.size()] == '=') {
     value = arg.substr(flag.size() + 1);
     return true;
   }
@@ -127,12 +124,17 @@ std::string ddsFlagsHelp() {
   return std::string() +
          "DDS options:\n"
          "  --dds-profile FILE  Fast DDS participant profile XML (env USV_DDS_PROFILE;\n"
-         "                      default " + defaultProfileFile() + ").\n"
+         "                      default " +
+         defaultProfileFile() +
+         ").\n"
          "                      Other profiles: multihost.xml, discovery_server.xml.\n"
-         "  --domain N          DDS domain id 0.." + std::to_string(kMaxDomainId) +
+         "  --domain N          DDS domain id 0.." +
+         std::to_string(kMaxDomainId) +
          " (env USV_DDS_DOMAIN; default 0). Only\n"
          "                      processes on the same domain see each other.\n"
-         "  --secure            DDS-Security: same as --dds-profile " + secureProfileFile() + "\n"
+         "  --secure            DDS-Security: same as --dds-profile " +
+         secureProfileFile() +
+         "\n"
          "  --pki DIR           PKI folder of deploy/pki.sh for a secure profile (env\n"
          "                      USV_PKI_DIR)\n"
          "  --pki-identity NAME this process's identity in the PKI (env USV_PKI_IDENTITY;\n"
@@ -140,8 +142,8 @@ std::string ddsFlagsHelp() {
 }
 
 std::string describe(const DdsOptions& options) {
-  std::string text = "DDS profile '" + options.participant_profile + "' from " + options.profile_file +
-                     " (" + options.profile_source + "), domain " + std::to_string(options.domain_id);
+  std::string text = "DDS profile '" + options.participant_profile + "' from " + options.profile_file + " (" +
+                     options.profile_source + "), domain " + std::to_string(options.domain_id);
   if (!options.pki_dir.empty()) text += ", PKI " + options.pki_dir + " identity '" + options.pki_identity + "'";
   return text;
 }

@@ -28,8 +28,7 @@ std::mutex g_profiles_mutex;
 std::map<std::string, std::string> g_participant_profile_origin;
 
 std::string sourceText(const DdsOptions& options) {
-  return options.profile_source == "default" ? std::string("the default profile")
-                                              : "from " + options.profile_source;
+  return options.profile_source == "default" ? std::string("the default profile") : "from " + options.profile_source;
 }
 
 bool participantProfileExists(const std::string& name) {
@@ -42,13 +41,11 @@ std::vector<std::string> missingDataProfiles() {
   auto check = [&missing](auto topic) {
     using Topic = decltype(topic);
     eprosima::fastrtps::PublisherAttributes writer;
-    if (XMLProfileManager::fillPublisherAttributes(Topic::kWriterProfile, writer, false) !=
-        XMLP_ret::XML_OK) {
+    if (XMLProfileManager::fillPublisherAttributes(Topic::kWriterProfile, writer, false) != XMLP_ret::XML_OK) {
       missing.push_back(Topic::kWriterProfile);
     }
     eprosima::fastrtps::SubscriberAttributes reader;
-    if (XMLProfileManager::fillSubscriberAttributes(Topic::kReaderProfile, reader, false) !=
-        XMLP_ret::XML_OK) {
+    if (XMLProfileManager::fillSubscriberAttributes(Topic::kReaderProfile, reader, false) != XMLP_ret::XML_OK) {
       missing.push_back(Topic::kReaderProfile);
     }
   };
@@ -87,11 +84,10 @@ constexpr const char* kAuthPluginProperty = "dds.sec.auth.plugin";
 
 // The profile names the security plugins (secure.xml); the files of this process's
 // identity are per process, so they are set here from --pki / --pki-identity.
-bool addSecurityFiles(fdds::DomainParticipantQos& qos, const DdsOptions& options,
-                      const std::string& profile_file) {
+bool addSecurityFiles(fdds::DomainParticipantQos& qos, const DdsOptions& options, const std::string& profile_file) {
   auto& properties = qos.properties().properties();
-  const bool secure = std::any_of(properties.begin(), properties.end(),
-                                  [](const auto& p) { return p.name() == kAuthPluginProperty; });
+  const bool secure =
+      std::any_of(properties.begin(), properties.end(), [](const auto& p) { return p.name() == kAuthPluginProperty; });
   if (!secure) return false;
   const std::string why = "DDS profile '" + profile_file + "' turns DDS-Security on";
   if (options.pki_dir.empty()) {
@@ -113,8 +109,7 @@ bool addSecurityFiles(fdds::DomainParticipantQos& qos, const DdsOptions& options
     std::error_code error;
     if (!std::filesystem::is_regular_file(*path, error)) {
       throw DdsError(why + ": PKI file '" + *path + "' of identity '" + options.pki_identity +
-                     "' does not exist (PKI folder " + options.pki_dir +
-                     "; add the identity with deploy/pki.sh)");
+                     "' does not exist (PKI folder " + options.pki_dir + "; add the identity with deploy/pki.sh)");
     }
     // Fast DDS takes file URIs only in the form file:///absolute/path.
     properties.emplace_back(name, "file://" + *path);
@@ -170,19 +165,18 @@ LoadedProfiles loadProfiles(const DdsOptions& options) {
 
   if (!missingDataProfiles().empty()) {
     const std::filesystem::path qos_file =
-        options.topics_qos_file.empty()
-            ? participant_file.parent_path() / kTopicsQosFileName
-            : std::filesystem::absolute(options.topics_qos_file, error).lexically_normal();
+        options.topics_qos_file.empty() ? participant_file.parent_path() / kTopicsQosFileName
+                                        : std::filesystem::absolute(options.topics_qos_file, error).lexically_normal();
     if (!std::filesystem::is_regular_file(qos_file, error)) {
       throw DdsError(role + " '" + loaded.participant_file + "' does not define the data profiles (" +
-                     joined(missingDataProfiles()) + ") and the data profile file '" + qos_file.string() + "' does not exist");
+                     joined(missingDataProfiles()) + ") and the data profile file '" + qos_file.string() +
+                     "' does not exist");
     }
     loadXmlFile(qos_file, "DDS data profile file");
     loaded.topics_qos_file = qos_file.string();
     const std::vector<std::string> still_missing = missingDataProfiles();
     if (!still_missing.empty()) {
-      throw DdsError("DDS data profile file '" + qos_file.string() + "' lacks the profiles " +
-                     joined(still_missing));
+      throw DdsError("DDS data profile file '" + qos_file.string() + "' lacks the profiles " + joined(still_missing));
     }
   }
   g_participant_profile_origin.emplace(options.participant_profile, loaded.participant_file);
@@ -199,8 +193,7 @@ ParticipantCore::ParticipantCore(const DdsOptions& options, const std::string& n
   }
   auto* factory = fdds::DomainParticipantFactory::get_instance();
   fdds::DomainParticipantQos qos;
-  if (factory->get_participant_qos_from_profile(options.participant_profile, qos) !=
-      ReturnCode_t::RETCODE_OK) {
+  if (factory->get_participant_qos_from_profile(options.participant_profile, qos) != ReturnCode_t::RETCODE_OK) {
     throw DdsError("cannot read participant profile '" + options.participant_profile + "' from '" +
                    profiles_.participant_file + "'");
   }
@@ -214,8 +207,7 @@ ParticipantCore::ParticipantCore(const DdsOptions& options, const std::string& n
   participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(options.domain_id), qos);
   if (participant_ == nullptr) {
     throw DdsError("cannot create a DDS participant on domain " + std::to_string(options.domain_id) +
-                   " from profile '" + options.participant_profile + "' of '" +
-                   profiles_.participant_file + "'" +
+                   " from profile '" + options.participant_profile + "' of '" + profiles_.participant_file + "'" +
                    (secure_ ? " with identity '" + options.pki_identity + "' of " + options.pki_dir +
                                   " (certificate, key or signed permissions refused?)"
                             : std::string()) +
@@ -236,8 +228,7 @@ ParticipantCore::~ParticipantCore() {
   fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
 }
 
-fdds::Topic& ParticipantCore::topic(const std::string& topic_name,
-                                    fdds::TopicDataType* (*make_type)()) {
+fdds::Topic& ParticipantCore::topic(const std::string& topic_name, fdds::TopicDataType* (*make_type)()) {
   std::lock_guard<std::mutex> lock(topics_mutex_);
   if (fdds::TopicDescription* existing = participant_->lookup_topicdescription(topic_name)) {
     if (auto* topic = dynamic_cast<fdds::Topic*>(existing)) return *topic;
@@ -245,8 +236,7 @@ fdds::Topic& ParticipantCore::topic(const std::string& topic_name,
   }
   fdds::TypeSupport type(make_type());
   const std::string type_name = type.get_type_name();
-  if (participant_->find_type(type_name).empty() &&
-      type.register_type(participant_) != ReturnCode_t::RETCODE_OK) {
+  if (participant_->find_type(type_name).empty() && type.register_type(participant_) != ReturnCode_t::RETCODE_OK) {
     throw DdsError("cannot register DDS type '" + type_name + "' for topic '" + topic_name + "'");
   }
   fdds::Topic* topic = participant_->create_topic(topic_name, type_name, fdds::TOPIC_QOS_DEFAULT);
@@ -254,9 +244,8 @@ fdds::Topic& ParticipantCore::topic(const std::string& topic_name,
   return *topic;
 }
 
-fdds::ContentFilteredTopic& ParticipantCore::filteredTopic(const std::string& topic_name,
-                                                          const std::string& expression,
-                                                          const std::vector<std::string>& parameters) {
+fdds::ContentFilteredTopic& ParticipantCore::filteredTopic(const std::string& topic_name, const std::string& expression,
+                                                           const std::vector<std::string>& parameters) {
   std::lock_guard<std::mutex> lock(topics_mutex_);
   std::string name = topic_name + "|" + expression;
   for (const std::string& p : parameters) name += "|" + p;

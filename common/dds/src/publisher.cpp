@@ -4,8 +4,7 @@ namespace usv::dds::detail {
 
 namespace fdds = eprosima::fastdds::dds;
 
-void WriterMonitor::on_publication_matched(fdds::DataWriter*,
-                                           const fdds::PublicationMatchedStatus& info) {
+void WriterMonitor::on_publication_matched(fdds::DataWriter*, const fdds::PublicationMatchedStatus& info) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     matched_ = info.current_count > 0 ? static_cast<std::size_t>(info.current_count) : 0;
@@ -14,14 +13,12 @@ void WriterMonitor::on_publication_matched(fdds::DataWriter*,
   if (wake_) wake_->notify();
 }
 
-void WriterMonitor::on_offered_deadline_missed(fdds::DataWriter*,
-                                               const fdds::OfferedDeadlineMissedStatus& status) {
+void WriterMonitor::on_offered_deadline_missed(fdds::DataWriter*, const fdds::OfferedDeadlineMissedStatus& status) {
   std::lock_guard<std::mutex> lock(mutex_);
   counters_.deadline_missed = status.total_count;
 }
 
-void WriterMonitor::on_offered_incompatible_qos(fdds::DataWriter*,
-                                                const fdds::OfferedIncompatibleQosStatus& status) {
+void WriterMonitor::on_offered_incompatible_qos(fdds::DataWriter*, const fdds::OfferedIncompatibleQosStatus& status) {
   std::lock_guard<std::mutex> lock(mutex_);
   counters_.incompatible_readers = status.total_count;
   counters_.last_incompatible_policy = status.last_policy_id;
@@ -49,8 +46,8 @@ bool writeSample(fdds::DataWriter& writer, void* sample, WriterMonitor& monitor)
     // Each attempt blocks in Fast DDS for the profile's max_blocking_time.
     const ReturnCode_t result = writer.write(sample, fdds::HANDLE_NIL);
     if (result == ReturnCode_t::RETCODE_OK) return true;
-    const bool history_full = result == ReturnCode_t::RETCODE_TIMEOUT &&
-                              writer.get_qos().history().kind == fdds::KEEP_ALL_HISTORY_QOS;
+    const bool history_full =
+        result == ReturnCode_t::RETCODE_TIMEOUT && writer.get_qos().history().kind == fdds::KEEP_ALL_HISTORY_QOS;
     if (!history_full || std::chrono::steady_clock::now() >= give_up) break;
     if (!delayed) {
       delayed = true;
@@ -76,10 +73,9 @@ WriterCounters WriterMonitor::counters() const {
   return counters_;
 }
 
-fdds::DataWriter* createWriter(ParticipantCore& core, fdds::Topic& topic,
-                               const fdds::DataWriterQos& qos, WriterMonitor& monitor) {
-  fdds::DataWriter* writer =
-      core.publisher().create_datawriter(&topic, qos, &monitor, fdds::StatusMask::all());
+fdds::DataWriter* createWriter(ParticipantCore& core, fdds::Topic& topic, const fdds::DataWriterQos& qos,
+                               WriterMonitor& monitor) {
+  fdds::DataWriter* writer = core.publisher().create_datawriter(&topic, qos, &monitor, fdds::StatusMask::all());
   if (writer == nullptr) {
     throw DdsError("cannot create the data writer of topic '" + topic.get_name() + "' (" +
                    (core.secure() ? "not granted by the permissions of identity '" + core.options().pki_identity +

@@ -21,8 +21,7 @@ namespace usv::dds::detail {
 
 namespace fdds = eprosima::fastdds::dds;
 
-void ReaderMonitor::on_subscription_matched(fdds::DataReader*,
-                                            const fdds::SubscriptionMatchedStatus& info) {
+void ReaderMonitor::on_subscription_matched(fdds::DataReader*, const fdds::SubscriptionMatchedStatus& info) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     matched_ = info.current_count > 0 ? static_cast<std::size_t>(info.current_count) : 0;
@@ -40,8 +39,7 @@ bool ReaderMonitor::acceptKeyLocked(InstanceKey key) {
   return false;
 }
 
-void ReaderMonitor::on_requested_deadline_missed(fdds::DataReader*,
-                                                 const fdds::RequestedDeadlineMissedStatus& status) {
+void ReaderMonitor::on_requested_deadline_missed(fdds::DataReader*, const fdds::RequestedDeadlineMissedStatus& status) {
   std::lock_guard<std::mutex> lock(mutex_);
   counters_.deadline_missed += status.total_count_change;
   const auto key = key_of_instance_.find(status.last_instance_handle);
@@ -54,8 +52,7 @@ void ReaderMonitor::on_requested_deadline_missed(fdds::DataReader*,
 // samples change nothing. A sample is a MANUAL_BY_TOPIC writer's liveliness assertion,
 // so the first sample of a writer not reported alive reports it (reportWritersAliveBySample),
 // and Fast DDS's own "alive" for a writer already reported is not repeated.
-void ReaderMonitor::on_liveliness_changed(fdds::DataReader*,
-                                          const fdds::LivelinessChangedStatus& status) {
+void ReaderMonitor::on_liveliness_changed(fdds::DataReader*, const fdds::LivelinessChangedStatus& status) {
   LivelinessEvent event;
   {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -87,7 +84,8 @@ LivelinessEvent ReaderMonitor::livelinessEventLocked(const fdds::InstanceHandle_
     ++counters_.liveliness_lost;
     for (InstanceKey key : event.keys) ++counters_.liveliness_lost_by_key[key];
   }
-  for (const auto& [other, other_alive] : reported_alive_) ++(other_alive ? event.alive_writers : event.not_alive_writers);
+  for (const auto& [other, other_alive] : reported_alive_)
+    ++(other_alive ? event.alive_writers : event.not_alive_writers);
   counters_.alive_writers = event.alive_writers;
   counters_.not_alive_writers = event.not_alive_writers;
   return event;
@@ -153,10 +151,9 @@ void ReaderMonitor::noteSampleLocked(const fdds::SampleInfo& info, InstanceKey k
   alive_by_sample_.push_back(info.publication_handle);
 }
 
-fdds::DataReader* createReader(ParticipantCore& core, fdds::TopicDescription& topic,
-                               const fdds::DataReaderQos& qos, ReaderMonitor& monitor) {
-  fdds::DataReader* reader =
-      core.subscriber().create_datareader(&topic, qos, &monitor, fdds::StatusMask::all());
+fdds::DataReader* createReader(ParticipantCore& core, fdds::TopicDescription& topic, const fdds::DataReaderQos& qos,
+                               ReaderMonitor& monitor) {
+  fdds::DataReader* reader = core.subscriber().create_datareader(&topic, qos, &monitor, fdds::StatusMask::all());
   if (reader == nullptr) {
     throw DdsError("cannot create the data reader of topic '" + topic.get_name() + "' (" +
                    (core.secure() ? "not granted by the permissions of identity '" + core.options().pki_identity +

@@ -60,8 +60,7 @@ RefusalCounters& refusalCounters() {
 // One id ("vessel_id = %0") or a set ("vessel_id IN %0"), read from the serialized sample.
 class VesselIdFilter final : public fdds::IContentFilter {
  public:
-  VesselIdFilter(std::vector<std::uint16_t> ids, std::shared_ptr<Refusals> refused)
-      : refused_(std::move(refused)) {
+  VesselIdFilter(std::vector<std::uint16_t> ids, std::shared_ptr<Refusals> refused) : refused_(std::move(refused)) {
     setIds(std::move(ids));
   }
   bool isSet() const { return refused_ != nullptr; }
@@ -148,7 +147,8 @@ std::vector<std::string> vesselSetParameters(const std::vector<std::uint16_t>& i
   std::vector<std::string> parameters;
   for (std::uint16_t id : ids) {
     const std::string item = std::to_string(id);
-    if (parameters.empty() || parameters.back().size() + 1 + item.size() > kMaxParameterLength) parameters.emplace_back();
+    if (parameters.empty() || parameters.back().size() + 1 + item.size() > kMaxParameterLength)
+      parameters.emplace_back();
     parameters.back() += (parameters.back().empty() ? "" : ",") + item;
   }
   if (parameters.size() > kMaxParameters) {

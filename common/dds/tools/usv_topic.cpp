@@ -47,16 +47,14 @@ std::string usage() {
       "Reads: the topic given to echo. Writes: nothing.\n\n";
   text += dds::ddsFlagsHelp();
   text += "\nTopics:\n";
-  dds::forEachTopic([&text](auto topic) {
-    text += "  " + std::string(decltype(topic)::kName) + "\n";
-  });
+  dds::forEachTopic([&text](auto topic) { text += "  " + std::string(decltype(topic)::kName) + "\n"; });
   return text;
 }
 
 struct EchoOptions {
   std::string topic;
-  long count = -1;         // -1: unlimited
-  double timeout_s = -1.0; // < 0: unlimited
+  long count = -1;          // -1: unlimited
+  double timeout_s = -1.0;  // < 0: unlimited
   std::size_t fleet = 64;
   bool liveliness = false;
 };
@@ -72,7 +70,8 @@ cli::CommandLine echoFlags() {
 }
 
 EchoOptions parseEcho(const std::vector<std::string>& args) {
-  if (args.empty() || args.front().rfind("--", 0) == 0) throw cli::UsageError("usv_topic: echo: which TOPIC? (first, before the flags)");
+  if (args.empty() || args.front().rfind("--", 0) == 0)
+    throw cli::UsageError("usv_topic: echo: which TOPIC? (first, before the flags)");
   EchoOptions options;
   options.topic = args.front();
   cli::CommandLine flags = echoFlags();
@@ -95,8 +94,8 @@ std::string livelinessJson(const dds::LivelinessEvent& event) {
   for (std::size_t i = 0; i < 16; ++i) {
     std::snprintf(writer + 2 * i, 3, "%02x", static_cast<unsigned>(event.writer.value[i]));
   }
-  return std::string("{\"liveliness\":\"") + (event.alive ? "alive" : "lost") + "\",\"writer\":\"" +
-         writer + "\",\"keys\":[" + keys + "],\"alive_writers\":" + std::to_string(event.alive_writers) +
+  return std::string("{\"liveliness\":\"") + (event.alive ? "alive" : "lost") + "\",\"writer\":\"" + writer +
+         "\",\"keys\":[" + keys + "],\"alive_writers\":" + std::to_string(event.alive_writers) +
          ",\"not_alive_writers\":" + std::to_string(event.not_alive_writers) + "}";
 }
 
@@ -159,9 +158,8 @@ int run(int argc, char** argv) {
     dds::forEachTopic([](auto topic) {
       using Topic = decltype(topic);
       typename Topic::PubSubType type;
-      std::cout << Topic::kName << "  type " << type.getName() << "  key "
-                << (Topic::kKeyed ? "vessel_id" : "none") << "  writer " << Topic::kWriterProfile
-                << "  reader " << Topic::kReaderProfile << "\n";
+      std::cout << Topic::kName << "  type " << type.getName() << "  key " << (Topic::kKeyed ? "vessel_id" : "none")
+                << "  writer " << Topic::kWriterProfile << "  reader " << Topic::kReaderProfile << "\n";
     });
     return 0;
   }

@@ -5,9 +5,7 @@
 
 namespace usv::dynamics {
 
-geom::Vec2 VesselState::velocity_mps() const {
-  return geom::rotated({surge_mps, sway_mps}, heading_rad);
-}
+geom::Vec2 VesselState::velocity_mps() const { return geom::rotated({surge_mps, sway_mps}, heading_rad); }
 
 CommandCheck checkCommand(const VesselCommand& command, const VesselLimits& limits) {
   if (!std::isfinite(command.surge_mps) || !std::isfinite(command.yaw_rate_radps) ||
@@ -17,8 +15,7 @@ CommandCheck checkCommand(const VesselCommand& command, const VesselLimits& limi
   if (command.surge_mps < 0.0 || command.surge_mps > limits.max_surge_mps) {
     return CommandCheck::kSurgeOutOfRange;
   }
-  if (command.mode == VesselCommand::Mode::kYawRate &&
-      std::abs(command.yaw_rate_radps) > limits.max_yaw_rate_radps) {
+  if (command.mode == VesselCommand::Mode::kYawRate && std::abs(command.yaw_rate_radps) > limits.max_yaw_rate_radps) {
     return CommandCheck::kYawRateOutOfRange;
   }
   if (command.mode == VesselCommand::Mode::kHeading && std::abs(command.heading_rad) > geom::kPi + 1e-9) {
@@ -56,8 +53,7 @@ VesselState integratePose(const VesselState& state, double dt_s) {
   return next;
 }
 
-VesselState step(const VesselState& state, const VesselCommand& command, const VesselLimits& limits,
-                 double dt_s) {
+VesselState step(const VesselState& state, const VesselCommand& command, const VesselLimits& limits, double dt_s) {
   const double surge_target = std::clamp(command.surge_mps, 0.0, limits.max_surge_mps);
   double yaw_target = command.yaw_rate_radps;
   if (command.mode == VesselCommand::Mode::kHeading) {

@@ -29,13 +29,11 @@ LocalFrame::LocalFrame(GeoPoint origin) : origin_(origin) {
   if (std::abs(origin.lat_deg) == 90.0) {
     throw std::invalid_argument("map origin: a pole has no east and north directions");
   }
-  impl_ = std::make_unique<Impl>(
-      Impl{GeographicLib::LocalCartesian(origin.lat_deg, origin.lon_deg, 0.0)});
+  impl_ = std::make_unique<Impl>(Impl{GeographicLib::LocalCartesian(origin.lat_deg, origin.lon_deg, 0.0)});
 }
 
 LocalFrame::~LocalFrame() = default;
-LocalFrame::LocalFrame(const LocalFrame& other)
-    : origin_(other.origin_), impl_(std::make_unique<Impl>(*other.impl_)) {}
+LocalFrame::LocalFrame(const LocalFrame& other) : origin_(other.origin_), impl_(std::make_unique<Impl>(*other.impl_)) {}
 LocalFrame& LocalFrame::operator=(const LocalFrame& other) {
   if (this != &other) {
     origin_ = other.origin_;

@@ -46,12 +46,9 @@ double Obstacle::coreDistance(const Segment& s) const {
 
 double Obstacle::distanceTo(Vec2 p) const { return std::max(0.0, coreDistance(p) - inflation_m_); }
 
-double Obstacle::distanceTo(const Segment& s) const {
-  return std::max(0.0, coreDistance(s) - inflation_m_);
-}
+double Obstacle::distanceTo(const Segment& s) const { return std::max(0.0, coreDistance(s) - inflation_m_); }
 
-Obstacle expandForPlanning(const Obstacle& true_obstacle, double expansion_coefficient,
-                           double safety_margin_m) {
+Obstacle expandForPlanning(const Obstacle& true_obstacle, double expansion_coefficient, double safety_margin_m) {
   if (!(expansion_coefficient >= 0.0) || !std::isfinite(expansion_coefficient)) {
     throw std::invalid_argument("expansion coefficient E must be finite and >= 0");
   }
@@ -67,8 +64,8 @@ Obstacle expandForPlanning(const Obstacle& true_obstacle, double expansion_coeff
   return Obstacle(true_obstacle.name(), poly.scaledAbout(poly.centroid(), factor), inflation);
 }
 
-std::vector<Obstacle> expandForPlanning(const std::vector<Obstacle>& true_obstacles,
-                                        double expansion_coefficient, double safety_margin_m) {
+std::vector<Obstacle> expandForPlanning(const std::vector<Obstacle>& true_obstacles, double expansion_coefficient,
+                                        double safety_margin_m) {
   std::vector<Obstacle> expanded;
   expanded.reserve(true_obstacles.size());
   for (const Obstacle& o : true_obstacles) {

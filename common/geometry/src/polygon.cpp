@@ -140,7 +140,10 @@ std::vector<std::array<Vec2, 3>> Polygon::triangulate() const {
       for (std::size_t i = 0; i < ring.size(); ++i) {
         const std::size_t n = ring.size();
         const double turn = std::abs(cross(ring[i] - ring[(i + n - 1) % n], ring[(i + 1) % n] - ring[i]));
-        if (turn < smallest) { smallest = turn; flattest = i; }
+        if (turn < smallest) {
+          smallest = turn;
+          flattest = i;
+        }
       }
       ring.erase(ring.begin() + static_cast<std::ptrdiff_t>(flattest));
     }

@@ -39,15 +39,15 @@ namespace {
 // only up to rounding; collinear within rounding counts as zero.
 int orientation(Vec2 a, Vec2 b, Vec2 c) {
   const double v = cross(b - a, c - a);
-  const double scale = std::max({std::abs(b.x - a.x), std::abs(b.y - a.y), std::abs(c.x - a.x),
-                                 std::abs(c.y - a.y), 1e-300});
+  const double scale =
+      std::max({std::abs(b.x - a.x), std::abs(b.y - a.y), std::abs(c.x - a.x), std::abs(c.y - a.y), 1e-300});
   if (std::abs(v) <= 1e-12 * scale * scale) return 0;
   return v > 0.0 ? 1 : -1;
 }
 
 bool onSegment(Vec2 a, Vec2 b, Vec2 p) {
-  return std::min(a.x, b.x) - 1e-12 <= p.x && p.x <= std::max(a.x, b.x) + 1e-12 &&
-         std::min(a.y, b.y) - 1e-12 <= p.y && p.y <= std::max(a.y, b.y) + 1e-12;
+  return std::min(a.x, b.x) - 1e-12 <= p.x && p.x <= std::max(a.x, b.x) + 1e-12 && std::min(a.y, b.y) - 1e-12 <= p.y &&
+         p.y <= std::max(a.y, b.y) + 1e-12;
 }
 }  // namespace
 

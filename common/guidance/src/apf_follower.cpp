@@ -22,8 +22,9 @@ geom::Vec2 ApfFollower::fieldVelocity(const FollowerInput& input) const {
     if (d < params_.obstacle_influence_m) {
       // Gradient of the distance field by central differences: points away from the obstacle.
       const double h = 0.5;
-      const geom::Vec2 gradient{planning_obstacles_.distance(p + geom::Vec2{h, 0}) - planning_obstacles_.distance(p - geom::Vec2{h, 0}),
-                                planning_obstacles_.distance(p + geom::Vec2{0, h}) - planning_obstacles_.distance(p - geom::Vec2{0, h})};
+      const geom::Vec2 gradient{
+          planning_obstacles_.distance(p + geom::Vec2{h, 0}) - planning_obstacles_.distance(p - geom::Vec2{h, 0}),
+          planning_obstacles_.distance(p + geom::Vec2{0, h}) - planning_obstacles_.distance(p - geom::Vec2{0, h})};
       const double closeness = 1.0 - d / params_.obstacle_influence_m;
       v += geom::normalized(gradient) * (params_.obstacle_gain_mps * closeness * closeness);
     }
@@ -48,8 +49,8 @@ FollowerOutput ApfFollower::update(const FollowerInput& input) const {
   const geom::Vec2 v = avoidVessels(config_, input, field, planning_obstacles_);
   const geom::Vec2 current = config_.current.at(input.own.position_m);
   const double max_surge = config_.limits.max_surge_mps;
-  const HeadingSpeed hs = headingAndSpeed(config_, input.own, throughWater(field, current, max_surge),
-                                          throughWater(v, current, max_surge));
+  const HeadingSpeed hs =
+      headingAndSpeed(config_, input.own, throughWater(field, current, max_surge), throughWater(v, current, max_surge));
   const double speed = hs.speed_mps;
   const double heading = hs.heading_rad;
   out.command.mode = dynamics::VesselCommand::Mode::kYawRate;

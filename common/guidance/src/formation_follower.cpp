@@ -28,8 +28,8 @@ geom::Vec2 avoidVessels(const FollowerConfig& config, const FollowerInput& input
   for (const Neighbour& n : input.neighbours) {
     if (!n.usv) continue;
     // Only a USV that could come within the combined radius over the horizon matters.
-    const double reach = params.combined_radius_m +
-                         (config.limits.max_surge_mps + geom::norm(n.velocity_mps)) * params.time_horizon_s;
+    const double reach =
+        params.combined_radius_m + (config.limits.max_surge_mps + geom::norm(n.velocity_mps)) * params.time_horizon_s;
     if (geom::distance(n.position_m, own_position) > reach) continue;
     const OrcaNeighbour other{n.position_m, n.velocity_mps, n.reciprocates};
     choice.soft.push_back(orcaHalfPlane(own_position, own_velocity, other, n.reciprocates ? 0.5 : 1.0, params));
@@ -43,9 +43,11 @@ geom::Vec2 avoidVessels(const FollowerConfig& config, const FollowerInput& input
     if (d < config.limits.max_surge_mps * look_ahead_s + config.obstacle_clearance_m) {
       // Away from the nearest expanded obstacle: the distance field's gradient.
       const double h = 0.5;
-      const geom::Vec2 away = geom::normalized(
-          geom::Vec2{planning_obstacles.distance(own_position + geom::Vec2{h, 0}) - planning_obstacles.distance(own_position - geom::Vec2{h, 0}),
-                     planning_obstacles.distance(own_position + geom::Vec2{0, h}) - planning_obstacles.distance(own_position - geom::Vec2{0, h})});
+      const geom::Vec2 away =
+          geom::normalized(geom::Vec2{planning_obstacles.distance(own_position + geom::Vec2{h, 0}) -
+                                          planning_obstacles.distance(own_position - geom::Vec2{h, 0}),
+                                      planning_obstacles.distance(own_position + geom::Vec2{0, h}) -
+                                          planning_obstacles.distance(own_position - geom::Vec2{0, h})});
       if (away != geom::Vec2{}) {
         // Approach speed allowed: what stops short of the clearance within the look-ahead,
         // or the preferred velocity's own (the avoidance never pushes closer than the plan).

@@ -25,7 +25,8 @@ CoordinatorOutput ApproachCoordinator::update(double sim_time_s, const TargetSna
 
   std::vector<std::vector<double>> cost(vessels.size(), std::vector<double>(points.size()));
   for (std::size_t i = 0; i < vessels.size(); ++i) {
-    for (std::size_t j = 0; j < points.size(); ++j) cost[i][j] = geom::distance(vessels[i].position_m, points[j].position_m);
+    for (std::size_t j = 0; j < points.size(); ++j)
+      cost[i][j] = geom::distance(vessels[i].position_m, points[j].position_m);
   }
 
   // The current assignment is still valid if it names exactly these vessels.

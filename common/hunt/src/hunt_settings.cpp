@@ -57,6 +57,8 @@ Field strategyField() {
 settings::FieldTable<HuntSettings> makeTable() {
   const Conversion deg = Conversion::kDegreesToRadians;
   using H = HuntSettings;
+  // One setting per entry, laid out as a table.
+  // clang-format off
   return {
       strategyField(),
       number("u_array.a_m", "m", Range::aboveUpTo(0.0, kMaxTolerance_m), [](H& h) -> double& { return h.u_array.a_m; },
@@ -122,6 +124,7 @@ settings::FieldTable<HuntSettings> makeTable() {
                       [](H& h) -> double& { return h.block_max_s; }, "paper: longest BLOCK"),
                "and >= block_min_s"),
   };
+  // clang-format on
 }
 
 }  // namespace

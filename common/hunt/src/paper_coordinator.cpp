@@ -34,9 +34,8 @@ double interceptTime(geom::Vec2 from, double speed_mps, const VirtualPoint& slot
 }
 
 InterceptPlan planInterception(const std::vector<geom::Vec2>& vessels, const TargetSnapshot& target,
-                               const std::vector<PredictedPoint>& path, double time_to_boundary_s,
-                               double v_ship_mps, double radius_m, double margin_s, double block_gain,
-                               double sample_step_s) {
+                               const std::vector<PredictedPoint>& path, double time_to_boundary_s, double v_ship_mps,
+                               double radius_m, double margin_s, double block_gain, double sample_step_s) {
   const int n = static_cast<int>(vessels.size());
   InterceptPlan best;
   if (n == 0) return best;
@@ -76,7 +75,8 @@ InterceptPlan planInterception(const std::vector<geom::Vec2>& vessels, const Tar
     std::vector<std::size_t> front_first(n_size);
     for (std::size_t j = 0; j < n_size; ++j) front_first[j] = j;
     std::stable_sort(front_first.begin(), front_first.end(), [&](std::size_t a, std::size_t b) {
-      return std::cos(2.0 * geom::kPi * static_cast<double>(a) / n) > std::cos(2.0 * geom::kPi * static_cast<double>(b) / n) + 1e-9;
+      return std::cos(2.0 * geom::kPi * static_cast<double>(a) / n) >
+             std::cos(2.0 * geom::kPi * static_cast<double>(b) / n) + 1e-9;
     });
     for (int blockers = 1; blockers < n; ++blockers) {
       std::vector<bool> still(n_size, false);
@@ -92,7 +92,8 @@ InterceptPlan planInterception(const std::vector<geom::Vec2>& vessels, const Tar
       }
       const std::vector<int> slot = solveAssignment(cost);
       double capture_s = t;
-      for (std::size_t i = 0; i < n_size; ++i) capture_s = std::max(capture_s, cost[i][static_cast<std::size_t>(slot[i])]);
+      for (std::size_t i = 0; i < n_size; ++i)
+        capture_s = std::max(capture_s, cost[i][static_cast<std::size_t>(slot[i])]);
       if (capture_s >= kUnreachable_s || capture_s >= time_to_boundary_s || capture_s >= bar_s - 1e-9) continue;
       bar_s = capture_s;
       best.blockers = blockers;
@@ -105,8 +106,9 @@ InterceptPlan planInterception(const std::vector<geom::Vec2>& vessels, const Tar
         const auto j = static_cast<std::size_t>(slot[i]);
         best.is_blocker[i] = still[j];
         // Still on the water for a blocker; for a chaser the same offset about the target now.
-        best.slots.push_back(still[j] ? VirtualPoint{circle[j].position_m, {}}
-                                      : VirtualPoint{target.position_m + (circle[j].position_m - centre), target.velocity_mps});
+        best.slots.push_back(
+            still[j] ? VirtualPoint{circle[j].position_m, {}}
+                     : VirtualPoint{target.position_m + (circle[j].position_m - centre), target.velocity_mps});
       }
     }
   }
@@ -131,7 +133,8 @@ std::vector<VirtualPoint> PaperCoordinator::slotsFor(double now_s, const TargetS
   switch (phase_) {
     case Phase::kPreForm: {
       auto path = predictor_.predict(settings_.prediction_horizon_s, settings_.prediction_step_s);
-      if (intercepting_ && intercept_.slots.size() == vessels.size() && now_s - u_planned_s_ < settings_.reassign_period_s) {
+      if (intercepting_ && intercept_.slots.size() == vessels.size() &&
+          now_s - u_planned_s_ < settings_.reassign_period_s) {
         return interceptSlots(target);
       }
       // The U stays where it was laid while the target's predicted path still runs into
@@ -154,9 +157,9 @@ std::vector<VirtualPoint> PaperCoordinator::slotsFor(double now_s, const TargetS
       intercepting_ = false;
       if (!ambush_feasible_) {
         // Behind: the plan of least predicted capture time; the chase is ENCIRCLE.
-        intercept_ = planInterception(positionsOf(vessels), target, path, to_boundary_s, settings_.v_ship_mps,
-                                      settings_.capture_radius_m, settings_.intercept_margin_s,
-                                      settings_.intercept_block_gain);
+        intercept_ =
+            planInterception(positionsOf(vessels), target, path, to_boundary_s, settings_.v_ship_mps,
+                             settings_.capture_radius_m, settings_.intercept_margin_s, settings_.intercept_block_gain);
         intercept_target_m_ = target.position_m;
         intercepting_ = intercept_.blockers > 0;
         if (intercepting_) return interceptSlots(target);
@@ -250,8 +253,8 @@ std::vector<geom::Vec2> PaperCoordinator::positionsOf(const std::vector<VesselSn
   return p;
 }
 
-bool PaperCoordinator::everyoneWithin(const std::vector<VesselSnapshot>& vessels, const std::vector<VirtualPoint>& slots,
-                                      double tolerance_m) const {
+bool PaperCoordinator::everyoneWithin(const std::vector<VesselSnapshot>& vessels,
+                                      const std::vector<VirtualPoint>& slots, double tolerance_m) const {
   for (const VesselSnapshot& v : vessels) {
     const auto& slot = slots[static_cast<std::size_t>(slot_of_vessel_.at(v.id))];
     if (geom::distance(v.position_m, slot.position_m) > tolerance_m) return false;
@@ -266,8 +269,8 @@ double PaperCoordinator::predictedTimeToBoundary() const {
   return std::numeric_limits<double>::infinity();
 }
 
-bool PaperCoordinator::timeToFormRing(const std::vector<VesselSnapshot>& vessels, const std::vector<VirtualPoint>& slots,
-                                      double target_at_boundary_s) const {
+bool PaperCoordinator::timeToFormRing(const std::vector<VesselSnapshot>& vessels,
+                                      const std::vector<VirtualPoint>& slots, double target_at_boundary_s) const {
   double slowest_s = 0.0;
   for (const VesselSnapshot& v : vessels) {
     const auto& slot = slots[static_cast<std::size_t>(slot_of_vessel_.at(v.id))];
@@ -393,29 +396,31 @@ CoordinatorOutput PaperCoordinator::update(double now_s, const TargetSnapshot& t
   bool ring_closed = vessels.size() > 1;
   std::size_t at_hand = 0;
   for (const VesselSnapshot& v : vessels) {
-    const bool near = geom::distance(v.position_m, target.position_m) <= settings_.encircle_radius_m + settings_.ring_tolerance_m;
+    const bool near =
+        geom::distance(v.position_m, target.position_m) <= settings_.encircle_radius_m + settings_.ring_tolerance_m;
     ring_closed = ring_closed && near;
     at_hand += near ? 1 : 0;
   }
   const geom::Vec2 ahead = geom::unitVector(target.heading_rad);
   const geom::Aabb& b = settings_.bounds;
   const geom::Vec2 p = target.position_m;
-  const double to_boundary_ahead = std::min({ahead.x > 0.1 ? (b.max.x - p.x) / ahead.x : 1e300,
-                                             ahead.x < -0.1 ? (b.min.x - p.x) / ahead.x : 1e300,
-                                             ahead.y > 0.1 ? (b.max.y - p.y) / ahead.y : 1e300,
-                                             ahead.y < -0.1 ? (b.min.y - p.y) / ahead.y : 1e300});
+  const double to_boundary_ahead =
+      std::min({ahead.x > 0.1 ? (b.max.x - p.x) / ahead.x : 1e300, ahead.x < -0.1 ? (b.min.x - p.x) / ahead.x : 1e300,
+                ahead.y > 0.1 ? (b.max.y - p.y) / ahead.y : 1e300, ahead.y < -0.1 ? (b.min.y - p.y) / ahead.y : 1e300});
   const bool for_the_boundary = at_hand >= 2 && to_boundary_ahead <= settings_.boundary_alert_m;
   const bool breaking_out = ((ring_closed && gap > settings_.block_gap_rad) || for_the_boundary) &&
                             now_s - phase_since_s_ >= settings_.block_min_s;
   switch (phase_) {
     case Phase::kPreForm: {
       double nearest = 1e300;
-      for (const VesselSnapshot& v : vessels) nearest = std::min(nearest, geom::distance(v.position_m, target.position_m));
+      for (const VesselSnapshot& v : vessels)
+        nearest = std::min(nearest, geom::distance(v.position_m, target.position_m));
       // The U is formed, or the target has run into it, or it cannot be formed in time (a
       // USV cannot reach the target's path before the target): close in on the target.
       // The target is in the U once it has come level with its outermost slots.
       const bool target_in_u = ambush_feasible_ && u_frame_.toLocal(target.position_m).y <= u_entry_y_;
-      if ((!ambush_feasible_ && !intercepting_) || target_in_u || settled(everyoneWithin(vessels, slots, settings_.slot_tolerance_m)) ||
+      if ((!ambush_feasible_ && !intercepting_) || target_in_u ||
+          settled(everyoneWithin(vessels, slots, settings_.slot_tolerance_m)) ||
           nearest <= settings_.encircle_trigger_m || now_s - phase_since_s_ >= settings_.pre_form_limit_s) {
         switchTo(Phase::kEncircle);
       }
@@ -429,8 +434,7 @@ CoordinatorOutput PaperCoordinator::update(double now_s, const TargetSnapshot& t
       // Beside land the slots may lie off the circle: on them counts as on it.
       if (settled(everyoneOnCircle(target, vessels, settings_.encircle_radius_m) ||
                   everyoneWithin(vessels, slots, settings_.ring_tolerance_m)) ||
-          for_the_boundary ||
-          !timeToFormRing(vessels, slots, predictedTimeToBoundary())) {
+          for_the_boundary || !timeToFormRing(vessels, slots, predictedTimeToBoundary())) {
         // Same slot angles on the smaller circle: the assignment carries over.
         enter(Phase::kCapture, now_s);
         slots = slotsFor(now_s, target, vessels);
@@ -460,7 +464,7 @@ CoordinatorOutput PaperCoordinator::update(double now_s, const TargetSnapshot& t
   out.phase = phase_;
   out.epoch = epoch_;
   out.formation_centre_m = phase_ == Phase::kPreForm ? p_mid_ : target.position_m;
-  out.formation_radius_m = phase_ == Phase::kEncircle ? settings_.encircle_radius_m
+  out.formation_radius_m = phase_ == Phase::kEncircle  ? settings_.encircle_radius_m
                            : phase_ == Phase::kPreForm ? 0.0
                                                        : settings_.capture_radius_m;
   for (const VesselSnapshot& v : vessels) {

@@ -46,7 +46,8 @@ std::vector<PredictedPoint> TargetPredictor::predict(double horizon_s, double st
     } else {
       // Arc of radius v / w: the exact CTRV solution.
       const double h = now.heading_rad + w * t;
-      p = now.position_m + geom::Vec2{std::sin(h) - std::sin(now.heading_rad), std::cos(now.heading_rad) - std::cos(h)} * (v / w);
+      p = now.position_m +
+          geom::Vec2{std::sin(h) - std::sin(now.heading_rad), std::cos(now.heading_rad) - std::cos(h)} * (v / w);
     }
     path.push_back({t, p});
   }

@@ -16,7 +16,9 @@
 namespace usv::nmea {
 namespace {
 
-std::runtime_error systemError(const std::string& what) { return std::runtime_error(what + ": " + std::strerror(errno)); }
+std::runtime_error systemError(const std::string& what) {
+  return std::runtime_error(what + ": " + std::strerror(errno));
+}
 
 void makeRaw(int fd) {
   termios t{};
@@ -134,7 +136,8 @@ UtcNow utcAt(std::int64_t unix_ns) {
   tm parts{};
   gmtime_r(&ts.tv_sec, &parts);
   UtcNow now;
-  now.seconds_of_day = parts.tm_hour * 3600.0 + parts.tm_min * 60.0 + parts.tm_sec + static_cast<double>(ts.tv_nsec) * 1e-9;
+  now.seconds_of_day =
+      parts.tm_hour * 3600.0 + parts.tm_min * 60.0 + parts.tm_sec + static_cast<double>(ts.tv_nsec) * 1e-9;
   now.day = parts.tm_mday;
   now.month = parts.tm_mon + 1;
   now.year = parts.tm_year + 1900;

@@ -94,8 +94,8 @@ double angle(const Fields& f, std::size_t index, int degree_digits, const char* 
   const auto dot = v.find('.');
   const std::size_t int_digits = dot == std::string::npos ? v.size() : dot;
   if (v[0] == '-' || v[0] == '+' || int_digits != static_cast<std::size_t>(degree_digits + 2)) {
-    refuse(Rejection::kMalformedField, f.type + ": " + name + " '" + v + "' is not " +
-                                           (degree_digits == 2 ? "ddmm.mmmm" : "dddmm.mmmm"));
+    refuse(Rejection::kMalformedField,
+           f.type + ": " + name + " '" + v + "' is not " + (degree_digits == 2 ? "ddmm.mmmm" : "dddmm.mmmm"));
   }
   const double degrees = std::floor(raw / 100.0);
   const double minutes = raw - degrees * 100.0;
@@ -169,10 +169,13 @@ SpeedOrder readSpeedOrder(const Fields& f) {
   const std::string& fix = field(f, 2, "fix time");
   if (!fix.empty()) m.fix_utc = utcTime(f, 2);
   m.reason = field(f, 3, "reason");
-  if (m.reason.size() > 24 || m.reason.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789-") != std::string::npos) {
+  if (m.reason.size() > 24 ||
+      m.reason.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789-") != std::string::npos) {
     refuse(Rejection::kMalformedField, "PUSVT: reason '" + m.reason + "' is not [a-z0-9-]{0,24}");
   }
-  if (m.stop && m.speed_mps != 0.0) refuse(Rejection::kAbsurdValue, "PUSVT: a stop order with speed " + std::to_string(m.speed_mps) + " m/s (must be 0)");
+  if (m.stop && m.speed_mps != 0.0)
+    refuse(Rejection::kAbsurdValue,
+           "PUSVT: a stop order with speed " + std::to_string(m.speed_mps) + " m/s (must be 0)");
   return m;
 }
 
@@ -192,8 +195,8 @@ std::string utcText(UtcTime t) {
   long centis = std::lround(t.seconds_of_day * 100.0) % (86400L * 100L);
   if (centis < 0) centis += 86400L * 100L;
   char buffer[16];
-  std::snprintf(buffer, sizeof buffer, "%02ld%02ld%02ld.%02ld", centis / 360000, (centis / 6000) % 60, (centis / 100) % 60,
-                centis % 100);
+  std::snprintf(buffer, sizeof buffer, "%02ld%02ld%02ld.%02ld", centis / 360000, (centis / 6000) % 60,
+                (centis / 100) % 60, centis % 100);
   return buffer;
 }
 

@@ -53,8 +53,8 @@ msg::VesselState toMessage(const sim::SimVessel& vessel, std::uint64_t tick, std
 
 dynamics::VesselState vesselStateFromMessage(const msg::VesselState& m) { return motionOf(m); }
 
-msg::TargetState targetToMessage(const dynamics::VesselState& target, scenario::TargetBehaviour behaviour,
-                                 bool evading, std::uint64_t tick, std::int64_t sim_time_ns) {
+msg::TargetState targetToMessage(const dynamics::VesselState& target, scenario::TargetBehaviour behaviour, bool evading,
+                                 std::uint64_t tick, std::int64_t sim_time_ns) {
   msg::TargetState m;
   m.sim_time_ns(sim_time_ns);
   m.tick(tick);

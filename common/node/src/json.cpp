@@ -14,7 +14,8 @@ void writeFileAtomically(const std::string& path, const std::string& text) {
     out << text;
     if (!out.flush()) throw std::runtime_error("cannot write " + temporary);
   }
-  if (std::rename(temporary.c_str(), path.c_str()) != 0) throw std::runtime_error("cannot rename " + temporary + " to " + path);
+  if (std::rename(temporary.c_str(), path.c_str()) != 0)
+    throw std::runtime_error("cannot rename " + temporary + " to " + path);
 }
 
 }  // namespace usv::node

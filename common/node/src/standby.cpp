@@ -110,21 +110,27 @@ std::string StandbyTracker::toJson() const {
   j.beginObject();
   j.field("role", std::string(took_over_ ? "in charge" : "standby"));
   j.key("first_tick");
-  if (first_tick_) j.value(static_cast<unsigned long long>(*first_tick_));
-  else j.null();
+  if (first_tick_)
+    j.value(static_cast<unsigned long long>(*first_tick_));
+  else
+    j.null();
   j.field("ticks_computed", static_cast<unsigned long long>(ticks_computed_));
   j.field("skipped_ticks", static_cast<unsigned long long>(skipped_ticks_));
   j.field("in_step", inStep());
   j.field("primary_seen", primary_seen_);
   j.key("primary_last_tick");
-  if (primary_last_tick_) j.value(static_cast<unsigned long long>(*primary_last_tick_));
-  else j.null();
+  if (primary_last_tick_)
+    j.value(static_cast<unsigned long long>(*primary_last_tick_));
+  else
+    j.null();
   j.field("compared_ticks", static_cast<unsigned long long>(compared_ticks_));
   j.field("compared_assignments", static_cast<unsigned long long>(compared_assignments_));
   j.field("mismatches", static_cast<unsigned long long>(mismatches_));
   j.key("first_mismatch_tick");
-  if (first_mismatch_tick_) j.value(static_cast<unsigned long long>(*first_mismatch_tick_));
-  else j.null();
+  if (first_mismatch_tick_)
+    j.value(static_cast<unsigned long long>(*first_mismatch_tick_));
+  else
+    j.null();
   j.field("took_over", took_over_);
   if (took_over_) {
     j.key("takeover").beginObject();

@@ -37,8 +37,8 @@ const char* toString(TickWait wait) {
 TickClient::TickClient(dds::Participant& participant, TickClientOptions options)
     : options_(std::move(options)), wake_(std::make_shared<dds::WakeSignal>()) {
   wakeOnStop(wake_);
-  const std::size_t fleet_size =
-      options_.vessel_ids.empty() ? std::max<std::size_t>(options_.fleet_size_without_ids, 1) : options_.vessel_ids.size();
+  const std::size_t fleet_size = options_.vessel_ids.empty() ? std::max<std::size_t>(options_.fleet_size_without_ids, 1)
+                                                             : options_.vessel_ids.size();
   dds::ReaderOptions latest_only;
   latest_only.queue_limit = 0;
   latest_only.wake = wake_;
@@ -53,7 +53,7 @@ TickClient::TickClient(dds::Participant& participant, TickClientOptions options)
   // process: room for every tick of the run rather than dropping one.
   if (options_.every_tick) fleet_options.queue_limit = options_.last_tick ? *options_.last_tick + 2 : 65536;
   fleet_options.on_writer_matched = [gone = gone_fleet_writers_, start = dds::WakeSignal::Clock::now()](
-                                         const dds::WriterId& writer, bool matched) {
+                                        const dds::WriterId& writer, bool matched) {
     const std::lock_guard<std::mutex> lock(gone->mutex);
     if (gone->history.size() < 600) {
       const double after_s = std::chrono::duration<double>(dds::WakeSignal::Clock::now() - start).count();
@@ -136,15 +136,16 @@ bool TickClient::takeFleet() {
     if (!world_writer_) world_writer_ = received.writer;
     if (received.writer != *world_writer_) {
       if (foreign_fleet_samples_++ == 0) {
-        std::cerr << "refused usv/fleet_state from writer " << dds::describeWriter(received.writer)
-                  << ": the world is " << dds::describeWriter(*world_writer_) << "\n";
+        std::cerr << "refused usv/fleet_state from writer " << dds::describeWriter(received.writer) << ": the world is "
+                  << dds::describeWriter(*world_writer_) << "\n";
       }
       continue;
     }
     const msg::FleetState& s = received.sample;
     if (!plausibleFleet(s)) {
       if (implausible_fleet_samples_++ == 0) {
-        std::cerr << "refused usv/fleet_state of tick " << s.tick() << ": beyond the run's last tick or stamped inconsistently\n";
+        std::cerr << "refused usv/fleet_state of tick " << s.tick()
+                  << ": beyond the run's last tick or stamped inconsistently\n";
       }
       continue;
     }
@@ -189,13 +190,13 @@ void TickClient::takeAssignments() {
     const msg::Assignment& a = received.sample;
     // Lock-step: the coordinator computes tick k+1 only after the world published it,
     // which it did only after this vessel answered tick k, so never beyond our tick + 1.
-    const bool beyond_world = (options_.last_tick && a.tick() > *options_.last_tick) ||
-                              (options_.lock_step && a.tick() > fleet_.tick() + 1);
+    const bool beyond_world =
+        (options_.last_tick && a.tick() > *options_.last_tick) || (options_.lock_step && a.tick() > fleet_.tick() + 1);
     const dds::ParticipantPrefix from = dds::participantOf(received.writer);
     if (beyond_world) {
       if (refused_assignments_++ < 10) {
-        std::cerr << "refused usv/assignment of tick " << a.tick() << " from writer " << dds::describeWriter(received.writer)
-                  << ": the world is at tick " << fleet_.tick() << "\n";
+        std::cerr << "refused usv/assignment of tick " << a.tick() << " from writer "
+                  << dds::describeWriter(received.writer) << ": the world is at tick " << fleet_.tick() << "\n";
       }
       continue;
     }
@@ -215,7 +216,8 @@ void TickClient::takeAssignments() {
   if (!coordinator_->owner() && !held_assignments_.empty()) {
     auto newest = held_assignments_.end();
     for (auto it = held_assignments_.begin(); it != held_assignments_.end(); ++it) {
-      if (coordinator_->present(it->first) && (newest == held_assignments_.end() || it->second.tick() > newest->second.tick())) {
+      if (coordinator_->present(it->first) &&
+          (newest == held_assignments_.end() || it->second.tick() > newest->second.tick())) {
         newest = it;
       }
     }
@@ -242,8 +244,8 @@ void TickClient::takeMaps() {
     if (from == world) {
       if (!map_) map_ = std::move(map);
     } else if (foreign_maps_++ < 10) {
-      std::cerr << "refused usv/obstacle_map from participant " << dds::describeParticipant(from)
-                << ": the world is " << dds::describeParticipant(world) << "\n";
+      std::cerr << "refused usv/obstacle_map from participant " << dds::describeParticipant(from) << ": the world is "
+                << dds::describeParticipant(world) << "\n";
     }
   }
   held_maps_.clear();
@@ -277,8 +279,10 @@ std::optional<TickWait> TickClient::endOfRun() const {
 
 void TickClient::keepAlive() {
   if (!command_writer_) return;
-  if (last_answer_) command_writer_->write(*last_answer_);
-  else command_writer_->assertLiveliness();
+  if (last_answer_)
+    command_writer_->write(*last_answer_);
+  else
+    command_writer_->assertLiveliness();
 }
 
 TickWait TickClient::waitForTick(std::uint64_t min_tick) {

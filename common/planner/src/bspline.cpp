@@ -20,7 +20,8 @@ geom::Vec2 deBoor(int p, const std::vector<double>& t, const std::vector<geom::V
       const double lo = t[static_cast<std::size_t>(j + k - p)];
       const double hi = t[static_cast<std::size_t>(j + 1 + k - r)];
       const double a = hi > lo ? (u - lo) / (hi - lo) : 0.0;
-      d[static_cast<std::size_t>(j)] = d[static_cast<std::size_t>(j - 1)] * (1.0 - a) + d[static_cast<std::size_t>(j)] * a;
+      d[static_cast<std::size_t>(j)] =
+          d[static_cast<std::size_t>(j - 1)] * (1.0 - a) + d[static_cast<std::size_t>(j)] * a;
     }
   }
   return d[static_cast<std::size_t>(p)];
@@ -73,7 +74,8 @@ BSplineCurve bsplineThrough(const std::vector<geom::Vec2>& control_points, doubl
     if (p >= 2) {
       const geom::Vec2 d2 = deBoor(p - 2, t2, c2, ue);
       const double speed = geom::norm(d1);
-      if (speed > 1e-12) out.max_curvature = std::max(out.max_curvature, std::abs(geom::cross(d1, d2)) / (speed * speed * speed));
+      if (speed > 1e-12)
+        out.max_curvature = std::max(out.max_curvature, std::abs(geom::cross(d1, d2)) / (speed * speed * speed));
     }
     if (out.dense.size() >= 2) {
       const geom::Vec2 step = x - out.dense[out.dense.size() - 2];

@@ -60,20 +60,35 @@ OccupancyGrid OccupancyGrid::view(int width, int height, double resolution_m, ge
 void OccupancyGrid::bindOwned() {
   if (keep_alive_) return;
   rows_ = owned_.empty() ? nullptr : owned_.data();
-  columns_ = owned_.empty() ? nullptr : rows_ + static_cast<std::size_t>(row_words_) * static_cast<std::size_t>(height_ + 2);
+  columns_ =
+      owned_.empty() ? nullptr : rows_ + static_cast<std::size_t>(row_words_) * static_cast<std::size_t>(height_ + 2);
 }
 
 OccupancyGrid::OccupancyGrid(const OccupancyGrid& o)
-    : width_(o.width_), height_(o.height_), resolution_m_(o.resolution_m_), origin_m_(o.origin_m_),
-      row_words_(o.row_words_), column_words_(o.column_words_), owned_(o.owned_), keep_alive_(o.keep_alive_),
-      rows_(o.rows_), columns_(o.columns_) {
+    : width_(o.width_),
+      height_(o.height_),
+      resolution_m_(o.resolution_m_),
+      origin_m_(o.origin_m_),
+      row_words_(o.row_words_),
+      column_words_(o.column_words_),
+      owned_(o.owned_),
+      keep_alive_(o.keep_alive_),
+      rows_(o.rows_),
+      columns_(o.columns_) {
   bindOwned();
 }
 
 OccupancyGrid::OccupancyGrid(OccupancyGrid&& o) noexcept
-    : width_(o.width_), height_(o.height_), resolution_m_(o.resolution_m_), origin_m_(o.origin_m_),
-      row_words_(o.row_words_), column_words_(o.column_words_), owned_(std::move(o.owned_)),
-      keep_alive_(std::move(o.keep_alive_)), rows_(o.rows_), columns_(o.columns_) {
+    : width_(o.width_),
+      height_(o.height_),
+      resolution_m_(o.resolution_m_),
+      origin_m_(o.origin_m_),
+      row_words_(o.row_words_),
+      column_words_(o.column_words_),
+      owned_(std::move(o.owned_)),
+      keep_alive_(std::move(o.keep_alive_)),
+      rows_(o.rows_),
+      columns_(o.columns_) {
   bindOwned();
   o = OccupancyGrid();
 }
@@ -184,7 +199,7 @@ void rasteriseTile(OccupancyGrid& grid, const geom::Obstacle& obstacle, int x0, 
   const double sd = signedDistance(obstacle, mid);
   constexpr double kSlack = 1e-9;
   if (sd > half_diagonal + kSlack) return;  // no point of the tile reaches the shape
-  if (sd < -half_diagonal) {                 // the whole tile is inside
+  if (sd < -half_diagonal) {                // the whole tile is inside
     for (int y = y0; y < y1; ++y) {
       for (int x = x0; x < x1; ++x) grid.setBlocked({x, y}, true);
     }
@@ -223,7 +238,8 @@ OccupancyGrid OccupancyGrid::rasterise(const geom::Aabb& bounds, const std::vect
   // multiple of the resolution) are outside the map: blocked.
   // A cell's box reaches past the bounds by its column or by its row alone.
   std::vector<bool> column_past(static_cast<std::size_t>(grid.width()));
-  for (int x = 0; x < grid.width(); ++x) column_past[static_cast<std::size_t>(x)] = grid.cellBox({x, 0}).max.x > bounds.max.x + 1e-9;
+  for (int x = 0; x < grid.width(); ++x)
+    column_past[static_cast<std::size_t>(x)] = grid.cellBox({x, 0}).max.x > bounds.max.x + 1e-9;
   for (int y = 0; y < grid.height(); ++y) {
     const bool row_past = grid.cellBox({0, y}).max.y > bounds.max.y + 1e-9;
     for (int x = 0; x < grid.width(); ++x) {

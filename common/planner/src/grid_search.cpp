@@ -50,15 +50,18 @@ GridSearch::GridSearch(const OccupancyGrid& grid) : grid_(&grid), stride_(grid.s
       for (int w = 0; w < busy_words * 64; ++w) {
         bool is_busy = true;
         if (w > 0 && w + 1 < words) {
-          is_busy = (line[w] | a[w] | b[w]) != 0 || ((a[w - 1] | b[w - 1]) >> 63) != 0 || ((a[w + 1] | b[w + 1]) & 1u) != 0;
+          is_busy =
+              (line[w] | a[w] | b[w]) != 0 || ((a[w - 1] | b[w - 1]) >> 63) != 0 || ((a[w + 1] | b[w + 1]) & 1u) != 0;
         }
         if (!is_busy) out[w >> 6] &= ~(std::uint64_t{1} << (w & 63));
       }
     }
   };
-  build(grid.height() + 2, grid.rowWords(), [&grid](int k) { return grid.rowBits(k); }, row_busy_, row_busy_words_);
-  build(grid.width() + 2, grid.columnWords(), [&grid](int k) { return grid.columnBits(k); }, column_busy_,
-        column_busy_words_);
+  build(
+      grid.height() + 2, grid.rowWords(), [&grid](int k) { return grid.rowBits(k); }, row_busy_, row_busy_words_);
+  build(
+      grid.width() + 2, grid.columnWords(), [&grid](int k) { return grid.columnBits(k); }, column_busy_,
+      column_busy_words_);
 }
 
 std::size_t GridSearch::stateBytes() const {
@@ -79,7 +82,8 @@ std::uint32_t GridSearch::slotOf(std::size_t i) {
   const std::uint32_t ii = static_cast<std::uint32_t>(i);
   const std::uint32_t px = ii % s;
   const std::uint32_t py = ii / s;
-  const std::size_t tile = static_cast<std::size_t>(py >> kTileShift) * static_cast<std::size_t>(tiles_x_) + (px >> kTileShift);
+  const std::size_t tile =
+      static_cast<std::size_t>(py >> kTileShift) * static_cast<std::size_t>(tiles_x_) + (px >> kTileShift);
   std::uint32_t t = tile_slot_[tile];
   if (t == 0) {
     t = ++pool_tiles_in_use_;
@@ -98,7 +102,8 @@ const GridSearch::Node& GridSearch::touched(std::size_t i) const {
   const std::uint32_t ii = static_cast<std::uint32_t>(i);
   const std::uint32_t px = ii % s;
   const std::uint32_t py = ii / s;
-  const std::size_t tile = static_cast<std::size_t>(py >> kTileShift) * static_cast<std::size_t>(tiles_x_) + (px >> kTileShift);
+  const std::size_t tile =
+      static_cast<std::size_t>(py >> kTileShift) * static_cast<std::size_t>(tiles_x_) + (px >> kTileShift);
   const std::uint32_t mask = (1u << kTileShift) - 1;
   return pool_[(tile_slot_[tile] - 1) * kTileCells + (((py & mask) << kTileShift) | (px & mask))];
 }
@@ -318,7 +323,8 @@ int GridSearch::straightRun(int px, int py, int dx, int dy) const {
     const std::uint64_t* line = g.rowBits(py);
     const std::uint64_t* above = g.rowBits(py + 1);
     const std::uint64_t* below = g.rowBits(py - 1);
-    const std::uint64_t* busy = row_busy_.data() + static_cast<std::size_t>(py) * static_cast<std::size_t>(row_busy_words_);
+    const std::uint64_t* busy =
+        row_busy_.data() + static_cast<std::size_t>(py) * static_cast<std::size_t>(row_busy_words_);
     distance = dx > 0 ? firstEventForward(line, above, below, busy, px + 1, is_blocked) - px
                       : px - firstEventBackward(line, above, below, busy, g.rowWords(), px - 1, is_blocked);
   } else {
@@ -438,8 +444,8 @@ bool GridSearch::runJumpPoint(const SearchLimits& limits, SearchResult& result) 
       const int dy = dirs[k][1];
       int jx = 0;
       int jy = 0;
-      const std::int64_t j = (dx != 0 && dy != 0) ? jumpDiagonal(c.x, c.y, dx, dy, jx, jy)
-                                                  : jumpStraight(c.x, c.y, dx, dy, jx, jy);
+      const std::int64_t j =
+          (dx != 0 && dy != 0) ? jumpDiagonal(c.x, c.y, dx, dy, jx, jy) : jumpStraight(c.x, c.y, dx, dy, jx, jy);
       if (j < 0) continue;
       ++result.generated;
       push(static_cast<std::size_t>(j), g + octile(jx - c.x, jy - c.y), i);

@@ -40,8 +40,7 @@ OccupancyGrid loadMovingAiMap(const std::string& path) {
     if (!std::getline(in, text)) fail(path, line, "missing map row " + std::to_string(y));
     if (!text.empty() && text.back() == '\r') text.pop_back();
     if (static_cast<int>(text.size()) != width) {
-      fail(path, line, "map row has " + std::to_string(text.size()) + " characters, expected " +
-                           std::to_string(width));
+      fail(path, line, "map row has " + std::to_string(text.size()) + " characters, expected " + std::to_string(width));
     }
     for (int x = 0; x < width; ++x) {
       const char ch = text[static_cast<std::size_t>(x)];

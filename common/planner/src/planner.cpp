@@ -36,7 +36,8 @@ bool insideBounds(const geom::Aabb& b, geom::Vec2 p) {
 double polylineClearance(const std::vector<geom::Vec2>& pts, const ClearanceOracle& oracle) {
   if (pts.size() == 1) return oracle.distance(pts.front());
   double best = kInf;
-  for (std::size_t i = 1; i < pts.size(); ++i) best = std::min(best, oracle.distance(geom::Segment{pts[i - 1], pts[i]}));
+  for (std::size_t i = 1; i < pts.size(); ++i)
+    best = std::min(best, oracle.distance(geom::Segment{pts[i - 1], pts[i]}));
   return best;
 }
 
@@ -45,7 +46,8 @@ double pathClearance(const Path& path, const ClearanceOracle& oracle) {
   for (const PathPiece& p : path.pieces()) {
     if (p.isArc()) {
       const double r = 1.0 / std::abs(p.curvature);
-      const geom::Vec2 centre = p.start + geom::unitVector(p.start_heading_rad + (p.curvature > 0 ? 0.5 : -0.5) * geom::kPi) * r;
+      const geom::Vec2 centre =
+          p.start + geom::unitVector(p.start_heading_rad + (p.curvature > 0 ? 0.5 : -0.5) * geom::kPi) * r;
       const Arc arc{centre, r, geom::headingOf(p.start - centre), p.curvature * p.length_m};
       best = std::min(best, arcDistance(oracle, arc));
     } else {
@@ -115,14 +117,16 @@ std::string validatePath(const Path& path, const ClearanceOracle& oracle, double
     bool clear = true;
     if (p.isArc()) {
       const double r = 1.0 / std::abs(p.curvature);
-      const geom::Vec2 centre = p.start + geom::unitVector(p.start_heading_rad + (p.curvature > 0 ? 0.5 : -0.5) * geom::kPi) * r;
-      clear = arcClear(oracle, Arc{centre, r, geom::headingOf(p.start - centre), p.curvature * p.length_m}, clearance_m);
+      const geom::Vec2 centre =
+          p.start + geom::unitVector(p.start_heading_rad + (p.curvature > 0 ? 0.5 : -0.5) * geom::kPi) * r;
+      clear =
+          arcClear(oracle, Arc{centre, r, geom::headingOf(p.start - centre), p.curvature * p.length_m}, clearance_m);
     } else if (p.length_m > 0.0) {
       clear = oracle.segmentClear({p.start, p.end()}, clearance_m);
     }
     if (!clear) {
-      out << "piece " << i << " (" << (p.isArc() ? "arc" : "line") << " from " << formatPoint(p.start)
-          << ") is within " << clearance_m << " m of an obstacle";
+      out << "piece " << i << " (" << (p.isArc() ? "arc" : "line") << " from " << formatPoint(p.start) << ") is within "
+          << clearance_m << " m of an obstacle";
       return out.str();
     }
   }
@@ -333,7 +337,8 @@ GridPath searchGridPath(const PlanningWorld& world, const PlanQuery& query, cons
       return path;
   }
   if (clock.lapPastDeadline(PlanStage::kSearch)) {
-    path.failure = StageFailure{PlanStatus::kBudgetExhausted, clock.budgetMessage("budget ran out with the grid search")};
+    path.failure =
+        StageFailure{PlanStatus::kBudgetExhausted, clock.budgetMessage("budget ran out with the grid search")};
     return path;
   }
   path.cells = found.cells.size();
@@ -377,7 +382,8 @@ std::string describe(const StartManoeuvre& m) {
   std::ostringstream out;
   out << "start manoeuvre of " << m.length << " m (";
   if (m.s0 > 0.0) out << m.s0 << " m ahead, ";
-  if (m.phi > 0.0) out << "turn " << (m.sigma > 0 ? "left" : "right") << " " << std::lround(m.phi * kRadToDeg) << " deg";
+  if (m.phi > 0.0)
+    out << "turn " << (m.sigma > 0 ? "left" : "right") << " " << std::lround(m.phi * kRadToDeg) << " deg";
   if (m.s1 > 0.0) out << ", " << m.s1 << " m ahead";
   out << ")";
   return out.str();
@@ -570,9 +576,9 @@ SmoothedPath smoothPolyline(const PlanningWorld& world, const PlanQuery& query, 
     }
     std::ostringstream why;
     why << "no feasible smooth path: " << smooth.failure << " [reproduce: start " << formatPoint(request.start)
-        << (request.start_heading_rad ? " heading_rad " + std::to_string(*request.start_heading_rad) : "")
-        << " goal " << formatPoint(request.goal) << " R " << radius << " Rs " << sc.square_half_side_m
-        << " resolution " << world.config.resolution_m << "]";
+        << (request.start_heading_rad ? " heading_rad " + std::to_string(*request.start_heading_rad) : "") << " goal "
+        << formatPoint(request.goal) << " R " << radius << " Rs " << sc.square_half_side_m << " resolution "
+        << world.config.resolution_m << "]";
     out.failure = StageFailure{PlanStatus::kSmoothingFailed, why.str()};
     return out;
   }
@@ -642,8 +648,8 @@ SampledOutput bsplineOfGridPath(const PlanningWorld& world, const PlanQuery& que
     }
   }
   if (spline.max_curvature > 1.0 / query.radius_m + 1e-9) {
-    note << (note.tellp() > 0 ? "; " : "") << "B-spline curvature " << spline.max_curvature << " 1/m above 1/R = "
-         << 1.0 / query.radius_m;
+    note << (note.tellp() > 0 ? "; " : "") << "B-spline curvature " << spline.max_curvature
+         << " 1/m above 1/R = " << 1.0 / query.radius_m;
   }
   out.note = note.str();
   return out;
@@ -658,8 +664,8 @@ PlanResult Planner::plan(const PlanRequest& request) {
 PlanningWorld Planner::planningWorld() {
   const ClearanceOracle& validator =
       planning_fcl_ ? static_cast<const ClearanceOracle&>(*planning_fcl_) : *planning_exact_;
-  return PlanningWorld{bounds_,           grid_,     *search_,         search_result_, *planning_exact_,
-                       validator,         *true_exact_, true_obstacles_, config_};
+  return PlanningWorld{bounds_,   grid_,        *search_,        search_result_, *planning_exact_,
+                       validator, *true_exact_, true_obstacles_, config_};
 }
 
 namespace {
@@ -723,8 +729,10 @@ void Planner::plan(const PlanRequest& request, PlanResult& result) {
   record(result, grid_path);
   if (!grid_path.ok()) return endQuery(result, clock, grid_path);
 
-  if (result.method == Method::kAStar) return endWithGridPath(result, clock, gridPathAsPolyline(world, query, grid_path));
-  if (result.method == Method::kBSpline) return endWithBSpline(result, clock, bsplineOfGridPath(world, query, grid_path));
+  if (result.method == Method::kAStar)
+    return endWithGridPath(result, clock, gridPathAsPolyline(world, query, grid_path));
+  if (result.method == Method::kBSpline)
+    return endWithBSpline(result, clock, bsplineOfGridPath(world, query, grid_path));
 
   SimplifiedPath simplified = simplifyGridPath(world, query, grid_path);
   record(result, simplified);

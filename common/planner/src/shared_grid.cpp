@@ -227,7 +227,8 @@ SharedGrid openSharedGrid(const std::string& dir, std::uint64_t key, const std::
     throw std::runtime_error(dir + ": the shared grid directory is not a directory");
   }
   if (st.st_uid != ::getuid() || (st.st_mode & (S_IWGRP | S_IWOTH)) != 0) {
-    throw std::runtime_error(dir + ": the shared grid directory must belong to this user and not be writable by others");
+    throw std::runtime_error(dir +
+                             ": the shared grid directory must belong to this user and not be writable by others");
   }
   SharedGrid out;
   out.file = dir + "/usv-grid-" + hexKey(key) + ".bin";

@@ -153,8 +153,8 @@ std::vector<geom::Vec2> removeCollinear(const std::vector<geom::Vec2>& nodes, do
     const geom::Vec2 b = nodes[i];
     const geom::Vec2 c = nodes[i + 1];
     const double len = geom::distance(a, c);
-    const bool on_line = len > 0.0 && std::abs(geom::cross(b - a, c - a)) / len <= tolerance_m &&
-                         geom::dot(b - a, c - b) >= 0.0;
+    const bool on_line =
+        len > 0.0 && std::abs(geom::cross(b - a, c - a)) / len <= tolerance_m && geom::dot(b - a, c - b) >= 0.0;
     if (!on_line && b != a) out.push_back(b);
   }
   out.push_back(nodes.back());

@@ -262,8 +262,7 @@ SmoothResult smoothPath(const std::vector<geom::Vec2>& polyline, std::optional<d
   std::vector<std::vector<Disc>> cands(levels);
   if (start_heading_rad) {
     const geom::Vec2 h = geom::unitVector(*start_heading_rad);
-    const double first_turn =
-        geom::angleDifference(geom::headingOf(poly[1] - poly[0]), *start_heading_rad);
+    const double first_turn = geom::angleDifference(geom::headingOf(poly[1] - poly[0]), *start_heading_rad);
     const int first = first_turn >= 0.0 ? 1 : -1;
     for (int sigma : {first, -first}) {
       cands[0].push_back(Disc{poly[0] + geom::perpendicularLeft(h) * (sigma * cfg.turning_radius_m),

@@ -19,8 +19,8 @@ void writeSvg(std::ostream& out, const SvgScene& scene) {
   figure.width_mm = std::max(88.0, map_width_pt / plot::kPointsPerMm);
   figure.font_pt = std::max(7.5, 7.5 * figure.width_mm / 176.0);  // readable when shown at screen size
   for (const SvgLayer& layer : scene.layers) {
-    figure.tracks.push_back({"", layer.label, layer.colour, layer.width_px,
-                             layer.dashed_with_vertices ? "6 3" : "", layer.dashed_with_vertices, layer.points});
+    figure.tracks.push_back({"", layer.label, layer.colour, layer.width_px, layer.dashed_with_vertices ? "6 3" : "",
+                             layer.dashed_with_vertices, layer.points});
   }
   for (const SvgMarker& m : scene.markers) {
     std::ostringstream label;

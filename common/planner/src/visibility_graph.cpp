@@ -98,8 +98,8 @@ VisibilityGraph::VisibilityGraph(const std::vector<geom::Obstacle>& obstacles, c
             const geom::Vec2 prev = tri[static_cast<std::size_t>((k + 2) % 3)];
             const geom::Vec2 v = tri[static_cast<std::size_t>(k)];
             const geom::Vec2 next = tri[static_cast<std::size_t>((k + 1) % 3)];
-            const double a_in = geom::headingOf(v - prev) - 0.5 * geom::kPi;   // outward normal of prev->v
-            double a_out = geom::headingOf(next - v) - 0.5 * geom::kPi;        // outward normal of v->next
+            const double a_in = geom::headingOf(v - prev) - 0.5 * geom::kPi;  // outward normal of prev->v
+            double a_out = geom::headingOf(next - v) - 0.5 * geom::kPi;       // outward normal of v->next
             while (a_out < a_in) a_out += 2.0 * geom::kPi;
             arcPoints(v, r, a_in, a_out, err, pts);
           }
@@ -182,7 +182,8 @@ bool VisibilityGraph::tangentAt(const Vertex& v, geom::Vec2 towards) {
   const geom::Vec2 d = towards - v.p;
   const double s1 = geom::cross(d, v.prev - v.p);
   const double s2 = geom::cross(d, v.next - v.p);
-  return s1 * s2 >= -1e-12 * geom::squaredNorm(d) * std::max(geom::squaredNorm(v.prev - v.p), geom::squaredNorm(v.next - v.p));
+  return s1 * s2 >=
+         -1e-12 * geom::squaredNorm(d) * std::max(geom::squaredNorm(v.prev - v.p), geom::squaredNorm(v.next - v.p));
 }
 
 bool VisibilityGraph::visible(geom::Vec2 a, geom::Vec2 b) const {
@@ -225,7 +226,8 @@ bool VisibilityGraph::crossesCoreInside(const Core& core, geom::Vec2 a, geom::Ve
     const geom::Vec2 mid = a + d * (0.5 * (cuts[k - 1] + cuts[k]));
     if (!poly.contains(mid)) continue;
     double to_boundary = std::numeric_limits<double>::infinity();
-    for (std::size_t i = 0; i < poly.size(); ++i) to_boundary = std::min(to_boundary, geom::distance(poly.edge(i), mid));
+    for (std::size_t i = 0; i < poly.size(); ++i)
+      to_boundary = std::min(to_boundary, geom::distance(poly.edge(i), mid));
     if (to_boundary > 1e-7) return true;
   }
   return false;

@@ -166,8 +166,9 @@ int main(int argc, char** argv) {
     svg.planning_obstacles = &p->planningObstacles();
     svg.layers.push_back({"grid path (A*)", "#9e9e9e", 0.8, false, result.grid_path});
     if (result.method != planner::Method::kAStar) {
-      svg.layers.push_back({result.method == planner::Method::kBSpline ? "B-spline control points" : "simplified turning points",
-                            "#ef6c00", 1.2, true, result.polyline});
+      svg.layers.push_back(
+          {result.method == planner::Method::kBSpline ? "B-spline control points" : "simplified turning points",
+           "#ef6c00", 1.2, true, result.polyline});
     }
     svg.layers.push_back({std::string("final path (") + planner::toString(result.method) + ")", "#1565c0", 2.0, false,
                           result.path.points()});
@@ -187,12 +188,13 @@ int main(int argc, char** argv) {
     o << "  \"min_clearance_m\": " << json(m.min_clearance_m) << ",\n";
     o << "  \"min_clearance_true_m\": " << json(m.min_clearance_true_m) << ",\n";
     o << "  \"time_ms\": " << json(m.time.total_ms) << ",\n";
-    o << "  \"stage_times_ms\": {\"search\": " << json(m.time.search_ms) << ", \"simplify\": " << json(m.time.simplify_ms)
-      << ", \"smooth\": " << json(m.time.smooth_ms) << ", \"validate\": " << json(m.time.validate_ms)
-      << ", \"sample\": " << json(m.time.sample_ms) << "},\n";
+    o << "  \"stage_times_ms\": {\"search\": " << json(m.time.search_ms)
+      << ", \"simplify\": " << json(m.time.simplify_ms) << ", \"smooth\": " << json(m.time.smooth_ms)
+      << ", \"validate\": " << json(m.time.validate_ms) << ", \"sample\": " << json(m.time.sample_ms) << "},\n";
     o << "  \"budget_ms\": " << json(m.budget_ms) << ",\n";
     o << "  \"budget_hit\": " << (m.budget_hit ? "true" : "false") << ",\n";
-    o << "  \"budget_stage\": " << (m.budget_hit ? jsonString(planner::toString(m.budget_stage)) : std::string("null")) << ",\n";
+    o << "  \"budget_stage\": " << (m.budget_hit ? jsonString(planner::toString(m.budget_stage)) : std::string("null"))
+      << ",\n";
     o << "  \"turning_radius_m\": " << json(m.turning_radius_m) << ",\n";
     o << "  \"collision_free\": " << (m.collision_free ? "true" : "false") << ",\n";
     o << "  \"curvature_ok\": " << (m.curvature_ok ? "true" : "false") << ",\n";
@@ -206,9 +208,10 @@ int main(int argc, char** argv) {
     for (std::size_t i = 0; i < result.corners.size(); ++i) {
       const planner::CornerReport& c = result.corners[i];
       o << (i ? ", " : "") << "{\"x\": " << json(c.turning_point.x) << ", \"y\": " << json(c.turning_point.y)
-        << ", \"turn_deg\": " << json(c.turn_rad * 180.0 / usv::geom::kPi) << ", \"case\": "
-        << jsonString(planner::toString(c.corner_case)) << ", \"construction\": " << jsonString(planner::toString(c.used))
-        << ", \"standoff_m\": " << json(c.standoff_m) << ", \"fallback\": " << (c.fallback ? "true" : "false") << "}";
+        << ", \"turn_deg\": " << json(c.turn_rad * 180.0 / usv::geom::kPi)
+        << ", \"case\": " << jsonString(planner::toString(c.corner_case))
+        << ", \"construction\": " << jsonString(planner::toString(c.used)) << ", \"standoff_m\": " << json(c.standoff_m)
+        << ", \"fallback\": " << (c.fallback ? "true" : "false") << "}";
     }
     o << "],\n  \"path\": [";
     const auto& pts = result.path.points();
@@ -221,7 +224,8 @@ int main(int argc, char** argv) {
     std::cout << "status: " << planner::toString(result.status) << "\n";
     if (!result.message.empty()) std::cout << "message: " << result.message << "\n";
     if (m.budget_hit) {
-      std::cout << "budget: hit in stage " << planner::toString(m.budget_stage) << " (budget " << m.budget_ms << " ms)\n";
+      std::cout << "budget: hit in stage " << planner::toString(m.budget_stage) << " (budget " << m.budget_ms
+                << " ms)\n";
     }
     if (result.ok()) {
       std::cout << std::fixed << std::setprecision(2) << "method: " << planner::toString(result.method) << "\n"
@@ -229,8 +233,7 @@ int main(int argc, char** argv) {
                 << "total_turning_deg: " << m.total_turning_deg << "\n"
                 << "max_curvature: " << (std::isfinite(m.max_curvature) ? json(m.max_curvature) : "inf")
                 << " (1/R = " << json(1.0 / m.turning_radius_m) << ")\n"
-                << "min_clearance_m: " << m.min_clearance_m << " (expanded), " << m.min_clearance_true_m
-                << " (true)\n"
+                << "min_clearance_m: " << m.min_clearance_m << " (expanded), " << m.min_clearance_true_m << " (true)\n"
                 << std::setprecision(3) << "time_ms: " << m.time.total_ms << " (search " << m.time.search_ms
                 << ", simplify " << m.time.simplify_ms << ", smooth " << m.time.smooth_ms << ", validate "
                 << m.time.validate_ms << ")\n"

@@ -98,7 +98,8 @@ void drawLegend(Svg& svg, const std::vector<LegendItem>& items, double left, dou
       case Swatch::kPatch: svg.rect(x, y - 0.4 * font, sw, 0.8 * font, item.style); break;
       case Swatch::kDot: svg.circle(x + sw / 2, y, 0.38 * font, item.style); break;
       case Swatch::kBoat:
-        svg.polygon({{x + sw / 2 + 0.6 * font, y}, {x + sw / 2 - 0.45 * font, y - 0.38 * font},
+        svg.polygon({{x + sw / 2 + 0.6 * font, y},
+                     {x + sw / 2 - 0.45 * font, y - 0.38 * font},
                      {x + sw / 2 - 0.45 * font, y + 0.38 * font}},
                     item.style);
         break;
@@ -117,8 +118,8 @@ double titleHeight(const std::string& title, double width, double font) {
 void drawTitle(Svg& svg, const std::string& title, double width, double font) {
   const std::vector<std::string> lines = wrapText(title, width - font, font * kTitleScale, true);
   for (std::size_t i = 0; i < lines.size(); ++i) {
-    svg.text(0.5 * font, (1.4 + 1.3 * static_cast<double>(i)) * font, lines[i], {font * kTitleScale, Anchor::kStart, kInk, true},
-             "title");
+    svg.text(0.5 * font, (1.4 + 1.3 * static_cast<double>(i)) * font, lines[i],
+             {font * kTitleScale, Anchor::kStart, kInk, true}, "title");
   }
 }
 
@@ -156,7 +157,8 @@ void drawAxes(Svg& svg, const Frame& f, const std::string& x_title, const std::s
   }
   svg.rect(f.left, f.top, f.width, f.height, lineStyle(kInk, 0.6));
   if (!x_title.empty()) {
-    svg.text(f.left + f.width / 2, f.top + f.height + 2.75 * font, x_title, {font, Anchor::kMiddle, kInk}, "axis-title x");
+    svg.text(f.left + f.width / 2, f.top + f.height + 2.75 * font, x_title, {font, Anchor::kMiddle, kInk},
+             "axis-title x");
   }
   TextStyle vertical{font, Anchor::kMiddle, kInk};
   vertical.rotate_deg = -90.0;
@@ -283,7 +285,8 @@ void drawObstacles(Svg& svg, const Frame& f, double scale, double font, const st
   }
   svg.endGroup();
   svg.beginGroup(prefix + "obstacles-true", "obstacles-true", clip_id);
-  for (const geom::Obstacle& o : true_obstacles) drawObstacleArea(svg, f, scale, o, areaStyle(kTrueFill, kTrueEdge, edge), "obstacle");
+  for (const geom::Obstacle& o : true_obstacles)
+    drawObstacleArea(svg, f, scale, o, areaStyle(kTrueFill, kTrueEdge, edge), "obstacle");
   svg.endGroup();
 }
 
@@ -310,7 +313,8 @@ std::vector<double> niceTicks(double min, double max, int count) {
     if (std::abs(m * power - raw) < std::abs(step - raw)) step = m * power;
   }
   // Integer multiples of the step: no drift from repeated addition, no -0.
-  for (auto k = static_cast<long long>(std::ceil(min / step - 1e-9)); static_cast<double>(k) * step <= max + step * 1e-9; ++k) {
+  for (auto k = static_cast<long long>(std::ceil(min / step - 1e-9));
+       static_cast<double>(k) * step <= max + step * 1e-9; ++k) {
     ticks.push_back(static_cast<double>(k) * step + 0.0);
   }
   return ticks;
@@ -324,7 +328,8 @@ void addMapLegend(std::vector<LegendItem>& legend, std::set<std::string>& seen, 
                   const std::vector<Marker>& markers, const std::vector<MapCircle>& circles) {
   for (const Series& s : tracks) {
     if (!s.label.empty() && seen.insert(s.label).second) {
-      legend.push_back({s.vertex_dots ? Swatch::kDottedLine : Swatch::kLine, s.label, lineStyle(s.colour, s.width_pt, s.dash)});
+      legend.push_back(
+          {s.vertex_dots ? Swatch::kDottedLine : Swatch::kLine, s.label, lineStyle(s.colour, s.width_pt, s.dash)});
     }
   }
   for (const Marker& k : markers) {
@@ -333,21 +338,25 @@ void addMapLegend(std::vector<LegendItem>& legend, std::set<std::string>& seen, 
                       areaStyle(k.legend_colour.empty() ? k.colour : k.legend_colour, "#17202a", 0.4)});
   }
   for (const MapCircle& c : circles) {
-    if (!c.legend.empty() && seen.insert(c.legend).second) legend.push_back({Swatch::kLine, c.legend, lineStyle(c.colour, 0.8, "3 2")});
+    if (!c.legend.empty() && seen.insert(c.legend).second)
+      legend.push_back({Swatch::kLine, c.legend, lineStyle(c.colour, 0.8, "3 2")});
   }
 }
 
 void addObstacleLegend(std::vector<LegendItem>& legend, bool true_ones, bool expanded) {
   if (true_ones) legend.push_back({Swatch::kPatch, "obstacle", areaStyle(kTrueFill, kTrueEdge, 0.5)});
-  if (expanded) legend.push_back({Swatch::kPatch, "expanded (Eq. 4 + margin)", areaStyle(kExpandedFill, kExpandedEdge, 0.5, "2 1.5")});
+  if (expanded)
+    legend.push_back(
+        {Swatch::kPatch, "expanded (Eq. 4 + margin)", areaStyle(kExpandedFill, kExpandedEdge, 0.5, "2 1.5")});
 }
 
 // Water, obstacles, circles, tracks and markers of one map frame; everything but the
 // markers is clipped to the frame (a boat at the edge stays whole). `prefix` keeps the
 // ids of several panels apart.
-void drawMapContent(Svg& svg, const Frame& f, double scale, double font, const std::vector<geom::Obstacle>& true_obstacles,
-                    const std::vector<geom::Obstacle>& expanded, const std::vector<Series>& tracks,
-                    const std::vector<Marker>& markers, const std::vector<MapCircle>& circles, const std::string& prefix) {
+void drawMapContent(Svg& svg, const Frame& f, double scale, double font,
+                    const std::vector<geom::Obstacle>& true_obstacles, const std::vector<geom::Obstacle>& expanded,
+                    const std::vector<Series>& tracks, const std::vector<Marker>& markers,
+                    const std::vector<MapCircle>& circles, const std::string& prefix) {
   const std::string clip_id = prefix + "map-frame";
   svg.beginClipPath(clip_id);
   svg.rect(f.left, f.top, f.width, f.height, areaStyle("white"));
@@ -375,7 +384,8 @@ void drawMapContent(Svg& svg, const Frame& f, double scale, double font, const s
   svg.beginGroup(prefix + "markers", "markers");
   for (const Marker& k : markers) {
     const geom::Vec2 at = f.at(k.at);
-    if (at.x < f.left - 1e-6 || at.x > f.left + f.width + 1e-6 || at.y < f.top - 1e-6 || at.y > f.top + f.height + 1e-6) {
+    if (at.x < f.left - 1e-6 || at.x > f.left + f.width + 1e-6 || at.y < f.top - 1e-6 ||
+        at.y > f.top + f.height + 1e-6) {
       continue;  // outside a cropped frame
     }
     if (std::isnan(k.heading_rad)) {
@@ -399,12 +409,18 @@ double textWidth(const std::string& text, double font, bool bold) {
   for (unsigned char c : text) {
     if (c >= 0x80 && c < 0xc0) continue;  // a UTF-8 continuation byte: the glyph was counted
     const std::string_view narrow = "ijl", slim = "frt()-[]", tiny = " .,:;!|'";
-    if (tiny.find(static_cast<char>(c)) != std::string_view::npos) em += 0.33;
-    else if (narrow.find(static_cast<char>(c)) != std::string_view::npos) em += 0.29;
-    else if (slim.find(static_cast<char>(c)) != std::string_view::npos) em += 0.41;
-    else if (c == 'm' || c == 'w' || c == 'M' || c == 'W') em += 0.98;
-    else if (c >= 'A' && c <= 'Z') em += 0.75;
-    else em += 0.64;
+    if (tiny.find(static_cast<char>(c)) != std::string_view::npos)
+      em += 0.33;
+    else if (narrow.find(static_cast<char>(c)) != std::string_view::npos)
+      em += 0.29;
+    else if (slim.find(static_cast<char>(c)) != std::string_view::npos)
+      em += 0.41;
+    else if (c == 'm' || c == 'w' || c == 'M' || c == 'W')
+      em += 0.98;
+    else if (c >= 'A' && c <= 'Z')
+      em += 0.75;
+    else
+      em += 0.64;
   }
   return em * font * (bold ? 1.1 : 1.0);
 }
@@ -434,9 +450,12 @@ std::string drawMap(const MapFigure& m) {
   if (!(w_m > 0.0) || !(h_m > 0.0)) throw std::invalid_argument("map figure: bounds must have a positive size");
   // Room on the right for half of the last x tick label, which is centred on the frame's edge.
   const double left = 5.0 * font;
-  const double right = std::max(1.0 * font, 0.5 * textWidth(widestTick(niceTicks(m.bounds.min.x, m.bounds.max.x,
-                                                                                   static_cast<int>(std::max(2.0, std::round((width - left) / (4.5 * font)))))),
-                                                              font) + 0.3 * font);
+  const double right = std::max(
+      1.0 * font,
+      0.5 * textWidth(widestTick(niceTicks(m.bounds.min.x, m.bounds.max.x,
+                                           static_cast<int>(std::max(2.0, std::round((width - left) / (4.5 * font)))))),
+                      font) +
+          0.3 * font);
   const double top = titleHeight(m.title, width, font) + (m.title.empty() ? 0.0 : 0.4 * font);
   const double plot_w = width - left - right;
   const double scale = plot_w / w_m;  // points per metre, the same on both axes
@@ -473,7 +492,8 @@ std::string drawMapPanels(const PanelFigure& m) {
 
   // Every panel shows the same area: the tick labels are the same, and so is their room.
   const double outer_left = 1.8 * font;  // the y axis title, once, left of the first column
-  const double right = std::max(0.8 * font, 0.5 * textWidth(widestTick(niceTicks(m.bounds.min.x, m.bounds.max.x, 4)), font));
+  const double right =
+      std::max(0.8 * font, 0.5 * textWidth(widestTick(niceTicks(m.bounds.min.x, m.bounds.max.x, 4)), font));
   const double cell_w = (width - outer_left - right) / columns;
   // The tick labels are known only once the scale is: guess with a first layout.
   auto tickLabelRoom = [&](double plot_w) {
@@ -487,7 +507,8 @@ std::string drawMapPanels(const PanelFigure& m) {
   const double plot_h = h_m * scale;
   // Captions wrap to their panel's width; every row leaves room for the longest.
   std::size_t caption_lines = 1;
-  for (const MapPanel& p : m.panels) caption_lines = std::max(caption_lines, wrapText(p.caption, cell_w - 0.5 * font, font).size());
+  for (const MapPanel& p : m.panels)
+    caption_lines = std::max(caption_lines, wrapText(p.caption, cell_w - 0.5 * font, font).size());
   const double caption_h = (0.5 + 1.15 * static_cast<double>(caption_lines)) * font, ticks_h = 1.9 * font;
   const double top = titleHeight(m.title, width, font) + (m.title.empty() ? 0.0 : 0.2 * font);
   const double row_h = caption_h + plot_h + ticks_h;
@@ -516,14 +537,15 @@ std::string drawMapPanels(const PanelFigure& m) {
     for (std::size_t line = 0; line < caption.size(); ++line) {
       // Bottom-aligned: the last line just above the panel, whatever the row's longest caption.
       const double lines_below = static_cast<double>(caption.size() - 1 - line);
-      svg.text(caption_left, panel_top - (0.45 + 1.15 * lines_below) * font, caption[line], {font, Anchor::kStart, kInk},
-               "caption");
+      svg.text(caption_left, panel_top - (0.45 + 1.15 * lines_below) * font, caption[line],
+               {font, Anchor::kStart, kInk}, "caption");
     }
     const Frame f{left, panel_top, plot_w, plot_h, m.bounds.min.x, m.bounds.max.x, m.bounds.min.y, m.bounds.max.y};
     svg.rect(f.left, f.top, f.width, f.height, areaStyle(kWater), "");
     // Axis titles once: x under the bottom row, y left of the first column.
     const bool bottom_row = row == rows - 1 || i + columns >= n;
-    drawAxes(svg, f, "", column == 0 && row == (rows - 1) / 2 ? "y (north), m" : "", font, x_ticks, y_ticks, prefix + "axes");
+    drawAxes(svg, f, "", column == 0 && row == (rows - 1) / 2 ? "y (north), m" : "", font, x_ticks, y_ticks,
+             prefix + "axes");
     drawMapContent(svg, f, scale, font, m.true_obstacles, m.planning_obstacles, panel.tracks, panel.markers,
                    panel.circles, prefix);
     if (bottom_row && column == 0) {
@@ -617,8 +639,8 @@ void writeText(const std::string& path, const std::string& text) {
 
 bool convertToPng(const std::string& svg_path, const std::string& png_path, double dpi, std::string* why) {
   const std::string density = std::to_string(static_cast<int>(std::lround(dpi)));
-  std::vector<std::string> args = {"rsvg-convert", "--dpi-x", density, "--dpi-y", density, "--background-color",
-                                   "white", "-o", png_path, svg_path};
+  std::vector<std::string> args = {"rsvg-convert",       "--dpi-x", density, "--dpi-y", density,
+                                   "--background-color", "white",   "-o",    png_path,  svg_path};
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);

@@ -116,8 +116,8 @@ void Svg::rect(double x, double y, double w, double h, const Style& style, const
 }
 
 void Svg::line(double x1, double y1, double x2, double y2, const Style& style) {
-  body_ << "<line x1=\"" << num(x1) << "\" y1=\"" << num(y1) << "\" x2=\"" << num(x2) << "\" y2=\"" << num(y2)
-        << "\"" << styleAttributes(style) << "/>\n";
+  body_ << "<line x1=\"" << num(x1) << "\" y1=\"" << num(y1) << "\" x2=\"" << num(x2) << "\" y2=\"" << num(y2) << "\""
+        << styleAttributes(style) << "/>\n";
 }
 
 void Svg::polyline(const std::vector<geom::Vec2>& points, const Style& style, const std::string& id,

@@ -40,9 +40,12 @@ void writeTableCsv(LogReader& log, const std::string& table, std::ostream& out) 
     for (int c = 0; c < columns; ++c) {
       if (c) out << ",";
       if (s.isNull(c)) continue;
-      if (s.isInteger(c)) out << s.integer(c);
-      else if (s.isReal(c)) out << realText(s.real(c));
-      else out << csvField(s.text(c));
+      if (s.isInteger(c))
+        out << s.integer(c);
+      else if (s.isReal(c))
+        out << realText(s.real(c));
+      else
+        out << csvField(s.text(c));
     }
     out << "\n";
   }

@@ -32,7 +32,7 @@ std::string childTableSql(const char* table, const std::string& key_columns, con
 std::string plannedPathPointSql() {
   return childTableSql("planned_path_point",
                        "path_seq INTEGER NOT NULL REFERENCES planned_path (seq), point_index INTEGER NOT NULL",
-                        columns::definitions<PointRow>(), "path_seq, point_index");
+                       columns::definitions<PointRow>(), "path_seq, point_index");
 }
 
 // obstacle_map has no tick: the map is sent once, at start-up.
@@ -40,13 +40,13 @@ std::string obstacleMapSql() {
   return "CREATE TABLE obstacle_map (seq INTEGER PRIMARY KEY, recv_wall_ns INTEGER NOT NULL, sim_time_ns INTEGER, " +
          columns::definitions<ObstacleMapRow>() + ");\n" +
          childTableSql("obstacle",
-                        "map_seq INTEGER NOT NULL REFERENCES obstacle_map (seq), list TEXT NOT NULL, "
-                        "obstacle_index INTEGER NOT NULL",
-                        columns::definitions<ShapeRow>(), "map_seq, list, obstacle_index") +
+                       "map_seq INTEGER NOT NULL REFERENCES obstacle_map (seq), list TEXT NOT NULL, "
+                       "obstacle_index INTEGER NOT NULL",
+                       columns::definitions<ShapeRow>(), "map_seq, list, obstacle_index") +
          childTableSql("obstacle_vertex",
-                        "map_seq INTEGER NOT NULL, list TEXT NOT NULL, obstacle_index INTEGER NOT NULL, "
-                        "vertex_index INTEGER NOT NULL",
-                        columns::definitions<PointRow>(), "map_seq, list, obstacle_index, vertex_index");
+                       "map_seq INTEGER NOT NULL, list TEXT NOT NULL, obstacle_index INTEGER NOT NULL, "
+                       "vertex_index INTEGER NOT NULL",
+                       columns::definitions<PointRow>(), "map_seq, list, obstacle_index, vertex_index");
 }
 
 // planned_path ends with the number of its points (the points are in planned_path_point).
@@ -124,9 +124,9 @@ std::vector<std::string> topicTables() {
 }
 
 std::vector<std::string> allTables() {
-  return {"meta",          "topics",     "enum_names",         "vessel_state", "target_state",
-          "run_status",    "vessel_command", "planned_path",   "planned_path_point", "assignment",
-          "hunt_status",   "obstacle_map",   "obstacle",       "obstacle_vertex",   "vessel_report"};
+  return {"meta",        "topics",         "enum_names",   "vessel_state",       "target_state",
+          "run_status",  "vessel_command", "planned_path", "planned_path_point", "assignment",
+          "hunt_status", "obstacle_map",   "obstacle",     "obstacle_vertex",    "vessel_report"};
 }
 
 // ---- writer ---------------------------------------------------------------------------
@@ -146,8 +146,8 @@ struct LogWriter::Statements {
         obstacle(db, insertSql("obstacle", 3 + columns::of<ShapeRow>().size())),
         obstacle_vertex(db, insertSql("obstacle_vertex", 4 + columns::of<PointRow>().size())),
         vessel_report(db, topicInsertSql<VesselReportRow>("vessel_report")) {}
-  Statement meta, vessel_state, target_state, run_status, vessel_command, planned_path, planned_path_point,
-      assignment, hunt_status, obstacle_map, obstacle, obstacle_vertex;
+  Statement meta, vessel_state, target_state, run_status, vessel_command, planned_path, planned_path_point, assignment,
+      hunt_status, obstacle_map, obstacle, obstacle_vertex;
   Statement vessel_report;
 };
 
@@ -159,7 +159,8 @@ LogWriter::LogWriter(const std::string& path) : db_(path, Database::Mode::kCreat
     Transaction t(db_);
     db_.execute(schemaSql());
     Statement topic(db_, "INSERT INTO topics (topic, table_name, idl_type) VALUES (?, ?, ?)");
-    for (const TopicEntry& e : kTopics) topic.bind(1, std::string(e.topic)).bind(2, std::string(e.table)).bind(3, std::string(e.idl_type)).run();
+    for (const TopicEntry& e : kTopics)
+      topic.bind(1, std::string(e.topic)).bind(2, std::string(e.table)).bind(3, std::string(e.idl_type)).run();
     Statement name(db_, "INSERT INTO enum_names VALUES (?, ?, ?)");
     for (const IdlEnum& e : kIdlEnums) {
       for (std::size_t i = 0; i < e.values.size(); ++i) {
@@ -258,8 +259,11 @@ void LogWriter::add(const PlannedPathRow& r, std::int64_t recv_wall_ns) {
   path.bind(waypoint_count_at, static_cast<std::int64_t>(r.waypoints.size())).run();
   const std::int64_t path_seq = seq_;  // the one the path row just took
   for (std::size_t i = 0; i < r.waypoints.size(); ++i) {
-    statements_->planned_path_point.bind(1, path_seq).bind(2, static_cast<std::int64_t>(i)).bind(3, r.waypoints[i].x_m)
-        .bind(4, r.waypoints[i].y_m).run();
+    statements_->planned_path_point.bind(1, path_seq)
+        .bind(2, static_cast<std::int64_t>(i))
+        .bind(3, r.waypoints[i].x_m)
+        .bind(4, r.waypoints[i].y_m)
+        .run();
   }
 }
 
@@ -287,8 +291,13 @@ void LogWriter::add(const ObstacleMapRow& r, std::int64_t recv_wall_ns) {
       columns::bind(obstacle, 4, s);
       obstacle.run();
       for (std::size_t v = 0; v < s.vertices.size(); ++v) {
-        statements_->obstacle_vertex.bind(1, seq).bind(2, list_name).bind(3, index)
-            .bind(4, static_cast<std::int64_t>(v)).bind(5, s.vertices[v].x_m).bind(6, s.vertices[v].y_m).run();
+        statements_->obstacle_vertex.bind(1, seq)
+            .bind(2, list_name)
+            .bind(3, index)
+            .bind(4, static_cast<std::int64_t>(v))
+            .bind(5, s.vertices[v].x_m)
+            .bind(6, s.vertices[v].y_m)
+            .run();
       }
     }
   };

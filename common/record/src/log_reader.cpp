@@ -77,8 +77,9 @@ std::vector<Logged<PlannedPathRow>> LogReader::plannedPaths(std::int64_t after_s
   auto paths = readRows<PlannedPathRow>(db_, "planned_path", after_seq, limit);
   if (paths.empty()) return paths;
   // One query for the points of every path read, in order; matched by path_seq.
-  Statement points(db_, "SELECT path_seq, x_m, y_m FROM planned_path_point WHERE path_seq BETWEEN ? AND ? "
-                        "ORDER BY path_seq, point_index");
+  Statement points(db_,
+                   "SELECT path_seq, x_m, y_m FROM planned_path_point WHERE path_seq BETWEEN ? AND ? "
+                   "ORDER BY path_seq, point_index");
   points.bind(1, paths.front().seq).bind(2, paths.back().seq);
   std::size_t at = 0;
   while (points.step()) {
@@ -108,14 +109,15 @@ std::vector<ShapeRow> LogReader::shapes(std::int64_t map_seq, const std::string&
     columns::decode(s, 0, shape);
     shapes.push_back(std::move(shape));
   }
-  Statement v(db_, "SELECT obstacle_index, x_m, y_m FROM obstacle_vertex WHERE map_seq = ? AND list = ? "
-                   "ORDER BY obstacle_index, vertex_index");
+  Statement v(db_,
+              "SELECT obstacle_index, x_m, y_m FROM obstacle_vertex WHERE map_seq = ? AND list = ? "
+              "ORDER BY obstacle_index, vertex_index");
   v.bind(1, map_seq).bind(2, list);
   while (v.step()) {
     const auto index = static_cast<std::size_t>(v.integer(0));
     if (index >= shapes.size()) {
-      throw RecordError(db_.path() + ": obstacle_vertex names obstacle " + std::to_string(index) + " of list '" +
-                        list + "', which has only " + std::to_string(shapes.size()) + " obstacle(s)");
+      throw RecordError(db_.path() + ": obstacle_vertex names obstacle " + std::to_string(index) + " of list '" + list +
+                        "', which has only " + std::to_string(shapes.size()) + " obstacle(s)");
     }
     shapes[index].vertices.push_back({v.real(1), v.real(2)});
   }

@@ -10,7 +10,8 @@ namespace {
 constexpr std::uint64_t kSettleTicks = 2;
 }  // namespace
 
-TimelineBuilder::TimelineBuilder(std::int64_t frame_period_ns) : frame_period_ns_(std::max<std::int64_t>(0, frame_period_ns)) {}
+TimelineBuilder::TimelineBuilder(std::int64_t frame_period_ns)
+    : frame_period_ns_(std::max<std::int64_t>(0, frame_period_ns)) {}
 
 void TimelineBuilder::setStep(std::int64_t step_ns) {
   if (step_ns > 0) step_ns_ = step_ns;

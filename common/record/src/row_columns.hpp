@@ -21,7 +21,9 @@ struct IsList : std::false_type {};
 template <class T>
 struct IsList<std::vector<T>> : std::true_type {};
 
-inline bool isStamp(const char* name) { return std::strcmp(name, "sim_time_ns") == 0 || std::strcmp(name, "tick") == 0; }
+inline bool isStamp(const char* name) {
+  return std::strcmp(name, "sim_time_ns") == 0 || std::strcmp(name, "tick") == 0;
+}
 
 struct Column {
   std::string name;

@@ -118,7 +118,8 @@ std::vector<geom::Obstacle> parseGeoJsonObstacles(const std::string& text, const
     throw GeoJsonError(origin + ": not valid JSON: " + e.what());
   }
   if (!root.is_object() || !root.contains("type") || root["type"] != "FeatureCollection") {
-    throw GeoJsonError(origin + ": the top level must be a GeoJSON FeatureCollection ({\"type\": \"FeatureCollection\", ...})");
+    throw GeoJsonError(origin +
+                       ": the top level must be a GeoJSON FeatureCollection ({\"type\": \"FeatureCollection\", ...})");
   }
   if (!root.contains("features") || !root["features"].is_array()) {
     throw GeoJsonError(origin + ": 'features' must be an array");

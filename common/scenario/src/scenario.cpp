@@ -22,16 +22,16 @@ constexpr double kDegToRad = geom::kPi / 180.0;
 
 // Upper ends of the physical quantities: far beyond any real vessel or hunt, low enough that
 // a typo such as 1e300 is refused instead of overflowing the geometry or the simulation.
-constexpr double kMaxSpeed_mps = 100.0;          // ~194 knots
-constexpr double kMaxYawRate_radps = 10.0;       // a full turn in 0.6 s
+constexpr double kMaxSpeed_mps = 100.0;     // ~194 knots
+constexpr double kMaxYawRate_radps = 10.0;  // a full turn in 0.6 s
 constexpr double kMaxTimeConstant_s = 600.0;
 constexpr double kMaxHeadingGain_per_s = 100.0;
-constexpr double kMinHullSide_m = 0.1;           // smaller is no boat (and no usable footprint)
-constexpr double kMaxHullLength_m = 500.0;       // the largest ships are ~460 m
+constexpr double kMinHullSide_m = 0.1;      // smaller is no boat (and no usable footprint)
+constexpr double kMaxHullLength_m = 500.0;  // the largest ships are ~460 m
 constexpr double kMaxHullBeam_m = 100.0;
-constexpr double kMaxHuntLength_m = 1.0e5;       // radii, ranges, trigger distances: 100 km
+constexpr double kMaxHuntLength_m = 1.0e5;  // radii, ranges, trigger distances: 100 km
 constexpr double kMaxTolerance_m = 1.0e4;
-constexpr double kMaxResolution_m = 50.0;        // coarsest planner grid cell
+constexpr double kMaxResolution_m = 50.0;  // coarsest planner grid cell
 
 /// The GeoJSON path as written, resolved against the scenario file's directory.
 std::string resolveNextTo(const std::string& scenario_origin, const std::string& path) {
@@ -65,14 +65,15 @@ void parseGeodetic(const MapReader& r, MapConfig& map, std::set<std::string>& na
   }
   for (geom::Obstacle& island : islands) {
     if (!names.insert(island.name()).second) {
-      r.fail("obstacles_geojson", map.obstacles_geojson_path + ": obstacle name '" + island.name() +
-                                      "' is used by another obstacle");
+      r.fail("obstacles_geojson",
+             map.obstacles_geojson_path + ": obstacle name '" + island.name() + "' is used by another obstacle");
     }
     map.true_obstacles.push_back(std::move(island));
   }
   if (map.true_obstacles.size() > limits::kMaxObstacles) {
-    r.fail("obstacles_geojson", "map.obstacles and the GeoJSON islands make " + std::to_string(map.true_obstacles.size()) +
-                                    " obstacles; allowed at most " + std::to_string(limits::kMaxObstacles) +
+    r.fail("obstacles_geojson", "map.obstacles and the GeoJSON islands make " +
+                                    std::to_string(map.true_obstacles.size()) + " obstacles; allowed at most " +
+                                    std::to_string(limits::kMaxObstacles) +
                                     " (ObstacleMap.true_obstacles is sequence<ObstacleShape, 512> in idl/usv.idl)");
   }
 }
@@ -93,41 +94,40 @@ MapConfig parseMap(const MapReader& r) {
             "ObstacleMap.true_obstacles is sequence<ObstacleShape, " + std::to_string(limits::kMaxObstacles) +
                 "> in idl/usv.idl",
             [&](const MapReader& o, std::size_t index) {
-    const std::string name = o.boundedText("name", limits::kMaxObstacleNameLength,
-                                           "ObstacleShape.name is string<" +
-                                               std::to_string(limits::kMaxObstacleNameLength) + ">",
-                                           "obstacle_" + std::to_string(index));
-    if (!names.insert(name).second) o.fail("name", "'" + name + "' is used by another obstacle");
-    const bool is_polygon = o.has("polygon");
-    const bool is_circle = o.has("circle");
-    if (is_polygon == is_circle) o.fail("polygon", "give exactly one of 'polygon' or 'circle'");
-    try {
-      if (is_polygon) {
-        map.true_obstacles.emplace_back(
-            name, geom::Polygon(o.points("polygon", 3, limits::kMaxPolygonVertices,
-                                         "ObstacleShape.vertices is sequence<Point2, " +
-                                             std::to_string(limits::kMaxPolygonVertices) + ">")));
-      } else {
-        const MapReader c = o.map("circle");
-        const geom::Circle circle{c.point("centre"),
-                                  c.number("radius_m", Range::aboveUpTo(0.0, limits::kMaxCoordinate_m))};
-        c.rejectUnknownKeys();
-        map.true_obstacles.emplace_back(name, circle);
-      }
-    } catch (const std::invalid_argument& e) {
-      o.fail(is_polygon ? "polygon" : "circle", e.what());
-    }
-  });
+              const std::string name =
+                  o.boundedText("name", limits::kMaxObstacleNameLength,
+                                "ObstacleShape.name is string<" + std::to_string(limits::kMaxObstacleNameLength) + ">",
+                                "obstacle_" + std::to_string(index));
+              if (!names.insert(name).second) o.fail("name", "'" + name + "' is used by another obstacle");
+              const bool is_polygon = o.has("polygon");
+              const bool is_circle = o.has("circle");
+              if (is_polygon == is_circle) o.fail("polygon", "give exactly one of 'polygon' or 'circle'");
+              try {
+                if (is_polygon) {
+                  map.true_obstacles.emplace_back(
+                      name, geom::Polygon(o.points("polygon", 3, limits::kMaxPolygonVertices,
+                                                   "ObstacleShape.vertices is sequence<Point2, " +
+                                                       std::to_string(limits::kMaxPolygonVertices) + ">")));
+                } else {
+                  const MapReader c = o.map("circle");
+                  const geom::Circle circle{c.point("centre"),
+                                            c.number("radius_m", Range::aboveUpTo(0.0, limits::kMaxCoordinate_m))};
+                  c.rejectUnknownKeys();
+                  map.true_obstacles.emplace_back(name, circle);
+                }
+              } catch (const std::invalid_argument& e) {
+                o.fail(is_polygon ? "polygon" : "circle", e.what());
+              }
+            });
   parseGeodetic(r, map, names);
-  map.planning_obstacles =
-      geom::expandForPlanning(map.true_obstacles, map.expansion_coefficient, map.safety_margin_m);
+  map.planning_obstacles = geom::expandForPlanning(map.true_obstacles, map.expansion_coefficient, map.safety_margin_m);
   return map;
 }
 
 planner::PlannerConfig parsePlanner(const MapReader& r) {
   planner::PlannerConfig p;
   const std::string method = r.choice("method", {"proposed", "bspline", "astar"}, "proposed");
-  p.method = method == "proposed" ? planner::Method::kProposed
+  p.method = method == "proposed"  ? planner::Method::kProposed
              : method == "bspline" ? planner::Method::kBSpline
                                    : planner::Method::kAStar;
   p.heuristic = r.choice("heuristic", {"euclidean", "octile"}, "euclidean") == "euclidean"
@@ -184,15 +184,16 @@ TargetSpec parseTarget(const MapReader& r) {
   if (t.behaviour == TargetBehaviour::kOpenWater) {
     t.open_water_horizon_s = r.number("open_water_horizon_s", Range::aboveUpTo(0.0, 600.0), t.open_water_horizon_s);
   } else if (r.has("open_water_horizon_s")) {
-    r.fail("open_water_horizon_s", "only an 'open_water' target scores headings ahead; remove it or set behaviour: open_water");
+    r.fail("open_water_horizon_s",
+           "only an 'open_water' target scores headings ahead; remove it or set behaviour: open_water");
   }
   return t;
 }
 
 SimulationConfig parseSimulation(const MapReader& r) {
   SimulationConfig s;
-  s.mode = r.choice("mode", {"lockstep", "realtime"}, "lockstep") == "lockstep" ? TimeMode::kLockStep
-                                                                              : TimeMode::kRealTime;
+  s.mode =
+      r.choice("mode", {"lockstep", "realtime"}, "lockstep") == "lockstep" ? TimeMode::kLockStep : TimeMode::kRealTime;
   s.step_s = r.number("step_s", Range::closed(0.001, 1.0), s.step_s);
   s.time_limit_s = r.number("time_limit_s", Range::closed(1.0, 86400.0), s.time_limit_s);
   s.state_rate_hz = r.number("state_rate_hz", Range::closed(0.1, 1000.0), s.state_rate_hz);
@@ -255,7 +256,8 @@ hunt::HuntSettings parseHunt(const MapReader& r, const Scenario& s) {
   if (defaulted("radius_scale_m")) h.radius_scale_m = s.planner.turning_radius_m;
   const std::vector<double> ship_speeds(s.vessels.size(), s.cruise_speed_mps);
   const std::vector<double> ship_yaw_rates(s.vessels.size(), s.vessel_limits.max_yaw_rate_radps);
-  const double eq18 = hunt::eq18Factor(s.target.speed_mps, s.target.limits.max_yaw_rate_radps, ship_speeds, ship_yaw_rates);
+  const double eq18 =
+      hunt::eq18Factor(s.target.speed_mps, s.target.limits.max_yaw_rate_radps, ship_speeds, ship_yaw_rates);
   // The capture circle must leave room between hull and target; the defaults never go
   // below it (Eq. 18 gives small rings for one or two vessels).
   const double safe = h.min_vessel_separation_m + 0.5 * (s.vessel_limits.length_m + s.target.limits.length_m);
@@ -267,8 +269,9 @@ hunt::HuntSettings parseHunt(const MapReader& r, const Scenario& s) {
   }
   if (h.capture_radius_m <= safe) {
     std::ostringstream out;
-    out << h.capture_radius_m << " m is not above the collision-safe distance min_vessel_separation_m + half hull lengths = "
-        << safe << " m; allowed (" << safe << ", encircle_radius_m)";
+    out << h.capture_radius_m
+        << " m is not above the collision-safe distance min_vessel_separation_m + half hull lengths = " << safe
+        << " m; allowed (" << safe << ", encircle_radius_m)";
     r.fail("capture_radius_m", out.str());
   }
   if (h.block_max_s < h.block_min_s) r.fail("block_max_s", "must be >= hunt.block_min_s");
@@ -279,8 +282,8 @@ void checkInFreeWater(const MapReader& r, const std::string& key, geom::Vec2 p, 
   const geom::Aabb& b = map.bounds;
   if (p.x < b.min.x || p.x > b.max.x || p.y < b.min.y || p.y > b.max.y) {
     std::ostringstream out;
-    out << "(" << p.x << ", " << p.y << ") lies outside map.bounds [" << b.min.x << ", " << b.max.x
-        << "] x [" << b.min.y << ", " << b.max.y << "]";
+    out << "(" << p.x << ", " << p.y << ") lies outside map.bounds [" << b.min.x << ", " << b.max.x << "] x ["
+        << b.min.y << ", " << b.max.y << "]";
     r.fail(key, out.str());
   }
   for (const geom::Obstacle& o : map.planning_obstacles) {
@@ -306,9 +309,7 @@ void checkPlannerGrid(const MapReader& map_reader, const MapReader& planner_read
     map_reader.fail("bounds", out.str());
   }
   // The planner's own cell count (OccupancyGrid::rasterise).
-  const auto cellsFor = [&](double res) {
-    return std::ceil(width / res - 1e-9) * std::ceil(height / res - 1e-9);
-  };
+  const auto cellsFor = [&](double res) { return std::ceil(width / res - 1e-9) * std::ceil(height / res - 1e-9); };
   const double cap = static_cast<double>(limits::kMaxPlannerGridCells);
   const double cells = cellsFor(resolution_m);
   if (cells <= cap) return;
@@ -321,8 +322,8 @@ void checkPlannerGrid(const MapReader& map_reader, const MapReader& planner_read
   out << "the planner's grid over map.bounds (" << width << " m x " << height << " m) ";
   if (finest > kMaxResolution_m) {
     out << "would have " << whole(cellsFor(kMaxResolution_m)) << " cells even at the coarsest planner.resolution_m of "
-        << kMaxResolution_m << " m; allowed at most " << limits::kMaxPlannerGridCells
-        << " (" << limits::kMaxPlannerGridCellsText << ") cells: make the map smaller";
+        << kMaxResolution_m << " m; allowed at most " << limits::kMaxPlannerGridCells << " ("
+        << limits::kMaxPlannerGridCellsText << ") cells: make the map smaller";
   } else {
     out << "at " << resolution_m << " m cells would have " << whole(std::ceil(width / resolution_m - 1e-9)) << " x "
         << whole(std::ceil(height / resolution_m - 1e-9)) << " = " << whole(cells) << " cells; allowed at most "
@@ -338,8 +339,8 @@ void checkPlannerGrid(const MapReader& map_reader, const MapReader& planner_read
 geom::Polygon hullAt(geom::Vec2 position, double heading_rad, const dynamics::VesselLimits& hull) {
   const geom::Vec2 along = geom::unitVector(heading_rad) * (0.5 * hull.length_m);
   const geom::Vec2 across = geom::perpendicularLeft(geom::unitVector(heading_rad)) * (0.5 * hull.beam_m);
-  return geom::Polygon({position - along - across, position + along - across, position + along + across,
-                        position - along + across});
+  return geom::Polygon(
+      {position - along - across, position + along - across, position + along + across, position - along + across});
 }
 
 bool hullTouches(const geom::Polygon& hull, const geom::Obstacle& obstacle) {
@@ -360,8 +361,9 @@ struct PlacedHull {
 /// hull that touches a true obstacle or a hull placed before it.
 void checkStartHull(const MapReader& r, const std::string& key, const std::string& what, const geom::Polygon& hull,
                     const MapConfig& map, const std::vector<PlacedHull>& placed) {
-  const std::string allowed = "; allowed: a start where the hull (length_m x beam_m along the heading) is apart "
-                              "from every obstacle and every other hull";
+  const std::string allowed =
+      "; allowed: a start where the hull (length_m x beam_m along the heading) is apart "
+      "from every obstacle and every other hull";
   for (const geom::Obstacle& o : map.true_obstacles) {
     if (hullTouches(hull, o)) r.fail(key, "the hull of " + what + " touches the obstacle '" + o.name() + "'" + allowed);
   }
@@ -409,20 +411,22 @@ EnvironmentConfig parseEnvironment(const MapReader& r) {
   std::vector<dynamics::Vortex> vortices;
   c.forEach("vortices", false, kMaxVortices, "at most " + std::to_string(kMaxVortices) + " vortices",
             [&](const MapReader& v, std::size_t) {
-    dynamics::Vortex w;
-    w.centre_m = v.point("centre");
-    w.core_radius_m = v.number("core_radius_m", Range::aboveUpTo(0.0, kMaxHuntLength_m));
-    w.circulation_m2ps = v.number("circulation_m2ps", Range::closed(-1.0e7, 1.0e7));
-    v.rejectUnknownKeys();
-    if (w.peakSpeed_mps() > kMaxCurrent_mps) {
-      std::ostringstream out;
-      out << w.circulation_m2ps << " m^2/s gives a peak speed of " << w.peakSpeed_mps() << " m/s at core_radius_m = "
-          << w.core_radius_m << " m (0.63817 |Gamma| / (2 pi rc)); allowed: a peak speed in [0, " << kMaxCurrent_mps
-          << "] m/s, i.e. |circulation_m2ps| <= " << std::abs(w.circulation_m2ps) * kMaxCurrent_mps / w.peakSpeed_mps();
-      v.fail("circulation_m2ps", out.str());
-    }
-    vortices.push_back(w);
-  });
+              dynamics::Vortex w;
+              w.centre_m = v.point("centre");
+              w.core_radius_m = v.number("core_radius_m", Range::aboveUpTo(0.0, kMaxHuntLength_m));
+              w.circulation_m2ps = v.number("circulation_m2ps", Range::closed(-1.0e7, 1.0e7));
+              v.rejectUnknownKeys();
+              if (w.peakSpeed_mps() > kMaxCurrent_mps) {
+                std::ostringstream out;
+                out << w.circulation_m2ps << " m^2/s gives a peak speed of " << w.peakSpeed_mps()
+                    << " m/s at core_radius_m = " << w.core_radius_m
+                    << " m (0.63817 |Gamma| / (2 pi rc)); allowed: a peak speed in [0, " << kMaxCurrent_mps
+                    << "] m/s, i.e. |circulation_m2ps| <= "
+                    << std::abs(w.circulation_m2ps) * kMaxCurrent_mps / w.peakSpeed_mps();
+                v.fail("circulation_m2ps", out.str());
+              }
+              vortices.push_back(w);
+            });
   c.rejectUnknownKeys();
   e.current = dynamics::CurrentField(dynamics::currentFromSet(speed, direction), std::move(vortices));
   return e;
@@ -432,8 +436,9 @@ Scenario parseDocument(const YAML::Node& root, const std::string& origin) {
   const MapReader top(root, origin, "");
   Scenario s;
   s.source_file = origin;
-  s.name = top.boundedText("name", limits::kMaxScenarioNameLength,
-                           "ObstacleMap.scenario_name is string<" + std::to_string(limits::kMaxScenarioNameLength) + ">");
+  s.name =
+      top.boundedText("name", limits::kMaxScenarioNameLength,
+                      "ObstacleMap.scenario_name is string<" + std::to_string(limits::kMaxScenarioNameLength) + ">");
   s.seed = top.unsignedInteger("seed", std::numeric_limits<std::uint64_t>::max(), 0);
 
   const MapReader map_reader = top.map("map");
@@ -466,22 +471,24 @@ Scenario parseDocument(const YAML::Node& root, const std::string& origin) {
   std::vector<std::pair<MapReader, std::uint16_t>> external_vessels;  // checked against the mode below
   top.forEach("vessels", true, limits::kMaxFleet, "the DDS resource limits and discovery are sized for this",
               [&](const MapReader& v, std::size_t) {
-    VesselSpec spec;
-    spec.id = static_cast<std::uint16_t>(v.unsignedInteger("id", 65535));
-    if (spec.id == 0) v.fail("id", "0 is reserved; allowed [1, 65535]");
-    if (!ids.insert(spec.id).second) v.fail("id", std::to_string(spec.id) + " is used by another vessel");
-    spec.start_m = v.point("start");
-    spec.start_heading_rad = geom::wrapAngle(v.number("heading_deg", Range::closed(-360, 360), 0.0) * kDegToRad);
-    spec.source = v.choice("source", {"simulated", "external"}, "simulated") == "simulated" ? VesselSource::kSimulated
-                                                                                         : VesselSource::kExternal;
-    if (spec.source == VesselSource::kExternal) external_vessels.emplace_back(v, spec.id);
-    checkInFreeWater(v, "start", spec.start_m, s.map);
-    const std::string what = "vessel " + std::to_string(spec.id);
-    const geom::Polygon hull = hullAt(spec.start_m, spec.start_heading_rad, s.vessel_limits);
-    checkStartHull(v, "start", what, hull, s.map, hulls);
-    hulls.push_back({what, hull});
-    s.vessels.push_back(spec);
-  });
+                VesselSpec spec;
+                spec.id = static_cast<std::uint16_t>(v.unsignedInteger("id", 65535));
+                if (spec.id == 0) v.fail("id", "0 is reserved; allowed [1, 65535]");
+                if (!ids.insert(spec.id).second) v.fail("id", std::to_string(spec.id) + " is used by another vessel");
+                spec.start_m = v.point("start");
+                spec.start_heading_rad =
+                    geom::wrapAngle(v.number("heading_deg", Range::closed(-360, 360), 0.0) * kDegToRad);
+                spec.source = v.choice("source", {"simulated", "external"}, "simulated") == "simulated"
+                                  ? VesselSource::kSimulated
+                                  : VesselSource::kExternal;
+                if (spec.source == VesselSource::kExternal) external_vessels.emplace_back(v, spec.id);
+                checkInFreeWater(v, "start", spec.start_m, s.map);
+                const std::string what = "vessel " + std::to_string(spec.id);
+                const geom::Polygon hull = hullAt(spec.start_m, spec.start_heading_rad, s.vessel_limits);
+                checkStartHull(v, "start", what, hull, s.map, hulls);
+                hulls.push_back({what, hull});
+                s.vessels.push_back(spec);
+              });
   if (s.vessels.empty()) {
     top.fail("vessels", "must list between 1 and " + std::to_string(limits::kMaxFleet) + " vessels");
   }
@@ -511,7 +518,8 @@ Scenario parseDocument(const YAML::Node& root, const std::string& origin) {
   const MapReader external = top.optionalMap("external");
   s.external.stale_after_s = external.number("stale_after_s", Range::aboveUpTo(0.0, 600.0), s.external.stale_after_s);
   s.external.lost_after_s = external.number("lost_after_s", Range::aboveUpTo(0.0, 3600.0), s.external.lost_after_s);
-  s.external.max_speed_factor = external.number("max_speed_factor", Range::closed(1.0, 10.0), s.external.max_speed_factor);
+  s.external.max_speed_factor =
+      external.number("max_speed_factor", Range::closed(1.0, 10.0), s.external.max_speed_factor);
   external.rejectUnknownKeys();
   if (s.external.lost_after_s <= s.external.stale_after_s) {
     std::ostringstream out;
@@ -573,7 +581,5 @@ const char* toString(TargetBehaviour behaviour) {
   return "route";
 }
 const char* toString(TimeMode mode) { return mode == TimeMode::kLockStep ? "lockstep" : "realtime"; }
-const char* toString(VesselSource source) {
-  return source == VesselSource::kSimulated ? "simulated" : "external";
-}
+const char* toString(VesselSource source) { return source == VesselSource::kSimulated ? "simulated" : "external"; }
 }  // namespace usv::scenario

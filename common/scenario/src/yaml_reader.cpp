@@ -27,8 +27,10 @@ std::string MapReader::keyPath(const std::string& key) const { return path_.empt
 
 void MapReader::fail(const std::string& key, const std::string& problem) const {
   std::string line;
-  if (node_ && node_.IsMap() && node_[key]) line = where(node_[key]);
-  else if (node_) line = where(node_);
+  if (node_ && node_.IsMap() && node_[key])
+    line = where(node_[key]);
+  else if (node_)
+    line = where(node_);
   throw ScenarioError(origin_ + line + ": key '" + keyPath(key) + "': " + problem);
 }
 
@@ -168,17 +170,14 @@ std::vector<geom::Vec2> MapReader::points(const std::string& key, std::size_t mi
   return result;
 }
 
-MapReader MapReader::map(const std::string& key) const {
-  return MapReader(required(key), origin_, keyPath(key));
-}
+MapReader MapReader::map(const std::string& key) const { return MapReader(required(key), origin_, keyPath(key)); }
 
 MapReader MapReader::optionalMap(const std::string& key) const {
   if (!has(key)) return MapReader(YAML::Node(YAML::NodeType::Map), origin_, keyPath(key));
   return map(key);
 }
 
-void MapReader::forEach(const std::string& key, bool is_required, std::size_t max_count,
-                        const std::string& bound_name,
+void MapReader::forEach(const std::string& key, bool is_required, std::size_t max_count, const std::string& bound_name,
                         const std::function<void(const MapReader&, std::size_t)>& visit) const {
   if (!has(key)) {
     if (is_required) fail(key, "is required but missing");
@@ -232,7 +231,8 @@ void rejectDuplicateKeysIn(const YAML::Node& node, const std::string& origin, co
     const int line = entry.first.Mark().line + 1;
     if (!entry.first.IsScalar()) {
       throw ScenarioError(origin + ":" + std::to_string(line) + ": a key under '" +
-                          (path.empty() ? "<top level>" : path) + "' is not a plain name (a list or mapping used as a key)");
+                          (path.empty() ? "<top level>" : path) +
+                          "' is not a plain name (a list or mapping used as a key)");
     }
     const std::string& key = entry.first.Scalar();
     const auto [it, inserted] = first_line.emplace(key, line);

@@ -18,7 +18,8 @@ constexpr double kMaxHorizontalAccuracy_m = 1000.0;
 bool finite(const VesselReportData& r) {
   bool all_finite = true;
   record::visitFields(r, [&](const char*, const auto& value) {
-    if constexpr (std::is_floating_point_v<std::decay_t<decltype(value)>>) all_finite = all_finite && std::isfinite(value);
+    if constexpr (std::is_floating_point_v<std::decay_t<decltype(value)>>)
+      all_finite = all_finite && std::isfinite(value);
   });
   return all_finite;
 }
@@ -81,8 +82,8 @@ ReportVerdict ExternalReports::judge(const VesselReportData& r, const Vessel* ve
                                                    std::to_string(r.position_frame) + " is not a value of its enum");
   }
   if (!(r.horizontal_accuracy_m >= 0.0 && r.horizontal_accuracy_m <= kMaxHorizontalAccuracy_m)) {
-    return explain(ReportVerdict::kOutOfRange, "horizontal_accuracy_m " + std::to_string(r.horizontal_accuracy_m) +
-                                                   " is outside [0, 1000]");
+    return explain(ReportVerdict::kOutOfRange,
+                   "horizontal_accuracy_m " + std::to_string(r.horizontal_accuracy_m) + " is outside [0, 1000]");
   }
   if (!isAngle(r.heading_rad) || !isAngle(r.course_rad)) {
     return explain(ReportVerdict::kOutOfRange, "heading_rad or course_rad is outside [-pi, pi]");

@@ -7,17 +7,17 @@
 
 namespace usv::sim {
 namespace {
-constexpr double kLookAheadTime_s = 6.0;            // how far ahead the target checks for obstacles
+constexpr double kLookAheadTime_s = 6.0;                 // how far ahead the target checks for obstacles
 constexpr double kAvoidanceStep_rad = geom::kPi / 18.0;  // 10 degree heading search
-constexpr double kFleeWeight = 3.0;       // evasion against the pull of the boundary
-constexpr double kTurnPreference = 0.05;  // among near-equals, keep the last choice
+constexpr double kFleeWeight = 3.0;                      // evasion against the pull of the boundary
+constexpr double kTurnPreference = 0.05;                 // among near-equals, keep the last choice
 
 // Open-water evader. Scores are in seconds of time ahead of the USVs.
-constexpr int kOpenWaterHeadings = 72;             // 5 degree heading samples
-constexpr double kOpenWaterSampleTime_s = 0.5;     // spacing of the points scored along a run
-constexpr int kOpenRunBisections = 10;             // obstacle distance along a run to ~horizon / 1000
-constexpr double kBoundaryPull = 0.05;             // s of score per s of run still needed to the boundary
-constexpr double kOpenWaterKeepChoice_s = 0.5;     // hysteresis: score bonus for the last choice
+constexpr int kOpenWaterHeadings = 72;          // 5 degree heading samples
+constexpr double kOpenWaterSampleTime_s = 0.5;  // spacing of the points scored along a run
+constexpr int kOpenRunBisections = 10;          // obstacle distance along a run to ~horizon / 1000
+constexpr double kBoundaryPull = 0.05;          // s of score per s of run still needed to the boundary
+constexpr double kOpenWaterKeepChoice_s = 0.5;  // hysteresis: score bonus for the last choice
 
 /// Distance from p along the unit vector u to the boundary of the box (p inside).
 double distanceToBoundary(geom::Vec2 p, geom::Vec2 u, const geom::Aabb& box) {
@@ -82,7 +82,8 @@ double TargetController::openWaterHeading(const dynamics::VesselState& target, c
     for (double s = 0.0;; s = std::min(s + sample_m, open_m)) {
       const geom::Vec2 q = p + u * s;
       const double target_s = turn_s + s / speed;
-      for (const geom::Vec2& usv : threats) lead_s = std::min(lead_s, geom::distance(q, usv) / pursuer_speed_mps_ - target_s);
+      for (const geom::Vec2& usv : threats)
+        lead_s = std::min(lead_s, geom::distance(q, usv) / pursuer_speed_mps_ - target_s);
       if (s >= open_m) break;
     }
     double score = lead_s;

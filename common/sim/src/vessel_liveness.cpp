@@ -15,8 +15,7 @@ const char* toString(CommandVerdict verdict) {
   return "?";
 }
 
-VesselLiveness::VesselLiveness(const std::vector<std::uint16_t>& vessel_ids, bool lock_step,
-                               double silence_timeout_s)
+VesselLiveness::VesselLiveness(const std::vector<std::uint16_t>& vessel_ids, bool lock_step, double silence_timeout_s)
     : lock_step_(lock_step), silence_timeout_s_(silence_timeout_s) {
   for (std::uint16_t id : vessel_ids) vessels_[id];
 }
@@ -78,8 +77,8 @@ std::vector<LostVessel> VesselLiveness::takeNewlyLost(double now_s, std::uint64_
       reason = "liveliness";
     } else {
       // A vessel nobody has answered for yet is judged at start-up ("never joined").
-      const bool owes = v.owner && (!lock_step_ || ((!v.last_tick || *v.last_tick < current_tick) &&
-                                                     current_tick >= v.owes_from));
+      const bool owes =
+          v.owner && (!lock_step_ || ((!v.last_tick || *v.last_tick < current_tick) && current_tick >= v.owes_from));
       const double since = lock_step_ ? std::max(v.last_heard_s, tick_published_s_) : v.last_heard_s;
       if (owes && now_s - since > silence_timeout_s_) reason = "silent";
     }
@@ -126,9 +125,8 @@ bool VesselLiveness::isLost(std::uint16_t vessel_id) const {
 }
 
 std::size_t VesselLiveness::liveCount() const {
-  return static_cast<std::size_t>(std::count_if(vessels_.begin(), vessels_.end(), [](const auto& entry) {
-    return !entry.second.lost && !entry.second.retired;
-  }));
+  return static_cast<std::size_t>(std::count_if(
+      vessels_.begin(), vessels_.end(), [](const auto& entry) { return !entry.second.lost && !entry.second.retired; }));
 }
 
 std::optional<WriterKey> VesselLiveness::owner(std::uint16_t vessel_id) const {

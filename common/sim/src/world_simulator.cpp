@@ -60,14 +60,14 @@ WorldSimulator::WorldSimulator(const scenario::Scenario& scenario)
     : scenario_(scenario),
       step_s_(scenario.simulation.step_s),
       substeps_(std::max(1, static_cast<int>(std::ceil(scenario.simulation.step_s / kMaxSubstep_s - 1e-9)))),
-      time_limit_ticks_(static_cast<std::uint64_t>(std::llround(scenario.simulation.time_limit_s / scenario.simulation.step_s))),
+      time_limit_ticks_(
+          static_cast<std::uint64_t>(std::llround(scenario.simulation.time_limit_s / scenario.simulation.step_s))),
       true_world_(scenario.map.true_obstacles),
       vessel_hull_{scenario.vessel_limits.length_m, scenario.vessel_limits.beam_m},
       target_hull_{scenario.target.limits.length_m, scenario.target.limits.beam_m},
       target_controller_(scenario.target, scenario.map, scenario.vessel_limits.max_surge_mps),
       capture_(hunt::CaptureCriterion{scenario.hunt.capture_radius_m, scenario.hunt.capture_tolerance_m,
-                                      scenario.hunt.max_angular_gap_rad,
-                                      scenario.hunt.capture_hold_s},
+                                      scenario.hunt.max_angular_gap_rad, scenario.hunt.capture_hold_s},
                // Land as the target meets it: its hull's half-beam plus the map's safety margin.
                hunt::Shore{scenario.map.true_obstacles,
                            0.5 * scenario.target.limits.beam_m + scenario.map.safety_margin_m}) {
@@ -108,7 +108,8 @@ std::size_t WorldSimulator::countWithStatus(VesselStatus status) const {
 
 CommandResult WorldSimulator::applyCommand(std::uint16_t vessel_id, const dynamics::VesselCommand& command,
                                            std::string* reason) {
-  auto it = std::find_if(vessels_.begin(), vessels_.end(), [vessel_id](const SimVessel& v) { return v.id == vessel_id; });
+  auto it =
+      std::find_if(vessels_.begin(), vessels_.end(), [vessel_id](const SimVessel& v) { return v.id == vessel_id; });
   if (it == vessels_.end()) {
     ++rejected_commands_;
     if (reason) *reason = "unknown vessel id " + std::to_string(vessel_id);
@@ -179,10 +180,12 @@ void WorldSimulator::step() {
 
   std::vector<geom::Vec2> usv_positions;
   for (const SimVessel& v : vessels_) {
-    if (v.status == VesselStatus::kActive || v.status == VesselStatus::kWaiting) usv_positions.push_back(v.state.position_m);
+    if (v.status == VesselStatus::kActive || v.status == VesselStatus::kWaiting)
+      usv_positions.push_back(v.state.position_m);
   }
   const dynamics::VesselCommand target_command =
-      target_collided_ ? dynamics::VesselCommand{} : target_controller_.decide(target_, usv_positions, &target_evading_);
+      target_collided_ ? dynamics::VesselCommand{}
+                       : target_controller_.decide(target_, usv_positions, &target_evading_);
 
   for (SimVessel& v : vessels_) {
     if (v.external) continue;  // it moves itself: setMeasuredState
@@ -191,7 +194,8 @@ void WorldSimulator::step() {
     const geom::Vec2 before = v.state.position_m;
     // A collided hull is aground or wrecked: it stays where it hit. Every other hull, lost
     // ones too, is carried by the current.
-    const dynamics::CurrentField& water = v.status == VesselStatus::kCollided ? still_water_ : scenario_.environment.current;
+    const dynamics::CurrentField& water =
+        v.status == VesselStatus::kCollided ? still_water_ : scenario_.environment.current;
     for (int i = 0; i < substeps_; ++i) {
       v.state = dynamics::stepInCurrent(v.state, command, scenario_.vessel_limits, dt, water);
     }
@@ -223,7 +227,8 @@ void WorldSimulator::updateClearances() {
     }
     for (std::size_t j = i + 1; j < vessels_.size(); ++j) {
       SimVessel& w = vessels_[j];
-      const double d = collision::CollisionWorld::hullDistance(poseOf(v.state), vessel_hull_, poseOf(w.state), vessel_hull_);
+      const double d =
+          collision::CollisionWorld::hullDistance(poseOf(v.state), vessel_hull_, poseOf(w.state), vessel_hull_);
       v.min_vessel_distance_m = std::min(v.min_vessel_distance_m, d);
       w.min_vessel_distance_m = std::min(w.min_vessel_distance_m, d);
       if (d < least_separation_.distance_m) least_separation_ = {d, v.id, w.id, simTime_s()};
@@ -254,7 +259,8 @@ void WorldSimulator::detectCollisions() {
     for (std::size_t j = i + 1; j < vessels_.size(); ++j) {
       SimVessel& w = vessels_[j];
       if (w.status == VesselStatus::kCollided) continue;
-      if (collision::CollisionWorld::hullDistance(poseOf(v.state), vessel_hull_, poseOf(w.state), vessel_hull_) <= 0.0) {
+      if (collision::CollisionWorld::hullDistance(poseOf(v.state), vessel_hull_, poseOf(w.state), vessel_hull_) <=
+          0.0) {
         collide(v, CollisionEvent::Kind::kVesselVessel, "vessel " + std::to_string(w.id));
         collide(w, CollisionEvent::Kind::kVesselVessel, "vessel " + std::to_string(v.id));
         break;

@@ -35,7 +35,7 @@ struct config {
   struct usv_cy_options dds;
   uint16_t id;
   double max_surge_mps;
-  double slow_down_m;   /* within this distance of its point the surge falls off */
+  double slow_down_m; /* within this distance of its point the surge falls off */
   double max_wall_s;
   long progress_ticks;
 };
@@ -52,8 +52,8 @@ struct tick_view {
 };
 
 struct counters {
-  uint64_t commands_sent;     /* answers of a tick, one per tick */
-  uint64_t keep_alives;       /* repeats of the last answer while waiting */
+  uint64_t commands_sent; /* answers of a tick, one per tick */
+  uint64_t keep_alives;   /* repeats of the last answer while waiting */
   uint64_t failed_writes;
   uint64_t foreign_fleet_samples;
   uint64_t implausible_fleet_samples;
@@ -271,14 +271,14 @@ static const char *outcome_name(usv_msg_RunOutcome o) {
 }
 
 static void print_summary(const struct bridge *b, const char *ended) {
-  printf("{\"summary\":true,\"program\":\"%s\",\"vessel_id\":%u,\"ended\":\"%s\",\"last_tick\":%llu,"
-         "\"commands_sent\":%llu,\"keep_alives\":%llu,\"failed_writes\":%llu,\"ticks_without_hunt\":%llu,"
-         "\"foreign_fleet_samples\":%llu,\"implausible_fleet_samples\":%llu,\"refused_assignments\":%llu",
-         kProgram, (unsigned)b->config.id, ended, (unsigned long long)b->view.tick,
-         (unsigned long long)b->n.commands_sent, (unsigned long long)b->n.keep_alives,
-         (unsigned long long)b->n.failed_writes, (unsigned long long)b->n.ticks_without_hunt,
-         (unsigned long long)b->n.foreign_fleet_samples, (unsigned long long)b->n.implausible_fleet_samples,
-         (unsigned long long)b->n.refused_assignments);
+  printf(
+      "{\"summary\":true,\"program\":\"%s\",\"vessel_id\":%u,\"ended\":\"%s\",\"last_tick\":%llu,"
+      "\"commands_sent\":%llu,\"keep_alives\":%llu,\"failed_writes\":%llu,\"ticks_without_hunt\":%llu,"
+      "\"foreign_fleet_samples\":%llu,\"implausible_fleet_samples\":%llu,\"refused_assignments\":%llu",
+      kProgram, (unsigned)b->config.id, ended, (unsigned long long)b->view.tick, (unsigned long long)b->n.commands_sent,
+      (unsigned long long)b->n.keep_alives, (unsigned long long)b->n.failed_writes,
+      (unsigned long long)b->n.ticks_without_hunt, (unsigned long long)b->n.foreign_fleet_samples,
+      (unsigned long long)b->n.implausible_fleet_samples, (unsigned long long)b->n.refused_assignments);
   if (b->view.have_fleet) {
     printf(",\"outcome\":\"%s\",\"finished\":%s,\"rejected_commands\":%u", outcome_name(b->view.status.outcome),
            b->view.status.finished ? "true" : "false", (unsigned)b->view.status.rejected_commands);
@@ -333,7 +333,9 @@ static int run(struct bridge *b) {
       b->have_answer = true;
       ++b->n.commands_sent;
       if (b->config.progress_ticks > 0 && b->view.tick % (uint64_t)b->config.progress_ticks == 0) {
-        fprintf(stderr, "%s: tick %llu: vessel %u at (%.1f, %.1f) m, heading %.2f rad, status %d; command surge %.2f m/s heading %.2f rad\n",
+        fprintf(stderr,
+                "%s: tick %llu: vessel %u at (%.1f, %.1f) m, heading %.2f rad, status %d; command surge %.2f m/s "
+                "heading %.2f rad\n",
                 kProgram, (unsigned long long)b->view.tick, (unsigned)b->config.id, b->view.own.x_m, b->view.own.y_m,
                 b->view.own.heading_rad, (int)b->view.own.status, cmd.surge_mps, cmd.heading_rad);
       }
@@ -374,7 +376,8 @@ int main(int argc, char **argv) {
   b.stop_guard = usv_cy_stop_guard(b.participant);
 
   const dds_entity_t fleet_topic = usv_cy_check(
-      kProgram, dds_create_topic(b.participant, &usv_msg_FleetState_desc, USV_TOPIC_FLEET_STATE, NULL, NULL), "fleet topic");
+      kProgram, dds_create_topic(b.participant, &usv_msg_FleetState_desc, USV_TOPIC_FLEET_STATE, NULL, NULL),
+      "fleet topic");
   const dds_entity_t assignment_topic = usv_cy_check(
       kProgram, dds_create_topic(b.participant, &usv_msg_Assignment_desc, USV_TOPIC_ASSIGNMENT, NULL, NULL),
       "assignment topic");
@@ -384,10 +387,12 @@ int main(int argc, char **argv) {
 
   dds_qos_t *state_qos = usv_cy_state_reader_qos(false);
   dds_qos_t *command_qos = usv_cy_command_writer_qos();
-  b.fleet_reader = usv_cy_check(kProgram, dds_create_reader(b.participant, fleet_topic, state_qos, NULL), "fleet reader");
+  b.fleet_reader =
+      usv_cy_check(kProgram, dds_create_reader(b.participant, fleet_topic, state_qos, NULL), "fleet reader");
   b.assignment_reader =
       usv_cy_check(kProgram, dds_create_reader(b.participant, assignment_topic, state_qos, NULL), "assignment reader");
-  b.command_writer = usv_cy_check(kProgram, dds_create_writer(b.participant, command_topic, command_qos, NULL), "command writer");
+  b.command_writer =
+      usv_cy_check(kProgram, dds_create_writer(b.participant, command_topic, command_qos, NULL), "command writer");
   dds_delete_qos(state_qos);
   dds_delete_qos(command_qos);
 

@@ -59,7 +59,8 @@ bool usv_cy_take_common_flag(struct usv_cy_options *o, int argc, char **argv, in
 
 const char *usv_cy_common_help(void) {
   return "  --config FILE   Cyclone DDS configuration (default: $CYCLONEDDS_URI if set, else\n"
-         "                  " USV_CYCLONE_DEFAULT_CONFIG ")\n"
+         "                  " USV_CYCLONE_DEFAULT_CONFIG
+         ")\n"
          "  --domain N      DDS domain id, 0..232 (default: $USV_DDS_DOMAIN, else 0)\n";
 }
 
@@ -98,14 +99,14 @@ dds_entity_t usv_cy_create_participant(const struct usv_cy_options *o) {
   /* An explicit domain: $CYCLONEDDS_URI is then not read behind our back. */
   const dds_entity_t d = dds_create_domain((dds_domainid_t)domain, config);
   if (d < 0) {
-    fprintf(stderr, "%s: cannot create domain %ld from %s: %s (Cyclone's own message is above)\n", o->program,
-            domain, config, dds_strretcode(d));
+    fprintf(stderr, "%s: cannot create domain %ld from %s: %s (Cyclone's own message is above)\n", o->program, domain,
+            config, dds_strretcode(d));
     exit(1);
   }
   const dds_entity_t p = dds_create_participant((dds_domainid_t)domain, NULL, NULL);
   if (p < 0) {
-    fprintf(stderr, "%s: cannot create a participant on domain %ld: %s (Cyclone's own message is above)\n",
-            o->program, domain, dds_strretcode(p));
+    fprintf(stderr, "%s: cannot create a participant on domain %ld: %s (Cyclone's own message is above)\n", o->program,
+            domain, dds_strretcode(p));
     exit(1);
   }
   return p;
@@ -169,7 +170,8 @@ static void *wait_for_stop_signal(void *unused) {
 }
 
 dds_entity_t usv_cy_stop_guard(dds_entity_t participant) {
-  const dds_entity_t guard = usv_cy_check("usv_cyclone", dds_create_guardcondition(participant), "dds_create_guardcondition");
+  const dds_entity_t guard =
+      usv_cy_check("usv_cyclone", dds_create_guardcondition(participant), "dds_create_guardcondition");
   atomic_store(&stop_guard, guard);
   pthread_t thread;
   if (pthread_create(&thread, NULL, wait_for_stop_signal, NULL) != 0) {

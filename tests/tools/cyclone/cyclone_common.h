@@ -23,9 +23,9 @@
 #define USV_TOPIC_HUNT_STATUS "usv/hunt_status"
 
 struct usv_cy_options {
-  const char *program;  /* for messages */
-  const char *config;   /* --config FILE, or NULL */
-  long domain;          /* --domain N, or -1: $USV_DDS_DOMAIN, else 0 */
+  const char *program; /* for messages */
+  const char *config;  /* --config FILE, or NULL */
+  long domain;         /* --domain N, or -1: $USV_DDS_DOMAIN, else 0 */
 };
 
 /* Parses the shared flags --config FILE and --domain N at argv[*i]; true when it took

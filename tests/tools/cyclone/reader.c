@@ -106,53 +106,82 @@ static void j_points(const char *key, const dds_sequence_usv_msg_Point2 *s) {
 
 static void vessel_state(const usv_msg_VesselState *s) {
   fputc('{', out);
-  j_u64("vessel_id", s->vessel_id); comma();
-  j_i64("sim_time_ns", s->sim_time_ns); comma();
-  j_u64("tick", s->tick); comma();
-  j_double("x_m", s->x_m); comma();
-  j_double("y_m", s->y_m); comma();
-  j_double("heading_rad", s->heading_rad); comma();
-  j_double("surge_mps", s->surge_mps); comma();
-  j_double("sway_mps", s->sway_mps); comma();
-  j_double("yaw_rate_radps", s->yaw_rate_radps); comma();
+  j_u64("vessel_id", s->vessel_id);
+  comma();
+  j_i64("sim_time_ns", s->sim_time_ns);
+  comma();
+  j_u64("tick", s->tick);
+  comma();
+  j_double("x_m", s->x_m);
+  comma();
+  j_double("y_m", s->y_m);
+  comma();
+  j_double("heading_rad", s->heading_rad);
+  comma();
+  j_double("surge_mps", s->surge_mps);
+  comma();
+  j_double("sway_mps", s->sway_mps);
+  comma();
+  j_double("yaw_rate_radps", s->yaw_rate_radps);
+  comma();
   j_i64("status", s->status);
   fputc('}', out);
 }
 
 static void target_state(const usv_msg_TargetState *s) {
   fputc('{', out);
-  j_i64("sim_time_ns", s->sim_time_ns); comma();
-  j_u64("tick", s->tick); comma();
-  j_double("x_m", s->x_m); comma();
-  j_double("y_m", s->y_m); comma();
-  j_double("heading_rad", s->heading_rad); comma();
-  j_double("surge_mps", s->surge_mps); comma();
-  j_double("sway_mps", s->sway_mps); comma();
-  j_double("yaw_rate_radps", s->yaw_rate_radps); comma();
-  j_i64("behaviour", s->behaviour); comma();
+  j_i64("sim_time_ns", s->sim_time_ns);
+  comma();
+  j_u64("tick", s->tick);
+  comma();
+  j_double("x_m", s->x_m);
+  comma();
+  j_double("y_m", s->y_m);
+  comma();
+  j_double("heading_rad", s->heading_rad);
+  comma();
+  j_double("surge_mps", s->surge_mps);
+  comma();
+  j_double("sway_mps", s->sway_mps);
+  comma();
+  j_double("yaw_rate_radps", s->yaw_rate_radps);
+  comma();
+  j_i64("behaviour", s->behaviour);
+  comma();
   j_bool("evading", s->evading);
   fputc('}', out);
 }
 
 static void run_status(const usv_msg_RunStatus *s) {
   fputc('{', out);
-  j_i64("sim_time_ns", s->sim_time_ns); comma();
-  j_u64("tick", s->tick); comma();
-  j_i64("outcome", s->outcome); comma();
-  j_double("capture_time_s", s->capture_time_s); comma();
-  j_u64("collisions", s->collisions); comma();
-  j_u64("active_vessels", s->active_vessels); comma();
-  j_u64("lost_vessels", s->lost_vessels); comma();
-  j_u64("rejected_commands", s->rejected_commands); comma();
-  j_double("min_vessel_target_distance_m", s->min_vessel_target_distance_m); comma();
+  j_i64("sim_time_ns", s->sim_time_ns);
+  comma();
+  j_u64("tick", s->tick);
+  comma();
+  j_i64("outcome", s->outcome);
+  comma();
+  j_double("capture_time_s", s->capture_time_s);
+  comma();
+  j_u64("collisions", s->collisions);
+  comma();
+  j_u64("active_vessels", s->active_vessels);
+  comma();
+  j_u64("lost_vessels", s->lost_vessels);
+  comma();
+  j_u64("rejected_commands", s->rejected_commands);
+  comma();
+  j_double("min_vessel_target_distance_m", s->min_vessel_target_distance_m);
+  comma();
   j_bool("finished", s->finished);
   fputc('}', out);
 }
 
 static void fleet_state(const usv_msg_FleetState *s) {
   fputc('{', out);
-  j_u64("tick", s->tick); comma();
-  j_i64("sim_time_ns", s->sim_time_ns); comma();
+  j_u64("tick", s->tick);
+  comma();
+  j_i64("sim_time_ns", s->sim_time_ns);
+  comma();
   fprintf(out, "\"vessels\":[");
   for (uint32_t i = 0; i < s->vessels._length; ++i) {
     if (i > 0) comma();
@@ -171,11 +200,16 @@ static void shapes(const char *key, const dds_sequence_usv_msg_ObstacleShape *s)
     const usv_msg_ObstacleShape *o = &s->_buffer[i];
     if (i > 0) comma();
     fputc('{', out);
-    j_string("name", o->name); comma();
-    j_bool("is_circle", o->is_circle); comma();
-    j_points("vertices", &o->vertices); comma();
-    j_point("centre", &o->centre); comma();
-    j_double("radius_m", o->radius_m); comma();
+    j_string("name", o->name);
+    comma();
+    j_bool("is_circle", o->is_circle);
+    comma();
+    j_points("vertices", &o->vertices);
+    comma();
+    j_point("centre", &o->centre);
+    comma();
+    j_double("radius_m", o->radius_m);
+    comma();
     j_double("inflation_m", o->inflation_m);
     fputc('}', out);
   }
@@ -184,60 +218,90 @@ static void shapes(const char *key, const dds_sequence_usv_msg_ObstacleShape *s)
 
 static void obstacle_map(const usv_msg_ObstacleMap *m) {
   fputc('{', out);
-  j_string("scenario_name", m->scenario_name); comma();
-  j_point("bounds_min", &m->bounds_min); comma();
-  j_point("bounds_max", &m->bounds_max); comma();
-  j_double("expansion_coefficient", m->expansion_coefficient); comma();
-  j_double("safety_margin_m", m->safety_margin_m); comma();
-  shapes("true_obstacles", &m->true_obstacles); comma();
+  j_string("scenario_name", m->scenario_name);
+  comma();
+  j_point("bounds_min", &m->bounds_min);
+  comma();
+  j_point("bounds_max", &m->bounds_max);
+  comma();
+  j_double("expansion_coefficient", m->expansion_coefficient);
+  comma();
+  j_double("safety_margin_m", m->safety_margin_m);
+  comma();
+  shapes("true_obstacles", &m->true_obstacles);
+  comma();
   shapes("planning_obstacles", &m->planning_obstacles);
   fputc('}', out);
 }
 
 static void vessel_command(const usv_msg_VesselCommand *c) {
   fputc('{', out);
-  j_u64("vessel_id", c->vessel_id); comma();
-  j_u64("tick", c->tick); comma();
-  j_i64("mode", c->mode); comma();
-  j_double("surge_mps", c->surge_mps); comma();
-  j_double("yaw_rate_radps", c->yaw_rate_radps); comma();
+  j_u64("vessel_id", c->vessel_id);
+  comma();
+  j_u64("tick", c->tick);
+  comma();
+  j_i64("mode", c->mode);
+  comma();
+  j_double("surge_mps", c->surge_mps);
+  comma();
+  j_double("yaw_rate_radps", c->yaw_rate_radps);
+  comma();
   j_double("heading_rad", c->heading_rad);
   fputc('}', out);
 }
 
 static void planned_path(const usv_msg_PlannedPath *p) {
   fputc('{', out);
-  j_u64("vessel_id", p->vessel_id); comma();
-  j_u64("tick", p->tick); comma();
-  j_u64("assignment_epoch", p->assignment_epoch); comma();
-  j_i64("status", p->status); comma();
-  j_double("length_m", p->length_m); comma();
+  j_u64("vessel_id", p->vessel_id);
+  comma();
+  j_u64("tick", p->tick);
+  comma();
+  j_u64("assignment_epoch", p->assignment_epoch);
+  comma();
+  j_i64("status", p->status);
+  comma();
+  j_double("length_m", p->length_m);
+  comma();
   j_points("waypoints", &p->waypoints);
   fputc('}', out);
 }
 
 static void assignment(const usv_msg_Assignment *a) {
   fputc('{', out);
-  j_u64("vessel_id", a->vessel_id); comma();
-  j_u64("tick", a->tick); comma();
-  j_u64("epoch", a->epoch); comma();
-  j_i64("phase", a->phase); comma();
-  j_u64("slot", a->slot); comma();
-  j_point("point", &a->point); comma();
-  j_double("point_vx_mps", a->point_vx_mps); comma();
-  j_double("point_vy_mps", a->point_vy_mps); comma();
+  j_u64("vessel_id", a->vessel_id);
+  comma();
+  j_u64("tick", a->tick);
+  comma();
+  j_u64("epoch", a->epoch);
+  comma();
+  j_i64("phase", a->phase);
+  comma();
+  j_u64("slot", a->slot);
+  comma();
+  j_point("point", &a->point);
+  comma();
+  j_double("point_vx_mps", a->point_vx_mps);
+  comma();
+  j_double("point_vy_mps", a->point_vy_mps);
+  comma();
   j_double("arrival_speed_mps", a->arrival_speed_mps);
   fputc('}', out);
 }
 
 static void hunt_status(const usv_msg_HuntStatus *h) {
   fputc('{', out);
-  j_u64("tick", h->tick); comma();
-  j_i64("phase", h->phase); comma();
-  j_u64("epoch", h->epoch); comma();
-  j_string("strategy", h->strategy); comma();
-  j_double("formation_radius_m", h->formation_radius_m); comma();
-  j_point("formation_centre", &h->formation_centre); comma();
+  j_u64("tick", h->tick);
+  comma();
+  j_i64("phase", h->phase);
+  comma();
+  j_u64("epoch", h->epoch);
+  comma();
+  j_string("strategy", h->strategy);
+  comma();
+  j_double("formation_radius_m", h->formation_radius_m);
+  comma();
+  j_point("formation_centre", &h->formation_centre);
+  comma();
   j_u64("assigned_vessels", h->assigned_vessels);
   fputc('}', out);
 }
@@ -360,11 +424,14 @@ static void note_losses(struct reader_state *s) {
 static void print_summary(const struct reader_state *s, const char *ended) {
   printf("{\"summary\":true,\"program\":\"%s\",\"ended\":\"%s\",\"finished\":%s,\"samples\":{", kProgram, ended,
          s->finished ? "true" : "false");
-  for (int t = 0; t < T_COUNT; ++t) printf("%s\"%s\":%llu", t ? "," : "", kTopics[t].name, (unsigned long long)s->samples[t]);
+  for (int t = 0; t < T_COUNT; ++t)
+    printf("%s\"%s\":%llu", t ? "," : "", kTopics[t].name, (unsigned long long)s->samples[t]);
   printf("},\"lost\":{");
-  for (int t = 0; t < T_COUNT; ++t) printf("%s\"%s\":%llu", t ? "," : "", kTopics[t].name, (unsigned long long)s->lost[t]);
+  for (int t = 0; t < T_COUNT; ++t)
+    printf("%s\"%s\":%llu", t ? "," : "", kTopics[t].name, (unsigned long long)s->lost[t]);
   printf("},\"rejected\":{");
-  for (int t = 0; t < T_COUNT; ++t) printf("%s\"%s\":%llu", t ? "," : "", kTopics[t].name, (unsigned long long)s->rejected[t]);
+  for (int t = 0; t < T_COUNT; ++t)
+    printf("%s\"%s\":%llu", t ? "," : "", kTopics[t].name, (unsigned long long)s->rejected[t]);
   printf("}}\n");
   fflush(stdout);
 }

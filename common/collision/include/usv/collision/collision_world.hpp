@@ -35,7 +35,7 @@ struct Pose2 {
 };
 
 struct NearestObstacle {
-  std::size_t index = 0;  // into the obstacle list the world was built from
+  std::size_t index = 0;    // into the obstacle list the world was built from
   double distance_m = 0.0;  // 0 when touching or overlapping
 };
 
@@ -65,8 +65,7 @@ class CollisionWorld {
   std::optional<std::size_t> hullCollision(const Pose2& pose, const Footprint& hull) const;
 
   /// Exact distance between two hulls (0 when they overlap); used for vessel-vessel checks.
-  static double hullDistance(const Pose2& a, const Footprint& hull_a, const Pose2& b,
-                             const Footprint& hull_b);
+  static double hullDistance(const Pose2& a, const Footprint& hull_a, const Pose2& b, const Footprint& hull_b);
 
  private:
   struct Impl;

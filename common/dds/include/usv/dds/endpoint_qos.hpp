@@ -39,15 +39,12 @@ ResourceSizing sizeResources(bool keyed, std::size_t fleet_size,
 /// participant's lossless_writers, KEEP_ALL of depth losslessDepth(fleet_size) for every topic that
 /// carries ticks (all but the obstacle map).
 /// Throws DdsError when the profile does not exist.
-eprosima::fastdds::dds::DataWriterQos writerQos(detail::ParticipantCore& core,
-                                                const std::string& profile, bool keyed,
+eprosima::fastdds::dds::DataWriterQos writerQos(detail::ParticipantCore& core, const std::string& profile, bool keyed,
                                                 std::size_t fleet_size);
 
 /// Reader QoS of the named profile with resource limits sized for the fleet; with
 /// keep_every_sample, KEEP_ALL of depth kLosslessReaderDepth instead of the profile's history.
-eprosima::fastdds::dds::DataReaderQos readerQos(detail::ParticipantCore& core,
-                                                const std::string& profile, bool keyed,
-                                                std::size_t fleet_size,
-                                                bool keep_every_sample = false);
+eprosima::fastdds::dds::DataReaderQos readerQos(detail::ParticipantCore& core, const std::string& profile, bool keyed,
+                                                std::size_t fleet_size, bool keep_every_sample = false);
 
 }  // namespace usv::dds

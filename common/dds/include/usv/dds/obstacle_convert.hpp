@@ -18,10 +18,10 @@ namespace usv::dds {
 
 /// Bounds of the IDL sequences and strings (idl/usv.idl). Sending more is an error: the
 /// generated code would otherwise truncate names silently and fail to serialise.
-inline constexpr std::size_t kMaxObstaclesPerList = 512;   // ObstacleMap.*_obstacles
-inline constexpr std::size_t kMaxPolygonVertices = 256;    // ObstacleShape.vertices
-inline constexpr std::size_t kMaxObstacleNameLength = 64;  // ObstacleShape.name
-inline constexpr std::size_t kMaxScenarioNameLength = 128; // ObstacleMap.scenario_name
+inline constexpr std::size_t kMaxObstaclesPerList = 512;    // ObstacleMap.*_obstacles
+inline constexpr std::size_t kMaxPolygonVertices = 256;     // ObstacleShape.vertices
+inline constexpr std::size_t kMaxObstacleNameLength = 64;   // ObstacleShape.name
+inline constexpr std::size_t kMaxScenarioNameLength = 128;  // ObstacleMap.scenario_name
 
 class ObstacleConversionError : public std::invalid_argument {
  public:
@@ -31,10 +31,10 @@ class ObstacleConversionError : public std::invalid_argument {
 /// The content of usv/obstacle_map in domain types.
 struct ObstacleMapData {
   std::string scenario_name;
-  geom::Vec2 bounds_min;              ///< south-west corner of the map boundary, m
-  geom::Vec2 bounds_max;              ///< north-east corner, m
-  double expansion_coefficient = 0.0; ///< E of Eq. 4, >= 0
-  double safety_margin_m = 0.0;       ///< >= 0, m
+  geom::Vec2 bounds_min;               ///< south-west corner of the map boundary, m
+  geom::Vec2 bounds_max;               ///< north-east corner, m
+  double expansion_coefficient = 0.0;  ///< E of Eq. 4, >= 0
+  double safety_margin_m = 0.0;        ///< >= 0, m
   std::vector<geom::Obstacle> true_obstacles;
   std::vector<geom::Obstacle> planning_obstacles;
   /// The scenario's map.origin: the WGS84 point of the world frame's origin (ObstacleMap

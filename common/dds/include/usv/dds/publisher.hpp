@@ -24,12 +24,12 @@ inline constexpr std::chrono::seconds kLosslessWriteLimit{120};
 
 /// What a writer has been told by Fast DDS since it was created.
 struct WriterCounters {
-  std::uint64_t writes_failed = 0;           ///< write() calls Fast DDS refused
-  std::uint64_t writes_delayed = 0;          ///< lossless writes that waited for a slow reader
-  std::uint64_t deadline_missed = 0;         ///< offered deadline missed (any instance)
-  std::uint64_t liveliness_lost = 0;         ///< lease expired before write/assert
-  std::uint64_t incompatible_readers = 0;    ///< readers that did not match for a QoS conflict
-  std::uint32_t last_incompatible_policy = 0;///< Fast DDS QosPolicyId_t of the last conflict
+  std::uint64_t writes_failed = 0;             ///< write() calls Fast DDS refused
+  std::uint64_t writes_delayed = 0;            ///< lossless writes that waited for a slow reader
+  std::uint64_t deadline_missed = 0;           ///< offered deadline missed (any instance)
+  std::uint64_t liveliness_lost = 0;           ///< lease expired before write/assert
+  std::uint64_t incompatible_readers = 0;      ///< readers that did not match for a QoS conflict
+  std::uint32_t last_incompatible_policy = 0;  ///< Fast DDS QosPolicyId_t of the last conflict
 };
 
 namespace detail {
@@ -40,12 +40,10 @@ class WriterMonitor : public eprosima::fastdds::dds::DataWriterListener {
   explicit WriterMonitor(std::shared_ptr<WakeSignal> wake = nullptr) : wake_(std::move(wake)) {}
   void on_publication_matched(eprosima::fastdds::dds::DataWriter* writer,
                               const eprosima::fastdds::dds::PublicationMatchedStatus& info) override;
-  void on_offered_deadline_missed(
-      eprosima::fastdds::dds::DataWriter* writer,
-      const eprosima::fastdds::dds::OfferedDeadlineMissedStatus& status) override;
-  void on_offered_incompatible_qos(
-      eprosima::fastdds::dds::DataWriter* writer,
-      const eprosima::fastdds::dds::OfferedIncompatibleQosStatus& status) override;
+  void on_offered_deadline_missed(eprosima::fastdds::dds::DataWriter* writer,
+                                  const eprosima::fastdds::dds::OfferedDeadlineMissedStatus& status) override;
+  void on_offered_incompatible_qos(eprosima::fastdds::dds::DataWriter* writer,
+                                   const eprosima::fastdds::dds::OfferedIncompatibleQosStatus& status) override;
   void on_liveliness_lost(eprosima::fastdds::dds::DataWriter* writer,
                           const eprosima::fastdds::dds::LivelinessLostStatus& status) override;
 
@@ -68,10 +66,9 @@ class WriterMonitor : public eprosima::fastdds::dds::DataWriterListener {
 bool writeSample(eprosima::fastdds::dds::DataWriter& writer, void* sample, WriterMonitor& monitor);
 
 /// Creates the writer of `topic_name` with `qos` and the monitor as listener.
-eprosima::fastdds::dds::DataWriter* createWriter(ParticipantCore& core,
-                                                  eprosima::fastdds::dds::Topic& topic,
-                                                  const eprosima::fastdds::dds::DataWriterQos& qos,
-                                                  WriterMonitor& monitor);
+eprosima::fastdds::dds::DataWriter* createWriter(ParticipantCore& core, eprosima::fastdds::dds::Topic& topic,
+                                                 const eprosima::fastdds::dds::DataWriterQos& qos,
+                                                 WriterMonitor& monitor);
 void deleteWriter(ParticipantCore& core, eprosima::fastdds::dds::DataWriter* writer);
 
 }  // namespace detail
@@ -90,8 +87,7 @@ class Publisher {
   /// readers of that partition.
   Publisher(Participant& participant, std::size_t fleet_size, std::shared_ptr<WakeSignal> wake = nullptr,
             const std::string& partition = {})
-      : core_(participant.core()),
-        monitor_(std::make_unique<detail::WriterMonitor>(std::move(wake))) {
+      : core_(participant.core()), monitor_(std::make_unique<detail::WriterMonitor>(std::move(wake))) {
     auto& topic = core_->topic(Topic::kName, &makeType);
     auto qos = writerQos(*core_, Topic::kWriterProfile, Topic::kKeyed, fleet_size);
     // Fast DDS 2.9 endpoint partitions: the "partitions" property (';'-separated), checked

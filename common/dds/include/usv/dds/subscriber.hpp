@@ -63,10 +63,10 @@ struct ReaderCounters {
   std::uint64_t liveliness_alive = 0;      ///< writers that became alive
   std::int32_t alive_writers = 0;
   std::int32_t not_alive_writers = 0;
-  std::uint64_t incompatible_writers = 0;  ///< writers not matched for a QoS conflict
+  std::uint64_t incompatible_writers = 0;      ///< writers not matched for a QoS conflict
   std::uint32_t last_incompatible_policy = 0;  ///< Fast DDS QosPolicyId_t
-  std::uint64_t queue_overflow = 0;        ///< samples dropped: takeAll() not called in time
-  std::uint64_t foreign_key_samples = 0;   ///< samples dropped by ReaderOptions::accept_key
+  std::uint64_t queue_overflow = 0;            ///< samples dropped: takeAll() not called in time
+  std::uint64_t foreign_key_samples = 0;       ///< samples dropped by ReaderOptions::accept_key
   std::map<InstanceKey, std::uint64_t> deadline_missed_by_key;
   std::map<InstanceKey, std::uint64_t> liveliness_lost_by_key;
 };
@@ -112,16 +112,14 @@ class ReaderMonitor : public eprosima::fastdds::dds::DataReaderListener {
 
   void on_subscription_matched(eprosima::fastdds::dds::DataReader* reader,
                                const eprosima::fastdds::dds::SubscriptionMatchedStatus& info) override;
-  void on_requested_deadline_missed(
-      eprosima::fastdds::dds::DataReader* reader,
-      const eprosima::fastdds::dds::RequestedDeadlineMissedStatus& status) override;
+  void on_requested_deadline_missed(eprosima::fastdds::dds::DataReader* reader,
+                                    const eprosima::fastdds::dds::RequestedDeadlineMissedStatus& status) override;
   void on_liveliness_changed(eprosima::fastdds::dds::DataReader* reader,
                              const eprosima::fastdds::dds::LivelinessChangedStatus& status) override;
   void on_sample_rejected(eprosima::fastdds::dds::DataReader* reader,
                           const eprosima::fastdds::dds::SampleRejectedStatus& status) override;
-  void on_requested_incompatible_qos(
-      eprosima::fastdds::dds::DataReader* reader,
-      const eprosima::fastdds::dds::RequestedIncompatibleQosStatus& status) override;
+  void on_requested_incompatible_qos(eprosima::fastdds::dds::DataReader* reader,
+                                     const eprosima::fastdds::dds::RequestedIncompatibleQosStatus& status) override;
   void on_sample_lost(eprosima::fastdds::dds::DataReader* reader,
                       const eprosima::fastdds::dds::SampleLostStatus& status) override;
 
@@ -160,10 +158,9 @@ class ReaderMonitor : public eprosima::fastdds::dds::DataReaderListener {
   LivelinessEvent livelinessEventLocked(const eprosima::fastdds::dds::InstanceHandle_t& writer, bool alive);
 };
 
-eprosima::fastdds::dds::DataReader* createReader(ParticipantCore& core,
-                                                  eprosima::fastdds::dds::TopicDescription& topic,
-                                                  const eprosima::fastdds::dds::DataReaderQos& qos,
-                                                  ReaderMonitor& monitor);
+eprosima::fastdds::dds::DataReader* createReader(ParticipantCore& core, eprosima::fastdds::dds::TopicDescription& topic,
+                                                 const eprosima::fastdds::dds::DataReaderQos& qos,
+                                                 ReaderMonitor& monitor);
 void deleteReader(ParticipantCore& core, eprosima::fastdds::dds::DataReader* reader);
 
 }  // namespace detail
@@ -226,7 +223,9 @@ class Subscriber {
   /// process (before they were stored).
   std::uint64_t vesselSetRefusals() const { return samplesRefusedByVesselSet(reader_->type().get_type_name()); }
   /// The ids of those samples since the previous call (the first 1000), to name them.
-  std::vector<InstanceKey> takeVesselSetRefusedIds() { return takeIdsRefusedByVesselSet(reader_->type().get_type_name()); }
+  std::vector<InstanceKey> takeVesselSetRefusedIds() {
+    return takeIdsRefusedByVesselSet(reader_->type().get_type_name());
+  }
   eprosima::fastdds::dds::DataReader& native() { return *reader_; }
 
  private:

@@ -69,8 +69,7 @@ struct RunStatusTopic : detail::TopicBase<msg::RunStatus, msg::RunStatusPubSubTy
 };
 
 /// usv/vessel_command: agent (or bridge) -> world, one instance per vessel.
-struct VesselCommandTopic
-    : detail::TopicBase<msg::VesselCommand, msg::VesselCommandPubSubType, true> {
+struct VesselCommandTopic : detail::TopicBase<msg::VesselCommand, msg::VesselCommandPubSubType, true> {
   static constexpr const char* kName = "usv/vessel_command";
   static constexpr const char* kWriterProfile = profiles::kCommandWriter;
   static constexpr const char* kReaderProfile = profiles::kCommandReader;
@@ -112,8 +111,7 @@ struct FleetStateTopic : detail::TopicBase<msg::FleetState, msg::FleetStatePubSu
 
 /// usv/vessel_report: a real boat's bridge -> world, one instance per external vessel, at
 /// the rate of its sensors; best effort, volatile (the newest measurement is all that counts).
-struct VesselReportTopic
-    : detail::TopicBase<msg::VesselReport, msg::VesselReportPubSubType, true> {
+struct VesselReportTopic : detail::TopicBase<msg::VesselReport, msg::VesselReportPubSubType, true> {
   static constexpr const char* kName = "usv/vessel_report";
   static constexpr const char* kWriterProfile = profiles::kReportWriter;
   static constexpr const char* kReaderProfile = profiles::kReportReader;
@@ -121,15 +119,14 @@ struct VesselReportTopic
 };
 
 /// Every topic, for code that must visit them all (profile checks, tools, tests).
-using AllTopics = std::tuple<VesselStateTopic, TargetStateTopic, ObstacleMapTopic, RunStatusTopic,
-                             VesselCommandTopic, PlannedPathTopic, AssignmentTopic,
-                             HuntStatusTopic, FleetStateTopic, VesselReportTopic>;
+using AllTopics = std::tuple<VesselStateTopic, TargetStateTopic, ObstacleMapTopic, RunStatusTopic, VesselCommandTopic,
+                             PlannedPathTopic, AssignmentTopic, HuntStatusTopic, FleetStateTopic, VesselReportTopic>;
 
 /// The topics the run log records: every topic but usv/fleet_state, whose content is the
 /// per-vessel states, the target state and the run status recorded already.
-using RecordedTopics = std::tuple<VesselStateTopic, TargetStateTopic, ObstacleMapTopic, RunStatusTopic,
-                                  VesselCommandTopic, PlannedPathTopic, AssignmentTopic,
-                                  HuntStatusTopic, VesselReportTopic>;
+using RecordedTopics =
+    std::tuple<VesselStateTopic, TargetStateTopic, ObstacleMapTopic, RunStatusTopic, VesselCommandTopic,
+               PlannedPathTopic, AssignmentTopic, HuntStatusTopic, VesselReportTopic>;
 
 /// Calls fn(Traits{}) for every topic of AllTopics.
 template <class Fn>

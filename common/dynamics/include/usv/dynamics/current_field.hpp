@@ -16,8 +16,8 @@ namespace usv::dynamics {
 /// from above.
 struct Vortex {
   geom::Vec2 centre_m;
-  double core_radius_m = 50.0;      // rc
-  double circulation_m2ps = 0.0;    // Gamma
+  double core_radius_m = 50.0;    // rc
+  double circulation_m2ps = 0.0;  // Gamma
   /// Largest tangential speed, reached at r = 1.1209 rc: 0.63817 Gamma / (2 pi rc), m/s.
   double peakSpeed_mps() const;
 };

@@ -9,13 +9,13 @@
 namespace usv::dynamics {
 
 struct VesselLimits {
-  double max_surge_mps = 15.0;        // u_max, m/s (Table 1: u = 15)
-  double max_yaw_rate_radps = 1.0;    // r_max, rad/s (Table 1: r = 1)
-  double surge_time_constant_s = 1.0; // first-order lag of u towards the commanded u, s
-  double yaw_time_constant_s = 0.4;   // first-order lag of r towards the commanded r, s
-  double heading_gain_per_s = 2.0;    // heading-hold loop: r_cmd = gain * heading error, 1/s
-  double length_m = 6.0;              // hull length (footprint), m
-  double beam_m = 2.5;                // hull width (footprint), m
+  double max_surge_mps = 15.0;         // u_max, m/s (Table 1: u = 15)
+  double max_yaw_rate_radps = 1.0;     // r_max, rad/s (Table 1: r = 1)
+  double surge_time_constant_s = 1.0;  // first-order lag of u towards the commanded u, s
+  double yaw_time_constant_s = 0.4;    // first-order lag of r towards the commanded r, s
+  double heading_gain_per_s = 2.0;     // heading-hold loop: r_cmd = gain * heading error, 1/s
+  double length_m = 6.0;               // hull length (footprint), m
+  double beam_m = 2.5;                 // hull width (footprint), m
   /// Minimum turning radius at full speed, u_max / r_max, m.
   double minTurningRadius_m() const { return max_surge_mps / max_yaw_rate_radps; }
 };
@@ -47,8 +47,7 @@ const char* describe(CommandCheck check);
 /// Advances the state by dt_s under the command: the commanded surge and yaw rate are
 /// clamped to the limits and reached with first-order lags, then Eq. 3 is integrated
 /// exactly for constant (u, v, r) over the step (arc of a circle).
-VesselState step(const VesselState& state, const VesselCommand& command, const VesselLimits& limits,
-                 double dt_s);
+VesselState step(const VesselState& state, const VesselCommand& command, const VesselLimits& limits, double dt_s);
 
 /// Integrates Eq. 3 for constant body velocities over dt_s (exact circular-arc solution).
 VesselState integratePose(const VesselState& state, double dt_s);

@@ -52,11 +52,10 @@ class Obstacle {
 /// Eq. 4 of the paper: the core scaled about its own centre by (1 + E), then inflated by
 /// `safety_margin_m` (vessel half-beam plus safety range). The expansion of an already
 /// inflated obstacle scales its inflation too.
-Obstacle expandForPlanning(const Obstacle& true_obstacle, double expansion_coefficient,
-                           double safety_margin_m);
+Obstacle expandForPlanning(const Obstacle& true_obstacle, double expansion_coefficient, double safety_margin_m);
 
-std::vector<Obstacle> expandForPlanning(const std::vector<Obstacle>& true_obstacles,
-                                        double expansion_coefficient, double safety_margin_m);
+std::vector<Obstacle> expandForPlanning(const std::vector<Obstacle>& true_obstacles, double expansion_coefficient,
+                                        double safety_margin_m);
 
 /// Smallest distance from p to any of the obstacles (infinity when there are none).
 double distanceToNearest(const std::vector<Obstacle>& obstacles, Vec2 p);

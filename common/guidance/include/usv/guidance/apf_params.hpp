@@ -26,6 +26,8 @@ inline const settings::FieldTable<ApfParams>& apfParamsFields() {
     f.doc = doc;
     return f;
   };
+  // One setting per entry, laid out as a table.
+  // clang-format off
   static const settings::FieldTable<ApfParams> table = {
       field("attraction_gain_per_s", "1/s", Range::aboveUpTo(0.0, 100.0),
             [](A& a) -> double& { return a.attraction_gain_per_s; },
@@ -37,6 +39,7 @@ inline const settings::FieldTable<ApfParams>& apfParamsFields() {
       field("vessel_gain_mps", "m/s", Range::closed(0.0, 1000.0), [](A& a) -> double& { return a.vessel_gain_mps; },
             "apf: repulsion from other hulls at contact"),
   };
+  // clang-format on
   return table;
 }
 

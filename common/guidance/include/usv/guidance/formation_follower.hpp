@@ -18,27 +18,27 @@ namespace usv::guidance {
 struct FollowerConfig {
   double cruise_speed_mps = 15.0;
   dynamics::VesselLimits limits;
-  double turning_radius_m = 15.0;      // the planner's arc radius, m
-  double look_ahead_m = 20.0;          // line-of-sight look-ahead on the path, m
-  double station_radius_m = 45.0;      // within this of the point: track it directly, m
-  double position_gain_per_s = 0.25;   // station keeping: closing speed per metre of error, 1/s
-  double heading_gain_per_s = 2.0;     // yaw rate per radian of heading error, 1/s
-  double replan_period_s = 2.0;        // re-plan at least this often while in transit, s
-  double replan_goal_shift_m = 15.0;   // re-plan when the point moved this far from the path's end, m
-  double max_lead_s = 30.0;            // transit aims where the point will be, at most this far ahead, s
-  double off_path_limit_m = 12.0;      // re-plan when this far off the path, m
-  double min_separation_m = 12.0;      // from other hulls (USVs and target), m
+  double turning_radius_m = 15.0;            // the planner's arc radius, m
+  double look_ahead_m = 20.0;                // line-of-sight look-ahead on the path, m
+  double station_radius_m = 45.0;            // within this of the point: track it directly, m
+  double position_gain_per_s = 0.25;         // station keeping: closing speed per metre of error, 1/s
+  double heading_gain_per_s = 2.0;           // yaw rate per radian of heading error, 1/s
+  double replan_period_s = 2.0;              // re-plan at least this often while in transit, s
+  double replan_goal_shift_m = 15.0;         // re-plan when the point moved this far from the path's end, m
+  double max_lead_s = 30.0;                  // transit aims where the point will be, at most this far ahead, s
+  double off_path_limit_m = 12.0;            // re-plan when this far off the path, m
+  double min_separation_m = 12.0;            // from other hulls (USVs and target), m
   double orbit_radial_gain_per_s = 0.4;      // near the formation: radial speed per metre off the ring, 1/s
   double orbit_tangential_gain_per_s = 0.4;  // tangential speed per metre of arc to the slot, 1/s
-  double obstacle_look_ahead_s = 3.0;  // direct tracking must keep this much of its course clear, s
-  double obstacle_clearance_m = 0.0;   // direct tracking needs a line clear of planning shapes by this
+  double obstacle_look_ahead_s = 3.0;        // direct tracking must keep this much of its course clear, s
+  double obstacle_clearance_m = 0.0;         // direct tracking needs a line clear of planning shapes by this
   // Reciprocal collision avoidance between USVs (ORCA, orca.hpp): the hulls' centres are
   // kept min_separation_m + 2 hull_radius_m apart over the horizon.
   bool reciprocal_avoidance = true;
-  double hull_radius_m = 3.25;          // circle round the hull (half its diagonal), m
-  double avoidance_horizon_s = 5.0;     // ORCA time horizon, s
-  double avoidance_turn_s = 1.0;        // velocities within max_yaw_rate x this of the heading, s
-  double control_step_s = 0.05;         // the agent's control step (the world's tick), s
+  double hull_radius_m = 3.25;       // circle round the hull (half its diagonal), m
+  double avoidance_horizon_s = 5.0;  // ORCA time horizon, s
+  double avoidance_turn_s = 1.0;     // velocities within max_yaw_rate x this of the heading, s
+  double control_step_s = 0.05;      // the agent's control step (the world's tick), s
   /// The water's current (scenario environment.current): desired velocities are over
   /// ground, and the hull steers through the water with the crab angle that holds them.
   dynamics::CurrentField current;
@@ -47,14 +47,14 @@ struct FollowerConfig {
 struct Neighbour {
   geom::Vec2 position_m;
   geom::Vec2 velocity_mps;
-  bool usv = false;           // another USV: avoided reciprocally (ORCA); else only repelled
-  bool reciprocates = true;   // the USV steers (active); false: it will not move aside
+  bool usv = false;          // another USV: avoided reciprocally (ORCA); else only repelled
+  bool reciprocates = true;  // the USV steers (active); false: it will not move aside
 };
 
 struct FollowerInput {
   double sim_time_s = 0.0;
   dynamics::VesselState own;
-  geom::Vec2 point_m;                 // assigned virtual structure point
+  geom::Vec2 point_m;  // assigned virtual structure point
   geom::Vec2 point_velocity_mps;
   std::vector<Neighbour> neighbours;  // the other USVs and the target
   /// Centre of the formation the point belongs to (the target), when there is one: near
@@ -66,9 +66,9 @@ enum class FollowerMode { kIdle, kTransit, kStation };
 const char* toString(FollowerMode mode);
 
 struct FollowerOutput {
-  dynamics::VesselCommand command;   // yaw-rate mode, within the limits
+  dynamics::VesselCommand command;  // yaw-rate mode, within the limits
   FollowerMode mode = FollowerMode::kIdle;
-  bool replanned = false;            // a new path was planned on this update
+  bool replanned = false;  // a new path was planned on this update
 };
 
 /// `preferred` changed as little as possible so that the vessel keeps its separation from

@@ -19,9 +19,7 @@ namespace usv::guidance {
 struct HalfPlane {
   geom::Vec2 point;
   geom::Vec2 normal;
-  bool contains(geom::Vec2 v, double tolerance = 1e-9) const {
-    return geom::dot(v - point, normal) >= -tolerance;
-  }
+  bool contains(geom::Vec2 v, double tolerance = 1e-9) const { return geom::dot(v - point, normal) >= -tolerance; }
 };
 
 /// The other vessel as seen by one vessel's avoidance.

@@ -19,27 +19,27 @@ struct HuntSettings {
   UArrayParams u_array;
   /// Length that scales Eq. 18's number into Rv (docs/paper-mapping.md), m.
   double radius_scale_m = 15.0;
-  double encircle_radius_m = 60.0;         // Rv, m
-  double capture_radius_m = 36.0;          // Rc, m
-  double capture_tolerance_m = 15.0;       // a USV within Rc + this counts as on the circle, m
-  double capture_hold_s = 3.0;             // the capture condition must hold this long, s
+  double encircle_radius_m = 60.0;                         // Rv, m
+  double capture_radius_m = 36.0;                          // Rc, m
+  double capture_tolerance_m = 15.0;                       // a USV within Rc + this counts as on the circle, m
+  double capture_hold_s = 3.0;                             // the capture condition must hold this long, s
   double max_angular_gap_rad = 150.0 * geom::kPi / 180.0;  // largest gap between USVs seen from the target
   /// Agents keep at least this from other hulls; slots moved off land keep it from each other, m.
   double min_vessel_separation_m = 12.0;
-  double reassign_period_s = 2.0;          // the coordinator re-solves the assignment this often, s
-  double reassign_gain = 0.1;              // a new assignment must cut the cost by this share
+  double reassign_period_s = 2.0;  // the coordinator re-solves the assignment this often, s
+  double reassign_gain = 0.1;      // a new assignment must cut the cost by this share
 
   // The paper's hunt (PaperCoordinator).
-  double slot_tolerance_m = 20.0;          // "holds its slot": within this of the U slot, m
-  double ring_tolerance_m = 15.0;          // "circle formed": within this of the ring slot, m
-  double settle_s = 0.5;                   // a formation must hold this long before the next phase, s
-  double pre_form_limit_s = 120.0;         // give up waiting for the U after this, s
-  double prediction_horizon_s = 90.0;      // the target's path is predicted this far ahead, s
-  double prediction_step_s = 0.5;          // spacing of the predicted path's points, s
+  double slot_tolerance_m = 20.0;                    // "holds its slot": within this of the U slot, m
+  double ring_tolerance_m = 15.0;                    // "circle formed": within this of the ring slot, m
+  double settle_s = 0.5;                             // a formation must hold this long before the next phase, s
+  double pre_form_limit_s = 120.0;                   // give up waiting for the U after this, s
+  double prediction_horizon_s = 90.0;                // the target's path is predicted this far ahead, s
+  double prediction_step_s = 0.5;                    // spacing of the predicted path's points, s
   double block_gap_rad = 150.0 * geom::kPi / 180.0;  // a gap this wide on the target's heading triggers BLOCK
   double block_step_rad = 15.0 * geom::kPi / 180.0;  // between fan points (Eq. 26)
-  double block_min_s = 2.0;                // shortest BLOCK, s
-  double block_max_s = 8.0;                // longest BLOCK, s
+  double block_min_s = 2.0;                          // shortest BLOCK, s
+  double block_max_s = 8.0;                          // longest BLOCK, s
   /// ENCIRCLE starts once the target comes this near a USV (it has run into the ambush), m.
   double encircle_trigger_m = 120.0;
   /// The U is laid anew when the target's predicted path misses its vertex by more, m:

@@ -36,7 +36,7 @@ namespace usv::hunt {
 
 /// The hunt's settings (hunt_settings.hpp) and what the coordinator knows of the run.
 struct PaperSettings : HuntSettings {
-  double v_ship_mps = 15.0;              // the USVs' speed in Eq. 13 and 16
+  double v_ship_mps = 15.0;  // the USVs' speed in Eq. 13 and 16
   /// The target escapes at the boundary: its predicted path ends there.
   geom::Aabb bounds{{-1e9, -1e9}, {1e9, 1e9}};
   /// No slot is ever given inside one of these (the planner's expanded obstacles).
@@ -71,9 +71,8 @@ struct InterceptPlan {
 /// block raced for far ahead); among blocks ties go to the earlier point, then the fewer
 /// blockers.
 InterceptPlan planInterception(const std::vector<geom::Vec2>& vessels, const TargetSnapshot& target,
-                               const std::vector<PredictedPoint>& path, double time_to_boundary_s,
-                               double v_ship_mps, double radius_m, double margin_s, double block_gain = 0.15,
-                               double sample_step_s = 1.0);
+                               const std::vector<PredictedPoint>& path, double time_to_boundary_s, double v_ship_mps,
+                               double radius_m, double margin_s, double block_gain = 0.15, double sample_step_s = 1.0);
 
 /// Time for a vessel at `from` sailing at speed_mps to meet the (moving) slot, s; a very
 /// large number when the slot outruns it.
@@ -102,11 +101,13 @@ class PaperCoordinator final : public HuntStrategy {
   /// Lays the U on the predicted path where every USV can be in its slot in time.
   void layAmbush(const TargetSnapshot& target, const std::vector<VesselSnapshot>& vessels,
                  const std::vector<PredictedPoint>& path);
-  std::vector<VirtualPoint> slotsFor(double now_s, const TargetSnapshot& target, const std::vector<VesselSnapshot>& vessels);
+  std::vector<VirtualPoint> slotsFor(double now_s, const TargetSnapshot& target,
+                                     const std::vector<VesselSnapshot>& vessels);
   void assign(double now_s, const std::vector<VesselSnapshot>& vessels, const std::vector<VirtualPoint>& slots,
               bool use_travel_time, bool force);
   TargetSnapshot steadied(const TargetSnapshot& target) const;
-  bool everyoneOnCircle(const TargetSnapshot& target, const std::vector<VesselSnapshot>& vessels, double radius_m) const;
+  bool everyoneOnCircle(const TargetSnapshot& target, const std::vector<VesselSnapshot>& vessels,
+                        double radius_m) const;
   static std::vector<geom::Vec2> positionsOf(const std::vector<VesselSnapshot>& vessels);
   bool everyoneWithin(const std::vector<VesselSnapshot>& vessels, const std::vector<VirtualPoint>& slots,
                       double tolerance_m) const;

@@ -43,7 +43,9 @@ class Writer {
   Writer& fixed(double number, int decimals);
   Writer& null();
   template <class T>
-  Writer& field(const std::string& name, const T& v) { return key(name).value(v); }
+  Writer& field(const std::string& name, const T& v) {
+    return key(name).value(v);
+  }
 
   /// The text so far; the pretty layout ends it with a line break.
   std::string str() const { return layout_ == Layout::kPretty ? out_ + "\n" : out_; }

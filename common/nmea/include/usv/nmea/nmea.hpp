@@ -66,11 +66,11 @@ struct Date {
 
 struct Rmc {
   UtcTime utc;
-  bool valid = false;          // status A (true) or V (void: no fix)
+  bool valid = false;  // status A (true) or V (void: no fix)
   double lat_deg = 0.0;
   double lon_deg = 0.0;
-  double speed_knots = 0.0;    // speed over ground
-  double course_deg = 0.0;     // course over ground, true, [0, 360)
+  double speed_knots = 0.0;  // speed over ground
+  double course_deg = 0.0;   // course over ground, true, [0, 360)
   Date date;
 };
 
@@ -83,10 +83,10 @@ struct Hsc {
 };
 
 struct SpeedOrder {
-  double speed_mps = 0.0;            // speed to hold through the water, [0, kMaxSpeedOrder_mps]
-  bool stop = false;                 // mode S: stop the boat (speed 0), `reason` says why
-  std::string reason;                // [a-z0-9-]*, at most 24 characters; empty when underway
-  std::optional<UtcTime> fix_utc;    // the fix the order answers, when known
+  double speed_mps = 0.0;          // speed to hold through the water, [0, kMaxSpeedOrder_mps]
+  bool stop = false;               // mode S: stop the boat (speed 0), `reason` says why
+  std::string reason;              // [a-z0-9-]*, at most 24 characters; empty when underway
+  std::optional<UtcTime> fix_utc;  // the fix the order answers, when known
 };
 /// A speed order above this is absurd for any boat this project steers (about 58 knots).
 inline constexpr double kMaxSpeedOrder_mps = 30.0;

@@ -17,8 +17,8 @@ msg::VesselState toMessage(const sim::SimVessel& vessel, std::uint64_t tick, std
 dynamics::VesselState vesselStateFromMessage(const msg::VesselState& message);
 sim::VesselStatus statusFromMessage(msg::VesselStatus status);
 
-msg::TargetState targetToMessage(const dynamics::VesselState& target, scenario::TargetBehaviour behaviour,
-                                 bool evading, std::uint64_t tick, std::int64_t sim_time_ns);
+msg::TargetState targetToMessage(const dynamics::VesselState& target, scenario::TargetBehaviour behaviour, bool evading,
+                                 std::uint64_t tick, std::int64_t sim_time_ns);
 dynamics::VesselState targetStateFromMessage(const msg::TargetState& message);
 
 msg::VesselCommand toMessage(std::uint16_t vessel_id, std::uint64_t tick, const dynamics::VesselCommand& command);

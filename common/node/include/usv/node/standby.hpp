@@ -87,7 +87,7 @@ class StandbyTracker {
   std::uint64_t takeover_tick_ = 0;
   double takeover_sim_time_s_ = 0.0;
   double takeover_wall_clock_s_ = 0.0;
-  double detection_s_ = 0.0;        // last primary sample -> primary seen gone
+  double detection_s_ = 0.0;          // last primary sample -> primary seen gone
   double takeover_gap_wall_s_ = 0.0;  // last primary sample -> the standby's first publication
   double last_primary_wall_s_ = 0.0;
 };

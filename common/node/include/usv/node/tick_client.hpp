@@ -74,10 +74,10 @@ struct TickClientOptions {
 };
 
 enum class TickWait {
-  kReady,      ///< fleet() holds the requested tick (and assignment(), if waited for)
-  kFinished,   ///< the world published its final status
-  kWorldGone,  ///< the world's writer went away without a final status
-  kStopped,    ///< SIGINT/SIGTERM
+  kReady,        ///< fleet() holds the requested tick (and assignment(), if waited for)
+  kFinished,     ///< the world published its final status
+  kWorldGone,    ///< the world's writer went away without a final status
+  kStopped,      ///< SIGINT/SIGTERM
   kInterrupted,  ///< TickClientOptions::interrupt said so
 };
 const char* toString(TickWait wait);

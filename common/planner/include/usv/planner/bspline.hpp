@@ -9,9 +9,9 @@
 namespace usv::planner {
 
 struct BSplineCurve {
-  SampledPath samples;          // dense samples, spacing <= the requested spacing
+  SampledPath samples;            // dense samples, spacing <= the requested spacing
   std::vector<geom::Vec2> dense;  // the curve evaluated finely (for clearance checks)
-  double max_curvature = 0.0;   // 1/m, from the analytic derivatives
+  double max_curvature = 0.0;     // 1/m, from the analytic derivatives
   double total_turning_rad = 0.0;
 };
 

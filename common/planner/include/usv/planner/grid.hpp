@@ -93,12 +93,16 @@ class OccupancyGrid {
   // bit py), so that straight runs in all four directions are scanned 64 cells a word.
   // Bits past the border read as blocked. 2 bits a cell in all.
   bool blockedPadded(int px, int py) const {
-    return (rows_[static_cast<std::size_t>(py) * static_cast<std::size_t>(row_words_) + static_cast<std::size_t>(px >> 6)] >>
-            (px & 63)) & 1u;
+    return (rows_[static_cast<std::size_t>(py) * static_cast<std::size_t>(row_words_) +
+                  static_cast<std::size_t>(px >> 6)] >>
+            (px & 63)) &
+           1u;
   }
   int rowWords() const { return row_words_; }
   int columnWords() const { return column_words_; }
-  const std::uint64_t* rowBits(int py) const { return rows_ + static_cast<std::size_t>(py) * static_cast<std::size_t>(row_words_); }
+  const std::uint64_t* rowBits(int py) const {
+    return rows_ + static_cast<std::size_t>(py) * static_cast<std::size_t>(row_words_);
+  }
   const std::uint64_t* columnBits(int px) const {
     return columns_ + static_cast<std::size_t>(px) * static_cast<std::size_t>(column_words_);
   }
@@ -116,8 +120,8 @@ class OccupancyGrid {
   geom::Vec2 origin_m_;
   int row_words_ = 0;
   int column_words_ = 0;
-  std::vector<std::uint64_t> owned_;         // rows then columns, unless a view
-  std::shared_ptr<const void> keep_alive_;   // the memory of a view
+  std::vector<std::uint64_t> owned_;        // rows then columns, unless a view
+  std::shared_ptr<const void> keep_alive_;  // the memory of a view
   const std::uint64_t* rows_ = nullptr;
   const std::uint64_t* columns_ = nullptr;
 };

@@ -45,10 +45,10 @@ struct SearchOptions {
 
 struct SearchResult {
   SearchStatus status = SearchStatus::kUnreachable;
-  std::vector<Cell> cells;       // start to goal, every cell on the way (kFound only)
-  double cost_cells = 0.0;       // path length in cell sides (multiply by resolution for m)
-  std::size_t expanded = 0;      // nodes taken off the open list
-  std::size_t generated = 0;     // nodes pushed or improved on the open list
+  std::vector<Cell> cells;    // start to goal, every cell on the way (kFound only)
+  double cost_cells = 0.0;    // path length in cell sides (multiply by resolution for m)
+  std::size_t expanded = 0;   // nodes taken off the open list
+  std::size_t generated = 0;  // nodes pushed or improved on the open list
 };
 
 class GridSearch {
@@ -113,8 +113,8 @@ class GridSearch {
   const OccupancyGrid* grid_;
   std::int64_t stride_;
   int tiles_x_ = 0;
-  std::vector<std::uint32_t> tile_slot_;  // per tile: 1 + its pool tile, 0 when untouched
-  std::vector<std::uint32_t> used_tiles_; // tiles touched by this query
+  std::vector<std::uint32_t> tile_slot_;   // per tile: 1 + its pool tile, 0 when untouched
+  std::vector<std::uint32_t> used_tiles_;  // tiles touched by this query
   std::vector<Node> pool_;
   std::uint32_t pool_tiles_in_use_ = 0;
   std::vector<HeapEntry> heap_;

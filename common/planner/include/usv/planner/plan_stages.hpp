@@ -67,10 +67,10 @@ struct PlanningWorld {
   const geom::Aabb& bounds;
   const OccupancyGrid& grid;
   GridSearch& search;
-  SearchResult& search_scratch;                 // reused search output buffers
-  const ClearanceOracle& planning;              // exact geometry, planning shapes (building)
-  const ClearanceOracle& validator;             // FCL when built, else `planning`
-  const ClearanceOracle& truth;                 // exact geometry, true obstacles
+  SearchResult& search_scratch;      // reused search output buffers
+  const ClearanceOracle& planning;   // exact geometry, planning shapes (building)
+  const ClearanceOracle& validator;  // FCL when built, else `planning`
+  const ClearanceOracle& truth;      // exact geometry, true obstacles
   const std::vector<geom::Obstacle>& true_obstacles;
   const PlannerConfig& config;
 };
@@ -78,7 +78,7 @@ struct PlanningWorld {
 /// One query as the stages see it.
 struct PlanQuery {
   const PlanRequest& request;
-  double radius_m;            // R of this request (Planner::turningRadius)
+  double radius_m;  // R of this request (Planner::turningRadius)
   /// Clearance everything is built with: 1 cm more than is validated, so that FCL and the
   /// exact geometry never disagree about a path that grazes a shape.
   double build_clearance_m;
@@ -116,27 +116,27 @@ struct SimplifiedPath : StageResult {
 };
 /// smoothPolyline: lines and arcs of curvature <= 1/R (built, not yet validated).
 struct SmoothedPath : StageResult {
-  Path curve;                            // empty on failure
-  std::vector<CornerReport> corners;     // empty on failure
+  Path curve;                         // empty on failure
+  std::vector<CornerReport> corners;  // empty on failure
   /// The turning points smoothed (after merging; a retry's denser polyline, or the start
   /// manoeuvre's); on failure the last polyline the smoother was given.
   std::vector<geom::Vec2> polyline;
-  bool used_fallback = false;            // a retry, the start manoeuvre or a corner fallback
-  std::string fallback_note;             // which retry or manoeuvre made the path
-  std::size_t nodes_expanded = 0;        // by the start manoeuvre's grid searches
+  bool used_fallback = false;      // a retry, the start manoeuvre or a corner fallback
+  std::string fallback_note;       // which retry or manoeuvre made the path
+  std::size_t nodes_expanded = 0;  // by the start manoeuvre's grid searches
 };
 /// validateCurve: the curve, checked (G1, curvature <= 1/R, clear of the planning shapes).
 struct ValidatedPath : StageResult {
-  Path curve;                            // empty on failure
+  Path curve;  // empty on failure
 };
 /// sampleCurve, gridPathAsPolyline, bsplineOfGridPath: the final path.
 struct SampledOutput : StageResult {
   SampledPath path;
-  std::vector<geom::Vec2> polyline;      // baselines: the control points / grid path corners
-  double max_curvature = 0.0;            // kBSpline
-  double total_turning_deg = 0.0;        // kBSpline
-  double validate_ms = 0.0;              // kBSpline: its clearance check
-  std::string note;                      // kBSpline: where the spline is infeasible
+  std::vector<geom::Vec2> polyline;  // baselines: the control points / grid path corners
+  double max_curvature = 0.0;        // kBSpline
+  double total_turning_deg = 0.0;    // kBSpline
+  double validate_ms = 0.0;          // kBSpline: its clearance check
+  std::string note;                  // kBSpline: where the spline is infeasible
 };
 
 /// Start and goal inside the map, clear of the planning shapes and next to a free cell

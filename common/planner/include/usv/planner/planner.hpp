@@ -49,11 +49,11 @@ class QueryClock;
 struct SampledOutput;
 
 struct PlanRequest {
-  geom::Vec2 start;                        // world frame, m
-  std::optional<double> start_heading_rad; // the path leaves the start along it when set
+  geom::Vec2 start;                         // world frame, m
+  std::optional<double> start_heading_rad;  // the path leaves the start along it when set
   geom::Vec2 goal;
-  std::optional<Method> method;            // default: the config's
-  std::optional<double> budget_ms;         // default: the config's; 0 = no time at all
+  std::optional<Method> method;     // default: the config's
+  std::optional<double> budget_ms;  // default: the config's; 0 = no time at all
   /// Speed the vessel will hold, m/s: the turning radius is at least speed / max_yaw_rate.
   std::optional<double> speed_mps;
 };
@@ -70,32 +70,32 @@ struct StageTimes {
 struct PathMetrics {
   double length_m = 0.0;
   double total_turning_deg = 0.0;
-  double max_curvature = 0.0;            // 1/m; infinity for a polyline with corners
-  double min_clearance_m = 0.0;          // from the planning (expanded) shapes
-  double min_clearance_true_m = 0.0;     // from the true obstacles
-  bool collision_free = false;           // min_clearance_m > required clearance
-  bool curvature_ok = false;             // max_curvature <= 1 / R (+ 1e-9)
-  double turning_radius_m = 0.0;         // the R the path was checked against
+  double max_curvature = 0.0;         // 1/m; infinity for a polyline with corners
+  double min_clearance_m = 0.0;       // from the planning (expanded) shapes
+  double min_clearance_true_m = 0.0;  // from the true obstacles
+  bool collision_free = false;        // min_clearance_m > required clearance
+  bool curvature_ok = false;          // max_curvature <= 1 / R (+ 1e-9)
+  double turning_radius_m = 0.0;      // the R the path was checked against
   std::size_t nodes_expanded = 0;
   std::size_t grid_path_cells = 0;
   std::size_t polyline_vertices = 0;
   std::size_t line_of_sight_checks = 0;
   StageTimes time;
-  double budget_ms = 0.0;        // the query's time budget
-  bool budget_hit = false;       // the deadline passed during the query (it ended there)
+  double budget_ms = 0.0;                     // the query's time budget
+  bool budget_hit = false;                    // the deadline passed during the query (it ended there)
   PlanStage budget_stage = PlanStage::kNone;  // where (kNone unless budget_hit)
 };
 
 struct PlanResult {
   PlanStatus status = PlanStatus::kUnreachable;
   Method method = Method::kProposed;
-  std::string message;                   // what went wrong, or which fallbacks were used
-  SampledPath path;                      // the final path, samples <= sample_spacing_m apart
-  Path curve;                            // lines and arcs (kProposed only)
-  std::vector<geom::Vec2> grid_path;     // cell centres of the grid path (start and goal exact)
-  std::vector<geom::Vec2> polyline;      // simplified turning points (kProposed)
-  std::vector<CornerReport> corners;     // how each turn was built (kProposed)
-  bool used_fallback = false;            // a fallback of the smoother or of the pipeline was needed
+  std::string message;                // what went wrong, or which fallbacks were used
+  SampledPath path;                   // the final path, samples <= sample_spacing_m apart
+  Path curve;                         // lines and arcs (kProposed only)
+  std::vector<geom::Vec2> grid_path;  // cell centres of the grid path (start and goal exact)
+  std::vector<geom::Vec2> polyline;   // simplified turning points (kProposed)
+  std::vector<CornerReport> corners;  // how each turn was built (kProposed)
+  bool used_fallback = false;         // a fallback of the smoother or of the pipeline was needed
   PathMetrics metrics;
   bool ok() const { return status == PlanStatus::kFound; }
 };
@@ -119,8 +119,7 @@ class Planner {
   /// Throws std::invalid_argument for a bad configuration (non-positive resolution,
   /// radius, spacing; negative budget; empty bounds).
   Planner(const geom::Aabb& bounds, std::vector<geom::Obstacle> true_obstacles,
-          std::vector<geom::Obstacle> planning_obstacles, const PlannerConfig& config,
-          PlannerOptions options = {});
+          std::vector<geom::Obstacle> planning_obstacles, const PlannerConfig& config, PlannerOptions options = {});
   ~Planner();
   Planner(const Planner&) = delete;
   Planner& operator=(const Planner&) = delete;

@@ -19,9 +19,9 @@ struct PlannerConfig {
   /// Radius Ro of the smoothing arcs, m. The loader raises it to at least
   /// cruise_speed / max_yaw_rate of the slowest-turning vessel (paper-notes: Table 1).
   double turning_radius_m = 15.0;
-  double smoothing_square_half_side_m = 6.0;    // Rs of Algorithm 1, m
-  double budget_ms = 250.0;                     // wall-clock budget of one query, ms
-  double sample_spacing_m = 0.5;                // spacing of the sampled output path, m
+  double smoothing_square_half_side_m = 6.0;  // Rs of Algorithm 1, m
+  double budget_ms = 250.0;                   // wall-clock budget of one query, ms
+  double sample_spacing_m = 0.5;              // spacing of the sampled output path, m
 
   // Not read from YAML (defaults are the intended values; tools may override them).
   SearchAlgorithm search = SearchAlgorithm::kJumpPoint;

@@ -33,9 +33,9 @@ std::uint64_t sharedGridKey(const geom::Aabb& bounds, const std::vector<geom::Ob
 std::string defaultSharedGridDir();
 
 struct SharedGrid {
-  OccupancyGrid grid;  // a read-only view of the mapped file
-  std::string file;    // its path
-  bool built = false;  // this call wrote the file (it was missing or invalid)
+  OccupancyGrid grid;           // a read-only view of the mapped file
+  std::string file;             // its path
+  bool built = false;           // this call wrote the file (it was missing or invalid)
   std::string rebuilt_because;  // why an existing file was not used (empty when none was there)
 };
 

@@ -41,9 +41,9 @@ enum class Construction { kFillet, kLate, kEarly, kAround, kStartCircle, kNone }
 const char* toString(Construction c);
 
 struct SmootherConfig {
-  double turning_radius_m = 15.0;       // R: every arc has radius Ro >= R
-  double square_half_side_m = 6.0;      // Rs of Algorithm 1
-  double clearance_m = 0.0;             // required distance from the obstacles, beyond touching
+  double turning_radius_m = 15.0;   // R: every arc has radius Ro >= R
+  double square_half_side_m = 6.0;  // Rs of Algorithm 1
+  double clearance_m = 0.0;         // required distance from the obstacles, beyond touching
   /// Try the corner-cutting fillet first at every corner (it is the shortest construction),
   /// so a longer construction is used only where the fillet collides or cannot be joined.
   /// false: follow the paper's case order literally.
@@ -53,19 +53,19 @@ struct SmootherConfig {
   /// Corners whose fillets cannot both fit on the leg between them (same turn direction)
   /// are first merged into one turn at the intersection of their outer legs.
   bool merge_tight_corners = true;
-  std::size_t max_checks = 3000;        // clearance checks before giving up
+  std::size_t max_checks = 3000;  // clearance checks before giving up
 };
 
 struct CornerReport {
-  std::size_t vertex = 0;               // index in the polyline the smoother was given
+  std::size_t vertex = 0;  // index in the polyline the smoother was given
   geom::Vec2 turning_point;
-  double turn_rad = 0.0;                // signed turn of the polyline at the vertex
+  double turn_rad = 0.0;  // signed turn of the polyline at the vertex
   CornerCase corner_case = CornerCase::kCutCorner;
   Construction used = Construction::kNone;
   double radius_m = 0.0;
   double standoff_m = 0.0;
-  int attempts = 0;                     // candidates tried before the one used
-  bool fallback = false;                // neither the case's construction nor the preferred fillet
+  int attempts = 0;       // candidates tried before the one used
+  bool fallback = false;  // neither the case's construction nor the preferred fillet
 };
 
 /// How smoothPath ended.
@@ -83,11 +83,11 @@ struct SmoothResult {
   SmoothStatus status = SmoothStatus::kNotRun;
   bool ok() const { return status == SmoothStatus::kSmoothed; }
   Path path;
-  std::vector<geom::Vec2> polyline;     // the turning points actually smoothed (after merging)
+  std::vector<geom::Vec2> polyline;  // the turning points actually smoothed (after merging)
   std::vector<CornerReport> corners;
   std::size_t merged_corners = 0;
   std::size_t checks = 0;
-  std::string failure;                  // why not, when !ok(), in words
+  std::string failure;  // why not, when !ok(), in words
 };
 
 /// Classifies the corner prev -> t -> next by the paper's squares (see the file comment).

@@ -32,25 +32,25 @@ std::vector<std::string> wrapText(const std::string& text, double width_pt, doub
 
 /// A polyline in data coordinates: a track on the map, a curve on a chart.
 struct Series {
-  std::string id;                  ///< SVG id of the polyline (e.g. "track-usv-1"), may be empty
-  std::string label;               ///< legend text; empty: not in the legend
+  std::string id;     ///< SVG id of the polyline (e.g. "track-usv-1"), may be empty
+  std::string label;  ///< legend text; empty: not in the legend
   std::string colour = "#000";
   double width_pt = 1.0;
-  std::string dash;                ///< e.g. "3 2"
-  bool vertex_dots = false;        ///< a dot on every point (turning points)
+  std::string dash;          ///< e.g. "3 2"
+  bool vertex_dots = false;  ///< a dot on every point (turning points)
   std::vector<geom::Vec2> points;
-  double dot_pt = 0.8;             ///< radius of the vertex dots
+  double dot_pt = 0.8;  ///< radius of the vertex dots
 };
 
 /// A point of interest on the map: a start (circle), a boat at its heading (triangle).
 struct Marker {
-  std::string label;               ///< written beside the marker; empty: none
-  std::string legend;              ///< legend text; empty: not in the legend
+  std::string label;   ///< written beside the marker; empty: none
+  std::string legend;  ///< legend text; empty: not in the legend
   geom::Vec2 at;
   std::string colour = "#000";
   double heading_rad = std::numeric_limits<double>::quiet_NaN();  ///< NaN: a circle
   double size_pt = 3.0;
-  std::string legend_colour;       ///< colour of its legend entry; empty: `colour`
+  std::string legend_colour;  ///< colour of its legend entry; empty: `colour`
 };
 
 /// A circle on the map in metres (encircling / capture circle).
@@ -64,14 +64,14 @@ struct MapCircle {
 /// What the map figures draw. The map's content is clipped to its frame; expanded
 /// obstacles are filled and outlined (dashed) along the union of their shapes.
 struct MapFigure {
-  std::string title;               ///< wrapped to the figure's width
+  std::string title;  ///< wrapped to the figure's width
   geom::Aabb bounds;
   std::vector<geom::Obstacle> true_obstacles;
   std::vector<geom::Obstacle> planning_obstacles;  ///< drawn under the true ones
   std::vector<Series> tracks;
   std::vector<Marker> markers;
   std::vector<MapCircle> circles;
-  double width_mm = 88.0;          ///< the whole figure, legend included
+  double width_mm = 88.0;  ///< the whole figure, legend included
   double font_pt = 7.5;
 };
 
@@ -79,7 +79,7 @@ struct MapFigure {
 /// that moment, and the formation of that moment (the U array through its virtual points,
 /// or the circle).
 struct MapPanel {
-  std::string caption;             ///< above the panel, e.g. "(a) 20 s: pre-form (U-array)"
+  std::string caption;  ///< above the panel, e.g. "(a) 20 s: pre-form (U-array)"
   std::vector<Series> tracks;
   std::vector<Marker> markers;
   std::vector<MapCircle> circles;
@@ -89,12 +89,12 @@ struct MapPanel {
 /// the map) at the same scale, with one legend under all (every distinct label of the
 /// panels' tracks, markers and circles).
 struct PanelFigure {
-  std::string title;               ///< wrapped to the figure's width
+  std::string title;  ///< wrapped to the figure's width
   geom::Aabb bounds;
   std::vector<geom::Obstacle> true_obstacles;
   std::vector<geom::Obstacle> planning_obstacles;
   std::vector<MapPanel> panels;
-  int columns = 0;                 ///< 0: as many as fit at about 44 mm each
+  int columns = 0;  ///< 0: as many as fit at about 44 mm each
   double width_mm = 88.0;
   double font_pt = 7.5;
 };
@@ -109,12 +109,12 @@ struct Band {
 
 struct LineChart {
   std::string title;
-  std::string x_title;             ///< with unit, e.g. "time, s"
-  std::string y_title;             ///< with unit, e.g. "distance d (Eq. 25), m"
+  std::string x_title;  ///< with unit, e.g. "time, s"
+  std::string y_title;  ///< with unit, e.g. "distance d (Eq. 25), m"
   std::vector<Series> series;
   std::vector<Band> bands;
   std::optional<double> x_min, x_max, y_min, y_max;  ///< default: the data's range (y from 0)
-  double min_band_s = 0.0;         ///< bands not longer than this are left out, legend entry too
+  double min_band_s = 0.0;                           ///< bands not longer than this are left out, legend entry too
   double width_mm = 88.0;
   double plot_height_mm = 50.0;
   double font_pt = 7.5;

@@ -20,7 +20,7 @@ struct Style {
   std::string fill = "none";
   double fill_opacity = 1.0;
   double stroke_opacity = 1.0;
-  std::string dash;            ///< stroke-dasharray, e.g. "3 2"
+  std::string dash;  ///< stroke-dasharray, e.g. "3 2"
   bool round_joins = false;
 };
 
@@ -37,7 +37,7 @@ struct TextStyle {
   Anchor anchor = Anchor::kStart;
   std::string colour = "#000";
   bool bold = false;
-  double rotate_deg = 0.0;     ///< about the text's anchor point
+  double rotate_deg = 0.0;  ///< about the text's anchor point
 };
 
 /// Escapes &, <, >, " and ' for SVG text and attribute values.
@@ -71,9 +71,9 @@ class Svg {
   void polygon(const std::vector<geom::Vec2>& points, const Style& style, const std::string& css_class = "");
   void circle(double cx, double cy, double r, const Style& style, const std::string& css_class = "");
   /// A <path> with the path data `d` (built with the same coordinates as the rest).
-  void path(const std::string& d, const Style& style, const std::string& css_class = "", const std::string& mask_id = "");
-  void text(double x, double y, const std::string& content, const TextStyle& style,
-            const std::string& css_class = "");
+  void path(const std::string& d, const Style& style, const std::string& css_class = "",
+            const std::string& mask_id = "");
+  void text(double x, double y, const std::string& content, const TextStyle& style, const std::string& css_class = "");
   /// A <title> for the element just opened (tooltips; names a group for readers).
   void title(const std::string& content);
 

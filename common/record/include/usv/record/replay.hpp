@@ -18,10 +18,10 @@ struct Frame {
   std::int64_t sim_time_ns = 0;
   std::int64_t recv_wall_ns = 0;  ///< when the recorder received this tick's run status (or target)
   std::optional<TargetStateRow> target;
-  std::vector<VesselStateRow> vessels;       ///< by vessel id; a vessel missing at this tick keeps its last state
-  std::vector<AssignmentRow> assignments;    ///< newest per vessel with tick <= this tick
-  std::optional<HuntStatusRow> hunt;         ///< newest with tick <= this tick
-  std::optional<RunStatusRow> status;        ///< newest with tick <= this tick
+  std::vector<VesselStateRow> vessels;     ///< by vessel id; a vessel missing at this tick keeps its last state
+  std::vector<AssignmentRow> assignments;  ///< newest per vessel with tick <= this tick
+  std::optional<HuntStatusRow> hunt;       ///< newest with tick <= this tick
+  std::optional<RunStatusRow> status;      ///< newest with tick <= this tick
 };
 
 struct PathChange {

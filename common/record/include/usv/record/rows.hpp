@@ -148,8 +148,8 @@ struct ObstacleMapRow {
 /// A row as read back: where it sits in the log and when it was received.
 template <class Row>
 struct Logged {
-  std::int64_t seq = 0;           ///< order of receipt over the whole log, from 1
-  std::int64_t recv_wall_ns = 0;  ///< recorder's wall clock at receipt, ns since the Unix epoch
+  std::int64_t seq = 0;                     ///< order of receipt over the whole log, from 1
+  std::int64_t recv_wall_ns = 0;            ///< recorder's wall clock at receipt, ns since the Unix epoch
   std::optional<std::int64_t> sim_time_ns;  ///< sim time of the row (NULL: not known)
   Row row;
 };

@@ -26,10 +26,10 @@ class ScenarioError : public std::runtime_error {
 
 struct MapConfig {
   geom::Aabb bounds{{-450.0, -450.0}, {450.0, 450.0}};  // m
-  double expansion_coefficient = 1.5;                    // E of Eq. 4
-  double safety_margin_m = 2.0;                          // added around every expanded shape, m
-  std::vector<geom::Obstacle> true_obstacles;            // what a hull really hits
-  std::vector<geom::Obstacle> planning_obstacles;        // Eq. 4 + margin: what plans avoid
+  double expansion_coefficient = 1.5;                   // E of Eq. 4
+  double safety_margin_m = 2.0;                         // added around every expanded shape, m
+  std::vector<geom::Obstacle> true_obstacles;           // what a hull really hits
+  std::vector<geom::Obstacle> planning_obstacles;       // Eq. 4 + margin: what plans avoid
   /// map.origin: the WGS84 point of the local frame's origin (geo::LocalFrame); empty for a
   /// purely local map.
   std::optional<geo::GeoPoint> origin;
@@ -68,28 +68,28 @@ enum class TargetBehaviour { kRoute, kEscape, kOpenWater };
 struct TargetSpec {
   geom::Vec2 start_m;
   double start_heading_rad = 0.0;
-  double speed_mps = 10.0;                  // v_goal (Table 1)
-  dynamics::VesselLimits limits;            // max_yaw_rate 0.7 rad/s (Table 1)
+  double speed_mps = 10.0;        // v_goal (Table 1)
+  dynamics::VesselLimits limits;  // max_yaw_rate 0.7 rad/s (Table 1)
   TargetBehaviour behaviour = TargetBehaviour::kRoute;
-  std::vector<geom::Vec2> route_m;          // waypoints of kRoute, in order
-  bool loop_route = false;                  // start over after the last waypoint
-  double waypoint_radius_m = 10.0;          // a waypoint counts as reached within this, m
-  double detection_range_m = 80.0;          // kEscape: USVs nearer than this are evaded, m
-  double open_water_horizon_s = 30.0;       // kOpenWater: how far ahead each heading is scored, s
+  std::vector<geom::Vec2> route_m;     // waypoints of kRoute, in order
+  bool loop_route = false;             // start over after the last waypoint
+  double waypoint_radius_m = 10.0;     // a waypoint counts as reached within this, m
+  double detection_range_m = 80.0;     // kEscape: USVs nearer than this are evaded, m
+  double open_water_horizon_s = 30.0;  // kOpenWater: how far ahead each heading is scored, s
 };
 
 enum class TimeMode { kLockStep, kRealTime };
 
 struct SimulationConfig {
   TimeMode mode = TimeMode::kLockStep;
-  double step_s = 0.05;                    // integration and lock-step tick, s
-  double time_limit_s = 300.0;             // sim time after which the run ends as timeout, s
-  double state_rate_hz = 20.0;             // real-time mode: state publication rate, Hz
+  double step_s = 0.05;         // integration and lock-step tick, s
+  double time_limit_s = 300.0;  // sim time after which the run ends as timeout, s
+  double state_rate_hz = 20.0;  // real-time mode: state publication rate, Hz
   /// Lock-step: an agent whose command writer is alive but that answers nothing for this
   /// long (wall clock) is marked lost. Liveliness loss marks it lost at once.
   double agent_silence_timeout_s = 20.0;
-  double startup_timeout_s = 60.0;         // wall time allowed for every agent to join, s
-  double boundary_margin_m = 5.0;          // the target escapes within this of the boundary, m
+  double startup_timeout_s = 60.0;  // wall time allowed for every agent to join, s
+  double boundary_margin_m = 5.0;   // the target escapes within this of the boundary, m
 };
 
 /// The water itself (docs/scenario.md, environment): the current every hull and the target
@@ -104,8 +104,8 @@ struct Scenario {
   std::uint64_t seed = 0;
   MapConfig map;
   planner::PlannerConfig planner;
-  dynamics::VesselLimits vessel_limits;    // every USV
-  double cruise_speed_mps = 15.0;          // speed the agents hold in transit (u of Table 1)
+  dynamics::VesselLimits vessel_limits;  // every USV
+  double cruise_speed_mps = 15.0;        // speed the agents hold in transit (u of Table 1)
   std::vector<VesselSpec> vessels;
   TargetSpec target;
   SimulationConfig simulation;

@@ -40,9 +40,15 @@ struct Range {
     std::ostringstream out;
     out.precision(12);  // 1000000, not 1e+06
     out << (min_inclusive ? "[" : "(");
-    if (std::isinf(min)) out << "-inf"; else out << min;
+    if (std::isinf(min))
+      out << "-inf";
+    else
+      out << min;
     out << ", ";
-    if (std::isinf(max)) out << "+inf"; else out << max;
+    if (std::isinf(max))
+      out << "+inf";
+    else
+      out << max;
     out << (max_inclusive && !std::isinf(max) ? "]" : ")");
     return out.str();
   }

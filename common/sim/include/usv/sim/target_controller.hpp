@@ -29,8 +29,7 @@ class TargetController {
   std::size_t currentWaypoint() const { return waypoint_; }
 
  private:
-  double desiredHeading(const dynamics::VesselState& target, const std::vector<geom::Vec2>& usvs,
-                        bool* evading);
+  double desiredHeading(const dynamics::VesselState& target, const std::vector<geom::Vec2>& usvs, bool* evading);
   double avoidObstacles(geom::Vec2 position, double heading_rad) const;
   double openWaterHeading(const dynamics::VesselState& target, const std::vector<geom::Vec2>& usvs, bool* evading);
   /// How far the target can run from p along u, up to max_m, before its hull meets a true obstacle.

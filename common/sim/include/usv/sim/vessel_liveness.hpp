@@ -87,7 +87,7 @@ class VesselLiveness {
     double last_heard_s = 0.0;
     bool lost = false;
     bool retired = false;
-    bool reported = false;  // its loss was handed out by takeNewlyLost
+    bool reported = false;           // its loss was handed out by takeNewlyLost
     std::uint64_t lost_at_tick = 0;  // the tick being waited for when it was lost
     std::uint64_t owes_from = 0;     // lock-step: the first tick it must answer (after a re-admission)
   };

@@ -27,11 +27,11 @@ struct SimVessel {
   std::uint16_t id = 0;
   dynamics::VesselState state;
   VesselStatus status = VesselStatus::kWaiting;
-  dynamics::VesselCommand command;          // applied until the next one arrives
-  double path_length_m = 0.0;               // distance sailed
-  double min_obstacle_distance_m = 0.0;     // hull to nearest true obstacle, over the run
-  double min_vessel_distance_m = 0.0;       // hull to nearest other USV hull, over the run
-  double min_target_distance_m = 0.0;       // hull to the target hull, over the run
+  dynamics::VesselCommand command;       // applied until the next one arrives
+  double path_length_m = 0.0;            // distance sailed
+  double min_obstacle_distance_m = 0.0;  // hull to nearest true obstacle, over the run
+  double min_vessel_distance_m = 0.0;    // hull to nearest other USV hull, over the run
+  double min_target_distance_m = 0.0;    // hull to the target hull, over the run
   // Losses of the vessel's agent (markLost): how often, and the first one's time and reason.
   int times_lost = 0;
   double first_lost_s = 0.0;
@@ -48,9 +48,9 @@ struct CollisionEvent {
   enum class Kind { kVesselObstacle, kVesselVessel, kVesselTarget, kTargetObstacle };
   Kind kind = Kind::kVesselObstacle;
   double sim_time_s = 0.0;
-  std::uint16_t vessel_id = 0;   // 0 for the target
-  std::string other;             // obstacle name, "vessel N" or "target"
-  bool while_lost = false;       // the vessel was lost (no agent steering it) when it hit
+  std::uint16_t vessel_id = 0;  // 0 for the target
+  std::string other;            // obstacle name, "vessel N" or "target"
+  bool while_lost = false;      // the vessel was lost (no agent steering it) when it hit
 };
 const char* toString(CollisionEvent::Kind kind);
 /// The vessels' own collisions (vessel-obstacle, vessel-vessel, vessel-target) count
