@@ -27,6 +27,7 @@ packages=(
   libgeographiclib-dev geographiclib-tools nlohmann-json3-dev
   gpsd gpsd-clients libgps-dev
   cyclonedds-dev cyclonedds-tools
+  clang-format
 )
 
 # One dpkg-query call for the whole list: a package it does not know is left out of its

@@ -38,6 +38,8 @@ usv_gtest(measured_vessels_test LABEL unit SOURCES measured_vessels_test.cpp LIB
 # The repository tracks no generated output (ctest's Testing/ folder).
 add_test(NAME unit.repository_hygiene COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/repository_hygiene.sh)
 set_tests_properties(unit.repository_hygiene PROPERTIES LABELS unit SKIP_RETURN_CODE 77)
+add_test(NAME unit.code_format COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/code_format.sh)
+set_tests_properties(unit.code_format PROPERTIES LABELS unit SKIP_RETURN_CODE 77)
 
 # result.json of the world (world/simulator/run_record.cpp), built here without the world's DDS node.
 usv_gtest(run_record_test LABEL unit SOURCES run_record_test.cpp ${PROJECT_SOURCE_DIR}/world/simulator/run_record.cpp LIBS usv::node)
