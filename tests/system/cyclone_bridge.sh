@@ -95,8 +95,10 @@ if failed:
     sys.exit(1)
 matched = sum(t.get("matched", t.get("parts_matched", 0)) for t in topics.values())
 late = {v: d["from_tick"] for v, d in topics["usv/vessel_command"]["before_both_matched"].items() if d["from_tick"]}
+coordinator_from = max(d["from_tick"] or 0 for d in topics["usv/hunt_status"]["before_both_matched"].values())
 print(f"captured after {ticks} ticks with vessel 2 on Cyclone DDS ({bridge['keep_alives']} keep-alive repeats); "
-      f"the Cyclone reader's {matched} samples equal run.db bit for bit (commands compared from tick {late or 0})")
+      f"the Cyclone reader's {matched} samples equal run.db bit for bit (commands compared from tick {late or 0}, "
+      f"the coordinator's topics from tick {coordinator_from})")
 PY
 ) || fail "see above (run folder $run_dir)"
 pass "$checked"

@@ -80,6 +80,8 @@ TOPICS = {
 }
 # Written by the coordinator after it saw the world's final status: may miss the run log.
 AFTER_FINAL_TICK_TOPICS = {"usv/assignment", "usv/hunt_status"}
+# The coordinator's topics: compared from the first tick both sides hold (a late match).
+LATE_MATCH_TOPICS = {"usv/assignment", "usv/hunt_status"}
 
 
 def field(sample, path):
@@ -155,17 +157,19 @@ def maps_from_db(db):
     return out
 
 
-def from_first_common_tick(samples, rows, tick_index):
-    """Commands (field 0: vessel id) from each vessel's first tick held on both sides on;
-    returns them and, per vessel, that tick and how many were left out on each side."""
+def from_first_common_tick(samples, rows, tick_index, keyed=True):
+    """Samples (keyed: field 0 is the vessel id) from each key's first tick held on both
+    sides on; returns them and, per key, that tick and how many were left out on each side."""
+    key_of = (lambda t: t[0]) if keyed else (lambda t: "all")
+
     def first_ticks(items):
         first = {}
         for t in items:
-            first[t[0]] = min(first.get(t[0], t[tick_index]), t[tick_index])
+            first[key_of(t)] = min(first.get(key_of(t), t[tick_index]), t[tick_index])
         return first
     got, want = first_ticks(samples), first_ticks(rows)
     start = {v: max(got[v], want[v]) for v in got.keys() & want.keys()}
-    keep = lambda t: t[0] in start and t[tick_index] >= start[t[0]]
+    keep = lambda t: key_of(t) in start and t[tick_index] >= start[key_of(t)]
 
     def kept(items):
         # At the first common tick one side may hold a repeat of that tick's command sent
@@ -174,7 +178,7 @@ def from_first_common_tick(samples, rows, tick_index):
         for t in items:
             if not keep(t):
                 continue
-            if t[tick_index] == start[t[0]]:
+            if t[tick_index] == start[key_of(t)]:
                 if t in seen_at_start:
                     continue
                 seen_at_start.add(t)
@@ -182,8 +186,8 @@ def from_first_common_tick(samples, rows, tick_index):
         return out
     got_kept, want_kept = kept(samples), kept(rows)
     skipped = {str(v): {"from_tick": start.get(v),
-                        "received_left_out": sum(1 for t in samples if t[0] == v) - sum(1 for t in got_kept if t[0] == v),
-                        "recorded_left_out": sum(1 for t in rows if t[0] == v) - sum(1 for t in want_kept if t[0] == v)}
+                        "received_left_out": sum(1 for t in samples if key_of(t) == v) - sum(1 for t in got_kept if key_of(t) == v),
+                        "recorded_left_out": sum(1 for t in rows if key_of(t) == v) - sum(1 for t in want_kept if key_of(t) == v)}
                for v in sorted(got.keys() | want.keys())}
     return got_kept, want_kept, skipped
 
@@ -254,6 +258,12 @@ def main():
         skipped = None
         if topic == "usv/vessel_command":
             samples, rows, skipped = from_first_common_tick(samples, rows, tick_index)
+        elif topic in LATE_MATCH_TOPICS:
+            # A reader started before the run still discovers each process on its own: the
+            # coordinator's writers keep the last losslessDepth samples for a late match,
+            # and at x30 the first ticks can be older than that when the match comes (one
+            # lock-step announcement period, 1 s). From the match on, every sample counts.
+            samples, rows, skipped = from_first_common_tick(samples, rows, tick_index, keyed="vessel_id" in key)
         reports[topic] = compare(topic, samples, rows, final_tick, lambda t, i=tick_index: t[i])
         if skipped is not None:
             reports[topic]["before_both_matched"] = skipped
