@@ -1,4 +1,5 @@
 // usv_coordinator: assigns every active vessel its virtual structure point.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <fstream>
@@ -47,6 +48,25 @@ class CoordinatorNode {
     if (standby) watchPrimary(participant);
     // A standby writes the log only once it is in charge.
     if (in_charge_) openAssignmentLog();
+  }
+
+  /// Blocks until the writers have that many matched readers, or `timeout_s` has passed (then
+  /// says so: the readers that match later lose the ticks beyond the writers' history).
+  void waitForReaders(std::size_t assignment_readers, std::size_t hunt_status_readers, double timeout_s) {
+    if (!in_charge_) return;
+    const auto deadline =
+        std::chrono::steady_clock::now() + std::chrono::milliseconds(static_cast<long long>(timeout_s * 1000.0));
+    const auto left = [&deadline] {
+      return std::max(std::chrono::milliseconds(0), std::chrono::duration_cast<std::chrono::milliseconds>(
+                                                        deadline - std::chrono::steady_clock::now()));
+    };
+    const bool matched = assignments_.waitForMatched(assignment_readers, left()) &&
+                         hunt_status_.waitForMatched(hunt_status_readers, left());
+    if (!matched) {
+      std::cerr << "coordinator: " << assignments_.matchedSubscribers() << " of " << assignment_readers
+                << " usv/assignment and " << hunt_status_.matchedSubscribers() << " of " << hunt_status_readers
+                << " usv/hunt_status reader(s) after " << timeout_s << " s; starting without the others\n";
+    }
   }
 
   /// Exit code: 0 when the run finished or a stop was asked for, 3 when the world vanished.
@@ -375,6 +395,12 @@ int runCoordinator(int argc, char** argv) {
                          "ring; re-solves the assignment (Hungarian) when the fleet or the phase changes.");
     cli.option("scenario", "FILE", "scenario YAML (see docs/scenario.md)")
         .option("out", "DIR", "run folder for assignments.csv (none when empty)", "")
+        .option("expect-agents", "N",
+                "before the first assignment, wait until N agents' usv/assignment readers (and the\n"
+                "world's usv/hunt_status reader) have matched, up to simulation.startup_timeout_s: a\n"
+                "late match finds only the writers' last 128 samples (run.sh passes it)",
+                "0")
+        .flag("expect-recorder", "wait for the recorder's readers of both topics too (run.sh passes it)")
         .flag("standby",
               "hot standby: compute every tick in the shadow of the coordinator in charge (start it\n"
               "with the run), compare with what that one publishes, and take over when it has gone;\n"
@@ -393,6 +419,11 @@ int runCoordinator(int argc, char** argv) {
     int status = 0;
     {
       CoordinatorNode coordinator(scenario, participant, cli.text("out"), standby);
+      const std::size_t agents = static_cast<std::size_t>(cli.integer("expect-agents", 0, 100000));
+      const std::size_t recorder = cli.has("expect-recorder") ? 1 : 0;
+      if (agents + recorder > 0) {
+        coordinator.waitForReaders(agents + recorder, 1 + recorder, scenario.simulation.startup_timeout_s);
+      }
       status = coordinator.run();
       usv::node::exitIfTeardownHangs(status);  // the node's own teardown (its DDS writers) may hang on a lossy link
     }                                          // assignments.csv is closed here

@@ -488,7 +488,14 @@ fi
 start world "$bin_dir/usv_world" --scenario "$scenario" --out "$out_dir" --progress-interval "$progress_interval"
 # A small stagger: many participants created at the same instant contend for SHM locks.
 sleep 0.05
-start coordinator "$bin_dir/usv_coordinator" --scenario "$scenario" --out "$out_dir"
+# The coordinator's first assignment waits for the readers run.sh starts (its agents and the
+# recorder): one that matched later would find only the writers' last 128 samples.
+agents_started=0
+for id in $vessel_ids; do [[ -n "${is_external[$id]:-}" ]] || agents_started=$((agents_started + 1)); done
+expect_recorder=()
+((record)) && expect_recorder=(--expect-recorder)
+start coordinator "$bin_dir/usv_coordinator" --scenario "$scenario" --out "$out_dir" \
+  --expect-agents "$agents_started" "${expect_recorder[@]}"
 if ((standby_coordinator)); then
   # With the run: a standby must compute every tick from tick 0 on to be in step.
   sleep 0.05
