@@ -23,6 +23,7 @@
 #include "usv/node/shutdown.hpp"
 #include "usv/node/tick_client.hpp"
 #include "usv/scenario/scenario.hpp"
+#include "usv/node/dds_main.hpp"
 
 namespace usv {
 namespace {
@@ -266,82 +267,78 @@ class BridgeProbe {
 };
 
 int runProbe(int argc, char** argv) {
-  cli::installStopHandlers();
-  return cli::runProcess("usv_bridge_probe", [&] {
-    std::vector<std::string> args = cli::toArgs(argc, argv);
-    const dds::DdsOptions dds_options = dds::takeDdsFlags(args);
-    cli::CommandLine cli("usv_bridge_probe",
-                         "A test bridge: plays vessel --id in lock-step like an agent (answers its VesselState\n"
-                         "of tick k with a VesselCommand of tick k, asserts liveliness while waiting, exits\n"
-                         "on RunStatus.finished), steering at --speed towards the target, and sends the bad\n"
-                         "commands of --bad at the ticks given. Prints every command sent as a JSON line,\n"
-                         "then a summary line.");
-    cli.option("id", "N", "vessel id to play (run.sh --external N starts no agent for it)")
-        .option("scenario", "FILE", "scenario YAML (optional): checks --id, sizes the readers, limits")
-        .option("bad", "KIND@TICK,...", "bad commands to send at these ticks, one per tick (kinds below)")
-        .option("speed", "MPS", "surge of the valid commands", "5")
-        .option("stand-off", "M", "stop when the target is this close", "30")
-        .option("max-wall-s", "S", "give up (exit 1) if the run has not finished after this wall time", "600")
-        .option("stray-at", "TICK",
-                "be a stranger: write one command for --id once tick TICK is published, "
-                "then exit (the world must refuse it: the vessel has its own writer)")
-        .option("partition-of", "N",
-                "secure runs: write in vessel N's command partition (default: --id's); "
-                "with identity agent-N the world must refuse commands for --id")
-        .epilogue(
-            "bad commands: nan-surge (surge NaN), inf-yaw-rate (mode 0, yaw rate +inf), surge-above-max\n"
-            "(max_surge_mps + 1, or 1000 m/s without --scenario), negative-surge (-1 m/s),\n"
-            "heading-out-of-range (mode 1, 4 rad), unknown-mode (mode 7), unknown-vessel (id 999,\n"
-            "followed by the valid answer), future-tick (tick k+5, followed by the valid answer).\n"
-            "Each is rejected by the world and counted in RunStatus.rejected_commands.\n\n"
-            "reads:   usv/fleet_state\n"
-            "writes:  usv/vessel_command\n\n" +
-            dds::ddsFlagsHelp());
-    if (!cli.parse(args)) return 0;
-    ProbeConfig config;
-    config.id = static_cast<std::uint16_t>(cli.integer("id", 1, 65535));
-    config.speed_mps = cli.number("speed", 0.0, 1000.0);
-    config.stand_off_m = cli.number("stand-off", 0.0, 1e6);
-    config.max_wall_s = cli.number("max-wall-s", 1.0, 86400.0);
-    if (const auto bad = cli.maybeText("bad")) config.bad = parseBadList(*bad);
-    if (cli.has("partition-of"))
-      config.partition_of = static_cast<std::uint16_t>(cli.integer("partition-of", 1, 65535));
-    if (cli.has("stray-at")) config.stray_at_tick = static_cast<std::uint64_t>(cli.integer("stray-at", 0, 1L << 40));
-    if (const auto file = cli.maybeText("scenario")) {
-      const scenario::Scenario scenario = scenario::loadScenario(*file);
-      if (scenario.findVessel(config.id) == nullptr) {
-        throw cli::UsageError("usv_bridge_probe: --id " + std::to_string(config.id) + " is not a vessel of " + *file);
-      }
-      if (scenario.findVessel(kUnknownVesselId) != nullptr) {
-        throw cli::UsageError("usv_bridge_probe: " + *file + " has a vessel " + std::to_string(kUnknownVesselId) +
-                              ", the id unknown-vessel commands use");
-      }
-      if (scenario.simulation.mode != scenario::TimeMode::kLockStep) {
-        throw cli::UsageError("usv_bridge_probe: " + *file + " is not a lock-step scenario");
-      }
-      config.fleet_size = scenario.vessels.size();
-      for (const auto& v : scenario.vessels) config.vessel_ids.push_back(v.id);
-      config.max_surge_mps = scenario.vessel_limits.max_surge_mps;
-      config.last_tick = node::lastPossibleTick(scenario);
-      if (config.speed_mps > *config.max_surge_mps) {
-        throw cli::UsageError("usv_bridge_probe: --speed is above the scenario's max_surge_mps");
-      }
-    }
-    // Like a bridge on another DDS implementation, the probe's writers do not filter for the
-    // readers: its unknown-vessel command must reach the world's own filter.
-    // Secure runs: the identity of a boat's bridge (deploy/pki.sh makes bridge-N per vessel).
-    dds::DdsOptions options = node::forTimeMode(
-        dds::withDefaultIdentity(dds_options, "bridge-" + std::to_string(config.id)), scenario::TimeMode::kLockStep);
-    options.writer_side_filters = false;
-    dds::Participant participant(options, "usv_bridge_probe_" + std::to_string(config.id));
-    int status = 0;
-    {
-      BridgeProbe probe(config, participant);
-      status = probe.run();
-      node::exitIfTeardownHangs(status);
-    }
-    dds::endProcessWithoutTeardown(status);  // a bridge's orderly leave can abort its peers
-  });
+  return node::runDdsProcess(
+      "usv_bridge_probe", argc, argv, [&](std::vector<std::string>& args, const dds::DdsOptions& dds_options) {
+        cli::CommandLine cli("usv_bridge_probe",
+                             "A test bridge: plays vessel --id in lock-step like an agent (answers its VesselState\n"
+                             "of tick k with a VesselCommand of tick k, asserts liveliness while waiting, exits\n"
+                             "on RunStatus.finished), steering at --speed towards the target, and sends the bad\n"
+                             "commands of --bad at the ticks given. Prints every command sent as a JSON line,\n"
+                             "then a summary line.");
+        cli.option("id", "N", "vessel id to play (run.sh --external N starts no agent for it)")
+            .option("scenario", "FILE", "scenario YAML (optional): checks --id, sizes the readers, limits")
+            .option("bad", "KIND@TICK,...", "bad commands to send at these ticks, one per tick (kinds below)")
+            .option("speed", "MPS", "surge of the valid commands", "5")
+            .option("stand-off", "M", "stop when the target is this close", "30")
+            .option("max-wall-s", "S", "give up (exit 1) if the run has not finished after this wall time", "600")
+            .option("stray-at", "TICK",
+                    "be a stranger: write one command for --id once tick TICK is published, "
+                    "then exit (the world must refuse it: the vessel has its own writer)")
+            .option("partition-of", "N",
+                    "secure runs: write in vessel N's command partition (default: --id's); "
+                    "with identity agent-N the world must refuse commands for --id")
+            .epilogue(
+                "bad commands: nan-surge (surge NaN), inf-yaw-rate (mode 0, yaw rate +inf), surge-above-max\n"
+                "(max_surge_mps + 1, or 1000 m/s without --scenario), negative-surge (-1 m/s),\n"
+                "heading-out-of-range (mode 1, 4 rad), unknown-mode (mode 7), unknown-vessel (id 999,\n"
+                "followed by the valid answer), future-tick (tick k+5, followed by the valid answer).\n"
+                "Each is rejected by the world and counted in RunStatus.rejected_commands.\n\n"
+                "reads:   usv/fleet_state\n"
+                "writes:  usv/vessel_command\n\n" +
+                dds::ddsFlagsHelp());
+        if (!cli.parse(args)) return 0;
+        ProbeConfig config;
+        config.id = static_cast<std::uint16_t>(cli.integer("id", 1, 65535));
+        config.speed_mps = cli.number("speed", 0.0, 1000.0);
+        config.stand_off_m = cli.number("stand-off", 0.0, 1e6);
+        config.max_wall_s = cli.number("max-wall-s", 1.0, 86400.0);
+        if (const auto bad = cli.maybeText("bad")) config.bad = parseBadList(*bad);
+        if (cli.has("partition-of"))
+          config.partition_of = static_cast<std::uint16_t>(cli.integer("partition-of", 1, 65535));
+        if (cli.has("stray-at"))
+          config.stray_at_tick = static_cast<std::uint64_t>(cli.integer("stray-at", 0, 1L << 40));
+        if (const auto file = cli.maybeText("scenario")) {
+          const scenario::Scenario scenario = scenario::loadScenario(*file);
+          if (scenario.findVessel(config.id) == nullptr) {
+            throw cli::UsageError("usv_bridge_probe: --id " + std::to_string(config.id) + " is not a vessel of " +
+                                  *file);
+          }
+          if (scenario.findVessel(kUnknownVesselId) != nullptr) {
+            throw cli::UsageError("usv_bridge_probe: " + *file + " has a vessel " + std::to_string(kUnknownVesselId) +
+                                  ", the id unknown-vessel commands use");
+          }
+          if (scenario.simulation.mode != scenario::TimeMode::kLockStep) {
+            throw cli::UsageError("usv_bridge_probe: " + *file + " is not a lock-step scenario");
+          }
+          config.fleet_size = scenario.vessels.size();
+          for (const auto& v : scenario.vessels) config.vessel_ids.push_back(v.id);
+          config.max_surge_mps = scenario.vessel_limits.max_surge_mps;
+          config.last_tick = node::lastPossibleTick(scenario);
+          if (config.speed_mps > *config.max_surge_mps) {
+            throw cli::UsageError("usv_bridge_probe: --speed is above the scenario's max_surge_mps");
+          }
+        }
+        // Like a bridge on another DDS implementation, the probe's writers do not filter for the
+        // readers: its unknown-vessel command must reach the world's own filter.
+        // Secure runs: the identity of a boat's bridge (deploy/pki.sh makes bridge-N per vessel).
+        dds::DdsOptions options =
+            node::forTimeMode(dds::withDefaultIdentity(dds_options, "bridge-" + std::to_string(config.id)),
+                              scenario::TimeMode::kLockStep);
+        options.writer_side_filters = false;
+        dds::Participant participant(options, "usv_bridge_probe_" + std::to_string(config.id));
+        // Without the participant's goodbye: a bridge's orderly leave can abort its peers.
+        node::runNodeThenEnd([&] { return BridgeProbe(config, participant); });
+      });
 }
 
 }  // namespace

@@ -33,6 +33,7 @@
 #include "usv/node/shutdown.hpp"
 #include "usv/node/tick_client.hpp"
 #include "usv/scenario/scenario.hpp"
+#include "usv/node/dds_main.hpp"
 #include "vessel_guidance.hpp"
 
 namespace usv {
@@ -536,76 +537,70 @@ class GpsdBridge {
 };
 
 int runBridge(int argc, char** argv) {
-  cli::installStopHandlers();
-  return cli::runProcess("usv_gpsd_bridge", [&] {
-    std::vector<std::string> args = cli::toArgs(argc, argv);
-    const dds::DdsOptions dds_options = dds::takeDdsFlags(args);
-    cli::CommandLine cli("usv_gpsd_bridge",
-                         "The bridge for one real boat: its fix and heading from gpsd (TPV, ATT) go out as\n"
-                         "usv/vessel_report; it follows the vessel's assignment with the agents' planner and\n"
-                         "formation follower and sends NMEA 0183 orders (HSC heading to steer + PUSVT speed)\n"
-                         "to the autopilot. Stops the boat (PUSVT mode S) when the hunt ends, when states or\n"
-                         "assignments stop coming, when the fix is lost, or on SIGINT/SIGTERM.");
-    cli.option("scenario", "FILE", "scenario YAML (the vessel must be `source: external`)")
-        .option("id", "N", "vessel id of the boat")
-        .option("gpsd", "HOST:PORT", "gpsd to read", "127.0.0.1:2947")
-        .option("autopilot", "LINE", "where the orders go: udp:PORT (127.0.0.1) or a serial device / pty path")
-        .option("state-timeout-s", "S", "stop when no fleet state came for S seconds", "2")
-        .option("assignment-timeout-s", "S", "stop when no assignment came for S seconds", "3")
-        .option("fix-timeout-s", "S", "stop when gpsd gave no fix for S seconds", "2")
-        .option("heading-timeout-s", "S", "a compass heading older than S is not used (course over ground then)", "2")
-        .option("stop-repeat-s", "S", "repeat the stop order every S seconds while stopped", "1")
-        .option("max-wall-s", "S", "end after S seconds of wall time", "3600")
-        .option("latency-json", "FILE", "write the fix-to-order latency and the counters here at exit")
-        .epilogue(
-            "reads:   gpsd (TPV, ATT), usv/fleet_state, usv/assignment (its own), usv/obstacle_map\n"
-            "writes:  usv/vessel_report; NMEA 0183 HSC + PUSVT to the autopilot\n\n" +
-            dds::ddsFlagsHelp());
-    if (!cli.parse(args)) return 0;
-    BridgeConfig config;
-    config.scenario = scenario::loadScenario(cli.text("scenario"));
-    config.id = static_cast<std::uint16_t>(cli.integer("id", 1, 65535));
-    if (config.scenario.findVessel(config.id) == nullptr) {
-      throw cli::UsageError("usv_gpsd_bridge: --id " + std::to_string(config.id) + " is not a vessel of " +
-                            config.scenario.source_file);
-    }
-    if (config.scenario.simulation.mode != scenario::TimeMode::kRealTime) {
-      throw cli::UsageError("usv_gpsd_bridge: " + config.scenario.source_file +
-                            ": a real boat needs simulation.mode: realtime");
-    }
-    const std::string gpsd = cli.text("gpsd");
-    const auto colon = gpsd.rfind(':');
-    if (colon == std::string::npos || colon == 0 || colon + 1 == gpsd.size()) {
-      throw cli::UsageError("usv_gpsd_bridge: --gpsd '" + gpsd + "' is not HOST:PORT");
-    }
-    config.gpsd_host = gpsd.substr(0, colon);
-    config.gpsd_port = gpsd.substr(colon + 1);
-    try {
-      config.autopilot = nmea::parseLineSpec(cli.text("autopilot"), "--autopilot");
-    } catch (const std::invalid_argument& e) {
-      throw cli::UsageError(std::string("usv_gpsd_bridge: ") + e.what());
-    }
-    if (config.autopilot.kind == nmea::LineSpec::Kind::kPty) {
-      throw cli::UsageError(
-          "usv_gpsd_bridge: --autopilot takes udp:PORT or a device path (the boat side makes the pty)");
-    }
-    config.state_timeout_s = cli.number("state-timeout-s", 0.1, 600.0);
-    config.assignment_timeout_s = cli.number("assignment-timeout-s", 0.1, 600.0);
-    config.fix_timeout_s = cli.number("fix-timeout-s", 0.1, 600.0);
-    config.heading_timeout_s = cli.number("heading-timeout-s", 0.1, 600.0);
-    config.stop_repeat_s = cli.number("stop-repeat-s", 0.1, 60.0);
-    config.max_wall_s = cli.number("max-wall-s", 1.0, 86400.0);
-    config.latency_json = cli.maybeText("latency-json").value_or("");
-    dds::Participant participant(node::forTimeMode(dds_options, config.scenario.simulation.mode),
-                                 "usv_gpsd_bridge_" + std::to_string(config.id));
-    int status = 0;
-    {
-      GpsdBridge bridge(config, participant);
-      status = bridge.run();
-      node::exitIfTeardownHangs(status);
-    }
-    dds::endProcessWithoutTeardown(status);  // a bridge's orderly leave can abort its peers
-  });
+  return node::runDdsProcess(
+      "usv_gpsd_bridge", argc, argv, [&](std::vector<std::string>& args, const dds::DdsOptions& dds_options) {
+        cli::CommandLine cli("usv_gpsd_bridge",
+                             "The bridge for one real boat: its fix and heading from gpsd (TPV, ATT) go out as\n"
+                             "usv/vessel_report; it follows the vessel's assignment with the agents' planner and\n"
+                             "formation follower and sends NMEA 0183 orders (HSC heading to steer + PUSVT speed)\n"
+                             "to the autopilot. Stops the boat (PUSVT mode S) when the hunt ends, when states or\n"
+                             "assignments stop coming, when the fix is lost, or on SIGINT/SIGTERM.");
+        cli.option("scenario", "FILE", "scenario YAML (the vessel must be `source: external`)")
+            .option("id", "N", "vessel id of the boat")
+            .option("gpsd", "HOST:PORT", "gpsd to read", "127.0.0.1:2947")
+            .option("autopilot", "LINE", "where the orders go: udp:PORT (127.0.0.1) or a serial device / pty path")
+            .option("state-timeout-s", "S", "stop when no fleet state came for S seconds", "2")
+            .option("assignment-timeout-s", "S", "stop when no assignment came for S seconds", "3")
+            .option("fix-timeout-s", "S", "stop when gpsd gave no fix for S seconds", "2")
+            .option("heading-timeout-s", "S", "a compass heading older than S is not used (course over ground then)",
+                    "2")
+            .option("stop-repeat-s", "S", "repeat the stop order every S seconds while stopped", "1")
+            .option("max-wall-s", "S", "end after S seconds of wall time", "3600")
+            .option("latency-json", "FILE", "write the fix-to-order latency and the counters here at exit")
+            .epilogue(
+                "reads:   gpsd (TPV, ATT), usv/fleet_state, usv/assignment (its own), usv/obstacle_map\n"
+                "writes:  usv/vessel_report; NMEA 0183 HSC + PUSVT to the autopilot\n\n" +
+                dds::ddsFlagsHelp());
+        if (!cli.parse(args)) return 0;
+        BridgeConfig config;
+        config.scenario = scenario::loadScenario(cli.text("scenario"));
+        config.id = static_cast<std::uint16_t>(cli.integer("id", 1, 65535));
+        if (config.scenario.findVessel(config.id) == nullptr) {
+          throw cli::UsageError("usv_gpsd_bridge: --id " + std::to_string(config.id) + " is not a vessel of " +
+                                config.scenario.source_file);
+        }
+        if (config.scenario.simulation.mode != scenario::TimeMode::kRealTime) {
+          throw cli::UsageError("usv_gpsd_bridge: " + config.scenario.source_file +
+                                ": a real boat needs simulation.mode: realtime");
+        }
+        const std::string gpsd = cli.text("gpsd");
+        const auto colon = gpsd.rfind(':');
+        if (colon == std::string::npos || colon == 0 || colon + 1 == gpsd.size()) {
+          throw cli::UsageError("usv_gpsd_bridge: --gpsd '" + gpsd + "' is not HOST:PORT");
+        }
+        config.gpsd_host = gpsd.substr(0, colon);
+        config.gpsd_port = gpsd.substr(colon + 1);
+        try {
+          config.autopilot = nmea::parseLineSpec(cli.text("autopilot"), "--autopilot");
+        } catch (const std::invalid_argument& e) {
+          throw cli::UsageError(std::string("usv_gpsd_bridge: ") + e.what());
+        }
+        if (config.autopilot.kind == nmea::LineSpec::Kind::kPty) {
+          throw cli::UsageError(
+              "usv_gpsd_bridge: --autopilot takes udp:PORT or a device path (the boat side makes the pty)");
+        }
+        config.state_timeout_s = cli.number("state-timeout-s", 0.1, 600.0);
+        config.assignment_timeout_s = cli.number("assignment-timeout-s", 0.1, 600.0);
+        config.fix_timeout_s = cli.number("fix-timeout-s", 0.1, 600.0);
+        config.heading_timeout_s = cli.number("heading-timeout-s", 0.1, 600.0);
+        config.stop_repeat_s = cli.number("stop-repeat-s", 0.1, 60.0);
+        config.max_wall_s = cli.number("max-wall-s", 1.0, 86400.0);
+        config.latency_json = cli.maybeText("latency-json").value_or("");
+        dds::Participant participant(node::forTimeMode(dds_options, config.scenario.simulation.mode),
+                                     "usv_gpsd_bridge_" + std::to_string(config.id));
+        // Without the participant's goodbye: a bridge's orderly leave can abort its peers.
+        node::runNodeThenEnd([&] { return GpsdBridge(config, participant); });
+      });
 }
 
 }  // namespace

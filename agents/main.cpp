@@ -15,6 +15,7 @@
 #include "usv/node/shutdown.hpp"
 #include "usv/node/tick_client.hpp"
 #include "usv/scenario/scenario.hpp"
+#include "usv/node/dds_main.hpp"
 
 namespace usv {
 namespace {
@@ -160,32 +161,32 @@ class AgentNode {
 };
 
 int runAgent(int argc, char** argv) {
-  cli::installStopHandlers();
-  return cli::runProcess("usv_agent", [&] {
-    std::vector<std::string> args = cli::toArgs(argc, argv);
-    const dds::DdsOptions dds_options = dds::takeDdsFlags(args);
-    cli::CommandLine cli("usv_agent",
-                         "One USV: plans a path (grid A* with the turning-radius smoother) to the virtual\n"
-                         "structure point the coordinator assigns it, and steers along it within the\n"
-                         "vessel's limits, keeping clear of the other USVs and the target.");
-    cli.option("id", "N", "vessel id, as listed in the scenario")
-        .option("scenario", "FILE", "scenario YAML (see docs/scenario.md)")
-        .epilogue(
-            "reads:   usv/fleet_state, usv/assignment (its own), usv/obstacle_map\n"
-            "writes:  usv/vessel_command, usv/planned_path\n\n" +
-            dds::ddsFlagsHelp());
-    if (!cli.parse(args)) return 0;
-    const scenario::Scenario scenario = scenario::loadScenario(cli.text("scenario"));
-    const auto id = static_cast<std::uint16_t>(cli.integer("id", 1, 65535));
-    if (scenario.findVessel(id) == nullptr) {
-      throw cli::UsageError("usv_agent: --id " + std::to_string(id) + " is not a vessel of " + scenario.source_file);
-    }
-    dds::Participant participant(node::forTimeMode(dds::withDefaultIdentity(dds_options, "agent-" + std::to_string(id)),
-                                                   scenario.simulation.mode),
-                                 "usv_agent_" + std::to_string(id));
-    AgentNode agent(scenario, id, participant);
-    dds::endProcessWithoutTeardown(agent.run());
-  });
+  return node::runDdsProcess(
+      "usv_agent", argc, argv, [&](std::vector<std::string>& args, const dds::DdsOptions& dds_options) {
+        cli::CommandLine cli("usv_agent",
+                             "One USV: plans a path (grid A* with the turning-radius smoother) to the virtual\n"
+                             "structure point the coordinator assigns it, and steers along it within the\n"
+                             "vessel's limits, keeping clear of the other USVs and the target.");
+        cli.option("id", "N", "vessel id, as listed in the scenario")
+            .option("scenario", "FILE", "scenario YAML (see docs/scenario.md)")
+            .epilogue(
+                "reads:   usv/fleet_state, usv/assignment (its own), usv/obstacle_map\n"
+                "writes:  usv/vessel_command, usv/planned_path\n\n" +
+                dds::ddsFlagsHelp());
+        if (!cli.parse(args)) return 0;
+        const scenario::Scenario scenario = scenario::loadScenario(cli.text("scenario"));
+        const auto id = static_cast<std::uint16_t>(cli.integer("id", 1, 65535));
+        if (scenario.findVessel(id) == nullptr) {
+          throw cli::UsageError("usv_agent: --id " + std::to_string(id) + " is not a vessel of " +
+                                scenario.source_file);
+        }
+        dds::Participant participant(
+            node::forTimeMode(dds::withDefaultIdentity(dds_options, "agent-" + std::to_string(id)),
+                              scenario.simulation.mode),
+            "usv_agent_" + std::to_string(id));
+        AgentNode agent(scenario, id, participant);
+        dds::endProcessWithoutTeardown(agent.run());
+      });
 }
 
 }  // namespace

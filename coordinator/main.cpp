@@ -24,6 +24,7 @@
 #include "usv/dds/subscriber.hpp"
 #include "usv/node/tick_client.hpp"
 #include "usv/scenario/scenario.hpp"
+#include "usv/node/dds_main.hpp"
 
 namespace usv {
 namespace {
@@ -33,13 +34,21 @@ using std::chrono::milliseconds;
 constexpr double kMinCourseSpeed_mps = 0.1;  // slower over ground, a course is not being held
 constexpr double kUnsailableLeg_s = 60.0;    // cost of a path leg the current does not let a hull sail
 
+/// The readers run.sh starts, which the first assignment waits for (--expect-agents,
+/// --expect-recorder): a reader that matched later would find only the writers' last samples.
+struct ExpectedReaders {
+  std::size_t agents = 0;
+  bool recorder = false;
+};
+
 class CoordinatorNode {
  public:
   CoordinatorNode(const scenario::Scenario& scenario, dds::Participant& participant, const std::string& out_dir,
-                  bool standby)
+                  bool standby, ExpectedReaders expected_readers = {})
       : scenario_(scenario),
         out_dir_(out_dir),
         in_charge_(!standby),
+        expected_readers_(expected_readers),
         client_(participant, clientOptions(scenario, standby, [this] { return primaryGoneWhileWaiting(); })),
         assignments_(participant, scenario.vessels.size()),
         hunt_status_(participant, scenario.vessels.size()),
@@ -71,6 +80,10 @@ class CoordinatorNode {
 
   /// Exit code: 0 when the run finished or a stop was asked for, 3 when the world vanished.
   int run() {
+    if (expected_readers_.agents > 0 || expected_readers_.recorder) {
+      const std::size_t recorder = expected_readers_.recorder ? 1 : 0;
+      waitForReaders(expected_readers_.agents + recorder, 1 + recorder, scenario_.simulation.startup_timeout_s);
+    }
     std::uint64_t next_tick = 0;
     std::uint64_t ticks = 0;
     node::TickWait wait;
@@ -366,6 +379,7 @@ class CoordinatorNode {
   const scenario::Scenario& scenario_;
   const std::string out_dir_;
   bool in_charge_;
+  ExpectedReaders expected_readers_;
   // Standby: whose samples are the primary's, and whether it is still there.
   std::shared_ptr<dds::ParticipantBinding> primary_ = std::make_shared<dds::ParticipantBinding>(false);
   std::unique_ptr<dds::Subscriber<dds::HuntStatusTopic>> primary_status_;
@@ -385,50 +399,41 @@ class CoordinatorNode {
 };
 
 int runCoordinator(int argc, char** argv) {
-  cli::installStopHandlers();
-  return cli::runProcess("usv_coordinator", [&] {
-    std::vector<std::string> args = cli::toArgs(argc, argv);
-    const dds::DdsOptions dds_options = dds::takeDdsFlags(args);
-    cli::CommandLine cli("usv_coordinator",
-                         "Assigns each active USV its virtual structure point every tick: the paper's hunt\n"
-                         "(U-shaped ambush, encircling and capture circles, blocking fan) or a baseline's\n"
-                         "ring; re-solves the assignment (Hungarian) when the fleet or the phase changes.");
-    cli.option("scenario", "FILE", "scenario YAML (see docs/scenario.md)")
-        .option("out", "DIR", "run folder for assignments.csv (none when empty)", "")
-        .option("expect-agents", "N",
-                "before the first assignment, wait until N agents' usv/assignment readers (and the\n"
-                "world's usv/hunt_status reader) have matched, up to simulation.startup_timeout_s: a\n"
-                "late match finds only the writers' last 128 samples (run.sh passes it)",
-                "0")
-        .flag("expect-recorder", "wait for the recorder's readers of both topics too (run.sh passes it)")
-        .flag("standby",
-              "hot standby: compute every tick in the shadow of the coordinator in charge (start it\n"
-              "with the run), compare with what that one publishes, and take over when it has gone;\n"
-              "writes DIR/standby.json (docs/deploy.md, \"Hot-standby coordinator\")")
-        .epilogue(
-            "reads:   usv/fleet_state\n"
-            "writes:  usv/assignment, usv/hunt_status\n\n" +
-            dds::ddsFlagsHelp());
-    if (!cli.parse(args)) return 0;
-    const scenario::Scenario scenario = scenario::loadScenario(cli.text("scenario"));
-    const bool standby = cli.has("standby");
-    dds::Participant participant(
-        node::forTimeMode(dds::withDefaultIdentity(dds_options, standby ? "standby-coordinator" : "coordinator"),
-                          scenario.simulation.mode),
-        "usv_coordinator");
-    int status = 0;
-    {
-      CoordinatorNode coordinator(scenario, participant, cli.text("out"), standby);
-      const std::size_t agents = static_cast<std::size_t>(cli.integer("expect-agents", 0, 100000));
-      const std::size_t recorder = cli.has("expect-recorder") ? 1 : 0;
-      if (agents + recorder > 0) {
-        coordinator.waitForReaders(agents + recorder, 1 + recorder, scenario.simulation.startup_timeout_s);
-      }
-      status = coordinator.run();
-      usv::node::exitIfTeardownHangs(status);  // the node's own teardown (its DDS writers) may hang on a lossy link
-    }                                          // assignments.csv is closed here
-    dds::endProcessWithoutTeardown(status);
-  });
+  return node::runDdsProcess(
+      "usv_coordinator", argc, argv, [&](std::vector<std::string>& args, const dds::DdsOptions& dds_options) {
+        cli::CommandLine cli("usv_coordinator",
+                             "Assigns each active USV its virtual structure point every tick: the paper's hunt\n"
+                             "(U-shaped ambush, encircling and capture circles, blocking fan) or a baseline's\n"
+                             "ring; re-solves the assignment (Hungarian) when the fleet or the phase changes.");
+        cli.option("scenario", "FILE", "scenario YAML (see docs/scenario.md)")
+            .option("out", "DIR", "run folder for assignments.csv (none when empty)", "")
+            .option("expect-agents", "N",
+                    "before the first assignment, wait until N agents' usv/assignment readers (and the\n"
+                    "world's usv/hunt_status reader) have matched, up to simulation.startup_timeout_s: a\n"
+                    "late match finds only the writers' last 128 samples (run.sh passes it)",
+                    "0")
+            .flag("expect-recorder", "wait for the recorder's readers of both topics too (run.sh passes it)")
+            .flag("standby",
+                  "hot standby: compute every tick in the shadow of the coordinator in charge (start it\n"
+                  "with the run), compare with what that one publishes, and take over when it has gone;\n"
+                  "writes DIR/standby.json (docs/deploy.md, \"Hot-standby coordinator\")")
+            .epilogue(
+                "reads:   usv/fleet_state\n"
+                "writes:  usv/assignment, usv/hunt_status\n\n" +
+                dds::ddsFlagsHelp());
+        if (!cli.parse(args)) return 0;
+        const scenario::Scenario scenario = scenario::loadScenario(cli.text("scenario"));
+        const bool standby = cli.has("standby");
+        dds::Participant participant(
+            node::forTimeMode(dds::withDefaultIdentity(dds_options, standby ? "standby-coordinator" : "coordinator"),
+                              scenario.simulation.mode),
+            "usv_coordinator");
+        ExpectedReaders expected;
+        expected.agents = static_cast<std::size_t>(cli.integer("expect-agents", 0, 100000));
+        expected.recorder = cli.has("expect-recorder");
+        node::runNodeThenEnd(
+            [&] { return CoordinatorNode(scenario, participant, cli.text("out"), standby, expected); });
+      });
 }
 
 }  // namespace

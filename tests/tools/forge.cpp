@@ -24,6 +24,7 @@
 #include "usv/node/shutdown.hpp"
 #include "usv/node/tick_client.hpp"
 #include "usv/scenario/scenario.hpp"
+#include "usv/node/dds_main.hpp"
 
 namespace usv {
 namespace {
@@ -233,52 +234,50 @@ class Forger {
 };
 
 int runForge(int argc, char** argv) {
-  cli::installStopHandlers();
-  return cli::runProcess("usv_forge", [&] {
-    std::vector<std::string> args = cli::toArgs(argc, argv);
-    const dds::DdsOptions dds_options = dds::takeDdsFlags(args);
-    cli::CommandLine cli("usv_forge",
-                         "A stranger on the domain (tests/system/forged_writes.sh): writes every forgery the\n"
-                         "plain profiles must shrug off, once. At start an obstacle map without\n"
-                         "islands; once the world has published tick --at: RunStatus and FleetState with\n"
-                         "finished = true; TargetState, VesselState, RunStatus and FleetState with tick\n"
-                         "2^64-2; commands for --bogus-ids vessel ids outside the scenario (900 up); and\n"
-                         "Assignments sending vessel --victim to the map's north-east corner, stamped with\n"
-                         "the current tick, the next and 2^64-2. Prints one JSON line per forgery, then a\n"
-                         "summary (readers_matched: the run's readers (run.sh's processes) had matched first;\n"
-                         "acknowledged: every reader acked within 5 s). Stays until the run ends; exit 0\n"
-                         "when every forgery was written.");
-    cli.option("scenario", "FILE", "scenario YAML of the run (lock-step)")
-        .option("at", "TICK", "forge once the world has published this tick", "40")
-        .option("victim", "N", "vessel whose assignment is forged", "1")
-        .option("bogus-ids", "N", "how many vessel ids outside the scenario to command", "8")
-        .epilogue(
-            "reads:   usv/fleet_state\n"
-            "writes:  usv/obstacle_map, usv/run_status, usv/fleet_state, usv/target_state,\n"
-            "         usv/vessel_state, usv/vessel_command, usv/assignment (all forged)\n\n" +
-            dds::ddsFlagsHelp());
-    if (!cli.parse(args)) return 0;
-    ForgeConfig config;
-    config.at_tick = static_cast<std::uint64_t>(cli.integer("at", 0, 1L << 40));
-    config.victim = static_cast<std::uint16_t>(cli.integer("victim", 1, 65535));
-    config.bogus_ids = static_cast<std::size_t>(cli.integer("bogus-ids", 1, 64));
-    const std::string file = cli.text("scenario");
-    const scenario::Scenario scenario = scenario::loadScenario(file);
-    if (scenario.simulation.mode != scenario::TimeMode::kLockStep) {
-      throw cli::UsageError("usv_forge: " + file + " is not a lock-step scenario");
-    }
-    if (scenario.findVessel(config.victim) == nullptr) {
-      throw cli::UsageError("usv_forge: --victim " + std::to_string(config.victim) + " is not a vessel of " + file);
-    }
-    // A stranger sends everything: no writer-side filtering for our filtering readers.
-    dds::DdsOptions options = node::forTimeMode(dds_options, scenario::TimeMode::kLockStep);
-    options.writer_side_filters = false;
-    dds::Participant participant(options, "usv_forge");
-    Forger forger(scenario, config, participant);
-    const int status = forger.run();
-    node::exitIfTeardownHangs(status);
-    return status;
-  });
+  return node::runDdsProcess(
+      "usv_forge", argc, argv, [&](std::vector<std::string>& args, const dds::DdsOptions& dds_options) {
+        cli::CommandLine cli("usv_forge",
+                             "A stranger on the domain (tests/system/forged_writes.sh): writes every forgery the\n"
+                             "plain profiles must shrug off, once. At start an obstacle map without\n"
+                             "islands; once the world has published tick --at: RunStatus and FleetState with\n"
+                             "finished = true; TargetState, VesselState, RunStatus and FleetState with tick\n"
+                             "2^64-2; commands for --bogus-ids vessel ids outside the scenario (900 up); and\n"
+                             "Assignments sending vessel --victim to the map's north-east corner, stamped with\n"
+                             "the current tick, the next and 2^64-2. Prints one JSON line per forgery, then a\n"
+                             "summary (readers_matched: the run's readers (run.sh's processes) had matched first;\n"
+                             "acknowledged: every reader acked within 5 s). Stays until the run ends; exit 0\n"
+                             "when every forgery was written.");
+        cli.option("scenario", "FILE", "scenario YAML of the run (lock-step)")
+            .option("at", "TICK", "forge once the world has published this tick", "40")
+            .option("victim", "N", "vessel whose assignment is forged", "1")
+            .option("bogus-ids", "N", "how many vessel ids outside the scenario to command", "8")
+            .epilogue(
+                "reads:   usv/fleet_state\n"
+                "writes:  usv/obstacle_map, usv/run_status, usv/fleet_state, usv/target_state,\n"
+                "         usv/vessel_state, usv/vessel_command, usv/assignment (all forged)\n\n" +
+                dds::ddsFlagsHelp());
+        if (!cli.parse(args)) return 0;
+        ForgeConfig config;
+        config.at_tick = static_cast<std::uint64_t>(cli.integer("at", 0, 1L << 40));
+        config.victim = static_cast<std::uint16_t>(cli.integer("victim", 1, 65535));
+        config.bogus_ids = static_cast<std::size_t>(cli.integer("bogus-ids", 1, 64));
+        const std::string file = cli.text("scenario");
+        const scenario::Scenario scenario = scenario::loadScenario(file);
+        if (scenario.simulation.mode != scenario::TimeMode::kLockStep) {
+          throw cli::UsageError("usv_forge: " + file + " is not a lock-step scenario");
+        }
+        if (scenario.findVessel(config.victim) == nullptr) {
+          throw cli::UsageError("usv_forge: --victim " + std::to_string(config.victim) + " is not a vessel of " + file);
+        }
+        // A stranger sends everything: no writer-side filtering for our filtering readers.
+        dds::DdsOptions options = node::forTimeMode(dds_options, scenario::TimeMode::kLockStep);
+        options.writer_side_filters = false;
+        dds::Participant participant(options, "usv_forge");
+        Forger forger(scenario, config, participant);
+        const int status = forger.run();
+        node::exitIfTeardownHangs(status);
+        return status;
+      });
 }
 
 }  // namespace

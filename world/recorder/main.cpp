@@ -29,6 +29,7 @@
 #include "usv/node/tick_client.hpp"
 #include "usv/record/log.hpp"
 #include "usv/scenario/scenario.hpp"
+#include "usv/node/dds_main.hpp"
 
 namespace usv {
 namespace {
@@ -369,62 +370,62 @@ std::string readFile(const std::string& path) {
 }
 
 int runRecorder(int argc, char** argv) {
-  cli::installStopHandlers();
-  return cli::runProcess("usv_recorder", [&] {
-    std::vector<std::string> args = cli::toArgs(argc, argv);
-    const dds::DdsOptions dds_options = dds::takeDdsFlags(args);
-    cli::CommandLine cli("usv_recorder",
-                         "Records every topic of the run into an SQLite log (one table per topic, indexed by\n"
-                         "sim time; docs/recording.md). Exits after the world's final run status, when the\n"
-                         "world has gone, or on SIGINT/SIGTERM, with everything received committed: 0 when\n"
-                         "no sample was missed, 3 when one was (reader counters; a missing lock-step tick).");
-    cli.option("out", "DIR", "run folder: the log is DIR/run.db", ".")
-        .option("db", "FILE", "log file instead of DIR/run.db (must not exist)")
-        .option("scenario", "FILE", "scenario YAML: sizes the readers for its fleet; its text is kept in the log")
-        .option("max-vessels", "N", "fleet size to prepare for without --scenario", "64")
-        .option("commit-interval", "MS", "longest time rows wait before they are committed", "100")
-        .epilogue(
-            "reads:   every topic: usv/vessel_state, usv/target_state, usv/obstacle_map, usv/run_status,\n"
-            "         usv/vessel_command, usv/planned_path, usv/assignment, usv/hunt_status\n"
-            "writes:  no topic\n"
-            "export:  usv_record_csv --db RUN/run.db --out DIR\n\n" +
-            dds::ddsFlagsHelp());
-    if (!cli.parse(args)) return 0;
-    RecorderOptions options;
-    const std::string out_dir = cli.text("out");
-    options.log_path = cli.maybeText("db").value_or((std::filesystem::path(out_dir) / record::kLogFileName).string());
-    options.fleet_size = static_cast<std::size_t>(cli.integer("max-vessels", 1, 65535));
-    options.commit_interval = milliseconds(cli.integer("commit-interval", 1, 10000));
-    std::optional<scenario::Scenario> scenario;
-    if (const auto file = cli.maybeText("scenario")) {
-      scenario = scenario::loadScenario(*file);
-      options.fleet_size = scenario->vessels.size();
-      options.every_tick_published = scenario->simulation.mode == scenario::TimeMode::kLockStep;
-      for (const auto& v : scenario->vessels) options.vessel_ids.push_back(v.id);
-    }
-    if (const auto parent = std::filesystem::path(options.log_path).parent_path(); !parent.empty()) {
-      std::filesystem::create_directories(parent);
-    }
+  return node::runDdsProcess(
+      "usv_recorder", argc, argv, [&](std::vector<std::string>& args, const dds::DdsOptions& dds_options) {
+        cli::CommandLine cli("usv_recorder",
+                             "Records every topic of the run into an SQLite log (one table per topic, indexed by\n"
+                             "sim time; docs/recording.md). Exits after the world's final run status, when the\n"
+                             "world has gone, or on SIGINT/SIGTERM, with everything received committed: 0 when\n"
+                             "no sample was missed, 3 when one was (reader counters; a missing lock-step tick).");
+        cli.option("out", "DIR", "run folder: the log is DIR/run.db", ".")
+            .option("db", "FILE", "log file instead of DIR/run.db (must not exist)")
+            .option("scenario", "FILE", "scenario YAML: sizes the readers for its fleet; its text is kept in the log")
+            .option("max-vessels", "N", "fleet size to prepare for without --scenario", "64")
+            .option("commit-interval", "MS", "longest time rows wait before they are committed", "100")
+            .epilogue(
+                "reads:   every topic: usv/vessel_state, usv/target_state, usv/obstacle_map, usv/run_status,\n"
+                "         usv/vessel_command, usv/planned_path, usv/assignment, usv/hunt_status\n"
+                "writes:  no topic\n"
+                "export:  usv_record_csv --db RUN/run.db --out DIR\n\n" +
+                dds::ddsFlagsHelp());
+        if (!cli.parse(args)) return 0;
+        RecorderOptions options;
+        const std::string out_dir = cli.text("out");
+        options.log_path =
+            cli.maybeText("db").value_or((std::filesystem::path(out_dir) / record::kLogFileName).string());
+        options.fleet_size = static_cast<std::size_t>(cli.integer("max-vessels", 1, 65535));
+        options.commit_interval = milliseconds(cli.integer("commit-interval", 1, 10000));
+        std::optional<scenario::Scenario> scenario;
+        if (const auto file = cli.maybeText("scenario")) {
+          scenario = scenario::loadScenario(*file);
+          options.fleet_size = scenario->vessels.size();
+          options.every_tick_published = scenario->simulation.mode == scenario::TimeMode::kLockStep;
+          for (const auto& v : scenario->vessels) options.vessel_ids.push_back(v.id);
+        }
+        if (const auto parent = std::filesystem::path(options.log_path).parent_path(); !parent.empty()) {
+          std::filesystem::create_directories(parent);
+        }
 
-    record::LogWriter log(options.log_path);
-    log.setMeta("recorder", "usv_recorder");
-    log.setMeta("dds", dds::describe(dds_options));
-    log.setMeta("fleet_size", std::to_string(options.fleet_size));
-    if (scenario) {
-      log.setMeta("scenario_name", scenario->name);
-      log.setMeta("scenario_file", scenario->source_file);
-      log.setMeta("scenario_yaml", readFile(scenario->source_file));
-    }
-    log.commit();
+        record::LogWriter log(options.log_path);
+        log.setMeta("recorder", "usv_recorder");
+        log.setMeta("dds", dds::describe(dds_options));
+        log.setMeta("fleet_size", std::to_string(options.fleet_size));
+        if (scenario) {
+          log.setMeta("scenario_name", scenario->name);
+          log.setMeta("scenario_file", scenario->source_file);
+          log.setMeta("scenario_yaml", readFile(scenario->source_file));
+        }
+        log.commit();
 
-    const dds::DdsOptions recorder_options = dds::withDefaultIdentity(dds_options, "recorder");
-    dds::Participant participant(
-        scenario ? node::forTimeMode(recorder_options, scenario->simulation.mode) : recorder_options, "usv_recorder");
-    Recorder recorder(participant, log, options);
-    std::cout << "recorder: recording every topic into " << options.log_path << std::endl;
-    const int status = recorder.run();
-    dds::endProcessWithoutTeardown(status);  // the log is committed
-  });
+        const dds::DdsOptions recorder_options = dds::withDefaultIdentity(dds_options, "recorder");
+        dds::Participant participant(
+            scenario ? node::forTimeMode(recorder_options, scenario->simulation.mode) : recorder_options,
+            "usv_recorder");
+        Recorder recorder(participant, log, options);
+        std::cout << "recorder: recording every topic into " << options.log_path << std::endl;
+        const int status = recorder.run();
+        dds::endProcessWithoutTeardown(status);  // the log is committed
+      });
 }
 
 }  // namespace

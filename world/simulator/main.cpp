@@ -9,47 +9,41 @@
 #include "usv/node/shutdown.hpp"
 #include "usv/node/tick_client.hpp"
 #include "usv/scenario/scenario.hpp"
+#include "usv/node/dds_main.hpp"
 #include "world_node.hpp"
 
 namespace usv {
 namespace {
 // Inside namespace usv, `dds::` is ours; Fast DDS declares a global ::dds too.
 int runWorld(int argc, char** argv) {
-  cli::installStopHandlers();
-  return cli::runProcess("usv_world", [&] {
-    std::vector<std::string> args = cli::toArgs(argc, argv);
-    const dds::DdsOptions dds_options = dds::takeDdsFlags(args);
-    cli::CommandLine cli("usv_world",
-                         "Simulates every vessel and the target (3-DOF, Eq. 3), applies the agents' commands,\n"
-                         "detects collisions on the true obstacle shapes and decides the run's outcome.\n"
-                         "Lock-step mode: tick k+1 is simulated once every live agent has answered tick k.");
-    cli.option("scenario", "FILE", "scenario YAML (see docs/scenario.md)")
-        .option("out", "DIR", "run folder: result.json and trajectory.csv are written here", ".")
-        .option("progress-interval", "SECONDS", "wall time between progress lines", "1")
-        .epilogue(
-            "writes:  usv/vessel_state, usv/target_state, usv/run_status, usv/fleet_state, usv/obstacle_map,\n"
-            "         tick_timing.csv, trajectory.csv, distances.csv, result.json in --out\n"
-            "exit:    0 the run completed (captured, escaped, timeout); 3 it failed (see result.json);\n"
-            "         2 bad input; 1 other errors\n"
-            "reads:   usv/vessel_command, usv/hunt_status (for progress), usv/vessel_report (external vessels)\n\n" +
-            dds::ddsFlagsHelp());
-    if (!cli.parse(args)) return 0;
-    const scenario::Scenario scenario = scenario::loadScenario(cli.text("scenario"));
-    world::WorldNodeOptions options;
-    options.out_dir = cli.text("out");
-    options.progress_interval_s = cli.number("progress-interval", 0.0, 3600.0);
-    std::filesystem::create_directories(options.out_dir);
+  return node::runDdsProcess(
+      "usv_world", argc, argv, [&](std::vector<std::string>& args, const dds::DdsOptions& dds_options) {
+        cli::CommandLine cli("usv_world",
+                             "Simulates every vessel and the target (3-DOF, Eq. 3), applies the agents' commands,\n"
+                             "detects collisions on the true obstacle shapes and decides the run's outcome.\n"
+                             "Lock-step mode: tick k+1 is simulated once every live agent has answered tick k.");
+        cli.option("scenario", "FILE", "scenario YAML (see docs/scenario.md)")
+            .option("out", "DIR", "run folder: result.json and trajectory.csv are written here", ".")
+            .option("progress-interval", "SECONDS", "wall time between progress lines", "1")
+            .epilogue(
+                "writes:  usv/vessel_state, usv/target_state, usv/run_status, usv/fleet_state, usv/obstacle_map,\n"
+                "         tick_timing.csv, trajectory.csv, distances.csv, result.json in --out\n"
+                "exit:    0 the run completed (captured, escaped, timeout); 3 it failed (see result.json);\n"
+                "         2 bad input; 1 other errors\n"
+                "reads:   usv/vessel_command, usv/hunt_status (for progress), usv/vessel_report (external "
+                "vessels)\n\n" +
+                dds::ddsFlagsHelp());
+        if (!cli.parse(args)) return 0;
+        const scenario::Scenario scenario = scenario::loadScenario(cli.text("scenario"));
+        world::WorldNodeOptions options;
+        options.out_dir = cli.text("out");
+        options.progress_interval_s = cli.number("progress-interval", 0.0, 3600.0);
+        std::filesystem::create_directories(options.out_dir);
 
-    dds::Participant participant(
-        node::forTimeMode(dds::withDefaultIdentity(dds_options, "world"), scenario.simulation.mode), "usv_world");
-    int status = 0;
-    {
-      world::WorldNode node(scenario, participant, options);
-      status = node.run();
-      usv::node::exitIfTeardownHangs(status);  // the node's own teardown (its DDS writers) may hang on a lossy link
-    }                                          // its files are closed here
-    dds::endProcessWithoutTeardown(status);
-  });
+        dds::Participant participant(
+            node::forTimeMode(dds::withDefaultIdentity(dds_options, "world"), scenario.simulation.mode), "usv_world");
+        node::runNodeThenEnd([&] { return world::WorldNode(scenario, participant, options); });
+      });
 }
 }  // namespace
 }  // namespace usv
