@@ -14,10 +14,8 @@
 #include <thread>
 #include <vector>
 
-#include <fastrtps/attributes/LibrarySettingsAttributes.h>
-#include <fastrtps/xmlparser/XMLProfileManager.h>
-
 #include "usv/dds/obstacle_convert.hpp"
+#include "component_support.hpp"
 #include "usv/dds/participant.hpp"
 #include "usv/dds/publisher.hpp"
 #include "usv/dds/subscriber.hpp"
@@ -30,31 +28,13 @@ using namespace std::chrono_literals;
 namespace usv {
 namespace {
 
+using test::localhostOptions;
+using test::sourcePath;
+
 using test::fill;
 
 constexpr auto kMatchTimeout = 15s;
 constexpr auto kDataTimeout = 20s;
-
-// Writer and reader share this process; without this Fast DDS would hand samples over in
-// memory and the transports, fragmentation and resource limits would go untested.
-class NoIntraprocessDelivery : public ::testing::Environment {
- public:
-  void SetUp() override {
-    eprosima::fastrtps::LibrarySettingsAttributes settings;
-    settings.intraprocess_delivery = eprosima::fastrtps::INTRAPROCESS_OFF;
-    eprosima::fastrtps::xmlparser::XMLProfileManager::library_settings(settings);
-  }
-};
-const auto* const kEnvironment = ::testing::AddGlobalTestEnvironment(new NoIntraprocessDelivery);
-
-std::string sourcePath(const std::string& relative) { return std::string(USV_SOURCE_DIR) + "/" + relative; }
-
-dds::DdsOptions localhostOptions() {
-  dds::DdsOptions options;
-  options.profile_file = sourcePath("deploy/profiles/localhost.xml");
-  options.profile_source = "test";
-  return options;
-}
 
 dds::DdsOptions udpOnlyOptions() {
   dds::DdsOptions options;

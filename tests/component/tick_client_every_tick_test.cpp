@@ -9,9 +9,7 @@
 #include <future>
 #include <string>
 
-#include <fastrtps/attributes/LibrarySettingsAttributes.h>
-#include <fastrtps/xmlparser/XMLProfileManager.h>
-
+#include "component_support.hpp"
 #include "usv/dds/participant.hpp"
 #include "usv/dds/publisher.hpp"
 #include "usv/node/tick_client.hpp"
@@ -19,27 +17,11 @@
 namespace usv {
 namespace {
 
+using test::localhostOptions;
+
 using namespace std::chrono_literals;
 
-// Samples go through the transport, as between processes.
-class NoIntraprocessDelivery : public ::testing::Environment {
- public:
-  void SetUp() override {
-    eprosima::fastrtps::LibrarySettingsAttributes settings;
-    settings.intraprocess_delivery = eprosima::fastrtps::INTRAPROCESS_OFF;
-    eprosima::fastrtps::xmlparser::XMLProfileManager::library_settings(settings);
-  }
-};
-const auto* const kEnvironment = ::testing::AddGlobalTestEnvironment(new NoIntraprocessDelivery);
-
 constexpr auto kMatchTimeout = 10s;
-
-dds::DdsOptions localhostOptions() {
-  dds::DdsOptions options;
-  options.profile_file = std::string(USV_SOURCE_DIR) + "/deploy/profiles/localhost.xml";
-  options.profile_source = "test";
-  return options;
-}
 
 msg::FleetState fleet(std::uint64_t tick, bool finished = false) {
   msg::FleetState f;
