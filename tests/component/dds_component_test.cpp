@@ -427,10 +427,13 @@ TEST(Liveliness, ASilentCommandWriterLosesLivelinessAndRegainsItByWriting) {
   dds::Subscriber<dds::VesselCommandTopic> commands(world, 16, recorder.options());
   dds::Publisher<dds::VesselCommandTopic> publisher(agent, 16);
   ASSERT_TRUE(publisher.waitForMatched(1, kMatchTimeout));
+  // Fast DDS 2.9.1 starts the lease only once it has seen the writer alive, which a sample
+  // arriving before the reader's side of the match is complete misses (subscriber.cpp).
+  ASSERT_TRUE(commands.waitForMatched(1, kMatchTimeout));
   ASSERT_TRUE(publisher.write(command(9, 1)));
   ASSERT_TRUE(commands.waitForData(kDataTimeout));
 
-  // No write and no assert_liveliness: the 500 ms lease runs out.
+  // No more writes or assertions: the 500 ms lease runs out.
   ASSERT_TRUE(eventually([&] { return recorder.sawLost(9); }, kDataTimeout));
   EXPECT_GE(commands.counters().deadline_missed, 1u);
   EXPECT_GE(commands.counters().deadline_missed_by_key[9], 1u);

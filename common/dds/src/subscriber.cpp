@@ -1,6 +1,7 @@
 #include "usv/dds/subscriber.hpp"
 
 #include <cstdio>
+#include <optional>
 
 namespace usv::dds {
 
@@ -21,12 +22,24 @@ namespace usv::dds::detail {
 
 namespace fdds = eprosima::fastdds::dds;
 
+// A writer that goes away while reported alive is reported lost here when Fast DDS does
+// not: it says nothing for a writer it never saw alive (see on_liveliness_changed).
 void ReaderMonitor::on_subscription_matched(fdds::DataReader*, const fdds::SubscriptionMatchedStatus& info) {
+  std::optional<LivelinessEvent> lost;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     matched_ = info.current_count > 0 ? static_cast<std::size_t>(info.current_count) : 0;
-    if (info.current_count_change < 0) reported_alive_.erase(info.last_publication_handle);
+    if (info.current_count_change < 0) {
+      const auto reported = reported_alive_.find(info.last_publication_handle);
+      if (reported != reported_alive_.end() && reported->second) {
+        lost = livelinessEventLocked(info.last_publication_handle, false);
+        --lost->not_alive_writers;  // it is gone, not merely not alive
+      }
+      reported_alive_.erase(info.last_publication_handle);
+      countWritersLocked();
+    }
   }
+  if (lost && options_.on_liveliness_changed) options_.on_liveliness_changed(*lost);
   if (options_.on_writer_matched && info.current_count_change != 0) {
     options_.on_writer_matched(info.last_publication_handle, info.current_count_change > 0);
   }
@@ -46,12 +59,16 @@ void ReaderMonitor::on_requested_deadline_missed(fdds::DataReader*, const fdds::
   if (key != key_of_instance_.end()) counters_.deadline_missed_by_key[key->second] += status.total_count_change;
 }
 
-// Fast DDS 2.9.1 can miss a writer's "alive": BuiltinProtocols::addLocalReader matches
-// the new reader with known writers before it adds the reader to the WLP, so a sample in
-// that window makes the writer alive while no reader is listed to hear it, and later
-// samples change nothing. A sample is a MANUAL_BY_TOPIC writer's liveliness assertion,
+// Fast DDS 2.9.1 can miss a writer's first sample in two windows: BuiltinProtocols::
+// addLocalReader matches a new reader with known writers before it adds the reader to the
+// WLP (the writer turns alive while no reader is listed to hear it), and StatefulReader::
+// matched_writer_add lists a new writer before it adds the writer to the liveliness
+// manager (the sample's assertion finds no writer; Fast DDS starts the lease only at the
+// next sample or assertion). A sample is a MANUAL_BY_TOPIC writer's liveliness assertion,
 // so the first sample of a writer not reported alive reports it (reportWritersAliveBySample),
-// and Fast DDS's own "alive" for a writer already reported is not repeated.
+// and Fast DDS's own "alive" for a writer already reported is not repeated. A writer caught
+// in the second window that never writes or asserts again is reported lost only when it
+// goes away (on_subscription_matched), not when its lease would have ended.
 void ReaderMonitor::on_liveliness_changed(fdds::DataReader*, const fdds::LivelinessChangedStatus& status) {
   LivelinessEvent event;
   {
@@ -84,11 +101,16 @@ LivelinessEvent ReaderMonitor::livelinessEventLocked(const fdds::InstanceHandle_
     ++counters_.liveliness_lost;
     for (InstanceKey key : event.keys) ++counters_.liveliness_lost_by_key[key];
   }
-  for (const auto& [other, other_alive] : reported_alive_)
-    ++(other_alive ? event.alive_writers : event.not_alive_writers);
-  counters_.alive_writers = event.alive_writers;
-  counters_.not_alive_writers = event.not_alive_writers;
+  countWritersLocked();
+  event.alive_writers = counters_.alive_writers;
+  event.not_alive_writers = counters_.not_alive_writers;
   return event;
+}
+
+void ReaderMonitor::countWritersLocked() {
+  counters_.alive_writers = 0;
+  counters_.not_alive_writers = 0;
+  for (const auto& [writer, alive] : reported_alive_) ++(alive ? counters_.alive_writers : counters_.not_alive_writers);
 }
 
 void ReaderMonitor::reportWritersAliveBySample() {

@@ -156,6 +156,7 @@ class ReaderMonitor : public eprosima::fastdds::dds::DataReaderListener {
   std::map<eprosima::fastdds::dds::InstanceHandle_t, bool> reported_alive_;
   std::vector<eprosima::fastdds::dds::InstanceHandle_t> alive_by_sample_;
   LivelinessEvent livelinessEventLocked(const eprosima::fastdds::dds::InstanceHandle_t& writer, bool alive);
+  void countWritersLocked();
 };
 
 eprosima::fastdds::dds::DataReader* createReader(ParticipantCore& core, eprosima::fastdds::dds::TopicDescription& topic,
