@@ -37,3 +37,8 @@ endif()
 add_test(NAME unit.bench_tools
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_bench_tools.py --build-dir ${CMAKE_BINARY_DIR})
 set_tests_properties(unit.bench_tools PROPERTIES LABELS unit TIMEOUT 120)
+
+# What a lock-step tick costs in computation alone, in one process without DDS (issue 10,
+# item 4): the world's step, the coordinator's update, every agent's follower.
+usv_executable(tick_bench tick_bench.cpp)
+target_link_libraries(tick_bench PRIVATE usv::scenario_hunt usv::vessel_guidance usv::sim usv::cli usv::json)

@@ -164,18 +164,7 @@ dds::ReaderOptions WorldNode::commandReaderOptions(dds::Participant&) const {
 
 double WorldNode::wallSeconds() const { return steadySeconds() - start_wall_s_; }
 
-void WorldNode::publishMap() {
-  dds::ObstacleMapData map;
-  map.scenario_name = scenario_.name;
-  map.bounds_min = scenario_.map.bounds.min;
-  map.bounds_max = scenario_.map.bounds.max;
-  map.expansion_coefficient = scenario_.map.expansion_coefficient;
-  map.safety_margin_m = scenario_.map.safety_margin_m;
-  map.true_obstacles = scenario_.map.true_obstacles;
-  map.planning_obstacles = scenario_.map.planning_obstacles;
-  map.origin = scenario_.map.origin;
-  obstacle_map_.write(dds::toMessage(map));
-}
+void WorldNode::publishMap() { obstacle_map_.write(dds::toMessage(node::obstacleMapOf(scenario_))); }
 
 void WorldNode::publishTick(bool finished) {
   const std::uint64_t tick = world_.tick();

@@ -138,6 +138,19 @@ msg::Assignment toMessage(const hunt::SlotAssignment& a, hunt::Phase phase, std:
   return m;
 }
 
+dds::ObstacleMapData obstacleMapOf(const scenario::Scenario& scenario) {
+  dds::ObstacleMapData map;
+  map.scenario_name = scenario.name;
+  map.bounds_min = scenario.map.bounds.min;
+  map.bounds_max = scenario.map.bounds.max;
+  map.expansion_coefficient = scenario.map.expansion_coefficient;
+  map.safety_margin_m = scenario.map.safety_margin_m;
+  map.true_obstacles = scenario.map.true_obstacles;
+  map.planning_obstacles = scenario.map.planning_obstacles;
+  map.origin = scenario.map.origin;
+  return map;
+}
+
 msg::RunOutcome toMessage(sim::Outcome outcome) {
   switch (outcome) {
     case sim::Outcome::kRunning: return msg::OUTCOME_RUNNING;

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <optional>
 
+#include "usv/dds/obstacle_convert.hpp"
 #include "usv/dynamics/vessel_model.hpp"
 #include "usv/hunt/coordinator.hpp"
 #include "usv/idl/usv.h"
@@ -31,6 +32,8 @@ msg::Assignment toMessage(const hunt::SlotAssignment& assignment, hunt::Phase ph
                           std::uint64_t tick);
 
 msg::RunOutcome toMessage(sim::Outcome outcome);
+/// The content of usv/obstacle_map the world publishes for a scenario.
+dds::ObstacleMapData obstacleMapOf(const scenario::Scenario& scenario);
 const char* outcomeName(msg::RunOutcome outcome);
 
 }  // namespace usv::node
