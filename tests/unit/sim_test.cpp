@@ -1,7 +1,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
 
+#include "usv/collision/collision_world.hpp"
 #include "usv/sim/world_simulator.hpp"
 
 using namespace usv;
@@ -74,6 +78,62 @@ TEST(WorldSimulator, VesselVesselCollisionMarksBoth) {
   EXPECT_EQ(counts.vessel_vessel, 2u);
   EXPECT_EQ(counts.strategy(), 2u);
   EXPECT_EQ(counts.total(), 2u);
+}
+
+TEST(WorldSimulator, LeastVesselDistancesEqualEveryPairMeasuredEveryTick) {
+  // Nine USVs weaving about one another: the world skips the pairs too far apart to
+  // matter, and must still end with the minima of every pair measured at every tick.
+  std::string vessels;
+  for (int i = 0; i < 9; ++i) {
+    vessels += "  - {id: " + std::to_string(i + 1) + ", start: [" + std::to_string(-160 + 40 * (i % 3)) + ", " +
+               std::to_string(100 + 40 * (i / 3)) + "], heading_deg: " + std::to_string(40 * i) + "}\n";
+  }
+  const auto s = makeScenario("  route: [[200, 0]]\n", vessels);
+  sim::WorldSimulator world(s);
+  const collision::Footprint hull{s.vessel_limits.length_m, s.vessel_limits.beam_m};
+  std::vector<double> least(9, std::numeric_limits<double>::infinity());
+  double least_of_all = std::numeric_limits<double>::infinity();
+  const auto measure = [&] {
+    const auto& v = world.vessels();
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      for (std::size_t j = i + 1; j < v.size(); ++j) {
+        const double d = collision::CollisionWorld::hullDistance({v[i].state.position_m, v[i].state.heading_rad}, hull,
+                                                                 {v[j].state.position_m, v[j].state.heading_rad}, hull);
+        least[i] = std::min(least[i], d);
+        least[j] = std::min(least[j], d);
+        least_of_all = std::min(least_of_all, d);
+      }
+    }
+  };
+  measure();
+  for (int tick = 0; tick < 600; ++tick) {
+    for (std::uint16_t id = 1; id <= 9; ++id) {
+      // Each turns one way, then the other, at its own rate: paths cross near and far.
+      const double yaw_rate = 0.15 * std::sin(0.01 * tick * id + id);
+      world.applyCommand(id, ahead(3.0 + 0.5 * id, yaw_rate));
+    }
+    world.step();
+    measure();
+  }
+  for (std::size_t i = 0; i < 9; ++i) {
+    EXPECT_DOUBLE_EQ(world.vessels()[i].min_vessel_distance_m, least[i]) << "vessel " << world.vessels()[i].id;
+  }
+  EXPECT_DOUBLE_EQ(world.leastVesselSeparation().distance_m, least_of_all);
+  EXPECT_LT(least_of_all, 40.0);  // the run does bring vessels near one another
+
+  // Two USVs abreast 12 m apart, a third passing them 40 m off: its least distance comes
+  // from pairs whose other vessel already has a smaller one.
+  const auto s2 = makeScenario("  route: [[200, 0]]\n",
+                               "  - {id: 1, start: [-150, 200], heading_deg: 0}\n"
+                               "  - {id: 2, start: [-150, 212], heading_deg: 0}\n"
+                               "  - {id: 3, start: [50, 252], heading_deg: 180}\n");
+  sim::WorldSimulator abreast(s2);
+  for (int tick = 0; tick < 400; ++tick) {  // they pass at about tick 250
+    for (std::uint16_t id = 1; id <= 3; ++id) abreast.applyCommand(id, ahead(8.0));
+    abreast.step();
+  }
+  const double passing = abreast.findVessel(3)->min_vessel_distance_m;
+  EXPECT_NEAR(passing, 40.0 - s.vessel_limits.beam_m, 0.5);
 }
 
 TEST(WorldSimulator, TargetRunningOntoAnIslandIsNotTheStrategysCollision) {

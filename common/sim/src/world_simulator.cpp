@@ -87,6 +87,7 @@ WorldSimulator::WorldSimulator(const scenario::Scenario& scenario)
   target_.heading_rad = scenario.target.start_heading_rad;
   target_.surge_mps = scenario.target.speed_mps;
   least_separation_.distance_m = kInf;
+  vessel_reach_m_ = 0.5 * std::hypot(scenario.vessel_limits.length_m, scenario.vessel_limits.beam_m);
   updateClearances();
 }
 
@@ -212,26 +213,34 @@ void WorldSimulator::step() {
   decideOutcome();
 }
 
+// Hull-to-hull distances are exact (FCL) where they can matter: a pair of USVs whose
+// circumscribed circles are farther apart than both of their least distances so far cannot
+// touch nor lower either, so it is skipped (at 48 USVs most of the 1128 pairs).
 void WorldSimulator::updateClearances() {
   current_min_target_distance_m_ = kInf;
+  contacts_.resize(vessels_.size());
   for (std::size_t i = 0; i < vessels_.size(); ++i) {
     SimVessel& v = vessels_[i];
-    if (const auto nearest = true_world_.nearestToHull(poseOf(v.state), vessel_hull_)) {
-      v.min_obstacle_distance_m = std::min(v.min_obstacle_distance_m, nearest->distance_m);
-    }
-    const double to_target =
+    TickContacts& contact = contacts_[i];
+    contact.touching_later_vessels.clear();
+    contact.obstacle = true_world_.nearestToHull(poseOf(v.state), vessel_hull_);
+    if (contact.obstacle) v.min_obstacle_distance_m = std::min(v.min_obstacle_distance_m, contact.obstacle->distance_m);
+    contact.target_distance_m =
         collision::CollisionWorld::hullDistance(poseOf(v.state), vessel_hull_, poseOf(target_), target_hull_);
-    v.min_target_distance_m = std::min(v.min_target_distance_m, to_target);
+    v.min_target_distance_m = std::min(v.min_target_distance_m, contact.target_distance_m);
     if (v.status == VesselStatus::kActive || v.status == VesselStatus::kWaiting) {
-      current_min_target_distance_m_ = std::min(current_min_target_distance_m_, to_target);
+      current_min_target_distance_m_ = std::min(current_min_target_distance_m_, contact.target_distance_m);
     }
     for (std::size_t j = i + 1; j < vessels_.size(); ++j) {
       SimVessel& w = vessels_[j];
+      const double lower_bound = geom::distance(v.state.position_m, w.state.position_m) - 2.0 * vessel_reach_m_;
+      if (lower_bound > 0.0 && lower_bound >= std::max(v.min_vessel_distance_m, w.min_vessel_distance_m)) continue;
       const double d =
           collision::CollisionWorld::hullDistance(poseOf(v.state), vessel_hull_, poseOf(w.state), vessel_hull_);
       v.min_vessel_distance_m = std::min(v.min_vessel_distance_m, d);
       w.min_vessel_distance_m = std::min(w.min_vessel_distance_m, d);
       if (d < least_separation_.distance_m) least_separation_ = {d, v.id, w.id, simTime_s()};
+      if (d <= 0.0) contact.touching_later_vessels.push_back(j);
     }
   }
 }
@@ -248,23 +257,21 @@ void WorldSimulator::detectCollisions() {
   for (std::size_t i = 0; i < vessels_.size(); ++i) {
     SimVessel& v = vessels_[i];
     if (v.status == VesselStatus::kCollided) continue;
-    if (const auto hit = true_world_.hullCollision(poseOf(v.state), vessel_hull_)) {
-      collide(v, CollisionEvent::Kind::kVesselObstacle, true_world_.obstacle(*hit).name());
+    const TickContacts& contact = contacts_[i];
+    if (contact.obstacle && contact.obstacle->distance_m <= 0.0) {
+      collide(v, CollisionEvent::Kind::kVesselObstacle, true_world_.obstacle(contact.obstacle->index).name());
       continue;
     }
-    if (collision::CollisionWorld::hullDistance(poseOf(v.state), vessel_hull_, poseOf(target_), target_hull_) <= 0.0) {
+    if (contact.target_distance_m <= 0.0) {
       collide(v, CollisionEvent::Kind::kVesselTarget, "target");
       continue;
     }
-    for (std::size_t j = i + 1; j < vessels_.size(); ++j) {
+    for (std::size_t j : contact.touching_later_vessels) {
       SimVessel& w = vessels_[j];
       if (w.status == VesselStatus::kCollided) continue;
-      if (collision::CollisionWorld::hullDistance(poseOf(v.state), vessel_hull_, poseOf(w.state), vessel_hull_) <=
-          0.0) {
-        collide(v, CollisionEvent::Kind::kVesselVessel, "vessel " + std::to_string(w.id));
-        collide(w, CollisionEvent::Kind::kVesselVessel, "vessel " + std::to_string(v.id));
-        break;
-      }
+      collide(v, CollisionEvent::Kind::kVesselVessel, "vessel " + std::to_string(w.id));
+      collide(w, CollisionEvent::Kind::kVesselVessel, "vessel " + std::to_string(v.id));
+      break;
     }
   }
   if (!target_collided_) {

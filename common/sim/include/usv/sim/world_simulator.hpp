@@ -162,6 +162,14 @@ class WorldSimulator {
   std::uint32_t rejected_commands_ = 0;
   double current_min_target_distance_m_ = 0.0;
   LeastSeparation least_separation_;
+  // Contacts of the current tick, found by updateClearances() for detectCollisions().
+  struct TickContacts {
+    std::optional<collision::NearestObstacle> obstacle;
+    double target_distance_m = 0.0;
+    std::vector<std::size_t> touching_later_vessels;  // indices j > own index, ascending
+  };
+  std::vector<TickContacts> contacts_;
+  double vessel_reach_m_ = 0.0;  // a hull's circumradius: two hulls farther apart than twice it cannot touch
 };
 
 }  // namespace usv::sim
