@@ -13,7 +13,7 @@ usv_library(usv_planner usv::planner
   src/visibility_graph.cpp
 )
 target_include_directories(usv_planner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(usv_planner PUBLIC usv::geometry PRIVATE usv::collision usv::plot)
+target_link_libraries(usv_planner PUBLIC usv::geometry usv::settings PRIVATE usv::collision usv::plot)
 
 usv_executable(usv_plan tools/usv_plan.cpp)
 target_link_libraries(usv_plan PRIVATE usv::planner usv::scenario usv::cli usv::json)

@@ -1,4 +1,5 @@
-// The settings tables of the libraries (hunt::huntSettingsFields, guidance::apfParamsFields)
+// The settings tables of the libraries (planner::plannerConfigFields, hunt::huntSettingsFields,
+// guidance::apfParamsFields)
 // are what the scenario loader reads: docs/scenario.md's rows must say the same key, unit,
 // range and default, and the loader must refuse every out-of-range value naming the key.
 #include <gtest/gtest.h>
@@ -11,6 +12,7 @@
 
 #include "usv/guidance/apf_params.hpp"
 #include "usv/hunt/hunt_settings.hpp"
+#include "usv/planner/planner_config.hpp"
 #include "usv/scenario/scenario.hpp"
 
 namespace usv {
@@ -61,18 +63,22 @@ void expectDocumented(const std::string& section, const settings::FieldTable<Set
   }
 }
 
-TEST(SettingsDoc, HuntRowsOfTheDocsAreTheTables) {
+TEST(SettingsDoc, PlannerAndHuntRowsOfTheDocsAreTheTables) {
   std::map<std::string, std::vector<std::string>> rows = documentedRows();
   ASSERT_FALSE(rows.empty()) << "no settings rows found in docs/scenario.md";
+  expectDocumented("planner", planner::plannerConfigFields(), rows);
   expectDocumented("hunt", hunt::huntSettingsFields(), rows);
   expectDocumented("hunt.apf", guidance::apfParamsFields(), rows);
-  // What is left under hunt. is documented but read by no table: the loader would refuse it.
+  // What is left of these sections is documented but read by no table: the loader would refuse it.
   for (const auto& [key, cells] : rows) {
-    EXPECT_NE(key.rfind("hunt.", 0), 0u) << "docs/scenario.md documents " << key << ", which no settings table holds";
+    for (const char* section : {"planner.", "hunt."}) {
+      EXPECT_NE(key.rfind(section, 0), 0u) << "docs/scenario.md documents " << key << ", which no settings table holds";
+    }
   }
 }
 
 TEST(SettingsDoc, DegreesAreRadiansInTheStructs) {
+  for (const auto& f : planner::plannerConfigFields()) EXPECT_EQ(f.conversion, settings::Conversion::kNone) << f.key;
   for (const auto& f : hunt::huntSettingsFields()) {
     const std::string key = f.key;
     const bool degrees = key.size() > 4 && key.compare(key.size() - 4, 4, "_deg") == 0;
@@ -113,6 +119,7 @@ void expectRangesRefused(const std::string& section, const settings::FieldTable<
 }
 
 TEST(SettingsDoc, TheLoaderRefusesEveryOutOfRangeValueNamingKeyAndRange) {
+  expectRangesRefused("planner", planner::plannerConfigFields());
   expectRangesRefused("hunt", hunt::huntSettingsFields());
   expectRangesRefused("hunt.apf", guidance::apfParamsFields());
 }
@@ -129,6 +136,20 @@ TEST(SettingsDoc, TheLoaderReadsEveryTableSettingInTheFilesUnit) {
                 1e-12)
         << key;
   }
+  for (const auto& f : planner::plannerConfigFields()) {
+    if (f.isChoice()) continue;
+    const std::string key = std::string("planner.") + f.key;
+    const planner::PlannerConfig defaults;
+    const scenario::Scenario s =
+        scenario::parseScenario(std::string(kBase) + yamlSetting(key, f.valueText(defaults)) + "\n", "x.yaml");
+    EXPECT_NEAR(f.number(const_cast<planner::PlannerConfig&>(s.planner)),
+                f.number(const_cast<planner::PlannerConfig&>(defaults)), 1e-12)
+        << key;
+  }
+  const scenario::Scenario astar =
+      scenario::parseScenario(std::string(kBase) + "planner: {method: astar, heuristic: octile}\n", "x.yaml");
+  EXPECT_EQ(astar.planner.method, planner::Method::kAStar);
+  EXPECT_EQ(astar.planner.heuristic, planner::Heuristic::kOctile);
   const scenario::Scenario apf =
       scenario::parseScenario(std::string(kBase) + "hunt: {strategy: apf, apf: {vessel_gain_mps: 7}}\n", "x.yaml");
   EXPECT_EQ(apf.hunt.strategy, hunt::Strategy::kApf);

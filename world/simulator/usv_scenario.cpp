@@ -50,7 +50,8 @@ int main(int argc, char** argv) {
               << "  target: " << scenario::toString(s.target.behaviour) << " at " << s.target.speed_mps << " m/s\n"
               << "  simulation: " << scenario::toString(s.simulation.mode) << ", step " << s.simulation.step_s
               << " s, limit " << s.simulation.time_limit_s << " s\n"
-              << "  hunt settings (docs/scenario.md; defaults derived at load filled in):\n";
+              << "  settings (docs/scenario.md; defaults derived at load filled in):\n";
+    settings::printSettings(std::cout, "planner", planner::plannerConfigFields(), s.planner);
     settings::printSettings(std::cout, "hunt", hunt::huntSettingsFields(), s.hunt);
     settings::printSettings(std::cout, "hunt.apf", guidance::apfParamsFields(), s.apf);
     return 0;

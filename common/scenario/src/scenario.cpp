@@ -31,7 +31,6 @@ constexpr double kMaxHullLength_m = 500.0;  // the largest ships are ~460 m
 constexpr double kMaxHullBeam_m = 100.0;
 constexpr double kMaxHuntLength_m = 1.0e5;  // radii, ranges, trigger distances: 100 km
 constexpr double kMaxTolerance_m = 1.0e4;
-constexpr double kMaxResolution_m = 50.0;  // coarsest planner grid cell
 
 /// The GeoJSON path as written, resolved against the scenario file's directory.
 std::string resolveNextTo(const std::string& scenario_origin, const std::string& path) {
@@ -122,24 +121,6 @@ MapConfig parseMap(const MapReader& r) {
   parseGeodetic(r, map, names);
   map.planning_obstacles = geom::expandForPlanning(map.true_obstacles, map.expansion_coefficient, map.safety_margin_m);
   return map;
-}
-
-planner::PlannerConfig parsePlanner(const MapReader& r) {
-  planner::PlannerConfig p;
-  const std::string method = r.choice("method", {"proposed", "bspline", "astar"}, "proposed");
-  p.method = method == "proposed"  ? planner::Method::kProposed
-             : method == "bspline" ? planner::Method::kBSpline
-                                   : planner::Method::kAStar;
-  p.heuristic = r.choice("heuristic", {"euclidean", "octile"}, "euclidean") == "euclidean"
-                    ? planner::Heuristic::kEuclidean
-                    : planner::Heuristic::kOctile;
-  p.resolution_m = r.number("resolution_m", Range::closed(0.1, kMaxResolution_m), p.resolution_m);
-  p.turning_radius_m = r.number("turning_radius_m", Range::aboveUpTo(0.0, 1.0e4), p.turning_radius_m);
-  p.smoothing_square_half_side_m =
-      r.number("smoothing_square_half_side_m", Range::aboveUpTo(0.0, 1.0e3), p.smoothing_square_half_side_m);
-  p.budget_ms = r.number("budget_ms", Range::closed(0.0, 60000.0), p.budget_ms);
-  p.sample_spacing_m = r.number("sample_spacing_m", Range::closed(0.01, 0.5), p.sample_spacing_m);
-  return p;
 }
 
 dynamics::VesselLimits parseLimits(const MapReader& r, dynamics::VesselLimits limits) {
@@ -237,6 +218,12 @@ std::set<std::string> readFields(const MapReader& section, const settings::Field
   return given;
 }
 
+planner::PlannerConfig parsePlanner(const MapReader& r) {
+  planner::PlannerConfig p;
+  readFields(r, planner::plannerConfigFields(), p);
+  return p;
+}
+
 /// The `hunt:` section: the table's settings, the defaults derived from the fleet and the
 /// target, and the conditions between settings.
 hunt::HuntSettings parseHunt(const MapReader& r, const Scenario& s) {
@@ -320,16 +307,16 @@ void checkPlannerGrid(const MapReader& map_reader, const MapReader& planner_read
   const auto whole = [](double v) { return static_cast<unsigned long long>(v); };
   std::ostringstream out;
   out << "the planner's grid over map.bounds (" << width << " m x " << height << " m) ";
-  if (finest > kMaxResolution_m) {
-    out << "would have " << whole(cellsFor(kMaxResolution_m)) << " cells even at the coarsest planner.resolution_m of "
-        << kMaxResolution_m << " m; allowed at most " << limits::kMaxPlannerGridCells << " ("
-        << limits::kMaxPlannerGridCellsText << ") cells: make the map smaller";
+  if (finest > planner::kMaxResolution_m) {
+    out << "would have " << whole(cellsFor(planner::kMaxResolution_m))
+        << " cells even at the coarsest planner.resolution_m of " << planner::kMaxResolution_m << " m; allowed at most "
+        << limits::kMaxPlannerGridCells << " (" << limits::kMaxPlannerGridCellsText << ") cells: make the map smaller";
   } else {
     out << "at " << resolution_m << " m cells would have " << whole(std::ceil(width / resolution_m - 1e-9)) << " x "
         << whole(std::ceil(height / resolution_m - 1e-9)) << " = " << whole(cells) << " cells; allowed at most "
         << limits::kMaxPlannerGridCells << " (" << limits::kMaxPlannerGridCellsText
         << ") cells, 2 bits each in a grid file the planning processes of a host share; "
-        << "allowed resolution_m for this map: [" << finest << ", " << kMaxResolution_m << "]";
+        << "allowed resolution_m for this map: [" << finest << ", " << planner::kMaxResolution_m << "]";
   }
   planner_reader.fail("resolution_m", out.str());
 }

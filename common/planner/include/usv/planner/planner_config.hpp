@@ -1,9 +1,13 @@
 #pragma once
-// Parameters of the path planner, as read from a scenario's `planner:` section.
-// Plain data with defaults; the scenario loader checks every range once, at load time,
-// and usv::planner::Planner checks them again at construction (throwing).
+// Parameters of the path planner, as read from a scenario's `planner:` section, declared
+// once: the struct and its field table (the scenario loader reads the section from it,
+// usv_scenario prints it, a unit test holds docs/scenario.md to it). Plain data with
+// defaults; usv::planner::Planner checks the ranges again at construction (throwing).
+// Header-only, so that the scenario loader reads them without linking the planner.
 
 #include <cstddef>
+
+#include "usv/settings/field_table.hpp"
 
 namespace usv::planner {
 
@@ -34,5 +38,60 @@ struct PlannerConfig {
   /// Expansion budget of the grid search (in addition to the time budget).
   std::size_t max_expansions = static_cast<std::size_t>(-1);
 };
+
+/// Coarsest grid cell a scenario may ask for, m.
+constexpr double kMaxResolution_m = 50.0;
+
+inline const settings::FieldTable<PlannerConfig>& plannerConfigFields() {
+  using settings::Range;
+  using P = PlannerConfig;
+  const auto field = [](const char* key, const char* unit, Range range, double& (*at)(P&), const char* doc) {
+    settings::Field<P> f;
+    f.key = key;
+    f.unit = unit;
+    f.range = range;
+    f.number = at;
+    f.doc = doc;
+    return f;
+  };
+  const auto choice = [](const char* key, std::vector<const char*> names, std::size_t (*get)(const P&),
+                         void (*set)(P&, std::size_t), const char* doc) {
+    settings::Field<P> f;
+    f.key = key;
+    f.choices = std::move(names);
+    f.get_choice = get;
+    f.set_choice = set;
+    f.doc = doc;
+    return f;
+  };
+  const auto with_note = [](settings::Field<P> f, const char* note) {
+    f.range_note = note;
+    return f;
+  };
+  // One setting per entry, laid out as a table; choices in the order of the enums' values.
+  // clang-format off
+  static const settings::FieldTable<PlannerConfig> table = {
+      choice("method", {"proposed", "bspline", "astar"},
+             [](const P& p) { return static_cast<std::size_t>(p.method); },
+             [](P& p, std::size_t i) { p.method = static_cast<Method>(i); }, "path planner of the agents"),
+      choice("heuristic", {"euclidean", "octile"},
+             [](const P& p) { return static_cast<std::size_t>(p.heuristic); },
+             [](P& p, std::size_t i) { p.heuristic = static_cast<Heuristic>(i); }, "A* heuristic (Eq. 2)"),
+      with_note(field("resolution_m", "m", Range::closed(0.1, kMaxResolution_m),
+                      [](P& p) -> double& { return p.resolution_m; }, "grid cell side"),
+                "and at most 2^27 cells over the map"),
+      with_note(field("turning_radius_m", "m", Range::aboveUpTo(0.0, 1.0e4),
+                      [](P& p) -> double& { return p.turning_radius_m; }, "radius Ro of the smoothing arcs"),
+                "and at least vessel_model.max_surge_mps / max_yaw_rate_radps"),
+      field("smoothing_square_half_side_m", "m", Range::aboveUpTo(0.0, 1.0e3),
+            [](P& p) -> double& { return p.smoothing_square_half_side_m; }, "Rs of Algorithm 1"),
+      field("budget_ms", "ms", Range::closed(0.0, 60000.0), [](P& p) -> double& { return p.budget_ms; },
+            "time budget of one query (real time; lock-step runs plan to completion)"),
+      field("sample_spacing_m", "m", Range::closed(0.01, 0.5), [](P& p) -> double& { return p.sample_spacing_m; },
+            "spacing of the sampled path"),
+  };
+  // clang-format on
+  return table;
+}
 
 }  // namespace usv::planner
