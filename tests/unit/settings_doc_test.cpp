@@ -63,15 +63,16 @@ void expectDocumented(const std::string& section, const settings::FieldTable<Set
   }
 }
 
-TEST(SettingsDoc, PlannerAndHuntRowsOfTheDocsAreTheTables) {
+TEST(SettingsDoc, SimulationPlannerAndHuntRowsOfTheDocsAreTheTables) {
   std::map<std::string, std::vector<std::string>> rows = documentedRows();
   ASSERT_FALSE(rows.empty()) << "no settings rows found in docs/scenario.md";
+  expectDocumented("simulation", scenario::simulationFields(), rows);
   expectDocumented("planner", planner::plannerConfigFields(), rows);
   expectDocumented("hunt", hunt::huntSettingsFields(), rows);
   expectDocumented("hunt.apf", guidance::apfParamsFields(), rows);
   // What is left of these sections is documented but read by no table: the loader would refuse it.
   for (const auto& [key, cells] : rows) {
-    for (const char* section : {"planner.", "hunt."}) {
+    for (const char* section : {"simulation.", "planner.", "hunt."}) {
       EXPECT_NE(key.rfind(section, 0), 0u) << "docs/scenario.md documents " << key << ", which no settings table holds";
     }
   }
@@ -119,6 +120,7 @@ void expectRangesRefused(const std::string& section, const settings::FieldTable<
 }
 
 TEST(SettingsDoc, TheLoaderRefusesEveryOutOfRangeValueNamingKeyAndRange) {
+  expectRangesRefused("simulation", scenario::simulationFields());
   expectRangesRefused("planner", planner::plannerConfigFields());
   expectRangesRefused("hunt", hunt::huntSettingsFields());
   expectRangesRefused("hunt.apf", guidance::apfParamsFields());
@@ -146,6 +148,18 @@ TEST(SettingsDoc, TheLoaderReadsEveryTableSettingInTheFilesUnit) {
                 f.number(const_cast<planner::PlannerConfig&>(defaults)), 1e-12)
         << key;
   }
+  for (const auto& f : scenario::simulationFields()) {
+    if (f.isChoice()) continue;
+    const std::string key = std::string("simulation.") + f.key;
+    const scenario::SimulationConfig defaults;
+    const scenario::Scenario s =
+        scenario::parseScenario(std::string(kBase) + yamlSetting(key, f.valueText(defaults)) + "\n", "x.yaml");
+    EXPECT_NEAR(f.number(const_cast<scenario::SimulationConfig&>(s.simulation)),
+                f.number(const_cast<scenario::SimulationConfig&>(defaults)), 1e-12)
+        << key;
+  }
+  EXPECT_EQ(scenario::parseScenario(std::string(kBase) + "simulation: {mode: realtime}\n", "x.yaml").simulation.mode,
+            scenario::TimeMode::kRealTime);
   const scenario::Scenario astar =
       scenario::parseScenario(std::string(kBase) + "planner: {method: astar, heuristic: octile}\n", "x.yaml");
   EXPECT_EQ(astar.planner.method, planner::Method::kAStar);

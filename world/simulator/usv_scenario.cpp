@@ -51,6 +51,7 @@ int main(int argc, char** argv) {
               << "  simulation: " << scenario::toString(s.simulation.mode) << ", step " << s.simulation.step_s
               << " s, limit " << s.simulation.time_limit_s << " s\n"
               << "  settings (docs/scenario.md; defaults derived at load filled in):\n";
+    settings::printSettings(std::cout, "simulation", scenario::simulationFields(), s.simulation);
     settings::printSettings(std::cout, "planner", planner::plannerConfigFields(), s.planner);
     settings::printSettings(std::cout, "hunt", hunt::huntSettingsFields(), s.hunt);
     settings::printSettings(std::cout, "hunt.apf", guidance::apfParamsFields(), s.apf);

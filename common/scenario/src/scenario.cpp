@@ -171,19 +171,6 @@ TargetSpec parseTarget(const MapReader& r) {
   return t;
 }
 
-SimulationConfig parseSimulation(const MapReader& r) {
-  SimulationConfig s;
-  s.mode =
-      r.choice("mode", {"lockstep", "realtime"}, "lockstep") == "lockstep" ? TimeMode::kLockStep : TimeMode::kRealTime;
-  s.step_s = r.number("step_s", Range::closed(0.001, 1.0), s.step_s);
-  s.time_limit_s = r.number("time_limit_s", Range::closed(1.0, 86400.0), s.time_limit_s);
-  s.state_rate_hz = r.number("state_rate_hz", Range::closed(0.1, 1000.0), s.state_rate_hz);
-  s.agent_silence_timeout_s = r.number("agent_silence_timeout_s", Range::closed(0.5, 600.0), s.agent_silence_timeout_s);
-  s.startup_timeout_s = r.number("startup_timeout_s", Range::closed(1.0, 600.0), s.startup_timeout_s);
-  s.boundary_margin_m = r.number("boundary_margin_m", Range::closed(0.0, kMaxHuntLength_m), s.boundary_margin_m);
-  return s;
-}
-
 /// Reads the settings of `fields` that the file gives into `into` (the others keep the
 /// struct's value) and returns the keys given. Each value is checked against its range as
 /// it is read; a key "m.k" is k of the nested mapping m (one level), whose unknown keys
@@ -216,6 +203,12 @@ std::set<std::string> readFields(const MapReader& section, const settings::Field
   }
   for (const auto& [mapping, reader] : nested) reader.rejectUnknownKeys();
   return given;
+}
+
+SimulationConfig parseSimulation(const MapReader& r) {
+  SimulationConfig s;
+  readFields(r, simulationFields(), s);
+  return s;
 }
 
 planner::PlannerConfig parsePlanner(const MapReader& r) {
@@ -567,6 +560,49 @@ const char* toString(TargetBehaviour behaviour) {
   }
   return "route";
 }
+const settings::FieldTable<SimulationConfig>& simulationFields() {
+  using settings::Range;
+  using S = SimulationConfig;
+  const auto field = [](const char* key, const char* unit, Range range, double& (*at)(S&), const char* doc) {
+    settings::Field<S> f;
+    f.key = key;
+    f.unit = unit;
+    f.range = range;
+    f.number = at;
+    f.doc = doc;
+    return f;
+  };
+  settings::Field<S> mode;
+  mode.key = "mode";
+  mode.choices = {"lockstep", "realtime"};
+  mode.get_choice = [](const S& s) { return static_cast<std::size_t>(s.mode); };
+  mode.set_choice = [](S& s, std::size_t i) { s.mode = static_cast<TimeMode>(i); };
+  mode.doc = "lock-step: tick k+1 only when every live agent answered tick k";
+  settings::Field<S> margin = field(
+      "boundary_margin_m", "m", Range::closed(0.0, kMaxHuntLength_m),
+      [](S& s) -> double& { return s.boundary_margin_m; }, "the target has escaped within this of the boundary");
+  margin.range_note = "and below half the map's smaller side";
+  // One setting per entry, laid out as a table.
+  // clang-format off
+  static const settings::FieldTable<SimulationConfig> table = {
+      mode,
+      field("step_s", "s", Range::closed(0.001, 1.0), [](S& s) -> double& { return s.step_s; },
+            "tick length (integration sub-steps of at most 10 ms inside)"),
+      field("time_limit_s", "s", Range::closed(1.0, 86400.0), [](S& s) -> double& { return s.time_limit_s; },
+            "the run ends as timeout at this sim time"),
+      field("state_rate_hz", "Hz", Range::closed(0.1, 1000.0), [](S& s) -> double& { return s.state_rate_hz; },
+            "real-time mode: state publication rate"),
+      field("agent_silence_timeout_s", "s", Range::closed(0.5, 600.0),
+            [](S& s) -> double& { return s.agent_silence_timeout_s; },
+            "lock-step: an agent silent this long (wall clock) is marked lost"),
+      field("startup_timeout_s", "s", Range::closed(1.0, 600.0), [](S& s) -> double& { return s.startup_timeout_s; },
+            "wall time for the next agent to join"),
+      margin,
+  };
+  // clang-format on
+  return table;
+}
+
 const char* toString(TimeMode mode) { return mode == TimeMode::kLockStep ? "lockstep" : "realtime"; }
 const char* toString(VesselSource source) { return source == VesselSource::kSimulated ? "simulated" : "external"; }
 }  // namespace usv::scenario

@@ -92,6 +92,9 @@ struct SimulationConfig {
   double boundary_margin_m = 5.0;   // the target escapes within this of the boundary, m
 };
 
+/// The `simulation:` section's field table (docs/scenario.md's rows are held to it).
+const settings::FieldTable<SimulationConfig>& simulationFields();
+
 /// The water itself (docs/scenario.md, environment): the current every hull and the target
 /// drift with; agents and the coordinator read it from the same scenario file.
 struct EnvironmentConfig {
