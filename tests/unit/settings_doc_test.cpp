@@ -126,38 +126,25 @@ TEST(SettingsDoc, TheLoaderRefusesEveryOutOfRangeValueNamingKeyAndRange) {
   expectRangesRefused("hunt.apf", guidance::apfParamsFields());
 }
 
-TEST(SettingsDoc, TheLoaderReadsEveryTableSettingInTheFilesUnit) {
-  // Every setting given at its default (in the file's unit) reads back as the default.
-  for (const auto& f : hunt::huntSettingsFields()) {
+/// Every number of the table given at its default (in the file's unit) reads back as the
+/// default into the scenario's `member`.
+template <class Settings>
+void expectDefaultsReadBack(const std::string& section, const settings::FieldTable<Settings>& fields,
+                            Settings scenario::Scenario::*member) {
+  const Settings defaults;
+  for (const settings::Field<Settings>& f : fields) {
     if (f.isChoice() || f.derived_default) continue;
-    const std::string key = std::string("hunt.") + f.key;
-    const hunt::HuntSettings defaults;
-    const scenario::Scenario s =
+    const std::string key = section + "." + f.key;
+    scenario::Scenario s =
         scenario::parseScenario(std::string(kBase) + yamlSetting(key, f.valueText(defaults)) + "\n", "x.yaml");
-    EXPECT_NEAR(f.number(const_cast<hunt::HuntSettings&>(s.hunt)), f.number(const_cast<hunt::HuntSettings&>(defaults)),
-                1e-12)
-        << key;
+    EXPECT_NEAR(f.number(s.*member), f.number(const_cast<Settings&>(defaults)), 1e-12) << key;
   }
-  for (const auto& f : planner::plannerConfigFields()) {
-    if (f.isChoice()) continue;
-    const std::string key = std::string("planner.") + f.key;
-    const planner::PlannerConfig defaults;
-    const scenario::Scenario s =
-        scenario::parseScenario(std::string(kBase) + yamlSetting(key, f.valueText(defaults)) + "\n", "x.yaml");
-    EXPECT_NEAR(f.number(const_cast<planner::PlannerConfig&>(s.planner)),
-                f.number(const_cast<planner::PlannerConfig&>(defaults)), 1e-12)
-        << key;
-  }
-  for (const auto& f : scenario::simulationFields()) {
-    if (f.isChoice()) continue;
-    const std::string key = std::string("simulation.") + f.key;
-    const scenario::SimulationConfig defaults;
-    const scenario::Scenario s =
-        scenario::parseScenario(std::string(kBase) + yamlSetting(key, f.valueText(defaults)) + "\n", "x.yaml");
-    EXPECT_NEAR(f.number(const_cast<scenario::SimulationConfig&>(s.simulation)),
-                f.number(const_cast<scenario::SimulationConfig&>(defaults)), 1e-12)
-        << key;
-  }
+}
+
+TEST(SettingsDoc, TheLoaderReadsEveryTableSettingInTheFilesUnit) {
+  expectDefaultsReadBack("hunt", hunt::huntSettingsFields(), &scenario::Scenario::hunt);
+  expectDefaultsReadBack("planner", planner::plannerConfigFields(), &scenario::Scenario::planner);
+  expectDefaultsReadBack("simulation", scenario::simulationFields(), &scenario::Scenario::simulation);
   EXPECT_EQ(scenario::parseScenario(std::string(kBase) + "simulation: {mode: realtime}\n", "x.yaml").simulation.mode,
             scenario::TimeMode::kRealTime);
   const scenario::Scenario astar =

@@ -24,20 +24,10 @@ constexpr double kMaxDuration_s = 3600.0;
 
 Field number(const char* key, const char* unit, Range range, double& (*at)(HuntSettings&), const char* doc,
              Conversion conversion = Conversion::kNone) {
-  Field f;
-  f.key = key;
-  f.unit = unit;
-  f.doc = doc;
-  f.number = at;
-  f.range = range;
-  f.conversion = conversion;
-  return f;
+  return settings::numberField(key, unit, range, at, doc, conversion);
 }
 
-Field withNote(Field f, const char* range_note) {
-  f.range_note = range_note;
-  return f;
-}
+using settings::withNote;
 
 Field derived(Field f, const char* derived_default) {
   f.derived_default = derived_default;
@@ -45,13 +35,12 @@ Field derived(Field f, const char* derived_default) {
 }
 
 Field strategyField() {
-  Field f;
-  f.key = "strategy";
-  f.doc = "coordination strategy (docs/paper-mapping.md, Hunting)";
-  f.choices = {"paper", "approaching", "apf"};  // in the order of Strategy's values
-  f.get_choice = [](const HuntSettings& h) { return static_cast<std::size_t>(h.strategy); };
-  f.set_choice = [](HuntSettings& h, std::size_t i) { h.strategy = static_cast<Strategy>(i); };
-  return f;
+  // In the order of Strategy's values.
+  return settings::choiceField<HuntSettings>(
+      "strategy", {"paper", "approaching", "apf"},
+      [](const HuntSettings& h) { return static_cast<std::size_t>(h.strategy); },
+      [](HuntSettings& h, std::size_t i) { h.strategy = static_cast<Strategy>(i); },
+      "coordination strategy (docs/paper-mapping.md, Hunting)");
 }
 
 settings::FieldTable<HuntSettings> makeTable() {

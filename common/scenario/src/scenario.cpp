@@ -563,21 +563,11 @@ const char* toString(TargetBehaviour behaviour) {
 const settings::FieldTable<SimulationConfig>& simulationFields() {
   using settings::Range;
   using S = SimulationConfig;
-  const auto field = [](const char* key, const char* unit, Range range, double& (*at)(S&), const char* doc) {
-    settings::Field<S> f;
-    f.key = key;
-    f.unit = unit;
-    f.range = range;
-    f.number = at;
-    f.doc = doc;
-    return f;
-  };
-  settings::Field<S> mode;
-  mode.key = "mode";
-  mode.choices = {"lockstep", "realtime"};
-  mode.get_choice = [](const S& s) { return static_cast<std::size_t>(s.mode); };
-  mode.set_choice = [](S& s, std::size_t i) { s.mode = static_cast<TimeMode>(i); };
-  mode.doc = "lock-step: tick k+1 only when every live agent answered tick k";
+  const auto field = [](auto... args) { return settings::numberField<S>(args...); };
+  const settings::Field<S> mode = settings::choiceField<S>(
+      "mode", {"lockstep", "realtime"}, [](const S& s) { return static_cast<std::size_t>(s.mode); },
+      [](S& s, std::size_t i) { s.mode = static_cast<TimeMode>(i); },
+      "lock-step: tick k+1 only when every live agent answered tick k");
   settings::Field<S> margin = field(
       "boundary_margin_m", "m", Range::closed(0.0, kMaxHuntLength_m),
       [](S& s) -> double& { return s.boundary_margin_m; }, "the target has escaped within this of the boundary");

@@ -17,15 +17,7 @@ struct ApfParams {
 inline const settings::FieldTable<ApfParams>& apfParamsFields() {
   using settings::Range;
   using A = ApfParams;
-  const auto field = [](const char* key, const char* unit, Range range, double& (*at)(A&), const char* doc) {
-    settings::Field<A> f;
-    f.key = key;
-    f.unit = unit;
-    f.range = range;
-    f.number = at;
-    f.doc = doc;
-    return f;
-  };
+  const auto field = [](auto... args) { return settings::numberField<A>(args...); };
   // One setting per entry, laid out as a table.
   // clang-format off
   static const settings::FieldTable<ApfParams> table = {

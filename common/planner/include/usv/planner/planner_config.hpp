@@ -45,29 +45,9 @@ constexpr double kMaxResolution_m = 50.0;
 inline const settings::FieldTable<PlannerConfig>& plannerConfigFields() {
   using settings::Range;
   using P = PlannerConfig;
-  const auto field = [](const char* key, const char* unit, Range range, double& (*at)(P&), const char* doc) {
-    settings::Field<P> f;
-    f.key = key;
-    f.unit = unit;
-    f.range = range;
-    f.number = at;
-    f.doc = doc;
-    return f;
-  };
-  const auto choice = [](const char* key, std::vector<const char*> names, std::size_t (*get)(const P&),
-                         void (*set)(P&, std::size_t), const char* doc) {
-    settings::Field<P> f;
-    f.key = key;
-    f.choices = std::move(names);
-    f.get_choice = get;
-    f.set_choice = set;
-    f.doc = doc;
-    return f;
-  };
-  const auto with_note = [](settings::Field<P> f, const char* note) {
-    f.range_note = note;
-    return f;
-  };
+  const auto field = [](auto... args) { return settings::numberField<P>(args...); };
+  const auto choice = settings::choiceField<P>;
+  const auto with_note = settings::withNote<P>;
   // One setting per entry, laid out as a table; choices in the order of the enums' values.
   // clang-format off
   static const settings::FieldTable<PlannerConfig> table = {

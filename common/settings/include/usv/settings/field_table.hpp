@@ -12,6 +12,7 @@
 #include <ostream>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace usv::settings {
@@ -124,6 +125,40 @@ struct Field {
 
 template <class Settings>
 using FieldTable = std::vector<Field<Settings>>;
+
+/// A number setting: key, unit, range, its place in the struct, doc line.
+template <class Settings>
+Field<Settings> numberField(const char* key, const char* unit, Range range, double& (*at)(Settings&), const char* doc,
+                            Conversion conversion = Conversion::kNone) {
+  Field<Settings> f;
+  f.key = key;
+  f.unit = unit;
+  f.doc = doc;
+  f.number = at;
+  f.range = range;
+  f.conversion = conversion;
+  return f;
+}
+
+/// A choice among names, in the order of the enum's values.
+template <class Settings>
+Field<Settings> choiceField(const char* key, std::vector<const char*> names, std::size_t (*get)(const Settings&),
+                            void (*set)(Settings&, std::size_t), const char* doc) {
+  Field<Settings> f;
+  f.key = key;
+  f.choices = std::move(names);
+  f.get_choice = get;
+  f.set_choice = set;
+  f.doc = doc;
+  return f;
+}
+
+/// The field with a condition beyond its range (Field::range_note).
+template <class Settings>
+Field<Settings> withNote(Field<Settings> f, const char* range_note) {
+  f.range_note = range_note;
+  return f;
+}
 
 /// One line per setting, "  section.key = value unit  # doc".
 template <class Settings>
