@@ -33,6 +33,30 @@ double interceptTime(geom::Vec2 from, double speed_mps, const VirtualPoint& slot
   return best;
 }
 
+geom::Vec2 nearestExit(geom::Vec2 p, const geom::Aabb& bounds) {
+  const double to_west = p.x - bounds.min.x, to_east = bounds.max.x - p.x;
+  const double to_south = p.y - bounds.min.y, to_north = bounds.max.y - p.y;
+  const double nearest = std::min({to_west, to_east, to_south, to_north});
+  if (nearest == to_east) return {bounds.max.x, p.y};
+  if (nearest == to_west) return {bounds.min.x, p.y};
+  if (nearest == to_north) return {p.x, bounds.max.y};
+  return {p.x, bounds.min.y};
+}
+
+std::optional<PredictedPoint> interceptOnRun(geom::Vec2 from, double v_ship_mps, geom::Vec2 start, geom::Vec2 exit,
+                                             double target_speed_mps, double margin_s, double step_s) {
+  if (!(v_ship_mps > 0.0) || !(target_speed_mps > 0.0) || !(step_s > 0.0)) return std::nullopt;
+  const double length_m = geom::distance(start, exit);
+  const double run_s = length_m / target_speed_mps;
+  const geom::Vec2 along = length_m > 1e-9 ? (exit - start) / length_m : geom::Vec2{};
+  for (double t = 0.0;; t = std::min(t + step_s, run_s)) {
+    const geom::Vec2 p = start + along * (target_speed_mps * t);
+    if (geom::distance(from, p) / v_ship_mps + margin_s <= t) return PredictedPoint{t, p};
+    if (t >= run_s) break;
+  }
+  return std::nullopt;
+}
+
 InterceptPlan planInterception(const std::vector<geom::Vec2>& vessels, const TargetSnapshot& target,
                                const std::vector<PredictedPoint>& path, double time_to_boundary_s, double v_ship_mps,
                                double radius_m, double margin_s, double block_gain, double sample_step_s) {
@@ -232,11 +256,57 @@ std::vector<VirtualPoint> PaperCoordinator::interceptSlots(const TargetSnapshot&
   return offLand(std::move(slots), target.position_m);
 }
 
+std::optional<geom::Vec2> PaperCoordinator::exitInReach(geom::Vec2 target_m) const {
+  if (!settings_.bounds.contains(target_m)) return std::nullopt;
+  const geom::Vec2 exit = nearestExit(target_m, settings_.bounds);
+  const double distance_m = geom::distance(exit, target_m);
+  if (distance_m < 1e-6 || distance_m > predictor_.speed_mps() * settings_.prediction_horizon_s) return std::nullopt;
+  return exit;
+}
+
 TargetSnapshot PaperCoordinator::steadied(const TargetSnapshot& target) const {
-  // The ring's first point is ahead along the target's course, not its weaving heading.
+  // The ring's first point closes the target's shortest way out, the nearest point of the
+  // map's edge, once the target can run there within the prediction; before, it lies
+  // ahead along the target's course (not its weaving heading).
   TargetSnapshot steady = target;
-  steady.heading_rad = predictor_.course_rad();
+  const std::optional<geom::Vec2> exit = exitInReach(target.position_m);
+  steady.heading_rad = exit ? geom::headingOf(*exit - target.position_m) : predictor_.course_rad();
   return steady;
+}
+
+void PaperCoordinator::headOffEscape(const TargetSnapshot& target, const std::vector<VesselSnapshot>& vessels,
+                                     std::vector<VirtualPoint>& slots) const {
+  const geom::Vec2 p = target.position_m;
+  const std::optional<geom::Vec2> exit = exitInReach(p);
+  if (!exit || slots.empty()) return;
+  const geom::Vec2 out = geom::normalized(*exit - p);
+  // The slot on the way out: the one whose bearing lies nearest the exit's, within half the
+  // spacing of a full circle's slots (beside land the slots may all lie elsewhere).
+  std::size_t way_out = slots.size();
+  double best_cos = std::cos(geom::kPi / static_cast<double>(slots.size()));
+  for (std::size_t j = 0; j < slots.size(); ++j) {
+    const geom::Vec2 offset = slots[j].position_m - p;
+    if (geom::norm(offset) < 1e-6) continue;
+    const double c = geom::dot(geom::normalized(offset), out);
+    if (c > best_cos) best_cos = c, way_out = j;
+  }
+  if (way_out == slots.size()) return;
+  for (const VesselSnapshot& v : vessels) {
+    if (slot_of_vessel_.at(v.id) != static_cast<int>(way_out)) continue;
+    const geom::Vec2 from_target = v.position_m - p;
+    // Already between the target and the exit, and close: it keeps its place on the ring.
+    if (geom::dot(from_target, out) > 0.0 &&
+        geom::norm(from_target) <= settings_.encircle_radius_m + settings_.ring_tolerance_m)
+      return;
+    // Else the point of the target's run to the exit it can be at first, laid still: a point
+    // moving ahead of a target nearly as fast as the USV is never caught from behind it.
+    const std::optional<PredictedPoint> meet =
+        interceptOnRun(v.position_m, settings_.v_ship_mps, p, *exit, predictor_.speed_mps(),
+                       settings_.intercept_margin_s, settings_.prediction_step_s);
+    if (meet && slotOnWater(meet->position_m, settings_.expanded_obstacles, settings_.bounds))
+      slots[way_out] = VirtualPoint{meet->position_m, {}};
+    return;
+  }
 }
 
 bool PaperCoordinator::everyoneOnCircle(const TargetSnapshot& target, const std::vector<VesselSnapshot>& vessels,
@@ -408,8 +478,10 @@ CoordinatorOutput PaperCoordinator::update(double now_s, const TargetSnapshot& t
       std::min({ahead.x > 0.1 ? (b.max.x - p.x) / ahead.x : 1e300, ahead.x < -0.1 ? (b.min.x - p.x) / ahead.x : 1e300,
                 ahead.y > 0.1 ? (b.max.y - p.y) / ahead.y : 1e300, ahead.y < -0.1 ? (b.min.y - p.y) / ahead.y : 1e300});
   const bool for_the_boundary = at_hand >= 2 && to_boundary_ahead <= settings_.boundary_alert_m;
-  const bool breaking_out = ((ring_closed && gap > settings_.block_gap_rad) || for_the_boundary) &&
-                            now_s - phase_since_s_ >= settings_.block_min_s;
+  // Heading for the boundary is no breaking out of the ring: its first point already closes
+  // the way out, and a fan ahead of a target nearly as fast as the USVs only opens the ring.
+  const bool breaking_out =
+      ring_closed && gap > settings_.block_gap_rad && now_s - phase_since_s_ >= settings_.block_min_s;
   switch (phase_) {
     case Phase::kPreForm: {
       double nearest = 1e300;
@@ -460,6 +532,8 @@ CoordinatorOutput PaperCoordinator::update(double now_s, const TargetSnapshot& t
     }
     default: break;
   }
+
+  if (phase_ == Phase::kEncircle || phase_ == Phase::kCapture) headOffEscape(target, vessels, slots);
 
   out.phase = phase_;
   out.epoch = epoch_;

@@ -23,6 +23,7 @@
 #include <functional>
 #include <limits>
 #include <map>
+#include <optional>
 #include <vector>
 
 #include "usv/hunt/capture.hpp"
@@ -78,6 +79,17 @@ InterceptPlan planInterception(const std::vector<geom::Vec2>& vessels, const Tar
 /// large number when the slot outruns it.
 double interceptTime(geom::Vec2 from, double speed_mps, const VirtualPoint& slot);
 
+/// The point of the map's edge nearest to p (p inside `bounds`): a fleeing target's
+/// shortest way out (docs/paper-mapping.md, "Closing the way out").
+geom::Vec2 nearestExit(geom::Vec2 p, const geom::Aabb& bounds);
+
+/// The earliest point of the target's straight run from `start` to `exit` at
+/// target_speed_mps (sampled every step_s) that a vessel at `from`, sailing a straight line
+/// at v_ship_mps, reaches at least margin_s before the target; none when the vessel cannot
+/// get ahead of the target anywhere on the run. time_s is the target's time to the point.
+std::optional<PredictedPoint> interceptOnRun(geom::Vec2 from, double v_ship_mps, geom::Vec2 start, geom::Vec2 exit,
+                                             double target_speed_mps, double margin_s, double step_s = 0.5);
+
 /// Seconds for `vessel_id`, now at `from`, to reach `to` (e.g. along the planner's path).
 using TravelTime = std::function<double(std::uint16_t vessel_id, geom::Vec2 from, geom::Vec2 to)>;
 
@@ -105,7 +117,15 @@ class PaperCoordinator final : public HuntStrategy {
                                      const std::vector<VesselSnapshot>& vessels);
   void assign(double now_s, const std::vector<VesselSnapshot>& vessels, const std::vector<VirtualPoint>& slots,
               bool use_travel_time, bool force);
+  /// The target with the heading the circles are laid by (their first point's direction).
   TargetSnapshot steadied(const TargetSnapshot& target) const;
+  /// The nearest point of the map's edge when the target can run there within the
+  /// prediction horizon at its speed.
+  std::optional<geom::Vec2> exitInReach(geom::Vec2 target_m) const;
+  /// The ring's slot on the way out, for a vessel not yet between the target and the exit:
+  /// the point of the target's run to the exit that it can reach first, laid still.
+  void headOffEscape(const TargetSnapshot& target, const std::vector<VesselSnapshot>& vessels,
+                     std::vector<VirtualPoint>& slots) const;
   bool everyoneOnCircle(const TargetSnapshot& target, const std::vector<VesselSnapshot>& vessels,
                         double radius_m) const;
   static std::vector<geom::Vec2> positionsOf(const std::vector<VesselSnapshot>& vessels);
