@@ -353,10 +353,14 @@ double PaperCoordinator::gapAhead(const TargetSnapshot& target, const std::vecto
   if (vessels.size() < 2) return 2.0 * geom::kPi;
   // Bearings relative to the heading in [0, 2 pi): the gap the heading points into runs
   // from the largest bearing round to the smallest one.
+  // Land beside the target closes the headings it covers as a USV does (a target run
+  // aground, its bow on the shore, is not breaking out).
+  std::vector<double> headings =
+      shoreClosedHeadings(target.position_m, settings_.shore, settings_.encircle_radius_m + settings_.ring_tolerance_m);
+  for (const VesselSnapshot& v : vessels) headings.push_back(geom::headingOf(v.position_m - target.position_m));
   std::vector<double> bearings;
-  for (const VesselSnapshot& v : vessels) {
-    double b = geom::headingOf(v.position_m - target.position_m) - target.heading_rad;
-    b = std::fmod(b, 2.0 * geom::kPi);
+  for (const double h : headings) {
+    double b = std::fmod(h - target.heading_rad, 2.0 * geom::kPi);
     bearings.push_back(b < 0.0 ? b + 2.0 * geom::kPi : b);
   }
   const auto [smallest, largest] = std::minmax_element(bearings.begin(), bearings.end());
