@@ -331,3 +331,87 @@ TEST(PaperCoordinator, BehindTheTargetItInterceptsInsteadOfSkippingToTheCircle) 
   EXPECT_GT(blocker.point.position_m.x, 100.0) << "laid ahead on the target's path";
   EXPECT_LT(std::abs(blocker.point.position_m.y), 40.0);
 }
+
+TEST(WayOut, TheNearestExitIsTheNearestPointOfTheMapsEdge) {
+  const geom::Aabb map{{-800, -800}, {800, 800}};
+  auto expectExit = [&](Vec2 from, Vec2 expected) {
+    const Vec2 exit = hunt::nearestExit(from, map);
+    EXPECT_NEAR(exit.x, expected.x, 1e-9) << "from " << from.x << ", " << from.y;
+    EXPECT_NEAR(exit.y, expected.y, 1e-9) << "from " << from.x << ", " << from.y;
+  };
+  expectExit({600, 100}, {800, 100});
+  expectExit({-700, 0}, {-800, 0});
+  expectExit({100, 650}, {100, 800});
+  expectExit({-50, -790}, {-50, -800});
+}
+
+TEST(WayOut, AVesselHeadsOffTheRunWhereItIsFirstWithTheMargin) {
+  // A 13 m/s target runs from the origin east to the exit at (800, 0); a 15 m/s USV 300 m
+  // to its side, level with it, can be on the run first from x = 521 m on (Apollonius),
+  // 3 s before the target from about 695 m on.
+  const Vec2 usv{0, -300};
+  const auto meet = hunt::interceptOnRun(usv, 15.0, {0, 0}, {800, 0}, 13.0, 3.0, 0.5);
+  ASSERT_TRUE(meet);
+  EXPECT_NEAR(meet->position_m.y, 0.0, 1e-9) << "on the run";
+  EXPECT_NEAR(meet->position_m.x, 13.0 * meet->time_s, 1e-6) << "time_s is the target's time to the point";
+  EXPECT_GT(meet->position_m.x, 650.0);
+  EXPECT_LT(meet->position_m.x, 800.0);
+  EXPECT_LE(geom::distance(usv, meet->position_m) / 15.0 + 3.0, meet->time_s + 1e-9) << "there with the margin";
+  const Vec2 sample_before{meet->position_m.x - 13.0 * 0.5, 0.0};
+  EXPECT_GT(geom::distance(usv, sample_before) / 15.0 + 3.0, meet->time_s - 0.5) << "and the earliest such point";
+  const auto without_margin = hunt::interceptOnRun(usv, 15.0, {0, 0}, {800, 0}, 13.0, 0.0, 0.5);
+  ASSERT_TRUE(without_margin);
+  EXPECT_NEAR(without_margin->position_m.x, 521.0, 13.0 * 0.5);
+  // Behind the target, or too far to the side, it never gets ahead before the exit.
+  EXPECT_FALSE(hunt::interceptOnRun({-100, 0}, 15.0, {0, 0}, {800, 0}, 13.0, 3.0, 0.5));
+  EXPECT_FALSE(hunt::interceptOnRun({0, -600}, 15.0, {0, 0}, {800, 0}, 13.0, 3.0, 0.5));
+  EXPECT_FALSE(hunt::interceptOnRun(usv, 15.0, {0, 0}, {800, 0}, 0.0, 3.0, 0.5)) << "no run without speed";
+}
+
+TEST(PaperCoordinator, TheRingClosesTheNearestExitAndItsUsvHeadsOffTheRunThere) {
+  // The target runs north at 13 m/s, 600 m from the east edge (its nearest way out, 46 s
+  // off) and far from the north edge; the USVs are far behind it: no U, no block, so the
+  // wide circle about the target. Its first point is east, towards the exit, not north
+  // along the course; the USV given it, not yet between the target and the exit, is sent
+  // still to the point of the target's run east that it can reach first.
+  hunt::PaperSettings settings;
+  settings.bounds = {{-2000, -2000}, {600, 2000}};
+  hunt::PaperCoordinator coordinator(settings, nullptr);
+  const std::vector<hunt::VesselSnapshot> vessels{{1, {60, -250}}, {2, {-60, -250}}, {3, {0, -300}}};
+  hunt::CoordinatorOutput out;
+  Vec2 target;
+  for (int i = 0; i < 10; ++i) {
+    target = {0.0, 0.65 * i};
+    out = coordinator.update(i * 0.05, {target, geom::kPi / 2, {0, 13}}, vessels);
+  }
+  ASSERT_EQ(out.phase, hunt::Phase::kEncircle);
+  ASSERT_EQ(out.assignments.size(), 3u);
+  int still = 0;
+  for (const auto& a : out.assignments) {
+    const Vec2 offset = a.point.position_m - target;
+    if (geom::norm(a.point.velocity_mps) == 0.0) {
+      ++still;
+      EXPECT_NEAR(offset.y, 0.0, 1e-6) << "on the run east";
+      EXPECT_GT(offset.x, 0.0);
+      EXPECT_LT(a.point.position_m.x, 600.0);
+      continue;
+    }
+    EXPECT_NEAR(geom::norm(offset), settings.encircle_radius_m, 1e-6);
+    const double from_exit = std::abs(geom::angleDifference(geom::headingOf(offset), 0.0));
+    EXPECT_NEAR(from_exit, 2.0 * geom::kPi / 3.0, 1e-6) << "the ring's other points, 120 degrees from the exit";
+  }
+  EXPECT_EQ(still, 1) << "one USV heads off the way out";
+
+  // Once that USV is between the target and the exit, close by, it holds the ring's point there.
+  std::vector<hunt::VesselSnapshot> placed = vessels;
+  for (const auto& a : out.assignments) {
+    if (geom::norm(a.point.velocity_mps) > 0.0) continue;
+    for (auto& v : placed) {
+      if (v.id == a.vessel_id) v.position_m = target + Vec2{50, 5};
+    }
+  }
+  out = coordinator.update(0.5, {target, geom::kPi / 2, {0, 13}}, placed);
+  for (const auto& a : out.assignments) {
+    EXPECT_GT(geom::norm(a.point.velocity_mps), 0.0) << "every point moves with the target";
+  }
+}
