@@ -109,7 +109,7 @@ settings::FieldTable<HuntSettings> makeTable() {
              "paper: the Rv circle is formed only with this much time to spare before the boundary"),
       number("boundary_alert_m", "m", Range::closed(0.0, kMaxLength_m),
              [](H& h) -> double& { return h.boundary_alert_m; },
-             "paper: BLOCK when the target heads for the boundary this near"),
+             "paper: with two USVs at hand, narrow to Rc when the target heads for the boundary this near"),
       number("pre_form_limit_s", "s", Range::aboveUpTo(0.0, 86400.0),
              [](H& h) -> double& { return h.pre_form_limit_s; }, "paper: PRE_FORM gives up after this"),
       number("prediction_horizon_s", "s", Range::closed(1.0, kMaxDuration_s),

@@ -54,8 +54,9 @@ struct HuntSettings {
   /// at once (a fleeing target is only turned by a USV close ahead of it). Large, because
   /// the straight-line intercept time is optimistic for a slot on the far side of the target, s.
   double ring_margin_s = 30.0;
-  /// BLOCK also when the target, with two USVs or more at hand, heads for the boundary
-  /// this near (along its heading), m.
+  /// ENCIRCLE narrows to the capture circle at once when the target, with two USVs or more
+  /// at hand, heads for the boundary this near (along its heading), m. (It no longer starts
+  /// BLOCK: the circles' first point already closes the nearest way out.)
   double boundary_alert_m = 150.0;
   /// Interception: a blocker must be on its still slot this long before the target
   /// reaches the block's centre, s.

@@ -16,6 +16,9 @@
 // the chase (every USV on the capture circle about the target) and the blocks (the USVs
 // that can get there first laid still on the front of the capture circle about a point of
 // the target's predicted path, the rest chasing). The chase means ENCIRCLE at once, as before.
+// The way out (docs/paper-mapping.md, "Closing the way out"): once the target can reach
+// the map's edge within the prediction, the circles' first point faces the edge's nearest
+// point, and the USV given it heads off the target's run there until it is in front.
 // Land (docs/paper-mapping.md, "Capture near land"): the circles share the open water
 // about the target, and no slot is given inside an expanded obstacle or off the map.
 
