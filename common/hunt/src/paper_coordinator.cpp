@@ -11,6 +11,8 @@
 namespace usv::hunt {
 namespace {
 constexpr double kUnreachable_s = 1e6;  // a slot that outruns the vessel
+/// A course more than 120 degrees off the nearest exit's bearing runs away from it.
+constexpr double kAwayFromExitCos = -0.5;
 }  // namespace
 
 double interceptTime(geom::Vec2 from, double speed_mps, const VirtualPoint& slot) {
@@ -261,6 +263,10 @@ std::optional<geom::Vec2> PaperCoordinator::exitInReach(geom::Vec2 target_m) con
   const geom::Vec2 exit = nearestExit(target_m, settings_.bounds);
   const double distance_m = geom::distance(exit, target_m);
   if (distance_m < 1e-6 || distance_m > predictor_.speed_mps() * settings_.prediction_horizon_s) return std::nullopt;
+  // A target whose course runs away from the exit (a route leaving the edge it started
+  // by) is not escaping there; one turned along the edge by a USV still is.
+  if (geom::dot(geom::unitVector(predictor_.course_rad()), (exit - target_m) / distance_m) < kAwayFromExitCos)
+    return std::nullopt;
   return exit;
 }
 

@@ -123,7 +123,8 @@ class PaperCoordinator final : public HuntStrategy {
   /// The target with the heading the circles are laid by (their first point's direction).
   TargetSnapshot steadied(const TargetSnapshot& target) const;
   /// The nearest point of the map's edge when the target can run there within the
-  /// prediction horizon at its speed.
+  /// prediction horizon at its speed and its course does not run away from it (more than
+  /// 120 degrees off its bearing).
   std::optional<geom::Vec2> exitInReach(geom::Vec2 target_m) const;
   /// The ring's slot on the way out, for a vessel not yet between the target and the exit:
   /// the point of the target's run to the exit that it can reach first, laid still.
