@@ -415,3 +415,27 @@ TEST(PaperCoordinator, TheRingClosesTheNearestExitAndItsUsvHeadsOffTheRunThere) 
     EXPECT_GT(geom::norm(a.point.velocity_mps), 0.0) << "every point moves with the target";
   }
 }
+
+TEST(PaperCoordinator, ATargetStoppedWithItsBowOnTheShoreIsNotBreakingOut) {
+  // The target has stopped 5 m off the island, heading into it; the three USVs lie close on
+  // its open (west) side. Seen from the target the USVs leave 300 degrees open on its
+  // heading, but land closes those headings: no BLOCK (without the island: BLOCK).
+  auto blocks = [](bool with_island) {
+    hunt::PaperSettings settings;
+    settings.bounds = {{-1000, -1000}, {1000, 1000}};
+    if (with_island) {
+      settings.expanded_obstacles = geom::expandForPlanning(std::vector<geom::Obstacle>{trueIsland()}, 1.5, 3.0);
+      settings.shore = {{trueIsland()}, 4.25};
+    }
+    hunt::PaperCoordinator coordinator(settings, nullptr);
+    const std::vector<hunt::VesselSnapshot> vessels{{1, {-35, 20}}, {2, {-35, -20}}, {3, {-40, 0}}};
+    bool blocked = false;
+    for (int i = 0; i < 100; ++i) {
+      const auto out = coordinator.update(i * 0.05, {{5, 0}, 0.0, {0, 0}}, vessels);
+      blocked = blocked || out.phase == hunt::Phase::kBlock;
+    }
+    return blocked;
+  };
+  EXPECT_FALSE(blocks(true));
+  EXPECT_TRUE(blocks(false)) << "in open water the same ring is broken out of";
+}
