@@ -13,6 +13,24 @@ namespace {
 constexpr double kUnreachable_s = 1e6;  // a slot that outruns the vessel
 /// A course more than 120 degrees off the nearest exit's bearing runs away from it.
 constexpr double kAwayFromExitCos = -0.5;
+
+/// max over rows of the row's least cost and over columns of the column's least cost: a
+/// lower bound of the largest cost of any perfect assignment of a square matrix.
+double cheapestCoverBound(const std::vector<std::vector<double>>& cost) {
+  const std::size_t n = cost.size();
+  double bound = 0.0;
+  std::vector<double> column_least(n, std::numeric_limits<double>::infinity());
+  for (std::size_t i = 0; i < n; ++i) {
+    double row_least = std::numeric_limits<double>::infinity();
+    for (std::size_t j = 0; j < n; ++j) {
+      row_least = std::min(row_least, cost[i][j]);
+      column_least[j] = std::min(column_least[j], cost[i][j]);
+    }
+    bound = std::max(bound, row_least);
+  }
+  for (double least : column_least) bound = std::max(bound, least);
+  return bound;
+}
 }  // namespace
 
 double interceptTime(geom::Vec2 from, double speed_mps, const VirtualPoint& slot) {
@@ -104,18 +122,27 @@ InterceptPlan planInterception(const std::vector<geom::Vec2>& vessels, const Tar
       return std::cos(2.0 * geom::kPi * static_cast<double>(a) / n) >
              std::cos(2.0 * geom::kPi * static_cast<double>(b) / n) + 1e-9;
     });
+    std::vector<std::vector<double>> travel_s(n_size, std::vector<double>(n_size));
+    for (std::size_t i = 0; i < n_size; ++i) {
+      for (std::size_t j = 0; j < n_size; ++j)
+        travel_s[i][j] = geom::distance(vessels[i], circle[j].position_m) / v_ship_mps;
+    }
+    std::vector<std::vector<double>> cost(n_size, std::vector<double>(n_size));
+    std::vector<bool> still(n_size, false);
     for (int blockers = 1; blockers < n; ++blockers) {
-      std::vector<bool> still(n_size, false);
-      for (int j = 0; j < blockers; ++j) still[front_first[static_cast<std::size_t>(j)]] = true;
+      still[front_first[static_cast<std::size_t>(blockers - 1)]] = true;
       // A blocker's cost is its time to its still point, out of reach if not there by
       // t - margin; a chaser's, its time to its point behind the blocked target.
-      std::vector<std::vector<double>> cost(n_size, std::vector<double>(n_size));
       for (std::size_t i = 0; i < n_size; ++i) {
-        for (std::size_t j = 0; j < n_size; ++j) {
-          const double travel_s = geom::distance(vessels[i], circle[j].position_m) / v_ship_mps;
-          cost[i][j] = still[j] && travel_s + margin_s > t ? kUnreachable_s : travel_s;
-        }
+        for (std::size_t j = 0; j < n_size; ++j)
+          cost[i][j] = still[j] && travel_s[i][j] + margin_s > t ? kUnreachable_s : travel_s[i][j];
       }
+      // Every vessel gets a point and every point a vessel, so no assignment can capture
+      // sooner than the worst of the rows' and the columns' cheapest entries: when that
+      // already misses the bar, the solve is skipped (its plan would be refused below).
+      if (const double soonest_s = std::max(t, cheapestCoverBound(cost));
+          soonest_s >= kUnreachable_s || soonest_s >= time_to_boundary_s || soonest_s >= bar_s - 1e-9)
+        continue;
       const std::vector<int> slot = solveAssignment(cost);
       double capture_s = t;
       for (std::size_t i = 0; i < n_size; ++i)
