@@ -60,6 +60,7 @@ std::unique_ptr<hunt::HuntStrategy> ScenarioHunt::makeStrategy() {
   p.expanded_obstacles = scenario_.map.planning_obstacles;
   // Land as the world's capture test sees it (the target's half-beam plus the safety margin).
   p.shore = {scenario_.map.true_obstacles, 0.5 * scenario_.target.limits.beam_m + scenario_.map.safety_margin_m};
+  p.target_flees = scenario_.target.behaviour != scenario::TargetBehaviour::kRoute;
   // Time to a slot along the planner's path; the same planner as the agents', planning
   // to completion so that lock-step runs repeat exactly.
   planner::PlannerOptions options;

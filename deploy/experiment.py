@@ -454,8 +454,10 @@ def main():
                 proc.returncode = os.waitstatus_to_exitcode(wait_status)
                 valid, result, reasons = judged(job[4], proc.returncode)
                 if not valid and attempt <= RERUNS:
-                    # Keep the invalid attempt for inspection, and play the trial again.
-                    os.replace(job[4], f"{job[4]}.invalid-{attempt}")
+                    # Keep the invalid attempt for inspection, and play the trial again (a run
+                    # that ended before run.sh made its folder leaves only its .out).
+                    if os.path.exists(job[4]):
+                        os.replace(job[4], f"{job[4]}.invalid-{attempt}")
                     if os.path.exists(job[4] + ".out"):
                         os.replace(job[4] + ".out", f"{job[4]}.invalid-{attempt}.out")
                     pending.insert(0, job)

@@ -416,6 +416,32 @@ TEST(PaperCoordinator, TheRingClosesTheNearestExitAndItsUsvHeadsOffTheRunThere) 
   }
 }
 
+TEST(PaperCoordinator, ARouteTargetIsNotEscapingTheRingFollowsItsCourse) {
+  // The same run north 600 m from the east edge, but a route target (not fleeing): the
+  // ring's first point lies north along the course, and no USV is sent still to a run east.
+  hunt::PaperSettings settings;
+  settings.bounds = {{-2000, -2000}, {600, 2000}};
+  settings.target_flees = false;
+  hunt::PaperCoordinator coordinator(settings, nullptr);
+  const std::vector<hunt::VesselSnapshot> vessels{{1, {60, -250}}, {2, {-60, -250}}, {3, {0, -300}}};
+  hunt::CoordinatorOutput out;
+  Vec2 target;
+  for (int i = 0; i < 10; ++i) {
+    target = {0.0, 0.65 * i};
+    out = coordinator.update(i * 0.05, {target, geom::kPi / 2, {0, 13}}, vessels);
+  }
+  ASSERT_EQ(out.phase, hunt::Phase::kEncircle);
+  ASSERT_EQ(out.assignments.size(), 3u);
+  bool one_ahead = false;
+  for (const auto& a : out.assignments) {
+    EXPECT_GT(geom::norm(a.point.velocity_mps), 0.0) << "every point moves with the target";
+    const Vec2 offset = a.point.position_m - target;
+    EXPECT_NEAR(geom::norm(offset), settings.encircle_radius_m, 1e-6);
+    if (std::abs(geom::angleDifference(geom::headingOf(offset), geom::kPi / 2)) < 1e-6) one_ahead = true;
+  }
+  EXPECT_TRUE(one_ahead) << "the ring's first point lies ahead along the course";
+}
+
 TEST(PaperCoordinator, ATargetStoppedWithItsBowOnTheShoreIsNotBreakingOut) {
   // The target has stopped 5 m off the island, heading into it; the three USVs lie close on
   // its open (west) side. Seen from the target the USVs leave 300 degrees open on its

@@ -286,7 +286,7 @@ std::vector<VirtualPoint> PaperCoordinator::interceptSlots(const TargetSnapshot&
 }
 
 std::optional<geom::Vec2> PaperCoordinator::exitInReach(geom::Vec2 target_m) const {
-  if (!settings_.bounds.contains(target_m)) return std::nullopt;
+  if (!settings_.target_flees || !settings_.bounds.contains(target_m)) return std::nullopt;
   const geom::Vec2 exit = nearestExit(target_m, settings_.bounds);
   const double distance_m = geom::distance(exit, target_m);
   if (distance_m < 1e-6 || distance_m > predictor_.speed_mps() * settings_.prediction_horizon_s) return std::nullopt;

@@ -47,6 +47,9 @@ struct PaperSettings : HuntSettings {
   std::vector<geom::Obstacle> expanded_obstacles;
   /// Land as the target meets it: the headings it closes are left out of the circles.
   Shore shore;
+  /// The target flees for the map's edge (TargetState.behaviour TARGET_ESCAPE): the rings
+  /// then close its way out ("Closing the way out"). A route target is not escaping.
+  bool target_flees = true;
 };
 
 /// A plan for a hunt that cannot lay the U in time (docs/paper-mapping.md).
