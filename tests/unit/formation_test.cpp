@@ -368,22 +368,38 @@ TEST(WayOut, AVesselHeadsOffTheRunWhereItIsFirstWithTheMargin) {
   EXPECT_FALSE(hunt::interceptOnRun(usv, 15.0, {0, 0}, {800, 0}, 0.0, 3.0, 0.5)) << "no run without speed";
 }
 
-TEST(PaperCoordinator, TheRingClosesTheNearestExitAndItsUsvHeadsOffTheRunThere) {
-  // The target runs north at 13 m/s, 600 m from the east edge (its nearest way out, 46 s
-  // off) and far from the north edge; the USVs are far behind it: no U, no block, so the
-  // wide circle about the target. Its first point is east, towards the exit, not north
-  // along the course; the USV given it, not yet between the target and the exit, is sent
-  // still to the point of the target's run east that it can reach first.
+// The target runs north at 13 m/s, 600 m from the east edge (its nearest way out, 46 s
+// off) and far from the north edge; the USVs are far behind it: no U, no block, so the
+// wide circle about the target, after ten ticks.
+struct RunningNorthNearTheEastEdge {
+  explicit RunningNorthNearTheEastEdge(bool target_flees)
+      : settings(settingsFor(target_flees)), coordinator(settings, nullptr) {
+    for (int i = 0; i < 10; ++i) {
+      target = {0.0, 0.65 * i};
+      out = coordinator.update(i * 0.05, {target, geom::kPi / 2, {0, 13}}, vessels);
+    }
+  }
+  static hunt::PaperSettings settingsFor(bool target_flees) {
+    hunt::PaperSettings s;
+    s.bounds = {{-2000, -2000}, {600, 2000}};
+    s.target_flees = target_flees;
+    return s;
+  }
   hunt::PaperSettings settings;
-  settings.bounds = {{-2000, -2000}, {600, 2000}};
-  hunt::PaperCoordinator coordinator(settings, nullptr);
+  hunt::PaperCoordinator coordinator;
   const std::vector<hunt::VesselSnapshot> vessels{{1, {60, -250}}, {2, {-60, -250}}, {3, {0, -300}}};
   hunt::CoordinatorOutput out;
   Vec2 target;
-  for (int i = 0; i < 10; ++i) {
-    target = {0.0, 0.65 * i};
-    out = coordinator.update(i * 0.05, {target, geom::kPi / 2, {0, 13}}, vessels);
-  }
+};
+
+TEST(PaperCoordinator, TheRingClosesTheNearestExitAndItsUsvHeadsOffTheRunThere) {
+  // The ring's first point is east, towards the exit, not north along the course; the USV
+  // given it, not yet between the target and the exit, is sent still to the point of the
+  // target's run east that it can reach first.
+  RunningNorthNearTheEastEdge run(true);
+  hunt::CoordinatorOutput& out = run.out;
+  const Vec2& target = run.target;
+  const hunt::PaperSettings& settings = run.settings;
   ASSERT_EQ(out.phase, hunt::Phase::kEncircle);
   ASSERT_EQ(out.assignments.size(), 3u);
   int still = 0;
@@ -403,40 +419,32 @@ TEST(PaperCoordinator, TheRingClosesTheNearestExitAndItsUsvHeadsOffTheRunThere) 
   EXPECT_EQ(still, 1) << "one USV heads off the way out";
 
   // Once that USV is between the target and the exit, close by, it holds the ring's point there.
-  std::vector<hunt::VesselSnapshot> placed = vessels;
+  std::vector<hunt::VesselSnapshot> placed = run.vessels;
   for (const auto& a : out.assignments) {
     if (geom::norm(a.point.velocity_mps) > 0.0) continue;
     for (auto& v : placed) {
       if (v.id == a.vessel_id) v.position_m = target + Vec2{50, 5};
     }
   }
-  out = coordinator.update(0.5, {target, geom::kPi / 2, {0, 13}}, placed);
+  out = run.coordinator.update(0.5, {target, geom::kPi / 2, {0, 13}}, placed);
   for (const auto& a : out.assignments) {
     EXPECT_GT(geom::norm(a.point.velocity_mps), 0.0) << "every point moves with the target";
   }
 }
 
 TEST(PaperCoordinator, ARouteTargetIsNotEscapingTheRingFollowsItsCourse) {
-  // The same run north 600 m from the east edge, but a route target (not fleeing): the
-  // ring's first point lies north along the course, and no USV is sent still to a run east.
-  hunt::PaperSettings settings;
-  settings.bounds = {{-2000, -2000}, {600, 2000}};
-  settings.target_flees = false;
-  hunt::PaperCoordinator coordinator(settings, nullptr);
-  const std::vector<hunt::VesselSnapshot> vessels{{1, {60, -250}}, {2, {-60, -250}}, {3, {0, -300}}};
-  hunt::CoordinatorOutput out;
-  Vec2 target;
-  for (int i = 0; i < 10; ++i) {
-    target = {0.0, 0.65 * i};
-    out = coordinator.update(i * 0.05, {target, geom::kPi / 2, {0, 13}}, vessels);
-  }
+  // The same run, but a route target (not fleeing): the ring's first point lies north
+  // along the course, and no USV is sent still to a run east.
+  const RunningNorthNearTheEastEdge run(false);
+  const hunt::CoordinatorOutput& out = run.out;
+  const Vec2& target = run.target;
   ASSERT_EQ(out.phase, hunt::Phase::kEncircle);
   ASSERT_EQ(out.assignments.size(), 3u);
   bool one_ahead = false;
   for (const auto& a : out.assignments) {
     EXPECT_GT(geom::norm(a.point.velocity_mps), 0.0) << "every point moves with the target";
     const Vec2 offset = a.point.position_m - target;
-    EXPECT_NEAR(geom::norm(offset), settings.encircle_radius_m, 1e-6);
+    EXPECT_NEAR(geom::norm(offset), run.settings.encircle_radius_m, 1e-6);
     if (std::abs(geom::angleDifference(geom::headingOf(offset), geom::kPi / 2)) < 1e-6) one_ahead = true;
   }
   EXPECT_TRUE(one_ahead) << "the ring's first point lies ahead along the course";
