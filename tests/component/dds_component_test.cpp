@@ -171,6 +171,35 @@ TEST(QosContract, LockStepWritersKeepEverySampleUntilAcknowledged) {
   EXPECT_EQ(map.native().get_qos().history().depth, 1);
 }
 
+TEST(QosContract, LockStepCommandReadersRequestNoLeaseNorDeadlineAndMatchTheProfilesWriters) {
+  dds::DdsOptions lock_step = localhostOptions();
+  lock_step.lossless_writers = true;
+  lock_step.lock_step = true;
+  dds::Participant world(lock_step, "world");
+  dds::Participant agent(localhostOptions(), "agent");  // the contract's writer, as a bridge offers it
+  constexpr std::size_t kFleet = 4;
+  dds::Subscriber<dds::VesselCommandTopic> commands(world, kFleet);
+  const fdds::DataReaderQos& r = commands.native().get_qos();
+  EXPECT_EQ(r.liveliness().kind, fdds::AUTOMATIC_LIVELINESS_QOS);
+  EXPECT_EQ(r.liveliness().lease_duration, eprosima::fastrtps::c_TimeInfinite);
+  EXPECT_EQ(r.deadline().period, eprosima::fastrtps::c_TimeInfinite);
+  dds::Publisher<dds::VesselStateTopic> states(world, kFleet);  // not a command: as profiled
+  EXPECT_EQ(states.native().get_qos().deadline().period, eprosima::fastrtps::c_TimeInfinite);
+
+  dds::Publisher<dds::VesselCommandTopic> writer(agent, kFleet);
+  EXPECT_EQ(writer.native().get_qos().liveliness().kind, fdds::MANUAL_BY_TOPIC_LIVELINESS_QOS);
+  ASSERT_TRUE(writer.waitForMatched(1, kMatchTimeout));
+  ASSERT_TRUE(commands.waitForMatched(1, kMatchTimeout));
+  msg::VesselCommand command;
+  command.vessel_id(2);
+  command.tick(7);
+  ASSERT_TRUE(writer.write(command));
+  ASSERT_TRUE(commands.waitForData(kDataTimeout));
+  const auto received = commands.takeAll();
+  ASSERT_EQ(received.size(), 1u);
+  EXPECT_EQ(received.front().tick(), 7u);
+}
+
 TEST(QosContract, KeyedTopicsRefuseAFleetOfZero) {
   dds::Participant participant(localhostOptions(), "qos-check");
   EXPECT_THROW(dds::Publisher<dds::VesselStateTopic>(participant, 0), std::invalid_argument);

@@ -14,6 +14,7 @@ usv_gtest(orca_test LABEL unit SOURCES orca_test.cpp LIBS usv::guidance)
 usv_gtest(obstacle_convert_test LABEL unit SOURCES obstacle_convert_test.cpp LIBS usv::dds)
 usv_gtest(dds_options_test LABEL unit SOURCES dds_options_test.cpp LIBS usv::dds)
 usv_gtest(participant_binding_test LABEL unit SOURCES participant_binding_test.cpp LIBS usv::dds)
+usv_gtest(answer_gate_test LABEL unit SOURCES answer_gate_test.cpp LIBS usv::dds)
 
 # Planner (common/planner).
 usv_gtest(grid_search_test LABEL unit SOURCES grid_search_test.cpp LIBS usv::planner)

@@ -67,20 +67,25 @@ WorldNode::WorldNode(const scenario::Scenario& scenario, dds::Participant& parti
       liveness_(simulatedVesselIds(scenario), lock_step_, scenario.simulation.agent_silence_timeout_s),
       external_reports_(scenario, steadySeconds()),
       wake_(std::make_shared<dds::WakeSignal>()),
+      answer_gate_(std::make_shared<dds::AnswerGate>()),
       writer_events_(std::make_shared<WriterEvents>()),
       vessel_states_(participant, scenario.vessels.size()),
       target_states_(participant, scenario.vessels.size()),
       run_statuses_(participant, scenario.vessels.size()),
       fleet_states_(participant, scenario.vessels.size()),
       obstacle_map_(participant, scenario.vessels.size()),
-      hunt_statuses_(participant, scenario.vessels.size(),
-                     [&] {
-                       dds::ReaderOptions o;
-                       o.queue_limit = 64;
-                       o.wake = wake_;
-                       o.keep_every_sample = lock_step_;
-                       return o;
-                     }()),
+      hunt_statuses_(
+          participant, scenario.vessels.size(),
+          [&] {
+            dds::ReaderOptions o;
+            o.queue_limit = 64;
+            o.wake = wake_;
+            o.keep_every_sample = lock_step_;
+            return o;
+          }(),
+          // Lock-step takes the statuses with each step (their tick dates a phase
+          // change), so their arrival need not wake the run loop.
+          lock_step_ ? [](const msg::HuntStatus&) { return false; } : dds::Subscriber<dds::HuntStatusTopic>::WakeFor{}),
       reports_(participant, scenario.vessels.size(),
                [&] {
                  dds::ReaderOptions o;
@@ -104,13 +109,15 @@ WorldNode::WorldNode(const scenario::Scenario& scenario, dds::Participant& parti
     for (std::uint16_t id : vesselIds(scenario)) {
       dds::ReaderOptions o = commandReaderOptions(participant);
       o.partition = dds::vesselCommandPartition(id);
-      command_sources_.push_back(
-          {std::make_unique<dds::Subscriber<dds::VesselCommandTopic>>(participant, scenario.vessels.size(), o), id});
+      command_sources_.push_back({std::make_unique<dds::Subscriber<dds::VesselCommandTopic>>(
+                                      participant, scenario.vessels.size(), o, commandWakeFor()),
+                                  id});
     }
   } else {
-    command_sources_.push_back({std::make_unique<dds::Subscriber<dds::VesselCommandTopic>>(
-                                    participant, scenario.vessels.size(), commandReaderOptions(participant)),
-                                std::nullopt});
+    command_sources_.push_back(
+        {std::make_unique<dds::Subscriber<dds::VesselCommandTopic>>(
+             participant, scenario.vessels.size(), commandReaderOptions(participant), commandWakeFor()),
+         std::nullopt});
   }
   summary_.security = participant.secure() ? "dds-security" : "none";
   node::wakeOnStop(wake_);
@@ -126,6 +133,11 @@ WorldNode::WorldNode(const scenario::Scenario& scenario, dds::Participant& parti
 void WorldNode::requestStop() {
   stop_requested_ = true;
   wake_->notify();
+}
+
+dds::Subscriber<dds::VesselCommandTopic>::WakeFor WorldNode::commandWakeFor() const {
+  if (!lock_step_) return {};
+  return [gate = answer_gate_](const msg::VesselCommand& c) { return gate->shouldWake(c.vessel_id(), c.tick()); };
 }
 
 dds::ReaderOptions WorldNode::commandReaderOptions(dds::Participant&) const {
@@ -407,6 +419,10 @@ void WorldNode::printProgress(bool force) {
   std::cout << line << std::endl;
 }
 
+void WorldNode::expectAnswers() {
+  if (lock_step_) answer_gate_->expect(world_.tick(), liveness_.waitingFor(world_.tick()));
+}
+
 void WorldNode::stepAndRecord() {
   world_.step();
   trajectory_.append(world_);
@@ -417,7 +433,10 @@ void WorldNode::stepAndRecord() {
     if (v.status == sim::VesselStatus::kCollided) liveness_.markRetired(v.id);
   }
   noteHuntPhase();
-  if (world_.outcome() == sim::Outcome::kRunning) publishTick(false);
+  if (world_.outcome() == sim::Outcome::kRunning) {
+    expectAnswers();
+    publishTick(false);
+  }
   const double now = steadySeconds();
   liveness_.onTickPublished(now);
   const double tick_wall = now - last_tick_wall_s_;

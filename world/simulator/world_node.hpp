@@ -15,6 +15,7 @@
 #include "usv/dds/publisher.hpp"
 #include "usv/dds/subscriber.hpp"
 #include "usv/dds/topics.hpp"
+#include "usv/dds/answer_gate.hpp"
 #include "usv/dds/wake_signal.hpp"
 #include "usv/scenario/scenario.hpp"
 #include "usv/sim/external_reports.hpp"
@@ -66,6 +67,9 @@ class WorldNode {
   bool coordinatorGoneTooLong();
   void runLockStep();
   void runRealTime();
+  /// Lock-step, once the run has started (start-up sees every join): tells the answer gate
+  /// whose commands the tick about to be published needs.
+  void expectAnswers();
   void stepAndRecord();
   void noteHuntPhase();
   void printProgress(bool force);
@@ -78,6 +82,8 @@ class WorldNode {
   sim::VesselLiveness liveness_;
   sim::ExternalReports external_reports_;
   std::shared_ptr<dds::WakeSignal> wake_;
+  // Lock-step: the run loop is woken by the command that completes a tick, not by each.
+  std::shared_ptr<dds::AnswerGate> answer_gate_;
   std::shared_ptr<WriterEvents> writer_events_;
   dds::Publisher<dds::VesselStateTopic> vessel_states_;
   dds::Publisher<dds::TargetStateTopic> target_states_;
@@ -92,6 +98,8 @@ class WorldNode {
     std::unique_ptr<dds::Subscriber<dds::VesselCommandTopic>> reader;
     std::optional<std::uint16_t> entitled;
   };
+  /// Lock-step: a command wakes the run loop only when the answer gate says so.
+  dds::Subscriber<dds::VesselCommandTopic>::WakeFor commandWakeFor() const;
   dds::ReaderOptions commandReaderOptions(dds::Participant& participant) const;
   std::vector<CommandSource> command_sources_;
   dds::Subscriber<dds::VesselReportTopic> reports_;

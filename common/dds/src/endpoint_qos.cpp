@@ -77,6 +77,13 @@ fdds::DataReaderQos readerQos(detail::ParticipantCore& core, const std::string& 
     throw DdsError("data reader profile '" + profile + "' is not defined (loaded from '" +
                    core.profiles().participant_file + "')");
   }
+  if (core.options().lock_step && profile == profiles::kCommandReader) {
+    // Measured (docs/performance.md): per command, the lease and deadline timers cost the
+    // world's event thread two wake-ups and its receive thread the liveliness heartbeats.
+    qos.deadline().period = eprosima::fastrtps::c_TimeInfinite;
+    qos.liveliness().kind = fdds::AUTOMATIC_LIVELINESS_QOS;
+    qos.liveliness().lease_duration = eprosima::fastrtps::c_TimeInfinite;
+  }
   if (keep_every_sample) {
     qos.history().kind = fdds::KEEP_ALL_HISTORY_QOS;
     qos.resource_limits().max_samples_per_instance = kLosslessReaderDepth;

@@ -15,6 +15,7 @@ dds::DdsOptions forTimeMode(dds::DdsOptions options, scenario::TimeMode mode) {
     options.participant_lease_s = kLockStepParticipantLease_s;
     options.lease_announcement_s = kLockStepLeaseAnnouncement_s;
     options.lossless_writers = true;
+    options.lock_step = true;
   }
   return options;
 }
@@ -35,7 +36,9 @@ const char* toString(TickWait wait) {
 }
 
 TickClient::TickClient(dds::Participant& participant, TickClientOptions options)
-    : options_(std::move(options)), wake_(std::make_shared<dds::WakeSignal>()) {
+    : options_(std::move(options)),
+      wake_(std::make_shared<dds::WakeSignal>()),
+      pair_gate_(std::make_shared<dds::TickPairGate>()) {
   wakeOnStop(wake_);
   const std::size_t fleet_size = options_.vessel_ids.empty() ? std::max<std::size_t>(options_.fleet_size_without_ids, 1)
                                                              : options_.vessel_ids.size();
@@ -64,7 +67,17 @@ TickClient::TickClient(dds::Participant& participant, TickClientOptions options)
     }
     if (!matched) gone->writers.push_back(writer);
   };
-  fleet_reader_ = std::make_unique<dds::Subscriber<dds::FleetStateTopic>>(participant, fleet_size, fleet_options);
+  // Lock-step agents need the fleet state and their assignment of a tick: the second to
+  // arrive wakes the wait, not each (a final status always does).
+  const bool pair_gated = options_.lock_step && options_.wait_for_assignment && options_.own_vessel;
+  dds::Subscriber<dds::FleetStateTopic>::WakeFor fleet_wake_for;
+  if (pair_gated) {
+    fleet_wake_for = [gate = pair_gate_](const msg::FleetState& s) {
+      return gate->firstArrived(s.tick()) || s.status().finished();
+    };
+  }
+  fleet_reader_ = std::make_unique<dds::Subscriber<dds::FleetStateTopic>>(participant, fleet_size, fleet_options,
+                                                                          std::move(fleet_wake_for));
   if (options_.own_vessel) {
     dds::ReaderOptions own_only = latest_only;
     const std::uint16_t own = *options_.own_vessel;
@@ -75,7 +88,12 @@ TickClient::TickClient(dds::Participant& participant, TickClientOptions options)
     own_only.on_writer_matched = [coordinator = coordinator_](const dds::WriterId& writer, bool matched) {
       coordinator->noteWriterMatched(dds::participantOf(writer), matched);
     };
-    assignment_reader_ = std::make_unique<dds::Subscriber<dds::AssignmentTopic>>(participant, fleet_size, own_only);
+    dds::Subscriber<dds::AssignmentTopic>::WakeFor assignment_wake_for;
+    if (pair_gated) {
+      assignment_wake_for = [gate = pair_gate_](const msg::Assignment& a) { return gate->secondArrived(a.tick()); };
+    }
+    assignment_reader_ = std::make_unique<dds::Subscriber<dds::AssignmentTopic>>(participant, fleet_size, own_only,
+                                                                                 std::move(assignment_wake_for));
     // Secure runs: the writer lives in its vessel's partition, the only one this
     // identity may publish commands in (deploy/pki.sh; the world reads each vessel there).
     const std::string partition =

@@ -41,6 +41,12 @@ struct DdsOptions {
   /// (KEEP_ALL with flow control, depth losslessDepth(fleet)) instead of the profile's KEEP_LAST:
   /// lock-step runs, where a slow recorder must slow the run down, never miss a tick.
   bool lossless_writers = false;
+  /// The run is lock-step, where liveliness leases and deadlines decide nothing (a starved
+  /// or stopped process misses them without being dead; docs/topics.md section 6): this
+  /// participant's command readers request neither, so any reliable command writer matches
+  /// and Fast DDS runs no lease or deadline timer per received command. Writers keep the
+  /// profile's offer, so readers that do request them still match.
+  bool lock_step = false;
   /// This participant's writers drop samples a filtering reader does not want before
   /// sending them (Fast DDS writer-side content filtering). A stranger or a bridge that
   /// must reach the readers' own filters (usv_forge, usv_bridge_probe) sets false to send

@@ -138,9 +138,9 @@ class ReaderMonitor : public eprosima::fastdds::dds::DataReaderListener {
   /// False (and counted) when ReaderOptions::accept_key refuses the key.
   bool acceptKeyLocked(InstanceKey key);
   std::size_t queueLimit() const { return options_.queue_limit; }
-  void wake() {
+  void wake(bool notify_shared = true) {
     changed_.notify_all();
-    if (options_.wake) options_.wake->notify();
+    if (options_.wake && notify_shared) options_.wake->notify();
   }
 
   mutable std::mutex mutex_;
@@ -170,12 +170,18 @@ template <class Topic>
 class Subscriber {
  public:
   using Sample = typename Topic::Type;
+  /// Whether a sample wakes ReaderOptions::wake (see the constructor).
+  using WakeFor = std::function<bool(const Sample&)>;
 
   /// Creates the reader of Topic::kName on the participant. fleet_size sizes the
-  /// instances of keyed topics (ignored for unkeyed ones). Throws DdsError or
-  /// std::invalid_argument.
-  Subscriber(Participant& participant, std::size_t fleet_size, ReaderOptions options = {})
-      : core_(participant.core()), listener_(std::make_unique<Listener>(options)) {
+  /// instances of keyed topics (ignored for unkeyed ones). When `wake_for` is given, a
+  /// delivery none of whose samples it returns true for does not notify options.wake
+  /// (match and liveliness changes always do, and waitForData() sees every sample): the
+  /// lock-step world, through an AnswerGate, wakes once per tick instead of once per
+  /// command. It runs on a Fast DDS thread with the reader's lock held: keep it short.
+  /// Throws DdsError or std::invalid_argument.
+  Subscriber(Participant& participant, std::size_t fleet_size, ReaderOptions options = {}, WakeFor wake_for = {})
+      : core_(participant.core()), listener_(std::make_unique<Listener>(options, std::move(wake_for))) {
     eprosima::fastdds::dds::TopicDescription* topic = &core_->topic(Topic::kName, &makeType);
     if (!options.content_filter.empty()) {
       topic = &core_->filteredTopic(Topic::kName, options.content_filter, options.content_filter_parameters);
@@ -234,13 +240,15 @@ class Subscriber {
 
   class Listener : public detail::ReaderMonitor {
    public:
-    using detail::ReaderMonitor::ReaderMonitor;
+    Listener(ReaderOptions options, WakeFor wake_for)
+        : detail::ReaderMonitor(std::move(options)), wake_for_(std::move(wake_for)) {}
 
     // Fast DDS thread: take everything available so no sample waits for the user.
     void on_data_available(eprosima::fastdds::dds::DataReader* reader) override {
       Sample sample;
       eprosima::fastdds::dds::SampleInfo info;
       bool any = false;
+      bool notify_shared = false;
       while (reader->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
         if (!info.valid_data) continue;  // instance state change only, no data
         const InstanceKey key = Topic::keyOf(sample);
@@ -248,6 +256,7 @@ class Subscriber {
         if (!acceptKeyLocked(key)) continue;
         noteSampleLocked(info, key);
         any = true;
+        notify_shared = notify_shared || !wake_for_ || wake_for_(sample);
         unseen_ = true;
         if (queueLimit() == 0) {
           latest_[key] = std::move(sample);
@@ -261,7 +270,7 @@ class Subscriber {
         queue_.push_back(Received<Sample>{std::move(sample), info.publication_handle});
       }
       reportWritersAliveBySample();
-      if (any) wake();
+      if (any) wake(notify_shared);
     }
 
     std::vector<Received<Sample>> takeQueued() {
@@ -293,6 +302,7 @@ class Subscriber {
     }
 
    private:
+    const WakeFor wake_for_;
     bool unseen_ = false;  // queue_limit 0: a sample arrived since the last waitForData
     std::deque<Received<Sample>> queue_;
     std::map<InstanceKey, Sample> latest_;

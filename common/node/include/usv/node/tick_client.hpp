@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "usv/dds/answer_gate.hpp"
 #include "usv/dds/participant_binding.hpp"
 #include "usv/dds/publisher.hpp"
 #include "usv/dds/subscriber.hpp"
@@ -34,7 +35,8 @@ inline constexpr double kLockStepParticipantLease_s = 10.0;
 inline constexpr double kLockStepLeaseAnnouncement_s = 1.0;
 
 /// The DDS options a process of this scenario uses: in lock-step the long participant
-/// lease above and lossless writers; in real time the profile's quick lease.
+/// lease above, lossless writers and command readers without lease or deadline; in real
+/// time the profile's quick lease.
 dds::DdsOptions forTimeMode(dds::DdsOptions options, scenario::TimeMode mode);
 
 /// The latest tick a run of this scenario can publish (its time limit, plus one for
@@ -157,6 +159,7 @@ class TickClient {
 
   TickClientOptions options_;
   std::shared_ptr<dds::WakeSignal> wake_;
+  std::shared_ptr<dds::TickPairGate> pair_gate_;
   std::unique_ptr<dds::Subscriber<dds::FleetStateTopic>> fleet_reader_;
   std::unique_ptr<dds::Subscriber<dds::AssignmentTopic>> assignment_reader_;
   std::unique_ptr<dds::Subscriber<dds::ObstacleMapTopic>> map_reader_;
