@@ -324,13 +324,19 @@ void PaperCoordinator::headOffEscape(const TargetSnapshot& target, const std::ve
     if (c > best_cos) best_cos = c, way_out = j;
   }
   if (way_out == slots.size()) return;
+  // Can the ring close before the target is out? If not, a way-out USV that keeps its
+  // moving place on the ring only escorts the target to the edge.
+  const bool ring_in_time = timeToFormRing(vessels, slots, predictedTimeToBoundary());
   for (const VesselSnapshot& v : vessels) {
     if (slot_of_vessel_.at(v.id) != static_cast<int>(way_out)) continue;
     const geom::Vec2 from_target = v.position_m - p;
-    // Already between the target and the exit, and close: it keeps its place on the ring.
+    // Already between the target and the exit, and close: it keeps its place on the ring,
+    // or, when the ring cannot close in time, holds its ground on the way out.
     if (geom::dot(from_target, out) > 0.0 &&
-        geom::norm(from_target) <= settings_.encircle_radius_m + settings_.ring_tolerance_m)
+        geom::norm(from_target) <= settings_.encircle_radius_m + settings_.ring_tolerance_m) {
+      if (!ring_in_time) slots[way_out] = holdTheWayOut(target, out, v.position_m, slots[way_out]);
       return;
+    }
     // Else the point of the target's run to the exit it can be at first, laid still: a point
     // moving ahead of a target nearly as fast as the USV is never caught from behind it.
     const std::optional<PredictedPoint> meet =
@@ -340,6 +346,21 @@ void PaperCoordinator::headOffEscape(const TargetSnapshot& target, const std::ve
       slots[way_out] = VirtualPoint{meet->position_m, {}};
     return;
   }
+}
+
+VirtualPoint PaperCoordinator::holdTheWayOut(const TargetSnapshot& target, geom::Vec2 out, geom::Vec2 usv_m,
+                                             const VirtualPoint& ring_point) const {
+  // The point of the run to the exit as far out as the USV is now, but no further than its
+  // ring point and no nearer than half the capture circle: it follows the target across
+  // the run, not along it towards the exit (a blocker that gives way at the target's speed
+  // never turns it, and the ring never closes behind it). Nearer than that it gives way.
+  const geom::Vec2 p = target.position_m;
+  const double ring_m = geom::distance(ring_point.position_m, p);
+  const double nearest_m = std::min(0.5 * settings_.capture_radius_m, ring_m);
+  const double along_m = geom::dot(usv_m - p, out);
+  const geom::Vec2 towards_exit = out * std::max(0.0, geom::dot(target.velocity_mps, out));
+  if (along_m <= nearest_m) return {p + out * nearest_m, target.velocity_mps};
+  return {p + out * std::min(along_m, ring_m), target.velocity_mps - towards_exit};
 }
 
 bool PaperCoordinator::everyoneOnCircle(const TargetSnapshot& target, const std::vector<VesselSnapshot>& vessels,

@@ -133,6 +133,10 @@ class PaperCoordinator final : public HuntStrategy {
   /// the point of the target's run to the exit that it can reach first, laid still.
   void headOffEscape(const TargetSnapshot& target, const std::vector<VesselSnapshot>& vessels,
                      std::vector<VirtualPoint>& slots) const;
+  /// The way-out slot of a USV already between the target and the exit while the ring
+  /// cannot close before the target is out: it gives no ground towards the exit.
+  VirtualPoint holdTheWayOut(const TargetSnapshot& target, geom::Vec2 out, geom::Vec2 usv_m,
+                             const VirtualPoint& ring_point) const;
   bool everyoneOnCircle(const TargetSnapshot& target, const std::vector<VesselSnapshot>& vessels,
                         double radius_m) const;
   static std::vector<geom::Vec2> positionsOf(const std::vector<VesselSnapshot>& vessels);
