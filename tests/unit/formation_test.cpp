@@ -478,11 +478,12 @@ TEST(PaperCoordinator, TheWayOutUsvHoldsItsGroundWhenTheRingCannotCloseInTime) {
   // Four USVs; the target flees east at 10 m/s for the exit at (800, 0), 850 m (85 s) off.
   // Three USVs ride with it on the capture circle, one ahead between it and the exit, one
   // each side. The fourth is `lagger_m` behind and gains only 5 m/s on its point behind
-  // the target: from 400 m it cannot be there in time, and the USV ahead, on a point that
-  // gives way at the target's speed, would only escort the target to the edge. So it holds
-  // its ground on the run: its point comes no nearer the exit than it is. With the fourth
-  // close behind, the ring closes in time and every point moves with the target.
-  auto pointAhead = [](double lagger_m) {
+  // the target: from 500 m it cannot be there before the target is out, and the USV ahead,
+  // on a point that gives way at the target's speed, would only escort the target to the
+  // edge. So it holds its ground on the run: its point comes no nearer the exit than it is.
+  // With the fourth close behind the ring closes in time, and with a side point not held
+  // the target could go round the USV ahead: then every point moves with the target.
+  auto pointAhead = [](double lagger_m, double side_m) {
     hunt::PaperSettings settings;
     settings.bounds = {{-2000, -2000}, {800, 2000}};
     settings.encircle_radius_m = 60.0;
@@ -494,23 +495,26 @@ TEST(PaperCoordinator, TheWayOutUsvHoldsItsGroundWhenTheRingCannotCloseInTime) {
       target = {-50.0 + 0.5 * i, 0.0};
       ahead = target + Vec2{45, 0};
       const std::vector<hunt::VesselSnapshot> vessels{
-          {1, ahead}, {2, target + Vec2{0, 49}}, {3, target + Vec2{0, -49}}, {4, target + Vec2{-lagger_m, 0}}};
+          {1, ahead}, {2, target + Vec2{0, 49}}, {3, target + Vec2{0, -side_m}}, {4, target + Vec2{-lagger_m, 0}}};
       out = coordinator.update(i * 0.05, {target, 0.0, {10, 0}}, vessels);
     }
-    EXPECT_EQ(out.phase, hunt::Phase::kCapture) << "lagger " << lagger_m << " m";
+    EXPECT_EQ(out.phase, hunt::Phase::kCapture) << "lagger " << lagger_m << " m, side " << side_m << " m";
     for (const auto& a : out.assignments) {
       if (a.vessel_id == 1) return std::make_pair(a.point, ahead);
     }
     ADD_FAILURE() << "USV 1 has no point";
     return std::make_pair(hunt::VirtualPoint{}, ahead);
   };
-  const auto [held, held_usv] = pointAhead(400.0);
+  const auto [held, held_usv] = pointAhead(500.0, 49.0);
   EXPECT_LE(held.position_m.x, held_usv.x + 1e-6) << "no nearer the exit than the USV is";
   EXPECT_GT(held.position_m.x, held_usv.x - 10.0) << "on the run at the USV's own distance";
   EXPECT_NEAR(held.position_m.y, 0.0, 1e-6) << "on the run";
   EXPECT_NEAR(held.velocity_mps.x, 0.0, 1e-9) << "gives no ground towards the exit";
 
-  const auto [ring, ring_usv] = pointAhead(60.0);
-  EXPECT_NEAR(ring.velocity_mps.x, 10.0, 1e-9) << "the ring can close: the point moves with the target";
-  EXPECT_GT(ring.position_m.x, ring_usv.x) << "its place on the capture circle, 49 m ahead";
+  for (const auto& [lagger_m, side_m] : {std::make_pair(60.0, 49.0), std::make_pair(500.0, 120.0)}) {
+    const auto [ring, ring_usv] = pointAhead(lagger_m, side_m);
+    EXPECT_NEAR(ring.velocity_mps.x, 10.0, 1e-9)
+        << "lagger " << lagger_m << " m, side " << side_m << " m: the point moves with the target";
+    EXPECT_GT(ring.position_m.x, ring_usv.x) << "its place on the capture circle, 49 m ahead";
+  }
 }

@@ -324,9 +324,11 @@ void PaperCoordinator::headOffEscape(const TargetSnapshot& target, const std::ve
     if (c > best_cos) best_cos = c, way_out = j;
   }
   if (way_out == slots.size()) return;
-  // Can the ring close before the target is out? If not, a way-out USV that keeps its
-  // moving place on the ring only escorts the target to the edge.
-  const bool ring_in_time = timeToFormRing(vessels, slots, predictedTimeToBoundary());
+  // The ring is closed but for USVs that cannot reach it before the target is out, while
+  // the points beside the way out are held: a way-out USV that keeps its moving place on
+  // the ring then only escorts the target to the edge, and the ring never closes.
+  const bool hold =
+      slowestToRing(vessels, slots) >= predictedTimeToBoundary() && besideHeld(p, vessels, slots, way_out);
   for (const VesselSnapshot& v : vessels) {
     if (slot_of_vessel_.at(v.id) != static_cast<int>(way_out)) continue;
     const geom::Vec2 from_target = v.position_m - p;
@@ -334,7 +336,7 @@ void PaperCoordinator::headOffEscape(const TargetSnapshot& target, const std::ve
     // or, when the ring cannot close in time, holds its ground on the way out.
     if (geom::dot(from_target, out) > 0.0 &&
         geom::norm(from_target) <= settings_.encircle_radius_m + settings_.ring_tolerance_m) {
-      if (!ring_in_time) slots[way_out] = holdTheWayOut(target, out, v.position_m, slots[way_out]);
+      if (hold) slots[way_out] = holdTheWayOut(target, out, v.position_m, slots[way_out]);
       return;
     }
     // Else the point of the target's run to the exit it can be at first, laid still: a point
@@ -346,6 +348,28 @@ void PaperCoordinator::headOffEscape(const TargetSnapshot& target, const std::ve
       slots[way_out] = VirtualPoint{meet->position_m, {}};
     return;
   }
+}
+
+bool PaperCoordinator::besideHeld(geom::Vec2 centre, const std::vector<VesselSnapshot>& vessels,
+                                  const std::vector<VirtualPoint>& slots, std::size_t way_out) const {
+  // The nearest slot by bearing on either side of the way-out slot (the ring's neighbours).
+  const double out_rad = geom::headingOf(slots[way_out].position_m - centre);
+  std::size_t left = way_out, right = way_out;
+  double left_rad = 2.0 * geom::kPi, right_rad = 2.0 * geom::kPi;
+  for (std::size_t j = 0; j < slots.size(); ++j) {
+    if (j == way_out || geom::distance(slots[j].position_m, centre) < 1e-6) continue;
+    double ccw = std::fmod(geom::headingOf(slots[j].position_m - centre) - out_rad, 2.0 * geom::kPi);
+    if (ccw < 0.0) ccw += 2.0 * geom::kPi;
+    if (ccw > 0.0 && ccw < left_rad) left_rad = ccw, left = j;
+    if (2.0 * geom::kPi - ccw < right_rad) right_rad = 2.0 * geom::kPi - ccw, right = j;
+  }
+  if (left == way_out || right == way_out) return false;
+  for (const VesselSnapshot& v : vessels) {
+    const auto j = static_cast<std::size_t>(slot_of_vessel_.at(v.id));
+    if ((j == left || j == right) && geom::distance(v.position_m, slots[j].position_m) > settings_.ring_tolerance_m)
+      return false;
+  }
+  return true;
 }
 
 VirtualPoint PaperCoordinator::holdTheWayOut(const TargetSnapshot& target, geom::Vec2 out, geom::Vec2 usv_m,
@@ -393,14 +417,19 @@ double PaperCoordinator::predictedTimeToBoundary() const {
   return std::numeric_limits<double>::infinity();
 }
 
-bool PaperCoordinator::timeToFormRing(const std::vector<VesselSnapshot>& vessels,
-                                      const std::vector<VirtualPoint>& slots, double target_at_boundary_s) const {
+double PaperCoordinator::slowestToRing(const std::vector<VesselSnapshot>& vessels,
+                                       const std::vector<VirtualPoint>& slots) const {
   double slowest_s = 0.0;
   for (const VesselSnapshot& v : vessels) {
     const auto& slot = slots[static_cast<std::size_t>(slot_of_vessel_.at(v.id))];
     slowest_s = std::max(slowest_s, interceptTime(v.position_m, settings_.v_ship_mps, slot));
   }
-  return slowest_s + settings_.ring_margin_s < target_at_boundary_s;
+  return slowest_s;
+}
+
+bool PaperCoordinator::timeToFormRing(const std::vector<VesselSnapshot>& vessels,
+                                      const std::vector<VirtualPoint>& slots, double target_at_boundary_s) const {
+  return slowestToRing(vessels, slots) + settings_.ring_margin_s < target_at_boundary_s;
 }
 
 double PaperCoordinator::gapAhead(const TargetSnapshot& target, const std::vector<VesselSnapshot>& vessels) const {

@@ -133,6 +133,10 @@ class PaperCoordinator final : public HuntStrategy {
   /// the point of the target's run to the exit that it can reach first, laid still.
   void headOffEscape(const TargetSnapshot& target, const std::vector<VesselSnapshot>& vessels,
                      std::vector<VirtualPoint>& slots) const;
+  /// The vessels given the slots beside slots[way_out] (nearest by bearing from centre, one
+  /// on either side) are within ring_tolerance_m of them.
+  bool besideHeld(geom::Vec2 centre, const std::vector<VesselSnapshot>& vessels, const std::vector<VirtualPoint>& slots,
+                  std::size_t way_out) const;
   /// The way-out slot of a USV already between the target and the exit while the ring
   /// cannot close before the target is out: it gives no ground towards the exit.
   VirtualPoint holdTheWayOut(const TargetSnapshot& target, geom::Vec2 out, geom::Vec2 usv_m,
@@ -142,6 +146,8 @@ class PaperCoordinator final : public HuntStrategy {
   static std::vector<geom::Vec2> positionsOf(const std::vector<VesselSnapshot>& vessels);
   bool everyoneWithin(const std::vector<VesselSnapshot>& vessels, const std::vector<VirtualPoint>& slots,
                       double tolerance_m) const;
+  /// The longest of the vessels' times to their slots (interceptTime), s.
+  double slowestToRing(const std::vector<VesselSnapshot>& vessels, const std::vector<VirtualPoint>& slots) const;
   /// Every vessel can be on its slot of the wide circle ring_margin_s before the target
   /// reaches the boundary.
   bool timeToFormRing(const std::vector<VesselSnapshot>& vessels, const std::vector<VirtualPoint>& slots,
