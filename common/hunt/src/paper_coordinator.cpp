@@ -324,11 +324,11 @@ void PaperCoordinator::headOffEscape(const TargetSnapshot& target, const std::ve
     if (c > best_cos) best_cos = c, way_out = j;
   }
   if (way_out == slots.size()) return;
-  // The ring is closed but for USVs that cannot reach it before the target is out, while
-  // the points beside the way out are held: a way-out USV that keeps its moving place on
-  // the ring then only escorts the target to the edge, and the ring never closes.
+  // The points beside the way out are held, a USV elsewhere on the ring is not on its point,
+  // and the ring cannot close in time (timeToFormRing): a way-out USV that keeps its moving
+  // place on the ring then only escorts the target to the edge, and the ring never closes.
   const bool hold =
-      slowestToRing(vessels, slots) >= predictedTimeToBoundary() && besideHeld(p, vessels, slots, way_out);
+      !timeToFormRing(vessels, slots, predictedTimeToBoundary()) && onlyTheRestMissing(p, vessels, slots, way_out);
   for (const VesselSnapshot& v : vessels) {
     if (slot_of_vessel_.at(v.id) != static_cast<int>(way_out)) continue;
     const geom::Vec2 from_target = v.position_m - p;
@@ -350,8 +350,8 @@ void PaperCoordinator::headOffEscape(const TargetSnapshot& target, const std::ve
   }
 }
 
-bool PaperCoordinator::besideHeld(geom::Vec2 centre, const std::vector<VesselSnapshot>& vessels,
-                                  const std::vector<VirtualPoint>& slots, std::size_t way_out) const {
+bool PaperCoordinator::onlyTheRestMissing(geom::Vec2 centre, const std::vector<VesselSnapshot>& vessels,
+                                          const std::vector<VirtualPoint>& slots, std::size_t way_out) const {
   // The nearest slot by bearing on either side of the way-out slot (the ring's neighbours).
   const double out_rad = geom::headingOf(slots[way_out].position_m - centre);
   std::size_t left = way_out, right = way_out;
@@ -363,13 +363,15 @@ bool PaperCoordinator::besideHeld(geom::Vec2 centre, const std::vector<VesselSna
     if (ccw > 0.0 && ccw < left_rad) left_rad = ccw, left = j;
     if (2.0 * geom::kPi - ccw < right_rad) right_rad = 2.0 * geom::kPi - ccw, right = j;
   }
-  if (left == way_out || right == way_out) return false;
+  if (left == way_out || right == way_out || left == right) return false;
+  bool rest_missing = false;
   for (const VesselSnapshot& v : vessels) {
     const auto j = static_cast<std::size_t>(slot_of_vessel_.at(v.id));
-    if ((j == left || j == right) && geom::distance(v.position_m, slots[j].position_m) > settings_.ring_tolerance_m)
-      return false;
+    const bool off = geom::distance(v.position_m, slots[j].position_m) > settings_.ring_tolerance_m;
+    if ((j == left || j == right) && off) return false;
+    if (j != left && j != right && j != way_out) rest_missing = rest_missing || off;
   }
-  return true;
+  return rest_missing;
 }
 
 VirtualPoint PaperCoordinator::holdTheWayOut(const TargetSnapshot& target, geom::Vec2 out, geom::Vec2 usv_m,

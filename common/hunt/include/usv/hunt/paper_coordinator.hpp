@@ -134,9 +134,10 @@ class PaperCoordinator final : public HuntStrategy {
   void headOffEscape(const TargetSnapshot& target, const std::vector<VesselSnapshot>& vessels,
                      std::vector<VirtualPoint>& slots) const;
   /// The vessels given the slots beside slots[way_out] (nearest by bearing from centre, one
-  /// on either side) are within ring_tolerance_m of them.
-  bool besideHeld(geom::Vec2 centre, const std::vector<VesselSnapshot>& vessels, const std::vector<VirtualPoint>& slots,
-                  std::size_t way_out) const;
+  /// on either side) are within ring_tolerance_m of them, and one given another slot (not
+  /// the way out) is not: with three slots, never.
+  bool onlyTheRestMissing(geom::Vec2 centre, const std::vector<VesselSnapshot>& vessels,
+                          const std::vector<VirtualPoint>& slots, std::size_t way_out) const;
   /// The way-out slot of a USV already between the target and the exit while the ring
   /// cannot close before the target is out: it gives no ground towards the exit.
   VirtualPoint holdTheWayOut(const TargetSnapshot& target, geom::Vec2 out, geom::Vec2 usv_m,
