@@ -324,13 +324,21 @@ void PaperCoordinator::headOffEscape(const TargetSnapshot& target, const std::ve
     if (c > best_cos) best_cos = c, way_out = j;
   }
   if (way_out == slots.size()) return;
+  // The points beside the way out are held, a USV elsewhere on the ring is not on its point,
+  // and the ring cannot close in time (timeToFormRing): a way-out USV that keeps its moving
+  // place on the ring then only escorts the target to the edge, and the ring never closes.
+  const bool hold =
+      !timeToFormRing(vessels, slots, predictedTimeToBoundary()) && onlyTheRestMissing(p, vessels, slots, way_out);
   for (const VesselSnapshot& v : vessels) {
     if (slot_of_vessel_.at(v.id) != static_cast<int>(way_out)) continue;
     const geom::Vec2 from_target = v.position_m - p;
-    // Already between the target and the exit, and close: it keeps its place on the ring.
+    // Already between the target and the exit, and close: it keeps its place on the ring,
+    // or, when the ring cannot close in time, holds its ground on the way out.
     if (geom::dot(from_target, out) > 0.0 &&
-        geom::norm(from_target) <= settings_.encircle_radius_m + settings_.ring_tolerance_m)
+        geom::norm(from_target) <= settings_.encircle_radius_m + settings_.ring_tolerance_m) {
+      if (hold) slots[way_out] = holdTheWayOut(target, out, v.position_m, slots[way_out]);
       return;
+    }
     // Else the point of the target's run to the exit it can be at first, laid still: a point
     // moving ahead of a target nearly as fast as the USV is never caught from behind it.
     const std::optional<PredictedPoint> meet =
@@ -340,6 +348,45 @@ void PaperCoordinator::headOffEscape(const TargetSnapshot& target, const std::ve
       slots[way_out] = VirtualPoint{meet->position_m, {}};
     return;
   }
+}
+
+bool PaperCoordinator::onlyTheRestMissing(geom::Vec2 centre, const std::vector<VesselSnapshot>& vessels,
+                                          const std::vector<VirtualPoint>& slots, std::size_t way_out) const {
+  // The nearest slot by bearing on either side of the way-out slot (the ring's neighbours).
+  const double out_rad = geom::headingOf(slots[way_out].position_m - centre);
+  std::size_t left = way_out, right = way_out;
+  double left_rad = 2.0 * geom::kPi, right_rad = 2.0 * geom::kPi;
+  for (std::size_t j = 0; j < slots.size(); ++j) {
+    if (j == way_out || geom::distance(slots[j].position_m, centre) < 1e-6) continue;
+    double ccw = std::fmod(geom::headingOf(slots[j].position_m - centre) - out_rad, 2.0 * geom::kPi);
+    if (ccw < 0.0) ccw += 2.0 * geom::kPi;
+    if (ccw > 0.0 && ccw < left_rad) left_rad = ccw, left = j;
+    if (2.0 * geom::kPi - ccw < right_rad) right_rad = 2.0 * geom::kPi - ccw, right = j;
+  }
+  if (left == way_out || right == way_out || left == right) return false;
+  bool rest_missing = false;
+  for (const VesselSnapshot& v : vessels) {
+    const auto j = static_cast<std::size_t>(slot_of_vessel_.at(v.id));
+    const bool off = geom::distance(v.position_m, slots[j].position_m) > settings_.ring_tolerance_m;
+    if ((j == left || j == right) && off) return false;
+    if (j != left && j != right && j != way_out) rest_missing = rest_missing || off;
+  }
+  return rest_missing;
+}
+
+VirtualPoint PaperCoordinator::holdTheWayOut(const TargetSnapshot& target, geom::Vec2 out, geom::Vec2 usv_m,
+                                             const VirtualPoint& ring_point) const {
+  // The point of the run to the exit as far out as the USV is now, but no further than its
+  // ring point and no nearer than half the capture circle: it follows the target across
+  // the run, not along it towards the exit (a blocker that gives way at the target's speed
+  // never turns it, and the ring never closes behind it). Nearer than that it gives way.
+  const geom::Vec2 p = target.position_m;
+  const double ring_m = geom::distance(ring_point.position_m, p);
+  const double nearest_m = std::min(0.5 * settings_.capture_radius_m, ring_m);
+  const double along_m = geom::dot(usv_m - p, out);
+  const geom::Vec2 towards_exit = out * std::max(0.0, geom::dot(target.velocity_mps, out));
+  if (along_m <= nearest_m) return {p + out * nearest_m, target.velocity_mps};
+  return {p + out * std::min(along_m, ring_m), target.velocity_mps - towards_exit};
 }
 
 bool PaperCoordinator::everyoneOnCircle(const TargetSnapshot& target, const std::vector<VesselSnapshot>& vessels,
@@ -372,14 +419,19 @@ double PaperCoordinator::predictedTimeToBoundary() const {
   return std::numeric_limits<double>::infinity();
 }
 
-bool PaperCoordinator::timeToFormRing(const std::vector<VesselSnapshot>& vessels,
-                                      const std::vector<VirtualPoint>& slots, double target_at_boundary_s) const {
+double PaperCoordinator::slowestToRing(const std::vector<VesselSnapshot>& vessels,
+                                       const std::vector<VirtualPoint>& slots) const {
   double slowest_s = 0.0;
   for (const VesselSnapshot& v : vessels) {
     const auto& slot = slots[static_cast<std::size_t>(slot_of_vessel_.at(v.id))];
     slowest_s = std::max(slowest_s, interceptTime(v.position_m, settings_.v_ship_mps, slot));
   }
-  return slowest_s + settings_.ring_margin_s < target_at_boundary_s;
+  return slowest_s;
+}
+
+bool PaperCoordinator::timeToFormRing(const std::vector<VesselSnapshot>& vessels,
+                                      const std::vector<VirtualPoint>& slots, double target_at_boundary_s) const {
+  return slowestToRing(vessels, slots) + settings_.ring_margin_s < target_at_boundary_s;
 }
 
 double PaperCoordinator::gapAhead(const TargetSnapshot& target, const std::vector<VesselSnapshot>& vessels) const {
