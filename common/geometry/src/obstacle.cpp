@@ -16,7 +16,17 @@ Obstacle::Obstacle(std::string name, Shape core, double inflation_m)
     if (!(c->radius_m > 0.0) || !std::isfinite(c->radius_m) || !isFinite(c->centre)) {
       throw std::invalid_argument("obstacle '" + name_ + "': circle needs a finite centre and radius > 0");
     }
+    bounding_box_ = {c->centre - Vec2{c->radius_m, c->radius_m}, c->centre + Vec2{c->radius_m, c->radius_m}};
+  } else {
+    if (polygon()->size() < 3)
+      throw std::invalid_argument("obstacle '" + name_ + "': polygon needs 3 or more vertices");
+    bounding_box_ = polygon()->boundingBox();
   }
+  bounding_box_ = bounding_box_.inflated(inflation_m_);
+  // A point this far outside the box is farther than rounding could bring back: contains()
+  // answers as the distance would (a slot, a grid cell) without measuring it.
+  constexpr double kRoundingRoom_m = 1e-6;
+  certainly_outside_beyond_ = bounding_box_.inflated(kRoundingRoom_m);
 }
 
 Vec2 Obstacle::centre() const {
@@ -24,14 +34,9 @@ Vec2 Obstacle::centre() const {
   return polygon()->centroid();
 }
 
-Aabb Obstacle::boundingBox() const {
-  Aabb box;
-  if (const Circle* c = circle()) {
-    box = {c->centre - Vec2{c->radius_m, c->radius_m}, c->centre + Vec2{c->radius_m, c->radius_m}};
-  } else {
-    box = polygon()->boundingBox();
-  }
-  return box.inflated(inflation_m_);
+bool Obstacle::contains(Vec2 p) const {
+  if (!certainly_outside_beyond_.contains(p)) return false;
+  return distanceTo(p) <= 0.0;
 }
 
 double Obstacle::coreDistance(Vec2 p) const {

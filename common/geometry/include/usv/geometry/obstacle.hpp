@@ -33,12 +33,13 @@ class Obstacle {
   /// Area centroid of a polygon core, centre of a circle.
   Vec2 centre() const;
   /// Bounding box of the inflated shape.
-  Aabb boundingBox() const;
+  const Aabb& boundingBox() const { return bounding_box_; }
   /// Distance from p to the inflated shape; 0 inside.
   double distanceTo(Vec2 p) const;
   /// Distance from the segment to the inflated shape; 0 when they touch.
   double distanceTo(const Segment& s) const;
-  bool contains(Vec2 p) const { return distanceTo(p) <= 0.0; }
+  /// distanceTo(p) <= 0, without measuring the distance of a point outside the bounding box.
+  bool contains(Vec2 p) const;
 
  private:
   double coreDistance(Vec2 p) const;
@@ -47,6 +48,8 @@ class Obstacle {
   std::string name_;
   Shape core_;
   double inflation_m_ = 0.0;
+  Aabb bounding_box_;
+  Aabb certainly_outside_beyond_;  // bounding_box_ with room for rounding
 };
 
 /// Eq. 4 of the paper: the core scaled about its own centre by (1 + E), then inflated by
