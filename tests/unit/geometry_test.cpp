@@ -80,6 +80,33 @@ TEST(Obstacle, Eq4ExpansionScalesAboutTheCentreThenAddsTheMargin) {
   EXPECT_NEAR(buoy_planning.distanceTo(Segment{{-20, 12}, {20, 12}}), 1.0, 1e-9);
 }
 
+TEST(Obstacle, TheBoundingBoxShortcutsAgreeWithTheMeasuredDistance) {
+  // contains() and certainlyFartherThan() skip measuring far obstacles: over a grid of
+  // points and segments around an inflated polygon and a circle, they never disagree with
+  // distanceTo(), and the shortcut does fire for the far ones.
+  const std::vector<Obstacle> obstacles{Obstacle("rock", Polygon({{0, 0}, {40, 5}, {30, 30}, {5, 25}}), 6.0),
+                                        Obstacle("buoy", Circle{{100, -20}, 8.0}, 2.5)};
+  int skipped = 0;
+  for (const Obstacle& o : obstacles) {
+    for (double x = -60; x <= 160; x += 3.7) {
+      for (double y = -70; y <= 80; y += 3.3) {
+        const Vec2 p{x, y};
+        const double d = o.distanceTo(p);
+        EXPECT_EQ(o.contains(p), d <= 0.0) << o.name() << " " << x << "," << y;
+        for (const double limit : {0.0, 5.0, 20.0}) {
+          if (o.certainlyFartherThan(p, limit)) {
+            ++skipped;
+            EXPECT_GT(d, limit) << o.name() << " " << x << "," << y;
+          }
+          const Segment s{p, p + Vec2{17.0, -9.0}};
+          if (o.certainlyFartherThan(s, limit)) EXPECT_GT(o.distanceTo(s), limit) << o.name() << " " << x << "," << y;
+        }
+      }
+    }
+  }
+  EXPECT_GT(skipped, 1000);
+}
+
 TEST(Obstacle, RejectsBadShapes) {
   EXPECT_THROW(Obstacle("x", Circle{{0, 0}, 0.0}), std::invalid_argument);
   EXPECT_THROW(Obstacle("x", Circle{{0, 0}, 1.0}, -1.0), std::invalid_argument);

@@ -39,6 +39,26 @@ bool Obstacle::contains(Vec2 p) const {
   return distanceTo(p) <= 0.0;
 }
 
+namespace {
+// How far apart two boxes are along each axis (0 where they overlap): the distance between
+// them is at least the norm of this, and so is the distance between anything inside them.
+double boxGap(const Aabb& a, const Aabb& b) {
+  const double dx = std::max({0.0, a.min.x - b.max.x, b.min.x - a.max.x});
+  const double dy = std::max({0.0, a.min.y - b.max.y, b.min.y - a.max.y});
+  return std::sqrt(dx * dx + dy * dy);
+}
+}  // namespace
+
+bool Obstacle::certainlyFartherThan(Vec2 p, double distance_m) const {
+  return boxGap(certainly_outside_beyond_, Aabb{p, p}) > distance_m;
+}
+
+bool Obstacle::certainlyFartherThan(const Segment& s, double distance_m) const {
+  const Aabb segment_box{{std::min(s.a.x, s.b.x), std::min(s.a.y, s.b.y)},
+                         {std::max(s.a.x, s.b.x), std::max(s.a.y, s.b.y)}};
+  return boxGap(certainly_outside_beyond_, segment_box) > distance_m;
+}
+
 double Obstacle::coreDistance(Vec2 p) const {
   if (const Circle* c = circle()) return std::max(0.0, distance(c->centre, p) - c->radius_m);
   return distance(*polygon(), p);

@@ -38,6 +38,8 @@ std::vector<double> shoreClosedHeadings(geom::Vec2 target, const Shore& shore, d
   std::vector<const geom::Obstacle*> near;
   double nearest_m = 1e300;
   for (const geom::Obstacle& o : shore.obstacles) {
+    // Beyond the horizon it is not near, nor the nearest of any near one.
+    if (o.certainlyFartherThan(target, horizon_m + shore.clearance_m)) continue;
     const double d = o.distanceTo(target);
     if (d <= horizon_m + shore.clearance_m) near.push_back(&o);
     nearest_m = std::min(nearest_m, d);
@@ -53,6 +55,7 @@ std::vector<double> shoreClosedHeadings(geom::Vec2 target, const Shore& shore, d
     const geom::Vec2 direction = geom::unitVector(heading);
     const geom::Segment ray{target + direction * kRayStart_m, target + direction * horizon_m};
     for (const geom::Obstacle* o : near) {
+      if (o->certainlyFartherThan(ray, land_within_m)) continue;
       if (o->distanceTo(ray) <= land_within_m) {
         closed.push_back(heading);
         break;

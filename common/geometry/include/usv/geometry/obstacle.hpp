@@ -40,6 +40,10 @@ class Obstacle {
   double distanceTo(const Segment& s) const;
   /// distanceTo(p) <= 0, without measuring the distance of a point outside the bounding box.
   bool contains(Vec2 p) const;
+  /// True only when the bounding box alone shows distanceTo(p) > distance_m (false says
+  /// nothing): lets a caller skip measuring far obstacles with the same result.
+  bool certainlyFartherThan(Vec2 p, double distance_m) const;
+  bool certainlyFartherThan(const Segment& s, double distance_m) const;
 
  private:
   double coreDistance(Vec2 p) const;
