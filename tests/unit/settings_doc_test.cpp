@@ -1,4 +1,5 @@
-// The settings tables of the libraries (planner::plannerConfigFields, hunt::huntSettingsFields,
+// The settings tables of the libraries (planner::plannerConfigFields, dynamics::vesselLimitsFields,
+// scenario::vesselModelFields, scenario::simulationFields, hunt::huntSettingsFields,
 // guidance::apfParamsFields)
 // are what the scenario loader reads: docs/scenario.md's rows must say the same key, unit,
 // range and default, and the loader must refuse every out-of-range value naming the key.
@@ -10,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "usv/dynamics/vessel_model.hpp"
 #include "usv/guidance/apf_params.hpp"
 #include "usv/hunt/hunt_settings.hpp"
 #include "usv/planner/planner_config.hpp"
@@ -63,16 +65,18 @@ void expectDocumented(const std::string& section, const settings::FieldTable<Set
   }
 }
 
-TEST(SettingsDoc, SimulationPlannerAndHuntRowsOfTheDocsAreTheTables) {
+TEST(SettingsDoc, TheSectionsRowsOfTheDocsAreTheTables) {
   std::map<std::string, std::vector<std::string>> rows = documentedRows();
   ASSERT_FALSE(rows.empty()) << "no settings rows found in docs/scenario.md";
   expectDocumented("simulation", scenario::simulationFields(), rows);
   expectDocumented("planner", planner::plannerConfigFields(), rows);
+  expectDocumented("vessel_model", dynamics::vesselLimitsFields(), rows);
+  expectDocumented("vessel_model", scenario::vesselModelFields(), rows);
   expectDocumented("hunt", hunt::huntSettingsFields(), rows);
   expectDocumented("hunt.apf", guidance::apfParamsFields(), rows);
   // What is left of these sections is documented but read by no table: the loader would refuse it.
   for (const auto& [key, cells] : rows) {
-    for (const char* section : {"simulation.", "planner.", "hunt."}) {
+    for (const char* section : {"simulation.", "planner.", "vessel_model.", "hunt."}) {
       EXPECT_NE(key.rfind(section, 0), 0u) << "docs/scenario.md documents " << key << ", which no settings table holds";
     }
   }
@@ -80,6 +84,7 @@ TEST(SettingsDoc, SimulationPlannerAndHuntRowsOfTheDocsAreTheTables) {
 
 TEST(SettingsDoc, DegreesAreRadiansInTheStructs) {
   for (const auto& f : planner::plannerConfigFields()) EXPECT_EQ(f.conversion, settings::Conversion::kNone) << f.key;
+  for (const auto& f : dynamics::vesselLimitsFields()) EXPECT_EQ(f.conversion, settings::Conversion::kNone) << f.key;
   for (const auto& f : hunt::huntSettingsFields()) {
     const std::string key = f.key;
     const bool degrees = key.size() > 4 && key.compare(key.size() - 4, 4, "_deg") == 0;
@@ -101,12 +106,25 @@ std::string yamlSetting(const std::string& key, const std::string& value) {
   return key.substr(0, dot) + ": {" + yamlSetting(key.substr(dot + 1), value) + "}";
 }
 
+/// kBase with the setting `key` (a full key path) at `value`.
+std::string withSetting(const std::string& key, const std::string& value) {
+  return std::string(kBase) + yamlSetting(key, value) + "\n";
+}
+
+/// kBase's fleet with the target's setting `key` ("target.limits.beam_m") at `value`.
+std::string withTargetSetting(const std::string& key, const std::string& value) {
+  const std::string base = kBase;
+  return base.substr(0, base.find("target:")) + "target: {start: [0, 100], behaviour: escape, " +
+         yamlSetting(key.substr(std::string("target.").size()), value) + "}\n";
+}
+
 template <class Settings>
-void expectRangesRefused(const std::string& section, const settings::FieldTable<Settings>& fields) {
+void expectRangesRefused(const std::string& section, const settings::FieldTable<Settings>& fields,
+                         std::string (*yaml_with)(const std::string&, const std::string&) = withSetting) {
   for (const settings::Field<Settings>& f : fields) {
     if (f.isChoice()) continue;
     const std::string key = section + "." + f.key;
-    const std::string yaml = std::string(kBase) + yamlSetting(key, "1e300") + "\n";
+    const std::string yaml = yaml_with(key, "1e300");
     try {
       scenario::parseScenario(yaml, "x.yaml");
       ADD_FAILURE() << key << ": 1e300 was accepted";
@@ -122,6 +140,9 @@ void expectRangesRefused(const std::string& section, const settings::FieldTable<
 TEST(SettingsDoc, TheLoaderRefusesEveryOutOfRangeValueNamingKeyAndRange) {
   expectRangesRefused("simulation", scenario::simulationFields());
   expectRangesRefused("planner", planner::plannerConfigFields());
+  expectRangesRefused("vessel_model", dynamics::vesselLimitsFields());
+  expectRangesRefused("vessel_model", scenario::vesselModelFields());
+  expectRangesRefused("target.limits", dynamics::vesselLimitsFields(), withTargetSetting);
   expectRangesRefused("hunt", hunt::huntSettingsFields());
   expectRangesRefused("hunt.apf", guidance::apfParamsFields());
 }
@@ -145,6 +166,7 @@ TEST(SettingsDoc, TheLoaderReadsEveryTableSettingInTheFilesUnit) {
   expectDefaultsReadBack("hunt", hunt::huntSettingsFields(), &scenario::Scenario::hunt);
   expectDefaultsReadBack("planner", planner::plannerConfigFields(), &scenario::Scenario::planner);
   expectDefaultsReadBack("simulation", scenario::simulationFields(), &scenario::Scenario::simulation);
+  expectDefaultsReadBack("vessel_model", dynamics::vesselLimitsFields(), &scenario::Scenario::vessel_limits);
   EXPECT_EQ(scenario::parseScenario(std::string(kBase) + "simulation: {mode: realtime}\n", "x.yaml").simulation.mode,
             scenario::TimeMode::kRealTime);
   const scenario::Scenario astar =
@@ -158,6 +180,60 @@ TEST(SettingsDoc, TheLoaderReadsEveryTableSettingInTheFilesUnit) {
   EXPECT_NEAR(
       scenario::parseScenario(std::string(kBase) + "hunt: {block_step_deg: 30}\n", "x.yaml").hunt.block_step_rad,
       geom::kPi / 6.0, 1e-15);
+}
+
+/// vessel_model and target.limits share the hull's table; each keeps its own defaults, a
+/// setting given lands in its own section only, and cruise_speed_mps follows max_surge_mps.
+TEST(SettingsDoc, TheHullTableReadsBothTheFleetAndTheTarget) {
+  const scenario::Scenario plain = scenario::parseScenario(kBase, "x.yaml");
+  EXPECT_EQ(plain.vessel_limits.max_surge_mps, dynamics::VesselLimits{}.max_surge_mps);
+  EXPECT_EQ(plain.cruise_speed_mps, plain.vessel_limits.max_surge_mps);
+  EXPECT_EQ(plain.target.limits.max_surge_mps, plain.target.speed_mps);
+  EXPECT_EQ(plain.target.limits.max_yaw_rate_radps, 0.7);
+  EXPECT_EQ(plain.target.limits.length_m, dynamics::VesselLimits{}.length_m);
+
+  const scenario::Scenario given = scenario::parseScenario(
+      std::string("name: t\n"
+                  "map: {bounds: {min: [-450, -450], max: [450, 450]}}\n"
+                  "vessels: [{id: 1, start: [-100, 0]}, {id: 2, start: [0, -100]}, {id: 3, start: [100, 0]}]\n"
+                  "target: {start: [0, 100], behaviour: escape, limits: {beam_m: 3.5, max_surge_mps: 12}}\n"
+                  "vessel_model: {max_surge_mps: 14, length_m: 7}\n"),
+      "x.yaml");
+  EXPECT_EQ(given.vessel_limits.max_surge_mps, 14.0);
+  EXPECT_EQ(given.cruise_speed_mps, 14.0);
+  EXPECT_EQ(given.vessel_limits.length_m, 7.0);
+  EXPECT_EQ(given.vessel_limits.beam_m, dynamics::VesselLimits{}.beam_m);
+  EXPECT_EQ(given.target.limits.beam_m, 3.5);
+  EXPECT_EQ(given.target.limits.max_surge_mps, 12.0);
+  EXPECT_EQ(given.target.limits.length_m, dynamics::VesselLimits{}.length_m);
+
+  EXPECT_EQ(
+      scenario::parseScenario(std::string(kBase) + "vessel_model: {cruise_speed_mps: 9}\n", "x.yaml").cruise_speed_mps,
+      9.0);
+  try {
+    scenario::parseScenario(std::string(kBase) + "vessel_model: {max_surge_mps: 8, cruise_speed_mps: 9}\n", "x.yaml");
+    ADD_FAILURE() << "a cruise speed above max_surge_mps was accepted";
+  } catch (const scenario::ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("'vessel_model.cruise_speed_mps'"), std::string::npos) << e.what();
+  }
+}
+
+/// A misspelt key in the target's limits is refused as in every other section (it was
+/// ignored before the limits were read from the table).
+TEST(SettingsDoc, AnUnknownKeyInTheTargetsLimitsIsRefused) {
+  const std::string yaml = std::string(
+      "name: t\n"
+      "map: {bounds: {min: [-450, -450], max: [450, 450]}}\n"
+      "vessels: [{id: 1, start: [-100, 0]}]\n"
+      "target: {start: [0, 100], behaviour: escape, limits: {max_srge_mps: 5}}\n");
+  try {
+    scenario::parseScenario(yaml, "x.yaml");
+    ADD_FAILURE() << "target.limits.max_srge_mps was accepted";
+  } catch (const scenario::ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("x.yaml:4: key 'target.limits.max_srge_mps' is not a known setting"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 }  // namespace

@@ -5,6 +5,37 @@
 
 namespace usv::dynamics {
 
+const settings::FieldTable<VesselLimits>& vesselLimitsFields() {
+  using settings::Range;
+  using L = VesselLimits;
+  const auto field = [](auto... args) { return settings::numberField<L>(args...); };
+  // Upper ends far beyond any real vessel, low enough that a typo such as 1e300 is refused
+  // instead of overflowing the geometry or the simulation: 100 m/s is ~194 knots, 10 rad/s
+  // a full turn in 0.6 s; the largest ships are ~460 m long; a side under 0.1 m is no boat
+  // (and no usable footprint).
+  // One setting per entry, laid out as a table.
+  // clang-format off
+  static const settings::FieldTable<VesselLimits> table = {
+      field("max_surge_mps", "m/s", Range::aboveUpTo(0.0, 100.0), [](L& l) -> double& { return l.max_surge_mps; },
+            "u of Table 1"),
+      field("max_yaw_rate_radps", "rad/s", Range::aboveUpTo(0.0, 10.0),
+            [](L& l) -> double& { return l.max_yaw_rate_radps; }, "r of Table 1"),
+      field("surge_time_constant_s", "s", Range::aboveUpTo(0.0, 600.0),
+            [](L& l) -> double& { return l.surge_time_constant_s; }, "first-order lag of the surge speed"),
+      field("yaw_time_constant_s", "s", Range::aboveUpTo(0.0, 600.0),
+            [](L& l) -> double& { return l.yaw_time_constant_s; }, "first-order lag of the yaw rate"),
+      field("heading_gain_per_s", "1/s", Range::aboveUpTo(0.0, 100.0),
+            [](L& l) -> double& { return l.heading_gain_per_s; },
+            "yaw rate per radian of heading error (heading commands, agents' steering)"),
+      field("length_m", "m", Range::closed(0.1, 500.0), [](L& l) -> double& { return l.length_m; },
+            "hull length along the heading (footprint: a rectangle centred on the position, used for collisions)"),
+      field("beam_m", "m", Range::closed(0.1, 100.0), [](L& l) -> double& { return l.beam_m; },
+            "hull width across the heading (footprint)"),
+  };
+  // clang-format on
+  return table;
+}
+
 geom::Vec2 VesselState::velocity_mps() const { return geom::rotated({surge_mps, sway_mps}, heading_rad); }
 
 CommandCheck checkCommand(const VesselCommand& command, const VesselLimits& limits) {

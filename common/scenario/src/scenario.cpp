@@ -22,13 +22,8 @@ constexpr double kDegToRad = geom::kPi / 180.0;
 
 // Upper ends of the physical quantities: far beyond any real vessel or hunt, low enough that
 // a typo such as 1e300 is refused instead of overflowing the geometry or the simulation.
+// (The hull's own ranges are in dynamics::vesselLimitsFields().)
 constexpr double kMaxSpeed_mps = 100.0;     // ~194 knots
-constexpr double kMaxYawRate_radps = 10.0;  // a full turn in 0.6 s
-constexpr double kMaxTimeConstant_s = 600.0;
-constexpr double kMaxHeadingGain_per_s = 100.0;
-constexpr double kMinHullSide_m = 0.1;      // smaller is no boat (and no usable footprint)
-constexpr double kMaxHullLength_m = 500.0;  // the largest ships are ~460 m
-constexpr double kMaxHullBeam_m = 100.0;
 constexpr double kMaxHuntLength_m = 1.0e5;  // radii, ranges, trigger distances: 100 km
 constexpr double kMaxTolerance_m = 1.0e4;
 
@@ -123,54 +118,6 @@ MapConfig parseMap(const MapReader& r) {
   return map;
 }
 
-dynamics::VesselLimits parseLimits(const MapReader& r, dynamics::VesselLimits limits) {
-  limits.max_surge_mps = r.number("max_surge_mps", Range::aboveUpTo(0.0, kMaxSpeed_mps), limits.max_surge_mps);
-  limits.max_yaw_rate_radps =
-      r.number("max_yaw_rate_radps", Range::aboveUpTo(0.0, kMaxYawRate_radps), limits.max_yaw_rate_radps);
-  limits.surge_time_constant_s =
-      r.number("surge_time_constant_s", Range::aboveUpTo(0.0, kMaxTimeConstant_s), limits.surge_time_constant_s);
-  limits.yaw_time_constant_s =
-      r.number("yaw_time_constant_s", Range::aboveUpTo(0.0, kMaxTimeConstant_s), limits.yaw_time_constant_s);
-  limits.heading_gain_per_s =
-      r.number("heading_gain_per_s", Range::aboveUpTo(0.0, kMaxHeadingGain_per_s), limits.heading_gain_per_s);
-  limits.length_m = r.number("length_m", Range::closed(kMinHullSide_m, kMaxHullLength_m), limits.length_m);
-  limits.beam_m = r.number("beam_m", Range::closed(kMinHullSide_m, kMaxHullBeam_m), limits.beam_m);
-  return limits;
-}
-
-TargetSpec parseTarget(const MapReader& r) {
-  TargetSpec t;
-  t.start_m = r.point("start");
-  t.start_heading_rad = geom::wrapAngle(r.number("heading_deg", Range::closed(-360, 360), 0.0) * kDegToRad);
-  t.speed_mps = r.number("speed_mps", Range::aboveUpTo(0.0, kMaxSpeed_mps), t.speed_mps);
-  dynamics::VesselLimits defaults;
-  defaults.max_surge_mps = t.speed_mps;
-  defaults.max_yaw_rate_radps = 0.7;  // omega_goal of Table 1
-  t.limits = parseLimits(r.optionalMap("limits"), defaults);
-  if (t.speed_mps > t.limits.max_surge_mps) {
-    r.fail("speed_mps", "must not exceed target.limits.max_surge_mps");
-  }
-  const std::string behaviour = r.choice("behaviour", {"route", "escape", "open_water"}, "route");
-  t.behaviour = behaviour == "route"    ? TargetBehaviour::kRoute
-                : behaviour == "escape" ? TargetBehaviour::kEscape
-                                        : TargetBehaviour::kOpenWater;
-  if (t.behaviour == TargetBehaviour::kRoute) {
-    t.route_m = r.points("route", 1);  // not sent over DDS: no IDL bound
-  } else if (r.has("route")) {
-    r.fail("route", "only a 'route' target follows a route; remove it or set behaviour: route");
-  }
-  t.loop_route = r.boolean("loop_route", false);
-  t.waypoint_radius_m = r.number("waypoint_radius_m", Range::aboveUpTo(0.0, kMaxTolerance_m), t.waypoint_radius_m);
-  t.detection_range_m = r.number("detection_range_m", Range::aboveUpTo(0.0, kMaxHuntLength_m), t.detection_range_m);
-  if (t.behaviour == TargetBehaviour::kOpenWater) {
-    t.open_water_horizon_s = r.number("open_water_horizon_s", Range::aboveUpTo(0.0, 600.0), t.open_water_horizon_s);
-  } else if (r.has("open_water_horizon_s")) {
-    r.fail("open_water_horizon_s",
-           "only an 'open_water' target scores headings ahead; remove it or set behaviour: open_water");
-  }
-  return t;
-}
-
 /// Reads the settings of `fields` that the file gives into `into` (the others keep the
 /// struct's value) and returns the keys given. Each value is checked against its range as
 /// it is read; a key "m.k" is k of the nested mapping m (one level), whose unknown keys
@@ -203,6 +150,42 @@ std::set<std::string> readFields(const MapReader& section, const settings::Field
   }
   for (const auto& [mapping, reader] : nested) reader.rejectUnknownKeys();
   return given;
+}
+
+TargetSpec parseTarget(const MapReader& r) {
+  TargetSpec t;
+  t.start_m = r.point("start");
+  t.start_heading_rad = geom::wrapAngle(r.number("heading_deg", Range::closed(-360, 360), 0.0) * kDegToRad);
+  t.speed_mps = r.number("speed_mps", Range::aboveUpTo(0.0, kMaxSpeed_mps), t.speed_mps);
+  // The target's own limits: the hull's table, with max_surge = speed and omega_goal of
+  // Table 1 as defaults.
+  t.limits.max_surge_mps = t.speed_mps;
+  t.limits.max_yaw_rate_radps = 0.7;
+  const MapReader limits = r.optionalMap("limits");
+  readFields(limits, dynamics::vesselLimitsFields(), t.limits);
+  limits.rejectUnknownKeys();
+  if (t.speed_mps > t.limits.max_surge_mps) {
+    r.fail("speed_mps", "must not exceed target.limits.max_surge_mps");
+  }
+  const std::string behaviour = r.choice("behaviour", {"route", "escape", "open_water"}, "route");
+  t.behaviour = behaviour == "route"    ? TargetBehaviour::kRoute
+                : behaviour == "escape" ? TargetBehaviour::kEscape
+                                        : TargetBehaviour::kOpenWater;
+  if (t.behaviour == TargetBehaviour::kRoute) {
+    t.route_m = r.points("route", 1);  // not sent over DDS: no IDL bound
+  } else if (r.has("route")) {
+    r.fail("route", "only a 'route' target follows a route; remove it or set behaviour: route");
+  }
+  t.loop_route = r.boolean("loop_route", false);
+  t.waypoint_radius_m = r.number("waypoint_radius_m", Range::aboveUpTo(0.0, kMaxTolerance_m), t.waypoint_radius_m);
+  t.detection_range_m = r.number("detection_range_m", Range::aboveUpTo(0.0, kMaxHuntLength_m), t.detection_range_m);
+  if (t.behaviour == TargetBehaviour::kOpenWater) {
+    t.open_water_horizon_s = r.number("open_water_horizon_s", Range::aboveUpTo(0.0, 600.0), t.open_water_horizon_s);
+  } else if (r.has("open_water_horizon_s")) {
+    r.fail("open_water_horizon_s",
+           "only an 'open_water' target scores headings ahead; remove it or set behaviour: open_water");
+  }
+  return t;
 }
 
 SimulationConfig parseSimulation(const MapReader& r) {
@@ -431,9 +414,10 @@ Scenario parseDocument(const YAML::Node& root, const std::string& origin) {
   checkPlannerGrid(map_reader, planner_reader, s.map, s.planner.resolution_m);
 
   const MapReader model = top.optionalMap("vessel_model");
-  s.vessel_limits = parseLimits(model, s.vessel_limits);
-  s.cruise_speed_mps =
-      model.number("cruise_speed_mps", Range::aboveUpTo(0.0, kMaxSpeed_mps), s.vessel_limits.max_surge_mps);
+  readFields(model, dynamics::vesselLimitsFields(), s.vessel_limits);
+  if (readFields(model, vesselModelFields(), s).count("cruise_speed_mps") == 0) {
+    s.cruise_speed_mps = s.vessel_limits.max_surge_mps;
+  }
   model.rejectUnknownKeys();
   if (s.cruise_speed_mps > s.vessel_limits.max_surge_mps) {
     model.fail("cruise_speed_mps", "must not exceed vessel_model.max_surge_mps");
@@ -560,6 +544,17 @@ const char* toString(TargetBehaviour behaviour) {
   }
   return "route";
 }
+const settings::FieldTable<Scenario>& vesselModelFields() {
+  settings::Field<Scenario> cruise = settings::withNote(
+      settings::numberField<Scenario>(
+          "cruise_speed_mps", "m/s", settings::Range::aboveUpTo(0.0, kMaxSpeed_mps),
+          [](Scenario& s) -> double& { return s.cruise_speed_mps; }, "speed the agents hold in transit"),
+      "and at most max_surge_mps");
+  cruise.derived_default = "max_surge_mps";
+  static const settings::FieldTable<Scenario> table = {cruise};
+  return table;
+}
+
 const settings::FieldTable<SimulationConfig>& simulationFields() {
   using settings::Range;
   using S = SimulationConfig;

@@ -5,6 +5,7 @@
 // response time constants).
 
 #include "usv/geometry/vec2.hpp"
+#include "usv/settings/field_table.hpp"
 
 namespace usv::dynamics {
 
@@ -19,6 +20,11 @@ struct VesselLimits {
   /// Minimum turning radius at full speed, u_max / r_max, m.
   double minTurningRadius_m() const { return max_surge_mps / max_yaw_rate_radps; }
 };
+
+/// The hull's settings as a scenario file writes them (the `vessel_model:` section, and a
+/// target's `limits:`): key, unit, range, doc line; the defaults are VesselLimits{}'s.
+/// docs/scenario.md's vessel_model rows are held to it (tests/unit/settings_doc_test.cpp).
+const settings::FieldTable<VesselLimits>& vesselLimitsFields();
 
 struct VesselState {
   geom::Vec2 position_m;        // world frame

@@ -122,6 +122,10 @@ struct Scenario {
   const VesselSpec* findVessel(std::uint16_t id) const;
 };
 
+/// The `vessel_model:` settings that are the fleet's, not the hull's (cruise_speed_mps; the
+/// hull's are dynamics::vesselLimitsFields()). docs/scenario.md's rows are held to both.
+const settings::FieldTable<Scenario>& vesselModelFields();
+
 /// Throws ScenarioError.
 Scenario loadScenario(const std::string& path);
 /// `origin` names the text in error messages (a file path, or "<string>").
