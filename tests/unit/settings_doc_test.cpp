@@ -72,11 +72,18 @@ TEST(SettingsDoc, TheSectionsRowsOfTheDocsAreTheTables) {
   expectDocumented("planner", planner::plannerConfigFields(), rows);
   expectDocumented("vessel_model", dynamics::vesselLimitsFields(), rows);
   expectDocumented("vessel_model", scenario::vesselModelFields(), rows);
+  expectDocumented("target", scenario::targetFields(), rows);
   expectDocumented("hunt", hunt::huntSettingsFields(), rows);
   expectDocumented("hunt.apf", guidance::apfParamsFields(), rows);
   // What is left of these sections is documented but read by no table: the loader would refuse it.
+  // Of the target's rows, only its data (start, heading, route) and its limits (the hull's
+  // table, with the target's own defaults) are not on its table.
+  for (const char* data :
+       {"target.start", "target.heading_deg", "target.route", "target.loop_route", "target.limits.*"}) {
+    EXPECT_EQ(rows.erase(data), 1u) << "docs/scenario.md has no row for " << data;
+  }
   for (const auto& [key, cells] : rows) {
-    for (const char* section : {"simulation.", "planner.", "vessel_model.", "hunt."}) {
+    for (const char* section : {"simulation.", "planner.", "vessel_model.", "target.", "hunt."}) {
       EXPECT_NE(key.rfind(section, 0), 0u) << "docs/scenario.md documents " << key << ", which no settings table holds";
     }
   }
@@ -111,10 +118,11 @@ std::string withSetting(const std::string& key, const std::string& value) {
   return std::string(kBase) + yamlSetting(key, value) + "\n";
 }
 
-/// kBase's fleet with the target's setting `key` ("target.limits.beam_m") at `value`.
+/// kBase's fleet with the target's setting `key` ("target.limits.beam_m") at `value`, the target
+/// an open_water one (which every target setting applies to).
 std::string withTargetSetting(const std::string& key, const std::string& value) {
   const std::string base = kBase;
-  return base.substr(0, base.find("target:")) + "target: {start: [0, 100], behaviour: escape, " +
+  return base.substr(0, base.find("target:")) + "target: {start: [0, 100], behaviour: open_water, " +
          yamlSetting(key.substr(std::string("target.").size()), value) + "}\n";
 }
 
@@ -143,6 +151,7 @@ TEST(SettingsDoc, TheLoaderRefusesEveryOutOfRangeValueNamingKeyAndRange) {
   expectRangesRefused("vessel_model", dynamics::vesselLimitsFields());
   expectRangesRefused("vessel_model", scenario::vesselModelFields());
   expectRangesRefused("target.limits", dynamics::vesselLimitsFields(), withTargetSetting);
+  expectRangesRefused("target", scenario::targetFields(), withTargetSetting);
   expectRangesRefused("hunt", hunt::huntSettingsFields());
   expectRangesRefused("hunt.apf", guidance::apfParamsFields());
 }
@@ -151,13 +160,13 @@ TEST(SettingsDoc, TheLoaderRefusesEveryOutOfRangeValueNamingKeyAndRange) {
 /// default into the scenario's `member`.
 template <class Settings>
 void expectDefaultsReadBack(const std::string& section, const settings::FieldTable<Settings>& fields,
-                            Settings scenario::Scenario::*member) {
+                            Settings scenario::Scenario::*member,
+                            std::string (*yaml_with)(const std::string&, const std::string&) = withSetting) {
   const Settings defaults;
   for (const settings::Field<Settings>& f : fields) {
     if (f.isChoice() || f.derived_default) continue;
     const std::string key = section + "." + f.key;
-    scenario::Scenario s =
-        scenario::parseScenario(std::string(kBase) + yamlSetting(key, f.valueText(defaults)) + "\n", "x.yaml");
+    scenario::Scenario s = scenario::parseScenario(yaml_with(key, f.valueText(defaults)), "x.yaml");
     EXPECT_NEAR(f.number(s.*member), f.number(const_cast<Settings&>(defaults)), 1e-12) << key;
   }
 }
@@ -167,6 +176,7 @@ TEST(SettingsDoc, TheLoaderReadsEveryTableSettingInTheFilesUnit) {
   expectDefaultsReadBack("planner", planner::plannerConfigFields(), &scenario::Scenario::planner);
   expectDefaultsReadBack("simulation", scenario::simulationFields(), &scenario::Scenario::simulation);
   expectDefaultsReadBack("vessel_model", dynamics::vesselLimitsFields(), &scenario::Scenario::vessel_limits);
+  expectDefaultsReadBack("target", scenario::targetFields(), &scenario::Scenario::target, withTargetSetting);
   EXPECT_EQ(scenario::parseScenario(std::string(kBase) + "simulation: {mode: realtime}\n", "x.yaml").simulation.mode,
             scenario::TimeMode::kRealTime);
   const scenario::Scenario astar =
@@ -234,6 +244,41 @@ TEST(SettingsDoc, AnUnknownKeyInTheTargetsLimitsIsRefused) {
               std::string::npos)
         << e.what();
   }
+}
+
+/// The target's table: behaviour by name, a setting given lands in its field, and the
+/// conditions beyond the ranges (speed within the target's limits, the horizon only for an
+/// open_water target) are still refused, naming the key.
+TEST(SettingsDoc, TheTargetTableReadsBehaviourAndChecksItsConditions) {
+  const std::string base = kBase;
+  const std::string fleet = base.substr(0, base.find("target:"));
+  const scenario::Scenario open = scenario::parseScenario(
+      fleet + "target: {start: [0, 100], behaviour: open_water, open_water_horizon_s: 12, detection_range_m: 95}\n",
+      "x.yaml");
+  EXPECT_EQ(open.target.behaviour, scenario::TargetBehaviour::kOpenWater);
+  EXPECT_EQ(open.target.open_water_horizon_s, 12.0);
+  EXPECT_EQ(open.target.detection_range_m, 95.0);
+  EXPECT_EQ(open.target.waypoint_radius_m, scenario::TargetSpec{}.waypoint_radius_m);
+  const scenario::Scenario route =
+      scenario::parseScenario(fleet + "target: {start: [0, 100], route: [[0, 300]], speed_mps: 8}\n", "x.yaml");
+  EXPECT_EQ(route.target.behaviour, scenario::TargetBehaviour::kRoute);
+  EXPECT_EQ(route.target.speed_mps, 8.0);
+  EXPECT_EQ(route.target.limits.max_surge_mps, 8.0);
+  const auto refusal = [&](const std::string& target) {
+    try {
+      scenario::parseScenario(fleet + target + "\n", "x.yaml");
+    } catch (const scenario::ScenarioError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_NE(refusal("target: {start: [0, 100], behaviour: escape, open_water_horizon_s: 12}")
+                .find("'target.open_water_horizon_s': only an 'open_water' target"),
+            std::string::npos);
+  EXPECT_NE(refusal("target: {start: [0, 100], behaviour: escape, speed_mps: 9, limits: {max_surge_mps: 8}}")
+                .find("'target.speed_mps': must not exceed target.limits.max_surge_mps"),
+            std::string::npos);
+  EXPECT_NE(refusal("target: {start: [0, 100], behaviour: flee}").find("'target.behaviour'"), std::string::npos);
 }
 
 }  // namespace

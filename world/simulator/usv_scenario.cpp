@@ -55,6 +55,7 @@ int main(int argc, char** argv) {
     settings::printSettings(std::cout, "planner", planner::plannerConfigFields(), s.planner);
     settings::printSettings(std::cout, "vessel_model", dynamics::vesselLimitsFields(), s.vessel_limits);
     settings::printSettings(std::cout, "vessel_model", scenario::vesselModelFields(), s);
+    settings::printSettings(std::cout, "target", scenario::targetFields(), s.target);
     settings::printSettings(std::cout, "target.limits", dynamics::vesselLimitsFields(), s.target.limits);
     settings::printSettings(std::cout, "hunt", hunt::huntSettingsFields(), s.hunt);
     settings::printSettings(std::cout, "hunt.apf", guidance::apfParamsFields(), s.apf);

@@ -156,7 +156,7 @@ TargetSpec parseTarget(const MapReader& r) {
   TargetSpec t;
   t.start_m = r.point("start");
   t.start_heading_rad = geom::wrapAngle(r.number("heading_deg", Range::closed(-360, 360), 0.0) * kDegToRad);
-  t.speed_mps = r.number("speed_mps", Range::aboveUpTo(0.0, kMaxSpeed_mps), t.speed_mps);
+  const std::set<std::string> given = readFields(r, targetFields(), t);
   // The target's own limits: the hull's table, with max_surge = speed and omega_goal of
   // Table 1 as defaults.
   t.limits.max_surge_mps = t.speed_mps;
@@ -167,21 +167,13 @@ TargetSpec parseTarget(const MapReader& r) {
   if (t.speed_mps > t.limits.max_surge_mps) {
     r.fail("speed_mps", "must not exceed target.limits.max_surge_mps");
   }
-  const std::string behaviour = r.choice("behaviour", {"route", "escape", "open_water"}, "route");
-  t.behaviour = behaviour == "route"    ? TargetBehaviour::kRoute
-                : behaviour == "escape" ? TargetBehaviour::kEscape
-                                        : TargetBehaviour::kOpenWater;
   if (t.behaviour == TargetBehaviour::kRoute) {
     t.route_m = r.points("route", 1);  // not sent over DDS: no IDL bound
   } else if (r.has("route")) {
     r.fail("route", "only a 'route' target follows a route; remove it or set behaviour: route");
   }
   t.loop_route = r.boolean("loop_route", false);
-  t.waypoint_radius_m = r.number("waypoint_radius_m", Range::aboveUpTo(0.0, kMaxTolerance_m), t.waypoint_radius_m);
-  t.detection_range_m = r.number("detection_range_m", Range::aboveUpTo(0.0, kMaxHuntLength_m), t.detection_range_m);
-  if (t.behaviour == TargetBehaviour::kOpenWater) {
-    t.open_water_horizon_s = r.number("open_water_horizon_s", Range::aboveUpTo(0.0, 600.0), t.open_water_horizon_s);
-  } else if (r.has("open_water_horizon_s")) {
+  if (t.behaviour != TargetBehaviour::kOpenWater && given.count("open_water_horizon_s") != 0) {
     r.fail("open_water_horizon_s",
            "only an 'open_water' target scores headings ahead; remove it or set behaviour: open_water");
   }
@@ -552,6 +544,33 @@ const settings::FieldTable<Scenario>& vesselModelFields() {
       "and at most max_surge_mps");
   cruise.derived_default = "max_surge_mps";
   static const settings::FieldTable<Scenario> table = {cruise};
+  return table;
+}
+
+const settings::FieldTable<TargetSpec>& targetFields() {
+  using settings::Range;
+  using T = TargetSpec;
+  const auto field = [](auto... args) { return settings::numberField<T>(args...); };
+  // One setting per entry, laid out as a table.
+  // clang-format off
+  static const settings::FieldTable<TargetSpec> table = {
+      settings::withNote(field("speed_mps", "m/s", Range::aboveUpTo(0.0, kMaxSpeed_mps),
+                               [](T& t) -> double& { return t.speed_mps; }, "v_goal of Table 1"),
+                         "and at most limits.max_surge_mps"),
+      settings::choiceField<T>("behaviour", {"route", "escape", "open_water"},
+                               [](const T& t) { return static_cast<std::size_t>(t.behaviour); },
+                               [](T& t, std::size_t i) { t.behaviour = static_cast<TargetBehaviour>(i); },
+                               "route: follows route; escape: runs for the boundary; open_water: the stronger evader"),
+      field("waypoint_radius_m", "m", Range::aboveUpTo(0.0, kMaxTolerance_m),
+            [](T& t) -> double& { return t.waypoint_radius_m; }, "a waypoint counts as reached within this"),
+      field("detection_range_m", "m", Range::aboveUpTo(0.0, kMaxHuntLength_m),
+            [](T& t) -> double& { return t.detection_range_m; }, "escape, open_water: USVs nearer than this are evaded"),
+      settings::withNote(field("open_water_horizon_s", "s", Range::aboveUpTo(0.0, 600.0),
+                               [](T& t) -> double& { return t.open_water_horizon_s; },
+                               "open_water: how far ahead each heading's run is scored"),
+                         "and only with behaviour open_water"),
+  };
+  // clang-format on
   return table;
 }
 

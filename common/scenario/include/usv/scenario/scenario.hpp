@@ -78,6 +78,11 @@ struct TargetSpec {
   double open_water_horizon_s = 30.0;  // kOpenWater: how far ahead each heading is scored, s
 };
 
+/// The `target:` section's settings (speed, behaviour, radii, horizon); its start, heading
+/// and route are the run's data and its limits the hull's table (dynamics::vesselLimitsFields()).
+/// docs/scenario.md's rows are held to it.
+const settings::FieldTable<TargetSpec>& targetFields();
+
 enum class TimeMode { kLockStep, kRealTime };
 
 struct SimulationConfig {
