@@ -276,6 +276,24 @@ TEST(WorldSimulator, EscapingTargetTurnsAwayFromAUsvAhead) {
   EXPECT_GT(std::abs(world.target().heading_rad), 0.5);  // no longer heading straight at it
 }
 
+TEST(WorldSimulator, FleeWeightSetsHowHardTheEscapingTargetTurnsAway) {
+  // The USV of the test above, on the way to the nearest boundary (east), 60 m ahead.
+  const std::string usvs = "  - {id: 1, start: [60, 0]}\n  - {id: 2, start: [-250, -250]}\n";
+  const auto heading = [&](const std::string& flee) {
+    const auto s = makeScenario("  behaviour: escape\n  detection_range_m: 100\n" + flee, usvs);
+    sim::TargetController controller(s.target, s.map, s.vessel_limits.max_surge_mps);
+    dynamics::VesselState target;
+    target.surge_mps = s.target.speed_mps;
+    bool evading = false;
+    const double h = controller.decide(target, {{60, 0}}, &evading).heading_rad;
+    EXPECT_TRUE(evading);
+    return h;
+  };
+  EXPECT_GT(std::abs(heading("")), 0.5);                     // the default (3) turns it away
+  EXPECT_LT(std::abs(heading("  flee_weight: 0\n")), 1e-9);  // weight 0: straight for the boundary
+  EXPECT_GT(std::abs(heading("  flee_weight: 30\n")), std::abs(heading("")) - 1e-9);
+}
+
 TEST(WorldSimulator, TimeoutAndAllLostAreOutcomes) {
   const auto s = makeScenario("  route: [[100, 0], [-100, 0]]\n  loop_route: true\n");
   sim::WorldSimulator world(s);

@@ -565,6 +565,8 @@ const settings::FieldTable<TargetSpec>& targetFields() {
             [](T& t) -> double& { return t.waypoint_radius_m; }, "a waypoint counts as reached within this"),
       field("detection_range_m", "m", Range::aboveUpTo(0.0, kMaxHuntLength_m),
             [](T& t) -> double& { return t.detection_range_m; }, "escape, open_water: USVs nearer than this are evaded"),
+      field("flee_weight", "", Range::closed(0.0, 100.0), [](T& t) -> double& { return t.flee_weight; },
+            "escape: pull away from a USV at distance 0 against the boundary's 1 (falls off linearly to detection_range_m)"),
       settings::withNote(field("open_water_horizon_s", "s", Range::aboveUpTo(0.0, 600.0),
                                [](T& t) -> double& { return t.open_water_horizon_s; },
                                "open_water: how far ahead each heading's run is scored"),

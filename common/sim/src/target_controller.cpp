@@ -9,7 +9,6 @@ namespace usv::sim {
 namespace {
 constexpr double kLookAheadTime_s = 6.0;                 // how far ahead the target checks for obstacles
 constexpr double kAvoidanceStep_rad = geom::kPi / 18.0;  // 10 degree heading search
-constexpr double kFleeWeight = 3.0;                      // evasion against the pull of the boundary
 constexpr double kTurnPreference = 0.05;                 // among near-equals, keep the last choice
 
 // Open-water evader. Scores are in seconds of time ahead of the USVs.
@@ -132,7 +131,7 @@ double TargetController::desiredHeading(const dynamics::VesselState& target, con
     const double d = geom::distance(p, usv);
     if (d >= spec_.detection_range_m || d < 1e-9) continue;
     *evading = true;
-    threats.emplace_back((usv - p) / d, kFleeWeight * (1.0 - d / spec_.detection_range_m));
+    threats.emplace_back((usv - p) / d, spec_.flee_weight * (1.0 - d / spec_.detection_range_m));
   }
   if (threats.empty()) {
     last_evasion_heading_.reset();

@@ -75,6 +75,7 @@ struct TargetSpec {
   bool loop_route = false;             // start over after the last waypoint
   double waypoint_radius_m = 10.0;     // a waypoint counts as reached within this, m
   double detection_range_m = 80.0;     // kEscape: USVs nearer than this are evaded, m
+  double flee_weight = 3.0;            // kEscape: weight of a USV at distance 0 against the boundary's 1
   double open_water_horizon_s = 30.0;  // kOpenWater: how far ahead each heading is scored, s
 };
 
