@@ -69,6 +69,7 @@ TEST(SettingsDoc, TheSectionsRowsOfTheDocsAreTheTables) {
   std::map<std::string, std::vector<std::string>> rows = documentedRows();
   ASSERT_FALSE(rows.empty()) << "no settings rows found in docs/scenario.md";
   expectDocumented("simulation", scenario::simulationFields(), rows);
+  expectDocumented("external", scenario::externalFields(), rows);
   expectDocumented("planner", planner::plannerConfigFields(), rows);
   expectDocumented("vessel_model", dynamics::vesselLimitsFields(), rows);
   expectDocumented("vessel_model", scenario::vesselModelFields(), rows);
@@ -83,7 +84,7 @@ TEST(SettingsDoc, TheSectionsRowsOfTheDocsAreTheTables) {
     EXPECT_EQ(rows.erase(data), 1u) << "docs/scenario.md has no row for " << data;
   }
   for (const auto& [key, cells] : rows) {
-    for (const char* section : {"simulation.", "planner.", "vessel_model.", "target.", "hunt."}) {
+    for (const char* section : {"simulation.", "external.", "planner.", "vessel_model.", "target.", "hunt."}) {
       EXPECT_NE(key.rfind(section, 0), 0u) << "docs/scenario.md documents " << key << ", which no settings table holds";
     }
   }
@@ -147,6 +148,7 @@ void expectRangesRefused(const std::string& section, const settings::FieldTable<
 
 TEST(SettingsDoc, TheLoaderRefusesEveryOutOfRangeValueNamingKeyAndRange) {
   expectRangesRefused("simulation", scenario::simulationFields());
+  expectRangesRefused("external", scenario::externalFields());
   expectRangesRefused("planner", planner::plannerConfigFields());
   expectRangesRefused("vessel_model", dynamics::vesselLimitsFields());
   expectRangesRefused("vessel_model", scenario::vesselModelFields());
@@ -175,6 +177,7 @@ TEST(SettingsDoc, TheLoaderReadsEveryTableSettingInTheFilesUnit) {
   expectDefaultsReadBack("hunt", hunt::huntSettingsFields(), &scenario::Scenario::hunt);
   expectDefaultsReadBack("planner", planner::plannerConfigFields(), &scenario::Scenario::planner);
   expectDefaultsReadBack("simulation", scenario::simulationFields(), &scenario::Scenario::simulation);
+  expectDefaultsReadBack("external", scenario::externalFields(), &scenario::Scenario::external);
   expectDefaultsReadBack("vessel_model", dynamics::vesselLimitsFields(), &scenario::Scenario::vessel_limits);
   expectDefaultsReadBack("target", scenario::targetFields(), &scenario::Scenario::target, withTargetSetting);
   EXPECT_EQ(scenario::parseScenario(std::string(kBase) + "simulation: {mode: realtime}\n", "x.yaml").simulation.mode,

@@ -52,6 +52,7 @@ int main(int argc, char** argv) {
               << " s, limit " << s.simulation.time_limit_s << " s\n"
               << "  settings (docs/scenario.md; defaults derived at load filled in):\n";
     settings::printSettings(std::cout, "simulation", scenario::simulationFields(), s.simulation);
+    settings::printSettings(std::cout, "external", scenario::externalFields(), s.external);
     settings::printSettings(std::cout, "planner", planner::plannerConfigFields(), s.planner);
     settings::printSettings(std::cout, "vessel_model", dynamics::vesselLimitsFields(), s.vessel_limits);
     settings::printSettings(std::cout, "vessel_model", scenario::vesselModelFields(), s);

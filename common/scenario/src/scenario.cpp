@@ -472,10 +472,7 @@ Scenario parseDocument(const YAML::Node& root, const std::string& origin) {
   }
 
   const MapReader external = top.optionalMap("external");
-  s.external.stale_after_s = external.number("stale_after_s", Range::aboveUpTo(0.0, 600.0), s.external.stale_after_s);
-  s.external.lost_after_s = external.number("lost_after_s", Range::aboveUpTo(0.0, 3600.0), s.external.lost_after_s);
-  s.external.max_speed_factor =
-      external.number("max_speed_factor", Range::closed(1.0, 10.0), s.external.max_speed_factor);
+  readFields(external, externalFields(), s.external);
   external.rejectUnknownKeys();
   if (s.external.lost_after_s <= s.external.stale_after_s) {
     std::ostringstream out;
@@ -571,6 +568,26 @@ const settings::FieldTable<TargetSpec>& targetFields() {
                                [](T& t) -> double& { return t.open_water_horizon_s; },
                                "open_water: how far ahead each heading's run is scored"),
                          "and only with behaviour open_water"),
+  };
+  // clang-format on
+  return table;
+}
+
+const settings::FieldTable<ExternalConfig>& externalFields() {
+  using settings::Range;
+  using E = ExternalConfig;
+  const auto field = [](auto... args) { return settings::numberField<E>(args...); };
+  // One setting per entry, laid out as a table.
+  // clang-format off
+  static const settings::FieldTable<ExternalConfig> table = {
+      field("stale_after_s", "s", Range::aboveUpTo(0.0, 600.0), [](E& e) -> double& { return e.stale_after_s; },
+            "an external vessel with no valid report for this long is stale (its last state kept)"),
+      settings::withNote(field("lost_after_s", "s", Range::aboveUpTo(0.0, 3600.0),
+                               [](E& e) -> double& { return e.lost_after_s; },
+                               "... for this long: lost, its slot re-assigned"),
+                         "and above stale_after_s"),
+      field("max_speed_factor", "", Range::closed(1.0, 10.0), [](E& e) -> double& { return e.max_speed_factor; },
+            "a report implying more than this x vessel_model.max_surge_mps is a jump, refused"),
   };
   // clang-format on
   return table;

@@ -61,6 +61,9 @@ struct ExternalConfig {
   double max_speed_factor = 1.5;
 };
 
+/// The `external:` section's field table (docs/scenario.md's rows are held to it).
+const settings::FieldTable<ExternalConfig>& externalFields();
+
 /// kOpenWater: the stronger evader (issue 13): of the headings it can turn to, the one whose
 /// straight run keeps the most time ahead of every detected USV in open water.
 enum class TargetBehaviour { kRoute, kEscape, kOpenWater };
