@@ -61,6 +61,9 @@ struct ExternalConfig {
   double max_speed_factor = 1.5;
 };
 
+/// The `external:` section's field table (docs/scenario.md's rows are held to it).
+const settings::FieldTable<ExternalConfig>& externalFields();
+
 /// kOpenWater: the stronger evader (issue 13): of the headings it can turn to, the one whose
 /// straight run keeps the most time ahead of every detected USV in open water.
 enum class TargetBehaviour { kRoute, kEscape, kOpenWater };
@@ -75,8 +78,14 @@ struct TargetSpec {
   bool loop_route = false;             // start over after the last waypoint
   double waypoint_radius_m = 10.0;     // a waypoint counts as reached within this, m
   double detection_range_m = 80.0;     // kEscape: USVs nearer than this are evaded, m
+  double flee_weight = 3.0;            // kEscape: weight of a USV at distance 0 against the boundary's 1
   double open_water_horizon_s = 30.0;  // kOpenWater: how far ahead each heading is scored, s
 };
+
+/// The `target:` section's settings (speed, behaviour, radii, horizon); its start, heading
+/// and route are the run's data and its limits the hull's table (dynamics::vesselLimitsFields()).
+/// docs/scenario.md's rows are held to it.
+const settings::FieldTable<TargetSpec>& targetFields();
 
 enum class TimeMode { kLockStep, kRealTime };
 
@@ -121,6 +130,10 @@ struct Scenario {
 
   const VesselSpec* findVessel(std::uint16_t id) const;
 };
+
+/// The `vessel_model:` settings that are the fleet's, not the hull's (cruise_speed_mps; the
+/// hull's are dynamics::vesselLimitsFields()). docs/scenario.md's rows are held to both.
+const settings::FieldTable<Scenario>& vesselModelFields();
 
 /// Throws ScenarioError.
 Scenario loadScenario(const std::string& path);
