@@ -533,6 +533,7 @@ const char* toString(TargetBehaviour behaviour) {
   }
   return "route";
 }
+
 const settings::FieldTable<Scenario>& vesselModelFields() {
   settings::Field<Scenario> cruise = settings::withNote(
       settings::numberField<Scenario>(

@@ -256,7 +256,9 @@ class Subscriber {
         if (!acceptKeyLocked(key)) continue;
         noteSampleLocked(info, key);
         any = true;
-        notify_shared = notify_shared || !wake_for_ || wake_for_(sample);
+        // Asked for every sample, never short-circuited: a gate notes what it is shown.
+        const bool wakes = !wake_for_ || wake_for_(sample);
+        notify_shared = notify_shared || wakes;
         unseen_ = true;
         if (queueLimit() == 0) {
           latest_[key] = std::move(sample);

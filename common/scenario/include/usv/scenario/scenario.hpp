@@ -66,6 +66,7 @@ const settings::FieldTable<ExternalConfig>& externalFields();
 
 /// kOpenWater: the stronger evader (issue 13): of the headings it can turn to, the one whose
 /// straight run keeps the most time ahead of every detected USV in open water.
+/// In the order of targetFields()' behaviour names, which the table reads by index.
 enum class TargetBehaviour { kRoute, kEscape, kOpenWater };
 
 struct TargetSpec {
