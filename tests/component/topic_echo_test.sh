@@ -31,8 +31,14 @@ grep -q '"strategy":"paper"' "$out" || fail "hunt_status line: $(cat "$out")"
 echo_pid=$!
 "$writer" usv/vessel_command 1 --hold &
 agent=$!
-for _ in $(seq 100); do grep -q '"liveliness":"alive"' "$out" && break; sleep 0.1; done
+# Kill only after a sample arrived: a writer is alive as soon as it matches, and one killed
+# before its first sample has no key to lose.
+for _ in $(seq 100); do
+  grep -q '"liveliness":"alive"' "$out" && grep -q '^{"vessel_id":1,' "$out" && break
+  sleep 0.1
+done
 grep -q '"liveliness":"alive"' "$out" || fail "command writer never reported alive: $(cat "$out")"
+grep -q '^{"vessel_id":1,' "$out" || fail "no command sample echoed before the kill: $(cat "$out")"
 kill -KILL "$agent"
 killed_at=$(date +%s%N)
 for _ in $(seq 100); do grep -q '"liveliness":"lost"' "$out" && break; sleep 0.05; done
