@@ -5,7 +5,8 @@ with random USV start positions shared by every strategy of a trial, and summari
 A run that run.sh calls invalid (exit code not 0, or result.json "valid": false: a process
 crashed, a vessel was lost that nobody killed, data lost, the run failed) is played again, up
 to twice; a trial still invalid then is counted in its own column ("invalid"), never as an
-escape, timeout or capture of its strategy: rates and medians are over the valid trials.
+escape, timeout or capture of its strategy: rates and medians are over the valid trials. A run
+whose USVs all collided (outcome "all_collided") is valid: a hunt the strategy lost.
 
 Writes into --out: trials.csv (one row per trial and strategy), summary.json and summary.md
 (per strategy), trials/<strategy>-<k>/ (each run's folder, as run.sh writes it; an invalid
@@ -258,6 +259,8 @@ def summarise(rows, strategies):
                 if common else None),
             "escapes": sum(r["outcome"] == "escaped" for r in mine),
             "timeouts": sum(r["outcome"] == "timeout" for r in mine),
+            # Every USV collided: a hunt the strategy lost, not an invalid trial.
+            "all_collided": sum(r["outcome"] == "all_collided" for r in mine),
             "collisions": sum(int(r["collisions"] or 0) for r in mine),
             # A row written before the split (--resume of an older experiment) has only the total.
             "strategy_collisions": sum(int(r.get("strategy_collisions", r["collisions"]) or 0) for r in mine),
@@ -291,12 +294,12 @@ def separation_floor_m(scenario_path):
 
 def markdown(summary, args, wall_s):
     head = ["strategy", "trials", "invalid", "captured", "capture rate", "median capture time (s)",
-            "mean capture time (s)", "median on trials all captured (s)", "escapes", "timeouts",
+            "mean capture time (s)", "median on trials all captured (s)", "escapes", "timeouts", "all USVs collided",
             "strategy collisions", "collisions V-O / V-V / V-T / T-O",
             "min USV-target (m)", "min USV-USV (m)", "mean total path (m)"]
     keys = ["trials", "invalid", "captured", "capture_rate", "median_capture_time_s", "mean_capture_time_s",
             "median_capture_time_all_captured_s", "escapes",
-            "timeouts", "strategy_collisions", "collisions_by_kind", "min_usv_target_m", "min_usv_usv_m",
+            "timeouts", "all_collided", "strategy_collisions", "collisions_by_kind", "min_usv_target_m", "min_usv_usv_m",
             "mean_total_path_length_m"]
     def fmt(key, v):
         if v is None:

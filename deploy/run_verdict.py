@@ -28,7 +28,7 @@ EXIT_INTERRUPTED = 130
 # When several apply, the first of this order is returned (all are in invalid_reasons).
 PRECEDENCE = (EXIT_INTERRUPTED, EXIT_BAD_INPUT, EXIT_FAILED, EXIT_DATA_LOST, EXIT_PROCESS_DIED, EXIT_VESSEL_LOST)
 
-COMPLETED_OUTCOMES = ("captured", "escaped", "timeout")
+COMPLETED_OUTCOMES = ("captured", "escaped", "timeout", "all_collided")
 WORLD_BAD_INPUT = 2
 WORLD_VANISHED = 3  # agents' and the coordinator's exit code when the world went away
 RECORDER_LOST_DATA = 3

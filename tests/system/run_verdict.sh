@@ -50,6 +50,7 @@ def check(name, out, code, text=None):
 
 done = {"outcome": "captured", "ticks": 100, "lost_vessels": []}
 check("completed", case("completed", result=done), 0)
+check("all collided", case("all collided", result=dict(done, outcome="all_collided")), 0)
 check("failure", case("failure", result={"outcome": "failed", "failure": "boom", "ticks": 100}, exits={"world": 3}), 3, "boom")
 out = case("world killed", exits={"world": 137}, db_ticks=57, finished=False)
 check("world killed", out, 3, "usv_world died (signal 9 (SIGKILL)) at tick 57")

@@ -308,6 +308,29 @@ TEST(WorldSimulator, TimeoutAndAllLostAreOutcomes) {
   EXPECT_EQ(lost_world.outcome(), sim::Outcome::kFailed);
 }
 
+TEST(WorldSimulator, EveryVesselCollidedIsALostHuntAndOneLostAmongThemAFault) {
+  // Vessels 1 and 2 meet head on; vessel 3 (in the mixed run) is lost instead.
+  const std::string head_on = "  - {id: 1, start: [-200, 200]}\n  - {id: 2, start: [-150, 200], heading_deg: 180}\n";
+  const auto run_until_over = [](sim::WorldSimulator& world) {
+    for (int i = 0; i < 400 && world.outcome() == sim::Outcome::kRunning; ++i) {
+      world.applyCommand(1, ahead(5.0));
+      world.applyCommand(2, ahead(5.0));
+      world.step();
+    }
+  };
+  sim::WorldSimulator collided_world(makeScenario("  route: [[200, 0]]\n", head_on));
+  run_until_over(collided_world);
+  EXPECT_EQ(collided_world.countWithStatus(sim::VesselStatus::kCollided), 2u);
+  EXPECT_EQ(collided_world.outcome(), sim::Outcome::kAllCollided);
+  EXPECT_STREQ(sim::toString(collided_world.outcome()), "all_collided");
+
+  sim::WorldSimulator mixed_world(makeScenario("  route: [[200, 0]]\n", head_on + "  - {id: 3, start: [100, 100]}\n"));
+  ASSERT_TRUE(mixed_world.markLost(3, "silent"));
+  run_until_over(mixed_world);
+  EXPECT_EQ(mixed_world.countWithStatus(sim::VesselStatus::kCollided), 2u);
+  EXPECT_EQ(mixed_world.outcome(), sim::Outcome::kFailed);
+}
+
 TEST(WorldSimulator, SameCommandsGiveTheSameRun) {
   const auto s = makeScenario("  behaviour: escape\n");
   sim::WorldSimulator a(s), b(s);

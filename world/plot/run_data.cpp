@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <stdexcept>
 
@@ -17,7 +18,7 @@ namespace fs = std::filesystem;
 
 constexpr const char* kPhaseNames[] = {"idle",  "approach", "pre-form (U-array)", "encircle", "capture",
                                        "block", "done"};
-constexpr const char* kOutcomeNames[] = {"running", "captured", "escaped", "timeout", "failed"};
+constexpr const char* kOutcomeNames[] = {"running", "captured", "escaped", "timeout", "failed", "all_collided"};
 
 // The recorded shapes as geometry; a malformed one is reported with its name.
 geom::Obstacle toObstacle(const record::ShapeRow& s, const std::string& list, const std::string& log) {
@@ -104,7 +105,7 @@ RunData fromLog(const fs::path& log_path, double sample_period_s) {
   const record::Frame& last = timeline.frames.back();
   if (last.status) {
     const int outcome = last.status->outcome;
-    if (outcome >= 0 && outcome < 5) run.outcome = kOutcomeNames[outcome];
+    if (outcome >= 0 && outcome < static_cast<int>(std::size(kOutcomeNames))) run.outcome = kOutcomeNames[outcome];
     if (last.status->capture_time_s >= 0.0) run.capture_time_s = last.status->capture_time_s;
   }
   if (last.hunt && last.hunt->formation_radius_m > 0.0) {

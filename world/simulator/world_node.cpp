@@ -590,7 +590,7 @@ int WorldNode::run() {
     summary_.failure = "stopped on request";
   }
   if (world_.outcome() == sim::Outcome::kFailed && summary_.failure.empty()) {
-    summary_.failure = "every vessel is lost or collided";
+    summary_.failure = "every vessel is lost or collided, at least one lost";
   }
   publishTick(true);
   printProgress(true);

@@ -158,6 +158,7 @@ msg::RunOutcome toMessage(sim::Outcome outcome) {
     case sim::Outcome::kEscaped: return msg::OUTCOME_ESCAPED;
     case sim::Outcome::kTimeout: return msg::OUTCOME_TIMEOUT;
     case sim::Outcome::kFailed: return msg::OUTCOME_FAILED;
+    case sim::Outcome::kAllCollided: return msg::OUTCOME_ALL_COLLIDED;
   }
   return msg::OUTCOME_FAILED;
 }
@@ -169,6 +170,7 @@ const char* outcomeName(msg::RunOutcome outcome) {
     case msg::OUTCOME_ESCAPED: return "escaped";
     case msg::OUTCOME_TIMEOUT: return "timeout";
     case msg::OUTCOME_FAILED: return "failed";
+    case msg::OUTCOME_ALL_COLLIDED: return "all_collided";
   }
   return "failed";
 }

@@ -27,6 +27,7 @@ const char* toString(Outcome outcome) {
     case Outcome::kEscaped: return "escaped";
     case Outcome::kTimeout: return "timeout";
     case Outcome::kFailed: return "failed";
+    case Outcome::kAllCollided: return "all_collided";
   }
   return "unknown";
 }
@@ -301,7 +302,8 @@ void WorldSimulator::decideOutcome() {
     return;
   }
   if (countWithStatus(VesselStatus::kActive) + countWithStatus(VesselStatus::kWaiting) == 0) {
-    outcome_ = Outcome::kFailed;
+    // Collisions are the strategy's own doing and end a valid hunt; a lost vessel is a fault.
+    outcome_ = countWithStatus(VesselStatus::kLost) == 0 ? Outcome::kAllCollided : Outcome::kFailed;
     return;
   }
   if (tick_ >= time_limit_ticks_) outcome_ = Outcome::kTimeout;

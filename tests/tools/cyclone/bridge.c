@@ -266,6 +266,7 @@ static const char *outcome_name(usv_msg_RunOutcome o) {
     case usv_msg_OUTCOME_ESCAPED: return "escaped";
     case usv_msg_OUTCOME_TIMEOUT: return "timeout";
     case usv_msg_OUTCOME_FAILED: return "failed";
+    case usv_msg_OUTCOME_ALL_COLLIDED: return "all_collided";
   }
   return "unknown";
 }

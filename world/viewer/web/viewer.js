@@ -7,7 +7,7 @@
 const PHASES = ['idle', 'approach', 'pre-form (U-array)', 'encircle', 'capture', 'block', 'done'];
 const PHASE_COLOURS = ['#bdc3c7', '#f5cba7', '#d7bde2', '#a9cce3', '#a3e4d7', '#f9e79f', '#d5dbdb'];
 const VESSEL_STATUS = ['active', 'collided', 'lost', 'waiting'];
-const OUTCOMES = ['running', 'captured', 'escaped', 'timeout', 'failed'];
+const OUTCOMES = ['running', 'captured', 'escaped', 'timeout', 'failed', 'all_collided'];
 const USV_COLOURS = ['#1f77b4', '#2ca02c', '#9467bd', '#ff7f0e', '#17becf', '#8c564b', '#e377c2', '#7f7f7f', '#bcbd22'];
 const TARGET_COLOUR = '#d62728';
 

@@ -10,8 +10,9 @@ inline const std::vector<const char*> kVesselStatusNames = {"VESSEL_ACTIVE", "VE
                                                             "VESSEL_WAITING"};
 inline const std::vector<const char*> kHuntPhaseNames = {
     "PHASE_IDLE", "PHASE_APPROACH", "PHASE_PRE_FORM", "PHASE_ENCIRCLE", "PHASE_CAPTURE", "PHASE_BLOCK", "PHASE_DONE"};
-inline const std::vector<const char*> kRunOutcomeNames = {"OUTCOME_RUNNING", "OUTCOME_CAPTURED", "OUTCOME_ESCAPED",
-                                                          "OUTCOME_TIMEOUT", "OUTCOME_FAILED"};
+inline const std::vector<const char*> kRunOutcomeNames = {"OUTCOME_RUNNING", "OUTCOME_CAPTURED",
+                                                          "OUTCOME_ESCAPED", "OUTCOME_TIMEOUT",
+                                                          "OUTCOME_FAILED",  "OUTCOME_ALL_COLLIDED"};
 inline const std::vector<const char*> kTargetBehaviourNames = {"TARGET_ROUTE", "TARGET_ESCAPE"};
 inline const std::vector<const char*> kCommandModeNames = {"COMMAND_YAW_RATE", "COMMAND_HEADING"};
 inline const std::vector<const char*> kPlanStatusNames = {

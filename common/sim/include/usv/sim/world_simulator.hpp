@@ -17,7 +17,7 @@
 namespace usv::sim {
 
 enum class VesselStatus { kActive, kCollided, kLost, kWaiting };
-enum class Outcome { kRunning, kCaptured, kEscaped, kTimeout, kFailed };
+enum class Outcome { kRunning, kCaptured, kEscaped, kTimeout, kFailed, kAllCollided };
 const char* toString(VesselStatus status);
 const char* toString(Outcome outcome);
 
