@@ -164,7 +164,7 @@ class BridgeProbe {
         c.surge_mps(config_.max_surge_mps.value_or(config_.speed_mps));
         c.heading_rad(0.0);
         send(c, "stray");
-        client_.waitForAcknowledgments(milliseconds(5000));
+        client_.waitForAcknowledgmentsUntil(std::chrono::steady_clock::now() + milliseconds(5000));
         summary(false);
         return 0;
       }
@@ -244,7 +244,7 @@ class BridgeProbe {
     if (needsValidAnswerToo(bad->second)) {
       // Let the bad sample reach the world before the answer that would replace it in the
       // KEEP_LAST 1 history of the same instance.
-      client_.waitForAcknowledgments(milliseconds(1000));
+      client_.waitForAcknowledgmentsUntil(std::chrono::steady_clock::now() + milliseconds(1000));
       send(validCommand(tick), "valid");
       ++valid_sent_;
     }

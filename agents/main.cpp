@@ -25,7 +25,8 @@ constexpr std::size_t kMaxPublishedWaypoints = 2048;  // PlannedPath.waypoints b
 class AgentNode {
  public:
   AgentNode(const scenario::Scenario& scenario, std::uint16_t id, dds::Participant& participant)
-      : scenario_(scenario),
+      : participant_(participant),
+        scenario_(scenario),
         id_(id),
         client_(participant, clientOptions(scenario, id)),
         paths_(participant, scenario.vessels.size()) {}
@@ -47,8 +48,10 @@ class AgentNode {
     // The process leaves without a DDS teardown: readers still owed the last samples get
     // them repaired first.
     if (wait == node::TickWait::kFinished) {
-      client_.waitForAcknowledgments(std::chrono::milliseconds(2000));
-      paths_.waitForAcknowledgments(std::chrono::milliseconds(2000));
+      participant_.withdrawReaders();  // the final status is here: nothing more to read
+      const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(2000);
+      client_.waitForAcknowledgmentsUntil(deadline);
+      paths_.waitForAcknowledgmentsUntil(deadline);
     }
     std::cout << "agent " << id_ << ": " << node::toString(wait) << "; " << (guidance_ ? guidance_->plansMade() : 0)
               << " plan(s), " << commands_sent_ << " command(s)" << std::endl;
@@ -152,6 +155,7 @@ class AgentNode {
     return msg::PLAN_NONE;
   }
 
+  dds::Participant participant_;
   const scenario::Scenario& scenario_;
   std::uint16_t id_;
   node::TickClient client_;

@@ -41,7 +41,8 @@ class CoordinatorNode {
  public:
   CoordinatorNode(const scenario::Scenario& scenario, dds::Participant& participant, const std::string& out_dir,
                   bool standby, ExpectedReaders expected_readers = {})
-      : scenario_(scenario),
+      : participant_(participant),
+        scenario_(scenario),
         out_dir_(out_dir),
         in_charge_(!standby),
         expected_readers_(expected_readers),
@@ -112,9 +113,11 @@ class CoordinatorNode {
     }
     // The process leaves without a DDS teardown: a reader still owed the last ticks (a
     // bridge on a lossy link, another vendor's reader) gets them repaired first.
+    if (wait == node::TickWait::kFinished) participant_.withdrawReaders();  // nothing more to read
     if (in_charge_ && wait == node::TickWait::kFinished) {
-      assignments_.waitForAcknowledgments(std::chrono::milliseconds(2000));
-      hunt_status_.waitForAcknowledgments(std::chrono::milliseconds(2000));
+      const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(2000);
+      assignments_.waitForAcknowledgmentsUntil(deadline);
+      hunt_status_.waitForAcknowledgmentsUntil(deadline);
     }
     std::cout << "coordinator: " << node::toString(wait) << " after tick " << (next_tick == 0 ? 0 : next_tick - 1)
               << " (" << ticks << " tick(s) processed), epoch " << last_epoch_ << std::endl;
@@ -301,6 +304,7 @@ class CoordinatorNode {
     if (standby_.tookOver()) standby_.published(tick, steadySeconds());
   }
 
+  dds::Participant participant_;
   const scenario::Scenario& scenario_;
   const std::string out_dir_;
   bool in_charge_;

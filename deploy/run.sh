@@ -614,11 +614,11 @@ for label in "${names[@]}"; do
   printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$label" "${host_pid[$label]:-}" "${pid_of[$label]}" "${exit_of[$label]}" \
     "${stopped_by[$label]:--}" "${ended_early[$label]:-0}" "${restarts[$label]}"
 done >"$processes_file"
-exit_code=$(python3 "$verdict_py" verdict --out "$out_dir" --processes "$processes_file" --faults "$faults_file" \
+verdict=$(python3 "$verdict_py" verdict --out "$out_dir" --processes "$processes_file" --faults "$faults_file" \
   --ended-by "$ended_by" --record "$record" --wall-timeout "$wall_timeout" --external "$external") || {
   echo "run.sh: could not judge the run (run_verdict.py failed)" >&2; exit "$EXIT_ERROR"; }
-echo "run: ${ended_by//-/ }; outcome $(python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["outcome"])' \
-  "$out_dir/result.json"); exit code $exit_code; result $out_dir/result.json"
+read -r exit_code outcome <<<"$verdict"  # run_verdict.py prints "EXIT_CODE OUTCOME"
+echo "run: ${ended_by//-/ }; outcome $outcome; exit code $exit_code; result $out_dir/result.json"
 
 if [[ -n "${viewer_pid:-}" ]]; then
   ((interrupted == 0)) || viewer_stop_requested=1

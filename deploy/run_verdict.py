@@ -287,7 +287,7 @@ def verdict(a):
         f.write("\n")
     for _, text in reasons:
         print(f"run: invalid: {text}", file=sys.stderr)
-    print(exit_code)
+    print(exit_code, result.get("outcome"))  # for run.sh: no second interpreter start (0.2 s here)
 
 
 def main():

@@ -24,6 +24,14 @@ usv_component_gtest(dds_component_test SOURCES dds_component_test.cpp LIBS usv::
 # TickClient takes each topic from its owner only (issue 11 item 5).
 usv_component_gtest(tick_client_trust_test SOURCES tick_client_trust_test.cpp LIBS usv::node usv::dds)
 usv_component_gtest(tick_client_every_tick_test SOURCES tick_client_every_tick_test.cpp LIBS usv::node usv::dds)
+# Participant::withdrawReaders against a reader in another process that goes silent.
+add_executable(silent_reader silent_reader.cpp)
+target_compile_options(silent_reader PRIVATE ${USV_WARNINGS})
+target_link_libraries(silent_reader PRIVATE usv::dds)
+set_target_properties(silent_reader PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+usv_component_gtest(withdraw_readers_test SOURCES withdraw_readers_test.cpp LIBS usv::dds)
+target_compile_definitions(withdraw_readers_test PRIVATE USV_SILENT_READER="$<TARGET_FILE:silent_reader>")
+add_dependencies(withdraw_readers_test silent_reader)
 
 # The shipped participant profiles, each in its own isolated run, given as a user gives it.
 add_executable(dds_profile_test dds_profile_test.cpp)

@@ -38,7 +38,7 @@ def case(name, *, result=None, exits=None, stopped=(), restarts=None, db_ticks=1
     if r.returncode != 0:
         sys.exit(f"{name}: run_verdict.py failed: {r.stderr}")
     out = json.load(open(os.path.join(d, "result.json")))
-    assert int(r.stdout) == out["exit_code"], name
+    assert r.stdout.split() == [str(out["exit_code"]), str(out["outcome"])], (name, r.stdout)
     assert out["valid"] == (out["exit_code"] == 0), name
     return out
 

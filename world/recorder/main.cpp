@@ -424,6 +424,7 @@ int runRecorder(int argc, char** argv) {
         Recorder recorder(participant, log, options);
         std::cout << "recorder: recording every topic into " << options.log_path << std::endl;
         const int status = recorder.run();
+        participant.withdrawReaders();           // announced: no peer's final wait waits for the recorder
         dds::endProcessWithoutTeardown(status);  // the log is committed
       });
 }

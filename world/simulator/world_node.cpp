@@ -60,7 +60,8 @@ constexpr double kSilenceCheckPeriod_s = 1.0;
 }  // namespace
 
 WorldNode::WorldNode(const scenario::Scenario& scenario, dds::Participant& participant, WorldNodeOptions options)
-    : scenario_(scenario),
+    : participant_(participant),
+      scenario_(scenario),
       options_(std::move(options)),
       lock_step_(scenario.simulation.mode == scenario::TimeMode::kLockStep),
       world_(scenario),
@@ -620,9 +621,12 @@ int WorldNode::run() {
     for (const CommandSource& source : command_sources_) received += source.reader->counters().samples_received;
     return received;
   }() << std::endl;
-  // Let every reader get the final status before the participant goes away.
-  fleet_states_.waitForAcknowledgments(milliseconds(2000));
-  run_statuses_.waitForAcknowledgments(milliseconds(2000));
+  // Let every reader get the final status before the participant goes away; the own
+  // readers go first, so that the peers' final waits do not wait for them.
+  participant_.withdrawReaders();
+  const auto deadline = std::chrono::steady_clock::now() + milliseconds(2000);  // one bound for both
+  fleet_states_.waitForAcknowledgmentsUntil(deadline);
+  run_statuses_.waitForAcknowledgmentsUntil(deadline);
   return summary_.failure.empty() ? kExitRunCompleted : kExitRunFailed;
 }
 

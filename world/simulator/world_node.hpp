@@ -75,6 +75,7 @@ class WorldNode {
   void printProgress(bool force);
   double wallSeconds() const;
 
+  dds::Participant participant_;
   const scenario::Scenario& scenario_;
   WorldNodeOptions options_;
   bool lock_step_;

@@ -223,6 +223,16 @@ ParticipantCore::ParticipantCore(const DdsOptions& options, const std::string& n
   }
 }
 
+void ParticipantCore::withdrawReaders() {
+  if (readers_withdrawn_.exchange(true)) return;
+  subscriber_->delete_contained_entities();
+}
+
+void ParticipantCore::deleteReader(fdds::DataReader* reader) {
+  if (reader == nullptr || readers_withdrawn_) return;
+  subscriber_->delete_datareader(reader);
+}
+
 ParticipantCore::~ParticipantCore() {
   participant_->delete_contained_entities();
   fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);

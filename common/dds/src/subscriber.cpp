@@ -186,9 +186,6 @@ fdds::DataReader* createReader(ParticipantCore& core, fdds::TopicDescription& to
   return reader;
 }
 
-void deleteReader(ParticipantCore& core, fdds::DataReader* reader) {
-  if (reader == nullptr) return;
-  core.subscriber().delete_datareader(reader);
-}
+void deleteReader(ParticipantCore& core, fdds::DataReader* reader) { core.deleteReader(reader); }
 
 }  // namespace usv::dds::detail

@@ -365,8 +365,8 @@ bool TickClient::sendOnce(const msg::VesselCommand& command) {
   return command_writer_ && command_writer_->write(command);
 }
 
-bool TickClient::waitForAcknowledgments(std::chrono::milliseconds timeout) {
-  return command_writer_ && command_writer_->waitForAcknowledgments(timeout);
+bool TickClient::waitForAcknowledgmentsUntil(std::chrono::steady_clock::time_point deadline) {
+  return command_writer_ && command_writer_->waitForAcknowledgmentsUntil(deadline);
 }
 
 std::uint64_t TickClient::samplesReceived() const {

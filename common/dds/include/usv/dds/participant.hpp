@@ -2,6 +2,7 @@
 // The participant factory: loads the XML profiles, then creates one DomainParticipant from
 // the named participant profile. Publisher<T> and Subscriber<T> are created on it.
 
+#include <atomic>
 #include <memory>
 #include <mutex>
 #include <stdexcept>
@@ -97,6 +98,11 @@ class ParticipantCore {
                                                               const std::string& expression,
                                                               const std::vector<std::string>& parameters);
 
+  /// Deletes every reader of this participant (Participant::withdrawReaders).
+  void withdrawReaders();
+  /// Deletes one reader, unless withdrawReaders() already did.
+  void deleteReader(eprosima::fastdds::dds::DataReader* reader);
+
  private:
   DdsOptions options_;
   LoadedProfiles profiles_;
@@ -105,6 +111,7 @@ class ParticipantCore {
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
   std::mutex topics_mutex_;
+  std::atomic<bool> readers_withdrawn_{false};
 };
 
 }  // namespace detail
@@ -124,6 +131,15 @@ class Participant {
   eprosima::fastdds::dds::DomainParticipant& native() { return core_->participant(); }
 
   std::shared_ptr<detail::ParticipantCore> core() const { return core_; }
+
+  /// Deletes every reader of this participant now, at the end of a process's work and
+  /// before its own writers wait for acknowledgments: each deletion is announced, so the
+  /// peers' writers stop waiting for acknowledgments from a reader that is leaving. A
+  /// process that ends without DDS teardown (endProcessWithoutTeardown) otherwise stays
+  /// matched until its participant lease runs out, and every peer's final
+  /// waitForAcknowledgments ran into its timeout (2 s each, at the end of every run). The
+  /// Subscriber objects stay valid but receive nothing more (native() must not be used).
+  void withdrawReaders() { core_->withdrawReaders(); }
 
  private:
   std::shared_ptr<detail::ParticipantCore> core_;

@@ -2,6 +2,7 @@
 // Publisher<Topic>: the one typed data writer of the project, for every topic of
 // topics.hpp. QoS comes from the topic's writer profile; resource limits from the fleet.
 
+#include <algorithm>
 #include <chrono>
 #include <condition_variable>
 #include <cstdint>
@@ -124,6 +125,12 @@ class Publisher {
     const eprosima::fastrtps::Duration_t limit(static_cast<int32_t>(ns / 1000000000),
                                                static_cast<uint32_t>(ns % 1000000000));
     return writer_->wait_for_acknowledgments(limit) == ReturnCode_t::RETCODE_OK;
+  }
+  /// Same, until `deadline`: several writers that wait one after the other share one bound.
+  bool waitForAcknowledgmentsUntil(std::chrono::steady_clock::time_point deadline) {
+    const auto left =
+        std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+    return waitForAcknowledgments(std::max(left, std::chrono::milliseconds(0)));
   }
 
   WriterCounters counters() const { return monitor_->counters(); }

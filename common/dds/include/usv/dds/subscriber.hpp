@@ -190,6 +190,7 @@ class Subscriber {
     auto qos = readerQos(*core_, Topic::kReaderProfile, Topic::kKeyed, fleet_size, keep_every_sample);
     if (!options.partition.empty()) qos.properties().properties().emplace_back("partitions", options.partition);
     reader_ = detail::createReader(*core_, *topic, qos, *listener_);
+    type_name_ = reader_->type().get_type_name();
   }
 
   ~Subscriber() { detail::deleteReader(*core_, reader_); }
@@ -228,11 +229,9 @@ class Subscriber {
   std::uint64_t foreignKeySamples() const { return listener_->foreignKeySamples(); }
   /// Samples of this topic's type refused by kVesselSetFilterExpression filters of this
   /// process (before they were stored).
-  std::uint64_t vesselSetRefusals() const { return samplesRefusedByVesselSet(reader_->type().get_type_name()); }
+  std::uint64_t vesselSetRefusals() const { return samplesRefusedByVesselSet(type_name_); }
   /// The ids of those samples since the previous call (the first 1000), to name them.
-  std::vector<InstanceKey> takeVesselSetRefusedIds() {
-    return takeIdsRefusedByVesselSet(reader_->type().get_type_name());
-  }
+  std::vector<InstanceKey> takeVesselSetRefusedIds() { return takeIdsRefusedByVesselSet(type_name_); }
   eprosima::fastdds::dds::DataReader& native() { return *reader_; }
 
  private:
@@ -313,6 +312,7 @@ class Subscriber {
   std::shared_ptr<detail::ParticipantCore> core_;
   std::unique_ptr<Listener> listener_;
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;
+  std::string type_name_;
 };
 
 }  // namespace usv::dds

@@ -113,8 +113,8 @@ class TickClient {
   bool answer(const msg::VesselCommand& command);
   /// Sends a command once, never repeated (a test bridge's deliberately bad command).
   bool sendOnce(const msg::VesselCommand& command);
-  /// Waits until every reader has acknowledged the commands sent so far.
-  bool waitForAcknowledgments(std::chrono::milliseconds timeout);
+  /// Waits until every reader has acknowledged the commands sent so far, or `deadline`.
+  bool waitForAcknowledgmentsUntil(std::chrono::steady_clock::time_point deadline);
   bool haveFleet() const { return have_fleet_; }
   /// every_tick: fleet states taken but not yet returned (this process is behind the world).
   bool behind() const { return !queued_fleet_.empty(); }
