@@ -74,13 +74,13 @@ TEST(SettingsDoc, TheSectionsRowsOfTheDocsAreTheTables) {
   expectDocumented("vessel_model", dynamics::vesselLimitsFields(), rows);
   expectDocumented("vessel_model", scenario::vesselModelFields(), rows);
   expectDocumented("target", scenario::targetFields(), rows);
+  expectDocumented("map", scenario::mapFields(), rows);
   expectDocumented("hunt", hunt::huntSettingsFields(), rows);
   expectDocumented("hunt.apf", guidance::apfParamsFields(), rows);
   // What is left of these sections is documented but read by no table: the loader would refuse it.
   // Of the target's rows, only its data (start, heading, route) and its limits (the hull's
   // table, with the target's own defaults) are not on its table.
-  for (const char* data :
-       {"target.start", "target.heading_deg", "target.route", "target.loop_route", "target.limits.*"}) {
+  for (const char* data : {"target.start", "target.heading_deg", "target.route", "target.limits.*"}) {
     EXPECT_EQ(rows.erase(data), 1u) << "docs/scenario.md has no row for " << data;
   }
   for (const auto& [key, cells] : rows) {
@@ -127,11 +127,19 @@ std::string withTargetSetting(const std::string& key, const std::string& value) 
          yamlSetting(key.substr(std::string("target.").size()), value) + "}\n";
 }
 
+/// kBase with the map's setting `key` ("map.safety_margin_m") at `value`.
+std::string withMapSetting(const std::string& key, const std::string& value) {
+  const std::string base = kBase;
+  const std::string bounds = "bounds: {min: [-450, -450], max: [450, 450]}";
+  const std::size_t at = base.find(bounds) + bounds.size();
+  return base.substr(0, at) + ", " + key.substr(std::string("map.").size()) + ": " + value + base.substr(at);
+}
+
 template <class Settings>
 void expectRangesRefused(const std::string& section, const settings::FieldTable<Settings>& fields,
                          std::string (*yaml_with)(const std::string&, const std::string&) = withSetting) {
   for (const settings::Field<Settings>& f : fields) {
-    if (f.isChoice()) continue;
+    if (!f.isNumber()) continue;
     const std::string key = section + "." + f.key;
     const std::string yaml = yaml_with(key, "1e300");
     try {
@@ -156,6 +164,7 @@ TEST(SettingsDoc, TheLoaderRefusesEveryOutOfRangeValueNamingKeyAndRange) {
   expectRangesRefused("target", scenario::targetFields(), withTargetSetting);
   expectRangesRefused("hunt", hunt::huntSettingsFields());
   expectRangesRefused("hunt.apf", guidance::apfParamsFields());
+  expectRangesRefused("map", scenario::mapFields(), withMapSetting);
 }
 
 /// Every number of the table given at its default (in the file's unit) reads back as the
@@ -166,7 +175,7 @@ void expectDefaultsReadBack(const std::string& section, const settings::FieldTab
                             std::string (*yaml_with)(const std::string&, const std::string&) = withSetting) {
   const Settings defaults;
   for (const settings::Field<Settings>& f : fields) {
-    if (f.isChoice() || f.derived_default) continue;
+    if (!f.isNumber() || f.derived_default) continue;
     const std::string key = section + "." + f.key;
     scenario::Scenario s = scenario::parseScenario(yaml_with(key, f.valueText(defaults)), "x.yaml");
     EXPECT_NEAR(f.number(s.*member), f.number(const_cast<Settings&>(defaults)), 1e-12) << key;
@@ -180,6 +189,7 @@ TEST(SettingsDoc, TheLoaderReadsEveryTableSettingInTheFilesUnit) {
   expectDefaultsReadBack("external", scenario::externalFields(), &scenario::Scenario::external);
   expectDefaultsReadBack("vessel_model", dynamics::vesselLimitsFields(), &scenario::Scenario::vessel_limits);
   expectDefaultsReadBack("target", scenario::targetFields(), &scenario::Scenario::target, withTargetSetting);
+  expectDefaultsReadBack("map", scenario::mapFields(), &scenario::Scenario::map, withMapSetting);
   EXPECT_EQ(scenario::parseScenario(std::string(kBase) + "simulation: {mode: realtime}\n", "x.yaml").simulation.mode,
             scenario::TimeMode::kRealTime);
   const scenario::Scenario astar =
@@ -282,6 +292,14 @@ TEST(SettingsDoc, TheTargetTableReadsBehaviourAndChecksItsConditions) {
                 .find("'target.speed_mps': must not exceed target.limits.max_surge_mps"),
             std::string::npos);
   EXPECT_NE(refusal("target: {start: [0, 100], behaviour: flee}").find("'target.behaviour'"), std::string::npos);
+  // loop_route, the table's yes-or-no setting: read as given, its default the struct's, a
+  // word that is not a YAML boolean refused with its key.
+  EXPECT_FALSE(route.target.loop_route);
+  EXPECT_TRUE(
+      scenario::parseScenario(fleet + "target: {start: [0, 100], route: [[0, 300]], loop_route: true}\n", "x.yaml")
+          .target.loop_route);
+  EXPECT_NE(refusal("target: {start: [0, 100], route: [[0, 300]], loop_route: often}").find("'target.loop_route'"),
+            std::string::npos);
 }
 
 }  // namespace

@@ -51,6 +51,7 @@ int main(int argc, char** argv) {
               << "  simulation: " << scenario::toString(s.simulation.mode) << ", step " << s.simulation.step_s
               << " s, limit " << s.simulation.time_limit_s << " s\n"
               << "  settings (docs/scenario.md; defaults derived at load filled in):\n";
+    settings::printSettings(std::cout, "map", scenario::mapFields(), s.map);
     settings::printSettings(std::cout, "simulation", scenario::simulationFields(), s.simulation);
     settings::printSettings(std::cout, "external", scenario::externalFields(), s.external);
     settings::printSettings(std::cout, "planner", planner::plannerConfigFields(), s.planner);

@@ -72,6 +72,42 @@ void parseGeodetic(const MapReader& r, MapConfig& map, std::set<std::string>& na
   }
 }
 
+/// Reads the settings of `fields` that the file gives into `into` (the others keep the
+/// struct's value) and returns the keys given. Each value is checked against its range as
+/// it is read; a key "m.k" is k of the nested mapping m (one level), whose unknown keys
+/// are refused.
+template <class Settings>
+std::set<std::string> readFields(const MapReader& section, const settings::FieldTable<Settings>& fields,
+                                 Settings& into) {
+  std::set<std::string> given;
+  std::map<std::string, MapReader> nested;
+  for (const settings::Field<Settings>& f : fields) {
+    const std::string key = f.key;
+    const std::size_t dot = key.find('.');
+    const MapReader* reader = &section;
+    if (dot != std::string::npos) {
+      const std::string mapping = key.substr(0, dot);
+      auto it = nested.find(mapping);
+      if (it == nested.end()) it = nested.emplace(mapping, section.optionalMap(mapping)).first;
+      reader = &it->second;
+    }
+    const std::string leaf = dot == std::string::npos ? key : key.substr(dot + 1);
+    if (!reader->has(leaf)) continue;
+    given.insert(key);
+    if (f.isChoice()) {
+      const std::vector<std::string> names(f.choices.begin(), f.choices.end());
+      const std::string name = reader->choice(leaf, names, names.front());
+      f.set_choice(into, static_cast<std::size_t>(std::find(names.begin(), names.end(), name) - names.begin()));
+    } else if (f.isFlag()) {
+      f.flag(into) = reader->boolean(leaf, f.flag(into));
+    } else {
+      f.number(into) = f.toStruct(reader->number(leaf, f.range));
+    }
+  }
+  for (const auto& [mapping, reader] : nested) reader.rejectUnknownKeys();
+  return given;
+}
+
 MapConfig parseMap(const MapReader& r) {
   MapConfig map;
   const MapReader bounds = r.map("bounds");
@@ -81,8 +117,7 @@ MapConfig parseMap(const MapReader& r) {
   if (!(map.bounds.max.x > map.bounds.min.x) || !(map.bounds.max.y > map.bounds.min.y)) {
     r.fail("bounds", "max must be greater than min on both axes");
   }
-  map.expansion_coefficient = r.number("expansion_coefficient", Range::closed(0.0, 10.0), 1.5);
-  map.safety_margin_m = r.number("safety_margin_m", Range::closed(0.0, 100.0), 2.0);
+  readFields(r, mapFields(), map);
   std::set<std::string> names;
   r.forEach("obstacles", false, limits::kMaxObstacles,
             "ObstacleMap.true_obstacles is sequence<ObstacleShape, " + std::to_string(limits::kMaxObstacles) +
@@ -118,40 +153,6 @@ MapConfig parseMap(const MapReader& r) {
   return map;
 }
 
-/// Reads the settings of `fields` that the file gives into `into` (the others keep the
-/// struct's value) and returns the keys given. Each value is checked against its range as
-/// it is read; a key "m.k" is k of the nested mapping m (one level), whose unknown keys
-/// are refused.
-template <class Settings>
-std::set<std::string> readFields(const MapReader& section, const settings::FieldTable<Settings>& fields,
-                                 Settings& into) {
-  std::set<std::string> given;
-  std::map<std::string, MapReader> nested;
-  for (const settings::Field<Settings>& f : fields) {
-    const std::string key = f.key;
-    const std::size_t dot = key.find('.');
-    const MapReader* reader = &section;
-    if (dot != std::string::npos) {
-      const std::string mapping = key.substr(0, dot);
-      auto it = nested.find(mapping);
-      if (it == nested.end()) it = nested.emplace(mapping, section.optionalMap(mapping)).first;
-      reader = &it->second;
-    }
-    const std::string leaf = dot == std::string::npos ? key : key.substr(dot + 1);
-    if (!reader->has(leaf)) continue;
-    given.insert(key);
-    if (f.isChoice()) {
-      const std::vector<std::string> names(f.choices.begin(), f.choices.end());
-      const std::string name = reader->choice(leaf, names, names.front());
-      f.set_choice(into, static_cast<std::size_t>(std::find(names.begin(), names.end(), name) - names.begin()));
-    } else {
-      f.number(into) = f.toStruct(reader->number(leaf, f.range));
-    }
-  }
-  for (const auto& [mapping, reader] : nested) reader.rejectUnknownKeys();
-  return given;
-}
-
 TargetSpec parseTarget(const MapReader& r) {
   TargetSpec t;
   t.start_m = r.point("start");
@@ -172,7 +173,6 @@ TargetSpec parseTarget(const MapReader& r) {
   } else if (r.has("route")) {
     r.fail("route", "only a 'route' target follows a route; remove it or set behaviour: route");
   }
-  t.loop_route = r.boolean("loop_route", false);
   if (t.behaviour != TargetBehaviour::kOpenWater && given.count("open_water_horizon_s") != 0) {
     r.fail("open_water_horizon_s",
            "only an 'open_water' target scores headings ahead; remove it or set behaviour: open_water");
@@ -545,6 +545,22 @@ const settings::FieldTable<Scenario>& vesselModelFields() {
   return table;
 }
 
+const settings::FieldTable<MapConfig>& mapFields() {
+  using settings::Range;
+  using M = MapConfig;
+  const auto field = [](auto... args) { return settings::numberField<M>(args...); };
+  // One setting per entry, laid out as a table.
+  // clang-format off
+  static const settings::FieldTable<MapConfig> table = {
+      field("expansion_coefficient", "", Range::closed(0.0, 10.0), [](M& m) -> double& { return m.expansion_coefficient; },
+            "E of Eq. 4: planning shapes are the true shapes scaled by 1 + E about their centroid"),
+      field("safety_margin_m", "m", Range::closed(0.0, 100.0), [](M& m) -> double& { return m.safety_margin_m; },
+            "added around every expanded shape (vessel half-size plus safety range)"),
+  };
+  // clang-format on
+  return table;
+}
+
 const settings::FieldTable<TargetSpec>& targetFields() {
   using settings::Range;
   using T = TargetSpec;
@@ -565,6 +581,8 @@ const settings::FieldTable<TargetSpec>& targetFields() {
             [](T& t) -> double& { return t.detection_range_m; }, "escape, open_water: USVs nearer than this are evaded"),
       field("flee_weight", "", Range::closed(0.0, 100.0), [](T& t) -> double& { return t.flee_weight; },
             "escape: pull away from a USV at distance 0 against the boundary's 1 (falls off linearly to detection_range_m)"),
+      settings::flagField<T>("loop_route", [](T& t) -> bool& { return t.loop_route; },
+                             "start the route over after its last waypoint (otherwise hold course)"),
       settings::withNote(field("open_water_horizon_s", "s", Range::aboveUpTo(0.0, 600.0),
                                [](T& t) -> double& { return t.open_water_horizon_s; },
                                "open_water: how far ahead each heading's run is scored"),

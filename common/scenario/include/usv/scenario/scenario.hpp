@@ -87,6 +87,8 @@ struct TargetSpec {
 /// and route are the run's data and its limits the hull's table (dynamics::vesselLimitsFields()).
 /// docs/scenario.md's rows are held to it.
 const settings::FieldTable<TargetSpec>& targetFields();
+/// The map's settings: Eq. 4's expansion and the safety margin (its shapes are data).
+const settings::FieldTable<MapConfig>& mapFields();
 
 enum class TimeMode { kLockStep, kRealTime };
 

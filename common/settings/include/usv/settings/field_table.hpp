@@ -84,6 +84,8 @@ struct Field {
   std::vector<const char*> choices;
   std::size_t (*get_choice)(const Settings&) = nullptr;
   void (*set_choice)(Settings&, std::size_t) = nullptr;
+  /// A yes-or-no setting: its place in the struct (YAML true/false).
+  bool& (*flag)(Settings&) = nullptr;
   /// A condition beyond `range` that the loader checks once every setting is read (Eq. 15's
   /// bound, an order between two settings); docs/scenario.md writes it after the range.
   const char* range_note = nullptr;
@@ -92,6 +94,9 @@ struct Field {
   const char* derived_default = nullptr;
 
   bool isChoice() const { return !choices.empty(); }
+  bool isFlag() const { return flag != nullptr; }
+  /// A number, which has a range and a unit conversion.
+  bool isNumber() const { return !isChoice() && !isFlag(); }
 
   /// The file's value as the struct holds it.
   double toStruct(double file_value) const {
@@ -104,13 +109,16 @@ struct Field {
   /// The value in `s`, in the file's unit (a choice by its name).
   std::string valueText(const Settings& s) const {
     if (isChoice()) return choices.at(get_choice(s));
-    return formatNumber(toFile(number(const_cast<Settings&>(s))));  // read only
+    if (isFlag()) return flag(const_cast<Settings&>(s)) ? "true" : "false";  // read only
+    return formatNumber(toFile(number(const_cast<Settings&>(s))));           // read only
   }
   /// The allowed values as docs/scenario.md's range column writes them.
   std::string rangeText() const {
     std::string text;
     if (isChoice()) {
       for (const char* name : choices) text += (text.empty() ? "" : ", ") + std::string(name);
+    } else if (isFlag()) {
+      text = "true/false";
     } else {
       text = range.describe();
     }
@@ -149,6 +157,16 @@ Field<Settings> choiceField(const char* key, std::vector<const char*> names, std
   f.choices = std::move(names);
   f.get_choice = get;
   f.set_choice = set;
+  f.doc = doc;
+  return f;
+}
+
+/// A yes-or-no setting: key, its place in the struct, doc line.
+template <class Settings>
+Field<Settings> flagField(const char* key, bool& (*at)(Settings&), const char* doc) {
+  Field<Settings> f;
+  f.key = key;
+  f.flag = at;
   f.doc = doc;
   return f;
 }
