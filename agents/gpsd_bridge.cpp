@@ -558,7 +558,7 @@ int runBridge(int argc, char** argv) {
             .option("max-wall-s", "S", "end after S seconds of wall time", "3600")
             .option("latency-json", "FILE", "write the fix-to-order latency and the counters here at exit")
             .epilogue(
-                "reads:   gpsd (TPV, ATT), usv/fleet_state, usv/assignment (its own), usv/obstacle_map\n"
+                "reads:   gpsd (TPV, ATT), usv/fleet_state, usv/fleet_assignment (its own entry), usv/obstacle_map\n"
                 "writes:  usv/vessel_report; NMEA 0183 HSC + PUSVT to the autopilot\n\n" +
                 dds::ddsFlagsHelp());
         if (!cli.parse(args)) return 0;

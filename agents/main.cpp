@@ -174,7 +174,7 @@ int runAgent(int argc, char** argv) {
         cli.option("id", "N", "vessel id, as listed in the scenario")
             .option("scenario", "FILE", "scenario YAML (see docs/scenario.md)")
             .epilogue(
-                "reads:   usv/fleet_state, usv/assignment (its own), usv/obstacle_map\n"
+                "reads:   usv/fleet_state, usv/fleet_assignment (its own entry), usv/obstacle_map\n"
                 "writes:  usv/vessel_command, usv/planned_path\n\n" +
                 dds::ddsFlagsHelp());
         if (!cli.parse(args)) return 0;

@@ -47,6 +47,7 @@ class CoordinatorNode {
         in_charge_(!standby),
         expected_readers_(expected_readers),
         client_(participant, clientOptions(scenario, standby, [this] { return primaryGoneWhileWaiting(); })),
+        fleet_assignments_(participant, scenario.vessels.size()),
         assignments_(participant, scenario.vessels.size()),
         hunt_status_(participant, scenario.vessels.size()),
         hunt_(scenario) {
@@ -57,7 +58,8 @@ class CoordinatorNode {
 
   /// Blocks until the writers have that many matched readers, or `timeout_s` has passed (then
   /// says so: the readers that match later lose the ticks beyond the writers' history).
-  void waitForReaders(std::size_t assignment_readers, std::size_t hunt_status_readers, double timeout_s) {
+  void waitForReaders(std::size_t fleet_assignment_readers, std::size_t assignment_readers,
+                      std::size_t hunt_status_readers, double timeout_s) {
     if (!in_charge_) return;
     const auto deadline =
         std::chrono::steady_clock::now() + std::chrono::milliseconds(static_cast<long long>(timeout_s * 1000.0));
@@ -65,10 +67,12 @@ class CoordinatorNode {
       return std::max(std::chrono::milliseconds(0), std::chrono::duration_cast<std::chrono::milliseconds>(
                                                         deadline - std::chrono::steady_clock::now()));
     };
-    const bool matched = assignments_.waitForMatched(assignment_readers, left()) &&
+    const bool matched = fleet_assignments_.waitForMatched(fleet_assignment_readers, left()) &&
+                         assignments_.waitForMatched(assignment_readers, left()) &&
                          hunt_status_.waitForMatched(hunt_status_readers, left());
     if (!matched) {
-      std::cerr << "coordinator: " << assignments_.matchedSubscribers() << " of " << assignment_readers
+      std::cerr << "coordinator: " << fleet_assignments_.matchedSubscribers() << " of " << fleet_assignment_readers
+                << " usv/fleet_assignment, " << assignments_.matchedSubscribers() << " of " << assignment_readers
                 << " usv/assignment and " << hunt_status_.matchedSubscribers() << " of " << hunt_status_readers
                 << " usv/hunt_status reader(s) after " << timeout_s << " s; starting without the others\n";
     }
@@ -78,7 +82,9 @@ class CoordinatorNode {
   int run() {
     if (expected_readers_.agents > 0 || expected_readers_.recorder) {
       const std::size_t recorder = expected_readers_.recorder ? 1 : 0;
-      waitForReaders(expected_readers_.agents + recorder, 1 + recorder, scenario_.simulation.startup_timeout_s);
+      // Agents read usv/fleet_assignment, the recorder usv/assignment; the world and the
+      // recorder usv/hunt_status.
+      waitForReaders(expected_readers_.agents, recorder, 1 + recorder, scenario_.simulation.startup_timeout_s);
     }
     std::uint64_t next_tick = 0;
     std::uint64_t ticks = 0;
@@ -116,6 +122,7 @@ class CoordinatorNode {
     if (wait == node::TickWait::kFinished) participant_.withdrawReaders();  // nothing more to read
     if (in_charge_ && wait == node::TickWait::kFinished) {
       const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(2000);
+      fleet_assignments_.waitForAcknowledgmentsUntil(deadline);
       assignments_.waitForAcknowledgmentsUntil(deadline);
       hunt_status_.waitForAcknowledgmentsUntil(deadline);
     }
@@ -284,6 +291,11 @@ class CoordinatorNode {
 
   void publish(const TickOutput& result) {
     const std::uint64_t tick = result.status.tick();
+    // The agents' sample first: they are the tick's critical path; the keyed ones are for
+    // the recorder, tools and bridges of another stack.
+    fleet_assignment_.tick(tick);
+    fleet_assignment_.assignments(result.assignments);
+    fleet_assignments_.write(fleet_assignment_);
     for (const msg::Assignment& a : result.assignments) assignments_.write(a);
     const hunt::CoordinatorOutput& out = result.hunt;
     if (result.changed) {
@@ -316,6 +328,8 @@ class CoordinatorNode {
   node::StandbyTracker standby_;
   std::optional<TickOutput> last_output_;
   node::TickClient client_;
+  dds::Publisher<dds::FleetAssignmentTopic> fleet_assignments_;
+  msg::FleetAssignment fleet_assignment_;  // reused: its sequence keeps its capacity
   dds::Publisher<dds::AssignmentTopic> assignments_;
   dds::Publisher<dds::HuntStatusTopic> hunt_status_;
   ScenarioHunt hunt_;
@@ -345,7 +359,7 @@ int runCoordinator(int argc, char** argv) {
                   "writes DIR/standby.json (docs/deploy.md, \"Hot-standby coordinator\")")
             .epilogue(
                 "reads:   usv/fleet_state\n"
-                "writes:  usv/assignment, usv/hunt_status\n\n" +
+                "writes:  usv/fleet_assignment, usv/assignment, usv/hunt_status\n\n" +
                 dds::ddsFlagsHelp());
         if (!cli.parse(args)) return 0;
         const scenario::Scenario scenario = scenario::loadScenario(cli.text("scenario"));

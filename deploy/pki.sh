@@ -165,22 +165,22 @@ rules_of() {  # rules_of NAME: the allow rules of that role
       rule publish "" vessel_state target_state fleet_state run_status obstacle_map
       rule subscribe "" hunt_status vessel_report ;;
     coordinator|standby-coordinator)
-      rule publish "" assignment hunt_status
+      rule publish "" fleet_assignment assignment hunt_status
       rule subscribe "" fleet_state obstacle_map run_status hunt_status ;;
     recorder)
       rule subscribe "vessel_*" vessel_command
-      rule subscribe "" $states obstacle_map planned_path assignment hunt_status vessel_report ;;
+      rule subscribe "" $states obstacle_map planned_path fleet_assignment assignment hunt_status vessel_report ;;
     tool)
       rule subscribe "vessel_*" vessel_command
-      rule subscribe "" $states obstacle_map planned_path assignment hunt_status vessel_report ;;
+      rule subscribe "" $states obstacle_map planned_path fleet_assignment assignment hunt_status vessel_report ;;
     agent-*)
       rule publish "vessel_${name#agent-}" vessel_command
       rule publish "" planned_path
-      rule subscribe "" fleet_state assignment obstacle_map run_status ;;
+      rule subscribe "" fleet_state fleet_assignment obstacle_map run_status ;;
     bridge-*)
       rule publish "vessel_${name#bridge-}" vessel_command
       rule publish "" vessel_report
-      rule subscribe "" $states obstacle_map assignment ;;
+      rule subscribe "" $states obstacle_map fleet_assignment assignment ;;
   esac
 }
 write_permissions() {  # write_permissions NAME allow|deny

@@ -7,7 +7,8 @@
 
   Three topic families:
     usv.state.*    usv/vessel_state, usv/target_state, usv/run_status, usv/planned_path,
-                   usv/assignment, usv/hunt_status: reliable, keep last 1, transient local
+                   usv/assignment, usv/fleet_assignment, usv/hunt_status, usv/fleet_state:
+                   reliable, keep last 1, transient local
                    (a late joiner gets the last sample of every instance).
     usv.command.*  usv/vessel_command: reliable, keep last 1, volatile; deadline 200 ms and
                    MANUAL_BY_TOPIC liveliness with a 500 ms lease so that a dead agent is

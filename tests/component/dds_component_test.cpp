@@ -91,8 +91,9 @@ TEST(RoundTrip, PlannedPath) { expectRoundTrip<dds::PlannedPathTopic>(); }
 TEST(RoundTrip, Assignment) { expectRoundTrip<dds::AssignmentTopic>(); }
 TEST(RoundTrip, HuntStatus) { expectRoundTrip<dds::HuntStatusTopic>(); }
 TEST(RoundTrip, FleetState) { expectRoundTrip<dds::FleetStateTopic>(); }
+TEST(RoundTrip, FleetAssignment) { expectRoundTrip<dds::FleetAssignmentTopic>(); }
 TEST(RoundTrip, VesselReport) { expectRoundTrip<dds::VesselReportTopic>(); }
-static_assert(std::tuple_size_v<dds::AllTopics> == 10, "a topic was added: add its RoundTrip case");
+static_assert(std::tuple_size_v<dds::AllTopics> == 11, "a topic was added: add its RoundTrip case");
 
 // ---- the QoS contract of docs/topics.md, as Fast DDS actually applied it ----------------
 

@@ -108,6 +108,16 @@ inline void fill(msg::HuntStatus& s) {
   s.assigned_vessels(6);
 }
 
+inline void fill(msg::FleetAssignment& s) {
+  s.tick(11);
+  std::vector<msg::Assignment> assignments(3);
+  for (std::size_t i = 0; i < assignments.size(); ++i) {
+    fill(assignments[i]);
+    assignments[i].vessel_id(static_cast<std::uint16_t>(i + 1));
+  }
+  s.assignments(assignments);
+}
+
 inline void fill(msg::FleetState& s) {
   s.tick(15);
   s.sim_time_ns(1'500'000'000);

@@ -46,12 +46,19 @@ msg::ObstacleMap map(const std::string& name) {
   return dds::toMessage(data);
 }
 
-msg::Assignment assignment(std::uint64_t tick, std::uint16_t slot) {
+/// The coordinator's sample of a tick: vessel 1 (the agent's) at `slot`, vessel 2 elsewhere.
+msg::FleetAssignment assignment(std::uint64_t tick, std::uint16_t slot) {
   msg::Assignment a;
   a.vessel_id(1);
   a.tick(tick);
   a.slot(slot);
-  return a;
+  msg::Assignment other = a;
+  other.vessel_id(2);
+  other.slot(static_cast<std::uint16_t>(slot + 1));
+  msg::FleetAssignment f;
+  f.tick(tick);
+  f.assignments({other, a});
+  return f;
 }
 
 node::TickClientOptions agentOptions() {
@@ -75,7 +82,7 @@ struct World {
 struct Coordinator {
   explicit Coordinator(const char* name) : participant(localhostOptions(), name) {}
   dds::Participant participant;
-  dds::Publisher<dds::AssignmentTopic> assignments{participant, 1};
+  dds::Publisher<dds::FleetAssignmentTopic> assignments{participant, 1};
 };
 
 TEST(TickClientTrust, TheMapComesFromTheWorldsParticipantAndAForgedOneIsCounted) {
@@ -145,6 +152,36 @@ TEST(TickClientTrust, AssignmentsComeFromTheCoordinatorInChargeThenFromItsSucces
   EXPECT_EQ(client.assignment()->slot(), 2);
   EXPECT_EQ(client.assignment()->tick(), 2u);
   EXPECT_EQ(client.coordinatorChanges(), 1u);
+}
+
+TEST(TickClientTrust, AFleetAssignmentWithoutTheOwnEntryOrWithATornOneGivesNoAssignment) {
+  World world;
+  Coordinator coordinator("coordinator");
+  dds::Participant agent(localhostOptions(), "agent");
+  node::TickClientOptions options = agentOptions();
+  options.want_map = false;
+  node::TickClient client(agent, options);
+  ASSERT_TRUE(world.fleet_states.write(fleet(0)));
+  ASSERT_TRUE(coordinator.assignments.write(assignment(0, 1)));
+  ASSERT_EQ(client.waitForTick(0), node::TickWait::kReady);
+
+  // Tick 1: the first sample has no entry for vessel 1, the second one stamped tick 0
+  // inside a sample of tick 1; neither completes tick 1, the third does.
+  ASSERT_TRUE(world.fleet_states.write(fleet(1)));
+  msg::FleetAssignment others_only = assignment(1, 5);
+  others_only.assignments({others_only.assignments().front()});
+  ASSERT_TRUE(coordinator.assignments.write(others_only));
+  msg::FleetAssignment torn = assignment(1, 6);
+  torn.assignments().back().tick(0);
+  ASSERT_TRUE(coordinator.assignments.write(torn));
+  ASSERT_TRUE(coordinator.assignments.waitForAcknowledgments(kMatchTimeout));
+  auto waited = std::async(std::launch::async, [&client] { return client.waitForTick(1); });
+  EXPECT_EQ(waited.wait_for(500ms), std::future_status::timeout) << "tick 1 complete without the own assignment";
+  ASSERT_TRUE(coordinator.assignments.write(assignment(1, 7)));
+  ASSERT_EQ(waited.wait_for(kMatchTimeout), std::future_status::ready);
+  ASSERT_EQ(waited.get(), node::TickWait::kReady);
+  EXPECT_EQ(client.assignment()->slot(), 7);
+  EXPECT_EQ(client.refusedAssignments(), 1u);  // the torn one; the one without an entry is no refusal
 }
 
 TEST(TickClientTrust, FleetStatesBeyondTheLastTickOrStampedInconsistentlyAreRefused) {

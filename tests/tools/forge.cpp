@@ -61,6 +61,9 @@ class Forger {
         // Room for the bogus instances on our side: the readers are the ones to refuse them.
         commands_(participant, fleet_size_ + config.bogus_ids) {
     for (auto& w : assignments_) w = std::make_unique<dds::Publisher<dds::AssignmentTopic>>(participant, fleet_size_);
+    for (auto& w : fleet_assignments_) {
+      w = std::make_unique<dds::Publisher<dds::FleetAssignmentTopic>>(participant, fleet_size_);
+    }
   }
 
   int run() {
@@ -109,8 +112,9 @@ class Forger {
     wait(far_run_statuses_, 1, "usv/run_status");
     wait(target_states_, 1, "usv/target_state");
     wait(vessel_states_, 1, "usv/vessel_state");
-    wait(commands_, 2, "usv/vessel_command");                             // world, recorder
-    for (auto& w : assignments_) wait(*w, agents + 1, "usv/assignment");  // agents, recorder
+    wait(commands_, 2, "usv/vessel_command");                                     // world, recorder
+    for (auto& w : assignments_) wait(*w, 1, "usv/assignment");                   // recorder
+    for (auto& w : fleet_assignments_) wait(*w, agents, "usv/fleet_assignment");  // agents
     return all;
   }
 
@@ -149,6 +153,7 @@ class Forger {
     wait(vessel_states_);
     wait(commands_);
     for (auto& w : assignments_) wait(*w);
+    for (auto& w : fleet_assignments_) wait(*w);
     return all;
   }
 
@@ -213,6 +218,11 @@ class Forger {
     for (std::size_t i = 0; i < assignments_.size(); ++i) {
       a.tick(ticks[i]);
       forge(*assignments_[i], a, ticks[i] == kFarFutureTick ? "assignment-far-future-tick" : "assignment-far-point");
+      msg::FleetAssignment fleet;
+      fleet.tick(ticks[i]);
+      fleet.assignments({a});
+      forge(*fleet_assignments_[i], fleet,
+            ticks[i] == kFarFutureTick ? "fleet-assignment-far-future-tick" : "fleet-assignment-far-point");
     }
   }
 
@@ -229,6 +239,7 @@ class Forger {
   dds::Publisher<dds::VesselStateTopic> vessel_states_;
   dds::Publisher<dds::VesselCommandTopic> commands_;
   std::array<std::unique_ptr<dds::Publisher<dds::AssignmentTopic>>, 3> assignments_;  // current, next, far tick
+  std::array<std::unique_ptr<dds::Publisher<dds::FleetAssignmentTopic>>, 3> fleet_assignments_;  // the same
   std::uint64_t written_ = 0;
   std::uint64_t failed_ = 0;
 };
@@ -254,7 +265,7 @@ int runForge(int argc, char** argv) {
             .epilogue(
                 "reads:   usv/fleet_state\n"
                 "writes:  usv/obstacle_map, usv/run_status, usv/fleet_state, usv/target_state,\n"
-                "         usv/vessel_state, usv/vessel_command, usv/assignment (all forged)\n\n" +
+                "         usv/vessel_state, usv/vessel_command, usv/assignment, usv/fleet_assignment (all forged)\n\n" +
                 dds::ddsFlagsHelp());
         if (!cli.parse(args)) return 0;
         ForgeConfig config;

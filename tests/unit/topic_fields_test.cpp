@@ -72,6 +72,7 @@ TEST(TopicFields, EveryTypeListsTheFieldsOfItsIdlStructInOrder) {
   expectListedAsInIdl<msg::Assignment>("Assignment");
   expectListedAsInIdl<msg::HuntStatus>("HuntStatus");
   expectListedAsInIdl<msg::FleetState>("FleetState");
+  expectListedAsInIdl<msg::FleetAssignment>("FleetAssignment");
   expectListedAsInIdl<msg::VesselReport>("VesselReport");
 }
 

@@ -84,6 +84,7 @@ std::string toJson(const msg::GeoOrigin& o) { return lineOf(o); }
 std::string toJson(const msg::VesselReport& r) { return lineOf(r); }
 std::string toJson(const msg::RunStatus& s) { return lineOf(s); }
 std::string toJson(const msg::FleetState& f) { return lineOf(f); }
+std::string toJson(const msg::FleetAssignment& f) { return lineOf(f); }
 std::string toJson(const msg::VesselCommand& c) { return lineOf(c); }
 std::string toJson(const msg::PlannedPath& p) { return lineOf(p); }
 std::string toJson(const msg::Assignment& a) { return lineOf(a); }

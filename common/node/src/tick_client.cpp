@@ -9,6 +9,17 @@
 #include "usv/node/shutdown.hpp"
 
 namespace usv::node {
+namespace {
+
+/// The entry of vessel `own` in a fleet assignment, if it has one.
+const msg::Assignment* ownAssignment(const msg::FleetAssignment& fleet, std::uint16_t own) {
+  for (const msg::Assignment& a : fleet.assignments()) {
+    if (a.vessel_id() == own) return &a;
+  }
+  return nullptr;
+}
+
+}  // namespace
 
 dds::DdsOptions forTimeMode(dds::DdsOptions options, scenario::TimeMode mode) {
   if (mode == scenario::TimeMode::kLockStep) {
@@ -79,21 +90,22 @@ TickClient::TickClient(dds::Participant& participant, TickClientOptions options)
   fleet_reader_ = std::make_unique<dds::Subscriber<dds::FleetStateTopic>>(participant, fleet_size, fleet_options,
                                                                           std::move(fleet_wake_for));
   if (options_.own_vessel) {
-    dds::ReaderOptions own_only = latest_only;
+    // usv/fleet_assignment, not the keyed usv/assignment: a content filter per agent there
+    // made the coordinator send every other agent a GAP per vessel, N^2 messages a tick.
+    dds::ReaderOptions assignment_options = latest_only;
     const std::uint16_t own = *options_.own_vessel;
-    own_only.accept_key = [own](dds::InstanceKey key) { return key == own; };
-    own_only.content_filter = dds::kVesselFilterExpression;
-    own_only.content_filter_parameters = {std::to_string(own)};
-    own_only.queue_limit = 16;  // with the writer of each: the coordinator in charge is checked
-    own_only.on_writer_matched = [coordinator = coordinator_](const dds::WriterId& writer, bool matched) {
+    assignment_options.queue_limit = 16;  // with the writer of each: the coordinator in charge is checked
+    assignment_options.on_writer_matched = [coordinator = coordinator_](const dds::WriterId& writer, bool matched) {
       coordinator->noteWriterMatched(dds::participantOf(writer), matched);
     };
-    dds::Subscriber<dds::AssignmentTopic>::WakeFor assignment_wake_for;
+    dds::Subscriber<dds::FleetAssignmentTopic>::WakeFor assignment_wake_for;
     if (pair_gated) {
-      assignment_wake_for = [gate = pair_gate_](const msg::Assignment& a) { return gate->secondArrived(a.tick()); };
+      assignment_wake_for = [gate = pair_gate_, own](const msg::FleetAssignment& f) {
+        return ownAssignment(f, own) != nullptr && gate->secondArrived(f.tick());
+      };
     }
-    assignment_reader_ = std::make_unique<dds::Subscriber<dds::AssignmentTopic>>(participant, fleet_size, own_only,
-                                                                                 std::move(assignment_wake_for));
+    assignment_reader_ = std::make_unique<dds::Subscriber<dds::FleetAssignmentTopic>>(
+        participant, fleet_size, assignment_options, std::move(assignment_wake_for));
     // Secure runs: the writer lives in its vessel's partition, the only one this
     // identity may publish commands in (deploy/pki.sh; the world reads each vessel there).
     const std::string partition =
@@ -205,7 +217,17 @@ void TickClient::takeAssignments() {
   // Ticks are judged against the fleet's: until the first fleet state the samples wait.
   if (!assignment_reader_ || !have_fleet_) return;
   for (auto& received : assignment_reader_->takeAllWithWriters()) {
-    const msg::Assignment& a = received.sample;
+    const msg::Assignment* own = ownAssignment(received.sample, *options_.own_vessel);
+    if (own == nullptr) continue;  // no assignment for this vessel this tick
+    const msg::Assignment& a = *own;
+    if (a.tick() != received.sample.tick()) {
+      if (refused_assignments_++ < 10) {
+        std::cerr << "refused usv/fleet_assignment of tick " << received.sample.tick() << " from writer "
+                  << dds::describeWriter(received.writer) << ": its entry for vessel " << a.vessel_id()
+                  << " is stamped tick " << a.tick() << "\n";
+      }
+      continue;
+    }
     // Lock-step: the coordinator computes tick k+1 only after the world published it,
     // which it did only after this vessel answered tick k, so never beyond our tick + 1.
     const bool beyond_world =
@@ -213,7 +235,7 @@ void TickClient::takeAssignments() {
     const dds::ParticipantPrefix from = dds::participantOf(received.writer);
     if (beyond_world) {
       if (refused_assignments_++ < 10) {
-        std::cerr << "refused usv/assignment of tick " << a.tick() << " from writer "
+        std::cerr << "refused usv/fleet_assignment of tick " << a.tick() << " from writer "
                   << dds::describeWriter(received.writer) << ": the world is at tick " << fleet_.tick() << "\n";
       }
       continue;
@@ -222,7 +244,7 @@ void TickClient::takeAssignments() {
       auto& held = held_assignments_[from];
       if (held.tick() <= a.tick()) held = a;
       if (refused_assignments_++ < 10) {
-        std::cerr << "refused usv/assignment from writer " << dds::describeWriter(received.writer)
+        std::cerr << "refused usv/fleet_assignment from writer " << dds::describeWriter(received.writer)
                   << ": another coordinator is in charge\n";
       }
       continue;
@@ -241,7 +263,8 @@ void TickClient::takeAssignments() {
     }
     if (newest != held_assignments_.end() && coordinator_->bind(newest->first)) {
       ++coordinator_changes_;
-      std::cerr << "usv/assignment: coordinator " << dds::describeParticipant(newest->first) << " is now in charge\n";
+      std::cerr << "usv/fleet_assignment: coordinator " << dds::describeParticipant(newest->first)
+                << " is now in charge\n";
       adoptAssignment(newest->second);
     }
     held_assignments_.clear();

@@ -21,6 +21,7 @@ std::string toJson(const msg::PlannedPath& path);
 std::string toJson(const msg::Assignment& assignment);
 std::string toJson(const msg::HuntStatus& status);
 std::string toJson(const msg::FleetState& fleet);
+std::string toJson(const msg::FleetAssignment& fleet);
 std::string toJson(const msg::GeoOrigin& origin);
 std::string toJson(const msg::VesselReport& report);
 

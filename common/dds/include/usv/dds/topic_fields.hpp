@@ -193,6 +193,15 @@ struct MessageFields<msg::FleetState> {
 };
 
 template <>
+struct MessageFields<msg::FleetAssignment> {
+  template <class F>
+  static void visit(const msg::FleetAssignment& m, F& f) {
+    f("tick", m.tick());
+    f("assignments", m.assignments());
+  }
+};
+
+template <>
 struct MessageFields<msg::VesselReport> {
   template <class F>
   static void visit(const msg::VesselReport& m, F& f) {

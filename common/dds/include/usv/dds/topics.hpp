@@ -109,6 +109,15 @@ struct FleetStateTopic : detail::TopicBase<msg::FleetState, msg::FleetStatePubSu
   static InstanceKey keyOf(const Type&) { return 0; }
 };
 
+/// usv/fleet_assignment: coordinator -> agents, single instance, every tick: the tick's
+/// assignments in one sample (what lock-step agents wait on, beside their fleet state).
+struct FleetAssignmentTopic : detail::TopicBase<msg::FleetAssignment, msg::FleetAssignmentPubSubType, false> {
+  static constexpr const char* kName = "usv/fleet_assignment";
+  static constexpr const char* kWriterProfile = profiles::kStateWriter;
+  static constexpr const char* kReaderProfile = profiles::kStateReader;
+  static InstanceKey keyOf(const Type&) { return 0; }
+};
+
 /// usv/vessel_report: a real boat's bridge -> world, one instance per external vessel, at
 /// the rate of its sensors; best effort, volatile (the newest measurement is all that counts).
 struct VesselReportTopic : detail::TopicBase<msg::VesselReport, msg::VesselReportPubSubType, true> {
@@ -120,10 +129,12 @@ struct VesselReportTopic : detail::TopicBase<msg::VesselReport, msg::VesselRepor
 
 /// Every topic, for code that must visit them all (profile checks, tools, tests).
 using AllTopics = std::tuple<VesselStateTopic, TargetStateTopic, ObstacleMapTopic, RunStatusTopic, VesselCommandTopic,
-                             PlannedPathTopic, AssignmentTopic, HuntStatusTopic, FleetStateTopic, VesselReportTopic>;
+                             PlannedPathTopic, AssignmentTopic, HuntStatusTopic, FleetStateTopic, FleetAssignmentTopic,
+                             VesselReportTopic>;
 
-/// The topics the run log records: every topic but usv/fleet_state, whose content is the
-/// per-vessel states, the target state and the run status recorded already.
+/// The topics the run log records: every topic but usv/fleet_state and usv/fleet_assignment,
+/// whose content is the per-vessel states, the target state, the run status and the
+/// per-vessel assignments recorded already.
 using RecordedTopics =
     std::tuple<VesselStateTopic, TargetStateTopic, ObstacleMapTopic, RunStatusTopic, VesselCommandTopic,
                PlannedPathTopic, AssignmentTopic, HuntStatusTopic, VesselReportTopic>;

@@ -161,7 +161,7 @@ class TickClient {
   std::shared_ptr<dds::WakeSignal> wake_;
   std::shared_ptr<dds::TickPairGate> pair_gate_;
   std::unique_ptr<dds::Subscriber<dds::FleetStateTopic>> fleet_reader_;
-  std::unique_ptr<dds::Subscriber<dds::AssignmentTopic>> assignment_reader_;
+  std::unique_ptr<dds::Subscriber<dds::FleetAssignmentTopic>> assignment_reader_;
   std::unique_ptr<dds::Subscriber<dds::ObstacleMapTopic>> map_reader_;
   std::unique_ptr<dds::Publisher<dds::VesselCommandTopic>> command_writer_;
 
