@@ -27,19 +27,27 @@ kill_at_exit "$reader_pid"
 read -r -t 60 -u "$reader_out" line || fail "usv_cyclone_reader did not start: $(tail -3 "$scratch/reader.err")"
 [[ "$line" == ready ]] || fail "usv_cyclone_reader said '$line' instead of ready"
 
+# Then the bridge, before the run's Fast DDS participants: a Fast DDS participant that
+# starts within ~0.1 s before a Cyclone one was seen to be discovered by it only 1.5-11 s
+# later (docs/cyclone.md), and the recorder or the reader then missed the first ticks. The
+# bridge answers only once the world and the recorder have matched its command writer.
+exec {bridge_out}< <(exec "$bin_dir/usv_cyclone_bridge" --id 2 --domain "$domain" --max-surge 15 --max-wall-s 420 \
+  --command-readers 2 2>"$scratch/bridge.err")
+bridge=$!
+kill_at_exit "$bridge"
+read -r -t 60 -u "$bridge_out" line || fail "usv_cyclone_bridge did not start: $(tail -3 "$scratch/bridge.err")"
+[[ "$line" == ready ]] || fail "usv_cyclone_bridge said '$line' instead of ready"
+
 "$run_sh" "$scenario" --out "$run_dir" --domain "$domain" --external 2 --timeout 400 >"$scratch/run.out" 2>&1 &
 launcher=$!
 kill_at_exit "$launcher"
-"$bin_dir/usv_cyclone_bridge" --id 2 --domain "$domain" --max-surge 15 --max-wall-s 420 \
-  >"$scratch/bridge.out" 2>"$scratch/bridge.err" &
-bridge=$!
-kill_at_exit "$bridge"
 
 launcher_status=0
 wait "$launcher" || launcher_status=$?
 ((launcher_status == 0)) || fail "run.sh exited $launcher_status: $(tail -5 "$scratch/run.out")"
 bridge_status=0
 wait "$bridge" || bridge_status=$?
+cat <&"$bridge_out" >"$scratch/bridge.out"
 ((bridge_status == 0)) || fail "usv_cyclone_bridge exited $bridge_status: $(tail -5 "$scratch/bridge.err")"
 read -r -t 60 -u "$reader_out" reader_summary || fail "usv_cyclone_reader printed no summary: $(tail -3 "$scratch/reader.err")"
 reader_status=0
