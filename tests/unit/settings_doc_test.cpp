@@ -78,9 +78,9 @@ TEST(SettingsDoc, TheSectionsRowsOfTheDocsAreTheTables) {
   expectDocumented("hunt", hunt::huntSettingsFields(), rows);
   expectDocumented("hunt.apf", guidance::apfParamsFields(), rows);
   // What is left of these sections is documented but read by no table: the loader would refuse it.
-  // Of the target's rows, only its data (start, heading, route) and its limits (the hull's
+  // Of the target's rows, only its data (start, route) and its limits (the hull's
   // table, with the target's own defaults) are not on its table.
-  for (const char* data : {"target.start", "target.heading_deg", "target.route", "target.limits.*"}) {
+  for (const char* data : {"target.start", "target.route", "target.limits.*"}) {
     EXPECT_EQ(rows.erase(data), 1u) << "docs/scenario.md has no row for " << data;
   }
   for (const auto& [key, cells] : rows) {
@@ -300,6 +300,10 @@ TEST(SettingsDoc, TheTargetTableReadsBehaviourAndChecksItsConditions) {
           .target.loop_route);
   EXPECT_NE(refusal("target: {start: [0, 100], route: [[0, 300]], loop_route: often}").find("'target.loop_route'"),
             std::string::npos);
+  // heading_deg, converted by the table's own functions: wrapped to (-pi, pi] as before.
+  const scenario::Scenario turned =
+      scenario::parseScenario(fleet + "target: {start: [0, 100], route: [[0, 300]], heading_deg: 270}\n", "x.yaml");
+  EXPECT_DOUBLE_EQ(turned.target.start_heading_rad, -geom::kPi / 2.0);
 }
 
 }  // namespace

@@ -20,6 +20,11 @@ using detail::Range;
 
 constexpr double kDegToRad = geom::kPi / 180.0;
 
+/// A start heading: degrees in the file (from east, counter-clockwise), radians wrapped to
+/// (-pi, pi] in the struct.
+double headingFromDegrees(double degrees) { return geom::wrapAngle(degrees * kDegToRad); }
+double headingToDegrees(double radians) { return radians / kDegToRad; }
+
 // Upper ends of the physical quantities: far beyond any real vessel or hunt, low enough that
 // a typo such as 1e300 is refused instead of overflowing the geometry or the simulation.
 // (The hull's own ranges are in dynamics::vesselLimitsFields().)
@@ -156,7 +161,6 @@ MapConfig parseMap(const MapReader& r) {
 TargetSpec parseTarget(const MapReader& r) {
   TargetSpec t;
   t.start_m = r.point("start");
-  t.start_heading_rad = geom::wrapAngle(r.number("heading_deg", Range::closed(-360, 360), 0.0) * kDegToRad);
   const std::set<std::string> given = readFields(r, targetFields(), t);
   // The target's own limits: the hull's table, with max_surge = speed and omega_goal of
   // Table 1 as defaults.
@@ -432,8 +436,7 @@ Scenario parseDocument(const YAML::Node& root, const std::string& origin) {
                 if (spec.id == 0) v.fail("id", "0 is reserved; allowed [1, 65535]");
                 if (!ids.insert(spec.id).second) v.fail("id", std::to_string(spec.id) + " is used by another vessel");
                 spec.start_m = v.point("start");
-                spec.start_heading_rad =
-                    geom::wrapAngle(v.number("heading_deg", Range::closed(-360, 360), 0.0) * kDegToRad);
+                spec.start_heading_rad = headingFromDegrees(v.number("heading_deg", Range::closed(-360, 360), 0.0));
                 spec.source = v.choice("source", {"simulated", "external"}, "simulated") == "simulated"
                                   ? VesselSource::kSimulated
                                   : VesselSource::kExternal;
@@ -568,6 +571,9 @@ const settings::FieldTable<TargetSpec>& targetFields() {
   // One setting per entry, laid out as a table.
   // clang-format off
   static const settings::FieldTable<TargetSpec> table = {
+      settings::convertedBy(field("heading_deg", "deg", Range::closed(-360.0, 360.0),
+                                  [](T& t) -> double& { return t.start_heading_rad; }, "the target's heading at the start"),
+                            headingFromDegrees, headingToDegrees),
       settings::withNote(field("speed_mps", "m/s", Range::aboveUpTo(0.0, kMaxSpeed_mps),
                                [](T& t) -> double& { return t.speed_mps; }, "v_goal of Table 1"),
                          "and at most limits.max_surge_mps"),

@@ -56,8 +56,9 @@ struct Range {
 };
 
 /// How a value in the file becomes the struct's: the files speak degrees (keys ending in
-/// _deg), the code radians, converted once, at load.
-enum class Conversion { kNone, kDegreesToRadians };
+/// _deg), the code radians, converted once, at load. kByFunctions: the field's own pair
+/// (Field::to_struct, Field::to_file), e.g. a heading wrapped to (-pi, pi].
+enum class Conversion { kNone, kDegreesToRadians, kByFunctions };
 
 /// A number as docs/scenario.md and usv_scenario write it: 12 significant digits, so that
 /// a default stored in radians reads back as the degrees it was written in.
@@ -89,6 +90,9 @@ struct Field {
   /// A condition beyond `range` that the loader checks once every setting is read (Eq. 15's
   /// bound, an order between two settings); docs/scenario.md writes it after the range.
   const char* range_note = nullptr;
+  /// Conversion::kByFunctions: the file's value to the struct's and back.
+  double (*to_struct)(double) = nullptr;
+  double (*to_file)(double) = nullptr;
   /// The default is derived at load from other settings when the file does not give one:
   /// how, as docs/scenario.md writes it (the struct's own default is then not used).
   const char* derived_default = nullptr;
@@ -100,9 +104,11 @@ struct Field {
 
   /// The file's value as the struct holds it.
   double toStruct(double file_value) const {
+    if (conversion == Conversion::kByFunctions) return to_struct(file_value);
     return conversion == Conversion::kDegreesToRadians ? file_value * kPi / 180.0 : file_value;
   }
   double toFile(double struct_value) const {
+    if (conversion == Conversion::kByFunctions) return to_file(struct_value);
     return conversion == Conversion::kDegreesToRadians ? struct_value * 180.0 / kPi : struct_value;
   }
 
@@ -168,6 +174,15 @@ Field<Settings> flagField(const char* key, bool& (*at)(Settings&), const char* d
   f.key = key;
   f.flag = at;
   f.doc = doc;
+  return f;
+}
+
+/// The field converted by its own pair of functions (Conversion::kByFunctions).
+template <class Settings>
+Field<Settings> convertedBy(Field<Settings> f, double (*to_struct)(double), double (*to_file)(double)) {
+  f.conversion = Conversion::kByFunctions;
+  f.to_struct = to_struct;
+  f.to_file = to_file;
   return f;
 }
 
