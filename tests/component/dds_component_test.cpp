@@ -201,6 +201,47 @@ TEST(QosContract, LockStepCommandReadersRequestNoLeaseNorDeadlineAndMatchTheProf
   EXPECT_EQ(received.front().tick(), 7u);
 }
 
+TEST(QosContract, LockStepCommandWritersOfferNoLeaseNorDeadlineAndReachLockStepReadersAndObservers) {
+  dds::DdsOptions lock_step = localhostOptions();
+  lock_step.lossless_writers = true;
+  lock_step.lock_step = true;
+  dds::Participant agent(lock_step, "agent");
+  dds::Participant world(lock_step, "world");
+  dds::Participant observer(localhostOptions(), "usv_topic");  // a real-time tool
+  constexpr std::size_t kFleet = 4;
+  dds::Publisher<dds::VesselCommandTopic> writer(agent, kFleet);
+  const fdds::DataWriterQos& w = writer.native().get_qos();
+  EXPECT_EQ(w.liveliness().kind, fdds::AUTOMATIC_LIVELINESS_QOS);
+  EXPECT_EQ(w.liveliness().lease_duration, eprosima::fastrtps::c_TimeInfinite);
+  EXPECT_EQ(w.deadline().period, eprosima::fastrtps::c_TimeInfinite);
+  dds::Subscriber<dds::VesselCommandTopic> commands(world, kFleet);
+  dds::ReaderOptions any;
+  any.any_command_writer = true;
+  dds::Subscriber<dds::VesselCommandTopic> echo(observer, kFleet, any);
+  const fdds::DataReaderQos& r = echo.native().get_qos();
+  EXPECT_EQ(r.liveliness().kind, fdds::AUTOMATIC_LIVELINESS_QOS);
+  EXPECT_EQ(r.deadline().period, eprosima::fastrtps::c_TimeInfinite);
+  // The real-time contract's reader (500 ms lease, 200 ms deadline) is not offered that.
+  dds::Subscriber<dds::VesselCommandTopic> contract(observer, kFleet);
+  EXPECT_EQ(contract.native().get_qos().liveliness().kind, fdds::MANUAL_BY_TOPIC_LIVELINESS_QOS);
+
+  ASSERT_TRUE(writer.waitForMatched(2, kMatchTimeout));
+  ASSERT_TRUE(commands.waitForMatched(1, kMatchTimeout));
+  ASSERT_TRUE(echo.waitForMatched(1, kMatchTimeout));
+  msg::VesselCommand command;
+  command.vessel_id(3);
+  command.tick(9);
+  ASSERT_TRUE(writer.write(command));
+  for (auto* reader : {&commands, &echo}) {
+    ASSERT_TRUE(reader->waitForData(kDataTimeout));
+    const auto received = reader->takeAll();
+    ASSERT_EQ(received.size(), 1u);
+    EXPECT_EQ(received.front().tick(), 9u);
+  }
+  EXPECT_EQ(writer.matchedSubscribers(), 2u);  // the world's and the observer's, not the contract's
+  EXPECT_EQ(contract.matchedPublishers(), 0u);
+}
+
 TEST(QosContract, KeyedTopicsRefuseAFleetOfZero) {
   dds::Participant participant(localhostOptions(), "qos-check");
   EXPECT_THROW(dds::Publisher<dds::VesselStateTopic>(participant, 0), std::invalid_argument);

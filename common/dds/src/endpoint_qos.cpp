@@ -26,6 +26,15 @@ void apply(const ResourceSizing& sizing, fdds::ResourceLimitsQosPolicy& limits) 
   limits.allocated_samples = toLimit(sizing.allocated_samples);
 }
 
+/// No deadline, AUTOMATIC liveliness with an infinite lease: what lock-step command endpoints
+/// use (leases and deadlines decide nothing there).
+template <class Qos>
+void withoutDeadlineAndLease(Qos& qos) {
+  qos.deadline().period = eprosima::fastrtps::c_TimeInfinite;
+  qos.liveliness().kind = fdds::AUTOMATIC_LIVELINESS_QOS;
+  qos.liveliness().lease_duration = eprosima::fastrtps::c_TimeInfinite;
+}
+
 }  // namespace
 
 ResourceSizing sizeResources(bool keyed, std::size_t fleet_size, const fdds::HistoryQosPolicy& history,
@@ -65,24 +74,27 @@ fdds::DataWriterQos writerQos(detail::ParticipantCore& core, const std::string& 
     qos.writer_resource_limits().reader_filters_allocation.maximum =
         static_cast<std::size_t>(fleet_size + kSpareInstances + 8);
   }
+  if (core.options().lock_step && profile == profiles::kCommandWriter) {
+    // Nobody in lock-step requests them (section 6 of docs/topics.md), and each write
+    // restarted both timers: at 48 vessels 7-8 % of a tick (docs/performance.md).
+    withoutDeadlineAndLease(qos);
+  }
   // A writer that filters for nobody sends every sample; the readers' filters drop them.
   if (!core.options().writer_side_filters) qos.writer_resource_limits().reader_filters_allocation.maximum = 0;
   return qos;
 }
 
 fdds::DataReaderQos readerQos(detail::ParticipantCore& core, const std::string& profile, bool keyed,
-                              std::size_t fleet_size, bool keep_every_sample) {
+                              std::size_t fleet_size, bool keep_every_sample, bool any_command_writer) {
   fdds::DataReaderQos qos;
   if (core.subscriber().get_datareader_qos_from_profile(profile, qos) != ReturnCode_t::RETCODE_OK) {
     throw DdsError("data reader profile '" + profile + "' is not defined (loaded from '" +
                    core.profiles().participant_file + "')");
   }
-  if (core.options().lock_step && profile == profiles::kCommandReader) {
+  if ((core.options().lock_step || any_command_writer) && profile == profiles::kCommandReader) {
     // Measured (docs/performance.md): per command, the lease and deadline timers cost the
     // world's event thread two wake-ups and its receive thread the liveliness heartbeats.
-    qos.deadline().period = eprosima::fastrtps::c_TimeInfinite;
-    qos.liveliness().kind = fdds::AUTOMATIC_LIVELINESS_QOS;
-    qos.liveliness().lease_duration = eprosima::fastrtps::c_TimeInfinite;
+    withoutDeadlineAndLease(qos);
   }
   if (keep_every_sample) {
     qos.history().kind = fdds::KEEP_ALL_HISTORY_QOS;

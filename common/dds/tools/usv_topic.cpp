@@ -40,7 +40,9 @@ std::string usage() {
       "  --fleet N    instances to accept on keyed topics (default 64)\n"
       "  --liveliness also print a line {\"liveliness\":\"alive\"|\"lost\",...} whenever a\n"
       "               writer of TOPIC becomes alive or stops being alive (usv/vessel_command:\n"
-      "               a writer that neither writes nor asserts for 500 ms is lost)\n"
+      "               a writer that neither writes nor asserts for 500 ms is lost; this\n"
+      "               requests the real-time contract's 500 ms lease, which lock-step agents\n"
+      "               do not offer: their commands are then not shown)\n"
       "Exit status: 0 when --count samples arrived, or on SIGINT/SIGTERM without --count;\n"
       "1 on timeout before --count samples; 2 on bad arguments or DDS set-up errors.\n"
       "\n"
@@ -109,6 +111,8 @@ int echo(dds::Participant& participant, const EchoOptions& options) {
       std::cout << livelinessJson(event) << "\n" << std::flush;
     };
   }
+  // Without --liveliness, commands of both time modes: lock-step agents offer no lease.
+  reader_options.any_command_writer = !options.liveliness;
   // Secure runs: each vessel's commands are in its own partition; one reader takes them all.
   if (std::is_same_v<Topic, dds::VesselCommandTopic> && participant.secure()) {
     reader_options.partition = dds::kAllVesselCommandPartitions;

@@ -44,7 +44,9 @@ eprosima::fastdds::dds::DataWriterQos writerQos(detail::ParticipantCore& core, c
 
 /// Reader QoS of the named profile with resource limits sized for the fleet; with
 /// keep_every_sample, KEEP_ALL of depth kLosslessReaderDepth instead of the profile's history.
+/// A command reader requests no deadline and no lease in lock-step, or as `any_command_writer`.
 eprosima::fastdds::dds::DataReaderQos readerQos(detail::ParticipantCore& core, const std::string& profile, bool keyed,
-                                                std::size_t fleet_size, bool keep_every_sample = false);
+                                                std::size_t fleet_size, bool keep_every_sample = false,
+                                                bool any_command_writer = false);
 
 }  // namespace usv::dds

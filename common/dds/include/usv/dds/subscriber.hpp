@@ -93,12 +93,16 @@ struct ReaderOptions {
   std::function<bool(InstanceKey)> accept_key;
   /// A DDS content filter on the topic (e.g. "vessel_id = %0" with {"2"}): matching
   /// writers drop the other samples before sending them (Fast DDS writer-side filtering),
-  /// so an agent gets its own assignment, not the whole fleet's.
+  /// so that a reader gets only its vessels' samples.
   std::string content_filter;
   std::vector<std::string> content_filter_parameters;
   /// DDS partition (or pattern, e.g. kAllVesselCommandPartitions) of the reader; empty: the
   /// default partition. Secure runs put each vessel's command writers in its own partition.
   std::string partition;
+  /// usv/vessel_command only: request neither the deadline nor the liveliness lease of the
+  /// real-time contract, so that the command writers of both time modes match (lock-step
+  /// agents offer neither): an observer such as `usv_topic echo`.
+  bool any_command_writer = false;
 };
 
 namespace detail {
@@ -187,7 +191,8 @@ class Subscriber {
       topic = &core_->filteredTopic(Topic::kName, options.content_filter, options.content_filter_parameters);
     }
     const bool keep_every_sample = listener_->keepsEverySample();
-    auto qos = readerQos(*core_, Topic::kReaderProfile, Topic::kKeyed, fleet_size, keep_every_sample);
+    auto qos = readerQos(*core_, Topic::kReaderProfile, Topic::kKeyed, fleet_size, keep_every_sample,
+                         options.any_command_writer);
     if (!options.partition.empty()) qos.properties().properties().emplace_back("partitions", options.partition);
     reader_ = detail::createReader(*core_, *topic, qos, *listener_);
     type_name_ = reader_->type().get_type_name();
