@@ -119,12 +119,14 @@ class CoordinatorNode {
     }
     // The process leaves without a DDS teardown: a reader still owed the last ticks (a
     // bridge on a lossy link, another vendor's reader) gets them repaired first.
-    if (wait == node::TickWait::kFinished) participant_.withdrawReaders();  // nothing more to read
-    if (in_charge_ && wait == node::TickWait::kFinished) {
-      const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(2000);
-      fleet_assignments_.waitForAcknowledgmentsUntil(deadline);
-      assignments_.waitForAcknowledgmentsUntil(deadline);
-      hunt_status_.waitForAcknowledgmentsUntil(deadline);
+    if (wait == node::TickWait::kFinished) {
+      participant_.withdrawReaders();  // nothing more to read
+      if (in_charge_) {
+        const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(2000);
+        fleet_assignments_.waitForAcknowledgmentsUntil(deadline);
+        assignments_.waitForAcknowledgmentsUntil(deadline);
+        hunt_status_.waitForAcknowledgmentsUntil(deadline);
+      }
     }
     std::cout << "coordinator: " << node::toString(wait) << " after tick " << (next_tick == 0 ? 0 : next_tick - 1)
               << " (" << ticks << " tick(s) processed), epoch " << last_epoch_ << std::endl;

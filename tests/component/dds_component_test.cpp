@@ -172,18 +172,29 @@ TEST(QosContract, LockStepWritersKeepEverySampleUntilAcknowledged) {
   EXPECT_EQ(map.native().get_qos().history().depth, 1);
 }
 
+/// The DDS options a lock-step process gets (node::forTimeMode): lossless writers, the
+/// lock-step command endpoints.
+dds::DdsOptions lockStepOptions() {
+  dds::DdsOptions options = localhostOptions();
+  options.lossless_writers = true;
+  options.lock_step = true;
+  return options;
+}
+
+/// A lock-step command endpoint's QoS: no deadline, AUTOMATIC liveliness without a lease.
+template <class Qos>
+void expectNoDeadlineNorLease(const Qos& qos) {
+  EXPECT_EQ(qos.liveliness().kind, fdds::AUTOMATIC_LIVELINESS_QOS);
+  EXPECT_EQ(qos.liveliness().lease_duration, eprosima::fastrtps::c_TimeInfinite);
+  EXPECT_EQ(qos.deadline().period, eprosima::fastrtps::c_TimeInfinite);
+}
+
 TEST(QosContract, LockStepCommandReadersRequestNoLeaseNorDeadlineAndMatchTheProfilesWriters) {
-  dds::DdsOptions lock_step = localhostOptions();
-  lock_step.lossless_writers = true;
-  lock_step.lock_step = true;
-  dds::Participant world(lock_step, "world");
+  dds::Participant world(lockStepOptions(), "world");
   dds::Participant agent(localhostOptions(), "agent");  // the contract's writer, as a bridge offers it
   constexpr std::size_t kFleet = 4;
   dds::Subscriber<dds::VesselCommandTopic> commands(world, kFleet);
-  const fdds::DataReaderQos& r = commands.native().get_qos();
-  EXPECT_EQ(r.liveliness().kind, fdds::AUTOMATIC_LIVELINESS_QOS);
-  EXPECT_EQ(r.liveliness().lease_duration, eprosima::fastrtps::c_TimeInfinite);
-  EXPECT_EQ(r.deadline().period, eprosima::fastrtps::c_TimeInfinite);
+  expectNoDeadlineNorLease(commands.native().get_qos());
   dds::Publisher<dds::VesselStateTopic> states(world, kFleet);  // not a command: as profiled
   EXPECT_EQ(states.native().get_qos().deadline().period, eprosima::fastrtps::c_TimeInfinite);
 
@@ -202,25 +213,17 @@ TEST(QosContract, LockStepCommandReadersRequestNoLeaseNorDeadlineAndMatchTheProf
 }
 
 TEST(QosContract, LockStepCommandWritersOfferNoLeaseNorDeadlineAndReachLockStepReadersAndObservers) {
-  dds::DdsOptions lock_step = localhostOptions();
-  lock_step.lossless_writers = true;
-  lock_step.lock_step = true;
-  dds::Participant agent(lock_step, "agent");
-  dds::Participant world(lock_step, "world");
+  dds::Participant agent(lockStepOptions(), "agent");
+  dds::Participant world(lockStepOptions(), "world");
   dds::Participant observer(localhostOptions(), "usv_topic");  // a real-time tool
   constexpr std::size_t kFleet = 4;
   dds::Publisher<dds::VesselCommandTopic> writer(agent, kFleet);
-  const fdds::DataWriterQos& w = writer.native().get_qos();
-  EXPECT_EQ(w.liveliness().kind, fdds::AUTOMATIC_LIVELINESS_QOS);
-  EXPECT_EQ(w.liveliness().lease_duration, eprosima::fastrtps::c_TimeInfinite);
-  EXPECT_EQ(w.deadline().period, eprosima::fastrtps::c_TimeInfinite);
+  expectNoDeadlineNorLease(writer.native().get_qos());
   dds::Subscriber<dds::VesselCommandTopic> commands(world, kFleet);
   dds::ReaderOptions any;
   any.any_command_writer = true;
   dds::Subscriber<dds::VesselCommandTopic> echo(observer, kFleet, any);
-  const fdds::DataReaderQos& r = echo.native().get_qos();
-  EXPECT_EQ(r.liveliness().kind, fdds::AUTOMATIC_LIVELINESS_QOS);
-  EXPECT_EQ(r.deadline().period, eprosima::fastrtps::c_TimeInfinite);
+  expectNoDeadlineNorLease(echo.native().get_qos());
   // The real-time contract's reader (500 ms lease, 200 ms deadline) is not offered that.
   dds::Subscriber<dds::VesselCommandTopic> contract(observer, kFleet);
   EXPECT_EQ(contract.native().get_qos().liveliness().kind, fdds::MANUAL_BY_TOPIC_LIVELINESS_QOS);

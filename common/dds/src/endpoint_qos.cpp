@@ -69,7 +69,8 @@ fdds::DataWriterQos writerQos(detail::ParticipantCore& core, const std::string& 
     qos.history().depth = std::max(qos.history().depth, kRealTimeWriterDepth);
   }
   apply(sizeResources(keyed, fleet_size, qos.history(), qos.resource_limits()), qos.resource_limits());
-  // Writer-side content filtering (an agent's own assignment): one filter per reader.
+  // Writer-side content filtering (the world's and the recorder's vessel-id filters on
+  // commands): one filter per reader.
   if (keyed) {
     qos.writer_resource_limits().reader_filters_allocation.maximum =
         static_cast<std::size_t>(fleet_size + kSpareInstances + 8);

@@ -5,7 +5,6 @@
 #include <cstdio>
 #include <iostream>
 
-#include "usv/dds/vessel_filter.hpp"
 #include "usv/node/shutdown.hpp"
 
 namespace usv::node {
