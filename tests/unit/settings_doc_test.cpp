@@ -1,6 +1,6 @@
 // The settings tables of the libraries (planner::plannerConfigFields, dynamics::vesselLimitsFields,
 // scenario::vesselModelFields, scenario::simulationFields, hunt::huntSettingsFields,
-// guidance::apfParamsFields)
+// guidance::apfParamsFields, the vessels' and the current's tables, ...)
 // are what the scenario loader reads: docs/scenario.md's rows must say the same key, unit,
 // range and default, and the loader must refuse every out-of-range value naming the key.
 #include <gtest/gtest.h>
@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "usv/dynamics/current_field.hpp"
 #include "usv/dynamics/vessel_model.hpp"
 #include "usv/guidance/apf_params.hpp"
 #include "usv/hunt/hunt_settings.hpp"
@@ -77,6 +78,9 @@ TEST(SettingsDoc, TheSectionsRowsOfTheDocsAreTheTables) {
   expectDocumented("map", scenario::mapFields(), rows);
   expectDocumented("hunt", hunt::huntSettingsFields(), rows);
   expectDocumented("hunt.apf", guidance::apfParamsFields(), rows);
+  expectDocumented("vessels[]", scenario::vesselSpecFields(), rows);
+  expectDocumented("environment.current", dynamics::currentSetFields(), rows);
+  expectDocumented("environment.current.vortices[]", dynamics::vortexFields(), rows);
   // What is left of these sections is documented but read by no table: the loader would refuse it.
   // Of the target's rows, only its data (start, route) and its limits (the hull's
   // table, with the target's own defaults) are not on its table.
@@ -84,7 +88,8 @@ TEST(SettingsDoc, TheSectionsRowsOfTheDocsAreTheTables) {
     EXPECT_EQ(rows.erase(data), 1u) << "docs/scenario.md has no row for " << data;
   }
   for (const auto& [key, cells] : rows) {
-    for (const char* section : {"simulation.", "external.", "planner.", "vessel_model.", "target.", "hunt."}) {
+    for (const char* section : {"simulation.", "external.", "planner.", "vessel_model.", "target.", "hunt.",
+                                "vessels[].", "environment.current.vortices[]."}) {
       EXPECT_NE(key.rfind(section, 0), 0u) << "docs/scenario.md documents " << key << ", which no settings table holds";
     }
   }
@@ -135,6 +140,28 @@ std::string withMapSetting(const std::string& key, const std::string& value) {
   return base.substr(0, at) + ", " + key.substr(std::string("map.").size()) + ": " + value + base.substr(at);
 }
 
+/// kBase with the first vessel's setting `key` ("vessels[].heading_deg") at `value`.
+std::string withVesselSetting(const std::string& key, const std::string& value) {
+  const std::string base = kBase;
+  const std::string first = "{id: 1, start: [-100, 0]";
+  const std::size_t at = base.find(first) + first.size();
+  return base.substr(0, at) + ", " + key.substr(std::string("vessels[].").size()) + ": " + value + base.substr(at);
+}
+
+/// kBase with one vortex whose setting `key` ("environment.current.vortices[].core_radius_m")
+/// is `value`, its other settings valid.
+std::string withVortexSetting(const std::string& key, const std::string& value) {
+  const std::string leaf = key.substr(key.rfind('.') + 1);
+  std::string vortex = "{centre: [0, 0]";
+  for (const char* field : {"core_radius_m", "circulation_m2ps"}) {
+    vortex += std::string(", ") + field + ": " +
+              (leaf == field                           ? value
+               : std::string(field) == "core_radius_m" ? "50"
+                                                       : "100");
+  }
+  return std::string(kBase) + "environment: {current: {vortices: [" + vortex + "}]}}\n";
+}
+
 template <class Settings>
 void expectRangesRefused(const std::string& section, const settings::FieldTable<Settings>& fields,
                          std::string (*yaml_with)(const std::string&, const std::string&) = withSetting) {
@@ -148,7 +175,10 @@ void expectRangesRefused(const std::string& section, const settings::FieldTable<
     } catch (const scenario::ScenarioError& e) {
       const std::string message = e.what();
       EXPECT_NE(message.find("x.yaml:"), std::string::npos) << message;
-      EXPECT_NE(message.find("key '" + key + "'"), std::string::npos) << message;
+      // A list entry's key names its index: vessels[0].heading_deg.
+      std::string named = key;
+      if (const std::size_t list = named.find("[]"); list != std::string::npos) named.replace(list, 2, "[0]");
+      EXPECT_NE(message.find("key '" + named + "'"), std::string::npos) << message;
       EXPECT_NE(message.find("allowed " + f.range.describe()), std::string::npos) << message;
     }
   }
@@ -165,6 +195,9 @@ TEST(SettingsDoc, TheLoaderRefusesEveryOutOfRangeValueNamingKeyAndRange) {
   expectRangesRefused("hunt", hunt::huntSettingsFields());
   expectRangesRefused("hunt.apf", guidance::apfParamsFields());
   expectRangesRefused("map", scenario::mapFields(), withMapSetting);
+  expectRangesRefused("vessels[]", scenario::vesselSpecFields(), withVesselSetting);
+  expectRangesRefused("environment.current", dynamics::currentSetFields());
+  expectRangesRefused("environment.current.vortices[]", dynamics::vortexFields(), withVortexSetting);
 }
 
 /// Every number of the table given at its default (in the file's unit) reads back as the
@@ -175,7 +208,7 @@ void expectDefaultsReadBack(const std::string& section, const settings::FieldTab
                             std::string (*yaml_with)(const std::string&, const std::string&) = withSetting) {
   const Settings defaults;
   for (const settings::Field<Settings>& f : fields) {
-    if (!f.isNumber() || f.derived_default) continue;
+    if (!f.isNumber() || f.derived_default || f.required) continue;
     const std::string key = section + "." + f.key;
     scenario::Scenario s = scenario::parseScenario(yaml_with(key, f.valueText(defaults)), "x.yaml");
     EXPECT_NEAR(f.number(s.*member), f.number(const_cast<Settings&>(defaults)), 1e-12) << key;
@@ -190,6 +223,13 @@ TEST(SettingsDoc, TheLoaderReadsEveryTableSettingInTheFilesUnit) {
   expectDefaultsReadBack("vessel_model", dynamics::vesselLimitsFields(), &scenario::Scenario::vessel_limits);
   expectDefaultsReadBack("target", scenario::targetFields(), &scenario::Scenario::target, withTargetSetting);
   expectDefaultsReadBack("map", scenario::mapFields(), &scenario::Scenario::map, withMapSetting);
+  const scenario::Scenario drift =
+      scenario::parseScenario(withSetting("environment.current", "{speed_mps: 1.5, direction_deg: 90}"), "x.yaml");
+  EXPECT_EQ(drift.environment.uniform_current.speed_mps, 1.5);
+  EXPECT_NEAR(drift.environment.current.uniform_mps().x, 1.5, 1e-12);  // 90 flows east
+  EXPECT_NEAR(drift.environment.current.uniform_mps().y, 0.0, 1e-12);
+  EXPECT_EQ(scenario::parseScenario(kBase, "x.yaml").environment.uniform_current.speed_mps, 0.0);
+  EXPECT_TRUE(scenario::parseScenario(kBase, "x.yaml").environment.current.none());
   EXPECT_EQ(scenario::parseScenario(std::string(kBase) + "simulation: {mode: realtime}\n", "x.yaml").simulation.mode,
             scenario::TimeMode::kRealTime);
   const scenario::Scenario astar =
@@ -304,6 +344,39 @@ TEST(SettingsDoc, TheTargetTableReadsBehaviourAndChecksItsConditions) {
   const scenario::Scenario turned =
       scenario::parseScenario(fleet + "target: {start: [0, 100], route: [[0, 300]], heading_deg: 270}\n", "x.yaml");
   EXPECT_DOUBLE_EQ(turned.target.start_heading_rad, -geom::kPi / 2.0);
+}
+
+/// The vessels' table: heading wrapped to (-pi, pi] as the target's, source by name; the
+/// id and start stay the loader's own (unique, in free water).
+TEST(SettingsDoc, TheVesselTableReadsHeadingAndSource) {
+  const scenario::Scenario turned =
+      scenario::parseScenario(withVesselSetting("vessels[].heading_deg", "270"), "x.yaml");
+  EXPECT_DOUBLE_EQ(turned.vessels.front().start_heading_rad, -geom::kPi / 2.0);
+  EXPECT_EQ(turned.vessels.at(1).start_heading_rad, 0.0);
+  try {
+    scenario::parseScenario(withVesselSetting("vessels[].source", "remote"), "x.yaml");
+    ADD_FAILURE() << "source: remote was accepted";
+  } catch (const scenario::ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("'vessels[0].source'"), std::string::npos) << e.what();
+  }
+}
+
+/// A vortex's two settings are required: the table's "required" is the loader's refusal.
+TEST(SettingsDoc, AVortexWithoutItsRadiusIsRefused) {
+  try {
+    scenario::parseScenario(
+        std::string(kBase) + "environment: {current: {vortices: [{centre: [0, 0], circulation_m2ps: 100}]}}\n",
+        "x.yaml");
+    ADD_FAILURE() << "a vortex without core_radius_m was accepted";
+  } catch (const scenario::ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("'environment.current.vortices[0].core_radius_m'"), std::string::npos)
+        << e.what();
+  }
+  const scenario::Scenario swirl =
+      scenario::parseScenario(withVortexSetting("environment.current.vortices[].circulation_m2ps", "-200"), "x.yaml");
+  ASSERT_EQ(swirl.environment.current.vortices().size(), 1u);
+  EXPECT_EQ(swirl.environment.current.vortices().front().core_radius_m, 50.0);
+  EXPECT_EQ(swirl.environment.current.vortices().front().circulation_m2ps, -200.0);
 }
 
 }  // namespace

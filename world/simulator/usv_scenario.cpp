@@ -57,10 +57,20 @@ int main(int argc, char** argv) {
     settings::printSettings(std::cout, "planner", planner::plannerConfigFields(), s.planner);
     settings::printSettings(std::cout, "vessel_model", dynamics::vesselLimitsFields(), s.vessel_limits);
     settings::printSettings(std::cout, "vessel_model", scenario::vesselModelFields(), s);
+    for (std::size_t i = 0; i < s.vessels.size(); ++i) {
+      settings::printSettings(std::cout, "vessels[" + std::to_string(i) + "]", scenario::vesselSpecFields(),
+                              s.vessels[i]);
+    }
     settings::printSettings(std::cout, "target", scenario::targetFields(), s.target);
     settings::printSettings(std::cout, "target.limits", dynamics::vesselLimitsFields(), s.target.limits);
     settings::printSettings(std::cout, "hunt", hunt::huntSettingsFields(), s.hunt);
     settings::printSettings(std::cout, "hunt.apf", guidance::apfParamsFields(), s.apf);
+    settings::printSettings(std::cout, "environment.current", dynamics::currentSetFields(),
+                            s.environment.uniform_current);
+    for (std::size_t i = 0; i < s.environment.current.vortices().size(); ++i) {
+      settings::printSettings(std::cout, "environment.current.vortices[" + std::to_string(i) + "]",
+                              dynamics::vortexFields(), s.environment.current.vortices()[i]);
+    }
     return 0;
   });
 }

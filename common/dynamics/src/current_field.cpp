@@ -32,8 +32,48 @@ geom::Vec2 CurrentField::at(geom::Vec2 p) const {
 }
 
 geom::Vec2 currentFromSet(double speed_mps, double direction_to_deg) {
-  const double a = direction_to_deg * geom::kPi / 180.0;
-  return {speed_mps * std::sin(a), speed_mps * std::cos(a)};
+  return CurrentSet{speed_mps, direction_to_deg * geom::kPi / 180.0}.velocity_mps();
+}
+
+geom::Vec2 CurrentSet::velocity_mps() const {
+  return {speed_mps * std::sin(direction_to_rad), speed_mps * std::cos(direction_to_rad)};
+}
+
+const settings::FieldTable<CurrentSet>& currentSetFields() {
+  using settings::Range;
+  using C = CurrentSet;
+  // One setting per entry, laid out as a table.
+  // clang-format off
+  static const settings::FieldTable<CurrentSet> table = {
+      settings::numberField<C>("speed_mps", "m/s", Range::closed(0.0, kMaxCurrentSpeed_mps),
+                               [](C& c) -> double& { return c.speed_mps; },
+                               "uniform ocean current, the same everywhere"),
+      settings::numberField<C>("direction_deg", "deg", Range::closed(-360.0, 360.0),
+                               [](C& c) -> double& { return c.direction_to_rad; },
+                               "where the water flows TO, clockwise from north: 0 flows north, 90 east",
+                               settings::Conversion::kDegreesToRadians),
+  };
+  // clang-format on
+  return table;
+}
+
+const settings::FieldTable<Vortex>& vortexFields() {
+  using settings::Range;
+  using V = Vortex;
+  // One setting per entry, laid out as a table.
+  // clang-format off
+  static const settings::FieldTable<Vortex> table = {
+      settings::requiredField(settings::numberField<V>(
+          "core_radius_m", "m", Range::aboveUpTo(0.0, 1.0e5), [](V& v) -> double& { return v.core_radius_m; },
+          "rc: the tangential speed is Gamma / (2 pi r) (1 - exp(-r^2 / rc^2))")),
+      settings::requiredField(settings::withNote(
+          settings::numberField<V>("circulation_m2ps", "m^2/s", Range::closed(-1.0e7, 1.0e7),
+                                   [](V& v) -> double& { return v.circulation_m2ps; },
+                                   "Gamma; positive turns counter-clockwise seen from above"),
+          "peak speed at most 10 m/s")),
+  };
+  // clang-format on
+  return table;
 }
 
 double groundSpeedAlong(const CurrentField& current, geom::Vec2 from, geom::Vec2 to, double speed_mps) {

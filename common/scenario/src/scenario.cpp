@@ -97,7 +97,10 @@ std::set<std::string> readFields(const MapReader& section, const settings::Field
       reader = &it->second;
     }
     const std::string leaf = dot == std::string::npos ? key : key.substr(dot + 1);
-    if (!reader->has(leaf)) continue;
+    if (!reader->has(leaf)) {
+      if (f.required) reader->number(leaf, f.range);  // refuses the missing key by name
+      continue;
+    }
     given.insert(key);
     if (f.isChoice()) {
       const std::vector<std::string> names(f.choices.begin(), f.choices.end());
@@ -356,8 +359,6 @@ void checkBoundaryMargin(const MapReader& sim_reader, const MapReader& target_re
   }
 }
 
-// Currents: the strongest tidal races run at about 5 m/s; 10 m/s leaves room and refuses typos.
-constexpr double kMaxCurrent_mps = 10.0;
 constexpr std::size_t kMaxVortices = 16;
 
 /// environment: {current: {speed_mps, direction_deg, vortices: [{centre, core_radius_m,
@@ -365,29 +366,26 @@ constexpr std::size_t kMaxVortices = 16;
 EnvironmentConfig parseEnvironment(const MapReader& r) {
   EnvironmentConfig e;
   const MapReader c = r.optionalMap("current");
-  const double speed = c.number("speed_mps", Range::closed(0.0, kMaxCurrent_mps), 0.0);
-  const double direction = c.number("direction_deg", Range::closed(-360.0, 360.0), 0.0);
+  readFields(c, dynamics::currentSetFields(), e.uniform_current);
   std::vector<dynamics::Vortex> vortices;
   c.forEach("vortices", false, kMaxVortices, "at most " + std::to_string(kMaxVortices) + " vortices",
             [&](const MapReader& v, std::size_t) {
               dynamics::Vortex w;
               w.centre_m = v.point("centre");
-              w.core_radius_m = v.number("core_radius_m", Range::aboveUpTo(0.0, kMaxHuntLength_m));
-              w.circulation_m2ps = v.number("circulation_m2ps", Range::closed(-1.0e7, 1.0e7));
-              v.rejectUnknownKeys();
-              if (w.peakSpeed_mps() > kMaxCurrent_mps) {
+              readFields(v, dynamics::vortexFields(), w);
+              if (w.peakSpeed_mps() > dynamics::kMaxCurrentSpeed_mps) {
                 std::ostringstream out;
                 out << w.circulation_m2ps << " m^2/s gives a peak speed of " << w.peakSpeed_mps()
                     << " m/s at core_radius_m = " << w.core_radius_m
-                    << " m (0.63817 |Gamma| / (2 pi rc)); allowed: a peak speed in [0, " << kMaxCurrent_mps
-                    << "] m/s, i.e. |circulation_m2ps| <= "
-                    << std::abs(w.circulation_m2ps) * kMaxCurrent_mps / w.peakSpeed_mps();
+                    << " m (0.63817 |Gamma| / (2 pi rc)); allowed: a peak speed in [0, "
+                    << dynamics::kMaxCurrentSpeed_mps << "] m/s, i.e. |circulation_m2ps| <= "
+                    << std::abs(w.circulation_m2ps) * dynamics::kMaxCurrentSpeed_mps / w.peakSpeed_mps();
                 v.fail("circulation_m2ps", out.str());
               }
               vortices.push_back(w);
             });
   c.rejectUnknownKeys();
-  e.current = dynamics::CurrentField(dynamics::currentFromSet(speed, direction), std::move(vortices));
+  e.current = dynamics::CurrentField(e.uniform_current.velocity_mps(), std::move(vortices));
   return e;
 }
 
@@ -436,10 +434,7 @@ Scenario parseDocument(const YAML::Node& root, const std::string& origin) {
                 if (spec.id == 0) v.fail("id", "0 is reserved; allowed [1, 65535]");
                 if (!ids.insert(spec.id).second) v.fail("id", std::to_string(spec.id) + " is used by another vessel");
                 spec.start_m = v.point("start");
-                spec.start_heading_rad = headingFromDegrees(v.number("heading_deg", Range::closed(-360, 360), 0.0));
-                spec.source = v.choice("source", {"simulated", "external"}, "simulated") == "simulated"
-                                  ? VesselSource::kSimulated
-                                  : VesselSource::kExternal;
+                readFields(v, vesselSpecFields(), spec);
                 if (spec.source == VesselSource::kExternal) external_vessels.emplace_back(v, spec.id);
                 checkInFreeWater(v, "start", spec.start_m, s.map);
                 const std::string what = "vessel " + std::to_string(spec.id);
@@ -593,6 +588,25 @@ const settings::FieldTable<TargetSpec>& targetFields() {
                                [](T& t) -> double& { return t.open_water_horizon_s; },
                                "open_water: how far ahead each heading's run is scored"),
                          "and only with behaviour open_water"),
+  };
+  // clang-format on
+  return table;
+}
+
+const settings::FieldTable<VesselSpec>& vesselSpecFields() {
+  using settings::Range;
+  using V = VesselSpec;
+  // One setting per entry, laid out as a table.
+  // clang-format off
+  static const settings::FieldTable<VesselSpec> table = {
+      settings::convertedBy(settings::numberField<V>("heading_deg", "deg", Range::closed(-360.0, 360.0),
+                                                     [](V& v) -> double& { return v.start_heading_rad; },
+                                                     "the vessel's heading at the start, from east, counter-clockwise"),
+                            headingFromDegrees, headingToDegrees),
+      settings::choiceField<V>("source", {"simulated", "external"},
+                               [](const V& v) { return static_cast<std::size_t>(v.source); },
+                               [](V& v, std::size_t i) { v.source = static_cast<VesselSource>(i); },
+                               "external: its state comes from usv/vessel_report (a real boat's bridge)"),
   };
   // clang-format on
   return table;

@@ -43,6 +43,25 @@ class CurrentField {
 /// degrees clockwise from north, and its speed.
 geom::Vec2 currentFromSet(double speed_mps, double direction_to_deg);
 
+/// The uniform current as a scenario sets it (`environment.current`): the drift and the set,
+/// the direction the water flows TO, clockwise from north (radians here, degrees in the file).
+struct CurrentSet {
+  double speed_mps = 0.0;
+  double direction_to_rad = 0.0;
+  /// World frame (x east, y north), m/s.
+  geom::Vec2 velocity_mps() const;
+};
+
+/// The strongest tidal races run at about 5 m/s; this leaves room and refuses typos.
+constexpr double kMaxCurrentSpeed_mps = 10.0;
+
+/// `environment.current`'s uniform part as a file writes it; docs/scenario.md's rows are held
+/// to it (tests/unit/settings_doc_test.cpp).
+const settings::FieldTable<CurrentSet>& currentSetFields();
+/// One entry of `environment.current.vortices` but its centre (a point, read by the loader);
+/// both settings are required. The peak speed's bound (kMaxCurrentSpeed_mps) is the loader's.
+const settings::FieldTable<Vortex>& vortexFields();
+
 /// Ground speed of a hull sailing through the water at speed_mps that holds the course
 /// from -> to in the current at the leg's midpoint (the crab-angle solution); 0 when the
 /// current is too strong to hold that course. speed_mps itself with no current.

@@ -50,6 +50,10 @@ struct VesselSpec {
   VesselSource source = VesselSource::kSimulated;
 };
 
+/// A `vessels[]` entry's settings but its id and start (read and checked by the loader:
+/// unique ids, free water): heading in degrees in the file, radians here.
+const settings::FieldTable<VesselSpec>& vesselSpecFields();
+
 /// How the world judges the reports of external vessels (section `external`).
 struct ExternalConfig {
   /// No accepted report for this long (world clock, from its arrival): the vessel is stale.
@@ -110,7 +114,10 @@ const settings::FieldTable<SimulationConfig>& simulationFields();
 /// The water itself (docs/scenario.md, environment): the current every hull and the target
 /// drift with; agents and the coordinator read it from the same scenario file.
 struct EnvironmentConfig {
-  dynamics::CurrentField current;  // none by default
+  /// `environment.current`'s uniform part as the file gives it (dynamics::currentSetFields()).
+  dynamics::CurrentSet uniform_current;
+  /// The field every process uses: uniform_current plus the vortices; none by default.
+  dynamics::CurrentField current;
 };
 
 struct Scenario {

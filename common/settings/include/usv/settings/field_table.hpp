@@ -96,6 +96,8 @@ struct Field {
   /// The default is derived at load from other settings when the file does not give one:
   /// how, as docs/scenario.md writes it (the struct's own default is then not used).
   const char* derived_default = nullptr;
+  /// The file must give it (a vortex's radius): the struct's default is never used.
+  bool required = false;
 
   bool isChoice() const { return !choices.empty(); }
   bool isFlag() const { return flag != nullptr; }
@@ -131,7 +133,10 @@ struct Field {
     return range_note ? text + ", " + range_note : text;
   }
   /// The default as docs/scenario.md's default column writes it.
-  std::string defaultText() const { return derived_default ? std::string(derived_default) : valueText(Settings{}); }
+  std::string defaultText() const {
+    if (required) return "required";
+    return derived_default ? std::string(derived_default) : valueText(Settings{});
+  }
 
  private:
   static constexpr double kPi = 3.14159265358979323846;
@@ -190,6 +195,13 @@ Field<Settings> convertedBy(Field<Settings> f, double (*to_struct)(double), doub
 template <class Settings>
 Field<Settings> withNote(Field<Settings> f, const char* range_note) {
   f.range_note = range_note;
+  return f;
+}
+
+/// The field the file must give (Field::required).
+template <class Settings>
+Field<Settings> requiredField(Field<Settings> f) {
+  f.required = true;
   return f;
 }
 
