@@ -35,6 +35,11 @@ usv_gtest(shutdown_test LABEL unit SOURCES shutdown_test.cpp LIBS usv::node)
 # Geodetic frame against GeographicLib's CartConvert; measured vessels (issue 12).
 usv_gtest(geo_test LABEL unit SOURCES geo_test.cpp LIBS usv::geo)
 usv_gtest(measured_vessels_test LABEL unit SOURCES measured_vessels_test.cpp LIBS usv::sim usv::scenario)
+# The process layer's per-tick logic without DDS: the coordinator's ScenarioHunt, the agents'
+# VesselGuidance, and a lock-step run of both with the world simulator.
+usv_gtest(process_layer_test LABEL unit SOURCES process_layer_test.cpp
+          LIBS usv::scenario_hunt usv::vessel_guidance usv::sim usv::node usv::scenario)
+target_compile_definitions(process_layer_test PRIVATE USV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # The repository tracks no generated output (ctest's Testing/ folder).
 add_test(NAME unit.repository_hygiene COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/repository_hygiene.sh)
