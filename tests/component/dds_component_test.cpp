@@ -167,6 +167,13 @@ TEST(QosContract, LockStepWritersKeepEverySampleUntilAcknowledged) {
   dds::Publisher<dds::VesselStateTopic> states(participant, kFleet);
   EXPECT_EQ(states.native().get_qos().history().kind, fdds::KEEP_ALL_HISTORY_QOS);
   EXPECT_EQ(states.native().get_qos().resource_limits().max_samples_per_instance, dds::losslessDepth(kFleet));
+  // Readers are asked to acknowledge often enough that the full history never stalls a write
+  // (12 vessels: 60 ms; a lossless 3-vessel writer 15 ms; the profile's 100 ms above 20).
+  EXPECT_EQ(nanoseconds(states.native().get_qos().reliable_writer_qos().times.heartbeatPeriod), 60'000'000);
+  dds::Publisher<dds::FleetStateTopic> small_fleet(participant, 3);
+  EXPECT_EQ(nanoseconds(small_fleet.native().get_qos().reliable_writer_qos().times.heartbeatPeriod), 15'000'000);
+  dds::Publisher<dds::FleetStateTopic> large_fleet(participant, 48);
+  EXPECT_EQ(nanoseconds(large_fleet.native().get_qos().reliable_writer_qos().times.heartbeatPeriod), 100'000'000);
   dds::Publisher<dds::ObstacleMapTopic> map(participant, kFleet);  // one sample, no ticks
   EXPECT_EQ(map.native().get_qos().history().kind, fdds::KEEP_LAST_HISTORY_QOS);
   EXPECT_EQ(map.native().get_qos().history().depth, 1);

@@ -1,6 +1,7 @@
 #include "usv/dds/endpoint_qos.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <limits>
 #include <stdexcept>
 
@@ -65,6 +66,12 @@ fdds::DataWriterQos writerQos(detail::ParticipantCore& core, const std::string& 
   if (core.options().lossless_writers && carries_ticks) {
     qos.history().kind = fdds::KEEP_ALL_HISTORY_QOS;
     qos.resource_limits().max_samples_per_instance = losslessDepth(fleet_size);
+    const auto period_ns = std::chrono::nanoseconds(losslessHeartbeatPeriod(fleet_size)).count();
+    eprosima::fastrtps::Duration_t& heartbeat = qos.reliable_writer_qos().times.heartbeatPeriod;
+    if (heartbeat.to_ns() > period_ns) {
+      heartbeat = eprosima::fastrtps::Duration_t(static_cast<int32_t>(period_ns / 1'000'000'000),
+                                                 static_cast<uint32_t>(period_ns % 1'000'000'000));
+    }
   } else if (carries_ticks && qos.history().kind == fdds::KEEP_LAST_HISTORY_QOS) {
     qos.history().depth = std::max(qos.history().depth, kRealTimeWriterDepth);
   }

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include "usv/dds/options.hpp"
 
 #include <cerrno>
@@ -151,6 +152,10 @@ std::string describe(const DdsOptions& options) {
 int losslessDepth(std::size_t fleet_size) {
   const std::size_t scaled = kLosslessDepthPerVessel * fleet_size;
   return scaled > static_cast<std::size_t>(kLosslessDepth) ? static_cast<int>(scaled) : kLosslessDepth;
+}
+
+std::chrono::milliseconds losslessHeartbeatPeriod(std::size_t fleet_size) {
+  return std::max(kLosslessHeartbeatMin, kLosslessHeartbeatPerVessel * static_cast<long>(fleet_size));
 }
 
 }  // namespace usv::dds

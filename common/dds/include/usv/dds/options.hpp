@@ -9,6 +9,7 @@
 // USV_PKI_DIR) and the name of this process's identity in it (--pki-identity NAME, env
 // USV_PKI_IDENTITY; each program defaults it from its role, e.g. agent-3; docs/security.md).
 
+#include <chrono>
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -81,6 +82,18 @@ inline constexpr const char* kAllVesselCommandPartitions = "vessel_*";
 inline constexpr int kLosslessDepth = 128;
 inline constexpr int kLosslessDepthPerVessel = 20;
 int losslessDepth(std::size_t fleet_size);
+/// Longest heartbeat period of a lossless writer. Its KEEP_ALL + TRANSIENT_LOCAL history
+/// stays full, so each write drops the sample losslessDepth writes old, which every reader
+/// must have acknowledged; readers acknowledge when a heartbeat asks them. A history that
+/// lasts less than one period makes the writer wait for the next heartbeat: with the
+/// profiles' 100 ms, 3 vessels (128 ticks in about 50 ms) stood still for up to 30 ms every
+/// 128 ticks, a third of their run (docs/performance.md). kLosslessHeartbeatPerVessel x fleet
+/// size, at least kLosslessHeartbeatMin: three times the history's span at 3 vessels' fastest
+/// ticks, while a large fleet (whose history lasts seconds) keeps the profile's period and its
+/// fewer acknowledgments.
+std::chrono::milliseconds losslessHeartbeatPeriod(std::size_t fleet_size);
+inline constexpr std::chrono::milliseconds kLosslessHeartbeatPerVessel{5};
+inline constexpr std::chrono::milliseconds kLosslessHeartbeatMin{10};
 /// Samples per instance a real-time state or command writer keeps (KEEP_LAST): what a
 /// reliable reader can still get repaired once it missed a send. At 1 the next tick's
 /// write replaced a sample before a busy recorder had it (gpsd_hunt, 4 of ~1800 samples
