@@ -42,3 +42,9 @@ set_tests_properties(unit.bench_tools PROPERTIES LABELS unit TIMEOUT 120)
 # item 4): the world's step, the coordinator's update, every agent's follower.
 usv_executable(tick_bench tick_bench.cpp)
 target_link_libraries(tick_bench PRIVATE usv::scenario_hunt usv::vessel_guidance usv::sim usv::cli usv::json)
+
+# The floor of a lock-step tick: the chain world -> coordinator -> agents -> world over the
+# project's DDS layer with no computation, answered from the main thread or the listener.
+usv_executable(hop_bench hop_bench.cpp)
+target_link_libraries(hop_bench PRIVATE usv::dds usv::node usv::cli usv::json)
+target_compile_definitions(hop_bench PRIVATE USV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
