@@ -108,4 +108,6 @@ Writer& Writer::fixed(double number, int decimals) {
 
 Writer& Writer::null() { return raw("null"); }
 
+Writer& Writer::embed(const std::string& json_text) { return raw(json_text); }
+
 }  // namespace usv::json

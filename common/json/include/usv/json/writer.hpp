@@ -42,6 +42,9 @@ class Writer {
   Writer& exact(double number);
   Writer& fixed(double number, int decimals);
   Writer& null();
+  /// A value already written as JSON text (dds::toJson, another writer's compact text, a
+  /// line another process printed), put in as it is: the caller vouches for it.
+  Writer& embed(const std::string& json_text);
   template <class T>
   Writer& field(const std::string& name, const T& v) {
     return key(name).value(v);
