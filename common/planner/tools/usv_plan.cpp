@@ -59,14 +59,45 @@ std::optional<std::vector<double>> parseNumbers(const std::string& text) {
   return values;
 }
 
-std::string json(double v) {
-  if (!std::isfinite(v)) return "null";
+// A number for the text output and the error messages: 10 significant digits.
+std::string tenDigits(double v) {
   std::ostringstream out;
   out << std::setprecision(10) << v;
   return out.str();
 }
 
-std::string jsonString(const std::string& s) { return "\"" + usv::json::escape(s) + "\""; }
+std::string planJson(const planner::PlanResult& result) {
+  const planner::PathMetrics& m = result.metrics;
+  usv::json::Writer j;
+  j.beginObject().field("status", planner::toString(result.status)).field("method", planner::toString(result.method));
+  j.field("message", result.message).field("length_m", m.length_m).field("total_turning_deg", m.total_turning_deg);
+  j.field("max_curvature", m.max_curvature).field("min_clearance_m", m.min_clearance_m);
+  j.field("min_clearance_true_m", m.min_clearance_true_m).field("time_ms", m.time.total_ms);
+  j.key("stage_times_ms").beginObject().field("search", m.time.search_ms).field("simplify", m.time.simplify_ms);
+  j.field("smooth", m.time.smooth_ms).field("validate", m.time.validate_ms).field("sample", m.time.sample_ms);
+  j.endObject().field("budget_ms", m.budget_ms).field("budget_hit", m.budget_hit).key("budget_stage");
+  if (m.budget_hit) {
+    j.value(planner::toString(m.budget_stage));
+  } else {
+    j.null();
+  }
+  j.field("turning_radius_m", m.turning_radius_m).field("collision_free", m.collision_free);
+  j.field("curvature_ok", m.curvature_ok).field("nodes_expanded", m.nodes_expanded);
+  j.field("line_of_sight_checks", m.line_of_sight_checks).key("polyline").beginArray();
+  for (const Vec2& p : result.polyline) j.beginArray().value(p.x).value(p.y).endArray();
+  j.endArray().key("corners").beginArray();
+  for (const planner::CornerReport& c : result.corners) {
+    j.beginObject().field("x", c.turning_point.x).field("y", c.turning_point.y);
+    j.field("turn_deg", c.turn_rad * 180.0 / usv::geom::kPi).field("case", planner::toString(c.corner_case));
+    j.field("construction", planner::toString(c.used)).field("standoff_m", c.standoff_m);
+    j.field("fallback", c.fallback).endObject();
+  }
+  // The samples at millimetres, as before: path comparisons between builds rely on it.
+  j.endArray().key("path").beginArray();
+  for (const Vec2& p : result.path.points()) j.beginArray().fixed(p.x, 3).fixed(p.y, 3).endArray();
+  j.endArray().endObject();
+  return j.str();
+}
 
 }  // namespace
 
@@ -118,7 +149,7 @@ int main(int argc, char** argv) {
   if (start->size() == 3) {
     const double heading_deg = (*start)[2];
     if (heading_deg < -360.0 || heading_deg > 360.0) {
-      usageError("--start heading must be in [-360, 360] degrees, got " + json(heading_deg));
+      usageError("--start heading must be in [-360, 360] degrees, got " + tenDigits(heading_deg));
     }
     request.start_heading_rad = heading_deg * usv::geom::kPi / 180.0;
   }
@@ -178,48 +209,7 @@ int main(int argc, char** argv) {
   }
 
   if (as_json) {
-    std::ostringstream o;
-    o << "{\n  \"status\": " << jsonString(planner::toString(result.status)) << ",\n";
-    o << "  \"method\": " << jsonString(planner::toString(result.method)) << ",\n";
-    o << "  \"message\": " << jsonString(result.message) << ",\n";
-    o << "  \"length_m\": " << json(m.length_m) << ",\n";
-    o << "  \"total_turning_deg\": " << json(m.total_turning_deg) << ",\n";
-    o << "  \"max_curvature\": " << json(m.max_curvature) << ",\n";
-    o << "  \"min_clearance_m\": " << json(m.min_clearance_m) << ",\n";
-    o << "  \"min_clearance_true_m\": " << json(m.min_clearance_true_m) << ",\n";
-    o << "  \"time_ms\": " << json(m.time.total_ms) << ",\n";
-    o << "  \"stage_times_ms\": {\"search\": " << json(m.time.search_ms)
-      << ", \"simplify\": " << json(m.time.simplify_ms) << ", \"smooth\": " << json(m.time.smooth_ms)
-      << ", \"validate\": " << json(m.time.validate_ms) << ", \"sample\": " << json(m.time.sample_ms) << "},\n";
-    o << "  \"budget_ms\": " << json(m.budget_ms) << ",\n";
-    o << "  \"budget_hit\": " << (m.budget_hit ? "true" : "false") << ",\n";
-    o << "  \"budget_stage\": " << (m.budget_hit ? jsonString(planner::toString(m.budget_stage)) : std::string("null"))
-      << ",\n";
-    o << "  \"turning_radius_m\": " << json(m.turning_radius_m) << ",\n";
-    o << "  \"collision_free\": " << (m.collision_free ? "true" : "false") << ",\n";
-    o << "  \"curvature_ok\": " << (m.curvature_ok ? "true" : "false") << ",\n";
-    o << "  \"nodes_expanded\": " << m.nodes_expanded << ",\n";
-    o << "  \"line_of_sight_checks\": " << m.line_of_sight_checks << ",\n";
-    o << "  \"polyline\": [";
-    for (std::size_t i = 0; i < result.polyline.size(); ++i) {
-      o << (i ? ", " : "") << "[" << json(result.polyline[i].x) << ", " << json(result.polyline[i].y) << "]";
-    }
-    o << "],\n  \"corners\": [";
-    for (std::size_t i = 0; i < result.corners.size(); ++i) {
-      const planner::CornerReport& c = result.corners[i];
-      o << (i ? ", " : "") << "{\"x\": " << json(c.turning_point.x) << ", \"y\": " << json(c.turning_point.y)
-        << ", \"turn_deg\": " << json(c.turn_rad * 180.0 / usv::geom::kPi)
-        << ", \"case\": " << jsonString(planner::toString(c.corner_case))
-        << ", \"construction\": " << jsonString(planner::toString(c.used)) << ", \"standoff_m\": " << json(c.standoff_m)
-        << ", \"fallback\": " << (c.fallback ? "true" : "false") << "}";
-    }
-    o << "],\n  \"path\": [";
-    const auto& pts = result.path.points();
-    for (std::size_t i = 0; i < pts.size(); ++i) {
-      o << (i ? ", " : "") << "[" << std::fixed << std::setprecision(3) << pts[i].x << ", " << pts[i].y << "]";
-    }
-    o << "]\n}\n";
-    std::cout << o.str();
+    std::cout << planJson(result);
   } else {
     std::cout << "status: " << planner::toString(result.status) << "\n";
     if (!result.message.empty()) std::cout << "message: " << result.message << "\n";
@@ -231,8 +221,8 @@ int main(int argc, char** argv) {
       std::cout << std::fixed << std::setprecision(2) << "method: " << planner::toString(result.method) << "\n"
                 << "length_m: " << m.length_m << "\n"
                 << "total_turning_deg: " << m.total_turning_deg << "\n"
-                << "max_curvature: " << (std::isfinite(m.max_curvature) ? json(m.max_curvature) : "inf")
-                << " (1/R = " << json(1.0 / m.turning_radius_m) << ")\n"
+                << "max_curvature: " << (std::isfinite(m.max_curvature) ? tenDigits(m.max_curvature) : "inf")
+                << " (1/R = " << tenDigits(1.0 / m.turning_radius_m) << ")\n"
                 << "min_clearance_m: " << m.min_clearance_m << " (expanded), " << m.min_clearance_true_m << " (true)\n"
                 << std::setprecision(3) << "time_ms: " << m.time.total_ms << " (search " << m.time.search_ms
                 << ", simplify " << m.time.simplify_ms << ", smooth " << m.time.smooth_ms << ", validate "
