@@ -5,13 +5,13 @@
 find_package(ompl QUIET)
 
 usv_executable(planner_bench planner_bench.cpp)
-target_link_libraries(planner_bench PRIVATE usv::planner usv::scenario usv::cli)
+target_link_libraries(planner_bench PRIVATE usv::planner usv::scenario usv::cli usv::json)
 target_compile_definitions(planner_bench PRIVATE USV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # Memory of the planner on a generated 5 km chart: peak RSS of usv_plan, PSS of N
 # concurrent planning processes sharing one grid file (issue 10, item 5).
 usv_executable(planner_memory_bench planner_memory_bench.cpp)
-target_link_libraries(planner_memory_bench PRIVATE usv::planner usv::scenario)
+target_link_libraries(planner_memory_bench PRIVATE usv::planner usv::scenario usv::json)
 if(OMPL_FOUND)
   target_sources(planner_bench PRIVATE ompl_baseline.cpp dubins.cpp)
   target_compile_definitions(planner_bench PRIVATE USV_HAVE_OMPL)

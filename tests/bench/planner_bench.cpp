@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "usv/cli/command_line.hpp"
+#include "usv/json/writer.hpp"
 #include "usv/planner/planner.hpp"
 #include "usv/planner/svg.hpp"
 #include "usv/planner/visibility_graph.hpp"
@@ -85,17 +86,39 @@ std::string num(double v, int precision = 2) {
   return out.str();
 }
 
-std::string jnum(double v) {
-  if (!std::isfinite(v)) return "null";
-  std::ostringstream out;
-  out << std::setprecision(10) << v;
-  return out.str();
-}
-
 std::string point(Vec2 p) {
   std::ostringstream out;
   out << "(" << p.x << ", " << p.y << ")";
   return out.str();
+}
+
+void writePoint(usv::json::Writer& j, Vec2 p) { j.beginArray().value(p.x).value(p.y).endArray(); }
+
+std::string resultsJson(const std::vector<QueryResult>& results, int repeats, double total_s, bool targets_met) {
+  usv::json::Writer j;
+  j.beginObject().field("repeats", repeats).field("total_time_s", total_s).field("targets_met", targets_met);
+  j.key("queries").beginArray();
+  for (const QueryResult& qr : results) {
+    j.beginObject().field("scene", qr.scene);
+    writePoint(j.key("start"), qr.query.start);
+    writePoint(j.key("goal"), qr.query.goal);
+    j.field("straight_line_m", qr.straight_m).field("lower_bound_m", qr.lower_bound_m);
+    j.field("turning_radius_m", qr.turning_radius_m).key("methods").beginArray();
+    for (const Row& r : qr.rows) {
+      j.beginObject().field("method", r.method).field("runs", r.runs).field("valid_runs", r.successes);
+      j.field("time_ms", r.time_ms).field("time_search_ms", r.time_search_ms);
+      j.field("time_simplify_ms", r.time_simplify_ms).field("time_smooth_ms", r.time_smooth_ms);
+      j.field("time_validate_ms", r.time_validate_ms).field("length_m", r.length_m).field("length_ratio", r.ratio);
+      j.field("total_turning_deg", r.turning_deg).field("max_curvature", r.max_curvature);
+      j.field("min_clearance_m", r.min_clearance_m).field("min_clearance_true_m", r.min_clearance_true_m);
+      j.field("collision_free", r.collision_free).field("curvature_ok", r.curvature_ok);
+      // A median over runs: a double, null when no run found a path.
+      j.field("nodes_expanded", r.nodes_expanded).endObject();
+    }
+    j.endArray().endObject();
+  }
+  j.endArray().endObject();
+  return j.str();
 }
 
 constexpr const char* kSummary =
@@ -421,34 +444,10 @@ int main(int argc, char** argv) {
   }
   md << "\nTotal benchmark time " << num(total_s, 1) << " s.\n";
 
-  std::ostringstream js;
-  js << "{\n  \"repeats\": " << repeats << ",\n  \"total_time_s\": " << jnum(total_s)
-     << ",\n  \"targets_met\": " << (all_pass ? "true" : "false") << ",\n  \"queries\": [\n";
-  for (std::size_t i = 0; i < results.size(); ++i) {
-    const QueryResult& qr = results[i];
-    js << "    {\"scene\": \"" << qr.scene << "\", \"start\": [" << qr.query.start.x << ", " << qr.query.start.y
-       << "], \"goal\": [" << qr.query.goal.x << ", " << qr.query.goal.y
-       << "], \"straight_line_m\": " << jnum(qr.straight_m) << ", \"lower_bound_m\": " << jnum(qr.lower_bound_m)
-       << ", \"turning_radius_m\": " << jnum(qr.turning_radius_m) << ",\n     \"methods\": [\n";
-    for (std::size_t k = 0; k < qr.rows.size(); ++k) {
-      const Row& r = qr.rows[k];
-      js << "       {\"method\": \"" << r.method << "\", \"runs\": " << r.runs << ", \"valid_runs\": " << r.successes
-         << ", \"time_ms\": " << jnum(r.time_ms) << ", \"time_search_ms\": " << jnum(r.time_search_ms)
-         << ", \"time_simplify_ms\": " << jnum(r.time_simplify_ms) << ", \"time_smooth_ms\": " << jnum(r.time_smooth_ms)
-         << ", \"time_validate_ms\": " << jnum(r.time_validate_ms) << ", \"length_m\": " << jnum(r.length_m)
-         << ", \"length_ratio\": " << jnum(r.ratio) << ", \"total_turning_deg\": " << jnum(r.turning_deg)
-         << ", \"max_curvature\": " << jnum(r.max_curvature) << ", \"min_clearance_m\": " << jnum(r.min_clearance_m)
-         << ", \"min_clearance_true_m\": " << jnum(r.min_clearance_true_m)
-         << ", \"collision_free\": " << (r.collision_free ? "true" : "false")
-         << ", \"curvature_ok\": " << (r.curvature_ok ? "true" : "false")
-         << ", \"nodes_expanded\": " << jnum(r.nodes_expanded) << "}" << (k + 1 < qr.rows.size() ? "," : "") << "\n";
-    }
-    js << "     ]}" << (i + 1 < results.size() ? "," : "") << "\n";
-  }
-  js << "  ]\n}\n";
+  const std::string json = resultsJson(results, repeats, total_s, all_pass);
 
-  std::cout << md.str() << "\n" << js.str();
+  std::cout << md.str() << "\n" << json;
   if (!md_file.empty()) std::ofstream(md_file) << md.str();
-  if (!json_file.empty()) std::ofstream(json_file) << js.str();
+  if (!json_file.empty()) std::ofstream(json_file) << json;
   return 0;
 }

@@ -33,6 +33,7 @@
 #include <string>
 #include <vector>
 
+#include "usv/json/writer.hpp"
 #include "usv/planner/planner.hpp"
 #include "usv/scenario/scenario.hpp"
 
@@ -54,13 +55,6 @@ directory), then measures:
                    share, and their planning times
   --json FILE      also write the JSON report to FILE
 Reads and writes no DDS topics.)";
-
-std::string jnum(double v) {
-  if (!std::isfinite(v)) return "null";
-  std::ostringstream out;
-  out << std::setprecision(10) << v;
-  return out.str();
-}
 
 struct Chart {
   double size_m = 5000.0;
@@ -87,6 +81,7 @@ void writeChart(const std::string& file, Chart& chart) {
   };
   std::vector<Placed> placed;
   std::ostringstream obstacles;
+  obstacles << std::setprecision(10);  // the chart's coordinates and radii
   int attempts = 0;
   while (static_cast<int>(placed.size()) < chart.islands) {
     if (++attempts > 200000) {
@@ -106,8 +101,8 @@ void writeChart(const std::string& file, Chart& chart) {
     placed.push_back({c, reach});
     const int index = static_cast<int>(placed.size());
     if (index % 4 == 0) {
-      obstacles << "    - {name: rock_" << index << ", circle: {centre: [" << jnum(c.x) << ", " << jnum(c.y)
-                << "], radius_m: " << jnum(r) << "}}\n";
+      obstacles << "    - {name: rock_" << index << ", circle: {centre: [" << c.x << ", " << c.y << "], radius_m: " << r
+                << "}}\n";
       continue;
     }
     // Star-shaped polygon: vertices at increasing angles, radii between 0.6 and 1 of r.
@@ -116,8 +111,8 @@ void writeChart(const std::string& file, Chart& chart) {
     for (int k = 0; k < n; ++k) {
       const double a = (k + 0.3 * unit(rng)) * 2.0 * usv::geom::kPi / n;
       const double rr = r * (0.6 + 0.4 * unit(rng));
-      obstacles << (k ? ", " : "") << "[" << jnum(std::round((c.x + rr * std::cos(a)) * 100.0) / 100.0) << ", "
-                << jnum(std::round((c.y + rr * std::sin(a)) * 100.0) / 100.0) << "]";
+      obstacles << (k ? ", " : "") << "[" << std::round((c.x + rr * std::cos(a)) * 100.0) / 100.0 << ", "
+                << std::round((c.y + rr * std::sin(a)) * 100.0) / 100.0 << "]";
     }
     obstacles << "]}\n";
   }
@@ -204,21 +199,21 @@ int worker(const std::string& chart_file, const std::vector<std::pair<Vec2, Vec2
   const auto t0 = std::chrono::steady_clock::now();
   planner::Planner p(scenario.map.bounds, scenario.map.true_obstacles, scenario.map.planning_obstacles, config);
   const double build_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  std::ostringstream report;
-  report << "{\"build_ms\": " << jnum(build_ms) << ", \"grid_file\": \"" << p.sharedGridFile() << "\", \"plans\": [";
+  // One line: the parent reads it with one fgets and puts it into its report as it is.
+  usv::json::Writer report(usv::json::Layout::kCompact);
+  report.beginObject().field("build_ms", build_ms).field("grid_file", p.sharedGridFile()).key("plans").beginArray();
   planner::PlanResult r;
-  for (std::size_t i = 0; i < queries.size(); ++i) {
+  for (const auto& [start, goal] : queries) {
     planner::PlanRequest request;
-    request.start = queries[i].first;
-    request.goal = queries[i].second;
+    request.start = start;
+    request.goal = goal;
     request.speed_mps = scenario.cruise_speed_mps;
     p.plan(request, r);
-    report << (i ? ", " : "") << "{\"status\": \"" << planner::toString(r.status)
-           << "\", \"length_m\": " << jnum(r.metrics.length_m) << ", \"time_ms\": " << jnum(r.metrics.time.total_ms)
-           << ", \"search_ms\": " << jnum(r.metrics.time.search_ms)
-           << ", \"nodes_expanded\": " << r.metrics.nodes_expanded << "}";
+    report.beginObject().field("status", planner::toString(r.status)).field("length_m", r.metrics.length_m);
+    report.field("time_ms", r.metrics.time.total_ms).field("search_ms", r.metrics.time.search_ms);
+    report.field("nodes_expanded", r.metrics.nodes_expanded).endObject();
   }
-  report << "]}";
+  report.endArray().endObject();
   std::cout << report.str() << std::endl;
   // Hold the planner until the parent has read this process's memory (stdin closes).
   char c;
@@ -292,11 +287,11 @@ int main(int argc, char** argv) {
   writeChart(chart_file, chart);
   std::cerr << "chart: " << chart_file << " (" << chart.size_m << " m, " << chart.islands << " islands, seed "
             << chart.seed << ")\n";
-  std::ostringstream js;
-  js << "{\n  \"chart\": {\"file\": \"" << chart_file << "\", \"size_m\": " << chart.size_m
-     << ", \"islands\": " << chart.islands << ", \"seed\": " << chart.seed
-     << ", \"resolution_m\": 1, \"cells\": " << jnum(chart.size_m * chart.size_m) << "},\n  \"usv_plan\": [";
-  bool first = true;
+  const double cells = chart.size_m * chart.size_m;  // at 1 m
+  usv::json::Writer js;
+  js.beginObject().key("chart").beginObject().field("file", chart_file).field("size_m", chart.size_m);
+  js.field("islands", chart.islands).field("seed", chart.seed).field("resolution_m", 1).field("cells", cells);
+  js.endObject().key("usv_plan").beginArray();
   for (const std::string& bin : usv_plans) {
     for (const auto& [s, g] : chart.queries) {
       int status = -1;
@@ -306,15 +301,14 @@ int main(int argc, char** argv) {
       const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       std::cerr << "usv_plan " << bin << " " << pointArg(s) << " -> " << pointArg(g) << ": peak RSS " << mb(kb)
                 << " MB, exit " << status << ", " << wall_s << " s\n";
-      js << (first ? "\n" : ",\n") << "    {\"binary\": \"" << bin << "\", \"start\": [" << s.x << ", " << s.y
-         << "], \"goal\": [" << g.x << ", " << g.y << "], \"exit_status\": " << status
-         << ", \"peak_rss_mb\": " << jnum(mb(kb))
-         << ", \"bytes_per_cell\": " << jnum(mb(kb) * 1048576.0 / (chart.size_m * chart.size_m))
-         << ", \"wall_s\": " << jnum(wall_s) << "}";
-      first = false;
+      js.beginObject().field("binary", bin);
+      js.key("start").beginArray().value(s.x).value(s.y).endArray();
+      js.key("goal").beginArray().value(g.x).value(g.y).endArray();
+      js.field("exit_status", status).field("peak_rss_mb", mb(kb));
+      js.field("bytes_per_cell", mb(kb) * 1048576.0 / cells).field("wall_s", wall_s).endObject();
     }
   }
-  js << "\n  ],\n  \"processes\": ";
+  js.endArray().key("processes");
   if (processes > 0) {
     struct Child {
       pid_t pid;
@@ -374,29 +368,33 @@ int main(int argc, char** argv) {
       pss_total += std::max(0L, c.pss_kb);
       pss_max = std::max(pss_max, c.pss_kb);
     }
-    js << "{\"count\": " << processes << ", \"all_planned_s\": " << jnum(all_ready_s)
-       << ", \"pss_mb_mean\": " << jnum(mb(pss_total) / processes) << ", \"pss_mb_max\": " << jnum(mb(pss_max))
-       << ", \"pss_mb_total\": " << jnum(mb(pss_total)) << ",\n    \"workers\": [";
+    js.beginObject().field("count", processes).field("all_planned_s", all_ready_s);
+    js.field("pss_mb_mean", mb(pss_total) / processes).field("pss_mb_max", mb(pss_max));
+    js.field("pss_mb_total", mb(pss_total)).key("workers").beginArray();
     int exit_failures = 0;
-    for (std::size_t k = 0; k < children.size(); ++k) {
-      Child& c = children[k];
+    for (Child& c : children) {
       close(c.to_child);
       int status = 0;
       rusage usage{};
       wait4(c.pid, &status, 0, &usage);
       if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || c.report.empty()) ++exit_failures;
       std::fclose(c.from_child);
-      js << (k ? ",\n" : "\n") << "      {\"pid\": " << c.pid << ", \"pss_mb\": " << jnum(mb(c.pss_kb))
-         << ", \"rss_mb\": " << jnum(mb(c.rss_kb)) << ", \"peak_rss_mb\": " << jnum(mb(usage.ru_maxrss))
-         << ", \"report\": " << (c.report.empty() ? "null" : c.report) << "}";
+      js.beginObject().field("pid", c.pid).field("pss_mb", mb(c.pss_kb)).field("rss_mb", mb(c.rss_kb));
+      js.field("peak_rss_mb", mb(usage.ru_maxrss)).key("report");
+      if (c.report.empty()) {
+        js.null();
+      } else {
+        js.embed(c.report);  // the worker's own JSON line
+      }
+      js.endObject();
     }
-    js << "\n    ], \"failed_workers\": " << exit_failures << "}";
+    js.endArray().field("failed_workers", exit_failures).endObject();
     std::cerr << processes << " processes: PSS mean " << mb(pss_total) / processes << " MB, max " << mb(pss_max)
               << " MB\n";
   } else {
-    js << "null";
+    js.null();
   }
-  js << "\n}\n";
+  js.endObject();
   std::cout << js.str();
   if (!json_file.empty()) std::ofstream(json_file) << js.str();
   return 0;
