@@ -9,7 +9,7 @@ target_link_libraries(usv_agent PRIVATE usv::vessel_guidance)
 # usv_gpsd_bridge: a real boat in the hunt (docs/bridges.md): its gpsd fix ->
 # usv/vessel_report; its assignment, steered with the agents' own guidance -> NMEA orders.
 usv_executable(usv_gpsd_bridge gpsd_bridge.cpp)
-target_link_libraries(usv_gpsd_bridge PRIVATE usv::vessel_guidance usv::nmea usv::geo PkgConfig::LIBGPS Threads::Threads)
+target_link_libraries(usv_gpsd_bridge PRIVATE usv::vessel_guidance usv::nmea usv::geo usv::json PkgConfig::LIBGPS Threads::Threads)
 
 # usv_bridge_probe: the reference bridge (docs/topics.md, "Plugging a bridge in"): plays one
 # vessel in lock-step on usv::node::TickClient the way a bridge to a real boat would, and can

@@ -25,6 +25,7 @@
 #include "usv/dds/participant.hpp"
 #include "usv/dds/publisher.hpp"
 #include "usv/geo/local_frame.hpp"
+#include "usv/json/writer.hpp"
 #include "usv/nmea/line.hpp"
 #include "usv/nmea/nmea.hpp"
 #include "usv/cli/command_line.hpp"
@@ -497,23 +498,17 @@ class GpsdBridge {
 
   void writeLatency() const {
     if (config_.latency_json.empty()) return;
-    std::ofstream out(config_.latency_json);
-    out << "{\n  \"what\": \"fix time (GNSS UTC) to the NMEA order leaving usv_gpsd_bridge\",\n"
-        << "  \"vessel_id\": " << config_.id << ",\n  \"orders\": " << latency_s_.size()
-        << ",\n  \"median_ms\": " << quantile(latency_s_, 0.5) * 1e3
-        << ",\n  \"p95_ms\": " << quantile(latency_s_, 0.95) * 1e3
-        << ",\n  \"max_ms\": " << quantile(latency_s_, 1.0) * 1e3
-        << ",\n  \"min_ms\": " << quantile(latency_s_, 0.0) * 1e3
-        << ",\n  \"bridge_only_median_ms\": " << quantile(processing_s_, 0.5) * 1e3
-        << ",\n  \"bridge_only_p95_ms\": " << quantile(processing_s_, 0.95) * 1e3 << ",\n  \"fixes\": " << fixes_
-        << ",\n  \"reports\": " << reports_sent_ << ",\n  \"stop_orders\": " << stop_orders_sent_
-        << ",\n  \"stops_by_reason\": {";
-    bool first = true;
-    for (const auto& [reason, n] : stops_by_reason_) {
-      out << (first ? "" : ", ") << "\"" << reason << "\": " << n;
-      first = false;
-    }
-    out << "}\n}\n";
+    json::Writer j;
+    j.beginObject().field("what", "fix time (GNSS UTC) to the NMEA order leaving usv_gpsd_bridge");
+    j.field("vessel_id", config_.id).field("orders", latency_s_.size());
+    j.field("median_ms", quantile(latency_s_, 0.5) * 1e3).field("p95_ms", quantile(latency_s_, 0.95) * 1e3);
+    j.field("max_ms", quantile(latency_s_, 1.0) * 1e3).field("min_ms", quantile(latency_s_, 0.0) * 1e3);
+    j.field("bridge_only_median_ms", quantile(processing_s_, 0.5) * 1e3);
+    j.field("bridge_only_p95_ms", quantile(processing_s_, 0.95) * 1e3).field("fixes", fixes_);
+    j.field("reports", reports_sent_).field("stop_orders", stop_orders_sent_).key("stops_by_reason").beginObject();
+    for (const auto& [reason, n] : stops_by_reason_) j.field(reason, n);
+    j.endObject().endObject();
+    std::ofstream(config_.latency_json) << j.str();
   }
 
   const BridgeConfig& config_;

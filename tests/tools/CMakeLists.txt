@@ -14,4 +14,4 @@ endif()
 # usv_boat_box: plays one real boat (NMEA orders in, GGA/RMC/HDT out into a pty read by a
 # real gpsd), for the tests of usv_gpsd_bridge (tests/system/gpsd_*.sh, docs/bridges.md).
 usv_executable(usv_boat_box boat_box.cpp)
-target_link_libraries(usv_boat_box PRIVATE usv::cli usv::nmea usv::geo usv::dynamics usv::scenario)
+target_link_libraries(usv_boat_box PRIVATE usv::cli usv::nmea usv::geo usv::dynamics usv::scenario usv::json)

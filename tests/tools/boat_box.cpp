@@ -20,6 +20,7 @@
 #include "usv/nmea/line.hpp"
 #include "usv/dynamics/vessel_model.hpp"
 #include "usv/geo/local_frame.hpp"
+#include "usv/json/writer.hpp"
 #include "usv/nmea/nmea.hpp"
 #include "usv/cli/command_line.hpp"
 #include "usv/cli/process.hpp"
@@ -300,22 +301,22 @@ class BoatBox {
 
   void writeReport() const {
     if (config_.report_path.empty()) return;
-    std::ofstream out(config_.report_path);
     const nmea::Counters& c = reader_.counters();
-    out << "{\n  \"vessel_id\": " << config_.id << ",\n  \"orders_accepted\": " << c.accepted
-        << ",\n  \"orders_rejected\": {";
+    json::Writer j;
+    j.beginObject().field("vessel_id", config_.id).field("orders_accepted", c.accepted);
+    j.key("orders_rejected").beginObject();
     for (std::size_t i = 0; i < nmea::kRejectionKinds; ++i) {
-      out << (i ? ", " : "") << "\"" << nmea::toString(static_cast<nmea::Rejection>(i)) << "\": " << c.rejected[i];
+      j.field(nmea::toString(static_cast<nmea::Rejection>(i)), c.rejected[i]);
     }
-    out << "},\n  \"stop_orders\": " << stop_orders_ << ",\n  \"last_stop_reason\": \"" << last_stop_reason_
-        << "\",\n  \"lost_link_stops\": " << lost_link_stops_
-        << ",\n  \"stopped_at_exit\": " << (stopped_ ? "true" : "false") << ",\n  \"fixes_written\": " << fixes_written_
-        << ",\n  \"fixes_without_fix\": " << no_fix_written_ << ",\n  \"bad_sentences_written\": " << bad_written_
-        << ",\n  \"final_x_m\": " << state_.position_m.x << ",\n  \"final_y_m\": " << state_.position_m.y
-        << ",\n  \"final_speed_mps\": " << state_.surge_mps
-        << ",\n  \"fix_to_order_latency\": {\"orders\": " << latency_.samples_s.size()
-        << ", \"median_ms\": " << latency_.quantile(0.5) * 1e3 << ", \"p95_ms\": " << latency_.quantile(0.95) * 1e3
-        << ", \"max_ms\": " << latency_.quantile(1.0) * 1e3 << "}\n}\n";
+    j.endObject().field("stop_orders", stop_orders_).field("last_stop_reason", last_stop_reason_);
+    j.field("lost_link_stops", lost_link_stops_).field("stopped_at_exit", stopped_);
+    j.field("fixes_written", fixes_written_).field("fixes_without_fix", no_fix_written_);
+    j.field("bad_sentences_written", bad_written_).field("final_x_m", state_.position_m.x);
+    j.field("final_y_m", state_.position_m.y).field("final_speed_mps", state_.surge_mps);
+    j.key("fix_to_order_latency").beginObject().field("orders", latency_.samples_s.size());
+    j.field("median_ms", latency_.quantile(0.5) * 1e3).field("p95_ms", latency_.quantile(0.95) * 1e3);
+    j.field("max_ms", latency_.quantile(1.0) * 1e3).endObject().endObject();
+    std::ofstream(config_.report_path) << j.str();
   }
 
   const BoatConfig& config_;
