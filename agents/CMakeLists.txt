@@ -15,4 +15,4 @@ target_link_libraries(usv_gpsd_bridge PRIVATE usv::vessel_guidance usv::nmea usv
 # vessel in lock-step on usv::node::TickClient the way a bridge to a real boat would, and can
 # send chosen bad commands (tests/system/bridge_commands.sh). Where a bridge author starts.
 usv_executable(usv_bridge_probe bridge_probe.cpp)
-target_link_libraries(usv_bridge_probe PRIVATE usv::node usv::dds usv::scenario)
+target_link_libraries(usv_bridge_probe PRIVATE usv::node usv::dds usv::scenario usv::json)

@@ -20,6 +20,7 @@
 #include "usv/dds/publisher.hpp"
 #include "usv/cli/command_line.hpp"
 #include "usv/cli/process.hpp"
+#include "usv/json/writer.hpp"
 #include "usv/node/shutdown.hpp"
 #include "usv/node/tick_client.hpp"
 #include "usv/scenario/scenario.hpp"
@@ -227,8 +228,9 @@ class BridgeProbe {
   void send(const msg::VesselCommand& c, const char* kind) {
     // Only a valid answer is repeated while waiting; a bad one would be counted twice.
     const bool written = std::string(kind) == "valid" ? client_.answer(c) : client_.sendOnce(c);
-    std::cout << "{\"kind\":\"" << kind << "\",\"written\":" << (written ? "true" : "false")
-              << ",\"command\":" << dds::toJson(c) << "}" << std::endl;
+    json::Writer line(json::Layout::kCompact);
+    line.beginObject().field("kind", kind).field("written", written).key("command").embed(dds::toJson(c)).endObject();
+    std::cout << line.str() << std::endl;
     if (!written) ++failed_writes_;
   }
 
@@ -251,12 +253,14 @@ class BridgeProbe {
   }
 
   void summary(bool finished) const {
-    std::cout << "{\"summary\":true,\"vessel_id\":" << config_.id << ",\"finished\":" << (finished ? "true" : "false")
-              << ",\"valid_sent\":" << valid_sent_ << ",\"bad_sent\":" << bad_sent_
-              << ",\"bad_planned\":" << config_.bad.size() << ",\"failed_writes\":" << failed_writes_;
+    json::Writer line(json::Layout::kCompact);
+    line.beginObject().field("summary", true).field("vessel_id", config_.id).field("finished", finished);
+    line.field("valid_sent", valid_sent_).field("bad_sent", bad_sent_).field("bad_planned", config_.bad.size());
+    line.field("failed_writes", failed_writes_);
     // What the world said last: its count of rejected commands and the outcome.
-    if (client_.haveFleet()) std::cout << ",\"last_status\":" << dds::toJson(client_.fleet().status());
-    std::cout << "}" << std::endl;
+    if (client_.haveFleet()) line.key("last_status").embed(dds::toJson(client_.fleet().status()));
+    line.endObject();
+    std::cout << line.str() << std::endl;
   }
 
   ProbeConfig config_;

@@ -17,4 +17,4 @@ target_compile_definitions(usv_dds PRIVATE
 
 # usv_topic: prints the samples of any topic as JSON lines (build/bin/usv_topic --help).
 usv_executable(usv_topic tools/usv_topic.cpp)
-target_link_libraries(usv_topic PRIVATE usv::dds usv::cli)
+target_link_libraries(usv_topic PRIVATE usv::dds usv::cli usv::json)

@@ -3,7 +3,7 @@
 # usv_forge: a stranger writing forged states, run status, map, commands and assignments
 # once (tests/system/forged_writes.sh).
 usv_executable(usv_forge forge.cpp)
-target_link_libraries(usv_forge PRIVATE usv::node usv::dds usv::scenario)
+target_link_libraries(usv_forge PRIVATE usv::node usv::dds usv::scenario usv::json)
 # usv_cyclone_bridge, usv_cyclone_reader: the same topics from Cyclone DDS, in C
 # (tests/system/cyclone_bridge.sh, docs/cyclone.md).
 if(CycloneDDS_FOUND)

@@ -21,6 +21,7 @@
 #include "usv/dds/publisher.hpp"
 #include "usv/cli/command_line.hpp"
 #include "usv/cli/process.hpp"
+#include "usv/json/writer.hpp"
 #include "usv/node/shutdown.hpp"
 #include "usv/node/tick_client.hpp"
 #include "usv/scenario/scenario.hpp"
@@ -82,9 +83,10 @@ class Forger {
     forgeBogusCommands(tick);
     forgeAssignments(tick);
     const bool acks = acknowledged();
-    std::cout << "{\"summary\":true,\"at_tick\":" << tick << ",\"forgeries\":" << written_ << ",\"failed\":" << failed_
-              << ",\"readers_matched\":" << (matched ? "true" : "false")
-              << ",\"acknowledged\":" << (acks ? "true" : "false") << "}" << std::endl;
+    json::Writer summary(json::Layout::kCompact);
+    summary.beginObject().field("summary", true).field("at_tick", tick).field("forgeries", written_);
+    summary.field("failed", failed_).field("readers_matched", matched).field("acknowledged", acks).endObject();
+    std::cout << summary.str() << std::endl;
     // Stay until the run ends: a process that joins later (a restarted coordinator) still
     // gets the transient-local forgeries.
     const node::TickWait end = client_.waitForTick(~std::uint64_t{0});
@@ -126,14 +128,20 @@ class Forger {
     return o;
   }
 
+  /// One JSON line per forgery.
+  static void printForgery(const std::string& what, const std::string& topic, bool written) {
+    json::Writer line(json::Layout::kCompact);
+    line.beginObject().field("forgery", what).field("topic", topic).field("written", written).endObject();
+    std::cout << line.str() << std::endl;
+  }
+
   // Every forgery is written at once, while the world runs on (it does not wait for a
   // stranger); forgeries of one instance go through writers of their own, so that none
   // replaces another in a KEEP_LAST 1 history.
   template <class Topic>
   void forge(dds::Publisher<Topic>& writer, const typename Topic::Type& sample, const std::string& what) {
     const bool written = writer.write(sample);
-    std::cout << "{\"forgery\":\"" << what << "\",\"topic\":\"" << Topic::kName
-              << "\",\"written\":" << (written ? "true" : "false") << "}" << std::endl;
+    printForgery(what, Topic::kName, written);
     (written ? written_ : failed_) += 1;
   }
 
@@ -164,7 +172,7 @@ class Forger {
     map.bounds_max = scenario_.map.bounds.max;
     // No islands: an agent planning on it would steer through them.
     maps_.write(dds::toMessage(map));
-    std::cout << "{\"forgery\":\"empty-map\",\"topic\":\"usv/obstacle_map\",\"written\":true}" << std::endl;
+    printForgery("empty-map", dds::ObstacleMapTopic::kName, true);
     ++written_;
   }
 

@@ -19,6 +19,7 @@
 #include "usv/dds/participant.hpp"
 #include "usv/dds/subscriber.hpp"
 #include "usv/dds/topics.hpp"
+#include "usv/json/writer.hpp"
 
 namespace usv {
 namespace {
@@ -90,15 +91,16 @@ EchoOptions parseEcho(const std::vector<std::string>& args) {
 }
 
 std::string livelinessJson(const dds::LivelinessEvent& event) {
-  std::string keys;
-  for (const dds::InstanceKey key : event.keys) keys += (keys.empty() ? "" : ",") + std::to_string(key);
   char writer[40] = {};
   for (std::size_t i = 0; i < 16; ++i) {
     std::snprintf(writer + 2 * i, 3, "%02x", static_cast<unsigned>(event.writer.value[i]));
   }
-  return std::string("{\"liveliness\":\"") + (event.alive ? "alive" : "lost") + "\",\"writer\":\"" + writer +
-         "\",\"keys\":[" + keys + "],\"alive_writers\":" + std::to_string(event.alive_writers) +
-         ",\"not_alive_writers\":" + std::to_string(event.not_alive_writers) + "}";
+  json::Writer j(json::Layout::kCompact);
+  j.beginObject().field("liveliness", event.alive ? "alive" : "lost").field("writer", writer).key("keys").beginArray();
+  for (const dds::InstanceKey key : event.keys) j.value(key);
+  j.endArray().field("alive_writers", event.alive_writers).field("not_alive_writers", event.not_alive_writers);
+  j.endObject();
+  return j.str();
 }
 
 template <class Topic>
