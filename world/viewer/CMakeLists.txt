@@ -21,4 +21,4 @@ target_link_libraries(usv_viewer_feed PUBLIC usv::record usv::json Threads::Thre
 
 usv_executable(usv_viewer main.cpp viewer_server.cpp ${CMAKE_CURRENT_BINARY_DIR}/web_assets.cpp)
 target_include_directories(usv_viewer PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(usv_viewer PRIVATE usv::viewer_feed usv::cli PkgConfig::HTTPLIB)
+target_link_libraries(usv_viewer PRIVATE usv::viewer_feed usv::cli usv::json PkgConfig::HTTPLIB)

@@ -16,14 +16,14 @@ void point(json::Writer& j, double x_m, double y_m, int decimals) {
   j.beginArray().fixed(x_m, decimals).fixed(y_m, decimals).endArray();
 }
 
+// The items are frames and paths already written as compact JSON.
 std::string joinArray(const std::vector<std::string>& items, std::size_t from, std::size_t max) {
-  std::string out = "[";
+  json::Writer j = compact();
+  j.beginArray();
   const std::size_t end = std::min(items.size(), from + max);
-  for (std::size_t i = from; i < end; ++i) {
-    if (i > from) out += ',';
-    out += items[i];
-  }
-  return out + "]";
+  for (std::size_t i = from; i < end; ++i) j.embed(items[i]);
+  j.endArray();
+  return j.str();
 }
 
 void shapeJson(json::Writer& j, const record::ShapeRow& s) {

@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <sstream>
 
+#include "usv/json/writer.hpp"
 #include "web_assets.hpp"
 
 namespace usv::viewer {
@@ -55,7 +56,9 @@ ViewerServer::ViewerServer(RunFeed& feed) : feed_(feed), impl_(std::make_unique<
     if (asset.path == "/index.html") http.Get("/", serve);
   }
   http.Get("/api/run", [this](const httplib::Request&, httplib::Response& res) {
-    res.set_content("{\"run\":" + feed_.describeJson() + ",\"map\":" + feed_.mapJson() + "}", "application/json");
+    json::Writer j(json::Layout::kCompact);
+    j.beginObject().key("run").embed(feed_.describeJson()).key("map").embed(feed_.mapJson()).endObject();
+    res.set_content(j.str(), "application/json");
   });
   http.Get("/api/frames", [this](const httplib::Request& req, httplib::Response& res) {
     res.set_content(feed_.framesJson(sizeParam(req, "from", 0), sizeParam(req, "max", SIZE_MAX)), "application/json");
