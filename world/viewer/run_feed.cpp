@@ -20,7 +20,8 @@ void point(json::Writer& j, double x_m, double y_m, int decimals) {
 std::string joinArray(const std::vector<std::string>& items, std::size_t from, std::size_t max) {
   json::Writer j = compact();
   j.beginArray();
-  const std::size_t end = std::min(items.size(), from + max);
+  // Not min(size, from + max): without ?max= (SIZE_MAX) that sum wraps and from=N gave [].
+  const std::size_t end = from + std::min(max, items.size() - std::min(from, items.size()));
   for (std::size_t i = from; i < end; ++i) j.embed(items[i]);
   j.endArray();
   return j.str();
