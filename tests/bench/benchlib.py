@@ -6,11 +6,13 @@ BUILD_DIR pointing at that worktree's build), a scenario file, and the run folde
 so the same benchmark runs against any commit that has deploy/run.sh.
 
 Measurements taken from outside the run:
-  * per-tick wall time: run.sh prints the world's progress lines; with
-    --progress-interval 0 the world prints one per tick and each line is stamped with this
-    process's monotonic clock on arrival. If the run folder holds tick_timing.csv with a
-    `tick_wall_s` column (the wall seconds of each tick, written by the world), that is used
-    instead and the source is recorded as "tick_timing.csv".
+  * per-tick wall time: from the run folder's tick_timing.csv (column `tick_wall_s`, the
+    wall seconds of each tick, written by the world; source "tick_timing.csv"). For builds
+    that do not write it, run_once(tick_lines=True) asks the world for a progress line per
+    tick (run.sh --progress-interval 0), each stamped with this process's monotonic clock on
+    arrival. That costs the run a log write and a wake-up of this process per tick, which
+    at 3 vessels (half a millisecond a tick) slowed the ticks by a third: it is off unless
+    asked for.
   * CPU seconds and PSS per process: run.sh isolates the run in private namespaces, but its
     processes are still visible in this host's /proc. They are found by command line: the
     binary's name and the run's own scenario path (unique per run).
@@ -407,7 +409,7 @@ class LogFollower:
 
 
 def run_once(build, scenario, run_dir, extra_args=(), timeout_s=300, step_s=0.05, sampler_interval_s=0.5,
-             sample_processes=True, expected_processes=None, log=print):
+             sample_processes=True, expected_processes=None, log=print, tick_lines=False):
     """Runs deploy/run.sh once; returns a dict of measurements (see swarm_bench's --help)."""
     run_dir = os.path.abspath(run_dir)
     # A fresh, empty folder: an older run's lines must not be read as this one's, and run.sh
@@ -416,8 +418,9 @@ def run_once(build, scenario, run_dir, extra_args=(), timeout_s=300, step_s=0.05
         raise SystemExit(f"bench: run folder {run_dir} exists and is not empty; choose another --out")
     os.makedirs(run_dir, exist_ok=True)
     scenario = os.path.abspath(scenario)
-    cmd = [build.run_sh, scenario, "--out", run_dir, "--timeout", str(int(timeout_s)), "--progress-interval", "0",
-           *extra_args]
+    # One progress line a second (the first at tick 1) still marks the tick loop for the CPU window.
+    cmd = [build.run_sh, scenario, "--out", run_dir, "--timeout", str(int(timeout_s)), "--progress-interval",
+           "0" if tick_lines else "1", *extra_args]
     env = dict(os.environ, BUILD_DIR=build.build_dir)
     sampler = ProcessSampler(scenario, expected_processes, sampler_interval_s) if sample_processes else None
     ticks_seen = []  # (monotonic time, tick)
