@@ -184,13 +184,9 @@ void WorldNode::publishTick(bool finished) {
   const std::int64_t time_ns = world_.simTime_ns();
   std::vector<msg::VesselState>& vessels = fleet_message_.vessels();
   vessels.clear();
-  for (const sim::SimVessel& v : world_.vessels()) {
-    vessels.push_back(node::toMessage(v, tick, time_ns));
-    vessel_states_.write(vessels.back());
-  }
+  for (const sim::SimVessel& v : world_.vessels()) vessels.push_back(node::toMessage(v, tick, time_ns));
   fleet_message_.target(
       node::targetToMessage(world_.target(), scenario_.target.behaviour, world_.targetEvading(), tick, time_ns));
-  target_states_.write(fleet_message_.target());
   msg::RunStatus& status = fleet_message_.status();
   status.sim_time_ns(time_ns);
   status.tick(tick);
@@ -202,10 +198,15 @@ void WorldNode::publishTick(bool finished) {
   status.rejected_commands(world_.rejectedCommands());
   status.min_vessel_target_distance_m(world_.currentMinTargetDistance_m());
   status.finished(finished);
-  run_statuses_.write(status);
   fleet_message_.tick(tick);
   fleet_message_.sim_time_ns(time_ns);
+  // The fleet state first: the coordinator and the agents wait for it (the lock-step chain),
+  // while the per-vessel topics' readers (the recorder, bridges, tools) are not on it. The
+  // run status stays last: the recorder ends on the finished one, once it has the rest.
   fleet_states_.write(fleet_message_);
+  for (const msg::VesselState& v : vessels) vessel_states_.write(v);
+  target_states_.write(fleet_message_.target());
+  run_statuses_.write(status);
 }
 
 void WorldNode::takeCommands() {
