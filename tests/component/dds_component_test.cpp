@@ -172,8 +172,10 @@ TEST(QosContract, LockStepWritersKeepEverySampleUntilAcknowledged) {
   EXPECT_EQ(nanoseconds(states.native().get_qos().reliable_writer_qos().times.heartbeatPeriod), 60'000'000);
   dds::Publisher<dds::FleetStateTopic> small_fleet(participant, 3);
   EXPECT_EQ(nanoseconds(small_fleet.native().get_qos().reliable_writer_qos().times.heartbeatPeriod), 15'000'000);
+  EXPECT_EQ(nanoseconds(small_fleet.native().get_qos().reliable_writer_qos().times.nackSupressionDuration), 15'000'000);
   dds::Publisher<dds::FleetStateTopic> large_fleet(participant, 48);
   EXPECT_EQ(nanoseconds(large_fleet.native().get_qos().reliable_writer_qos().times.heartbeatPeriod), 100'000'000);
+  EXPECT_EQ(nanoseconds(large_fleet.native().get_qos().reliable_writer_qos().times.nackSupressionDuration), 0);
   dds::Publisher<dds::ObstacleMapTopic> map(participant, kFleet);  // one sample, no ticks
   EXPECT_EQ(map.native().get_qos().history().kind, fdds::KEEP_LAST_HISTORY_QOS);
   EXPECT_EQ(map.native().get_qos().history().depth, 1);
