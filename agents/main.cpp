@@ -24,11 +24,11 @@ constexpr std::size_t kMaxPublishedWaypoints = 2048;  // PlannedPath.waypoints b
 
 class AgentNode {
  public:
-  AgentNode(const scenario::Scenario& scenario, std::uint16_t id, dds::Participant& participant)
+  AgentNode(const scenario::Scenario& scenario, std::uint16_t id, dds::Participant& participant, bool expect_recorder)
       : participant_(participant),
         scenario_(scenario),
         id_(id),
-        client_(participant, clientOptions(scenario, id)),
+        client_(participant, clientOptions(scenario, id, expect_recorder)),
         paths_(participant, scenario.vessels.size()) {}
 
   /// Exit code: 0 when the run finished or a stop was asked for, 3 when the world
@@ -79,8 +79,9 @@ class AgentNode {
     return current.none() ? s.velocity_mps() : s.velocity_mps() + current.at(s.position_m);
   }
 
-  static node::TickClientOptions clientOptions(const scenario::Scenario& s, std::uint16_t id) {
+  static node::TickClientOptions clientOptions(const scenario::Scenario& s, std::uint16_t id, bool expect_recorder) {
     node::TickClientOptions o;
+    o.first_answer_readers = expect_recorder ? 2 : 1;  // the world's command reader, and the recorder's
     for (const auto& v : s.vessels) o.vessel_ids.push_back(v.id);
     o.lock_step = s.simulation.mode == scenario::TimeMode::kLockStep;
     o.own_vessel = id;
@@ -173,6 +174,9 @@ int runAgent(int argc, char** argv) {
                              "vessel's limits, keeping clear of the other USVs and the target.");
         cli.option("id", "N", "vessel id, as listed in the scenario")
             .option("scenario", "FILE", "scenario YAML (see docs/scenario.md)")
+            .flag("expect-recorder",
+                  "lock-step: the first command waits until the recorder's command reader has matched too\n"
+                  "(commands are volatile: one matched later misses them; run.sh passes it when recording)")
             .epilogue(
                 "reads:   usv/fleet_state, usv/fleet_assignment (its own entry), usv/obstacle_map\n"
                 "writes:  usv/vessel_command, usv/planned_path\n\n" +
@@ -188,7 +192,7 @@ int runAgent(int argc, char** argv) {
             node::forTimeMode(dds::withDefaultIdentity(dds_options, "agent-" + std::to_string(id)),
                               scenario.simulation.mode),
             "usv_agent_" + std::to_string(id));
-        AgentNode agent(scenario, id, participant);
+        AgentNode agent(scenario, id, participant, cli.has("expect-recorder"));
         dds::endProcessWithoutTeardown(agent.run());
       });
 }

@@ -504,7 +504,7 @@ fi
 for id in $vessel_ids; do
   [[ -z "${is_external[$id]:-}" ]] || continue
   sleep 0.05
-  start "agent_$id" "$bin_dir/usv_agent" --scenario "$scenario" --id "$id"
+  start "agent_$id" "$bin_dir/usv_agent" --scenario "$scenario" --id "$id" "${expect_recorder[@]}"
 done
 find_host_pids
 

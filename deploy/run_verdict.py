@@ -63,6 +63,21 @@ def db_ticks(out_dir):
     return last, bool(finished), closed
 
 
+def first_command_ticks(out_dir, vessel_ids):
+    """{vessel id: the first tick of its commands in DIR/run.db (None: it has none)}, or None
+    when the log has no command table (a build that recorded none)."""
+    path = os.path.join(out_dir, "run.db")
+    try:
+        con = sqlite3.connect(f"file:{path}?mode=ro", uri=True, timeout=5)
+        try:
+            return {v: con.execute("SELECT min(tick) FROM vessel_command WHERE vessel_id = ?", (v,)).fetchone()[0]
+                    for v in vessel_ids}
+        finally:
+            con.close()
+    except sqlite3.Error:
+        return None
+
+
 def at_tick(out_dir):
     ticks = db_ticks(out_dir)
     return f" at tick {ticks[0]}" if ticks and ticks[0] is not None else ""
@@ -257,6 +272,15 @@ def verdict(a):
                 reasons.append((EXIT_DATA_LOST, "run.db has no final run_status (finished) row"))
             if not closed:
                 reasons.append((EXIT_DATA_LOST, "usv_recorder did not close run.db (no meta finished_wall_ns)"))
+            # Lock-step: run.sh's agents answer tick 0 only once the recorder's command reader has
+            # matched (usv_agent --expect-recorder), so the log holds every agent's commands from
+            # tick 0; a later first tick means the recorder missed some (commands are volatile).
+            agents = sorted(int(label[len("agent_"):]) for label in procs if label.startswith("agent_"))
+            firsts = first_command_ticks(a.out, agents) if result.get("time_mode") == "lockstep" else None
+            for vid, first in sorted((firsts or {}).items()):
+                if first is not None and first > 0:
+                    reasons.append((EXIT_DATA_LOST, f"run.db misses vessel {vid}'s commands before tick {first} "
+                                                    "(the recorder matched its agent's command writer late)"))
 
     codes = {c for c, _ in reasons}
     exit_code = next((c for c in PRECEDENCE if c in codes), EXIT_COMPLETED)

@@ -184,6 +184,27 @@ TEST(TickClientTrust, AFleetAssignmentWithoutTheOwnEntryOrWithATornOneGivesNoAss
   EXPECT_EQ(client.refusedAssignments(), 1u);  // the torn one; the one without an entry is no refusal
 }
 
+/// The final status is answered by nobody, even when the coordinator's assignment of that
+/// tick is already in: the agent sees the end (no command for the last tick in any run).
+TEST(TickClientTrust, AnAgentDoesNotAnswerTheFinalTickEvenWithItsAssignment) {
+  World world;
+  Coordinator coordinator("coordinator");
+  dds::Participant agent(localhostOptions(), "agent");
+  node::TickClientOptions options = agentOptions();
+  options.want_map = false;
+  node::TickClient client(agent, options);
+  ASSERT_TRUE(world.fleet_states.write(fleet(0)));
+  ASSERT_TRUE(coordinator.assignments.write(assignment(0, 1)));
+  ASSERT_EQ(client.waitForTick(0), node::TickWait::kReady);
+  msg::FleetState last = fleet(1);
+  last.status().finished(true);
+  ASSERT_TRUE(world.fleet_states.write(last));
+  ASSERT_TRUE(coordinator.assignments.write(assignment(1, 2)));
+  ASSERT_TRUE(world.fleet_states.waitForAcknowledgments(kMatchTimeout));
+  ASSERT_TRUE(coordinator.assignments.waitForAcknowledgments(kMatchTimeout));
+  EXPECT_EQ(client.waitForTick(1), node::TickWait::kFinished);
+}
+
 TEST(TickClientTrust, FleetStatesBeyondTheLastTickOrStampedInconsistentlyAreRefused) {
   World world;
   dds::Participant coordinator(localhostOptions(), "coordinator");

@@ -8,7 +8,7 @@ verdict, scratch = sys.argv[1], sys.argv[2]
 NORMAL = {"recorder": 0, "world": 0, "coordinator": 0, "agent_1": 0, "agent_2": 0}
 
 def case(name, *, result=None, exits=None, stopped=(), restarts=None, db_ticks=100, finished=True, closed=True,
-         ended_by="finished", faults=(), external=""):
+         ended_by="finished", faults=(), external="", first_commands=None):
     d = os.path.join(scratch, name)
     os.makedirs(d)
     if result is not None:
@@ -21,6 +21,10 @@ def case(name, *, result=None, exits=None, stopped=(), restarts=None, db_ticks=1
                         [(t, int(finished and t == db_ticks), 1_000_000_000_000 + t * 10**7) for t in range(db_ticks + 1)])
         if closed:
             con.execute("INSERT INTO meta VALUES ('finished_wall_ns', '1')")
+        if first_commands is not None:  # {vessel id: its first recorded command tick}
+            con.execute("CREATE TABLE vessel_command (tick INTEGER, vessel_id INTEGER)")
+            con.executemany("INSERT INTO vessel_command VALUES (?, ?)",
+                            [(t, v) for v, first in first_commands.items() for t in range(first, db_ticks)])
         con.commit()
         con.close()
     procs = os.path.join(d, "procs.tsv")
@@ -68,6 +72,12 @@ check("recorder lost data", case("recorder lost data", result=done, exits={"reco
 check("short run.db", case("short run.db", result=done, db_ticks=80), 6, "run_status up to tick 80, the world ran 100")
 check("no run.db", case("no run.db", result=done, db_ticks=None), 6, "no readable run.db")
 check("unclosed run.db", case("unclosed run.db", result=done, closed=False), 6, "did not close run.db")
+lockstep = dict(done, time_mode="lockstep")
+check("every command logged", case("every command logged", result=lockstep, first_commands={1: 0, 2: 0}), 0)
+check("first commands missed", case("first commands missed", result=lockstep, first_commands={1: 0, 2: 9}), 6,
+      "misses vessel 2's commands before tick 9")
+check("real time starts anywhere", case("real time starts anywhere", result=dict(done, time_mode="realtime"),
+                                        first_commands={1: 0, 2: 9}), 0)
 out = case("recorder gone", result={"outcome": "failed", "failure": "stopped by a signal", "ticks": 40}, exits={"recorder": 137},
            stopped=("world", "coordinator", "agent_1", "agent_2"), ended_by="recorder-gone", db_ticks=40, finished=False)
 check("recorder gone", out, 6, "usv_recorder ended during the run (signal 9 (SIGKILL))")

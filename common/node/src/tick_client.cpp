@@ -300,12 +300,22 @@ std::string TickClient::refusalSummary() const {
          std::to_string(coordinator_changes_);
 }
 
-bool TickClient::complete(std::uint64_t min_tick) const {
+bool TickClient::complete(std::uint64_t min_tick) {
   if (!have_fleet_ || fleet_.tick() < min_tick) return false;
   if (!options_.lock_step) return fresh_fleet_;
-  // An answer written before the world's command reader matched ours would be lost.
-  if (command_writer_ && command_writer_->matchedSubscribers() == 0) return false;
+  if (command_writer_) {
+    // An answer written before the world's command reader matched ours would be lost.
+    const std::size_t readers = command_writer_->matchedSubscribers();
+    if (readers == 0) return false;
+    // Only the first answer waits for the others: a recorder that dies later must not stop the run.
+    if (!first_answer_readers_matched_ && readers < options_.first_answer_readers) return false;
+    first_answer_readers_matched_ = true;
+  }
   if (!options_.wait_for_assignment || !assignment_reader_) return true;
+  // Nobody answers the final status (docs/topics.md section 6, rule 8): whether the
+  // coordinator's assignment of that tick came before the end was seen would decide whether
+  // the recorder logs a command for it.
+  if (fleet_.status().finished()) return false;
   return assignment_ && assignment_->tick() >= fleet_.tick();
 }
 

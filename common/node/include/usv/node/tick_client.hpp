@@ -59,6 +59,11 @@ struct TickClientOptions {
   /// Lock-step: a tick is complete only once the own vessel's assignment of that tick is
   /// here too (agents); bridges that steer by themselves set false.
   bool wait_for_assignment = false;
+  /// Lock-step: readers of the own commands that must have matched before the first answer
+  /// (later ones only need the world's): the world's, plus the recorder's when one records
+  /// the run (usv_agent --expect-recorder). Commands are volatile, so a reader matched after
+  /// the first answers never gets them, and run.db would miss a vessel's first ticks.
+  std::size_t first_answer_readers = 1;
   /// Subscribe to the obstacle map (waitForMap).
   bool want_map = false;
   /// Fleet states and assignments stamped later than this are refused (lastPossibleTick);
@@ -153,7 +158,7 @@ class TickClient {
   void adoptAssignment(const msg::Assignment& a);
   void takeMaps();
   bool worldWriterGone();
-  bool complete(std::uint64_t min_tick) const;
+  bool complete(std::uint64_t min_tick);
   void keepAlive();
   std::optional<TickWait> endOfRun() const;
 
@@ -170,7 +175,8 @@ class TickClient {
   /// every_tick: fleet states taken but not yet returned, in tick order.
   std::deque<msg::FleetState> queued_fleet_;
   bool nextQueued(std::uint64_t min_tick);
-  bool fresh_fleet_ = false;  // real time: a fleet state not yet returned by waitForTick
+  bool fresh_fleet_ = false;                   // real time: a fleet state not yet returned by waitForTick
+  bool first_answer_readers_matched_ = false;  // TickClientOptions::first_answer_readers, once
   std::optional<dds::WriterId> world_writer_;
   bool world_seen_ = false;
   std::uint64_t foreign_fleet_samples_ = 0;
