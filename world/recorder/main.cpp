@@ -179,7 +179,15 @@ class Recorder {
     if (std::is_same_v<Topic, dds::VesselCommandTopic> && participant.secure()) {
       reader_options.partition = dds::kAllVesselCommandPartitions;
     }
-    channel.reader = std::make_unique<dds::Subscriber<Topic>>(participant, options_.fleet_size, reader_options);
+    // Only the run status wakes the loop: the world writes it last in each tick, so one drain
+    // a tick takes that tick's samples, where a wake-up per sample (about 12 a tick at 3
+    // vessels) made the recorder most of a core's context switches. Matches and liveliness
+    // changes still wake it; the queues hold what waits.
+    typename dds::Subscriber<Topic>::WakeFor wake_for;
+    if constexpr (!std::is_same_v<Topic, dds::RunStatusTopic>)
+      wake_for = [](const typename Topic::Type&) { return false; };
+    channel.reader =
+        std::make_unique<dds::Subscriber<Topic>>(participant, options_.fleet_size, reader_options, std::move(wake_for));
   }
 
   template <class Sample>
