@@ -73,7 +73,7 @@ fdds::DataWriterQos writerQos(detail::ParticipantCore& core, const std::string& 
                                                              static_cast<uint32_t>(period_ns % 1'000'000'000));
       // A sample is not sent again on a NACK within one period of its sending: Fast DDS then
       // runs each reader's suppression timer once a period, not after every write (on the
-      // event thread, beside the tick): 3 vessels 12 %, 12 vessels 10 % faster. Above 20
+      // event thread, beside the tick): 3 vessels 12-20 %, 12 vessels 9 % faster. Above 20
       // vessels (the profile's period) it stays off: 48 vessels were 5 % slower with it.
       times.nackSupressionDuration = times.heartbeatPeriod;
     }
@@ -81,6 +81,15 @@ fdds::DataWriterQos writerQos(detail::ParticipantCore& core, const std::string& 
     qos.history().depth = std::max(qos.history().depth, kRealTimeWriterDepth);
   }
   apply(sizeResources(keyed, fleet_size, qos.history(), qos.resource_limits()), qos.resource_limits());
+  if (core.options().lossless_writers && carries_ticks) {
+    // The history fills with the first losslessDepth writes and keeps its samples; grown a
+    // sample at a time (each payload at the type's bound), the first 128 ticks of 3 vessels
+    // took 0.74 ms instead of 0.55. kLosslessDepth samples at start (2.4 MB for the fleet
+    // state, whose bound is 256 vessels) cover a single instance of a small fleet.
+    qos.resource_limits().allocated_samples =
+        std::max(qos.resource_limits().allocated_samples,
+                 std::min(qos.resource_limits().max_samples, static_cast<int32_t>(kLosslessDepth)));
+  }
   // Writer-side content filtering (the world's and the recorder's vessel-id filters on
   // commands): one filter per reader.
   if (keyed) {
