@@ -175,6 +175,8 @@ TEST(QosContract, LockStepWritersKeepEverySampleUntilAcknowledged) {
   EXPECT_EQ(nanoseconds(small_fleet.native().get_qos().reliable_writer_qos().times.nackSupressionDuration), 15'000'000);
   // Its whole history allocated at the start, not a sample at a time in the first ticks.
   EXPECT_EQ(small_fleet.native().get_qos().resource_limits().allocated_samples, dds::kLosslessDepth);
+  dds::Publisher<dds::PlannedPathTopic> paths(participant, 3);  // 32 kB samples, not every tick: grown on demand
+  EXPECT_LT(paths.native().get_qos().resource_limits().allocated_samples, dds::kLosslessDepth);
   dds::Publisher<dds::FleetStateTopic> large_fleet(participant, 48);
   EXPECT_EQ(nanoseconds(large_fleet.native().get_qos().reliable_writer_qos().times.heartbeatPeriod), 100'000'000);
   EXPECT_EQ(nanoseconds(large_fleet.native().get_qos().reliable_writer_qos().times.nackSupressionDuration), 0);

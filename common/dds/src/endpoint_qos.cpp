@@ -55,7 +55,7 @@ ResourceSizing sizeResources(bool keyed, std::size_t fleet_size, const fdds::His
 }
 
 fdds::DataWriterQos writerQos(detail::ParticipantCore& core, const std::string& profile, bool keyed,
-                              std::size_t fleet_size) {
+                              std::size_t fleet_size, bool every_tick) {
   fdds::DataWriterQos qos;
   if (core.publisher().get_datawriter_qos_from_profile(profile, qos) != ReturnCode_t::RETCODE_OK) {
     throw DdsError("data writer profile '" + profile + "' is not defined (loaded from '" +
@@ -81,7 +81,7 @@ fdds::DataWriterQos writerQos(detail::ParticipantCore& core, const std::string& 
     qos.history().depth = std::max(qos.history().depth, kRealTimeWriterDepth);
   }
   apply(sizeResources(keyed, fleet_size, qos.history(), qos.resource_limits()), qos.resource_limits());
-  if (core.options().lossless_writers && carries_ticks) {
+  if (core.options().lossless_writers && carries_ticks && every_tick) {
     // The history fills with the first losslessDepth writes and keeps its samples; grown a
     // sample at a time (each payload at the type's bound), the first 128 ticks of 3 vessels
     // took 0.74 ms instead of 0.55. kLosslessDepth samples at start (2.4 MB for the fleet

@@ -37,10 +37,11 @@ ResourceSizing sizeResources(bool keyed, std::size_t fleet_size,
 
 /// Writer QoS of the named profile with resource limits sized for the fleet; with the
 /// participant's lossless_writers, KEEP_ALL of depth losslessDepth(fleet_size) for every topic that
-/// carries ticks (all but the obstacle map).
+/// carries ticks (all but the obstacle map), its first kLosslessDepth samples allocated at the
+/// start when `every_tick` (a topic written each tick).
 /// Throws DdsError when the profile does not exist.
 eprosima::fastdds::dds::DataWriterQos writerQos(detail::ParticipantCore& core, const std::string& profile, bool keyed,
-                                                std::size_t fleet_size);
+                                                std::size_t fleet_size, bool every_tick = true);
 
 /// Reader QoS of the named profile with resource limits sized for the fleet; with
 /// keep_every_sample, KEEP_ALL of depth kLosslessReaderDepth instead of the profile's history.

@@ -90,7 +90,7 @@ class Publisher {
             const std::string& partition = {})
       : core_(participant.core()), monitor_(std::make_unique<detail::WriterMonitor>(std::move(wake))) {
     auto& topic = core_->topic(Topic::kName, &makeType);
-    auto qos = writerQos(*core_, Topic::kWriterProfile, Topic::kKeyed, fleet_size);
+    auto qos = writerQos(*core_, Topic::kWriterProfile, Topic::kKeyed, fleet_size, Topic::kEveryTick);
     // Fast DDS 2.9 endpoint partitions: the "partitions" property (';'-separated), checked
     // by access control like the publisher's partition QoS.
     if (!partition.empty()) qos.properties().properties().emplace_back("partitions", partition);

@@ -33,6 +33,9 @@ struct TopicBase {
   using Type = Msg;
   using PubSubType = TypeSupport;
   static constexpr bool kKeyed = Keyed;
+  /// Written every tick of a lock-step run: its lossless writer allocates its history at the
+  /// start (writerQos).
+  static constexpr bool kEveryTick = true;
 };
 }  // namespace detail
 
@@ -79,6 +82,7 @@ struct VesselCommandTopic : detail::TopicBase<msg::VesselCommand, msg::VesselCom
 /// usv/planned_path: agent -> viewers, one instance per vessel, on re-planning.
 struct PlannedPathTopic : detail::TopicBase<msg::PlannedPath, msg::PlannedPathPubSubType, true> {
   static constexpr const char* kName = "usv/planned_path";
+  static constexpr bool kEveryTick = false;  // a 32 kB bound, written on re-planning
   static constexpr const char* kWriterProfile = profiles::kStateWriter;
   static constexpr const char* kReaderProfile = profiles::kStateReader;
   static InstanceKey keyOf(const Type& sample) { return sample.vessel_id(); }
