@@ -154,16 +154,30 @@ TEST(TickClientTrust, AssignmentsComeFromTheCoordinatorInChargeThenFromItsSucces
   EXPECT_EQ(client.coordinatorChanges(), 1u);
 }
 
-TEST(TickClientTrust, AFleetAssignmentWithoutTheOwnEntryOrWithATornOneGivesNoAssignment) {
+/// A world, its coordinator and an agent's client (no map) that has taken tick 0.
+struct AgentPastTickZero {
   World world;
-  Coordinator coordinator("coordinator");
-  dds::Participant agent(localhostOptions(), "agent");
-  node::TickClientOptions options = agentOptions();
-  options.want_map = false;
-  node::TickClient client(agent, options);
-  ASSERT_TRUE(world.fleet_states.write(fleet(0)));
-  ASSERT_TRUE(coordinator.assignments.write(assignment(0, 1)));
-  ASSERT_EQ(client.waitForTick(0), node::TickWait::kReady);
+  Coordinator coordinator{"coordinator"};
+  dds::Participant agent{localhostOptions(), "agent"};
+  node::TickClient client{agent, withoutMap(agentOptions())};
+
+  static node::TickClientOptions withoutMap(node::TickClientOptions options) {
+    options.want_map = false;
+    return options;
+  }
+  /// False (and a test failure) when tick 0 could not be written or taken.
+  bool takeTickZero() {
+    return world.fleet_states.write(fleet(0)) && coordinator.assignments.write(assignment(0, 1)) &&
+           client.waitForTick(0) == node::TickWait::kReady;
+  }
+};
+
+TEST(TickClientTrust, AFleetAssignmentWithoutTheOwnEntryOrWithATornOneGivesNoAssignment) {
+  AgentPastTickZero run;
+  ASSERT_TRUE(run.takeTickZero());
+  World& world = run.world;
+  Coordinator& coordinator = run.coordinator;
+  node::TickClient& client = run.client;
 
   // Tick 1: the first sample has no entry for vessel 1, the second one stamped tick 0
   // inside a sample of tick 1; neither completes tick 1, the third does.
@@ -187,22 +201,15 @@ TEST(TickClientTrust, AFleetAssignmentWithoutTheOwnEntryOrWithATornOneGivesNoAss
 /// The final status is answered by nobody, even when the coordinator's assignment of that
 /// tick is already in: the agent sees the end (no command for the last tick in any run).
 TEST(TickClientTrust, AnAgentDoesNotAnswerTheFinalTickEvenWithItsAssignment) {
-  World world;
-  Coordinator coordinator("coordinator");
-  dds::Participant agent(localhostOptions(), "agent");
-  node::TickClientOptions options = agentOptions();
-  options.want_map = false;
-  node::TickClient client(agent, options);
-  ASSERT_TRUE(world.fleet_states.write(fleet(0)));
-  ASSERT_TRUE(coordinator.assignments.write(assignment(0, 1)));
-  ASSERT_EQ(client.waitForTick(0), node::TickWait::kReady);
+  AgentPastTickZero run;
+  ASSERT_TRUE(run.takeTickZero());
   msg::FleetState last = fleet(1);
   last.status().finished(true);
-  ASSERT_TRUE(world.fleet_states.write(last));
-  ASSERT_TRUE(coordinator.assignments.write(assignment(1, 2)));
-  ASSERT_TRUE(world.fleet_states.waitForAcknowledgments(kMatchTimeout));
-  ASSERT_TRUE(coordinator.assignments.waitForAcknowledgments(kMatchTimeout));
-  EXPECT_EQ(client.waitForTick(1), node::TickWait::kFinished);
+  ASSERT_TRUE(run.world.fleet_states.write(last));
+  ASSERT_TRUE(run.coordinator.assignments.write(assignment(1, 2)));
+  ASSERT_TRUE(run.world.fleet_states.waitForAcknowledgments(kMatchTimeout));
+  ASSERT_TRUE(run.coordinator.assignments.waitForAcknowledgments(kMatchTimeout));
+  EXPECT_EQ(run.client.waitForTick(1), node::TickWait::kFinished);
 }
 
 TEST(TickClientTrust, FleetStatesBeyondTheLastTickOrStampedInconsistentlyAreRefused) {

@@ -518,18 +518,23 @@ TEST(VesselGuidance, CommandsStayWithinTheScenariosLimits) {
   EXPECT_TRUE(yaw_at_limit);
 }
 
-TEST(VesselGuidance, ReachesAStillPointInFreeWater) {
-  const scenario::Scenario s = openWaterScenario();
+/// 90 s of an agent steering to a still point 250 m abeam to port (a turn, then a run north),
+/// its hull moved by the scenario's vessel model in the scenario's current; the final state.
+dynamics::VesselState sailToStillPointAbeam(const scenario::Scenario& s, geom::Vec2 point) {
   VesselGuidance guidance(s, agentsMapOf(s));
-  const geom::Vec2 point{0, 250};  // abeam to port: a turn, then a run north
   dynamics::VesselState own = stateAt({0, 0}, 0.0);
   const double dt = s.simulation.step_s;
-  double time_s = 0.0;
-  for (; time_s < 90.0; time_s += dt) {
+  for (double time_s = 0.0; time_s < 90.0; time_s += dt) {
     const guidance::FollowerOutput out =
         guidance.steer(1, own, time_s, stillPointAt(1, point), openWaterFleet(s, own, time_s));
-    own = dynamics::step(own, out.command, s.vessel_limits, dt);
+    own = dynamics::stepInCurrent(own, out.command, s.vessel_limits, dt, s.environment.current);
   }
+  return own;
+}
+
+TEST(VesselGuidance, ReachesAStillPointInFreeWater) {
+  const geom::Vec2 point{0, 250};
+  const dynamics::VesselState own = sailToStillPointAbeam(openWaterScenario(), point);
   EXPECT_LT(geom::distance(own.position_m, point), 1.0);
   EXPECT_LT(own.surge_mps, 0.5);  // holding the still point, not sailing past it
 }
@@ -537,17 +542,9 @@ TEST(VesselGuidance, ReachesAStillPointInFreeWater) {
 TEST(VesselGuidance, HoldsAStillPointOverGroundInACrossCurrent) {
   // The fleet state carries velocities through the water; the follower adds the current and
   // steers the crab angle: in 1.5 m/s flowing east the hull still settles on the point.
-  const scenario::Scenario s = openWaterScenario("environment:\n  current: {speed_mps: 1.5, direction_deg: 90}\n");
-  VesselGuidance guidance(s, agentsMapOf(s));
   const geom::Vec2 point{0, 250};
-  dynamics::VesselState own = stateAt({0, 0}, 0.0);
-  const double dt = s.simulation.step_s;
-  double time_s = 0.0;
-  for (; time_s < 90.0; time_s += dt) {
-    const guidance::FollowerOutput out =
-        guidance.steer(1, own, time_s, stillPointAt(1, point), openWaterFleet(s, own, time_s));
-    own = dynamics::stepInCurrent(own, out.command, s.vessel_limits, dt, s.environment.current);
-  }
+  const dynamics::VesselState own =
+      sailToStillPointAbeam(openWaterScenario("environment:\n  current: {speed_mps: 1.5, direction_deg: 90}\n"), point);
   EXPECT_LT(geom::distance(own.position_m, point), 1.0);
 }
 
