@@ -30,9 +30,11 @@ read -r -t 60 -u "$reader_out" line || fail "usv_cyclone_reader did not start: $
 # Then the bridge, before the run's Fast DDS participants: a Fast DDS participant that
 # starts within ~0.1 s before a Cyclone one was seen to be discovered by it only 1.5-11 s
 # later (docs/cyclone.md), and the recorder or the reader then missed the first ticks. The
-# bridge answers only once the world and the recorder have matched its command writer.
+# bridge answers only once the world, the recorder and the Cyclone reader (which reads
+# commands too) have matched its command writer: with 2, the world and the Cyclone reader
+# sufficed, and in one CI run the recorder had vessel 2's commands from tick 499 on only.
 exec {bridge_out}< <(exec "$bin_dir/usv_cyclone_bridge" --id 2 --domain "$domain" --max-surge 15 --max-wall-s 420 \
-  --command-readers 2 2>"$scratch/bridge.err")
+  --command-readers 3 2>"$scratch/bridge.err")
 bridge=$!
 kill_at_exit "$bridge"
 read -r -t 60 -u "$bridge_out" line || fail "usv_cyclone_bridge did not start: $(tail -3 "$scratch/bridge.err")"
