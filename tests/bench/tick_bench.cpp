@@ -76,17 +76,7 @@ struct CaseResult {
 
 msg::FleetState fleetMessage(const usv::sim::WorldSimulator& world, const usv::scenario::Scenario& scenario) {
   msg::FleetState fleet;
-  const std::uint64_t tick = world.tick();
-  const std::int64_t time_ns = world.simTime_ns();
-  for (const usv::sim::SimVessel& v : world.vessels())
-    fleet.vessels().push_back(usv::node::toMessage(v, tick, time_ns));
-  fleet.target(
-      usv::node::targetToMessage(world.target(), scenario.target.behaviour, world.targetEvading(), tick, time_ns));
-  fleet.status().tick(tick);
-  fleet.status().sim_time_ns(time_ns);
-  fleet.status().outcome(usv::node::toMessage(world.outcome()));
-  fleet.tick(tick);
-  fleet.sim_time_ns(time_ns);
+  usv::node::fillFleetState(world, scenario.target.behaviour, false, fleet);
   return fleet;
 }
 

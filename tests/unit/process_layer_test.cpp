@@ -30,19 +30,10 @@ namespace {
 
 std::string defaultScenarioFile() { return std::string(USV_SOURCE_DIR) + "/deploy/scenarios/default.yaml"; }
 
-/// The world's usv/fleet_state of its current tick: the fields the coordinator and the
-/// agents read, filled as the world process fills them (world/simulator/world_node.cpp).
+/// The world's usv/fleet_state of its current tick, built as the world process builds it.
 msg::FleetState fleetStateOf(const sim::WorldSimulator& world, const scenario::Scenario& scenario) {
   msg::FleetState fleet;
-  const std::uint64_t tick = world.tick();
-  const std::int64_t time_ns = world.simTime_ns();
-  fleet.tick(tick);
-  fleet.sim_time_ns(time_ns);
-  for (const sim::SimVessel& v : world.vessels()) fleet.vessels().push_back(node::toMessage(v, tick, time_ns));
-  fleet.target(node::targetToMessage(world.target(), scenario.target.behaviour, world.targetEvading(), tick, time_ns));
-  fleet.status().tick(tick);
-  fleet.status().sim_time_ns(time_ns);
-  fleet.status().outcome(node::toMessage(world.outcome()));
+  node::fillFleetState(world, scenario.target.behaviour, false, fleet);
   return fleet;
 }
 

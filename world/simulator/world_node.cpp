@@ -180,33 +180,14 @@ double WorldNode::wallSeconds() const { return steadySeconds() - start_wall_s_; 
 void WorldNode::publishMap() { obstacle_map_.write(dds::toMessage(node::obstacleMapOf(scenario_))); }
 
 void WorldNode::publishTick(bool finished) {
-  const std::uint64_t tick = world_.tick();
-  const std::int64_t time_ns = world_.simTime_ns();
-  std::vector<msg::VesselState>& vessels = fleet_message_.vessels();
-  vessels.clear();
-  for (const sim::SimVessel& v : world_.vessels()) vessels.push_back(node::toMessage(v, tick, time_ns));
-  fleet_message_.target(
-      node::targetToMessage(world_.target(), scenario_.target.behaviour, world_.targetEvading(), tick, time_ns));
-  msg::RunStatus& status = fleet_message_.status();
-  status.sim_time_ns(time_ns);
-  status.tick(tick);
-  status.outcome(node::toMessage(world_.outcome()));
-  status.capture_time_s(world_.captureTime_s().value_or(-1.0));
-  status.collisions(static_cast<std::uint32_t>(world_.collisions().size()));
-  status.active_vessels(static_cast<std::uint16_t>(world_.countWithStatus(sim::VesselStatus::kActive)));
-  status.lost_vessels(static_cast<std::uint16_t>(world_.countWithStatus(sim::VesselStatus::kLost)));
-  status.rejected_commands(world_.rejectedCommands());
-  status.min_vessel_target_distance_m(world_.currentMinTargetDistance_m());
-  status.finished(finished);
-  fleet_message_.tick(tick);
-  fleet_message_.sim_time_ns(time_ns);
+  node::fillFleetState(world_, scenario_.target.behaviour, finished, fleet_message_);
   // The fleet state first: the coordinator and the agents wait for it (the lock-step chain),
   // while the per-vessel topics' readers (the recorder, bridges, tools) are not on it. The
   // run status stays last: the recorder ends on the finished one, once it has the rest.
   fleet_states_.write(fleet_message_);
-  for (const msg::VesselState& v : vessels) vessel_states_.write(v);
+  for (const msg::VesselState& v : fleet_message_.vessels()) vessel_states_.write(v);
   target_states_.write(fleet_message_.target());
-  run_statuses_.write(status);
+  run_statuses_.write(fleet_message_.status());
 }
 
 void WorldNode::takeCommands() {

@@ -53,6 +53,29 @@ msg::VesselState toMessage(const sim::SimVessel& vessel, std::uint64_t tick, std
 
 dynamics::VesselState vesselStateFromMessage(const msg::VesselState& m) { return motionOf(m); }
 
+void fillFleetState(const sim::WorldSimulator& world, scenario::TargetBehaviour behaviour, bool finished,
+                    msg::FleetState& fleet) {
+  const std::uint64_t tick = world.tick();
+  const std::int64_t time_ns = world.simTime_ns();
+  std::vector<msg::VesselState>& vessels = fleet.vessels();
+  vessels.clear();
+  for (const sim::SimVessel& v : world.vessels()) vessels.push_back(toMessage(v, tick, time_ns));
+  fleet.target(targetToMessage(world.target(), behaviour, world.targetEvading(), tick, time_ns));
+  msg::RunStatus& status = fleet.status();
+  status.sim_time_ns(time_ns);
+  status.tick(tick);
+  status.outcome(toMessage(world.outcome()));
+  status.capture_time_s(world.captureTime_s().value_or(-1.0));
+  status.collisions(static_cast<std::uint32_t>(world.collisions().size()));
+  status.active_vessels(static_cast<std::uint16_t>(world.countWithStatus(sim::VesselStatus::kActive)));
+  status.lost_vessels(static_cast<std::uint16_t>(world.countWithStatus(sim::VesselStatus::kLost)));
+  status.rejected_commands(world.rejectedCommands());
+  status.min_vessel_target_distance_m(world.currentMinTargetDistance_m());
+  status.finished(finished);
+  fleet.tick(tick);
+  fleet.sim_time_ns(time_ns);
+}
+
 msg::TargetState targetToMessage(const dynamics::VesselState& target, scenario::TargetBehaviour behaviour, bool evading,
                                  std::uint64_t tick, std::int64_t sim_time_ns) {
   msg::TargetState m;

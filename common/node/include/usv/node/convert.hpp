@@ -32,6 +32,10 @@ msg::Assignment toMessage(const hunt::SlotAssignment& assignment, hunt::Phase ph
                           std::uint64_t tick);
 
 msg::RunOutcome toMessage(sim::Outcome outcome);
+/// The world's usv/fleet_state of its current tick, every field as the world process
+/// publishes it (docs/topics.md), written into `fleet`, whose vessel list is reused.
+void fillFleetState(const sim::WorldSimulator& world, scenario::TargetBehaviour behaviour, bool finished,
+                    msg::FleetState& fleet);
 /// The content of usv/obstacle_map the world publishes for a scenario.
 dds::ObstacleMapData obstacleMapOf(const scenario::Scenario& scenario);
 const char* outcomeName(msg::RunOutcome outcome);
