@@ -1,6 +1,6 @@
-#include <algorithm>
 #include "usv/dds/options.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdlib>
 #include <stdexcept>
