@@ -90,7 +90,11 @@ checks = {
     "bridge answered every tick": bridge["commands_sent"] == ticks and bridge["failed_writes"] == 0,
     "bridge refused nothing": bridge["foreign_fleet_samples"] + bridge["implausible_fleet_samples"]
                               + bridge["refused_assignments"] == 0,
-    "run.db has vessel 2's command of every tick": tuple(answered) == (ticks, 0, ticks - 1),
+    # From the recorder's first one on, without a gap: the Fast DDS recorder may match the
+    # Cyclone writer on its side after the bridge saw it matched (docs/cyclone.md), and a
+    # volatile command sent before that never reaches it. The world had every one (above).
+    "run.db has vessel 2's commands from its first to the last tick":
+        answered[0] == answered[2] - answered[1] + 1 and answered[2] == ticks - 1,
     # The reader: nothing lost, every sample equal to run.db, every tick of the states.
     "reader finished": reader["ended"] == "finished",
     "reader lost nothing": sum(reader["lost"].values()) + sum(reader["rejected"].values()) == 0,
