@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <fstream>
+#include <initializer_list>
 #include <memory>
 #include <mutex>
 #include <sstream>
@@ -202,6 +203,23 @@ void expectNoDeadlineNorLease(const Qos& qos) {
   EXPECT_EQ(qos.deadline().period, eprosima::fastrtps::c_TimeInfinite);
 }
 
+/// One command for `vessel_id` at `tick` from `writer` arrives at each reader, once.
+void expectOneCommandReaches(dds::Publisher<dds::VesselCommandTopic>& writer,
+                             std::initializer_list<dds::Subscriber<dds::VesselCommandTopic>*> readers,
+                             std::uint16_t vessel_id, std::uint64_t tick) {
+  msg::VesselCommand command;
+  command.vessel_id(vessel_id);
+  command.tick(tick);
+  ASSERT_TRUE(writer.write(command));
+  for (auto* reader : readers) {
+    ASSERT_TRUE(reader->waitForData(kDataTimeout));
+    const auto received = reader->takeAll();
+    ASSERT_EQ(received.size(), 1u);
+    EXPECT_EQ(received.front().tick(), tick);
+    EXPECT_EQ(received.front().vessel_id(), vessel_id);
+  }
+}
+
 TEST(QosContract, LockStepCommandReadersRequestNoLeaseNorDeadlineAndMatchTheProfilesWriters) {
   dds::Participant world(lockStepOptions(), "world");
   dds::Participant agent(localhostOptions(), "agent");  // the contract's writer, as a bridge offers it
@@ -215,14 +233,7 @@ TEST(QosContract, LockStepCommandReadersRequestNoLeaseNorDeadlineAndMatchTheProf
   EXPECT_EQ(writer.native().get_qos().liveliness().kind, fdds::MANUAL_BY_TOPIC_LIVELINESS_QOS);
   ASSERT_TRUE(writer.waitForMatched(1, kMatchTimeout));
   ASSERT_TRUE(commands.waitForMatched(1, kMatchTimeout));
-  msg::VesselCommand command;
-  command.vessel_id(2);
-  command.tick(7);
-  ASSERT_TRUE(writer.write(command));
-  ASSERT_TRUE(commands.waitForData(kDataTimeout));
-  const auto received = commands.takeAll();
-  ASSERT_EQ(received.size(), 1u);
-  EXPECT_EQ(received.front().tick(), 7u);
+  expectOneCommandReaches(writer, {&commands}, 2, 7);
 }
 
 TEST(QosContract, LockStepCommandWritersOfferNoLeaseNorDeadlineAndReachLockStepReadersAndObservers) {
@@ -244,16 +255,7 @@ TEST(QosContract, LockStepCommandWritersOfferNoLeaseNorDeadlineAndReachLockStepR
   ASSERT_TRUE(writer.waitForMatched(2, kMatchTimeout));
   ASSERT_TRUE(commands.waitForMatched(1, kMatchTimeout));
   ASSERT_TRUE(echo.waitForMatched(1, kMatchTimeout));
-  msg::VesselCommand command;
-  command.vessel_id(3);
-  command.tick(9);
-  ASSERT_TRUE(writer.write(command));
-  for (auto* reader : {&commands, &echo}) {
-    ASSERT_TRUE(reader->waitForData(kDataTimeout));
-    const auto received = reader->takeAll();
-    ASSERT_EQ(received.size(), 1u);
-    EXPECT_EQ(received.front().tick(), 9u);
-  }
+  expectOneCommandReaches(writer, {&commands, &echo}, 3, 9);
   EXPECT_EQ(writer.matchedSubscribers(), 2u);  // the world's and the observer's, not the contract's
   EXPECT_EQ(contract.matchedPublishers(), 0u);
 }
