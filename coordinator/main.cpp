@@ -170,6 +170,7 @@ class CoordinatorNode {
         std::make_unique<dds::Subscriber<dds::HuntStatusTopic>>(participant, scenario_.vessels.size(), options);
     primary_assignments_ =
         std::make_unique<dds::Subscriber<dds::AssignmentTopic>>(participant, scenario_.vessels.size(), options);
+    primary_fleet_assignments_ = std::make_unique<dds::Subscriber<dds::FleetAssignmentTopic>>(participant, 1, options);
   }
 
   /// The primary is the participant of the first hunt status received (a standby writes
@@ -188,6 +189,12 @@ class CoordinatorNode {
     for (auto& received : primary_assignments_->takeAllWithWriters()) {
       if (primary_->check(dds::participantOf(received.writer)) != dds::ParticipantBinding::Verdict::kOwner) continue;
       standby_.primaryAssignment(received.sample);
+    }
+    // The primary writes the agents' sample of a tick first: killed before the rest of the
+    // tick, it still gave that tick its assignments.
+    for (auto& received : primary_fleet_assignments_->takeAllWithWriters()) {
+      if (primary_->check(dds::participantOf(received.writer)) != dds::ParticipantBinding::Verdict::kOwner) continue;
+      standby_.primaryFleetAssignment(received.sample.tick(), now);
     }
   }
 
@@ -327,6 +334,7 @@ class CoordinatorNode {
   std::shared_ptr<dds::ParticipantBinding> primary_ = std::make_shared<dds::ParticipantBinding>(false);
   std::unique_ptr<dds::Subscriber<dds::HuntStatusTopic>> primary_status_;
   std::unique_ptr<dds::Subscriber<dds::AssignmentTopic>> primary_assignments_;
+  std::unique_ptr<dds::Subscriber<dds::FleetAssignmentTopic>> primary_fleet_assignments_;
   node::StandbyTracker standby_;
   std::optional<TickOutput> last_output_;
   node::TickClient client_;

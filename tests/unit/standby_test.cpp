@@ -113,6 +113,23 @@ TEST(StandbyTracker, LongestGapSpansTheTakeOver) {
   EXPECT_NE(json.find("\"seamless\": true"), std::string::npos) << json;
 }
 
+TEST(StandbyTracker, APrimaryKilledBetweenItsFleetAssignmentAndItsStatusLeftNoGap) {
+  StandbyTracker t;
+  for (std::uint64_t k = 0; k <= 10; ++k) {
+    t.ownTick(k, statusOf(k), twoVessels(k));
+    t.primaryFleetAssignment(k, 1.0 + 0.05 * static_cast<double>(k));
+    t.primaryStatus(statusOf(k), 1.0 + 0.05 * static_cast<double>(k));
+  }
+  // Tick 11: the agents got their assignments, the world and the standby no hunt status.
+  t.ownTick(11, statusOf(11), twoVessels(11));
+  t.primaryFleetAssignment(11, 1.55);
+  t.ownTick(12, statusOf(12), twoVessels(12));
+  t.tookOver(12, 0.6, 12.0, 11.9, 1e9);
+  t.published(12, 12.0);
+  EXPECT_EQ(t.longestGapTicks(), 1u);
+  EXPECT_TRUE(t.seamless());
+}
+
 TEST(StandbyTracker, AGapOfTicksIsNotSeamless) {
   StandbyTracker t;
   t.ownTick(0, statusOf(0), {});

@@ -63,6 +63,12 @@ void StandbyTracker::primaryAssignment(const msg::Assignment& a) {
   }
 }
 
+void StandbyTracker::primaryFleetAssignment(std::uint64_t tick, double wall_s) {
+  primary_seen_ = true;
+  last_primary_wall_s_ = wall_s;
+  noteCoordinatorTick(tick, wall_s);
+}
+
 void StandbyTracker::compare(bool equal, std::uint64_t tick) {
   if (equal) return;
   ++mismatches_;

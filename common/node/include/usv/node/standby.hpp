@@ -24,6 +24,9 @@ class StandbyTracker {
   /// A sample the primary published, received at wall_s (a steady clock, seconds).
   void primaryStatus(const msg::HuntStatus& status, double wall_s);
   void primaryAssignment(const msg::Assignment& assignment);
+  /// The primary's usv/fleet_assignment of `tick`, what the agents act on: it counts as a
+  /// coordinator tick even when the primary died before its hunt status of that tick.
+  void primaryFleetAssignment(std::uint64_t tick, double wall_s);
 
   bool primarySeen() const { return primary_seen_; }
   /// Take over once the primary that was seen has gone, unless the run is over.
@@ -48,8 +51,8 @@ class StandbyTracker {
   /// Compared ticks/assignments that differed; the first tick that did.
   std::uint64_t mismatches() const { return mismatches_; }
   std::optional<std::uint64_t> firstMismatchTick() const { return first_mismatch_tick_; }
-  /// Longest step between consecutive coordinator ticks (the primary's hunt statuses as
-  /// received, then the standby's own publications), from tick 1 on (tick 0 waits for
+  /// Longest step between consecutive coordinator ticks (the primary's hunt statuses and
+  /// fleet assignments as received, then the standby's own publications), from tick 1 on (tick 0 waits for
   /// every process to join): in ticks, and in wall seconds.
   std::uint64_t longestGapTicks() const { return longest_gap_ticks_; }
   double longestGapWall_s() const { return longest_gap_wall_s_; }
