@@ -88,8 +88,11 @@ TEST(Interception, TurningTargetIsPredictedOnItsArc) {
 }
 
 TEST(PaperCoordinator, AmbushThenCirclesThenBlock) {
+  // The paper's order of phases, against a route target (one that flees has its plans
+  // chosen by predicted capture time: below).
   hunt::PaperSettings settings;
   settings.bounds = {{-2000, -2000}, {2000, 2000}};
+  settings.target_flees = false;
   hunt::PaperCoordinator coordinator(settings, nullptr);
   // The target runs east; three USVs wait far ahead of it, off its path.
   std::vector<hunt::VesselSnapshot> vessels{{1, {500, 150}}, {2, {500, -150}}, {3, {650, 0}}};
@@ -130,6 +133,7 @@ TEST(PaperCoordinator, AmbushThenCirclesThenBlock) {
 hunt::Phase phaseOfAChaseWithBoundaryAt(double boundary_x_m) {
   hunt::PaperSettings settings;
   settings.bounds = {{-2000, -2000}, {boundary_x_m, 2000}};
+  settings.target_flees = false;  // the paper's order of phases
   hunt::PaperCoordinator coordinator(settings, nullptr);
   const std::vector<hunt::VesselSnapshot> vessels{{1, {-200, 60}}, {2, {-200, -60}}, {3, {-250, 0}}};
   hunt::CoordinatorOutput out;
@@ -147,6 +151,7 @@ TEST(PaperCoordinator, ATargetTurningWithinTheMapIsNotHurriedByTheBoundaryAheadO
   // predicted path never leaves the map, so the wide circle has all the time it needs.
   hunt::PaperSettings settings;
   settings.bounds = {{-600, -600}, {300, 600}};
+  settings.target_flees = false;  // the paper's order of phases
   hunt::PaperCoordinator coordinator(settings, nullptr);
   const std::vector<hunt::VesselSnapshot> vessels{{1, {-400, 160}}, {2, {-400, 40}}, {3, {-450, 100}}};
   const double turn_rate = 0.1, speed = 10.0;
@@ -157,6 +162,39 @@ TEST(PaperCoordinator, ATargetTurningWithinTheMapIsNotHurriedByTheBoundaryAheadO
     out = coordinator.update(t, {position, heading, geom::unitVector(heading) * speed}, vessels);
   }
   EXPECT_NE(out.phase, hunt::Phase::kCapture);
+}
+
+// Three USVs wait far ahead of a target that flees east, as in AmbushThenCirclesThenBlock:
+// the chase meets it long before it could reach the vertex of a U laid beyond them, so no
+// U is laid: the chase, on the wide circle, which the USVs ahead reach sooner.
+TEST(PaperCoordinator, AFleeingTargetGetsThePlanOfLeastPredictedCaptureTime) {
+  hunt::PaperSettings settings;
+  settings.bounds = {{-2000, -2000}, {2000, 2000}};
+  hunt::PaperCoordinator coordinator(settings, nullptr);
+  const std::vector<hunt::VesselSnapshot> vessels{{1, {500, 150}}, {2, {500, -150}}, {3, {650, 0}}};
+  hunt::CoordinatorOutput out;
+  for (int i = 0; i < 3; ++i) out = coordinator.update(i * 0.05, {{0.5 * i, 0}, 0.0, {10, 0}}, vessels);
+  EXPECT_EQ(out.phase, hunt::Phase::kEncircle);
+  for (const auto& a : out.assignments) EXPECT_GT(geom::norm(a.point.velocity_mps), 0.0) << "no still U slot";
+}
+
+TEST(PaperCoordinator, AFleeingTargetKeepsTheWideRingThatFormsSoonerThanTheCaptureCircle) {
+  // The USVs already on the wide ring about a fleeing target: the ring holds until it has
+  // settled; the capture circle (24 m further in) would not close sooner.
+  hunt::PaperSettings settings;
+  settings.bounds = {{-2000, -2000}, {2000, 2000}};
+  hunt::PaperCoordinator coordinator(settings, nullptr);
+  const hunt::TargetSnapshot target{{0, 0}, 0.0, {10, 0}};
+  std::vector<hunt::VesselSnapshot> vessels;
+  const auto ring = hunt::circlePoints(target, 3, settings.encircle_radius_m);
+  for (std::uint16_t i = 0; i < 3; ++i) vessels.push_back({static_cast<std::uint16_t>(i + 1), ring[i].position_m});
+  hunt::CoordinatorOutput out = coordinator.update(0.0, target, vessels);
+  ASSERT_EQ(out.phase, hunt::Phase::kEncircle);
+  out = coordinator.update(0.05, target, vessels);
+  EXPECT_EQ(out.phase, hunt::Phase::kEncircle);
+  for (const auto& a : out.assignments) {
+    EXPECT_NEAR(geom::distance(a.point.position_m, target.position_m), settings.encircle_radius_m, 1e-6);
+  }
 }
 
 TEST(Interception, TimeToMeetAMovingSlot) {
@@ -369,8 +407,9 @@ TEST(WayOut, AVesselHeadsOffTheRunWhereItIsFirstWithTheMargin) {
 }
 
 // The target runs north at 13 m/s, 600 m from the east edge (its nearest way out, 46 s
-// off) and far from the north edge; the USVs are far behind it: no U, no block, so the
-// wide circle about the target, after ten ticks.
+// off) and far from the north edge; the USVs are far behind it: no U, no block, so a
+// circle about the target after ten ticks (a fleeing target's the capture circle: behind
+// it, the USVs close that sooner than they could form the wide one).
 struct RunningNorthNearTheEastEdge {
   explicit RunningNorthNearTheEastEdge(bool target_flees)
       : settings(settingsFor(target_flees)), coordinator(settings, nullptr) {
@@ -400,7 +439,7 @@ TEST(PaperCoordinator, TheRingClosesTheNearestExitAndItsUsvHeadsOffTheRunThere) 
   hunt::CoordinatorOutput& out = run.out;
   const Vec2& target = run.target;
   const hunt::PaperSettings& settings = run.settings;
-  ASSERT_EQ(out.phase, hunt::Phase::kEncircle);
+  ASSERT_EQ(out.phase, hunt::Phase::kCapture);
   ASSERT_EQ(out.assignments.size(), 3u);
   int still = 0;
   for (const auto& a : out.assignments) {
@@ -412,7 +451,7 @@ TEST(PaperCoordinator, TheRingClosesTheNearestExitAndItsUsvHeadsOffTheRunThere) 
       EXPECT_LT(a.point.position_m.x, 600.0);
       continue;
     }
-    EXPECT_NEAR(geom::norm(offset), settings.encircle_radius_m, 1e-6);
+    EXPECT_NEAR(geom::norm(offset), settings.capture_radius_m, 1e-6);
     const double from_exit = std::abs(geom::angleDifference(geom::headingOf(offset), 0.0));
     EXPECT_NEAR(from_exit, 2.0 * geom::kPi / 3.0, 1e-6) << "the ring's other points, 120 degrees from the exit";
   }

@@ -208,11 +208,16 @@ std::vector<VirtualPoint> PaperCoordinator::slotsFor(double now_s, const TargetS
       if (outside != path.begin()) path.erase(outside, path.end());
       layAmbush(target, vessels, path);
       intercepting_ = false;
-      if (!ambush_feasible_) {
-        // Behind: the plan of least predicted capture time; the chase is ENCIRCLE.
+      // Behind, or against a target that flees: the plan of least predicted capture time, the
+      // U's being when the target reaches its vertex; the chase is ENCIRCLE. A route target
+      // keeps to its route whatever it sees, and the paper lays the U across it whenever it can.
+      if (!ambush_feasible_ || settings_.target_flees) {
         intercept_ =
             planInterception(positionsOf(vessels), target, path, to_boundary_s, settings_.v_ship_mps,
                              settings_.capture_radius_m, settings_.intercept_margin_s, settings_.intercept_block_gain);
+        if (ambush_feasible_ && intercept_.capture_s < u_vertex_time_s_) ambush_feasible_ = false;
+      }
+      if (!ambush_feasible_) {
         intercept_target_m_ = target.position_m;
         intercepting_ = intercept_.blockers > 0;
         if (intercepting_) return interceptSlots(target);
@@ -429,6 +434,15 @@ double PaperCoordinator::slowestToRing(const std::vector<VesselSnapshot>& vessel
   return slowest_s;
 }
 
+bool PaperCoordinator::captureCircleSooner(const TargetSnapshot& target, const std::vector<VesselSnapshot>& vessels,
+                                           const std::vector<VirtualPoint>& ring) const {
+  if (!settings_.target_flees) return false;
+  const std::vector<VirtualPoint> circle =
+      circleOnWater(steadied(target), static_cast<int>(vessels.size()), settings_.capture_radius_m,
+                    settings_.capture_radius_m + settings_.ring_tolerance_m);
+  return slowestToRing(vessels, circle) < slowestToRing(vessels, ring);
+}
+
 bool PaperCoordinator::timeToFormRing(const std::vector<VesselSnapshot>& vessels,
                                       const std::vector<VirtualPoint>& slots, double target_at_boundary_s) const {
   return slowestToRing(vessels, slots) + settings_.ring_margin_s < target_at_boundary_s;
@@ -491,6 +505,7 @@ void PaperCoordinator::layAmbush(const TargetSnapshot& target, const std::vector
     if (assignmentCost(lateness, solveAssignment(lateness)) > 0.0) continue;
     ambush_feasible_ = true;
     u_vertex_ = p.position_m;
+    u_vertex_time_s_ = p.time_s;
     u_frame_ = frame;
     u_slots_ = slots;
     u_entry_y_ = -1e300;
@@ -595,7 +610,8 @@ CoordinatorOutput PaperCoordinator::update(double now_s, const TargetSnapshot& t
       // Beside land the slots may lie off the circle: on them counts as on it.
       if (settled(everyoneOnCircle(target, vessels, settings_.encircle_radius_m) ||
                   everyoneWithin(vessels, slots, settings_.ring_tolerance_m)) ||
-          for_the_boundary || !timeToFormRing(vessels, slots, predictedTimeToBoundary())) {
+          for_the_boundary || !timeToFormRing(vessels, slots, predictedTimeToBoundary()) ||
+          captureCircleSooner(target, vessels, slots)) {
         // Same slot angles on the smaller circle: the assignment carries over.
         enter(Phase::kCapture, now_s);
         slots = slotsFor(now_s, target, vessels);

@@ -149,6 +149,10 @@ class PaperCoordinator final : public HuntStrategy {
                       double tolerance_m) const;
   /// The longest of the vessels' times to their slots (interceptTime), s.
   double slowestToRing(const std::vector<VesselSnapshot>& vessels, const std::vector<VirtualPoint>& slots) const;
+  /// A fleeing target: the capture circle (same slot angles) closes sooner than the wide
+  /// ring forms, so the ring only delays the capture (it holds nothing the target sees).
+  bool captureCircleSooner(const TargetSnapshot& target, const std::vector<VesselSnapshot>& vessels,
+                           const std::vector<VirtualPoint>& ring) const;
   /// Every vessel can be on its slot of the wide circle ring_margin_s before the target
   /// reaches the boundary.
   bool timeToFormRing(const std::vector<VesselSnapshot>& vessels, const std::vector<VirtualPoint>& slots,
@@ -175,10 +179,11 @@ class PaperCoordinator final : public HuntStrategy {
   std::vector<VirtualPoint> u_slots_;
   double u_planned_s_ = -1e300;
   geom::Vec2 u_vertex_;
-  TargetFrame u_frame_;          // the frame the U was laid in
-  double u_entry_y_ = 0.0;       // local y of the U's outermost slots
-  bool ambush_feasible_ = true;  // every USV can be on the predicted path before the target
-  bool intercepting_ = false;    // PRE_FORM holds an interception plan, not the U
+  double u_vertex_time_s_ = 0.0;  // when the target reaches the vertex, s from the laying
+  TargetFrame u_frame_;           // the frame the U was laid in
+  double u_entry_y_ = 0.0;        // local y of the U's outermost slots
+  bool ambush_feasible_ = true;   // every USV can be on the predicted path before the target
+  bool intercepting_ = false;     // PRE_FORM holds an interception plan, not the U
   InterceptPlan intercept_;
   geom::Vec2 intercept_target_m_;  // where the target was when the plan was made
   /// The plan's slots now: the chasers' offsets carried along with the target.
