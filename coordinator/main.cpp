@@ -82,9 +82,9 @@ class CoordinatorNode {
   int run() {
     if (expected_readers_.agents > 0 || expected_readers_.recorder) {
       const std::size_t recorder = expected_readers_.recorder ? 1 : 0;
-      // Agents read usv/fleet_assignment, the recorder usv/assignment; the world and the
-      // recorder usv/hunt_status.
-      waitForReaders(expected_readers_.agents, recorder, 1 + recorder, scenario_.simulation.startup_timeout_s);
+      // Agents and the recorder read usv/fleet_assignment; the world and the recorder
+      // usv/hunt_status.
+      waitForReaders(expected_readers_.agents + recorder, 0, 1 + recorder, scenario_.simulation.startup_timeout_s);
     }
     std::uint64_t next_tick = 0;
     std::uint64_t ticks = 0;

@@ -54,8 +54,9 @@ detail = meta["refused_by_topic"]
 # Each forged topic is refused at least once. How many of the same-instance forgeries of
 # one topic reach the recorder before the run ends depends on timing, so no total here.
 assert refused >= 6, (refused, detail)
-for topic in ("usv/run_status", "usv/target_state", "usv/vessel_state", "usv/obstacle_map",
-              "usv/vessel_command", "usv/assignment"):
+# The recorder reads the fleet state and the fleet assignment in place of the per-vessel
+# states, the target state, the run status and the keyed assignments (docs/recording.md).
+for topic in ("usv/fleet_state", "usv/obstacle_map", "usv/vessel_command", "usv/fleet_assignment"):
     assert topic in detail, (topic, detail)
 assert meta["reader_losses"] == "none", meta["reader_losses"]
 # Nothing forged was recorded: no row beyond the world's last tick, no finished status but one.

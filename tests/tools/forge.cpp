@@ -107,16 +107,14 @@ class Forger {
         all = false;
       }
     };
+    // The per-vessel states, the target state, the run status and the keyed assignments
+    // have no reader among run.sh's processes (the recorder takes the fleet samples); their
+    // forgeries are for the tools and bridges that read them.
     wait(maps_, agents + 1, "usv/obstacle_map");         // agents, recorder
-    wait(fleet_states_, agents + 1, "usv/fleet_state");  // agents, coordinator
-    wait(far_fleet_states_, agents + 1, "usv/fleet_state");
-    wait(run_statuses_, 1, "usv/run_status");  // recorder
-    wait(far_run_statuses_, 1, "usv/run_status");
-    wait(target_states_, 1, "usv/target_state");
-    wait(vessel_states_, 1, "usv/vessel_state");
-    wait(commands_, 2, "usv/vessel_command");                                     // world, recorder
-    for (auto& w : assignments_) wait(*w, 1, "usv/assignment");                   // recorder
-    for (auto& w : fleet_assignments_) wait(*w, agents, "usv/fleet_assignment");  // agents
+    wait(fleet_states_, agents + 2, "usv/fleet_state");  // agents, coordinator, recorder
+    wait(far_fleet_states_, agents + 2, "usv/fleet_state");
+    wait(commands_, 2, "usv/vessel_command");                                         // world, recorder
+    for (auto& w : fleet_assignments_) wait(*w, agents + 1, "usv/fleet_assignment");  // agents, recorder
     return all;
   }
 

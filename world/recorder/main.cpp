@@ -50,10 +50,10 @@ enum class Owner {
 };
 template <class Topic>
 constexpr Owner ownerOf() {
-  if constexpr (std::is_same_v<Topic, dds::VesselStateTopic> || std::is_same_v<Topic, dds::TargetStateTopic> ||
-                std::is_same_v<Topic, dds::ObstacleMapTopic> || std::is_same_v<Topic, dds::RunStatusTopic>) {
+  if constexpr (std::is_same_v<Topic, dds::FleetStateTopic> || std::is_same_v<Topic, dds::ObstacleMapTopic>) {
     return Owner::kWorld;
-  } else if constexpr (std::is_same_v<Topic, dds::AssignmentTopic> || std::is_same_v<Topic, dds::HuntStatusTopic>) {
+  } else if constexpr (std::is_same_v<Topic, dds::FleetAssignmentTopic> ||
+                       std::is_same_v<Topic, dds::HuntStatusTopic>) {
     return Owner::kCoordinator;
   } else {
     return Owner::kAnyone;
@@ -115,7 +115,7 @@ class Recorder {
     std::optional<Clock::time_point> finished_at;
     bool world_seen = false;
     bool world_gone = false;
-    auto& status_reader = *std::get<Channel<dds::RunStatusTopic>>(channels_).reader;
+    auto& status_reader = *std::get<Channel<dds::FleetStateTopic>>(channels_).reader;
     while (!cli::stopRequested()) {
       const std::uint64_t seen = wake_->generation();
       drainAll();
@@ -170,7 +170,7 @@ class Recorder {
       reader_options.on_writer_matched = [binding = coordinator_](const dds::WriterId& writer, bool matched) {
         binding->noteWriterMatched(dds::participantOf(writer), matched);
       };
-    } else if constexpr (std::is_same_v<Topic, dds::RunStatusTopic>) {
+    } else if constexpr (std::is_same_v<Topic, dds::FleetStateTopic>) {
       reader_options.on_writer_matched = [binding = world_binding_](const dds::WriterId& writer, bool matched) {
         binding->noteWriterMatched(dds::participantOf(writer), matched);
       };
@@ -179,12 +179,11 @@ class Recorder {
     if (std::is_same_v<Topic, dds::VesselCommandTopic> && participant.secure()) {
       reader_options.partition = dds::kAllVesselCommandPartitions;
     }
-    // Only the run status wakes the loop: the world writes it last in each tick, so one drain
-    // a tick takes that tick's samples, where a wake-up per sample (about 12 a tick at 3
-    // vessels) made the recorder most of a core's context switches. Matches and liveliness
-    // changes still wake it; the queues hold what waits.
+    // Only the fleet state wakes the loop, so one drain a tick takes that tick's samples,
+    // where a wake-up per sample made the recorder most of a core's context switches.
+    // Matches and liveliness changes still wake it; the queues hold what waits.
     typename dds::Subscriber<Topic>::WakeFor wake_for;
-    if constexpr (!std::is_same_v<Topic, dds::RunStatusTopic>)
+    if constexpr (!std::is_same_v<Topic, dds::FleetStateTopic>)
       wake_for = [](const typename Topic::Type&) { return false; };
     channel.reader =
         std::make_unique<dds::Subscriber<Topic>>(participant, options_.fleet_size, reader_options, std::move(wake_for));
@@ -195,6 +194,33 @@ class Recorder {
     log_.add(recorder::toRow(sample), now);
     ++samples_received_;
   }
+  // The one-sample-a-tick topics carry what the per-vessel topics carry, value for value:
+  // their rows go into those topics' tables (docs/recording.md).
+  // Vessels outside the scenario are refused, as the keyed topics' readers refuse their ids.
+  void record(const msg::FleetState& fleet, std::int64_t now) {
+    for (const msg::VesselState& v : fleet.vessels()) {
+      if (inScenario(v.vessel_id()))
+        log_.add(recorder::toRow(v), now);
+      else
+        ++outside_scenario_;
+    }
+    log_.add(recorder::toRow(fleet.target()), now);
+    log_.add(recorder::toRow(fleet.status()), now);
+    ++samples_received_;
+  }
+  void record(const msg::FleetAssignment& fleet, std::int64_t now) {
+    for (const msg::Assignment& a : fleet.assignments()) {
+      if (inScenario(a.vessel_id()))
+        log_.add(recorder::toRow(a), now);
+      else
+        ++outside_scenario_;
+    }
+    ++samples_received_;
+  }
+  bool inScenario(std::uint16_t id) const {
+    return options_.vessel_ids.empty() ||
+           std::find(options_.vessel_ids.begin(), options_.vessel_ids.end(), id) != options_.vessel_ids.end();
+  }
 
   template <class Topic>
   void refuse(Channel<Topic>& channel, const dds::WriterId& writer, const char* why) {
@@ -204,14 +230,14 @@ class Recorder {
     }
   }
 
-  // The world is the participant of the first run status; until it is known, the world's
+  // The world is the participant of the first fleet state; until it is known, the world's
   // topics wait in their readers.
   void learnWorld() {
     if (world_) return;
-    auto& channel = std::get<Channel<dds::RunStatusTopic>>(channels_);
-    held_statuses_ = channel.reader->takeAllWithWriters();
-    if (held_statuses_.empty()) return;
-    world_ = dds::participantOf(held_statuses_.front().writer);
+    auto& channel = std::get<Channel<dds::FleetStateTopic>>(channels_);
+    held_fleet_states_ = channel.reader->takeAllWithWriters();
+    if (held_fleet_states_.empty()) return;
+    world_ = dds::participantOf(held_fleet_states_.front().writer);
     world_binding_->bind(*world_);
     std::cout << "recorder: the world is participant " << dds::describeParticipant(*world_) << std::endl;
   }
@@ -219,7 +245,7 @@ class Recorder {
   template <class Topic>
   void drainWorldTopic(Channel<Topic>& channel, std::int64_t now) {
     std::vector<dds::Received<typename Topic::Type>> samples;
-    if constexpr (std::is_same_v<Topic, dds::RunStatusTopic>) samples.swap(held_statuses_);
+    if constexpr (std::is_same_v<Topic, dds::FleetStateTopic>) samples.swap(held_fleet_states_);
     for (auto& r : channel.reader->takeAllWithWriters()) samples.push_back(std::move(r));
     for (const auto& received : samples) {
       if (dds::participantOf(received.writer) != *world_) {
@@ -227,11 +253,12 @@ class Recorder {
         continue;
       }
       record(received.sample, now);
-      if constexpr (std::is_same_v<Topic, dds::RunStatusTopic>) {
-        noteStatusTick(received.sample.tick());
-        if (received.sample.finished()) {
+      if constexpr (std::is_same_v<Topic, dds::FleetStateTopic>) {
+        const msg::RunStatus& status = received.sample.status();
+        noteStatusTick(status.tick());
+        if (status.finished()) {
           finished_ = true;
-          final_tick_ = received.sample.tick();
+          final_tick_ = status.tick();
         }
       }
     }
@@ -320,6 +347,10 @@ class Recorder {
     std::uint64_t total = 0;
     std::string detail;
     std::apply([&](auto&... channel) { ((detail += refusalText(channel, total)), ...); }, channels_);
+    if (outside_scenario_ > 0) {
+      total += outside_scenario_;
+      detail += "vessels outside the scenario in fleet samples: " + std::to_string(outside_scenario_) + "; ";
+    }
     log_.setMeta("refused_samples", std::to_string(total));
     log_.setMeta("refused_by_topic", detail.empty() ? "none" : detail);
     if (total > 0) {
@@ -362,9 +393,10 @@ class Recorder {
   std::optional<std::uint64_t> last_status_tick_;
   std::uint64_t missing_ticks_ = 0;
   std::uint64_t samples_received_ = 0;
-  // The world's participant (first run status's writer) and the coordinator in charge.
+  std::uint64_t outside_scenario_ = 0;  // entries of fleet states and assignments not recorded
+  // The world's participant (first fleet state's writer) and the coordinator in charge.
   std::optional<dds::ParticipantPrefix> world_;
-  std::vector<dds::Received<msg::RunStatus>> held_statuses_;
+  std::vector<dds::Received<msg::FleetState>> held_fleet_states_;
   std::shared_ptr<dds::ParticipantBinding> world_binding_ = std::make_shared<dds::ParticipantBinding>(false);
   std::shared_ptr<dds::ParticipantBinding> coordinator_ = std::make_shared<dds::ParticipantBinding>(true);
   std::set<dds::ParticipantPrefix> in_charge_before_;
@@ -391,8 +423,9 @@ int runRecorder(int argc, char** argv) {
             .option("max-vessels", "N", "fleet size to prepare for without --scenario", "64")
             .option("commit-interval", "MS", "longest time rows wait before they are committed", "100")
             .epilogue(
-                "reads:   every topic: usv/vessel_state, usv/target_state, usv/obstacle_map, usv/run_status,\n"
-                "         usv/vessel_command, usv/planned_path, usv/assignment, usv/hunt_status\n"
+                "reads:   usv/fleet_state (into the vessel_state, target_state and run_status tables),\n"
+                "         usv/obstacle_map, usv/vessel_command, usv/planned_path, usv/fleet_assignment (into\n"
+                "         the assignment table), usv/hunt_status, usv/vessel_report\n"
                 "writes:  no topic\n"
                 "export:  usv_record_csv --db RUN/run.db --out DIR\n\n" +
                 dds::ddsFlagsHelp());

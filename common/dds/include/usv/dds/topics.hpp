@@ -136,12 +136,11 @@ using AllTopics = std::tuple<VesselStateTopic, TargetStateTopic, ObstacleMapTopi
                              PlannedPathTopic, AssignmentTopic, HuntStatusTopic, FleetStateTopic, FleetAssignmentTopic,
                              VesselReportTopic>;
 
-/// The topics the run log records: every topic but usv/fleet_state and usv/fleet_assignment,
-/// whose content is the per-vessel states, the target state, the run status and the
-/// per-vessel assignments recorded already.
-using RecordedTopics =
-    std::tuple<VesselStateTopic, TargetStateTopic, ObstacleMapTopic, RunStatusTopic, VesselCommandTopic,
-               PlannedPathTopic, AssignmentTopic, HuntStatusTopic, VesselReportTopic>;
+/// The topics the run recorder reads: usv/fleet_state and usv/fleet_assignment in place of
+/// the per-vessel states, the target state, the run status and the per-vessel assignments,
+/// whose values they carry in one sample a tick (the log's tables are those topics' still).
+using RecordedTopics = std::tuple<FleetStateTopic, ObstacleMapTopic, VesselCommandTopic, PlannedPathTopic,
+                                  FleetAssignmentTopic, HuntStatusTopic, VesselReportTopic>;
 
 /// Calls fn(Traits{}) for every topic of AllTopics.
 template <class Fn>
