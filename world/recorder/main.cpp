@@ -198,28 +198,24 @@ class Recorder {
   // their rows go into those topics' tables (docs/recording.md).
   // Vessels outside the scenario are refused, as the keyed topics' readers refuse their ids.
   void record(const msg::FleetState& fleet, std::int64_t now) {
-    for (const msg::VesselState& v : fleet.vessels()) {
-      if (inScenario(v.vessel_id()))
-        log_.add(recorder::toRow(v), now);
-      else
-        ++outside_scenario_;
-    }
+    recordScenarioVessels(fleet.vessels(), now);
     log_.add(recorder::toRow(fleet.target()), now);
     log_.add(recorder::toRow(fleet.status()), now);
     ++samples_received_;
   }
   void record(const msg::FleetAssignment& fleet, std::int64_t now) {
-    for (const msg::Assignment& a : fleet.assignments()) {
-      if (inScenario(a.vessel_id()))
-        log_.add(recorder::toRow(a), now);
+    recordScenarioVessels(fleet.assignments(), now);
+    ++samples_received_;
+  }
+  template <class PerVessel>
+  void recordScenarioVessels(const PerVessel& entries, std::int64_t now) {
+    const auto& ids = options_.vessel_ids;
+    for (const auto& entry : entries) {
+      if (ids.empty() || std::find(ids.begin(), ids.end(), entry.vessel_id()) != ids.end())
+        log_.add(recorder::toRow(entry), now);
       else
         ++outside_scenario_;
     }
-    ++samples_received_;
-  }
-  bool inScenario(std::uint16_t id) const {
-    return options_.vessel_ids.empty() ||
-           std::find(options_.vessel_ids.begin(), options_.vessel_ids.end(), id) != options_.vessel_ids.end();
   }
 
   template <class Topic>
