@@ -58,8 +58,7 @@ class CoordinatorNode {
 
   /// Blocks until the writers have that many matched readers, or `timeout_s` has passed (then
   /// says so: the readers that match later lose the ticks beyond the writers' history).
-  void waitForReaders(std::size_t fleet_assignment_readers, std::size_t assignment_readers,
-                      std::size_t hunt_status_readers, double timeout_s) {
+  void waitForReaders(std::size_t fleet_assignment_readers, std::size_t hunt_status_readers, double timeout_s) {
     if (!in_charge_) return;
     const auto deadline =
         std::chrono::steady_clock::now() + std::chrono::milliseconds(static_cast<long long>(timeout_s * 1000.0));
@@ -68,12 +67,10 @@ class CoordinatorNode {
                                                         deadline - std::chrono::steady_clock::now()));
     };
     const bool matched = fleet_assignments_.waitForMatched(fleet_assignment_readers, left()) &&
-                         assignments_.waitForMatched(assignment_readers, left()) &&
                          hunt_status_.waitForMatched(hunt_status_readers, left());
     if (!matched) {
       std::cerr << "coordinator: " << fleet_assignments_.matchedSubscribers() << " of " << fleet_assignment_readers
-                << " usv/fleet_assignment, " << assignments_.matchedSubscribers() << " of " << assignment_readers
-                << " usv/assignment and " << hunt_status_.matchedSubscribers() << " of " << hunt_status_readers
+                << " usv/fleet_assignment and " << hunt_status_.matchedSubscribers() << " of " << hunt_status_readers
                 << " usv/hunt_status reader(s) after " << timeout_s << " s; starting without the others\n";
     }
   }
@@ -84,7 +81,7 @@ class CoordinatorNode {
       const std::size_t recorder = expected_readers_.recorder ? 1 : 0;
       // Agents and the recorder read usv/fleet_assignment; the world and the recorder
       // usv/hunt_status.
-      waitForReaders(expected_readers_.agents + recorder, 0, 1 + recorder, scenario_.simulation.startup_timeout_s);
+      waitForReaders(expected_readers_.agents + recorder, 1 + recorder, scenario_.simulation.startup_timeout_s);
     }
     std::uint64_t next_tick = 0;
     std::uint64_t ticks = 0;
@@ -168,8 +165,6 @@ class CoordinatorNode {
     };
     primary_status_ =
         std::make_unique<dds::Subscriber<dds::HuntStatusTopic>>(participant, scenario_.vessels.size(), options);
-    primary_assignments_ =
-        std::make_unique<dds::Subscriber<dds::AssignmentTopic>>(participant, scenario_.vessels.size(), options);
     primary_fleet_assignments_ = std::make_unique<dds::Subscriber<dds::FleetAssignmentTopic>>(participant, 1, options);
   }
 
@@ -186,15 +181,11 @@ class CoordinatorNode {
       if (primary_->check(dds::participantOf(received.writer)) != dds::ParticipantBinding::Verdict::kOwner) continue;
       standby_.primaryStatus(received.sample, now);
     }
-    for (auto& received : primary_assignments_->takeAllWithWriters()) {
-      if (primary_->check(dds::participantOf(received.writer)) != dds::ParticipantBinding::Verdict::kOwner) continue;
-      standby_.primaryAssignment(received.sample);
-    }
-    // The primary writes the agents' sample of a tick first: killed before the rest of the
-    // tick, it still gave that tick its assignments.
+    // The agents' sample, which the primary writes first in a tick: killed before the rest
+    // of the tick, it still gave that tick its assignments.
     for (auto& received : primary_fleet_assignments_->takeAllWithWriters()) {
       if (primary_->check(dds::participantOf(received.writer)) != dds::ParticipantBinding::Verdict::kOwner) continue;
-      standby_.primaryFleetAssignment(received.sample.tick(), now);
+      standby_.primaryFleetAssignment(received.sample, now);
     }
   }
 
@@ -333,7 +324,6 @@ class CoordinatorNode {
   // Standby: whose samples are the primary's, and whether it is still there.
   std::shared_ptr<dds::ParticipantBinding> primary_ = std::make_shared<dds::ParticipantBinding>(false);
   std::unique_ptr<dds::Subscriber<dds::HuntStatusTopic>> primary_status_;
-  std::unique_ptr<dds::Subscriber<dds::AssignmentTopic>> primary_assignments_;
   std::unique_ptr<dds::Subscriber<dds::FleetAssignmentTopic>> primary_fleet_assignments_;
   node::StandbyTracker standby_;
   std::optional<TickOutput> last_output_;

@@ -113,21 +113,40 @@ TEST(StandbyTracker, LongestGapSpansTheTakeOver) {
   EXPECT_NE(json.find("\"seamless\": true"), std::string::npos) << json;
 }
 
+msg::FleetAssignment fleetOf(std::uint64_t tick) {
+  msg::FleetAssignment fleet;
+  fleet.tick(tick);
+  fleet.assignments(twoVessels(tick));
+  return fleet;
+}
+
 TEST(StandbyTracker, APrimaryKilledBetweenItsFleetAssignmentAndItsStatusLeftNoGap) {
   StandbyTracker t;
   for (std::uint64_t k = 0; k <= 10; ++k) {
     t.ownTick(k, statusOf(k), twoVessels(k));
-    t.primaryFleetAssignment(k, 1.0 + 0.05 * static_cast<double>(k));
+    t.primaryFleetAssignment(fleetOf(k), 1.0 + 0.05 * static_cast<double>(k));
     t.primaryStatus(statusOf(k), 1.0 + 0.05 * static_cast<double>(k));
   }
+  EXPECT_EQ(t.comparedAssignments(), 22u);  // every entry of the fleet samples
   // Tick 11: the agents got their assignments, the world and the standby no hunt status.
   t.ownTick(11, statusOf(11), twoVessels(11));
-  t.primaryFleetAssignment(11, 1.55);
+  t.primaryFleetAssignment(fleetOf(11), 1.55);
   t.ownTick(12, statusOf(12), twoVessels(12));
   t.tookOver(12, 0.6, 12.0, 11.9, 1e9);
   t.published(12, 12.0);
   EXPECT_EQ(t.longestGapTicks(), 1u);
+  EXPECT_EQ(t.mismatches(), 0u);
   EXPECT_TRUE(t.seamless());
+}
+
+TEST(StandbyTracker, AFleetAssignmentThatDiffersIsAMismatch) {
+  StandbyTracker t;
+  t.ownTick(0, statusOf(0), twoVessels(0));
+  msg::FleetAssignment fleet = fleetOf(0);
+  fleet.assignments()[1] = assignmentOf(0, 2, 0);  // the primary gave vessel 2 slot 0
+  t.primaryFleetAssignment(fleet, 1.0);
+  EXPECT_EQ(t.mismatches(), 1u);
+  EXPECT_EQ(t.firstMismatchTick(), 0u);
 }
 
 TEST(StandbyTracker, AGapOfTicksIsNotSeamless) {

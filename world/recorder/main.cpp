@@ -115,7 +115,7 @@ class Recorder {
     std::optional<Clock::time_point> finished_at;
     bool world_seen = false;
     bool world_gone = false;
-    auto& status_reader = *std::get<Channel<dds::FleetStateTopic>>(channels_).reader;
+    auto& world_reader = *std::get<Channel<dds::FleetStateTopic>>(channels_).reader;
     while (!cli::stopRequested()) {
       const std::uint64_t seen = wake_->generation();
       drainAll();
@@ -129,9 +129,9 @@ class Recorder {
         std::cout << "recorder: final run status recorded at tick " << final_tick_ << std::endl;
       }
       if (finished_at && now - *finished_at >= options_.linger) break;
-      if (status_reader.matchedPublishers() > 0) world_seen = true;
+      if (world_reader.matchedPublishers() > 0) world_seen = true;
       // A stranger's run status writer may still be matched when the world's has gone.
-      const bool world_left = status_reader.matchedPublishers() == 0 || (world_ && !world_binding_->present(*world_));
+      const bool world_left = world_reader.matchedPublishers() == 0 || (world_ && !world_binding_->present(*world_));
       if (world_seen && !finished_ && world_left) {
         world_gone = true;
         std::cerr << "recorder: the world left without a final status" << std::endl;

@@ -63,10 +63,11 @@ void StandbyTracker::primaryAssignment(const msg::Assignment& a) {
   }
 }
 
-void StandbyTracker::primaryFleetAssignment(std::uint64_t tick, double wall_s) {
+void StandbyTracker::primaryFleetAssignment(const msg::FleetAssignment& fleet, double wall_s) {
   primary_seen_ = true;
   last_primary_wall_s_ = wall_s;
-  noteCoordinatorTick(tick, wall_s);
+  noteCoordinatorTick(fleet.tick(), wall_s);
+  for (const msg::Assignment& a : fleet.assignments()) primaryAssignment(a);
 }
 
 void StandbyTracker::compare(bool equal, std::uint64_t tick) {

@@ -24,9 +24,10 @@ class StandbyTracker {
   /// A sample the primary published, received at wall_s (a steady clock, seconds).
   void primaryStatus(const msg::HuntStatus& status, double wall_s);
   void primaryAssignment(const msg::Assignment& assignment);
-  /// The primary's usv/fleet_assignment of `tick`, what the agents act on: it counts as a
-  /// coordinator tick even when the primary died before its hunt status of that tick.
-  void primaryFleetAssignment(std::uint64_t tick, double wall_s);
+  /// The primary's usv/fleet_assignment, what the agents act on: each entry is compared as
+  /// by primaryAssignment, and its tick counts as a coordinator tick even when the primary
+  /// died before its hunt status of that tick.
+  void primaryFleetAssignment(const msg::FleetAssignment& fleet, double wall_s);
 
   bool primarySeen() const { return primary_seen_; }
   /// Take over once the primary that was seen has gone, unless the run is over.
@@ -52,8 +53,8 @@ class StandbyTracker {
   std::uint64_t mismatches() const { return mismatches_; }
   std::optional<std::uint64_t> firstMismatchTick() const { return first_mismatch_tick_; }
   /// Longest step between consecutive coordinator ticks (the primary's hunt statuses and
-  /// fleet assignments as received, then the standby's own publications), from tick 1 on (tick 0 waits for
-  /// every process to join): in ticks, and in wall seconds.
+  /// fleet assignments as received, then the standby's own publications), from tick 1 on
+  /// (tick 0 waits for every process to join): in ticks, and in wall seconds.
   std::uint64_t longestGapTicks() const { return longest_gap_ticks_; }
   double longestGapWall_s() const { return longest_gap_wall_s_; }
   /// In step, nothing differed, no coordinator tick was skipped, and it took over.
