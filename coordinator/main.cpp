@@ -2,6 +2,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <csignal>
+#include <cstdlib>
+#include <stdexcept>
 #include <fstream>
 #include <iostream>
 #include <functional>
@@ -36,6 +39,21 @@ struct ExpectedReaders {
   std::size_t agents = 0;
   bool recorder = false;
 };
+
+/// Fault injection for the take-over tests: a primary that kills itself (SIGKILL) right
+/// after it published this tick's usv/fleet_assignment, before the rest of the tick.
+constexpr const char* kKillAfterFleetAssignmentEnv = "USV_FAULT_KILL_AFTER_FLEET_ASSIGNMENT";
+
+std::optional<std::uint64_t> killAfterFleetAssignmentTick() {
+  const char* text = std::getenv(kKillAfterFleetAssignmentEnv);
+  if (text == nullptr || *text == '\0') return std::nullopt;
+  const std::string value(text);
+  if (value.find_first_not_of("0123456789") != std::string::npos || value.size() > 18) {
+    throw std::invalid_argument(std::string("environment variable ") + kKillAfterFleetAssignmentEnv + ": '" + value +
+                                "' is not a tick (0..999999999999999999)");
+  }
+  return std::stoull(value);
+}
 
 class CoordinatorNode {
  public:
@@ -207,8 +225,13 @@ class CoordinatorNode {
               << " mismatch(es) in " << standby_.comparedTicks() << " compared tick(s))" << std::endl;
     openAssignmentLog();
     // The primary may have died before publishing the current tick, or part of it: the
-    // agents wait for it. A repeat of what it did publish is the same data.
+    // agents wait for it. A repeat of what it did publish is the same data. The statuses
+    // of the ticks before, which it may not have published either, come first: their
+    // ticks date the phase changes (the world ignores a status older than one it has).
     if (last_output_) {
+      for (const msg::HuntStatus& status : standby_.statusesToRepeat(last_output_->status.tick())) {
+        hunt_status_.write(status);
+      }
       publish(*last_output_);
       const double now = steadySeconds();
       standby_.tookOver(last_output_->status.tick(), last_output_->sim_time_s, now, detected, wallClockSeconds());
@@ -296,6 +319,7 @@ class CoordinatorNode {
     fleet_assignment_.tick(tick);
     fleet_assignment_.assignments(result.assignments);
     fleet_assignments_.write(fleet_assignment_);
+    if (kill_after_fleet_assignment_tick_ == tick) std::raise(SIGKILL);
     for (const msg::Assignment& a : result.assignments) assignments_.write(a);
     const hunt::CoordinatorOutput& out = result.hunt;
     if (result.changed) {
@@ -326,6 +350,8 @@ class CoordinatorNode {
   std::unique_ptr<dds::Subscriber<dds::HuntStatusTopic>> primary_status_;
   std::unique_ptr<dds::Subscriber<dds::FleetAssignmentTopic>> primary_fleet_assignments_;
   node::StandbyTracker standby_;
+  const std::optional<std::uint64_t> kill_after_fleet_assignment_tick_ =
+      in_charge_ ? killAfterFleetAssignmentTick() : std::nullopt;
   std::optional<TickOutput> last_output_;
   node::TickClient client_;
   dds::Publisher<dds::FleetAssignmentTopic> fleet_assignments_;
@@ -359,7 +385,10 @@ int runCoordinator(int argc, char** argv) {
                   "writes DIR/standby.json (docs/deploy.md, \"Hot-standby coordinator\")")
             .epilogue(
                 "reads:   usv/fleet_state\n"
-                "writes:  usv/fleet_assignment, usv/assignment, usv/hunt_status\n\n" +
+                "writes:  usv/fleet_assignment, usv/assignment, usv/hunt_status\n\n"
+                "environment (fault injection for the tests):\n"
+                "  USV_FAULT_KILL_AFTER_FLEET_ASSIGNMENT=TICK  the coordinator in charge from the start\n"
+                "      kills itself (SIGKILL) right after publishing TICK's usv/fleet_assignment\n\n" +
                 dds::ddsFlagsHelp());
         if (!cli.parse(args)) return 0;
         const scenario::Scenario scenario = scenario::loadScenario(cli.text("scenario"));

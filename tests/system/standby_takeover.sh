@@ -44,7 +44,31 @@ grep -q "standby taking over at tick" "$run_dir/standby_coordinator.log" || fail
 # Seamless: the same hunt as without any standby, to the last digit.
 cmp -s "$plain/trajectory.csv" "$run_dir/trajectory.csv" || fail "trajectory.csv differs from the run without standby"
 for key in outcome capture_time_s ticks phase_changes; do
-  [[ "$(json "$plain/result.json" "r['$key']")" == "$(json "$result" "r['$key']")" ]] || fail "result.json $key differs from the run without standby"
+  [[ "$(json "$plain/result.json" "r['$key']")" == "$(json "$result" "r['$key']")" ]] ||
+    fail "result.json $key differs from the run without standby: $(json "$result" "r['$key']"), without: $(json "$plain/result.json" "r['$key']")"
+done
+
+# The narrow window, forced: the primary dies right after the fleet assignment of the tick
+# its hunt enters a new phase, before that tick's status. The agents have the tick; the
+# standby repeats the status, so result.json dates the phase change as without standby.
+change_tick=$(python3 - "$plain/result.json" "$scenario" <<'PY'
+import json, sys, yaml
+step = yaml.safe_load(open(sys.argv[2]))["simulation"]["step_s"]
+changes = [p for p in json.load(open(sys.argv[1]))["phase_changes"] if p["sim_time_s"] > 0]
+print(round(changes[0]["sim_time_s"] / step))
+PY
+)
+window_dir=$scratch/window
+USV_FAULT_KILL_AFTER_FLEET_ASSIGNMENT=$change_tick "$run_sh" "$scenario" --out "$window_dir" --domain 43 --standby-coordinator >"$scratch/window.out" 2>&1 ||
+  fail "run.sh exited $? with the primary killed after tick $change_tick's fleet assignment: $(tail -5 "$scratch/window.out")"
+expect_json "$window_dir/result.json" '[(f["process"], f["exit_code"]) for f in r["faults"]]' "[('coordinator', 137)]"
+expect_json "$window_dir/result.json" 'r["coordinator_takeover"]["seamless"]' True
+# The world went on to the next tick, which the standby publishes first.
+expect_json "$window_dir/result.json" 'r["coordinator_takeover"]["tick"]' "$((change_tick + 1))"
+cmp -s "$plain/trajectory.csv" "$window_dir/trajectory.csv" || fail "trajectory.csv differs from the run without standby (primary killed after tick $change_tick's fleet assignment)"
+for key in outcome capture_time_s ticks phase_changes; do
+  [[ "$(json "$plain/result.json" "r['$key']")" == "$(json "$window_dir/result.json" "r['$key']")" ]] ||
+    fail "result.json $key differs from the run without standby (primary killed after tick $change_tick's fleet assignment): $(json "$window_dir/result.json" "r['$key']")"
 done
 
 gap_ticks=$(json "$result" 'r["coordinator_takeover"]["longest_assignment_gap_ticks"]')
@@ -52,4 +76,4 @@ gap_wall=$(json "$result" 'r["coordinator_takeover"]["longest_assignment_gap_wal
 echo "take-over at tick $(json "$result" 'r["coordinator_takeover"]["tick"]') (sim $(json "$result" 'r["coordinator_takeover"]["sim_time_s"]') s);" \
   "primary seen gone after $(json "$result" 'r["coordinator_takeover"]["primary_gone_seen_after_s"]') s;" \
   "longest gap in assignments: $gap_ticks tick(s), $gap_wall s wall"
-pass "primary coordinator killed at ~10 s, standby took over seamlessly; captured at $(json "$result" 'r["capture_time_s"]') s as without standby; longest assignment gap $gap_ticks tick(s) / $gap_wall s"
+pass "primary coordinator killed at ~10 s, and after tick $change_tick's fleet assignment (a phase change): the standby took over seamlessly; captured at $(json "$result" 'r["capture_time_s"]') s as without standby; longest assignment gap $gap_ticks tick(s) / $gap_wall s"

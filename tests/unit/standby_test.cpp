@@ -139,6 +139,33 @@ TEST(StandbyTracker, APrimaryKilledBetweenItsFleetAssignmentAndItsStatusLeftNoGa
   EXPECT_TRUE(t.seamless());
 }
 
+TEST(StandbyTracker, TheTakeOverRepeatsTheStatusesFromThePrimarysLastOn) {
+  StandbyTracker t;
+  for (std::uint64_t k = 0; k <= 10; ++k) {
+    t.ownTick(k, statusOf(k), twoVessels(k));
+    t.primaryStatus(statusOf(k), 1.0 + 0.05 * static_cast<double>(k));
+  }
+  // Tick 11 reached the agents, its status nobody; tick 12 is the take-over's own.
+  t.ownTick(11, statusOf(11), twoVessels(11));
+  t.primaryFleetAssignment(fleetOf(11), 1.55);
+  t.ownTick(12, statusOf(12), twoVessels(12));
+  std::vector<std::uint64_t> ticks;
+  for (const msg::HuntStatus& s : t.statusesToRepeat(12)) ticks.push_back(s.tick());
+  // Tick 10 too: the world may have lost it with the primary.
+  EXPECT_EQ(ticks, (std::vector<std::uint64_t>{10, 11}));
+  EXPECT_EQ(t.statusesToRepeat(12).back(), statusOf(11));
+}
+
+TEST(StandbyTracker, TheStatusesToRepeatStayWithinTheCompareWindow) {
+  StandbyTracker t;
+  // A primary whose statuses never arrived: the standby keeps the newest 64 ticks' alone.
+  for (std::uint64_t k = 0; k <= 500; ++k) t.ownTick(k, statusOf(k), {});
+  const std::vector<msg::HuntStatus> repeated = t.statusesToRepeat(500);
+  ASSERT_FALSE(repeated.empty());
+  EXPECT_EQ(repeated.front().tick(), 500u - 64u);
+  EXPECT_EQ(repeated.back().tick(), 499u);
+}
+
 TEST(StandbyTracker, AFleetAssignmentThatDiffersIsAMismatch) {
   StandbyTracker t;
   t.ownTick(0, statusOf(0), twoVessels(0));

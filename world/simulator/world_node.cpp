@@ -377,6 +377,9 @@ void WorldNode::updateLiveness(bool judge_silence) {
 
 void WorldNode::noteHuntPhase() {
   for (const msg::HuntStatus& h : hunt_statuses_.takeAll()) {
+    // A standby taking over repeats the statuses its primary may not have published.
+    if (last_status_tick_ && h.tick() <= *last_status_tick_) continue;
+    last_status_tick_ = h.tick();
     const std::string phase = hunt::toString(node::phaseFromMessage(h.phase()));
     if (phase != last_phase_) {
       last_phase_ = phase;

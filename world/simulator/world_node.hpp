@@ -118,6 +118,7 @@ class WorldNode {
   std::vector<double> tick_wall_s_;
   std::vector<double> tick_lateness_s_;
   std::string last_phase_;
+  std::optional<std::uint64_t> last_status_tick_;
   double start_wall_s_ = 0.0;
   double last_tick_wall_s_ = 0.0;
   double last_progress_wall_s_ = -1e9;

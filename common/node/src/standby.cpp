@@ -17,6 +17,9 @@ void StandbyTracker::ownTick(std::uint64_t tick, const msg::HuntStatus& status,
   last_own_tick_ = tick;
   ++ticks_computed_;
   if (took_over_) return;  // the primary's samples stopped: nothing left to compare with
+  own_recent_statuses_[tick] = status;
+  forgetRecentStatusesBefore(primary_last_tick_.value_or(0));
+  if (tick > kCompareWindowTicks) forgetRecentStatusesBefore(tick - kCompareWindowTicks);
   if (auto it = primary_status_.find(tick); it != primary_status_.end()) {
     compare(it->second == status, tick);
     ++compared_ticks_;
@@ -40,7 +43,10 @@ void StandbyTracker::ownTick(std::uint64_t tick, const msg::HuntStatus& status,
 void StandbyTracker::primaryStatus(const msg::HuntStatus& status, double wall_s) {
   primary_seen_ = true;
   last_primary_wall_s_ = wall_s;
-  if (!primary_last_tick_ || status.tick() > *primary_last_tick_) primary_last_tick_ = status.tick();
+  if (!primary_last_tick_ || status.tick() > *primary_last_tick_) {
+    primary_last_tick_ = status.tick();
+    forgetRecentStatusesBefore(status.tick());
+  }
   noteCoordinatorTick(status.tick(), wall_s);
   if (auto it = own_status_.find(status.tick()); it != own_status_.end()) {
     compare(it->second == status, status.tick());
@@ -84,6 +90,18 @@ void StandbyTracker::forgetOlderThan(std::uint64_t tick) {
   primary_assignments_.erase(primary_assignments_.begin(), primary_assignments_.lower_bound(key));
 }
 
+void StandbyTracker::forgetRecentStatusesBefore(std::uint64_t tick) {
+  own_recent_statuses_.erase(own_recent_statuses_.begin(), own_recent_statuses_.lower_bound(tick));
+}
+
+std::vector<msg::HuntStatus> StandbyTracker::statusesToRepeat(std::uint64_t tick) const {
+  std::vector<msg::HuntStatus> statuses;
+  for (auto it = own_recent_statuses_.begin(); it != own_recent_statuses_.lower_bound(tick); ++it) {
+    statuses.push_back(it->second);
+  }
+  return statuses;
+}
+
 void StandbyTracker::noteCoordinatorTick(std::uint64_t tick, double wall_s) {
   if (last_coordinator_tick_ && tick <= last_coordinator_tick_->first) return;  // a repeat
   // From tick 1 on: tick 0 waits until every process of the run has joined.
@@ -104,6 +122,7 @@ void StandbyTracker::tookOver(std::uint64_t tick, double sim_time_s, double wall
   takeover_wall_clock_s_ = wall_clock_s;
   detection_s_ = detected_wall_s - last_primary_wall_s_;
   takeover_gap_wall_s_ = wall_s - last_primary_wall_s_;
+  own_recent_statuses_.clear();
   own_status_.clear();
   own_assignments_.clear();
   primary_status_.clear();

@@ -39,6 +39,10 @@ class StandbyTracker {
   void tookOver(std::uint64_t tick, double sim_time_s, double wall_s, double detected_wall_s, double wall_clock_s);
   /// Every tick the standby publishes once in charge (the take-over's tick included).
   void published(std::uint64_t tick, double wall_s);
+  /// The own statuses of the ticks before `tick`, from the primary's last status received on:
+  /// what the take-over repeats. A primary killed between a tick's fleet assignment and its
+  /// status gave the agents that tick but nobody its status, which dates a phase change.
+  std::vector<msg::HuntStatus> statusesToRepeat(std::uint64_t tick) const;
 
   bool tookOver() const { return took_over_; }
   /// Saw tick 0 and every tick after it: its hunt state can equal the primary's.
@@ -67,12 +71,15 @@ class StandbyTracker {
   void noteCoordinatorTick(std::uint64_t tick, double wall_s);
   void compare(bool equal, std::uint64_t tick);
   void forgetOlderThan(std::uint64_t tick);
+  void forgetRecentStatusesBefore(std::uint64_t tick);
 
   std::optional<std::uint64_t> first_tick_;
   std::optional<std::uint64_t> last_own_tick_;
   std::uint64_t skipped_ticks_ = 0;
   std::uint64_t ticks_computed_ = 0;
 
+  // The own statuses from the primary's last status on (at most a compare window).
+  std::map<std::uint64_t, msg::HuntStatus> own_recent_statuses_;
   // Outputs waiting for the other side's of the same tick.
   std::map<std::uint64_t, msg::HuntStatus> own_status_, primary_status_;
   std::map<std::pair<std::uint64_t, std::uint16_t>, msg::Assignment> own_assignments_, primary_assignments_;
