@@ -4,7 +4,8 @@
 # joiners while it lives), then, once every process of the run has matched it and the world
 # is at tick 40: RunStatus and FleetState with finished = true, TargetState, VesselState,
 # RunStatus and FleetState stamped with tick 2^64-2, commands for 8 vessel ids outside the
-# scenario, and Assignments sending vessel 1 to a far corner; it stays until the run ends.
+# scenario, Assignments sending vessel 1 to a far corner, and HuntStatus in phase DONE (now
+# and at tick 2^64-2); it stays until the run ends.
 # (A second command writer for a real vessel is system.stray_command.) The run must be
 # byte-identical to an undisturbed one, every process must exit 0, and the refusals must be
 # counted: result.json, the recorder's log and run.db meta, the agents' and the
@@ -37,6 +38,11 @@ all_exited_zero "$run_dir"
 result=$run_dir/result.json
 expect_json "$result" 'len(r["lost_vessels"])' 0
 expect_json "$result" 'r["foreign_commands"]' "[]"
+# The forged hunt statuses date no phase change; the world names what it refused.
+[[ "$(json "$scratch/reference/result.json" 'r["phase_changes"]')" == "$(json "$result" 'r["phase_changes"]')" ]] ||
+  fail "result.json phase_changes differ from the undisturbed run: $(json "$result" 'r["phase_changes"]')"
+expect_json "$result" 'sorted({s["reason"] for s in r["refused_hunt_statuses"]})' "['never the coordinator in charge', \"tick beyond the world's\"]"
+expect_json "$scratch/reference/result.json" 'r["refused_hunt_statuses"]' "[]"
 # The bogus ids were dropped before they were stored, and counted.
 expect_json "$result" 'r["unknown_vessel_commands"] >= 8' True
 cmp -s "$scratch/reference/trajectory.csv" "$run_dir/trajectory.csv" ||
@@ -56,7 +62,7 @@ detail = meta["refused_by_topic"]
 assert refused >= 6, (refused, detail)
 # The recorder reads the fleet state and the fleet assignment in place of the per-vessel
 # states, the target state, the run status and the keyed assignments (docs/recording.md).
-for topic in ("usv/fleet_state", "usv/obstacle_map", "usv/vessel_command", "usv/fleet_assignment"):
+for topic in ("usv/fleet_state", "usv/obstacle_map", "usv/vessel_command", "usv/fleet_assignment", "usv/hunt_status"):
     assert topic in detail, (topic, detail)
 assert meta["reader_losses"] == "none", meta["reader_losses"]
 # Nothing forged was recorded: no row beyond the world's last tick, no finished status but one.

@@ -60,7 +60,9 @@ class Forger {
         target_states_(participant, fleet_size_),
         vessel_states_(participant, fleet_size_),
         // Room for the bogus instances on our side: the readers are the ones to refuse them.
-        commands_(participant, fleet_size_ + config.bogus_ids) {
+        commands_(participant, fleet_size_ + config.bogus_ids),
+        hunt_statuses_(participant, fleet_size_),
+        far_hunt_statuses_(participant, fleet_size_) {
     for (auto& w : assignments_) w = std::make_unique<dds::Publisher<dds::AssignmentTopic>>(participant, fleet_size_);
     for (auto& w : fleet_assignments_) {
       w = std::make_unique<dds::Publisher<dds::FleetAssignmentTopic>>(participant, fleet_size_);
@@ -82,6 +84,7 @@ class Forger {
     forgeFarFutureStates();
     forgeBogusCommands(tick);
     forgeAssignments(tick);
+    forgeHuntStatuses(tick);
     const bool acks = acknowledged();
     json::Writer summary(json::Layout::kCompact);
     summary.beginObject().field("summary", true).field("at_tick", tick).field("forgeries", written_);
@@ -115,6 +118,8 @@ class Forger {
     wait(far_fleet_states_, agents + 2, "usv/fleet_state");
     wait(commands_, 2, "usv/vessel_command");                                         // world, recorder
     for (auto& w : fleet_assignments_) wait(*w, agents + 1, "usv/fleet_assignment");  // agents, recorder
+    wait(hunt_statuses_, 2, "usv/hunt_status");                                       // world, recorder
+    wait(far_hunt_statuses_, 2, "usv/hunt_status");
     return all;
   }
 
@@ -232,6 +237,17 @@ class Forger {
     }
   }
 
+  void forgeHuntStatuses(std::uint64_t tick) {
+    // A phase the hunt is not in: taken, it would show in result.json's phase changes.
+    msg::HuntStatus status;
+    status.tick(tick);
+    status.phase(msg::PHASE_DONE);
+    status.strategy("forged");
+    forge(hunt_statuses_, status, "hunt-status-done");
+    status.tick(kFarFutureTick);
+    forge(far_hunt_statuses_, status, "hunt-status-far-future-tick");
+  }
+
   const scenario::Scenario& scenario_;
   ForgeConfig config_;
   std::size_t fleet_size_;
@@ -244,6 +260,8 @@ class Forger {
   dds::Publisher<dds::TargetStateTopic> target_states_;
   dds::Publisher<dds::VesselStateTopic> vessel_states_;
   dds::Publisher<dds::VesselCommandTopic> commands_;
+  dds::Publisher<dds::HuntStatusTopic> hunt_statuses_;
+  dds::Publisher<dds::HuntStatusTopic> far_hunt_statuses_;
   std::array<std::unique_ptr<dds::Publisher<dds::AssignmentTopic>>, 3> assignments_;  // current, next, far tick
   std::array<std::unique_ptr<dds::Publisher<dds::FleetAssignmentTopic>>, 3> fleet_assignments_;  // the same
   std::uint64_t written_ = 0;
@@ -260,7 +278,8 @@ int runForge(int argc, char** argv) {
                              "finished = true; TargetState, VesselState, RunStatus and FleetState with tick\n"
                              "2^64-2; commands for --bogus-ids vessel ids outside the scenario (900 up); and\n"
                              "Assignments sending vessel --victim to the map's north-east corner, stamped with\n"
-                             "the current tick, the next and 2^64-2. Prints one JSON line per forgery, then a\n"
+                             "the current tick, the next and 2^64-2; HuntStatus in phase DONE, stamped\n"
+                             "with the current tick and 2^64-2. Prints one JSON line per forgery, then a\n"
                              "summary (readers_matched: the run's readers (run.sh's processes) had matched first;\n"
                              "acknowledged: every reader acked within 5 s). Stays until the run ends; exit 0\n"
                              "when every forgery was written.");
@@ -271,7 +290,8 @@ int runForge(int argc, char** argv) {
             .epilogue(
                 "reads:   usv/fleet_state\n"
                 "writes:  usv/obstacle_map, usv/run_status, usv/fleet_state, usv/target_state,\n"
-                "         usv/vessel_state, usv/vessel_command, usv/assignment, usv/fleet_assignment (all forged)\n\n" +
+                "         usv/vessel_state, usv/vessel_command, usv/assignment, usv/fleet_assignment,\n"
+                "         usv/hunt_status (all forged)\n\n" +
                 dds::ddsFlagsHelp());
         if (!cli.parse(args)) return 0;
         ForgeConfig config;

@@ -78,6 +78,13 @@ std::string resultJson(const sim::WorldSimulator& world, const RunSummary& summa
   }
   j.endArray();
 
+  j.key("refused_hunt_statuses").beginArray();
+  for (const RefusedStatuses& r : summary.refused_hunt_statuses) {
+    j.beginObject().field("writer", r.writer).field("reason", r.reason);
+    j.field("count", static_cast<unsigned long long>(r.count)).endObject();
+  }
+  j.endArray();
+
   j.key("lost_vessels").beginArray();
   for (const sim::VesselLoss& l : world.lostVessels()) {
     j.beginObject()

@@ -33,6 +33,14 @@ struct UnentitledCommands {
   std::uint64_t count = 0;
 };
 
+/// Hunt statuses refused: from a writer that is not the coordinator in charge, or stamped
+/// with a tick the world has not reached.
+struct RefusedStatuses {
+  std::string writer;  // GUID of the writer
+  std::string reason;
+  std::uint64_t count = 0;
+};
+
 struct ForeignCommands {
   std::uint16_t vessel_id = 0;
   std::string writer;  // GUID of the writer
@@ -64,6 +72,7 @@ struct RunSummary {
   std::string time_mode;
   double wall_time_s = 0.0;
   std::vector<PhaseChange> phase_changes;
+  std::vector<RefusedStatuses> refused_hunt_statuses;
   std::vector<Readmission> readmitted;
   std::vector<ForeignCommands> foreign_commands;
   std::vector<UnentitledCommands> unentitled_commands;  // secure runs only

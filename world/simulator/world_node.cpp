@@ -82,6 +82,9 @@ WorldNode::WorldNode(const scenario::Scenario& scenario, dds::Participant& parti
             o.queue_limit = 64;
             o.wake = wake_;
             o.keep_every_sample = lock_step_;
+            o.on_writer_matched = [binding = coordinator_](const dds::WriterId& writer, bool matched) {
+              binding->noteWriterMatched(dds::participantOf(writer), matched);
+            };
             return o;
           }(),
           // Lock-step takes the statuses with each step (their tick dates a phase
@@ -376,7 +379,33 @@ void WorldNode::updateLiveness(bool judge_silence) {
 }
 
 void WorldNode::noteHuntPhase() {
-  for (const msg::HuntStatus& h : hunt_statuses_.takeAll()) {
+  for (auto& received : hunt_statuses_.takeAllWithWriters()) held_statuses_.push_back(std::move(received));
+  constexpr std::size_t kMaxHeldStatuses = 1024;
+  while (held_statuses_.size() > kMaxHeldStatuses) {
+    refuseStatus(held_statuses_.front().writer, "held too long: not the coordinator in charge");
+    held_statuses_.pop_front();
+  }
+  std::deque<dds::Received<msg::HuntStatus>> still_held;
+  for (auto& received : held_statuses_) {
+    const msg::HuntStatus& h = received.sample;
+    // A coordinator computes tick k from the world's tick k.
+    if (h.tick() > world_.tick() + 1) {
+      refuseStatus(received.writer, "tick beyond the world's");
+      continue;
+    }
+    const dds::ParticipantPrefix from = dds::participantOf(received.writer);
+    if (!coordinator_->owner() && coordinator_->present(from) && coordinator_->bind(from)) {
+      coordinators_in_charge_before_.insert(from);
+    }
+    // One once in charge may still deliver its last statuses after it has gone.
+    if (coordinator_->owner() != from && coordinators_in_charge_before_.count(from) == 0) {
+      if (coordinator_->present(from)) {
+        still_held.push_back(std::move(received));  // in charge once the current one has gone?
+      } else {
+        refuseStatus(received.writer, "not the coordinator in charge");
+      }
+      continue;
+    }
     // A standby taking over repeats the statuses its primary may not have published.
     if (last_status_tick_ && h.tick() <= *last_status_tick_) continue;
     last_status_tick_ = h.tick();
@@ -386,6 +415,15 @@ void WorldNode::noteHuntPhase() {
       // The coordinator's tick says when the phase began.
       summary_.phase_changes.push_back({static_cast<double>(h.tick()) * scenario_.simulation.step_s, phase});
     }
+  }
+  held_statuses_.swap(still_held);
+}
+
+void WorldNode::refuseStatus(const dds::WriterId& writer, const std::string& reason) {
+  std::uint64_t& count = refused_statuses_[{dds::describeWriter(writer), reason}];
+  if (count++ == 0) {
+    std::cerr << "world: refused usv/hunt_status from writer " << dds::describeWriter(writer) << ": " << reason
+              << std::endl;
   }
 }
 
@@ -592,6 +630,10 @@ int WorldNode::run() {
   for (const auto& [key, count] : unentitled_commands_) {
     summary_.unentitled_commands.push_back({std::get<0>(key), std::get<1>(key), std::get<2>(key), count});
   }
+  for (const auto& held : held_statuses_) refuseStatus(held.writer, "never the coordinator in charge");
+  held_statuses_.clear();
+  for (const auto& [key, count] : refused_statuses_)
+    summary_.refused_hunt_statuses.push_back({key.first, key.second, count});
   summary_.tick_wall = summarise(tick_wall_s_);
   summary_.tick_lateness = summarise(tick_lateness_s_);
   node::writeFileAtomically(options_.out_dir + "/result.json", resultJson(world_, summary_));

@@ -7,6 +7,7 @@
 #include <optional>
 #include <memory>
 #include <mutex>
+#include <set>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -16,6 +17,7 @@
 #include "usv/dds/subscriber.hpp"
 #include "usv/dds/topics.hpp"
 #include "usv/dds/answer_gate.hpp"
+#include "usv/dds/participant_binding.hpp"
 #include "usv/dds/wake_signal.hpp"
 #include "usv/scenario/scenario.hpp"
 #include "usv/sim/external_reports.hpp"
@@ -91,7 +93,16 @@ class WorldNode {
   dds::Publisher<dds::RunStatusTopic> run_statuses_;
   dds::Publisher<dds::FleetStateTopic> fleet_states_;
   dds::Publisher<dds::ObstacleMapTopic> obstacle_map_;
+  // usv/hunt_status is taken from the coordinator in charge alone (docs/topics.md section
+  // 6.9): the first writer, then the next once it has gone (a restart, a standby).
+  std::shared_ptr<dds::ParticipantBinding> coordinator_ = std::make_shared<dds::ParticipantBinding>(true);
+  std::set<dds::ParticipantPrefix> coordinators_in_charge_before_;
   dds::Subscriber<dds::HuntStatusTopic> hunt_statuses_;
+  // Statuses of a coordinator not (yet) in charge: a standby that took over before this
+  // process saw the primary gone.
+  std::deque<dds::Received<msg::HuntStatus>> held_statuses_;
+  std::map<std::pair<std::string, std::string>, std::uint64_t> refused_statuses_;  // (writer, reason)
+  void refuseStatus(const dds::WriterId& writer, const std::string& reason);
   /// One command reader: in the plain profile the only one, in the default partition; in
   /// a secure run one per vessel, in that vessel's partition, where access control lets
   /// only the vessel's own agent/bridge identity write (entitled: the vessel it may command).
