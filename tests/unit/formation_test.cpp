@@ -197,6 +197,30 @@ TEST(PaperCoordinator, AFleeingTargetKeepsTheWideRingThatFormsSoonerThanTheCaptu
   }
 }
 
+// A fleeing target with the USVs on the wide ring but one, 60 m outside its point abeam:
+// the ring forms in 5.4 s, the capture circle in 7.5 s. Three USVs keep the ring. Four also
+// count the ring's way in to the circle (24 m at the 5 m/s they have over the target, 4.8 s),
+// 10.2 s in all, and take the capture circle, whose gaps of a quarter turn hold the target.
+hunt::Phase phaseWithOneUsvOutsideTheRing(int usvs) {
+  hunt::PaperSettings settings;
+  settings.bounds = {{-2000, -2000}, {2000, 2000}};
+  hunt::PaperCoordinator coordinator(settings, nullptr);
+  const hunt::TargetSnapshot target{{0, 0}, 0.0, {10, 0}};
+  const auto ring = hunt::circlePoints(target, usvs, settings.encircle_radius_m);
+  std::vector<hunt::VesselSnapshot> vessels;
+  for (int i = 0; i < usvs; ++i) vessels.push_back({static_cast<std::uint16_t>(i + 1), ring[i].position_m});
+  Vec2& outside = vessels.back().position_m;
+  outside = outside + geom::normalized(outside - target.position_m) * 60.0;
+  hunt::CoordinatorOutput out = coordinator.update(0.0, target, vessels);
+  EXPECT_EQ(out.phase, hunt::Phase::kEncircle) << usvs << " USVs";
+  return coordinator.update(0.05, target, vessels).phase;
+}
+
+TEST(PaperCoordinator, FourUsvsTakeTheCaptureCircleWhenTheRingWouldStillHaveToCloseIn) {
+  EXPECT_EQ(phaseWithOneUsvOutsideTheRing(3), hunt::Phase::kEncircle);
+  EXPECT_EQ(phaseWithOneUsvOutsideTheRing(4), hunt::Phase::kCapture);
+}
+
 TEST(Interception, TimeToMeetAMovingSlot) {
   // A slot 100 m ahead running away at 10 m/s from a 15 m/s vessel: 100 / 5 = 20 s.
   EXPECT_NEAR(hunt::interceptTime({0, 0}, 15.0, {{100, 0}, {10, 0}}), 20.0, 1e-9);
@@ -513,15 +537,16 @@ TEST(PaperCoordinator, ATargetStoppedWithItsBowOnTheShoreIsNotBreakingOut) {
   EXPECT_TRUE(blocks(false)) << "in open water the same ring is broken out of";
 }
 
-TEST(PaperCoordinator, TheWayOutUsvHoldsItsGroundWhenTheRingCannotCloseInTime) {
+TEST(PaperCoordinator, TheWayOutUsvHoldsItsGroundWhileTheLastUsvCatchesUp) {
   // Four USVs; the target flees east at 10 m/s for the exit at (800, 0), 850 m (85 s) off.
   // Three USVs ride with it on the capture circle, one ahead between it and the exit, one
   // each side. The fourth is `lagger_m` behind and gains only 5 m/s on its point behind
-  // the target: from 500 m it cannot be there before the target is out, and the USV ahead,
-  // on a point that gives way at the target's speed, would only escort the target to the
-  // edge. So it holds its ground on the run: its point comes no nearer the exit than it is.
-  // With the fourth close behind the ring closes in time, and with a side point not held
-  // the target could go round the USV ahead: then every point moves with the target.
+  // the target: from 500 m it cannot be there before the target is out, from 150 m it
+  // needs 20 s. The USV ahead, on a point that gives way at the target's speed, would only
+  // escort the target away from it (to the edge, from 500 m). So it holds its ground on the
+  // run: its point comes no nearer the exit than it is. With the fourth on its point, and
+  // with a side point not held (the target could go round the USV ahead), every point moves
+  // with the target.
   auto pointAhead = [](double lagger_m, double side_m) {
     hunt::PaperSettings settings;
     settings.bounds = {{-2000, -2000}, {800, 2000}};
@@ -537,18 +562,22 @@ TEST(PaperCoordinator, TheWayOutUsvHoldsItsGroundWhenTheRingCannotCloseInTime) {
           {1, ahead}, {2, target + Vec2{0, 49}}, {3, target + Vec2{0, -side_m}}, {4, target + Vec2{-lagger_m, 0}}};
       out = coordinator.update(i * 0.05, {target, 0.0, {10, 0}}, vessels);
     }
-    EXPECT_EQ(out.phase, hunt::Phase::kCapture) << "lagger " << lagger_m << " m, side " << side_m << " m";
+    // From 150 m the wide ring can still form in time (the capture circle would not be sooner).
+    EXPECT_EQ(out.phase, lagger_m == 150.0 ? hunt::Phase::kEncircle : hunt::Phase::kCapture)
+        << "lagger " << lagger_m << " m, side " << side_m << " m";
     for (const auto& a : out.assignments) {
       if (a.vessel_id == 1) return std::make_pair(a.point, ahead);
     }
     ADD_FAILURE() << "USV 1 has no point";
     return std::make_pair(hunt::VirtualPoint{}, ahead);
   };
-  const auto [held, held_usv] = pointAhead(500.0, 49.0);
-  EXPECT_LE(held.position_m.x, held_usv.x + 1e-6) << "no nearer the exit than the USV is";
-  EXPECT_GT(held.position_m.x, held_usv.x - 10.0) << "on the run at the USV's own distance";
-  EXPECT_NEAR(held.position_m.y, 0.0, 1e-6) << "on the run";
-  EXPECT_NEAR(held.velocity_mps.x, 0.0, 1e-9) << "gives no ground towards the exit";
+  for (const double lagger_m : {500.0, 150.0}) {
+    const auto [held, held_usv] = pointAhead(lagger_m, 49.0);
+    EXPECT_LE(held.position_m.x, held_usv.x + 1e-6) << lagger_m << " m: no nearer the exit than the USV is";
+    EXPECT_GT(held.position_m.x, held_usv.x - 10.0) << lagger_m << " m: on the run at the USV's own distance";
+    EXPECT_NEAR(held.position_m.y, 0.0, 1e-6) << lagger_m << " m: on the run";
+    EXPECT_NEAR(held.velocity_mps.x, 0.0, 1e-9) << lagger_m << " m: gives no ground towards the exit";
+  }
 
   for (const auto& [lagger_m, side_m] : {std::make_pair(60.0, 49.0), std::make_pair(500.0, 120.0)}) {
     const auto [ring, ring_usv] = pointAhead(lagger_m, side_m);

@@ -329,11 +329,11 @@ void PaperCoordinator::headOffEscape(const TargetSnapshot& target, const std::ve
     if (c > best_cos) best_cos = c, way_out = j;
   }
   if (way_out == slots.size()) return;
-  // The points beside the way out are held, a USV elsewhere on the ring is not on its point,
-  // and the ring cannot close in time (timeToFormRing): a way-out USV that keeps its moving
-  // place on the ring then only escorts the target to the edge, and the ring never closes.
-  const bool hold =
-      !timeToFormRing(vessels, slots, predictedTimeToBoundary()) && onlyTheRestMissing(p, vessels, slots, way_out);
+  // The points beside the way out are held and a USV elsewhere on the ring is not on its
+  // point: a way-out USV that keeps its moving place on the ring then only escorts the
+  // target away from the one still missing, at the target's speed (and to the edge when the
+  // ring cannot close in time).
+  const bool hold = onlyTheRestMissing(p, vessels, slots, way_out);
   for (const VesselSnapshot& v : vessels) {
     if (slot_of_vessel_.at(v.id) != static_cast<int>(way_out)) continue;
     const geom::Vec2 from_target = v.position_m - p;
@@ -440,7 +440,13 @@ bool PaperCoordinator::captureCircleSooner(const TargetSnapshot& target, const s
   const std::vector<VirtualPoint> circle =
       circleOnWater(steadied(target), static_cast<int>(vessels.size()), settings_.capture_radius_m,
                     settings_.capture_radius_m + settings_.ring_tolerance_m);
-  return slowestToRing(vessels, circle) < slowestToRing(vessels, ring);
+  // Four USVs or more leave gaps of a quarter turn at most on the capture circle, which hold a
+  // target turned by the nearer USVs; the ring then still has to close in to the circle,
+  // Rv - Rc at the speed the USVs have over the target.
+  const double closing_mps = std::max(settings_.v_ship_mps - geom::norm(target.velocity_mps), 1.0);
+  const double then_in_s =
+      vessels.size() >= 4 ? (settings_.encircle_radius_m - settings_.capture_radius_m) / closing_mps : 0.0;
+  return slowestToRing(vessels, circle) < slowestToRing(vessels, ring) + then_in_s;
 }
 
 bool PaperCoordinator::timeToFormRing(const std::vector<VesselSnapshot>& vessels,
