@@ -481,10 +481,10 @@ if ((view)) && [[ -z "${USV_VIEWER_OUTSIDE:-}" ]]; then
   start_viewer
 fi
 if ((record)); then
-  # First, so that it hears every topic from the first sample on. Niced: it is off the
-  # lock-step chain, whose processes then get the two cores first (3 vessels x64 -> x74,
-  # docs/performance.md); its queues hold what it has not written yet.
-  start recorder nice -n 10 "$bin_dir/usv_recorder" --scenario "$scenario" --out "$out_dir"
+  # First, so that it hears every topic from the first sample on. Not niced: under load a
+  # niced recorder matched the world's fleet state late and lost the first ticks
+  # (docs/performance.md, "2026-12-24, seventh").
+  start recorder "$bin_dir/usv_recorder" --scenario "$scenario" --out "$out_dir"
   sleep 0.05
 fi
 start world "$bin_dir/usv_world" --scenario "$scenario" --out "$out_dir" --progress-interval "$progress_interval"
