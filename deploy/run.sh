@@ -487,13 +487,15 @@ if ((record)); then
   start recorder "$bin_dir/usv_recorder" --scenario "$scenario" --out "$out_dir"
   sleep 0.05
 fi
-start world "$bin_dir/usv_world" --scenario "$scenario" --out "$out_dir" --progress-interval "$progress_interval"
-# A small stagger: many participants created at the same instant contend for SHM locks.
-sleep 0.05
-# The coordinator's first assignment waits for the readers run.sh starts (its agents and the
-# recorder): one that matched later would find only the writers' last 128 samples.
 agents_started=0
 for id in $vessel_ids; do [[ -n "${is_external[$id]:-}" ]] || agents_started=$((agents_started + 1)); done
+# The world's first tick, and the coordinator's first assignment, wait for the readers run.sh
+# starts (agents, coordinators, the recorder): one that matched later would find only the
+# writers' last 128 samples.
+start world "$bin_dir/usv_world" --scenario "$scenario" --out "$out_dir" --progress-interval "$progress_interval" \
+  --expect-readers "$((agents_started + 1 + record + standby_coordinator))"
+# A small stagger: many participants created at the same instant contend for SHM locks.
+sleep 0.05
 expect_recorder=()
 ((record)) && expect_recorder=(--expect-recorder)
 start coordinator "$bin_dir/usv_coordinator" --scenario "$scenario" --out "$out_dir" \

@@ -23,6 +23,11 @@ all_exited_zero "$run_dir"
 for f in world.log coordinator.log agent_1.log agent_2.log agent_3.log trajectory.csv processes.json; do
   [[ -s "$run_dir/$f" ]] || fail "run folder lacks $f"
 done
+# The first tick waited for every reader run.sh started (run.sh --expect-readers), and they came.
+grep -q "starting without the others" "$run_dir/world.log" "$run_dir/coordinator.log" &&
+  fail "a process started without the readers it expected: $(grep -h "starting without" "$run_dir"/*.log)"
+# The recorder has every tick from tick 0 on.
+expect_json "$run_dir/result.json" 'r["ticks"] + 1' "$(python3 -c 'import sqlite3,sys; print(sqlite3.connect(sys.argv[1]).execute("SELECT COUNT(DISTINCT tick) FROM run_status WHERE tick >= 0").fetchone()[0])' "$run_dir/run.db")"
 # The trajectory holds the target (id 0) and every vessel at every tick.
 ticks=$(json "$result" 'r["ticks"]')
 rows=$(($(wc -l <"$run_dir/trajectory.csv") - 1))

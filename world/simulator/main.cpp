@@ -25,6 +25,11 @@ int runWorld(int argc, char** argv) {
         cli.option("scenario", "FILE", "scenario YAML (see docs/scenario.md)")
             .option("out", "DIR", "run folder: result.json and trajectory.csv are written here", ".")
             .option("progress-interval", "SECONDS", "wall time between progress lines", "1")
+            .option("expect-readers", "N",
+                    "before the first tick, wait until N usv/fleet_state readers have matched (the agents,\n"
+                    "coordinators and recorder run.sh starts), up to simulation.startup_timeout_s: a reader\n"
+                    "that matched later finds only the writer's last 128 samples (run.sh passes it)",
+                    "0")
             .epilogue(
                 "writes:  usv/vessel_state, usv/target_state, usv/run_status, usv/fleet_state, usv/obstacle_map,\n"
                 "         tick_timing.csv, trajectory.csv, distances.csv, result.json in --out\n"
@@ -38,6 +43,7 @@ int runWorld(int argc, char** argv) {
         world::WorldNodeOptions options;
         options.out_dir = cli.text("out");
         options.progress_interval_s = cli.number("progress-interval", 0.0, 3600.0);
+        options.expected_fleet_state_readers = static_cast<std::size_t>(cli.integer("expect-readers", 0, 100000));
         std::filesystem::create_directories(options.out_dir);
 
         dds::Participant participant(

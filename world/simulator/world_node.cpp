@@ -499,6 +499,16 @@ bool WorldNode::coordinatorGoneTooLong() {
   return true;
 }
 
+void WorldNode::waitForFleetStateReaders() {
+  const std::size_t expected = options_.expected_fleet_state_readers;
+  if (expected == 0) return;
+  const auto timeout = std::chrono::milliseconds(static_cast<long long>(scenario_.simulation.startup_timeout_s * 1e3));
+  if (!fleet_states_.waitForMatched(expected, timeout)) {
+    std::cerr << "world: " << fleet_states_.matchedSubscribers() << " of " << expected
+              << " usv/fleet_state reader(s) after simulation.startup_timeout_s; starting without the others\n";
+  }
+}
+
 bool WorldNode::startUp() {
   // Every agent answers tick 0 once it has the map, the states and its assignment.
   // The time limit runs from the last agent that joined: on a starved machine discovery of
@@ -593,6 +603,7 @@ void WorldNode::runRealTime() {
 
 int WorldNode::run() {
   start_wall_s_ = steadySeconds();
+  waitForFleetStateReaders();
   publishMap();
   trajectory_.append(world_);
   distances_.append(world_);

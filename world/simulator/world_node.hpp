@@ -28,7 +28,8 @@ namespace usv::world {
 
 struct WorldNodeOptions {
   std::string out_dir = ".";
-  double progress_interval_s = 1.0;  // wall seconds between progress lines
+  double progress_interval_s = 1.0;              // wall seconds between progress lines
+  std::size_t expected_fleet_state_readers = 0;  // waited for before the first tick
 };
 
 /// Exit codes of usv_world (run.sh reads them; docs/deploy.md lists them).
@@ -103,6 +104,9 @@ class WorldNode {
   std::deque<dds::Received<msg::HuntStatus>> held_statuses_;
   std::map<std::pair<std::string, std::string>, std::uint64_t> refused_statuses_;  // (writer, reason)
   void refuseStatus(const dds::WriterId& writer, const std::string& reason);
+  /// Before the first tick: a reader that matched later than the writer's history lasts
+  /// (losslessDepth ticks) would miss the first ticks.
+  void waitForFleetStateReaders();
   /// One command reader: in the plain profile the only one, in the default partition; in
   /// a secure run one per vessel, in that vessel's partition, where access control lets
   /// only the vessel's own agent/bridge identity write (entitled: the vessel it may command).
