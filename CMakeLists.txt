@@ -30,6 +30,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 pkg_check_modules(LIBGPS REQUIRED IMPORTED_TARGET libgps)  # usv_gpsd_bridge (Debian libgps-dev)
 find_program(FASTDDSGEN fastddsgen REQUIRED)
+find_package(Python3 REQUIRED COMPONENTS Interpreter)  # idl/generate_fields.py
 # Optional: another vendor's bridge and reader for the system tests (tests/tools/cyclone).
 find_package(CycloneDDS QUIET)
 
