@@ -1,6 +1,7 @@
 // The field lists of the topic types (usv/dds/topic_fields.hpp) against idl/usv.idl and
 // docs/topics.md, and against the run-log rows' lists (usv/record/row_fields.hpp) that the
-// recorder and the world copy messages into. No DDS.
+// recorder and the world copy messages into. No DDS. Both are generated from the IDL
+// (idl/generate_fields.py); the IDL is read here independently of the generator.
 #include <gtest/gtest.h>
 
 #include <fstream>
