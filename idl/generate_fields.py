@@ -181,34 +181,47 @@ def row_fields(idl, name):
     return [(n, t, "") for t, n in kept] + list(spec.get("extra", []))
 
 
+def opening(comment, includes, namespace):
+    """A generated header's first lines: what it holds, its includes, its namespace."""
+    return [HEADER, comment + "\n", includes + "\n", f"namespace {namespace} {{\n"]
+
+
+def logged(idl):
+    """The logged IDL structs, in IDL order, with their ROWS entries."""
+    return [(name, ROWS[name]) for name in idl.order if name in ROWS]
+
+
+def specialisation(name, template_parameters, parameters, calls):
+    """A field list's specialisation: its static visit() makes the calls, one a line."""
+    return (
+        ["template <>", f"struct {name} {{", f"  template <{template_parameters}>", f"  static void visit({parameters}) {{"]
+        + [f"    {call}" for call in calls]
+        + ["  }\n};\n"]
+    )
+
+
 def message_fields(idl):
-    out = [HEADER]
-    out.append("// MessageFields<Msg>::visit(message, f) calls f(name, value) for every field of the message,")
-    out.append("// in IDL order; see usv/dds/topic_fields.hpp.\n")
-    out.append('#include "usv/idl/usv.h"\n')
-    out.append("namespace usv::dds {\n")
+    out = opening(
+        "// MessageFields<Msg>::visit(message, f) calls f(name, value) for every field of the message,\n"
+        "// in IDL order; see usv/dds/topic_fields.hpp.",
+        '#include "usv/idl/usv.h"',
+        "usv::dds",
+    )
     out.append("template <class Msg>\nstruct MessageFields;\n")
     for name in idl.order:
-        out.append("template <>")
-        out.append(f"struct MessageFields<msg::{name}> {{")
-        out.append("  template <class F>")
-        out.append(f"  static void visit(const msg::{name}& m, F& f) {{")
-        for _, field in idl.structs[name]:
-            out.append(f'    f("{field}", m.{field}());')
-        out.append("  }\n};\n")
+        calls = [f'f("{field}", m.{field}());' for _, field in idl.structs[name]]
+        out += specialisation(f"MessageFields<msg::{name}>", "class F", f"const msg::{name}& m, F& f", calls)
     out.append("}  // namespace usv::dds")
     return "\n".join(out) + "\n"
 
 
 def rows(idl):
-    out = [HEADER]
-    out.append("// The run-log rows, one per logged IDL struct; see usv/record/rows.hpp.\n")
-    out.append("#include <cstdint>\n#include <string>\n#include <vector>\n")
-    out.append("namespace usv::record {\n")
-    for name in idl.order:
-        if name not in ROWS:
-            continue
-        spec = ROWS[name]
+    out = opening(
+        "// The run-log rows, one per logged IDL struct; see usv/record/rows.hpp.",
+        "#include <cstdint>\n#include <string>\n#include <vector>",
+        "usv::record",
+    )
+    for name, spec in logged(idl):
         doc = spec.get("doc")
         if doc is None:
             doc = idl.topics.get(name, f"msg::{name}")
@@ -234,22 +247,16 @@ def rows(idl):
 
 
 def row_field_lists(idl):
-    out = [HEADER]
-    out.append("// RowFields<Row>::visit(row, f) calls f(name, member) for every field of the row, in its")
-    out.append("// IDL struct's order, then the row's own; see usv/record/row_fields.hpp.\n")
-    out.append('#include "usv/record/rows.hpp"\n')
-    out.append("namespace usv::record {\n")
+    out = opening(
+        "// RowFields<Row>::visit(row, f) calls f(name, member) for every field of the row, in its\n"
+        "// IDL struct's order, then the row's own; see usv/record/row_fields.hpp.",
+        '#include "usv/record/rows.hpp"',
+        "usv::record",
+    )
     out.append("template <class Row>\nstruct RowFields;\n")
-    for name in idl.order:
-        if name not in ROWS:
-            continue
-        out.append("template <>")
-        out.append(f"struct RowFields<{ROWS[name]['row']}> {{")
-        out.append("  template <class R, class F>")
-        out.append("  static void visit(R& r, F& f) {")
-        for field, _, _ in row_fields(idl, name):
-            out.append(f'    f("{field}", r.{field});')
-        out.append("  }\n};\n")
+    for name, spec in logged(idl):
+        calls = [f'f("{field}", r.{field});' for field, _, _ in row_fields(idl, name)]
+        out += specialisation(f"RowFields<{spec['row']}>", "class R, class F", "R& r, F& f", calls)
     out.append("}  // namespace usv::record")
     return "\n".join(out) + "\n"
 
