@@ -13,7 +13,7 @@ readonly EXIT_ERROR=1 EXIT_BAD_INPUT=2 EXIT_OUT_IN_USE=7 EXIT_INTERRUPTED=130
 usage() {
   cat <<USAGE
 usage: deploy/run.sh SCENARIO [--out DIR] [--force] [--domain N] [--timeout SECONDS]
-                     [--host-network] [--external ID[,ID...]] [--no-record]
+                     [--host-network] [--external ID[,ID...]] [--expect-readers N] [--no-record]
                      [--view] [--view-port N] [--view-linger SECONDS]
                      [--progress-interval SECONDS] [--discovery auto|simple|server]
                      [--standby-coordinator] [--secure [--pki DIR]]
@@ -36,6 +36,9 @@ with the same arguments (up to 3 times); a recorder that dies ends the run.
                      real boat, a test program) answers for them over DDS on the same
                      domain and profile; in lock-step the world waits for its commands
                      (docs/topics.md, section 6)
+  --expect-readers N the first tick also waits for N usv/fleet_state readers that run.sh does
+                     not start (a bridge's, a tool's), up to simulation.startup_timeout_s: one
+                     that matches later finds only the last 128 ticks (default: 0)
   --no-record        do not start usv_recorder (no run.db)
   --view             start usv_viewer: the hunt live in a browser, at the printed address
                      on 127.0.0.1 (it reads run.db, so it runs on this host even when the
@@ -109,6 +112,7 @@ discovery=auto
 # (measured: docs/deploy.md, "Many vessels").
 discovery_server_from_vessels=24
 standby_coordinator=0
+extra_readers=0
 secure=0
 pki_dir=""
 original_args=("$@")
@@ -126,6 +130,8 @@ while (($#)); do
     --host-network) host_network=1; shift ;;
     --external) external=${2:?--external needs vessel ids}; shift 2 ;;
     --external=*) external=${1#*=}; shift ;;
+    --expect-readers) extra_readers=${2:?--expect-readers needs a number}; shift 2 ;;
+    --expect-readers=*) extra_readers=${1#*=}; shift ;;
     --no-record) record=0; shift ;;
     --progress-interval) progress_interval=${2:?--progress-interval needs seconds}; shift 2 ;;
     --progress-interval=*) progress_interval=${1#*=}; shift ;;
@@ -150,6 +156,7 @@ done
 [[ "$domain" =~ ^[0-9]+$ && "$domain" -le 232 ]] || bad_input "--domain must be 0..232, got '$domain'"
 [[ -z "$external" || "$external" =~ ^[0-9]+(,[0-9]+)*$ ]] || bad_input "--external takes vessel ids separated by commas, got '$external'"
 [[ "$wall_timeout" =~ ^[0-9]+$ && "$wall_timeout" -ge 1 ]] || bad_input "--timeout must be whole seconds >= 1"
+[[ "$extra_readers" =~ ^[0-9]+$ && "$extra_readers" -le 1000 ]] || bad_input "--expect-readers must be 0..1000, got '$extra_readers'"
 [[ "$progress_interval" =~ ^[0-9]+(\.[0-9]+)?$ ]] || bad_input "--progress-interval must be seconds >= 0, got '$progress_interval'"
 [[ "$view_port" =~ ^[0-9]+$ && "$view_port" -ge 1 && "$view_port" -le 65535 ]] || bad_input "--view-port must be 1..65535, got '$view_port'"
 [[ -z "$view_linger" || "$view_linger" =~ ^[0-9]+(\.[0-9]+)?$ ]] || bad_input "--view-linger must be seconds >= 0, got '$view_linger'"
@@ -490,10 +497,10 @@ fi
 agents_started=0
 for id in $vessel_ids; do [[ -n "${is_external[$id]:-}" ]] || agents_started=$((agents_started + 1)); done
 # The world's first tick, and the coordinator's first assignment, wait for the readers run.sh
-# starts (agents, coordinators, the recorder): one that matched later would find only the
-# writers' last 128 samples.
+# starts (agents, coordinators, the recorder) and those it is told of: one that matched later
+# would find only the writers' last 128 samples.
 start world "$bin_dir/usv_world" --scenario "$scenario" --out "$out_dir" --progress-interval "$progress_interval" \
-  --expect-readers "$((agents_started + 1 + record + standby_coordinator))"
+  --expect-readers "$((agents_started + 1 + record + standby_coordinator + extra_readers))"
 # A small stagger: many participants created at the same instant contend for SHM locks.
 sleep 0.05
 expect_recorder=()

@@ -40,7 +40,10 @@ kill_at_exit "$bridge"
 read -r -t 60 -u "$bridge_out" line || fail "usv_cyclone_bridge did not start: $(tail -3 "$scratch/bridge.err")"
 [[ "$line" == ready ]] || fail "usv_cyclone_bridge said '$line' instead of ready"
 
-"$run_sh" "$scenario" --out "$run_dir" --domain "$domain" --external 2 --timeout 400 >"$scratch/run.out" 2>&1 &
+# The world's first tick waits for the fleet-state readers of the bridge and the Cyclone reader
+# (--expect-readers 2): once the world has matched them, Cyclone has seen the world, which in
+# one CI run the Cyclone reader did only at tick ~545 and so lacked the world's first ticks.
+"$run_sh" "$scenario" --out "$run_dir" --domain "$domain" --external 2 --expect-readers 2 --timeout 400 >"$scratch/run.out" 2>&1 &
 launcher=$!
 kill_at_exit "$launcher"
 

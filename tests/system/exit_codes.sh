@@ -33,6 +33,7 @@ refused "'simulation.step_s'" "$bad" --out "$scratch/bad-run"
 refused "unknown flag --frobnicate" "$scenario" --frobnicate
 refused "--view-linger goes with --view" "$scenario" --view-linger 1
 refused "not found" "$scratch/missing.yaml"
+refused "--expect-readers must be 0..1000, got 'two'" "$scenario" --expect-readers two
 help=$("$run_sh" --help)
 for code in 0 2 3 4 5 6 7 130; do
   grep -qE "^  $code +[a-z]" <<<"$help" || fail "run.sh --help does not document exit code $code"
