@@ -57,6 +57,22 @@ TEST(ParticipantBinding, ReleasedOnlyOnceEveryWriterOfTheOwnerHasGone) {
   EXPECT_EQ(binding.check(participant(1)), Verdict::kStranger);
 }
 
+TEST(Succession, TheOneInChargeIsTakenTheNextHeldAndAStrangerGoneRefused) {
+  auto binding = std::make_shared<ParticipantBinding>(true);
+  dds::Succession succession(binding);
+  using V = dds::Succession::Verdict;
+  binding->noteWriterMatched(participant(1), true);  // the primary
+  binding->noteWriterMatched(participant(2), true);  // a standby
+  EXPECT_EQ(succession.check(participant(1)), V::kTake);
+  EXPECT_EQ(succession.check(participant(2)), V::kHold) << "there, but another is in charge";
+  EXPECT_EQ(succession.inChargeSoFar(), 1u);
+  binding->noteWriterMatched(participant(1), false);  // the primary has gone
+  EXPECT_EQ(succession.check(participant(2)), V::kTake) << "the next one in charge";
+  EXPECT_EQ(succession.inChargeSoFar(), 2u);
+  EXPECT_EQ(succession.check(participant(1)), V::kTake) << "its last samples, after it went";
+  EXPECT_EQ(succession.check(participant(3)), V::kRefuse) << "never matched, never in charge";
+}
+
 TEST(ParticipantBinding, WithoutRebindTheOwnerStaysBoundAfterItHasGone) {
   ParticipantBinding binding(false);  // the world: never replaced during a run
   binding.noteWriterMatched(participant(1), true);

@@ -11,7 +11,6 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
-#include <set>
 #include <sstream>
 #include <thread>
 #include <tuple>
@@ -278,17 +277,15 @@ class Recorder {
         still_pending.push_back(std::move(received));
         continue;
       }
-      if (!coordinator_->owner() && coordinator_->present(from) && coordinator_->bind(from)) {
-        if (!in_charge_before_.empty()) {
-          std::cout << "recorder: coordinator " << dds::describeParticipant(from) << " is now in charge" << std::endl;
-        }
-        in_charge_before_.insert(from);
+      const std::size_t in_charge_so_far = coordinators_.inChargeSoFar();
+      const dds::Succession::Verdict verdict = coordinators_.check(from);
+      if (in_charge_so_far > 0 && coordinators_.inChargeSoFar() > in_charge_so_far) {
+        std::cout << "recorder: coordinator " << dds::describeParticipant(from) << " is now in charge" << std::endl;
       }
-      // A coordinator once in charge may still deliver its last samples after it has gone.
-      if (coordinator_->owner() == from || in_charge_before_.count(from) > 0) {
+      if (verdict == dds::Succession::Verdict::kTake) {
         record(received.sample, now);
-      } else if (coordinator_->present(from)) {
-        still_pending.push_back(std::move(received));  // in charge once the current one has gone?
+      } else if (verdict == dds::Succession::Verdict::kHold) {
+        still_pending.push_back(std::move(received));
       } else {
         refuse(channel, received.writer, "not the coordinator in charge");
       }
@@ -395,7 +392,7 @@ class Recorder {
   std::vector<dds::Received<msg::FleetState>> held_fleet_states_;
   std::shared_ptr<dds::ParticipantBinding> world_binding_ = std::make_shared<dds::ParticipantBinding>(false);
   std::shared_ptr<dds::ParticipantBinding> coordinator_ = std::make_shared<dds::ParticipantBinding>(true);
-  std::set<dds::ParticipantPrefix> in_charge_before_;
+  dds::Succession coordinators_{coordinator_};
 };
 
 std::string readFile(const std::string& path) {

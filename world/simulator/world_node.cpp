@@ -393,17 +393,13 @@ void WorldNode::noteHuntPhase() {
       refuseStatus(received.writer, "tick beyond the world's");
       continue;
     }
-    const dds::ParticipantPrefix from = dds::participantOf(received.writer);
-    if (!coordinator_->owner() && coordinator_->present(from) && coordinator_->bind(from)) {
-      coordinators_in_charge_before_.insert(from);
+    const dds::Succession::Verdict verdict = coordinators_.check(dds::participantOf(received.writer));
+    if (verdict == dds::Succession::Verdict::kHold) {
+      still_held.push_back(std::move(received));
+      continue;
     }
-    // One once in charge may still deliver its last statuses after it has gone.
-    if (coordinator_->owner() != from && coordinators_in_charge_before_.count(from) == 0) {
-      if (coordinator_->present(from)) {
-        still_held.push_back(std::move(received));  // in charge once the current one has gone?
-      } else {
-        refuseStatus(received.writer, "not the coordinator in charge");
-      }
+    if (verdict == dds::Succession::Verdict::kRefuse) {
+      refuseStatus(received.writer, "not the coordinator in charge");
       continue;
     }
     // A standby taking over repeats the statuses its primary may not have published.
@@ -420,10 +416,9 @@ void WorldNode::noteHuntPhase() {
 }
 
 void WorldNode::refuseStatus(const dds::WriterId& writer, const std::string& reason) {
-  std::uint64_t& count = refused_statuses_[{dds::describeWriter(writer), reason}];
-  if (count++ == 0) {
-    std::cerr << "world: refused usv/hunt_status from writer " << dds::describeWriter(writer) << ": " << reason
-              << std::endl;
+  const std::string name = dds::describeWriter(writer);
+  if (refused_statuses_[{name, reason}]++ == 0) {
+    std::cerr << "world: refused usv/hunt_status from writer " << name << ": " << reason << std::endl;
   }
 }
 

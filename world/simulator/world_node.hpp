@@ -7,7 +7,6 @@
 #include <optional>
 #include <memory>
 #include <mutex>
-#include <set>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -97,7 +96,7 @@ class WorldNode {
   // usv/hunt_status is taken from the coordinator in charge alone (docs/topics.md section
   // 6.9): the first writer, then the next once it has gone (a restart, a standby).
   std::shared_ptr<dds::ParticipantBinding> coordinator_ = std::make_shared<dds::ParticipantBinding>(true);
-  std::set<dds::ParticipantPrefix> coordinators_in_charge_before_;
+  dds::Succession coordinators_{coordinator_};
   dds::Subscriber<dds::HuntStatusTopic> hunt_statuses_;
   // Statuses of a coordinator not (yet) in charge: a standby that took over before this
   // process saw the primary gone.

@@ -13,9 +13,12 @@
 #include <cstdint>
 #include <cstring>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <optional>
+#include <set>
 #include <string>
+#include <utility>
 
 #include <fastdds/dds/common/InstanceHandle.hpp>
 
@@ -95,6 +98,38 @@ class ParticipantBinding {
   std::optional<ParticipantPrefix> owner_;
   std::map<ParticipantPrefix, int> matched_writers_;
   std::uint64_t releases_ = 0;
+};
+
+/// Topics that one participant in charge writes at a time, the next once it has gone (a
+/// restarted coordinator, a standby taking over): whether to take a sample, hold it, or
+/// refuse it. The binding (rebind_when_gone) follows the writers' matches; one that was in
+/// charge may still deliver its last samples after it has gone. Not thread-safe: one
+/// thread checks (the binding itself may be fed from any).
+class Succession {
+ public:
+  enum class Verdict {
+    kTake,    ///< from the participant in charge, or from one that was
+    kHold,    ///< from another one still there: in charge once the current one has gone?
+    kRefuse,  ///< from one that has gone and never was in charge
+  };
+
+  explicit Succession(std::shared_ptr<ParticipantBinding> binding) : binding_(std::move(binding)) {}
+
+  /// The verdict on a sample from `participant`; with nobody in charge, a participant still
+  /// there takes charge.
+  Verdict check(const ParticipantPrefix& participant) {
+    if (!binding_->owner() && binding_->present(participant) && binding_->bind(participant)) {
+      in_charge_so_far_.insert(participant);
+    }
+    if (binding_->owner() == participant || in_charge_so_far_.count(participant) > 0) return Verdict::kTake;
+    return binding_->present(participant) ? Verdict::kHold : Verdict::kRefuse;
+  }
+  /// How many participants have been in charge.
+  std::size_t inChargeSoFar() const { return in_charge_so_far_.size(); }
+
+ private:
+  std::shared_ptr<ParticipantBinding> binding_;
+  std::set<ParticipantPrefix> in_charge_so_far_;
 };
 
 }  // namespace usv::dds
