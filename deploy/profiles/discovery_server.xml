@@ -23,6 +23,8 @@
       <transport_descriptor>
         <transport_id>usv.ds.client.shm</transport_id>
         <type>SHM</type>
+        <!-- 10 s, not 1 s: a stopped or starved process keeps its port (localhost.xml). -->
+        <healthy_check_timeout_ms>10000</healthy_check_timeout_ms>
       </transport_descriptor>
       <transport_descriptor>
         <transport_id>usv.ds.client.udp</transport_id>

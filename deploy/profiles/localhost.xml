@@ -17,6 +17,12 @@
       <transport_descriptor>
         <transport_id>usv.localhost.shm</transport_id>
         <type>SHM</type>
+        <!-- Fast DDS's default is 1000 ms: a listener that has not woken for that long (a
+             process stopped 3 s by SIGSTOP, or starved) gets its port marked dead, and the
+             writers and the listener then recreate the port, each on its own: measured, the
+             segment was recreated in every 3 s stop. 10 s: stops shorter than ~6 s touch
+             nothing (docs/deploy.md, "Shared memory"). -->
+        <healthy_check_timeout_ms>10000</healthy_check_timeout_ms>
       </transport_descriptor>
       <transport_descriptor>
         <transport_id>usv.localhost.udp</transport_id>

@@ -18,6 +18,8 @@
       <transport_descriptor>
         <transport_id>usv.multihost.shm</transport_id>
         <type>SHM</type>
+        <!-- 10 s, not 1 s: a stopped or starved process keeps its port (localhost.xml). -->
+        <healthy_check_timeout_ms>10000</healthy_check_timeout_ms>
       </transport_descriptor>
       <transport_descriptor>
         <transport_id>usv.multihost.udp</transport_id>

@@ -26,6 +26,9 @@ compare_with_idle() {  # compare_with_idle RUN_DIR LABEL
 # last_tick RUN_DIR: the newest tick in the run's trajectory (the world writes each tick out).
 last_tick() { tail -n 1 "$1/trajectory.csv" 2>/dev/null | cut -d, -f1 | grep -E '^[0-9]+$' || echo 0; }
 
+# shm_ports: "name inode" of every Fast DDS shared-memory port segment (not the lock files).
+shm_ports() { find /dev/shm -maxdepth 1 -regex '.*/fastrtps_port[0-9]+' -printf '%f %i\n' | sort; }
+
 # --- (1) busy loops and SIGSTOP ---------------------------------------------------------
 busy=()
 for _ in $(seq $((4 * $(nproc)))); do
@@ -49,10 +52,16 @@ for at_tick in 100 250 400; do
     recorder=$(pgrep -f -- "usv_recorder .*--out $scratch/starved" | head -n 1 || true)
     [[ -n $recorder ]] && victims+=("$recorder")
   fi
+  ports_before=$(shm_ports)
+  [[ -n $ports_before ]] || fail "no shared-memory port in /dev/shm: the run does not use SHM, the check below proves nothing"
   kill -STOP "${victims[@]}"
   sleep 3
+  # A port recreated while its listener was stopped is how Fast DDS 2.9.1 can leave a
+  # process deaf to some writers for good (docs/deploy.md, "Shared memory").
+  recreated=$(comm -23 <(echo "$ports_before") <(shm_ports) | cut -d' ' -f1 | tr '\n' ' ')
   kill -CONT "${victims[@]}"
   stops=$((stops + 1))
+  [[ -z $recreated ]] || fail "shared-memory port(s) recreated across the 3 s stop at tick $at_tick: $recreated(healthy_check_timeout_ms of deploy/profiles/localhost.xml shorter than the stop?)"
 done
 status=0
 wait "$launcher" || status=$?
