@@ -77,5 +77,45 @@ TEST(WithdrawReaders, AReaderThatWentSilentWithoutWithdrawingIsStillWaitedFor) {
   EXPECT_FALSE(acknowledgedAfterTheReaderWentSilent(false, 2s));
 }
 
+// A lock-step writer keeps every sample until every reader has it. A reader that went
+// silent holds its writes up: the write says so on stderr, naming the topic, and gives up
+// at its limit (shortened here from 120 s and 10 s).
+TEST(LosslessWrites, AWriteHeldUpByASilentReaderSaysSoAndGivesUpAtItsLimit) {
+  dds::DdsOptions options = test::localhostOptions();
+  options.lossless_writers = true;
+  dds::Participant participant(options, "writer");
+  dds::Publisher<dds::RunStatusTopic> statuses(participant, 1);
+  statuses.setLosslessWaitLimits({3000ms, 1000ms});
+  SilentReader reader(false);
+  ASSERT_TRUE(reader.started());
+  ASSERT_TRUE(statuses.waitForMatched(1, 30s));
+  msg::RunStatus status;
+  status.tick(1);
+  ASSERT_TRUE(statuses.write(status));
+  ASSERT_TRUE(reader.waitUntilSilent()) << "silent_reader ended instead of stopping (see its output)";
+  // The history holds losslessDepth samples the silent reader has not acknowledged (tick 1
+  // among them if its acknowledgment was not sent before it stopped): the next write waits.
+  const int depth = dds::losslessDepth(1);
+  testing::internal::CaptureStderr();
+  int tick = 2;
+  bool written = true;
+  auto waited = std::chrono::steady_clock::duration::zero();
+  for (; tick <= depth + 2 && written; ++tick) {
+    status.tick(static_cast<std::uint64_t>(tick));
+    const auto started = std::chrono::steady_clock::now();
+    written = statuses.write(status);
+    waited = std::chrono::steady_clock::now() - started;
+  }
+  const std::string said = testing::internal::GetCapturedStderr();
+  const int held_up_tick = tick - 1;
+  EXPECT_TRUE(held_up_tick == depth + 1 || held_up_tick == depth + 2) << "held up at tick " << held_up_tick;
+  EXPECT_FALSE(written);
+  EXPECT_GE(waited, 3000ms);
+  EXPECT_EQ(statuses.counters().writes_delayed, 1u);
+  EXPECT_EQ(statuses.counters().writes_failed, 1u);
+  EXPECT_NE(said.find("usv/run_status: a write has waited"), std::string::npos) << said;
+  EXPECT_NE(said.find("usv/run_status: gave up a write after"), std::string::npos) << said;
+}
+
 }  // namespace
 }  // namespace usv

@@ -22,6 +22,15 @@ namespace usv::dds {
 /// gives up (counted in writes_failed). A dead reader is unmatched after its participant's
 /// lease, which must be shorter.
 inline constexpr std::chrono::seconds kLosslessWriteLimit{120};
+/// While such a write waits, it says so on stderr this often, naming the topic: a run that
+/// stands still shows why (a stopped, starved or deaf reader) long before any timeout.
+inline constexpr std::chrono::seconds kLosslessWaitNotice{10};
+
+/// How long a lossless write waits, and how often it says so (tests shorten both).
+struct LosslessWaitLimits {
+  std::chrono::milliseconds give_up = kLosslessWriteLimit;
+  std::chrono::milliseconds notice_every = kLosslessWaitNotice;
+};
 
 /// What a writer has been told by Fast DDS since it was created.
 struct WriterCounters {
@@ -50,6 +59,8 @@ class WriterMonitor : public eprosima::fastdds::dds::DataWriterListener {
 
   void noteWriteFailed();
   void noteWriteDelayed();
+  void setWaitLimits(LosslessWaitLimits limits);
+  LosslessWaitLimits waitLimits() const;
   std::size_t matched() const;
   bool waitForMatched(std::size_t count, std::chrono::milliseconds timeout);
   WriterCounters counters() const;
@@ -59,11 +70,13 @@ class WriterMonitor : public eprosima::fastdds::dds::DataWriterListener {
   std::condition_variable matched_changed_;
   std::size_t matched_ = 0;
   WriterCounters counters_;
+  LosslessWaitLimits wait_limits_;
   std::shared_ptr<WakeSignal> wake_;
 };
 
 /// Writes through Fast DDS; a lossless (KEEP_ALL) writer whose history is full waits,
-/// retrying, until the slowest reader has acknowledged (up to kLosslessWriteLimit).
+/// retrying, until the slowest reader has acknowledged (up to the monitor's wait limits:
+/// kLosslessWriteLimit, with a line on stderr every kLosslessWaitNotice).
 bool writeSample(eprosima::fastdds::dds::DataWriter& writer, void* sample, WriterMonitor& monitor);
 
 /// Creates the writer of `topic_name` with `qos` and the monitor as listener.
@@ -134,6 +147,8 @@ class Publisher {
   }
 
   WriterCounters counters() const { return monitor_->counters(); }
+  /// How long a lossless write waits for a slow reader, and how often it says so.
+  void setLosslessWaitLimits(LosslessWaitLimits limits) { monitor_->setWaitLimits(limits); }
   eprosima::fastdds::dds::DataWriter& native() { return *writer_; }
 
  private:
