@@ -51,18 +51,27 @@ class SilentReader {
   pid_t pid_ = -1;
 };
 
+/// Writes tick 1, the status the reader waits for, and waits until the reader has stopped.
+testing::AssertionResult firstStatusThenSilence(dds::Publisher<dds::RunStatusTopic>& statuses, SilentReader& reader) {
+  if (!reader.started()) return testing::AssertionFailure() << "silent_reader did not start";
+  if (!statuses.waitForMatched(1, 30s)) return testing::AssertionFailure() << "silent_reader did not match in 30 s";
+  msg::RunStatus status;
+  status.tick(1);
+  if (!statuses.write(status)) return testing::AssertionFailure() << "tick 1 was not written";
+  if (!reader.waitUntilSilent()) {
+    return testing::AssertionFailure() << "silent_reader ended instead of stopping (see its output)";
+  }
+  return testing::AssertionSuccess();
+}
+
 /// Writes a status the reader takes, waits until it is silent, then writes one it cannot
 /// acknowledge; returns whether the writer then saw every reader acknowledge within `bound`.
 bool acknowledgedAfterTheReaderWentSilent(bool withdraw, std::chrono::milliseconds bound) {
   dds::Participant participant(test::localhostOptions(), "writer");
   dds::Publisher<dds::RunStatusTopic> statuses(participant, 1);
   SilentReader reader(withdraw);
-  EXPECT_TRUE(reader.started());
-  EXPECT_TRUE(statuses.waitForMatched(1, 30s));
+  EXPECT_TRUE(firstStatusThenSilence(statuses, reader));
   msg::RunStatus status;
-  status.tick(1);
-  EXPECT_TRUE(statuses.write(status));
-  EXPECT_TRUE(reader.waitUntilSilent()) << "silent_reader ended instead of stopping (see its output)";
   status.tick(2);
   EXPECT_TRUE(statuses.write(status));
   return statuses.waitForAcknowledgments(bound);
@@ -87,12 +96,8 @@ TEST(LosslessWrites, AWriteHeldUpByASilentReaderSaysSoAndGivesUpAtItsLimit) {
   dds::Publisher<dds::RunStatusTopic> statuses(participant, 1);
   statuses.setLosslessWaitLimits({3000ms, 1000ms});
   SilentReader reader(false);
-  ASSERT_TRUE(reader.started());
-  ASSERT_TRUE(statuses.waitForMatched(1, 30s));
+  ASSERT_TRUE(firstStatusThenSilence(statuses, reader));
   msg::RunStatus status;
-  status.tick(1);
-  ASSERT_TRUE(statuses.write(status));
-  ASSERT_TRUE(reader.waitUntilSilent()) << "silent_reader ended instead of stopping (see its output)";
   // The history holds losslessDepth samples the silent reader has not acknowledged (tick 1
   // among them if its acknowledgment was not sent before it stopped): the next write waits.
   const int depth = dds::losslessDepth(1);
