@@ -58,39 +58,41 @@ long long secondsSince(std::chrono::steady_clock::time_point start) {
 }  // namespace
 
 bool writeSample(fdds::DataWriter& writer, void* sample, WriterMonitor& monitor) {
+  const auto history_full = [&writer](ReturnCode_t result) {
+    return result == ReturnCode_t::RETCODE_TIMEOUT && writer.get_qos().history().kind == fdds::KEEP_ALL_HISTORY_QOS;
+  };
+  // Each attempt blocks in Fast DDS for the profile's max_blocking_time.
   const auto started = std::chrono::steady_clock::now();
-  const LosslessWaitLimits limits = monitor.waitLimits();
-  auto next_notice = started + limits.notice_every;
-  bool delayed = false;
-  for (;;) {
-    // Each attempt blocks in Fast DDS for the profile's max_blocking_time.
-    const ReturnCode_t result = writer.write(sample, fdds::HANDLE_NIL);
-    if (result == ReturnCode_t::RETCODE_OK) {
-      if (std::chrono::steady_clock::now() >= started + limits.notice_every) {
-        std::cerr << writer.get_topic()->get_name() << ": the write went through after " << secondsSince(started)
-                  << " s" << std::endl;
+  ReturnCode_t result = writer.write(sample, fdds::HANDLE_NIL);
+  if (result == ReturnCode_t::RETCODE_OK) return true;
+  if (history_full(result)) {
+    // A slow reader holds the lossless history full: wait for it, and say so while waiting.
+    monitor.noteWriteDelayed();
+    const LosslessWaitLimits limits = monitor.waitLimits();
+    auto next_notice = started + limits.notice_every;
+    for (;;) {
+      result = writer.write(sample, fdds::HANDLE_NIL);
+      const auto now = std::chrono::steady_clock::now();
+      if (result == ReturnCode_t::RETCODE_OK) {
+        if (now >= started + limits.notice_every) {
+          std::cerr << writer.get_topic()->get_name() << ": the write went through after " << secondsSince(started)
+                    << " s" << std::endl;
+        }
+        return true;
       }
-      return true;
-    }
-    const bool history_full =
-        result == ReturnCode_t::RETCODE_TIMEOUT && writer.get_qos().history().kind == fdds::KEEP_ALL_HISTORY_QOS;
-    if (!history_full) break;
-    const auto now = std::chrono::steady_clock::now();
-    if (now >= started + limits.give_up) {
-      std::cerr << writer.get_topic()->get_name() << ": gave up a write after " << secondsSince(started)
-                << " s: this sample is lost to every reader (a matched reader never acknowledged)" << std::endl;
-      break;
-    }
-    if (!delayed) {
-      delayed = true;
-      monitor.noteWriteDelayed();
-    }
-    if (now >= next_notice) {
-      std::cerr << writer.get_topic()->get_name() << ": a write has waited " << secondsSince(started)
-                << " s for a matched reader to acknowledge the writer's whole history (a stopped, starved or "
-                   "deaf reader; docs/topics.md section 6); it gives up after "
-                << std::chrono::duration_cast<std::chrono::seconds>(limits.give_up).count() << " s" << std::endl;
-      next_notice = now + limits.notice_every;
+      if (!history_full(result)) break;
+      if (now >= started + limits.give_up) {
+        std::cerr << writer.get_topic()->get_name() << ": gave up a write after " << secondsSince(started)
+                  << " s: this sample is lost to every reader (a matched reader never acknowledged)" << std::endl;
+        break;
+      }
+      if (now >= next_notice) {
+        std::cerr << writer.get_topic()->get_name() << ": a write has waited " << secondsSince(started)
+                  << " s for a matched reader to acknowledge the writer's whole history (a stopped, starved or "
+                     "deaf reader; docs/topics.md section 6); it gives up after "
+                  << std::chrono::duration_cast<std::chrono::seconds>(limits.give_up).count() << " s" << std::endl;
+        next_notice = now + limits.notice_every;
+      }
     }
   }
   monitor.noteWriteFailed();
